@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.25)
+project(vkshade VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VKSHADE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VKSHADE_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(Warnings)
+include(Dependencies)
+include(Shaders)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(VKSHADE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

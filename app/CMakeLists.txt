@@ -1,0 +1,13 @@
+# The vkshade executable: options, headless capture, viewer.
+add_library(vkshade_app STATIC
+  options.cpp
+  capture.cpp
+  scene_json.cpp)
+target_include_directories(vkshade_app PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(vkshade_app
+  PUBLIC vkshade_engine CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE vkshade_warnings)
+
+add_executable(vkshade main.cpp)
+target_link_libraries(vkshade PRIVATE vkshade_app vkshade_warnings)
+set_target_properties(vkshade PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

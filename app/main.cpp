@@ -1,0 +1,72 @@
+// app/main.cpp — vkshade's entry point: parse, pick the mode, map errors to exit codes.
+//
+// Exit codes: 0 success; 1 no Vulkan device, a Vulkan or I/O failure; 2 bad input (flags, files,
+// parameter values). Every error is one line on stderr.
+#include <cstdio>
+#include <iostream>
+
+#include "app/capture.h"
+#include "app/options.h"
+#include "engine/context.h"
+
+namespace {
+
+int exit_code(const engine::Error& error) {
+    return error.kind == engine::Error::Kind::kInvalidInput ? 2 : 1;
+}
+
+int report(const engine::Error& error) {
+    std::fprintf(stderr, "vkshade: error: %s\n", error.message.c_str());
+    return exit_code(error);
+}
+
+int list_gpus() {
+    auto devices = engine::Context::list_devices();
+    if (!devices) {
+        return report(devices.error());
+    }
+    for (const engine::DeviceInfo& d : *devices) {
+        std::printf("%u: %s (%s) driver %s %s, Vulkan %s, driver version %u\n", d.index,
+                    d.name.c_str(), engine::to_string(d.type), d.driver_name.c_str(),
+                    d.driver_info.c_str(), engine::version_string(d.api_version).c_str(),
+                    d.driver_version);
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    auto options = app::parse_options(argc, argv);
+    if (!options) {
+        return report(options.error());
+    }
+    switch (options->mode) {
+        case app::Mode::kHelp:
+            std::cout << options->help_text;
+            return 0;
+        case app::Mode::kListGpus:
+            return list_gpus();
+        case app::Mode::kViewer:
+            std::fprintf(stderr, "vkshade: the viewer is not part of this build; use --frames N\n");
+            return 1;
+        case app::Mode::kCapture:
+            break;
+    }
+    engine::ContextOptions context_options;
+    context_options.validation = options->validation;
+    context_options.gpu_index = options->gpu_index;
+    auto context = engine::Context::create(context_options);
+    if (!context) {
+        return report(context.error());
+    }
+    if (auto done = app::run_capture(*options, *context, std::cout); !done) {
+        return report(done.error());
+    }
+    if (options->validation && context->validation_counts().total() > 0) {
+        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
+                     context->validation_counts().total());
+        return 1;
+    }
+    return 0;
+}

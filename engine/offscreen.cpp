@@ -1,0 +1,200 @@
+// engine/offscreen.cpp — frame slots, submission, fences, timestamps and read-back.
+#include "engine/offscreen.h"
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+
+namespace engine {
+
+namespace {
+
+double now_ms() {
+    using Clock = std::chrono::steady_clock;
+    return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+}
+
+// Bounded, so a lost device ends with an error instead of a hang.
+constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
+
+}  // namespace
+
+Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, ColorFormat format,
+                                                    uint32_t width, uint32_t height,
+                                                    uint32_t frames_in_flight, MeshLoader loader) {
+    OffscreenRenderer r;
+    r.context_ = &context;
+    auto target = RenderTarget::create(context, format, width, height);
+    if (!target) {
+        return std::unexpected(target.error());
+    }
+    r.target_ = std::move(*target);
+    auto scene = SceneRenderer::create(context, r.target_.render_pass(), frames_in_flight,
+                                       std::move(loader));
+    if (!scene) {
+        return std::unexpected(scene.error());
+    }
+    r.scene_ = std::move(*scene);
+
+    VkDevice device = context.device();
+    for (uint32_t i = 0; i < frames_in_flight; ++i) {
+        Slot slot;
+        VkCommandBufferAllocateInfo alloc{};
+        alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+        alloc.commandPool = context.command_pool();
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &slot.cmd); res != VK_SUCCESS) {
+            return vk_fail("vkAllocateCommandBuffers", res);
+        }
+        r.slots_.push_back(std::move(slot));  // owned from here: freed by the destructor
+        Slot& s = r.slots_.back();
+        VkFenceCreateInfo fence_info{};
+        fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+        VkFence fence = VK_NULL_HANDLE;
+        if (VkResult res = vkCreateFence(device, &fence_info, nullptr, &fence); res != VK_SUCCESS) {
+            return vk_fail("vkCreateFence", res);
+        }
+        s.fence = FenceHandle(device, fence);
+        if (context.device_info().timestamp_period_ns > 0.0f) {
+            VkQueryPoolCreateInfo query_info{};
+            query_info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+            query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+            query_info.queryCount = 2;
+            VkQueryPool pool = VK_NULL_HANDLE;
+            if (VkResult res = vkCreateQueryPool(device, &query_info, nullptr, &pool);
+                res != VK_SUCCESS) {
+                return vk_fail("vkCreateQueryPool", res);
+            }
+            s.queries = QueryPoolHandle(device, pool);
+        }
+        auto readback = Buffer::create(context, r.target_.image_bytes(),
+                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::kReadback);
+        if (!readback) {
+            return std::unexpected(readback.error());
+        }
+        s.readback = std::move(*readback);
+    }
+    return r;
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+    if (context_ == nullptr) {
+        return;  // moved from
+    }
+    for (Slot& s : slots_) {
+        if (s.pending) {
+            VkFence fence = s.fence.get();
+            vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
+        }
+        if (s.cmd != VK_NULL_HANDLE) {
+            vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &s.cmd);
+        }
+    }
+}
+
+Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t) {
+    const uint32_t index = next_slot_;
+    Slot& s = slots_[index];
+    if (s.pending) {
+        if (auto waited = wait(index); !waited) {
+            return std::unexpected(waited.error());
+        }
+    }
+    if (auto prepared = scene_.prepare(params, t); !prepared) {
+        return std::unexpected(prepared.error());
+    }
+    s.submit_start_ms = now_ms();
+    VkCommandBuffer cmd = s.cmd;
+    vkResetCommandBuffer(cmd, 0);
+    VkCommandBufferBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vkBeginCommandBuffer(cmd, &begin);
+    if (s.queries) {
+        vkCmdResetQueryPool(cmd, s.queries.get(), 0, 2);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, s.queries.get(), 0);
+    }
+    scene_.record(cmd, index, target_.framebuffer(), target_.extent(), params, t);
+    target_.record_copy_to(cmd, s.readback);
+    if (s.queries) {
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, s.queries.get(), 1);
+    }
+    if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
+        return vk_fail("vkEndCommandBuffer", res);
+    }
+    VkFence fence = s.fence.get();
+    vkResetFences(context_->device(), 1, &fence);
+    VkSubmitInfo submit{};
+    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd;
+    if (VkResult res = vkQueueSubmit(context_->queue(), 1, &submit, fence); res != VK_SUCCESS) {
+        return vk_fail("vkQueueSubmit (frame)", res);
+    }
+    s.pending = true;
+    next_slot_ = (next_slot_ + 1) % static_cast<uint32_t>(slots_.size());
+    return index;
+}
+
+Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
+    Slot& s = slots_[index];
+    if (!s.pending) {
+        return fail(Error::Kind::kVulkan, "wait() on a frame slot that was not submitted");
+    }
+    VkFence fence = s.fence.get();
+    const VkResult res = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
+    s.pending = false;
+    if (res == VK_TIMEOUT) {
+        return fail(Error::Kind::kVulkan, "a frame did not finish within 60 s (vkWaitForFences)",
+                    res);
+    }
+    if (res != VK_SUCCESS) {
+        return vk_fail("vkWaitForFences (frame)", res);
+    }
+    FrameTiming timing;
+    timing.cpu_ms = now_ms() - s.submit_start_ms;
+    if (s.queries) {
+        std::array<uint64_t, 2> stamps{};
+        if (VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, 2,
+                                               sizeof(stamps), stamps.data(), sizeof(uint64_t),
+                                               VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+            q == VK_SUCCESS && stamps[1] >= stamps[0]) {
+            timing.gpu_ms = double(stamps[1] - stamps[0]) *
+                            double(context_->device_info().timestamp_period_ns) * 1e-6;
+        }
+    }
+    return timing;
+}
+
+Result<ImageRgba8> OffscreenRenderer::read_rgba8(uint32_t slot) const {
+    return target_.read_rgba8(slots_[slot].readback);
+}
+
+Result<ImageRgba32f> OffscreenRenderer::read_rgba32f(uint32_t slot) const {
+    return target_.read_rgba32f(slots_[slot].readback);
+}
+
+Result<ImageRgba32f> OffscreenRenderer::render_rgba32f(const SceneParams& params, double t) {
+    auto slot = submit(params, t);
+    if (!slot) {
+        return std::unexpected(slot.error());
+    }
+    if (auto timing = wait(*slot); !timing) {
+        return std::unexpected(timing.error());
+    }
+    return read_rgba32f(*slot);
+}
+
+Result<ImageRgba8> OffscreenRenderer::render_rgba8(const SceneParams& params, double t) {
+    auto slot = submit(params, t);
+    if (!slot) {
+        return std::unexpected(slot.error());
+    }
+    if (auto timing = wait(*slot); !timing) {
+        return std::unexpected(timing.error());
+    }
+    return read_rgba8(*slot);
+}
+
+}  // namespace engine

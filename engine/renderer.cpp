@@ -1,0 +1,263 @@
+// engine/renderer.cpp — frame set-up in double, uniform and push-constant data, draw recording.
+#include "engine/renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <array>
+#include <cassert>
+#include <cstring>
+
+#include "engine/transform.h"
+
+namespace engine {
+
+FrameSetup frame_setup(const SceneParams& params, double t) {
+    FrameSetup s;
+    s.model = model_matrix(params.transform);
+    s.normal_matrix = normal_matrix(s.model);
+    s.view = camera_relative_view(params.camera);
+    s.proj = projection(params.camera, double(params.width) / double(params.height));
+    s.eye = params.camera.eye;
+    s.light_pos = light_position_at(params.light, t);
+    return s;
+}
+
+bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
+    if (!params.light.draw_lamp) {
+        return false;
+    }
+    // Conservative: the lamp is out of view only when all 8 corners lie outside the same clip
+    // plane.
+    const glm::dmat4 view_proj = setup.proj * setup.view;
+    const double h = params.light.lamp_size / 2.0;
+    std::array<int, 6> outside{};
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 offset((corner & 1) ? h : -h, (corner & 2) ? h : -h,
+                                (corner & 4) ? h : -h);
+        const glm::dvec4 c = view_proj * glm::dvec4(setup.light_pos + offset - setup.eye, 1.0);
+        outside[0] += c.x < -c.w;
+        outside[1] += c.x > c.w;
+        outside[2] += c.y < -c.w;
+        outside[3] += c.y > c.w;
+        outside[4] += c.z < 0.0;
+        outside[5] += c.z > c.w;
+    }
+    for (int count : outside) {
+        if (count == 8) {
+            return false;
+        }
+    }
+    return true;
+}
+
+namespace {
+
+DrawConstants draw_constants(const glm::dmat4& model, const glm::dmat3& normal,
+                             const glm::dvec3& eye, const glm::dvec3& color) {
+    // Camera-relative in double first: only the small difference is rounded to float.
+    const glm::dmat4 relative = glm::translate(glm::dmat4(1.0), -eye) * model;
+    DrawConstants dc{};
+    dc.model = glm::mat4(relative);
+    for (int i = 0; i < 3; ++i) {
+        dc.normal_matrix[i] = glm::vec4(glm::vec3(normal[i]), 0.0f);
+    }
+    dc.color = glm::vec4(glm::vec3(color), 1.0f);
+    return dc;
+}
+
+FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
+    FrameUniforms u{};
+    u.view_proj = glm::mat4(s.proj * s.view);
+    u.light_pos = glm::vec4(glm::vec3(s.light_pos - s.eye), 1.0f);
+    u.light_color = glm::vec4(glm::vec3(params.light.color), 1.0f);
+    u.material = glm::vec4(glm::dvec4(params.material.ambient, params.material.diffuse,
+                                      params.material.specular, params.material.shininess));
+    u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    return u;
+}
+
+}  // namespace
+
+Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass render_pass,
+                                            uint32_t frames_in_flight, MeshLoader loader,
+                                            VkPipelineCache cache) {
+    assert(frames_in_flight > 0 && "a renderer needs at least one frame slot");
+    SceneRenderer r;
+    r.context_ = &context;
+    r.render_pass_ = render_pass;
+    r.loader_ = std::move(loader);
+    auto pipelines = Pipelines::create(context, render_pass, cache);
+    if (!pipelines) {
+        return std::unexpected(pipelines.error());
+    }
+    r.pipelines_ = std::move(*pipelines);
+
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frames_in_flight};
+    VkDescriptorPoolCreateInfo pool_info{};
+    pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+    pool_info.maxSets = frames_in_flight;
+    pool_info.poolSizeCount = 1;
+    pool_info.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    if (VkResult res = vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool);
+        res != VK_SUCCESS) {
+        return vk_fail("vkCreateDescriptorPool", res);
+    }
+    r.descriptor_pool_ = DescriptorPoolHandle(context.device(), pool);
+
+    for (uint32_t i = 0; i < frames_in_flight; ++i) {
+        auto ubo = Buffer::create(context, sizeof(FrameUniforms),
+                                  VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::kUpload);
+        if (!ubo) {
+            return std::unexpected(ubo.error());
+        }
+        VkDescriptorSetLayout layout = r.pipelines_.set_layout();
+        VkDescriptorSetAllocateInfo alloc{};
+        alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+        alloc.descriptorPool = pool;
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &layout;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        if (VkResult res = vkAllocateDescriptorSets(context.device(), &alloc, &set);
+            res != VK_SUCCESS) {
+            return vk_fail("vkAllocateDescriptorSets", res);
+        }
+        VkDescriptorBufferInfo buffer_info{ubo->get(), 0, sizeof(FrameUniforms)};
+        VkWriteDescriptorSet write{};
+        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        write.dstSet = set;
+        write.dstBinding = 0;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        write.pBufferInfo = &buffer_info;
+        vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+        r.uniforms_.push_back(std::move(*ubo));
+        r.descriptor_sets_.push_back(set);
+    }
+    return r;
+}
+
+Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, const Mesh& mesh) {
+    if (mesh.vertices.empty() || mesh.indices.empty()) {
+        return fail(Error::Kind::kInvalidInput, "the mesh has no triangles");
+    }
+    auto vertices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.vertices)),
+                                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    if (!vertices) {
+        return std::unexpected(vertices.error());
+    }
+    auto indices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.indices)),
+                                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    if (!indices) {
+        return std::unexpected(indices.error());
+    }
+    return GpuMesh{std::move(*vertices), std::move(*indices),
+                   static_cast<uint32_t>(mesh.indices.size())};
+}
+
+Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
+    if (auto valid = validate(params); !valid) {
+        return valid;
+    }
+    if (!object_params_ || !(*object_params_ == params.mesh)) {
+        Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
+                                                                          : make_mesh(params.mesh);
+        if (!mesh) {
+            return std::unexpected(mesh.error());
+        }
+        auto gpu = upload(*context_, *mesh);
+        if (!gpu) {
+            return std::unexpected(gpu.error());
+        }
+        object_ = std::move(*gpu);
+        object_params_ = params.mesh;
+        object_triangles_ = mesh->triangle_count();
+        ++counters_.mesh_uploads;
+    }
+    auto object_pipeline = pipelines_.get(key_for(params));
+    if (!object_pipeline) {
+        return std::unexpected(object_pipeline.error());
+    }
+    object_pipeline_ = *object_pipeline;
+    lamp_pipeline_ = VK_NULL_HANDLE;
+    if (lamp_in_view(params, frame_setup(params, t))) {
+        if (!lamp_) {
+            auto gpu = upload(*context_, make_cube(1.0f));
+            if (!gpu) {
+                return std::unexpected(gpu.error());
+            }
+            lamp_ = std::move(*gpu);
+        }
+        auto lamp_pipeline = pipelines_.get(PipelineKey{Program::kLamp, kAllTerms, true});
+        if (!lamp_pipeline) {
+            return std::unexpected(lamp_pipeline.error());
+        }
+        lamp_pipeline_ = *lamp_pipeline;
+    }
+    return {};
+}
+
+void SceneRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer,
+                           VkExtent2D extent, const SceneParams& params, double t) {
+    std::array<VkClearValue, 2> clears{};
+    const glm::vec3 clear(params.clear_color);
+    clears[0].color = {{clear.r, clear.g, clear.b, 1.0f}};
+    clears[1].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+    begin.renderPass = render_pass_;
+    begin.framebuffer = framebuffer;
+    begin.renderArea = {{0, 0}, extent};
+    begin.clearValueCount = static_cast<uint32_t>(clears.size());
+    begin.pClearValues = clears.data();
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    record_draws(cmd, slot, extent, params, t);
+    vkCmdEndRenderPass(cmd);
+}
+
+void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent,
+                                 const SceneParams& params, double t) {
+    assert(slot < uniforms_.size() && "frame slot out of range");
+    assert(object_pipeline_ != VK_NULL_HANDLE && "prepare() must succeed before record()");
+    const FrameSetup setup = frame_setup(params, t);
+    const FrameUniforms uniforms = frame_uniforms(params, setup);
+    std::memcpy(uniforms_[slot].mapped(), &uniforms, sizeof(uniforms));
+
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    VkPipelineLayout layout = pipelines_.layout();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1,
+                            &descriptor_sets_[slot], 0, nullptr);
+    constexpr VkShaderStageFlags kStages =
+        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkDeviceSize zero = 0;
+
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, object_pipeline_);
+    const DrawConstants object =
+        draw_constants(setup.model, setup.normal_matrix, setup.eye, params.object_color);
+    vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(object), &object);
+    VkBuffer vb = object_->vertices.get();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+    vkCmdBindIndexBuffer(cmd, object_->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, object_->index_count, 1, 0, 0, 0);
+    ++counters_.object_draws;
+
+    if (lamp_pipeline_ != VK_NULL_HANDLE) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lamp_pipeline_);
+        const glm::dmat4 lamp_model = glm::scale(glm::translate(glm::dmat4(1.0), setup.light_pos),
+                                                 glm::dvec3(params.light.lamp_size));
+        const DrawConstants lamp =
+            draw_constants(lamp_model, glm::dmat3(1.0), setup.eye, params.light.color);
+        vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(lamp), &lamp);
+        VkBuffer lamp_vb = lamp_->vertices.get();
+        vkCmdBindVertexBuffers(cmd, 0, 1, &lamp_vb, &zero);
+        vkCmdBindIndexBuffer(cmd, lamp_->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, lamp_->index_count, 1, 0, 0, 0);
+        ++counters_.lamp_draws;
+    }
+    ++counters_.frames_recorded;
+}
+
+}  // namespace engine

@@ -1,0 +1,102 @@
+// engine/renderer.h — records a SceneParams into a render pass: the object and the lamp.
+//
+// SceneRenderer is shared by every path (offscreen capture, tests, report, viewer): it owns the
+// pipelines for one render pass, the GPU copies of the meshes, and one uniform buffer per frame in
+// flight. It builds only what a scene uses — the pipeline of its shading mode and terms, the lamp
+// pipeline only once the lamp is in view — and counts what it built and drew.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/buffer.h"
+#include "engine/context.h"
+#include "engine/error.h"
+#include "engine/handle.h"
+#include "engine/mesh.h"
+#include "engine/pipelines.h"
+#include "engine/scene_params.h"
+#include "engine/shader_interface.h"
+
+namespace engine {
+
+/// Loads the mesh of a MeshParams that make_mesh cannot build (an OBJ file); set by the app.
+using MeshLoader = std::function<Result<Mesh>(const MeshParams&)>;
+
+/// What the renderer has done so far; tests assert on these instead of on timings.
+struct RenderCounters {
+    uint64_t frames_recorded = 0;
+    uint64_t object_draws = 0;
+    uint64_t lamp_draws = 0;
+    uint64_t mesh_uploads = 0;
+};
+
+/// The per-frame values both the GPU path and the CPU reference derive from SceneParams.
+struct FrameSetup {
+    glm::dmat4 model;          ///< world space
+    glm::dmat3 normal_matrix;  ///< cofactor·sign(det) of the model's 3×3
+    glm::dmat4 view;           ///< camera-relative (no translation)
+    glm::dmat4 proj;
+    glm::dvec3 eye;        ///< world space
+    glm::dvec3 light_pos;  ///< world space, at time t
+};
+FrameSetup frame_setup(const SceneParams& params, double t);
+
+/// Whether any part of the lamp cube can be inside the view frustum (a conservative test).
+bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
+
+class SceneRenderer {
+  public:
+    /// `frames_in_flight` uniform buffers; record() with slot < frames_in_flight.
+    static Result<SceneRenderer> create(const Context& context, VkRenderPass render_pass,
+                                        uint32_t frames_in_flight, MeshLoader loader = {},
+                                        VkPipelineCache cache = VK_NULL_HANDLE);
+    SceneRenderer() = default;
+
+    /// Uploads the mesh when params.mesh changed and builds the pipelines the scene needs.
+    /// Refuses invalid parameters (engine::validate) before anything reaches the GPU.
+    Result<void> prepare(const SceneParams& params, double t);
+
+    /// Records the whole render pass into `cmd` for `framebuffer`: clear, object, lamp. The uniform
+    /// buffer of `slot` must not be in use by the GPU (its previous frame's fence has signalled).
+    /// prepare() must have succeeded for the same params and t.
+    void record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer, VkExtent2D extent,
+                const SceneParams& params, double t);
+
+    /// Records only the draws, inside a render pass the caller began (the viewer adds its overlay).
+    void record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent,
+                      const SceneParams& params, double t);
+
+    const Pipelines& pipelines() const { return pipelines_; }
+    const RenderCounters& counters() const { return counters_; }
+    size_t triangle_count() const { return object_triangles_; }
+
+  private:
+    struct GpuMesh {
+        Buffer vertices;
+        Buffer indices;
+        uint32_t index_count = 0;
+    };
+    static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
+
+    const Context* context_ = nullptr;
+    VkRenderPass render_pass_ = VK_NULL_HANDLE;
+    MeshLoader loader_;
+    Pipelines pipelines_;
+    DescriptorPoolHandle descriptor_pool_;
+    std::vector<Buffer> uniforms_;
+    std::vector<VkDescriptorSet> descriptor_sets_;  // freed with the pool
+    std::optional<MeshParams> object_params_;
+    std::optional<GpuMesh> object_;
+    std::optional<GpuMesh> lamp_;
+    size_t object_triangles_ = 0;
+    // Resolved by prepare() for record().
+    VkPipeline object_pipeline_ = VK_NULL_HANDLE;
+    VkPipeline lamp_pipeline_ = VK_NULL_HANDLE;
+    RenderCounters counters_;
+};
+
+}  // namespace engine

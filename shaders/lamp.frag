@@ -1,0 +1,10 @@
+#version 450
+// The lamp is drawn in the light colour, unlit.
+#extension GL_GOOGLE_include_directive : require
+#include "lighting.glsl"
+
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    out_color = vec4(draw.color.rgb, 1.0);
+}

@@ -1,0 +1,82 @@
+// shaders/lighting.glsl — the one definition of the lighting model and the interface blocks.
+//
+// Included by the Phong, Gouraud and lamp shaders so they cannot drift apart. Its C++ twins are
+// engine/lighting.cpp (the model) and engine/shader_interface.h (the blocks, with static_asserts).
+// All positions are relative to the camera (the eye is at the origin), computed in double on the
+// CPU, so a scene far from the world origin shades like the same scene at the origin.
+
+// Per draw: 128 bytes, the guaranteed minimum of maxPushConstantsSize.
+layout(push_constant, std430) uniform DrawConstants {
+    mat4 model;            // model space -> camera-relative world space
+    vec4 normal_matrix[3]; // columns of cofactor(model3x3)·sign(det), w unused
+    vec4 color;            // object colour (rgb); the lamp's is the light colour
+} draw;
+
+// Per frame: camera, light and material.
+layout(set = 0, binding = 0, std140) uniform FrameUniforms {
+    mat4 view_proj;   // camera-relative world -> clip (the view has no translation)
+    vec4 light_pos;   // camera-relative
+    vec4 light_color;
+    vec4 material;    // ambient, diffuse, specular, shininess
+    vec4 view_pos;    // camera-relative eye, (0,0,0) unless a test moves it
+} frame;
+
+// Terms a scene leaves out (strength 0) are removed at pipeline creation, not branched on per pixel.
+layout(constant_id = 0) const bool kAmbient = true;
+layout(constant_id = 1) const bool kDiffuse = true;
+layout(constant_id = 2) const bool kSpecular = true;
+
+// Below this length a direction is undefined (the C++ twin uses the same value).
+const float kMinLength = 1e-30;
+
+vec3 safe_normalize(vec3 v, vec3 fallback) {
+    float len = length(v);
+    return (len > kMinLength && !isinf(len)) ? v / len : fallback;
+}
+
+// max(x,0)^s without pow of a base <= 0: shininess 0 is a flat lobe; a huge shininess underflows
+// to 0 through exp2 of a large negative number instead of overflowing.
+float specular_power(float x, float shininess) {
+    if (!(x > 0.0)) {
+        return 0.0;
+    }
+    if (shininess == 0.0) {
+        return 1.0;
+    }
+    return exp2(shininess * log2(min(x, 1.0)));
+}
+
+// (ambient + diffuse + specular) · objectColor at camera-relative point p with normal n_in.
+vec3 phong_lighting(vec3 p, vec3 n_in, vec3 object_color) {
+    vec3 to_eye = frame.view_pos.xyz - p;
+    vec3 to_light = frame.light_pos.xyz - p;
+    // Fallbacks: a zero normal faces the eye; an eye or light on the surface looks or shines
+    // along the normal.
+    vec3 n = safe_normalize(n_in, safe_normalize(to_eye, vec3(0.0, 0.0, 1.0)));
+    vec3 v = safe_normalize(to_eye, n);
+    vec3 l = safe_normalize(to_light, n);
+
+    float ka = frame.material.x;
+    float kd = frame.material.y;
+    float ks = frame.material.z;
+    float shininess = frame.material.w;
+    vec3 light = frame.light_color.rgb;
+
+    float n_dot_l = dot(n, l);
+    vec3 result = vec3(0.0);
+    if (kAmbient) {
+        result += ka * light;
+    }
+    if (kDiffuse) {
+        result += kd * max(n_dot_l, 0.0) * light;
+    }
+    if (kSpecular && n_dot_l > 0.0) {
+        vec3 r = reflect(-l, n);
+        result += ks * specular_power(dot(v, r), shininess) * light;
+    }
+    return result * object_color;
+}
+
+vec3 transform_normal(vec3 n) {
+    return mat3(draw.normal_matrix[0].xyz, draw.normal_matrix[1].xyz, draw.normal_matrix[2].xyz) * n;
+}

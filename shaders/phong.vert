@@ -1,0 +1,18 @@
+#version 450
+// Phong shading, vertex stage: pass the camera-relative position and the transformed normal on;
+// the fragment stage lights every pixel.
+#extension GL_GOOGLE_include_directive : require
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+
+layout(location = 0) out vec3 out_position;
+layout(location = 1) out vec3 out_normal;
+
+void main() {
+    vec4 p = draw.model * vec4(in_position, 1.0);
+    out_position = p.xyz;
+    out_normal = transform_normal(in_normal);
+    gl_Position = frame.view_proj * p;
+}

@@ -1,0 +1,47 @@
+# GoogleTest suites, run by ctest. GPU tests render on Mesa's lavapipe with validation on.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Point the Vulkan loader at lavapipe, so CI (no GPU) and developers' machines test the same driver.
+file(GLOB VKSHADE_LVP_ICD_CANDIDATES /usr/share/vulkan/icd.d/lvp_icd*.json)
+list(GET VKSHADE_LVP_ICD_CANDIDATES 0 VKSHADE_LVP_ICD)
+if(NOT VKSHADE_LVP_ICD)
+  message(FATAL_ERROR "lavapipe's ICD file was not found: install mesa-vulkan-drivers")
+endif()
+set(VKSHADE_GPU_ENV
+  "VK_ICD_FILENAMES=${VKSHADE_LVP_ICD}"
+  "VK_DRIVER_FILES=${VKSHADE_LVP_ICD}"
+  "LP_NUM_THREADS=2")
+
+add_executable(vkshade_unit_tests
+  test_mesh_normals.cpp
+  test_normal_matrix.cpp
+  test_reference_renderer.cpp
+  test_params.cpp
+  test_options.cpp)
+target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+                                                 vkshade_warnings)
+gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+add_executable(vkshade_gpu_tests
+  gpu_fixture.cpp
+  test_render_default.cpp
+  test_reference_match.cpp
+  test_seed_observations.cpp)
+target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+                                                vkshade_warnings)
+target_compile_definitions(vkshade_gpu_tests PRIVATE
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu_test_output")
+gtest_discover_tests(vkshade_gpu_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+
+# The executable as a user runs it: exit codes, files written, reproducibility.
+add_executable(vkshade_cli_tests test_cli.cpp)
+target_link_libraries(vkshade_cli_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+                                                vkshade_warnings)
+target_compile_definitions(vkshade_cli_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_test_output")
+add_dependencies(vkshade_cli_tests vkshade)
+gtest_discover_tests(vkshade_cli_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
