@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs everything vkshade needs to build and test, from Debian 12's packages. Idempotent:
+# packages already present are skipped, so a second run changes nothing. Uses sudo only when not
+# root.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake ninja-build g++ pkg-config
+  # Vulkan: headers + loader, the CPU driver (lavapipe), validation layer, vulkaninfo
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  # offline shader compilation and SPIR-V validation
+  glslang-tools spirv-tools
+  # libraries
+  libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libstb-dev
+  libtinyobjloader-dev libgtest-dev libbenchmark-dev
+  # testing the viewer in a real X window, and the report's plots
+  xvfb xdotool x11-apps x11-utils imagemagick python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  sudo="sudo"
+fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
