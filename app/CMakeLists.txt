@@ -2,12 +2,16 @@
 add_library(vkshade_app STATIC
   options.cpp
   capture.cpp
-  scene_json.cpp)
+  scene_json.cpp
+  report.cpp
+  bench.cpp)
 target_include_directories(vkshade_app PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_app
   PUBLIC vkshade_engine CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE vkshade_warnings)
 
 add_executable(vkshade main.cpp)
-target_link_libraries(vkshade PRIVATE vkshade_app vkshade_warnings)
+target_link_libraries(vkshade PRIVATE vkshade_app vkshade_warnings ${CMAKE_DL_LIBS})
+# The viewer module (app/viewer/) is loaded with dlopen from the executable's folder.
+add_subdirectory(viewer)
 set_target_properties(vkshade PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

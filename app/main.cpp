@@ -1,12 +1,18 @@
 // app/main.cpp — vkshade's entry point: parse, pick the mode, map errors to exit codes.
 //
-// Exit codes: 0 success; 1 no Vulkan device, a Vulkan or I/O failure; 2 bad input (flags, files,
-// parameter values). Every error is one line on stderr.
+// Exit codes: 0 success; 1 no Vulkan device, no display, a Vulkan or I/O failure; 2 bad input
+// (flags, files, parameter values). Every error is one line on stderr.
+#include <dlfcn.h>
+
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "app/capture.h"
+#include "app/commands.h"
 #include "app/options.h"
+#include "app/viewer_entry.h"
 #include "engine/context.h"
 
 namespace {
@@ -34,9 +40,56 @@ int list_gpus() {
     return 0;
 }
 
+/// Loads the viewer module next to the executable and runs it.
+int run_viewer(const app::Options& options) {
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const std::filesystem::path module = exe.parent_path() / app::kViewerModuleName;
+    void* handle = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+        std::fprintf(stderr,
+                     "vkshade: error: cannot load the viewer module %s (%s); use --frames N\n",
+                     module.c_str(), dlerror());
+        return 1;
+    }
+    auto* entry =
+        reinterpret_cast<decltype(&vkshade_run_viewer)>(dlsym(handle, app::kViewerEntryName));
+    if (entry == nullptr) {
+        std::fprintf(stderr, "vkshade: error: %s has no %s\n", module.c_str(),
+                     app::kViewerEntryName);
+        return 1;
+    }
+    return entry(&options);
+}
+
+int run_capture(const app::Options& options) {
+    engine::ContextOptions context_options;
+    context_options.validation = options.validation;
+    context_options.gpu_index = options.gpu_index;
+    auto context = engine::Context::create(context_options);
+    if (!context) {
+        return report(context.error());
+    }
+    if (auto done = app::run_capture(options, *context, std::cout); !done) {
+        return report(done.error());
+    }
+    if (options.validation && context->validation_counts().total() > 0) {
+        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
+                     context->validation_counts().total());
+        return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "report") == 0) {
+        return app::run_report_command(argc - 1, argv + 1);
+    }
+    if (argc > 1 && std::strcmp(argv[1], "bench") == 0) {
+        return app::run_bench_command(argc - 1, argv + 1);
+    }
     auto options = app::parse_options(argc, argv);
     if (!options) {
         return report(options.error());
@@ -48,25 +101,9 @@ int main(int argc, char** argv) {
         case app::Mode::kListGpus:
             return list_gpus();
         case app::Mode::kViewer:
-            std::fprintf(stderr, "vkshade: the viewer is not part of this build; use --frames N\n");
-            return 1;
+            return run_viewer(*options);
         case app::Mode::kCapture:
-            break;
+            return run_capture(*options);
     }
-    engine::ContextOptions context_options;
-    context_options.validation = options->validation;
-    context_options.gpu_index = options->gpu_index;
-    auto context = engine::Context::create(context_options);
-    if (!context) {
-        return report(context.error());
-    }
-    if (auto done = app::run_capture(*options, *context, std::cout); !done) {
-        return report(done.error());
-    }
-    if (options->validation && context->validation_counts().total() > 0) {
-        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
-                     context->validation_counts().total());
-        return 1;
-    }
-    return 0;
+    return 1;
 }

@@ -194,6 +194,30 @@ Result<void> set_out(const std::string& flag, const std::string& text, Options& 
     return {};
 }
 
+Result<void> set_format(const std::string& flag, const std::string& text, Options& o) {
+    const std::string name = lower(text);
+    if (name == "png") {
+        o.format = ImageFormat::kPng;
+    } else if (name == "ppm") {
+        o.format = ImageFormat::kPpm;
+    } else {
+        return invalid(flag + ": unknown format '" + text + "' (expected png or ppm)");
+    }
+    return {};
+}
+
+Result<void> set_vsync(const std::string& flag, const std::string& text, Options& o) {
+    const std::string name = lower(text);
+    if (name == "on") {
+        o.vsync = true;
+    } else if (name == "off") {
+        o.vsync = false;
+    } else {
+        return invalid(flag + ": expected on or off, got '" + text + "'");
+    }
+    return {};
+}
+
 Result<void> set_shading(const std::string& flag, const std::string& text, Options& o) {
     const std::string name = lower(text);
     if (name == "phong") {
@@ -301,6 +325,9 @@ FlagGroup output_flags() {
           std::to_string(d.scene.width) + "x" + std::to_string(d.scene.height), set_size},
          scene_flag("--clear-color", "R,G,B", "background colour", &SceneParams::clear_color),
          scene_flag("--fps", "F", "capture time step: frame k is at t = k / F", &SceneParams::fps),
+         {"--format", "png|ppm", "image format of captured frames", "png", set_format},
+         {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
+          set_vsync},
          {"--gpu", "N", "use device N of --list-gpus", "the best device", set_gpu}}};
 }
 
@@ -385,6 +412,8 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
     cli.add_flag("--validation", o.validation, "enable the Vulkan validation layers")
         ->group("Output");
     cli.add_flag("--quiet", o.quiet, "no progress line during capture")->group("Output");
+    cli.add_flag("--verbose", o.verbose, "list the pipelines and resources the engine created")
+        ->group("Output");
 }
 
 // CLI11's messages can span lines and are phrased for developers; the user gets one line.

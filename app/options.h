@@ -23,6 +23,9 @@ enum class Mode {
     kHelp,      ///< --help: print Options::help_text, exit 0
 };
 
+/// How capture writes its frames (`--format`).
+enum class ImageFormat { kPng, kPpm };
+
 struct Options {
     Mode mode = Mode::kViewer;
     engine::SceneParams scene;
@@ -31,6 +34,9 @@ struct Options {
     std::optional<uint32_t> gpu_index;         ///< --gpu N
     bool validation = false;                   ///< --validation
     bool quiet = false;                        ///< --quiet: no progress line
+    bool verbose = false;                      ///< --verbose: list what the engine created
+    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm
+    bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
     std::string help_text;                     ///< filled for kHelp
 };
 

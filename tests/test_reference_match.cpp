@@ -30,7 +30,7 @@ TEST_P(ReferenceMatch, GpuEqualsReferenceOutsideTheSilhouetteBand) {
     params.mesh.kind = c.mesh;
     params.mesh.sphere_rings = 16;
     params.mesh.sphere_segments = 32;
-    params.camera.eye = {1.5, 1.8, 2.6};  // three faces of the cube, the sphere's highlight
+    params.camera.eye = {1.5, 1.8, 2.6};      // three faces of the cube, the sphere's highlight
     params.light.position = {0.6, 0.5, 1.5};  // lamp in view too
     params.width = 400;
     params.height = 300;
@@ -42,17 +42,19 @@ TEST_P(ReferenceMatch, GpuEqualsReferenceOutsideTheSilhouetteBand) {
     ASSERT_EQ(actual.pixels.size(), expected.color.pixels.size());
 
     EXPECT_EQ(engine::count_non_finite(actual), 0u);
-    const engine::ImageErrorStats stats = engine::compare_images(actual, expected.color, expected.mask);
+    const engine::ImageErrorStats stats =
+        engine::compare_images(actual, expected.color, expected.mask);
     const double masked = expected.masked_fraction();
     RecordProperty("masked_fraction", std::to_string(masked));
     RecordProperty("max_abs", std::to_string(stats.max_abs));
     std::printf("[ %s ] masked fraction %.4f, max |diff| %.2e, rmse %.2e at (%d, %d)\n", c.name,
                 masked, stats.max_abs, stats.rmse, stats.worst_x, stats.worst_y);
     EXPECT_LT(masked, 0.05) << "the mask may only cover a thin band";
-    EXPECT_LE(stats.max_abs, c.tolerance) << "worst pixel at (" << stats.worst_x << ", "
-                                          << stats.worst_y << ")";
+    EXPECT_LE(stats.max_abs, c.tolerance)
+        << "worst pixel at (" << stats.worst_x << ", " << stats.worst_y << ")";
     if (stats.max_abs > c.tolerance) {
-        ADD_FAILURE() << "images written to " << save_failure_images(actual, expected.color, expected);
+        ADD_FAILURE() << "images written to "
+                      << save_failure_images(actual, expected.color, expected);
     }
 }
 
