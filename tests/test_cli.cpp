@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -38,9 +39,17 @@ std::string read_file(const fs::path& path) {
 
 /// Runs the vkshade binary with `args` and the test's environment, minus DISPLAY (headless must
 /// not need one), plus `extra_env` ("NAME=value").
+/// A folder name unique to the running test: ctest runs tests in parallel processes.
+std::string test_id() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string id = std::string(info->test_suite_name()) + "_" + info->name();
+    std::ranges::replace(id, '/', '_');
+    return id;
+}
+
 RunResult run_vkshade(const std::vector<std::string>& args,
                       const std::vector<std::string>& extra_env = {}) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "io";
+    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "io" / test_id();
     fs::create_directories(dir);
     const fs::path out_file = dir / "stdout.txt";
     const fs::path err_file = dir / "stderr.txt";
@@ -92,7 +101,7 @@ RunResult run_vkshade(const std::vector<std::string>& args,
 }
 
 fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / name;
+    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / test_id() / name;
     fs::remove_all(dir);
     return dir;
 }
