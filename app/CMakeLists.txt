@@ -2,13 +2,18 @@
 add_library(vkshade_app STATIC
   options.cpp
   capture.cpp
+  frame_encoder.cpp
   scene_json.cpp
   report.cpp
-  bench.cpp)
+  bench.cpp
+  bench_measure.cpp
+  bench_table.cpp)
 target_include_directories(vkshade_app PUBLIC "${PROJECT_SOURCE_DIR}")
+# zlib (zlib1g-dev): the capture's fast PNG encoder (app/frame_encoder.cpp).
+find_package(ZLIB REQUIRED)
 target_link_libraries(vkshade_app
   PUBLIC vkshade_engine CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE vkshade_warnings)
+  PRIVATE vkshade_warnings ZLIB::ZLIB)
 
 add_executable(vkshade main.cpp)
 target_link_libraries(vkshade PRIVATE vkshade_app vkshade_warnings ${CMAKE_DL_LIBS})

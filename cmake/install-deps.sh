@@ -14,6 +14,8 @@ packages=(
   # libraries
   libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libstb-dev
   libtinyobjloader-dev libgtest-dev libbenchmark-dev
+  # zlib for the capture's fast PNG encoder
+  zlib1g-dev
   # testing the viewer in a real X window, and the report's plots
   xvfb xdotool x11-apps x11-utils imagemagick python3-matplotlib python3-numpy
 )

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
 
 namespace engine {
 
@@ -21,7 +22,8 @@ constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
 
 Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, ColorFormat format,
                                                     uint32_t width, uint32_t height,
-                                                    uint32_t frames_in_flight, MeshLoader loader) {
+                                                    uint32_t frames_in_flight, MeshLoader loader,
+                                                    VkPipelineCache cache) {
     OffscreenRenderer r;
     r.context_ = &context;
     auto target = RenderTarget::create(context, format, width, height);
@@ -30,7 +32,7 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
     }
     r.target_ = std::move(*target);
     auto scene = SceneRenderer::create(context, r.target_.render_pass(), frames_in_flight,
-                                       std::move(loader));
+                                       std::move(loader), cache);
     if (!scene) {
         return std::unexpected(scene.error());
     }
@@ -93,7 +95,8 @@ OffscreenRenderer::~OffscreenRenderer() {
     }
 }
 
-Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t) {
+Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
+                                           FrameContent content) {
     const uint32_t index = next_slot_;
     Slot& s = slots_[index];
     if (s.pending) {
@@ -105,24 +108,18 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t) 
         return std::unexpected(prepared.error());
     }
     s.submit_start_ms = now_ms();
+    RecordedPass pass = scene_.pass_for(target_.framebuffer(), target_.extent(), params, t);
+    if (content == FrameContent::kClearOnly) {
+        pass.object_pipeline = VK_NULL_HANDLE;
+        pass.lamp_pipeline = VK_NULL_HANDLE;
+    }
+    if (!s.recorded || !(*s.recorded == pass)) {
+        if (auto recorded = record_slot(index, pass); !recorded) {
+            return std::unexpected(recorded.error());
+        }
+    }
+    scene_.update_uniforms(index, params, t);
     VkCommandBuffer cmd = s.cmd;
-    vkResetCommandBuffer(cmd, 0);
-    VkCommandBufferBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    vkBeginCommandBuffer(cmd, &begin);
-    if (s.queries) {
-        vkCmdResetQueryPool(cmd, s.queries.get(), 0, 2);
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, s.queries.get(), 0);
-    }
-    scene_.record(cmd, index, target_.framebuffer(), target_.extent(), params, t);
-    target_.record_copy_to(cmd, s.readback);
-    if (s.queries) {
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, s.queries.get(), 1);
-    }
-    if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
-        return vk_fail("vkEndCommandBuffer", res);
-    }
     VkFence fence = s.fence.get();
     vkResetFences(context_->device(), 1, &fence);
     VkSubmitInfo submit{};
@@ -133,8 +130,35 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t) 
         return vk_fail("vkQueueSubmit (frame)", res);
     }
     s.pending = true;
+    ++counters_.frames_submitted;
     next_slot_ = (next_slot_ + 1) % static_cast<uint32_t>(slots_.size());
     return index;
+}
+
+Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& pass) {
+    Slot& s = slots_[index];
+    s.recorded.reset();
+    VkCommandBuffer cmd = s.cmd;
+    vkResetCommandBuffer(cmd, 0);
+    // Not ONE_TIME_SUBMIT: the buffer is submitted again for every frame with the same pass.
+    VkCommandBufferBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+    vkBeginCommandBuffer(cmd, &begin);
+    if (s.queries) {
+        vkCmdResetQueryPool(cmd, s.queries.get(), 0, 2);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, s.queries.get(), 0);
+    }
+    scene_.record_pass(cmd, index, pass);
+    target_.record_copy_to(cmd, s.readback);
+    if (s.queries) {
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, s.queries.get(), 1);
+    }
+    if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
+        return vk_fail("vkEndCommandBuffer", res);
+    }
+    s.recorded = pass;
+    ++counters_.command_buffers_recorded;
+    return {};
 }
 
 Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
@@ -169,6 +193,21 @@ Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
 
 Result<ImageRgba8> OffscreenRenderer::read_rgba8(uint32_t slot) const {
     return target_.read_rgba8(slots_[slot].readback);
+}
+
+Result<void> OffscreenRenderer::read_rgba8_into(uint32_t slot, ImageRgba8& image) const {
+    if (target_.format() == ColorFormat::kRgba32f) {
+        return fail(Error::Kind::kVulkan, "read_rgba8_into needs an 8-bit render target");
+    }
+    const Buffer& buffer = slots_[slot].readback;
+    if (auto r = buffer.invalidate(); !r) {
+        return r;
+    }
+    image.width = target_.extent().width;
+    image.height = target_.extent().height;
+    image.bytes.resize(target_.image_bytes());  // no allocation once the image has this size
+    std::memcpy(image.bytes.data(), buffer.mapped(), image.bytes.size());
+    return {};
 }
 
 Result<ImageRgba32f> OffscreenRenderer::read_rgba32f(uint32_t slot) const {

@@ -174,11 +174,13 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         object_triangles_ = mesh->triangle_count();
         ++counters_.mesh_uploads;
     }
-    auto object_pipeline = pipelines_.get(key_for(params));
+    const PipelineKey object_key = key_for(params);
+    auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());
     }
     object_pipeline_ = *object_pipeline;
+    note_variant(object_key);
     lamp_pipeline_ = VK_NULL_HANDLE;
     if (lamp_in_view(params, frame_setup(params, t))) {
         if (!lamp_) {
@@ -193,38 +195,96 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
             return std::unexpected(lamp_pipeline.error());
         }
         lamp_pipeline_ = *lamp_pipeline;
+        note_variant(PipelineKey{Program::kLamp, kAllTerms, true});
     }
     return {};
 }
 
+void SceneRenderer::note_variant(const PipelineKey& key) {
+    for (const PipelineKey& used : variants_used_) {
+        if (used == key) {
+            return;
+        }
+    }
+    variants_used_.push_back(key);
+}
+
+bool RecordedPass::operator==(const RecordedPass& o) const {
+    // DrawConstants are plain floats without padding: equal bytes are equal push constants.
+    return framebuffer == o.framebuffer && width == o.width && height == o.height &&
+           clear == o.clear && object_pipeline == o.object_pipeline &&
+           object_vertices == o.object_vertices && object_indices == o.object_indices &&
+           object_index_count == o.object_index_count && lamp_pipeline == o.lamp_pipeline &&
+           std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
+           std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
+}
+
+RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D extent,
+                                     const SceneParams& params, double t) const {
+    assert(object_pipeline_ != VK_NULL_HANDLE && "prepare() must succeed before pass_for()");
+    const FrameSetup setup = frame_setup(params, t);
+    RecordedPass pass;
+    pass.framebuffer = framebuffer;
+    pass.width = extent.width;
+    pass.height = extent.height;
+    pass.clear = glm::vec4(glm::vec3(params.clear_color), 1.0f);
+    pass.object_pipeline = object_pipeline_;
+    pass.object_vertices = object_->vertices.get();
+    pass.object_indices = object_->indices.get();
+    pass.object_index_count = object_->index_count;
+    pass.object = draw_constants(setup.model, setup.normal_matrix, setup.eye, params.object_color);
+    pass.lamp_pipeline = lamp_pipeline_;
+    if (lamp_pipeline_ != VK_NULL_HANDLE) {
+        // Only the size: lamp.vert adds the light position from the frame uniforms, so a moving
+        // light does not change what is recorded.
+        DrawConstants lamp{};
+        lamp.model = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(params.light.lamp_size)));
+        lamp.color = glm::vec4(glm::vec3(params.light.color), 1.0f);
+        pass.lamp = lamp;
+    }
+    return pass;
+}
+
+void SceneRenderer::update_uniforms(uint32_t slot, const SceneParams& params, double t) {
+    assert(slot < uniforms_.size() && "frame slot out of range");
+    const FrameUniforms uniforms = frame_uniforms(params, frame_setup(params, t));
+    std::memcpy(uniforms_[slot].mapped(), &uniforms, sizeof(uniforms));
+    ++counters_.uniform_updates;
+}
+
 void SceneRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer,
                            VkExtent2D extent, const SceneParams& params, double t) {
+    update_uniforms(slot, params, t);
+    record_pass(cmd, slot, pass_for(framebuffer, extent, params, t));
+}
+
+void SceneRenderer::record_pass(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass) {
     std::array<VkClearValue, 2> clears{};
-    const glm::vec3 clear(params.clear_color);
-    clears[0].color = {{clear.r, clear.g, clear.b, 1.0f}};
+    clears[0].color = {{pass.clear.r, pass.clear.g, pass.clear.b, 1.0f}};
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
     begin.renderPass = render_pass_;
-    begin.framebuffer = framebuffer;
-    begin.renderArea = {{0, 0}, extent};
+    begin.framebuffer = pass.framebuffer;
+    begin.renderArea = {{0, 0}, {pass.width, pass.height}};
     begin.clearValueCount = static_cast<uint32_t>(clears.size());
     begin.pClearValues = clears.data();
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    record_draws(cmd, slot, extent, params, t);
+    record_draw_commands(cmd, slot, pass);
     vkCmdEndRenderPass(cmd);
 }
 
 void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent,
                                  const SceneParams& params, double t) {
-    assert(slot < uniforms_.size() && "frame slot out of range");
-    assert(object_pipeline_ != VK_NULL_HANDLE && "prepare() must succeed before record()");
-    const FrameSetup setup = frame_setup(params, t);
-    const FrameUniforms uniforms = frame_uniforms(params, setup);
-    std::memcpy(uniforms_[slot].mapped(), &uniforms, sizeof(uniforms));
+    update_uniforms(slot, params, t);
+    record_draw_commands(cmd, slot, pass_for(VK_NULL_HANDLE, extent, params, t));
+}
 
-    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
+void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
+                                         const RecordedPass& pass) {
+    assert(slot < uniforms_.size() && "frame slot out of range");
+    const VkViewport viewport{0.0f, 0.0f, float(pass.width), float(pass.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, {pass.width, pass.height}};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     VkPipelineLayout layout = pipelines_.layout();
@@ -234,23 +294,18 @@ void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D 
         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const VkDeviceSize zero = 0;
 
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, object_pipeline_);
-    const DrawConstants object =
-        draw_constants(setup.model, setup.normal_matrix, setup.eye, params.object_color);
-    vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(object), &object);
-    VkBuffer vb = object_->vertices.get();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
-    vkCmdBindIndexBuffer(cmd, object_->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, object_->index_count, 1, 0, 0, 0);
-    ++counters_.object_draws;
+    if (pass.object_pipeline != VK_NULL_HANDLE) {  // null: a clear-only frame
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.object_pipeline);
+        vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.object), &pass.object);
+        vkCmdBindVertexBuffers(cmd, 0, 1, &pass.object_vertices, &zero);
+        vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, pass.object_index_count, 1, 0, 0, 0);
+        ++counters_.object_draws;
+    }
 
-    if (lamp_pipeline_ != VK_NULL_HANDLE) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lamp_pipeline_);
-        const glm::dmat4 lamp_model = glm::scale(glm::translate(glm::dmat4(1.0), setup.light_pos),
-                                                 glm::dvec3(params.light.lamp_size));
-        const DrawConstants lamp =
-            draw_constants(lamp_model, glm::dmat3(1.0), setup.eye, params.light.color);
-        vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(lamp), &lamp);
+    if (pass.lamp_pipeline != VK_NULL_HANDLE) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.lamp_pipeline);
+        vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.lamp), &pass.lamp);
         VkBuffer lamp_vb = lamp_->vertices.get();
         vkCmdBindVertexBuffers(cmd, 0, 1, &lamp_vb, &zero);
         vkCmdBindIndexBuffer(cmd, lamp_->indices.get(), 0, VK_INDEX_TYPE_UINT32);
