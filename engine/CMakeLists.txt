@@ -15,6 +15,7 @@ add_library(vkshade_engine STATIC
   pipelines.cpp
   renderer.cpp
   offscreen.cpp
+  sphere_truth.cpp
   pipeline_cache.cpp)
 target_include_directories(vkshade_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(vkshade_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
