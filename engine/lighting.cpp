@@ -3,6 +3,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace engine {
@@ -12,6 +13,18 @@ namespace {
 // distance a float scene can resolve, yet its square (1e-60 in double, 0 in float) is never
 // needed: both sides test the length itself.
 constexpr double kMinLength = 1e-30;
+
+// Two points closer than this fraction of their distance from the camera coincide (the GLSL uses
+// the same rule): float positions carry ~1e-7 relative rounding, so on the GPU the direction of a
+// shorter difference is noise, and a light exactly on a vertex would light it from a random side.
+constexpr double kCoincidentFraction = 1e-5;
+
+// The unit direction from p to q, or `fallback` where the points coincide.
+glm::dvec3 direction_between(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& fallback) {
+    const glm::dvec3 d = q - p;
+    const double size = std::max(glm::length(p), glm::length(q));
+    return glm::length(d) > kCoincidentFraction * size ? safe_normalize(d, fallback) : fallback;
+}
 }  // namespace
 
 glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback) {
@@ -36,13 +49,12 @@ double specular_power(double x, double shininess) {
 
 glm::dvec3 shade(const LightingInputs& in) {
     const glm::dvec3 to_eye = in.view_pos - in.position;
-    const glm::dvec3 to_light = in.light_pos - in.position;
     // Fallback chain (DESIGN.md): a zero normal faces the eye; an eye or light on the surface looks
     // or shines along the normal.
     const glm::dvec3 n =
         safe_normalize(in.normal, safe_normalize(to_eye, glm::dvec3(0.0, 0.0, 1.0)));
-    const glm::dvec3 v = safe_normalize(to_eye, n);
-    const glm::dvec3 l = safe_normalize(to_light, n);
+    const glm::dvec3 v = direction_between(in.position, in.view_pos, n);
+    const glm::dvec3 l = direction_between(in.position, in.light_pos, n);
 
     const double n_dot_l = glm::dot(n, l);
     const glm::dvec3 ambient = in.material.ambient * in.light_color;

@@ -2,7 +2,9 @@
 //
 // One definition of the lighting model (DESIGN.md), with the same robust conventions as the GLSL:
 // no normalize of a zero vector, no pow of a base <= 0, shininess 0 is a flat lobe, and no
-// specular where n·l <= 0. Tests compare the GPU images against this.
+// specular where n·l <= 0, and points closer than 1e-5 of their distance from the camera count
+// as coincident (a light or eye on the surface shines or looks along the normal, instead of along
+// float rounding noise). Tests compare the GPU images against this.
 #pragma once
 
 #include <glm/vec3.hpp>

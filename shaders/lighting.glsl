@@ -34,6 +34,20 @@ vec3 safe_normalize(vec3 v, vec3 fallback) {
     return (len > kMinLength && !isinf(len)) ? v / len : fallback;
 }
 
+// Two points closer than this fraction of their distance from the camera coincide: float
+// positions carry ~1e-7 relative rounding, so the direction of a shorter difference is noise (a
+// light placed exactly on a vertex would light it from a random direction). The C++ twin uses the
+// same rule.
+const float kCoincidentFraction = 1e-5;
+
+// The unit direction from p to q, or `fallback` where the points coincide.
+vec3 direction_between(vec3 p, vec3 q, vec3 fallback) {
+    vec3 d = q - p;
+    float len = length(d);
+    float size = max(length(p), length(q));
+    return (len > kCoincidentFraction * size) ? safe_normalize(d, fallback) : fallback;
+}
+
 // max(x,0)^s without pow of a base <= 0: shininess 0 is a flat lobe; a huge shininess underflows
 // to 0 through exp2 of a large negative number instead of overflowing.
 float specular_power(float x, float shininess) {
@@ -49,12 +63,11 @@ float specular_power(float x, float shininess) {
 // (ambient + diffuse + specular) · objectColor at camera-relative point p with normal n_in.
 vec3 phong_lighting(vec3 p, vec3 n_in, vec3 object_color) {
     vec3 to_eye = frame.view_pos.xyz - p;
-    vec3 to_light = frame.light_pos.xyz - p;
     // Fallbacks: a zero normal faces the eye; an eye or light on the surface looks or shines
     // along the normal.
     vec3 n = safe_normalize(n_in, safe_normalize(to_eye, vec3(0.0, 0.0, 1.0)));
-    vec3 v = safe_normalize(to_eye, n);
-    vec3 l = safe_normalize(to_light, n);
+    vec3 v = direction_between(p, frame.view_pos.xyz, n);
+    vec3 l = direction_between(p, frame.light_pos.xyz, n);
 
     float ka = frame.material.x;
     float kd = frame.material.y;
