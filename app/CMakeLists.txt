@@ -5,6 +5,10 @@ add_library(vkshade_app STATIC
   frame_encoder.cpp
   scene_json.cpp
   report.cpp
+  report_sweep.cpp
+  report_extreme.cpp
+  report_writer.cpp
+  report_markdown.cpp
   bench.cpp
   bench_measure.cpp
   bench_table.cpp)
@@ -20,3 +24,8 @@ target_link_libraries(vkshade PRIVATE vkshade_app vkshade_warnings ${CMAKE_DL_LI
 # The viewer module (app/viewer/) is loaded with dlopen from the executable's folder.
 add_subdirectory(viewer)
 set_target_properties(vkshade PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+# `vkshade report` runs its plotting script from next to the executable (copied there at configure
+# time), or from the source tree when the copy is missing.
+configure_file(report_plots.py "${PROJECT_BINARY_DIR}/report_plots.py" COPYONLY)
+set_source_files_properties(report_writer.cpp PROPERTIES COMPILE_DEFINITIONS
+  "VKSHADE_REPORT_PLOTS_SOURCE=\"${CMAKE_CURRENT_SOURCE_DIR}/report_plots.py\"")

@@ -58,3 +58,15 @@ target_compile_definitions(vkshade_bench_tests PRIVATE
 add_dependencies(vkshade_bench_tests vkshade)
 gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+
+# Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.
+add_executable(vkshade_accuracy_tests
+  gpu_fixture.cpp
+  test_report.cpp
+  test_extreme_cases.cpp)
+target_link_libraries(vkshade_accuracy_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+                                                     nlohmann_json::nlohmann_json vkshade_warnings)
+target_compile_definitions(vkshade_accuracy_tests PRIVATE
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/accuracy_test_output")
+gtest_discover_tests(vkshade_accuracy_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)

@@ -1,0 +1,167 @@
+#!/usr/bin/python3
+"""Plots of `vkshade report`: reads DIR/report.json (and DIR/maps/*.npy) and writes the PNGs.
+
+usage: report_plots.py DIR
+
+Run by vkshade itself after it wrote the data; also runnable by hand to re-plot a report.
+Needs matplotlib and numpy (Debian: python3-matplotlib, python3-numpy).
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display: the report runs headless
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
+
+TARGET = 1.0 / 255.0
+STYLE = {"phong": "-", "gouraud": "--"}
+MARKER = {"phong": "o", "gouraud": "s"}
+
+
+def series(cases, mode, shininess):
+    rows = [c for c in cases if c["mode"] == mode and c["shininess"] == shininess]
+    return sorted(rows, key=lambda c: c["rings"])
+
+
+def colours(shininesses):
+    cmap = plt.get_cmap("viridis")
+    n = max(len(shininesses) - 1, 1)
+    return {s: cmap(0.9 * i / n) for i, s in enumerate(shininesses)}
+
+
+def target_line(ax):
+    ax.axhline(TARGET, color="0.4", linestyle=":", linewidth=1)
+    ax.annotate("RMSE 1/255", (1.0, TARGET), xycoords=("axes fraction", "data"),
+                ha="right", va="bottom", fontsize=8, color="0.3")
+
+
+def plot_error_vs_time(doc, out):
+    cases, shin = doc["cases"], doc["config"]["shininess"]
+    col = colours(shin)
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for s in shin:
+        for mode in ("gouraud", "phong"):
+            rows = series(cases, mode, s)
+            ax.plot([c["gpu_ms"] for c in rows], [c["rmse"] for c in rows], STYLE[mode],
+                    marker=MARKER[mode], color=col[s], markersize=4,
+                    label=f"{mode}, shininess {s:g}")
+            last = rows[-1]
+            ax.annotate(f"{last['rings']}", (last["gpu_ms"], last["rmse"]), fontsize=7,
+                        textcoords="offset points", xytext=(4, -2), color=col[s])
+    target_line(ax)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("GPU time per frame, ms (median, timestamp queries)")
+    ax.set_ylabel("RMSE against the exact sphere")
+    cfg = doc["config"]
+    ax.set_title(f"Error against cost: rings {cfg['rings'][0]}..{cfg['rings'][-1]}, "
+                 f"{cfg['width']}x{cfg['height']}, {doc['device']['name']}", fontsize=10)
+    ax.grid(True, which="both", alpha=0.25)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "error_vs_gpu_time.png"), dpi=110)
+    plt.close(fig)
+
+
+def plot_error_vs_rings(doc, out):
+    cases, shin = doc["cases"], doc["config"]["shininess"]
+    col = colours(shin)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    for ax, key, label in ((axes[0], "rmse", "RMSE"), (axes[1], "max_abs", "max error")):
+        for s in shin:
+            for mode in ("gouraud", "phong"):
+                rows = series(cases, mode, s)
+                ax.plot([c["rings"] for c in rows], [c[key] for c in rows], STYLE[mode],
+                        marker=MARKER[mode], color=col[s], markersize=4,
+                        label=f"{mode}, shininess {s:g}")
+        rings = np.array(sorted({c["rings"] for c in cases}), dtype=float)
+        phong = series(cases, "phong", shin[0])
+        anchor = phong[0][key] if phong else 1.0
+        ax.plot(rings, anchor * (rings[0] / rings) ** 2, color="0.5", linewidth=3, alpha=0.35,
+                label="h² (slope −2)")
+        if key == "rmse":
+            target_line(ax)
+        ax.set_xscale("log", base=2)
+        ax.set_yscale("log")
+        ax.set_xlabel("rings (segments = 2 × rings)")
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", alpha=0.25)
+    axes[0].set_title("RMSE against tessellation", fontsize=10)
+    axes[1].set_title("Largest per-pixel error (0.5 = the whole specular peak)", fontsize=10)
+    axes[1].legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "error_vs_rings.png"), dpi=110)
+    plt.close(fig)
+
+
+def plot_heat_maps(doc, out):
+    maps = doc.get("maps", [])
+    if not maps:
+        return
+    fig, axes = plt.subplots(2, len(maps), figsize=(3.6 * len(maps), 6.2), squeeze=False)
+    norm = LogNorm(vmin=1e-5, vmax=1.0)
+    image = None
+    for i, m in enumerate(maps):
+        err = np.load(os.path.join(out, m["error"]))
+        rgb = plt.imread(os.path.join(out, m["image"]))
+        axes[0][i].imshow(rgb)
+        axes[0][i].set_title(f"{m['mode']}, rings {m['rings']}, shininess {m['shininess']:g}",
+                             fontsize=9)
+        masked = np.ma.masked_invalid(np.maximum(err, 1e-6))
+        image = axes[1][i].imshow(masked, norm=norm, cmap="inferno")
+        axes[1][i].set_facecolor("0.85")  # masked pixels: background and silhouette band
+        finite = err[np.isfinite(err)]
+        axes[1][i].set_title(f"max {finite.max():.3f}, RMSE {np.sqrt((finite**2).mean()):.1e}"
+                             if finite.size else "no compared pixels", fontsize=8)
+        for ax in (axes[0][i], axes[1][i]):
+            ax.set_xticks([])
+            ax.set_yticks([])
+    fig.colorbar(image, ax=axes[1].tolist(), shrink=0.8,
+                 label="|GPU − exact sphere| (max over RGB)")
+    fig.suptitle("Rendered image (top) and per-pixel error against the exact sphere (bottom; grey: "
+                 "not compared)", fontsize=10)
+    fig.savefig(os.path.join(out, "heat_maps.png"), dpi=100)
+    plt.close(fig)
+
+
+def plot_normals(doc, out):
+    rows = doc.get("normals", [])
+    if not rows:
+        return
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for w, c in (("unweighted", "C0"), ("area", "C1"), ("angle", "C2")):
+        sel = sorted((r for r in rows if r["weighting"] == w), key=lambda r: r["rings"])
+        ax.plot([r["rings"] for r in sel], [max(r["max_deg"], 1e-7) for r in sel], "-o",
+                color=c, markersize=4, label=f"{w}: max")
+        ax.plot([r["rings"] for r in sel], [max(r["mean_deg"], 1e-7) for r in sel], "--",
+                color=c, label=f"{w}: mean")
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ax.set_xlabel("rings (segments = 2 × rings)")
+    ax.set_ylabel("angle to the analytic normal, degrees")
+    ax.set_title("Smooth vertex normals of the UV sphere", fontsize=10)
+    ax.grid(True, which="both", alpha=0.25)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "normals.png"), dpi=110)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: report_plots.py DIR")
+    out = sys.argv[1]
+    with open(os.path.join(out, "report.json"), encoding="utf-8") as f:
+        doc = json.load(f)
+    plot_error_vs_time(doc, out)
+    plot_error_vs_rings(doc, out)
+    plot_heat_maps(doc, out)
+    plot_normals(doc, out)
+
+
+if __name__ == "__main__":
+    main()
