@@ -102,7 +102,8 @@ struct Plan {
     std::vector<Resolution> sizes;
     std::vector<std::pair<std::string, int>> meshes;  ///< label, triangles (0: the cube)
     int warmup = 3;
-    int measured = 15;
+    int measured = 10;  ///< frames per round
+    int rounds = 3;     ///< the round with the lowest median is reported
     Resolution terms_size;
     std::pair<std::string, int> terms_mesh;
     Resolution memory_size;
@@ -121,6 +122,7 @@ Plan make_plan(bool quick) {
         p.meshes = {{"cube", 0}, {"sphere 1k", 1000}};
         p.warmup = 1;
         p.measured = 4;
+        p.rounds = 1;
         p.terms_size = {320, 240};
         p.terms_mesh = {"sphere 1k", 1000};
         p.memory_size = {64, 48};
@@ -192,7 +194,7 @@ engine::Result<void> run_grid(const engine::Context& context, const Plan& plan,
         scene.width = size.width;
         scene.height = size.height;
         auto floor = time_frames(*renderer, scene, engine::FrameContent::kClearOnly, plan.warmup,
-                                 plan.measured);
+                                 plan.measured, plan.rounds);
         if (!floor) {
             return std::unexpected(floor.error());
         }
@@ -202,7 +204,7 @@ engine::Result<void> run_grid(const engine::Context& context, const Plan& plan,
             for (engine::Shading shading : {engine::Shading::kPhong, engine::Shading::kGouraud}) {
                 scene.shading = shading;
                 auto stats = time_frames(*renderer, scene, engine::FrameContent::kScene,
-                                         plan.warmup, plan.measured);
+                                         plan.warmup, plan.measured, plan.rounds);
                 if (!stats) {
                     return std::unexpected(stats.error());
                 }
@@ -245,7 +247,7 @@ engine::Result<void> run_terms(const engine::Context& context, const Plan& plan,
             scene.material.diffuse = diffuse;
             scene.material.specular = specular;
             auto stats = time_frames(*renderer, scene, engine::FrameContent::kScene, plan.warmup,
-                                     plan.measured);
+                                     plan.measured, plan.rounds);
             if (!stats) {
                 return std::unexpected(stats.error());
             }

@@ -31,11 +31,13 @@ struct FrameStats {
 /// The p-quantile of `values` (linear interpolation); 0 for none.
 double quantile(std::vector<double> values, double p);
 
-/// Renders warmup + measured frames of `params` in a two-frames-in-flight loop without reading
-/// pixels back to an image or writing files, and times the measured ones.
+/// Renders warmup + rounds × measured frames of `params` in a two-frames-in-flight loop without
+/// reading pixels back to an image or writing files, and returns the statistics of the round with
+/// the lowest median (robust against bursts of load from other processes).
 engine::Result<FrameStats> time_frames(engine::OffscreenRenderer& renderer,
                                        const engine::SceneParams& params,
-                                       engine::FrameContent content, int warmup, int measured);
+                                       engine::FrameContent content, int warmup, int measured,
+                                       int rounds = 1);
 
 /// A sphere of about `triangles` triangles, as MeshParams (rings r, segments 2r: 4r(r−1)).
 engine::MeshParams sphere_of(int triangles);

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdarg>
@@ -79,6 +80,31 @@ nlohmann::json stats_json(const FrameStats& s) {
             {"frames", s.frames}};
 }
 
+nlohmann::json memory_json(const MemoryResult& m) {
+    return {{"width", m.width},
+            {"height", m.height},
+            {"short_run_frames", m.short_run},
+            {"long_run_frames", m.long_run},
+            {"peak_rss_mib_short", m.hwm_short_mib},
+            {"peak_rss_mib_long", m.hwm_long_mib},
+            {"command_buffers_recorded_short", m.records_short},
+            {"command_buffers_recorded_long", m.records_long},
+            {"pipelines_short", m.pipelines_short},
+            {"pipelines_long", m.pipelines_long}};
+}
+
+nlohmann::json overlap_json(const OverlapResult& o) {
+    return {{"format", format_name(o.format)},
+            {"frames", o.frames},
+            {"width", o.width},
+            {"height", o.height},
+            {"encoder_threads", o.threads},
+            {"capture_s", o.capture_s},
+            {"render_only_s", o.render_only_s},
+            {"encode_only_s", o.encode_only_s},
+            {"capture_over_slower", o.ratio()}};
+}
+
 }  // namespace
 
 nlohmann::json describe_machine(const engine::Context& context) {
@@ -103,11 +129,15 @@ std::vector<CostFit> fit_costs(const std::vector<GridRow>& grid) {
             const std::array<double, 3> x{1.0, row.size.megapixels(), double(row.triangles) * 1e-6};
             const double y = row.stats.cpu_median - row.floor_ms;
             points.push_back({x, y});
+            // Relative least squares: the rows span 0.1 ms to 500 ms, and an unweighted fit
+            // would only fit the largest (and, on a shared machine, noisiest) ones.
+            const double scale = std::max(std::abs(y), 0.05);
+            const double w = 1.0 / (scale * scale);
             for (size_t i = 0; i < 3; ++i) {
                 for (size_t j = 0; j < 3; ++j) {
-                    normal[i][j] += x[i] * x[j];
+                    normal[i][j] += w * x[i] * x[j];
                 }
-                normal[i][3] += x[i] * y;
+                normal[i][3] += w * x[i] * y;
             }
         }
         const std::array<double, 3> k = solve3(normal);
@@ -208,17 +238,8 @@ nlohmann::json to_json(const BenchResults& r) {
         terms.push_back(j);
     }
     for (const OverlapResult& o : r.overlap) {
-        overlap.push_back({{"format", format_name(o.format)},
-                           {"frames", o.frames},
-                           {"width", o.width},
-                           {"height", o.height},
-                           {"encoder_threads", o.threads},
-                           {"capture_s", o.capture_s},
-                           {"render_only_s", o.render_only_s},
-                           {"encode_only_s", o.encode_only_s},
-                           {"capture_over_slower", o.ratio()}});
+        overlap.push_back(overlap_json(o));
     }
-    const MemoryResult& m = r.memory;
     return {{"quick", r.quick},
             {"machine", r.machine},
             {"grid", grid},
@@ -229,17 +250,7 @@ nlohmann::json to_json(const BenchResults& r) {
               {"height", r.terms_size.height},
               {"mesh", r.terms_mesh},
               {"rows", terms}}},
-            {"memory",
-             {{"width", m.width},
-              {"height", m.height},
-              {"short_run_frames", m.short_run},
-              {"long_run_frames", m.long_run},
-              {"peak_rss_mib_short", m.hwm_short_mib},
-              {"peak_rss_mib_long", m.hwm_long_mib},
-              {"command_buffers_recorded_short", m.records_short},
-              {"command_buffers_recorded_long", m.records_long},
-              {"pipelines_short", m.pipelines_short},
-              {"pipelines_long", m.pipelines_long}}},
+            {"memory", memory_json(r.memory)},
             {"overlap", overlap},
             {"startup",
              {{"runs", r.startup.runs},
@@ -288,6 +299,26 @@ std::string to_markdown(const BenchResults& r) {
         md += line("| %s | %s | `%s` | %.2f | %.2f |\n", engine::to_string(t.shading),
                    t.label.c_str(), t.variant.c_str(), t.stats.cpu_median, t.stats.gpu_median);
     }
+    const MemoryResult& m = r.memory;
+    md += line(
+        "\nPeak RSS (VmHWM), default scene at %ux%u with read-back into one image: %.2f MiB "
+        "after %d frames, %.2f MiB after %d frames; command buffers recorded %llu and "
+        "%llu, pipelines %zu and %zu.\n\n",
+        m.width, m.height, m.hwm_short_mib, m.short_run, m.hwm_long_mib, m.long_run,
+        static_cast<unsigned long long>(m.records_short),
+        static_cast<unsigned long long>(m.records_long), m.pipelines_short, m.pipelines_long);
+    md +=
+        "| capture | frames | size | encoder threads | capture s | render only s | encode only "
+        "s | capture / slower |\n|---|---:|---|---:|---:|---:|---:|---:|\n";
+    for (const OverlapResult& o : r.overlap) {
+        md += line("| %s | %d | %ux%u | %u | %.3f | %.3f | %.3f | %.2f |\n", format_name(o.format),
+                   o.frames, o.width, o.height, o.threads, o.capture_s, o.render_only_s,
+                   o.encode_only_s, o.ratio());
+    }
+    md += line(
+        "\nStart-up to the first image on disk (`vkshade --frames 1`, 800x600, median of "
+        "%d): cold pipeline cache %.3f s, warm %.3f s.\n",
+        r.startup.runs, r.startup.cold_s, r.startup.warm_s);
     return md;
 }
 

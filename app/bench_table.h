@@ -40,7 +40,8 @@ struct TermsRow {
     FrameStats stats;
 };
 
-/// ms above the floor ≈ intercept + per_megapixel · MP + per_mtriangle · Mtri, least squares.
+/// ms above the floor ≈ intercept + per_megapixel · MP + per_mtriangle · Mtri, fitted by least
+/// squares on relative error (each row weighted by 1 / its value²).
 struct CostFit {
     engine::Shading shading = engine::Shading::kPhong;
     double intercept_ms = 0.0;
