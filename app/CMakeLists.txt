@@ -4,6 +4,8 @@ add_library(vkshade_app STATIC
   capture.cpp
   frame_encoder.cpp
   scene_json.cpp
+  scene_file.cpp
+  obj_loader.cpp
   report.cpp
   report_sweep.cpp
   report_extreme.cpp
@@ -17,7 +19,7 @@ target_include_directories(vkshade_app PUBLIC "${PROJECT_SOURCE_DIR}")
 find_package(ZLIB REQUIRED)
 target_link_libraries(vkshade_app
   PUBLIC vkshade_engine CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE vkshade_warnings ZLIB::ZLIB)
+  PRIVATE vkshade_warnings ZLIB::ZLIB tinyobjloader::tinyobjloader)
 
 add_executable(vkshade main.cpp)
 target_link_libraries(vkshade PRIVATE vkshade_app vkshade_warnings ${CMAKE_DL_LIBS})

@@ -12,6 +12,7 @@
 #include "app/capture.h"
 #include "app/commands.h"
 #include "app/options.h"
+#include "app/scene_file.h"
 #include "app/viewer_entry.h"
 #include "engine/context.h"
 
@@ -81,6 +82,13 @@ int run_capture(const app::Options& options) {
     return 0;
 }
 
+int save_scene(const app::Options& options) {
+    if (auto written = app::write_scene_file(options.save_scene, options.scene); !written) {
+        return report(written.error());
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,9 +109,13 @@ int main(int argc, char** argv) {
         case app::Mode::kListGpus:
             return list_gpus();
         case app::Mode::kViewer:
-            return run_viewer(*options);
-        case app::Mode::kCapture:
-            return run_capture(*options);
+            // --save-scene without --frames writes the scene and exits: a scripting step.
+            return options->save_scene.empty() ? run_viewer(*options) : save_scene(*options);
+        case app::Mode::kCapture: {
+            // After the capture, so refused input or a failed run writes no scene file either.
+            const int code = run_capture(*options);
+            return code == 0 && !options->save_scene.empty() ? save_scene(*options) : code;
+        }
     }
     return 1;
 }

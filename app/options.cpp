@@ -17,6 +17,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "app/scene_file.h"
+
 namespace app {
 namespace {
 
@@ -236,7 +238,8 @@ Result<void> set_mesh(const std::string& flag, const std::string& text, Options&
     constexpr std::pair<std::string_view, MeshKind> kBuiltIn[] = {{"cube", MeshKind::kCube},
                                                                   {"sphere", MeshKind::kSphere},
                                                                   {"torus", MeshKind::kTorus},
-                                                                  {"plane", MeshKind::kPlane}};
+                                                                  {"plane", MeshKind::kPlane},
+                                                                  {"teapot", MeshKind::kTeapot}};
     for (const auto& [builtin_name, kind] : kBuiltIn) {
         if (name == builtin_name) {
             o.scene.mesh.kind = kind;
@@ -249,7 +252,19 @@ Result<void> set_mesh(const std::string& flag, const std::string& text, Options&
         return {};
     }
     return invalid(flag + ": unknown mesh '" + text +
-                   "' (expected cube, sphere, torus, plane or a .obj file)");
+                   "' (expected cube, sphere, torus, plane, teapot or a .obj file)");
+}
+
+Result<void> set_normals(const std::string& flag, const std::string& text, Options& o) {
+    using engine::NormalsMode;
+    const std::string name = lower(text);
+    for (const NormalsMode mode : {NormalsMode::kFile, NormalsMode::kSmooth, NormalsMode::kFlat}) {
+        if (name == engine::to_string(mode)) {
+            o.scene.mesh.normals = mode;
+            return {};
+        }
+    }
+    return invalid(flag + ": unknown normals '" + text + "' (expected file, smooth or flat)");
 }
 
 Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o) {
@@ -337,7 +352,7 @@ FlagGroup mesh_flags() {
     return {"Mesh",
             {{"--shading", "phong|gouraud", "lighting per fragment (phong) or per vertex (gouraud)",
               engine::to_string(d.shading), set_shading},
-             {"--mesh", "cube|sphere|torus|plane|FILE.obj", "the lit object",
+             {"--mesh", "cube|sphere|torus|plane|teapot|FILE.obj", "the lit object",
               engine::to_string(d.mesh.kind), set_mesh},
              scene_flag("--sphere-rings", "N", "sphere latitude bands, 2..4096", &SceneParams::mesh,
                         &MeshParams::sphere_rings),
@@ -348,7 +363,16 @@ FlagGroup mesh_flags() {
              scene_flag("--torus-segments", "N", "torus slices around the tube, 3..4096",
                         &SceneParams::mesh, &MeshParams::torus_segments),
              {"--torus-radii", "MAJOR,MINOR", "torus centre-to-tube distance and tube radius",
-              radii, set_torus_radii}}};
+              radii, set_torus_radii},
+             scene_flag("--teapot-segments", "N", "quads per side of each teapot patch, 1..4096",
+                        &SceneParams::mesh, &MeshParams::teapot_segments),
+             {"--normals", "file|smooth|flat",
+              "OBJ normals: the file's (when every corner has one, else smooth), smooth or flat",
+              engine::to_string(d.mesh.normals), set_normals},
+             scene_flag("--crease-angle", "DEG",
+                        "OBJ smooth normals: faces meeting above this angle keep a hard edge; 180 "
+                        "smooths all",
+                        &SceneParams::mesh, &MeshParams::crease_angle_deg)}};
 }
 
 FlagGroup material_flags() {
@@ -408,6 +432,19 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
         ->group("Light");
     cli.add_flag("--srgb", o.scene.srgb, "gamma-correct output instead of linear values in UNORM")
         ->group("Output");
+    cli.add_flag_callback(
+           "--no-fit", [&o] { o.scene.mesh.fit = false; },
+           "keep an OBJ model's own position and size (default: centred, largest side 1)")
+        ->group("Mesh");
+    cli.add_option("--scene", o.scene_file,
+                   "read a scene file (or a capture.json) first; the other flags override it")
+        ->type_name("FILE.json")
+        ->group("Scene file");
+    cli.add_option("--save-scene", o.save_scene,
+                   "write the effective scene as JSON (after a capture; without --frames, write "
+                   "and exit)")
+        ->type_name("FILE.json")
+        ->group("Scene file");
     cli.add_flag("--list-gpus", list_gpus, "list Vulkan devices and exit")->group("Output");
     cli.add_flag("--validation", o.validation, "enable the Vulkan validation layers")
         ->group("Output");
@@ -438,6 +475,23 @@ Result<void> refuse_extras(const std::vector<std::string>& extras) {
     const std::string& first = *it;
     const char* what = first.starts_with("-") ? "unknown option '" : "unexpected argument '";
     return invalid(what + first + "' (see --help)");
+}
+
+/// The scene file replaces the whole scene, so the on/off flags that write into it (above) are
+/// applied again over it: flags win over the file whatever their order on the command line.
+void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene) {
+    if (cli.count("--move-light") > 0) {
+        scene.light.moving = true;
+    }
+    if (cli.count("--no-lamp") > 0) {
+        scene.light.draw_lamp = false;
+    }
+    if (cli.count("--srgb") > 0) {
+        scene.srgb = true;
+    }
+    if (cli.count("--no-fit") > 0) {
+        scene.mesh.fit = false;
+    }
 }
 
 struct Pending {
@@ -494,6 +548,15 @@ Result<Options> parse_options(int argc, const char* const* argv) {
         return options;
     } catch (const CLI::ParseError& e) {
         return from_cli_error(e);
+    }
+    // defaults → scene file → flags (DESIGN.md): the file is read before any value flag is applied.
+    if (!options.scene_file.empty()) {
+        auto loaded = read_scene_file(options.scene_file);
+        if (!loaded) {
+            return std::unexpected(loaded.error());
+        }
+        reapply_scene_switches(cli, *loaded);
+        options.scene = std::move(*loaded);
     }
     for (const Pending& p : pending) {
         if (auto applied = p.flag->apply(p.flag->name, p.text, options); !applied) {

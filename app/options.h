@@ -38,6 +38,8 @@ struct Options {
     ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm
     bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
     std::string help_text;                     ///< filled for kHelp
+    std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
+    std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
 };
 
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness

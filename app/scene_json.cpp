@@ -1,5 +1,7 @@
-// app/scene_json.cpp — writing SceneParams as JSON.
+// app/scene_json.cpp — writing SceneParams as JSON (app/scene_file.cpp reads it back).
 #include "app/scene_json.h"
+
+#include <filesystem>
 
 namespace app {
 
@@ -9,19 +11,35 @@ nlohmann::json vec3(const glm::dvec3& v) {
     return nlohmann::json::array({v.x, v.y, v.z});
 }
 
+std::string absolute_path(const std::string& path) {
+    if (path.empty()) {
+        return path;
+    }
+    std::error_code ec;  // without a current folder the path stays as given
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    return ec ? path : absolute.lexically_normal().string();
+}
+
 }  // namespace
 
 nlohmann::json scene_to_json(const engine::SceneParams& p) {
     using nlohmann::json;
     json mesh = {
-        {"kind", engine::to_string(p.mesh.kind)},    {"sphere_rings", p.mesh.sphere_rings},
-        {"sphere_segments", p.mesh.sphere_segments}, {"torus_rings", p.mesh.torus_rings},
-        {"torus_segments", p.mesh.torus_segments},   {"torus_major", p.mesh.torus_major},
+        {"kind", engine::to_string(p.mesh.kind)},
+        {"sphere_rings", p.mesh.sphere_rings},
+        {"sphere_segments", p.mesh.sphere_segments},
+        {"torus_rings", p.mesh.torus_rings},
+        {"torus_segments", p.mesh.torus_segments},
+        {"torus_major", p.mesh.torus_major},
         {"torus_minor", p.mesh.torus_minor},
+        {"teapot_segments", p.mesh.teapot_segments},
+        {"normals", engine::to_string(p.mesh.normals)},
+        {"crease_angle_deg", p.mesh.crease_angle_deg},
+        {"fit", p.mesh.fit},
     };
-    if (p.mesh.kind == engine::MeshKind::kObj) {
-        mesh["obj_path"] = p.mesh.obj_path;
-    }
+    // Absolute, so the file can be read from any folder (a relative path in a scene file is taken
+    // relative to that file's folder).
+    mesh["obj_path"] = absolute_path(p.mesh.obj_path);
     return json{
         {"shading", engine::to_string(p.shading)},
         {"mesh", mesh},

@@ -6,6 +6,7 @@ find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)          # libglm-dev ships glmConfig.cmake
 find_package(CLI11 REQUIRED)        # libcli11-dev
 find_package(nlohmann_json 3 REQUIRED)  # nlohmann-json3-dev
+find_package(tinyobjloader REQUIRED)   # libtinyobjloader-dev (float build: tinyobjloader::tinyobjloader)
 
 # stb (libstb-dev): header-only stb_image_write for PNG encoding.
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)

@@ -3,6 +3,8 @@ add_library(vkshade_engine STATIC
   error.cpp
   scene_params.cpp
   mesh.cpp
+  teapot.cpp
+  crease_normals.cpp
   transform.cpp
   lighting.cpp
   reference_renderer.cpp

@@ -18,6 +18,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "engine/teapot.h"
+
 namespace engine {
 namespace {
 
@@ -382,6 +384,11 @@ Result<Mesh> make_mesh(const MeshParams& params) {
                               static_cast<float>(params.torus_minor));
         case MeshKind::kPlane:
             return make_plane();
+        case MeshKind::kTeapot:
+            if (params.teapot_segments < 1) {
+                return fail(Error::Kind::kInvalidInput, "teapot needs segments >= 1");
+            }
+            return make_teapot(params.teapot_segments);
         case MeshKind::kObj:
             break;
     }
@@ -399,6 +406,18 @@ void weld_vertices(Mesh& mesh, float epsilon) {
     } else {
         weld_exact(mesh);
     }
+}
+
+std::vector<glm::dvec3> face_normals(const Mesh& mesh) {
+    std::vector<glm::dvec3> normals(mesh.triangle_count());
+    for (size_t tri = 0; tri < normals.size(); ++tri) {
+        const glm::dvec3 c =
+            face_cross(to_double(mesh.vertices[mesh.indices[3 * tri]].position),
+                       to_double(mesh.vertices[mesh.indices[3 * tri + 1]].position),
+                       to_double(mesh.vertices[mesh.indices[3 * tri + 2]].position));
+        normals[tri] = c == glm::dvec3(0.0) ? c : c / glm::length(c);
+    }
+    return normals;
 }
 
 void compute_smooth_normals(Mesh& mesh, NormalWeighting weighting) {

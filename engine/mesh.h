@@ -71,4 +71,8 @@ void weld_vertices(Mesh& mesh, float epsilon = 0.0f);
 /// when every face around it is degenerate — always a finite unit vector.
 void compute_smooth_normals(Mesh& mesh, NormalWeighting weighting = NormalWeighting::kUnweighted);
 
+/// The unit normal of every triangle, or zero for a triangle that compute_smooth_normals treats as
+/// zero-area (degenerate relative to its own size, or not finite).
+std::vector<glm::dvec3> face_normals(const Mesh& mesh);
+
 }  // namespace engine

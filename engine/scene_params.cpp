@@ -97,6 +97,11 @@ void check_mesh(Checker& c, const MeshParams& mesh) {
               format_number(mesh.torus_major) + "," + format_number(mesh.torus_minor));
     c.require(mesh.kind != MeshKind::kObj || !mesh.obj_path.empty(), "--mesh",
               "an obj mesh needs a file path", "an empty path");
+    c.count("--teapot-segments", mesh.teapot_segments, 1);
+    c.require(std::isfinite(mesh.crease_angle_deg) && mesh.crease_angle_deg >= 0.0 &&
+                  mesh.crease_angle_deg <= 180.0,
+              "--crease-angle", "must be a number of degrees in [0, 180]",
+              format_number(mesh.crease_angle_deg));
 }
 
 void check_transform(Checker& c, const Transform& transform) {
@@ -210,6 +215,20 @@ const char* to_string(MeshKind kind) {
             return "plane";
         case MeshKind::kObj:
             return "obj";
+        case MeshKind::kTeapot:
+            return "teapot";
+    }
+    return "unknown";
+}
+
+const char* to_string(NormalsMode mode) {
+    switch (mode) {
+        case NormalsMode::kFile:
+            return "file";
+        case NormalsMode::kSmooth:
+            return "smooth";
+        case NormalsMode::kFlat:
+            return "flat";
     }
     return "unknown";
 }

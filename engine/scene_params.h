@@ -14,7 +14,14 @@
 namespace engine {
 
 enum class Shading { kPhong, kGouraud };
-enum class MeshKind { kCube, kSphere, kTorus, kPlane, kObj };
+enum class MeshKind { kCube, kSphere, kTorus, kPlane, kObj, kTeapot };
+
+/// Where an OBJ model's vertex normals come from (`--normals`).
+enum class NormalsMode {
+    kFile,    ///< the file's normals when every face corner has one, else smooth (the default)
+    kSmooth,  ///< averaged face normals around each welded vertex, as for the sphere
+    kFlat,    ///< one normal per triangle
+};
 
 /// Light and surface strengths of the lighting model (DESIGN.md).
 struct Material {
@@ -33,6 +40,11 @@ struct MeshParams {
     int torus_segments = 24;    ///< slices around the tube, >= 3
     double torus_major = 0.35;  ///< distance from the centre to the tube's centre
     double torus_minor = 0.15;  ///< tube radius
+    int teapot_segments = 8;    ///< quads per side of each of the teapot's 32 Bézier patches, >= 1
+    NormalsMode normals = NormalsMode::kFile;  ///< OBJ normals (`--normals`)
+    /// OBJ smooth normals: faces meeting at more than this angle keep a hard edge; 180 smooths all.
+    double crease_angle_deg = 180.0;
+    bool fit = true;  ///< OBJ: centre the model and scale its largest side to 1 (`--no-fit`)
 
     bool operator==(const MeshParams&) const = default;
 };
@@ -88,5 +100,6 @@ glm::dvec3 light_position_at(const Light& light, double t);
 
 const char* to_string(Shading shading);
 const char* to_string(MeshKind kind);
+const char* to_string(NormalsMode mode);
 
 }  // namespace engine

@@ -18,7 +18,8 @@ add_executable(vkshade_unit_tests
   test_normal_matrix.cpp
   test_reference_renderer.cpp
   test_params.cpp
-  test_options.cpp)
+  test_options.cpp
+  test_scene_file.cpp)
 target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                  vkshade_warnings)
 gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
@@ -69,4 +70,31 @@ target_link_libraries(vkshade_accuracy_tests PRIVATE vkshade_app stb_headers GTe
 target_compile_definitions(vkshade_accuracy_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/accuracy_test_output")
 gtest_discover_tests(vkshade_accuracy_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+
+# Scenes and meshes: OBJ loading, the sample scenes in scenes/ (rendered and replayed through the
+# binary), the teapot.
+add_executable(vkshade_scene_tests
+  gpu_fixture.cpp
+  test_obj_loader.cpp
+  test_sample_scenes.cpp)
+target_link_libraries(vkshade_scene_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+                                                  nlohmann_json::nlohmann_json vkshade_warnings)
+target_compile_definitions(vkshade_scene_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene_test_output")
+add_dependencies(vkshade_scene_tests vkshade)
+gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+
+# Performance features as a user runs them: vkshade bench, --format, --verbose (tests/test_bench.cpp).
+add_executable(vkshade_bench_tests test_bench.cpp)
+target_link_libraries(vkshade_bench_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+                                                  vkshade_warnings)
+target_compile_definitions(vkshade_bench_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_test_output")
+add_dependencies(vkshade_bench_tests vkshade)
+gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)

@@ -214,7 +214,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--light-pos", "1,nan,2"}, "--light-pos"},
         BadInput{{"--size", "0x600"}, "--size"}, BadInput{{"--size", "99999x600"}, "--size"},
         BadInput{{"--frames", "0"}, "--frames"}, BadInput{{"--frames", "-3"}, "--frames"},
-        BadInput{{"--mesh", "teapot"}, "--mesh"}, BadInput{{"--shading", "flat"}, "--shading"},
+        BadInput{{"--mesh", "dodecahedron"}, "--mesh"}, BadInput{{"--shading", "flat"}, "--shading"},
         BadInput{{"--gpu", "7"}, "--gpu"},
         BadInput{{"--out", "/proc/vkshade-cannot-write-here"}, "--out"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) {
