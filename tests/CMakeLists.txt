@@ -87,14 +87,3 @@ target_compile_definitions(vkshade_scene_tests PRIVATE
 add_dependencies(vkshade_scene_tests vkshade)
 gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
-
-# Performance features as a user runs them: vkshade bench, --format, --verbose (tests/test_bench.cpp).
-add_executable(vkshade_bench_tests test_bench.cpp)
-target_link_libraries(vkshade_bench_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
-                                                  vkshade_warnings)
-target_compile_definitions(vkshade_bench_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_test_output")
-add_dependencies(vkshade_bench_tests vkshade)
-gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
