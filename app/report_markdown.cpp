@@ -66,7 +66,8 @@ std::string answer_finding(const ReportData& data) {
         const auto g = cheapest_reaching(data.sweep, s, Shading::kGouraud, kTargetRmse);
         const auto p = cheapest_reaching(data.sweep, s, Shading::kPhong, kTargetRmse);
         const auto text = [](const std::optional<CaseResult>& c) {
-            return c ? format("rings %d in %.2f ms", c->rings, c->gpu_ms)
+            return c ? format("rings %d (%llu triangles) in %.2f ms", c->rings,
+                              static_cast<unsigned long long>(c->triangles), c->gpu_ms)
                      : std::string("not reached");
         };
         const char* winner = !p && !g                 ? "neither"
@@ -77,7 +78,9 @@ std::string answer_finding(const ReportData& data) {
         out += format("\n  - shininess %g: **%s** — Phong %s, Gouraud %s", s, winner,
                       text(p).c_str(), text(g).c_str());
     }
-    return out + "\n";
+    return out +
+           "\n  GPU times are medians on a shared CPU (lavapipe): neighbouring tessellations "
+           "can swap order under load; the triangle counts do not.\n";
 }
 
 std::string case_table(const ReportData& data, double shininess) {

@@ -102,7 +102,8 @@ def plot_heat_maps(doc, out):
     maps = doc.get("maps", [])
     if not maps:
         return
-    fig, axes = plt.subplots(2, len(maps), figsize=(3.6 * len(maps), 6.2), squeeze=False)
+    fig, axes = plt.subplots(2, len(maps), figsize=(3.4 * len(maps) + 1.0, 5.4), squeeze=False,
+                             layout="constrained")
     norm = LogNorm(vmin=1e-5, vmax=1.0)
     image = None
     for i, m in enumerate(maps):
@@ -121,7 +122,7 @@ def plot_heat_maps(doc, out):
             ax.set_xticks([])
             ax.set_yticks([])
     fig.colorbar(image, ax=axes[1].tolist(), shrink=0.8,
-                 label="|GPU − exact sphere| (max over RGB)")
+                 label="|GPU − truth|, max over RGB (black: < 1e-5)")
     fig.suptitle("Rendered image (top) and per-pixel error against the exact sphere (bottom; grey: "
                  "not compared)", fontsize=10)
     fig.savefig(os.path.join(out, "heat_maps.png"), dpi=100)

@@ -9,16 +9,22 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ostream>
 
 #include "app/options.h"
 #include "app/report_extreme.h"
 #include "engine/reference_renderer.h"
 #include "tests/gpu_fixture.h"
 
+namespace app {
+// Test names and failure messages show the flag and value instead of the struct's bytes.
+void PrintTo(const RefusedInput& input, std::ostream* os) {
+    *os << input.flag << " " << input.value;
+}
+}  // namespace app
+
 namespace vkshade_test {
 namespace {
-
-using engine::Shading;
 
 class ExtremeCase : public GpuTest, public ::testing::WithParamInterface<std::string> {};
 
