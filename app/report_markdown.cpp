@@ -60,11 +60,11 @@ std::string gouraud_finding(const ReportData& data) {
 
 std::string answer_finding(const ReportData& data) {
     std::string out =
-        "- **Which mode reaches RMSE 1/255 in less GPU time** (cheapest measured case "
-        "at or below it):";
+        "- **Which mode reaches RMSE 1/255 in less GPU time** (the GPU time of each "
+        "mode's coarsest mesh at or below it):";
     for (double s : data.sweep.config.shininess) {
-        const auto g = cheapest_reaching(data.sweep, s, Shading::kGouraud, kTargetRmse);
-        const auto p = cheapest_reaching(data.sweep, s, Shading::kPhong, kTargetRmse);
+        const auto g = coarsest_reaching(data.sweep, s, Shading::kGouraud, kTargetRmse);
+        const auto p = coarsest_reaching(data.sweep, s, Shading::kPhong, kTargetRmse);
         const auto text = [](const std::optional<CaseResult>& c) {
             return c ? format("rings %d (%llu triangles) in %.2f ms", c->rings,
                               static_cast<unsigned long long>(c->triangles), c->gpu_ms)

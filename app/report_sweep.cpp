@@ -228,12 +228,12 @@ std::vector<NormalErrorRow> normal_errors(const std::vector<int>& rings) {
     return rows;
 }
 
-std::optional<CaseResult> cheapest_reaching(const SweepResult& result, double shininess,
+std::optional<CaseResult> coarsest_reaching(const SweepResult& result, double shininess,
                                             Shading shading, double threshold) {
     std::optional<CaseResult> best;
     for (const CaseResult& c : result.cases) {
         if (c.shininess == shininess && c.shading == shading && c.error.rmse <= threshold &&
-            (!best || c.gpu_ms < best->gpu_ms)) {
+            (!best || c.triangles < best->triangles)) {
             best = c;
         }
     }

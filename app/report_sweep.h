@@ -90,9 +90,10 @@ engine::Result<SweepResult> run_sweep(const engine::Context& context, const Swee
 /// The angular error of each weighting's vertex normals on the sphere of every `rings`.
 std::vector<NormalErrorRow> normal_errors(const std::vector<int>& rings);
 
-/// The case of `shading` at `shininess` with the least GPU time whose RMSE is <= threshold, if
-/// any reached it.
-std::optional<CaseResult> cheapest_reaching(const SweepResult& result, double shininess,
+/// The coarsest tessellation of `shading` at `shininess` whose RMSE is <= threshold, if any: the
+/// cheapest way to reach it, since run time grows with the triangle count (choosing by the measured
+/// times instead would let timing noise between neighbouring tessellations pick the answer).
+std::optional<CaseResult> coarsest_reaching(const SweepResult& result, double shininess,
                                             engine::Shading shading, double threshold);
 
 /// Least-squares slope of log(RMSE) against log(rings) for `shading` at `shininess` over the cases

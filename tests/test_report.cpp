@@ -148,17 +148,17 @@ TEST_F(ReportSweep, EveryCaseIsFiniteTimedAndCountsItsTriangles) {
 }
 
 TEST_F(ReportSweep, PhongReachesOneLsbOnACoarserMeshThanGouraudAtHighShininess) {
-    const auto phong = app::cheapest_reaching(quick(), 512.0, Shading::kPhong, app::kTargetRmse);
+    const auto phong = app::coarsest_reaching(quick(), 512.0, Shading::kPhong, app::kTargetRmse);
     const auto gouraud =
-        app::cheapest_reaching(quick(), 512.0, Shading::kGouraud, app::kTargetRmse);
+        app::coarsest_reaching(quick(), 512.0, Shading::kGouraud, app::kTargetRmse);
     ASSERT_TRUE(phong.has_value());
     ASSERT_TRUE(gouraud.has_value());
     EXPECT_LE(phong->error.rmse, app::kTargetRmse);
     EXPECT_LT(phong->rings, gouraud->rings);
-    for (const app::CaseResult& c : quick().cases) {  // it is the cheapest that qualifies
+    for (const app::CaseResult& c : quick().cases) {  // it is the coarsest that qualifies
         if (c.shading == Shading::kPhong && c.shininess == 512.0 &&
             c.error.rmse <= app::kTargetRmse) {
-            EXPECT_GE(c.gpu_ms, phong->gpu_ms);
+            EXPECT_GE(c.triangles, phong->triangles);
         }
     }
 }
