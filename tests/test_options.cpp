@@ -236,8 +236,8 @@ TEST(ParseOptions, RefusesBadSizes) {
 
 TEST(ParseOptions, RefusesUnknownMeshAndShading) {
     expect_refused({"--mesh", "bogus"},
-                   "--mesh: unknown mesh 'bogus' (expected cube, sphere, torus, plane or a .obj "
-                   "file)");
+                   "--mesh: unknown mesh 'bogus' (expected cube, sphere, torus, plane, teapot or "
+                   "a .obj file)");
     expect_refused({"--mesh", ".obj"}, "--mesh");
     expect_refused({"--shading", "flat"}, "--shading");
     expect_refused({"--out", ""}, "--out");
