@@ -18,6 +18,8 @@ packages=(
   zlib1g-dev
   # testing the viewer in a real X window, and the report's plots
   xvfb xdotool x11-apps x11-utils imagemagick python3-matplotlib python3-numpy
+  # a small window manager for the viewer tests: minimise/restore and the close request need one
+  jwm
 )
 
 missing=()

@@ -18,7 +18,8 @@ add_library(vkshade_engine STATIC
   renderer.cpp
   offscreen.cpp
   sphere_truth.cpp
-  pipeline_cache.cpp)
+  pipeline_cache.cpp
+  swapchain.cpp)
 target_include_directories(vkshade_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(vkshade_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
                                                  GLM_ENABLE_EXPERIMENTAL)

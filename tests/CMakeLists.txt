@@ -87,3 +87,15 @@ target_compile_definitions(vkshade_scene_tests PRIVATE
 add_dependencies(vkshade_scene_tests vkshade)
 gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+
+# The desktop viewer in a real window under Xvfb, driven with xdotool (tests/test_viewer.cpp).
+add_executable(vkshade_viewer_tests test_viewer.cpp)
+target_link_libraries(vkshade_viewer_tests PRIVATE nlohmann_json::nlohmann_json stb_headers
+                                                   GTest::gtest_main vkshade_warnings)
+target_compile_definitions(vkshade_viewer_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output")
+add_dependencies(vkshade_viewer_tests vkshade vkshade_viewer)
+gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)

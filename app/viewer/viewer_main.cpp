@@ -1,9 +1,62 @@
-// placeholder: replaced by the viewer implementation
+// app/viewer/viewer_main.cpp — the viewer module's entry point: display check, window, device,
+// run, and the exit code.
+//
+// Exit codes as everywhere in vkshade: 0 closed normally; 1 no display, no device, a Vulkan
+// failure, or (with --validation) any validation message; 2 bad input.
 #include <cstdio>
 
+#include "app/viewer/viewer_app.h"
+#include "app/viewer/window.h"
 #include "app/viewer_entry.h"
+#include "engine/context.h"
 
-extern "C" int vkshade_run_viewer(const app::Options* /*options*/) {
-    std::fprintf(stderr, "vkshade: error: the viewer is not implemented yet; use --frames N\n");
-    return 1;
+namespace {
+
+int report(const engine::Error& error) {
+    std::fprintf(stderr, "vkshade: error: %s\n", error.message.c_str());
+    return error.kind == engine::Error::Kind::kInvalidInput ? 2 : 1;
+}
+
+int run(const app::Options& options) {
+    auto session = viewer::GlfwSession::create();
+    if (!session) {
+        return report(session.error());
+    }
+    const char* title =
+        options.scene.shading == engine::Shading::kPhong ? "vkshade - Phong" : "vkshade - Gouraud";
+    auto window =
+        viewer::Window::create(int(options.scene.width), int(options.scene.height), title);
+    if (!window) {
+        return report(window.error());
+    }
+    engine::ContextOptions context_options;
+    context_options.validation = options.validation;
+    context_options.gpu_index = options.gpu_index;
+    context_options.instance_extensions = viewer::GlfwSession::required_instance_extensions();
+    context_options.swapchain = true;
+    auto context = engine::Context::create(context_options);
+    if (!context) {
+        return report(context.error());
+    }
+    {
+        auto v = viewer::Viewer::create(options, *context, *window);
+        if (!v) {
+            return report(v.error());
+        }
+        if (auto done = (*v)->run(); !done) {
+            return report(done.error());
+        }
+    }  // every Vulkan object of the viewer is destroyed here, before the count below
+    if (options.validation && context->validation_counts().total() > 0) {
+        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
+                     context->validation_counts().total());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace
+
+extern "C" int vkshade_run_viewer(const app::Options* options) {
+    return run(*options);
 }

@@ -1,0 +1,118 @@
+// app/viewer/overlay.cpp — ImGui start-up, per-frame calls and shutdown.
+#include "app/viewer/overlay.h"
+
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_vulkan.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <utility>
+
+namespace viewer {
+
+namespace {
+
+// The backend reports Vulkan failures through this hook; it cannot return them, so they are
+// printed (and the validation layer, when on, fails the run).
+void check_vk_result(VkResult r) {
+    if (r != VK_SUCCESS) {
+        std::fprintf(stderr, "vkshade: error: ImGui's Vulkan backend: %s\n",
+                     engine::vk_result_name(r));
+    }
+}
+
+}  // namespace
+
+engine::Result<Overlay> Overlay::create(const engine::Context& context, GLFWwindow* window,
+                                        VkRenderPass render_pass, uint32_t min_image_count,
+                                        uint32_t image_count) {
+    Overlay o;
+    // The font texture is the only descriptor the 1.86 backend allocates.
+    const std::array<VkDescriptorPoolSize, 1> sizes{
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
+    VkDescriptorPoolCreateInfo pool_info{};
+    pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+    pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+    pool_info.maxSets = 4;
+    pool_info.poolSizeCount = static_cast<uint32_t>(sizes.size());
+    pool_info.pPoolSizes = sizes.data();
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool);
+        r != VK_SUCCESS) {
+        return engine::vk_fail("vkCreateDescriptorPool (ImGui)", r);
+    }
+    o.pool_ = engine::DescriptorPoolHandle(context.device(), pool);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini in the user's folder
+    ImGui::StyleColorsDark();
+    if (!ImGui_ImplGlfw_InitForVulkan(window, true)) {
+        return engine::fail(engine::Error::Kind::kVulkan, "ImGui's GLFW backend failed to start");
+    }
+    o.glfw_started_ = true;
+
+    ImGui_ImplVulkan_InitInfo info{};
+    info.Instance = context.instance();
+    info.PhysicalDevice = context.physical_device();
+    info.Device = context.device();
+    info.QueueFamily = context.queue_family();
+    info.Queue = context.queue();
+    info.DescriptorPool = pool;
+    info.Subpass = 0;
+    info.MinImageCount = std::max(min_image_count, 2u);
+    info.ImageCount = std::max(image_count, info.MinImageCount);
+    info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+    info.CheckVkResultFn = check_vk_result;
+    if (!ImGui_ImplVulkan_Init(&info, render_pass)) {
+        return engine::fail(engine::Error::Kind::kVulkan, "ImGui's Vulkan backend failed to start");
+    }
+    o.vulkan_started_ = true;
+    auto fonts = context.submit_and_wait(
+        [](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+    if (!fonts) {
+        return std::unexpected(fonts.error());
+    }
+    ImGui_ImplVulkan_DestroyFontUploadObjects();
+    return o;
+}
+
+Overlay::Overlay(Overlay&& other) noexcept
+    : glfw_started_(std::exchange(other.glfw_started_, false)),
+      vulkan_started_(std::exchange(other.vulkan_started_, false)),
+      pool_(std::move(other.pool_)) {}
+
+Overlay::~Overlay() {
+    if (vulkan_started_) {
+        ImGui_ImplVulkan_Shutdown();
+    }
+    if (glfw_started_) {
+        ImGui_ImplGlfw_Shutdown();
+    }
+    if (vulkan_started_ || glfw_started_) {
+        ImGui::DestroyContext();
+    }
+}
+
+void Overlay::new_frame() const {
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+}
+
+void Overlay::record(VkCommandBuffer cmd) const {
+    ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
+}
+
+bool Overlay::wants_mouse() const {
+    return ImGui::GetIO().WantCaptureMouse;
+}
+
+bool Overlay::wants_keyboard() const {
+    return ImGui::GetIO().WantTextInput;
+}
+
+}  // namespace viewer
