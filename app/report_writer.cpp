@@ -54,7 +54,7 @@ json case_json(const CaseResult& c) {
 json answer_json(const ReportData& data, double shininess) {
     json a = {{"shininess", shininess}, {"target_rmse", kTargetRmse}};
     for (engine::Shading s : {engine::Shading::kGouraud, engine::Shading::kPhong}) {
-        const auto best = cheapest_reaching(data.sweep, shininess, s, kTargetRmse);
+        const auto best = coarsest_reaching(data.sweep, shininess, s, kTargetRmse);
         a[engine::to_string(s)] =
             best
                 ? json{{"rings", best->rings}, {"gpu_ms", best->gpu_ms}, {"rmse", best->error.rmse}}
