@@ -9,8 +9,25 @@ if(VKSHADE_WERROR)
 endif()
 
 # Sanitizer build (the `asan` preset): AddressSanitizer + UndefinedBehaviorSanitizer.
+# -fno-sanitize-recover makes every UBSan report abort the process, so a test that hits undefined
+# behaviour fails instead of printing a line nobody reads. _GLIBCXX_ASSERTIONS bounds-checks
+# operator[] on std containers, which ASan cannot see inside a vector's capacity.
 option(VKSHADE_SANITIZE "Build with ASan and UBSan" OFF)
 if(VKSHADE_SANITIZE)
-  target_compile_options(vkshade_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(vkshade_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_definitions(vkshade_warnings INTERFACE _GLIBCXX_ASSERTIONS)
+  target_link_options(vkshade_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Fuzz build (the `fuzz` preset, clang only): coverage instrumentation for libFuzzer plus ASan and
+# UBSan on everything vkshade builds; the harnesses in tests/fuzz link -fsanitize=fuzzer.
+option(VKSHADE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only)" OFF)
+if(VKSHADE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VKSHADE_FUZZ needs clang (libFuzzer): configure with --preset fuzz")
+  endif()
+  target_compile_options(vkshade_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(vkshade_warnings INTERFACE -fsanitize=address,undefined)
 endif()
