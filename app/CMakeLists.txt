@@ -2,6 +2,9 @@
 add_library(vkshade_app STATIC
   options.cpp
   capture.cpp
+  capture_resume.cpp
+  input_file.cpp
+  stop_signal.cpp
   frame_encoder.cpp
   scene_json.cpp
   scene_file.cpp

@@ -17,9 +17,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/capture_resume.h"
 #include "app/frame_encoder.h"
 #include "app/obj_loader.h"
 #include "app/scene_json.h"
+#include "app/stop_signal.h"
 #include "engine/offscreen.h"
 #include "engine/pipeline_cache.h"
 #include "engine/png.h"
@@ -96,28 +98,28 @@ nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
             {"pipeline_cache", cache.load_message()}};
 }
 
-void print_verbose(const nlohmann::json& engine, unsigned threads, ImageFormat format) {
-    std::fprintf(stderr, "vkshade: %s\n", engine["pipeline_cache"].get<std::string>().c_str());
-    for (const auto& key : engine["pipelines_created"]) {
+void print_verbose(const nlohmann::json& created, unsigned threads, ImageFormat format) {
+    std::fprintf(stderr, "vkshade: %s\n", created["pipeline_cache"].get<std::string>().c_str());
+    for (const auto& key : created["pipelines_created"]) {
         std::fprintf(stderr, "vkshade: created pipeline %s\n", key.get<std::string>().c_str());
     }
-    for (const auto& key : engine["variants_used"]) {
+    for (const auto& key : created["variants_used"]) {
         std::fprintf(stderr, "vkshade: used variant %s\n", key.get<std::string>().c_str());
     }
     std::fprintf(stderr,
                  "vkshade: created %u frame slots (command buffer, fence, timestamps, read-back) "
                  "and %u %s encoder threads\n",
-                 engine["frames_in_flight"].get<unsigned>(), threads,
+                 created["frames_in_flight"].get<unsigned>(), threads,
                  format == ImageFormat::kPng ? "png" : "ppm");
     std::fprintf(stderr,
                  "vkshade: uploaded %llu mesh(es) (%zu triangles); recorded %llu command buffers "
                  "for %llu frames (%llu object draws, %llu lamp draws)\n",
-                 engine["mesh_uploads"].get<unsigned long long>(),
-                 engine["triangles"].get<size_t>(),
-                 engine["command_buffers_recorded"].get<unsigned long long>(),
-                 engine["frames_submitted"].get<unsigned long long>(),
-                 engine["object_draws_recorded"].get<unsigned long long>(),
-                 engine["lamp_draws_recorded"].get<unsigned long long>());
+                 created["mesh_uploads"].get<unsigned long long>(),
+                 created["triangles"].get<size_t>(),
+                 created["command_buffers_recorded"].get<unsigned long long>(),
+                 created["frames_submitted"].get<unsigned long long>(),
+                 created["object_draws_recorded"].get<unsigned long long>(),
+                 created["lamp_draws_recorded"].get<unsigned long long>());
     std::string libs;
     for (const std::string& lib : mapped_window_system_libraries()) {
         libs += (libs.empty() ? "" : ", ") + lib;
@@ -133,9 +135,12 @@ struct Timings {
     std::vector<double> gpu;
 };
 
-Timings collect_timings(const std::vector<FrameRecord>& frames, ImageFormat format) {
+/// Frames [first, end) of this run, after `earlier` (the records of a run --resume continues).
+Timings collect_timings(const std::vector<FrameRecord>& frames, int first, int end,
+                        const nlohmann::json& earlier, ImageFormat format) {
     Timings t;
-    for (size_t i = 0; i < frames.size(); ++i) {
+    t.per_frame = earlier;
+    for (auto i = static_cast<size_t>(first); i < static_cast<size_t>(end); ++i) {
         const FrameRecord& f = frames[i];
         t.cpu.push_back(f.timing.cpu_ms);
         nlohmann::json j = {{"frame", i},
@@ -151,9 +156,12 @@ Timings collect_timings(const std::vector<FrameRecord>& frames, ImageFormat form
     return t;
 }
 
-/// Renders every frame and feeds the encoders; frame k+1 renders while frame k is encoded.
-engine::Result<void> render_frames(const Options& options, engine::OffscreenRenderer& renderer,
-                                   EncoderPool& encoders, std::vector<FrameRecord>& frames) {
+/// Renders frames from `first` on and feeds the encoders; frame k+1 renders while frame k is
+/// encoded. Stops submitting when a stop signal arrives or an image could not be written (a full
+/// disk), after the frames in flight; returns the end of the frames rendered.
+engine::Result<int> render_frames(const Options& options, engine::OffscreenRenderer& renderer,
+                                  EncoderPool& encoders, std::vector<FrameRecord>& frames,
+                                  int first) {
     const bool progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
     std::deque<std::pair<int, uint32_t>> in_flight;  // (frame, slot)
     auto collect = [&]() -> engine::Result<void> {
@@ -174,10 +182,14 @@ engine::Result<void> render_frames(const Options& options, engine::OffscreenRend
         }
         return {};
     };
-    for (int frame = 0; frame < options.frames; ++frame) {
+    int end = first;
+    for (int frame = first; frame < options.frames; ++frame) {
+        if (stop_signal() != 0 || encoders.failed()) {
+            break;
+        }
         if (in_flight.size() == renderer.frames_in_flight()) {
             if (auto c = collect(); !c) {
-                return c;
+                return std::unexpected(c.error());
             }
         }
         // A fixed timestep: frame k is at t = k / fps on every run, so images are reproducible.
@@ -188,16 +200,81 @@ engine::Result<void> render_frames(const Options& options, engine::OffscreenRend
             return std::unexpected(slot.error());
         }
         in_flight.emplace_back(frame, *slot);
+        end = frame + 1;
     }
     while (!in_flight.empty()) {
         if (auto c = collect(); !c) {
-            return c;
+            return std::unexpected(c.error());
         }
     }
     if (progress) {
         std::fputc('\n', stderr);
     }
-    return {};
+    return end;
+}
+
+engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::json& doc) {
+    const std::string text = doc.dump(2) + "\n";
+    return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
+}
+
+/// capture.json's account of how far the capture got: frames [0, end) are on disk.
+void mark_progress(nlohmann::json& doc, const Options& options, int first, int end) {
+    doc["partial"] = end < options.frames;
+    doc["frames_completed"] = end;
+    doc["frames_requested"] = options.frames;
+    if (first > 0) {
+        doc["resumed_from"] = first;
+    }
+    if (const int signal_number = stop_signal(); signal_number != 0 && end < options.frames) {
+        doc["stopped_by"] = stop_signal_name(signal_number);
+    }
+}
+
+/// Written before the first frame, so a capture killed outright still leaves its scene beside
+/// its frames, marked partial, for --resume.
+engine::Result<void> write_partial_capture_json(const Options& options,
+                                                const engine::Context& context,
+                                                const ResumePoint& resume) {
+    const char* format = options.format == ImageFormat::kPng ? "png" : "ppm";
+    nlohmann::json doc = {{"vkshade_version", "0.1.0"},
+                          {"scene", scene_to_json(options.scene)},
+                          {"device", device_json(context.device_info())},
+                          {"summary", {{"format", format}}},
+                          {"frames", resume.earlier_frames}};
+    mark_progress(doc, options, resume.first_frame, resume.first_frame);
+    doc["partial"] = true;
+    return write_json_atomic(options.out_dir / "capture.json", doc);
+}
+
+/// <out>/capture.json: every parameter, the device, what the engine created, the timings of
+/// frames [first, end) rendered by this run.
+engine::Result<void> write_capture_json(const Options& options, const engine::Context& context,
+                                        const nlohmann::json& created, const Timings& timings,
+                                        double wall_s, const EncoderPool& encoders, int first,
+                                        int end) {
+    const double fps = double(end - first) / wall_s;
+    nlohmann::json summary = {{"frames", end - first},
+                              {"wall_s", wall_s},
+                              {"frames_per_s", fps},
+                              {"format", options.format == ImageFormat::kPng ? "png" : "ppm"},
+                              {"encoder_threads", encoders.threads()},
+                              {"encode_busy_s", encoders.busy_s()},
+                              {"cpu_ms_median", percentile(timings.cpu, 0.5)},
+                              {"cpu_ms_p95", percentile(timings.cpu, 0.95)}};
+    if (!timings.gpu.empty()) {
+        summary["gpu_ms_median"] = percentile(timings.gpu, 0.5);
+        summary["gpu_ms_p95"] = percentile(timings.gpu, 0.95);
+    }
+    nlohmann::json doc = {{"vkshade_version", "0.1.0"},
+                                {"scene", scene_to_json(options.scene)},
+                                {"device", device_json(context.device_info())},
+                                {"pipelines", created["pipelines_created"]},
+                                {"engine", created},
+                                {"summary", summary},
+                                {"frames", timings.per_frame}};
+    mark_progress(doc, options, first, end);
+    return write_json_atomic(options.out_dir / "capture.json", doc);
 }
 
 }  // namespace
@@ -232,6 +309,12 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
                                  std::ostream& out) {
     using Clock = std::chrono::steady_clock;
     const engine::SceneParams& scene = options.scene;
+    // --resume is checked first: a capture.json that does not match is bad input, nothing written.
+    const auto resume = find_resume_point(options);
+    if (!resume) {
+        return std::unexpected(resume.error());
+    }
+    const int first = resume->first_frame;
     auto cache = engine::PipelineCache::open(context, engine::PipelineCache::default_folder());
     if (!cache) {
         return std::unexpected(cache.error());
@@ -253,62 +336,54 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (auto dir = prepare_out_dir(options.out_dir); !dir) {
         return dir;
     }
+    if (auto marked = write_partial_capture_json(options, context, *resume); !marked) {
+        return marked;
+    }
 
     const unsigned threads = capture_encoder_threads();
     EncoderPool encoders(threads, 2 * size_t{threads}, options.format);
     std::vector<FrameRecord> frames(static_cast<size_t>(options.frames));
     const auto start = Clock::now();
-    if (auto rendered = render_frames(options, *renderer, encoders, frames); !rendered) {
-        return rendered;
+    const auto rendered = render_frames(options, *renderer, encoders, frames, first);
+    if (!rendered) {
+        return std::unexpected(rendered.error());
     }
+    const int end = *rendered;
     if (auto written = encoders.finish(); !written) {
         return written;
     }
     const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
     // A cache that cannot be written costs the next run time, not this run its images.
     const auto saved = cache->save();
-    const nlohmann::json engine = engine_json(*renderer, *cache);
+    const nlohmann::json created = engine_json(*renderer, *cache);
     if (options.verbose) {
-        print_verbose(engine, threads, options.format);
+        print_verbose(created, threads, options.format);
         if (!saved) {
             std::fprintf(stderr, "vkshade: warning: %s\n", saved.error().message.c_str());
         }
     }
 
-    const Timings timings = collect_timings(frames, options.format);
-    const double fps = double(options.frames) / wall_s;
-    nlohmann::json summary = {{"frames", options.frames},
-                              {"wall_s", wall_s},
-                              {"frames_per_s", fps},
-                              {"format", options.format == ImageFormat::kPng ? "png" : "ppm"},
-                              {"encoder_threads", threads},
-                              {"encode_busy_s", encoders.busy_s()},
-                              {"cpu_ms_median", percentile(timings.cpu, 0.5)},
-                              {"cpu_ms_p95", percentile(timings.cpu, 0.95)}};
-    if (!timings.gpu.empty()) {
-        summary["gpu_ms_median"] = percentile(timings.gpu, 0.5);
-        summary["gpu_ms_p95"] = percentile(timings.gpu, 0.95);
-    }
-    const nlohmann::json doc = {{"vkshade_version", "0.1.0"},
-                                {"scene", scene_to_json(scene)},
-                                {"device", device_json(context.device_info())},
-                                {"pipelines", engine["pipelines_created"]},
-                                {"engine", engine},
-                                {"summary", summary},
-                                {"frames", timings.per_frame}};
-    const std::string text = doc.dump(2) + "\n";
-    if (auto w = engine::write_file_atomic(options.out_dir / "capture.json",
-                                           std::vector<uint8_t>(text.begin(), text.end()));
+    const Timings timings =
+        collect_timings(frames, first, end, resume->earlier_frames, options.format);
+    if (auto w =
+            write_capture_json(options, context, created, timings, wall_s, encoders, first, end);
         !w) {
         return w;
     }
-
+    if (end < options.frames) {
+        std::fprintf(stderr,
+                     "vkshade: stopped by %s after %d of %d frames; %s/capture.json is marked "
+                     "partial (--resume continues it)\n",
+                     stop_signal_name(stop_signal()), end, options.frames,
+                     options.out_dir.c_str());
+    }
+    const double fps = double(end - first) / wall_s;
     char line[256];
     std::snprintf(
         line, sizeof(line),
         "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f "
         "(GPU median %s) | %.1f frames/s",
-        options.frames, engine::to_string(scene.shading), scene.width, scene.height,
+        end - first, engine::to_string(scene.shading), scene.width, scene.height,
         options.out_dir.c_str(), percentile(timings.cpu, 0.5), percentile(timings.cpu, 0.95),
         timings.gpu.empty() ? "n/a"
                             : (std::to_string(percentile(timings.gpu, 0.5)).substr(0, 5)).c_str(),

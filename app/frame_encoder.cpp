@@ -155,6 +155,11 @@ engine::Result<void> EncoderPool::finish() {
     return {};
 }
 
+bool EncoderPool::failed() const {
+    std::lock_guard lock(mutex_);
+    return error_.has_value();
+}
+
 double EncoderPool::busy_s() const {
     std::lock_guard lock(mutex_);
     return busy_s_;

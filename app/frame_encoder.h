@@ -48,6 +48,9 @@ class EncoderPool {
     /// Waits for every queued image and stops the threads; returns the first error.
     engine::Result<void> finish();
 
+    /// Whether an image could not be written (a full disk): the capture stops submitting frames.
+    bool failed() const;
+
     /// Seconds the workers spent encoding and writing, summed over threads.
     double busy_s() const;
     unsigned threads() const { return static_cast<unsigned>(workers_.size()); }

@@ -1,7 +1,8 @@
 // app/main.cpp — vkshade's entry point: parse, pick the mode, map errors to exit codes.
 //
 // Exit codes: 0 success; 1 no Vulkan device, no display, a Vulkan or I/O failure; 2 bad input
-// (flags, files, parameter values). Every error is one line on stderr.
+// (flags, files, parameter values); 130 / 143 a capture stopped by SIGINT / SIGTERM (its finished
+// frames and a partial capture.json are kept). Every error is one line on stderr.
 #include <dlfcn.h>
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "app/scene_file.h"
+#include "app/stop_signal.h"
 #include "app/viewer_entry.h"
 #include "engine/context.h"
 
@@ -23,7 +25,8 @@ int exit_code(const engine::Error& error) {
 }
 
 int report(const engine::Error& error) {
-    std::fprintf(stderr, "vkshade: error: %s\n", error.message.c_str());
+    // one_line: a file name or value with a newline in it must not split the error line.
+    std::fprintf(stderr, "vkshade: error: %s\n", app::one_line(error.message).c_str());
     return exit_code(error);
 }
 
@@ -64,6 +67,8 @@ int run_viewer(const app::Options& options) {
 }
 
 int run_capture(const app::Options& options) {
+    // Ctrl-C / SIGTERM: finish the frames in flight, mark capture.json partial, exit 128 + signal.
+    const app::StopOnSignals stop_on_signals;
     engine::ContextOptions context_options;
     context_options.validation = options.validation;
     context_options.gpu_index = options.gpu_index;
@@ -78,6 +83,9 @@ int run_capture(const app::Options& options) {
         std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
                      context->validation_counts().total());
         return 1;
+    }
+    if (const int signal_number = app::stop_signal(); signal_number != 0) {
+        return 128 + signal_number;  // as a shell reports a process the signal ended: 130, 143
     }
     return 0;
 }

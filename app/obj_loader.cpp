@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/input_file.h"
 #include "engine/crease_normals.h"
 
 namespace app {
@@ -302,22 +303,9 @@ void fit_to_unit_box(Mesh& mesh) {
 }
 
 /// The whole file in one read: through a stringstream a 30 MB model took half a second longer.
-/// The whole file in one read: through a stringstream a 30 MB model took half a second longer.
+/// Devices and folders are refused and the size is checked before reading (app/input_file.h).
 Result<std::string> read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in || std::filesystem::is_directory(path)) {
-        return invalid(path + ": cannot open the OBJ file");
-    }
-    const std::streamoff size = in.tellg();
-    if (size < 0 || static_cast<uint64_t>(size) > kMaxObjBytes) {
-        return invalid(path + ": cannot read the OBJ file (or it is larger than 1 GiB)");
-    }
-    std::string text(static_cast<size_t>(size), '\0');
-    in.seekg(0);
-    if (!in.read(text.data(), size)) {
-        return invalid(path + ": cannot read the OBJ file");
-    }
-    return text;
+    return read_input_file(path, kMaxObjBytes, "OBJ file");
 }
 
 }  // namespace
@@ -333,7 +321,10 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
     tinyobj::ObjReader reader;
     // Materials are not used: an empty material text keeps tinyobjloader from opening .mtl files.
     if (!reader.ParseFromString(std::string(text), "", config)) {
-        return invalid(name + ": " + reader.Error());
+        // tinyobjloader's messages end in a newline and may hold several: the user gets the first
+        // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
+        const std::string& why = reader.Error();
+        return invalid(name + ": " + why.substr(0, why.find_first_of("\r\n")));
     }
     std::vector<tinyobj::index_t> corners;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {

@@ -11,6 +11,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <string_view>
@@ -449,6 +450,9 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
     cli.add_flag("--validation", o.validation, "enable the Vulkan validation layers")
         ->group("Output");
     cli.add_flag("--quiet", o.quiet, "no progress line during capture")->group("Output");
+    cli.add_flag("--resume", o.resume,
+                 "continue the capture in --out from its first missing frame (same flags)")
+        ->group("Output");
     cli.add_flag("--verbose", o.verbose, "list the pipelines and resources the engine created")
         ->group("Output");
 }
@@ -527,7 +531,8 @@ Result<glm::dvec3> parse_vec3(const std::string& flag, const std::string& text) 
     return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
-Result<Options> parse_options(int argc, const char* const* argv) {
+/// parse_options before its error message is made one line.
+static Result<Options> parse_options_as_typed(int argc, const char* const* argv) {
     Options options;
     const std::vector<FlagGroup> groups = {output_flags(), mesh_flags(), material_flags(),
                                            light_flags(), camera_flags()};
@@ -573,6 +578,33 @@ Result<Options> parse_options(int argc, const char* const* argv) {
     }
     if (auto valid = engine::validate(options.scene); !valid) {
         return std::unexpected(valid.error());
+    }
+    if (options.resume && options.mode != Mode::kCapture) {
+        return invalid("--resume: needs --frames N (it continues a capture)");
+    }
+    return options;
+}
+
+std::string one_line(std::string_view text) {
+    std::string out;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte == 0x7f) {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\x%02x", unsigned{byte});
+            out += escaped;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+Result<Options> parse_options(int argc, const char* const* argv) {
+    // Errors quote what the user typed; a fuzzer finding: a newline in it split the error line.
+    auto options = parse_options_as_typed(argc, argv);
+    if (!options) {
+        options.error().message = one_line(options.error().message);
     }
     return options;
 }

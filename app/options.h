@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/error.h"
@@ -38,6 +39,7 @@ struct Options {
     ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm
     bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
     std::string help_text;                     ///< filled for kHelp
+    bool resume = false;  ///< --resume: continue the partial capture in out_dir (app/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
     std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
 };
@@ -45,6 +47,10 @@ struct Options {
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness
 /// and range, and the resulting SceneParams passes engine::validate. Errors name the flag.
 engine::Result<Options> parse_options(int argc, const char* const* argv);
+
+/// `text` with control characters (a newline in a flag value or a file name) written as "\xNN",
+/// so an error that quotes the user's text stays one line.
+std::string one_line(std::string_view text);
 
 /// Parses "X,Y,Z" into three finite doubles; the error names `flag`.
 engine::Result<glm::dvec3> parse_vec3(const std::string& flag, const std::string& text);

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/input_file.h"
 #include "app/scene_json.h"
 #include "engine/png.h"
 
@@ -224,20 +225,9 @@ SceneReader::Fields scene_fields(SceneReader& r, SceneParams& p) {
 constexpr size_t kMaxSceneBytes = size_t{64} << 20;
 constexpr int kMaxNesting = 32;
 
+/// Devices and folders are refused and the size is checked before reading (app/input_file.h).
 Result<std::string> read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in || fs::is_directory(path)) {
-        return invalid(path.string() + ": cannot open the scene file");
-    }
-    std::string text;
-    char buffer[65536];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-        text.append(buffer, static_cast<size_t>(in.gcount()));
-        if (text.size() > kMaxSceneBytes) {
-            return invalid(path.string() + ": the scene file is larger than 64 MiB");
-        }
-    }
-    return text;
+    return read_input_file(path, kMaxSceneBytes, "scene file");
 }
 
 }  // namespace

@@ -12,6 +12,16 @@ set(VKSHADE_GPU_ENV
   "VK_ICD_FILENAMES=${VKSHADE_LVP_ICD}"
   "VK_DRIVER_FILES=${VKSHADE_LVP_ICD}"
   "LP_NUM_THREADS=2")
+# Under the sanitizers, lavapipe is preloaded so that it stays mapped until exit: the loader
+# dlcloses it at vkDestroyInstance, and LeakSanitizer then sees the driver's still-referenced
+# globals as leaks from an "<unknown module>" that no suppression can name (tests/lsan.supp).
+# ASan must come first in the library list; verify_asan_link_order=0 (CMakePresets.json) allows
+# the preload after it.
+if(VKSHADE_SANITIZE)
+  file(READ "${VKSHADE_LVP_ICD}" VKSHADE_LVP_ICD_JSON)
+  string(JSON VKSHADE_LVP_LIBRARY GET "${VKSHADE_LVP_ICD_JSON}" ICD library_path)
+  list(APPEND VKSHADE_GPU_ENV "LD_PRELOAD=${VKSHADE_LVP_LIBRARY}")
+endif()
 
 add_executable(vkshade_unit_tests
   test_mesh_normals.cpp
@@ -99,3 +109,24 @@ target_compile_definitions(vkshade_viewer_tests PRIVATE
 add_dependencies(vkshade_viewer_tests vkshade vkshade_viewer)
 gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)
+
+# Robustness (issue 7): hostile input, Ctrl-C / SIGTERM, --resume and a full disk, through the
+# library and the binary (tests/test_robustness.cpp, tests/test_signals.cpp).
+add_executable(vkshade_robustness_tests
+  child_process.cpp
+  test_robustness.cpp
+  test_signals.cpp)
+target_link_libraries(vkshade_robustness_tests PRIVATE vkshade_app GTest::gtest_main
+                                                       nlohmann_json::nlohmann_json vkshade_warnings)
+target_compile_definitions(vkshade_robustness_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/robustness_test_output")
+add_dependencies(vkshade_robustness_tests vkshade)
+gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+
+# The GPU tests once more with the validation layer's synchronization validation on: a hazard
+# between commands (a missing barrier) is a message, and any message fails the test.
+add_test(NAME gpu_tests_sync_validation COMMAND vkshade_gpu_tests)
+set_tests_properties(gpu_tests_sync_validation PROPERTIES
+  ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1" TIMEOUT 600)
