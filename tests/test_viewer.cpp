@@ -363,6 +363,13 @@ class ViewerSession : public ::testing::Test {
         return doc.at(name).get<std::array<int, 4>>();
     }
     int panel_right() const { return widget("panel")[2] + 2; }
+    /// Clicks the middle of the panel control `name`.
+    void click(const std::string& name) const {
+        const Geometry g = geometry();
+        const auto r = widget(name);
+        sh("xdotool mousemove " + std::to_string(g.x + (r[0] + r[2]) / 2) + " " +
+           std::to_string(g.y + (r[1] + r[3]) / 2) + " sleep 0.3 click 1");
+    }
 
     /// Waits for the viewer to leave a frame like `before` (an input took effect and settled).
     Image wait_for_change(const Image& before, int x0) const {
@@ -646,6 +653,53 @@ TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
     EXPECT_LE(max_diff(shot.crop(0, 0, shot.width, shot.height - 70),
                        diff.crop(0, 0, shot.width, shot.height - 70), x0, shot.width),
               1);
+
+    expect_clean_exit("Escape");
+}
+
+TEST_F(ViewerSession, SaveSceneWritesTheDrawnSceneAndLoadSceneReadsItBackOrShowsTheError) {
+    ASSERT_NO_FATAL_FAILURE(start_viewer());
+    key("g");
+    ASSERT_TRUE(wait_until([&] { return title().find("Gouraud") != std::string::npos; }, 5000ms));
+
+    // The scene field starts at <--out>/scene.json.
+    const fs::path scene = dir_ / "shots" / "scene.json";
+    click("scene_save");
+    ASSERT_TRUE(wait_until([&] { return fs::exists(scene); }, 10000ms))
+        << read_file(dir_ / "viewer.err");
+    auto doc = nlohmann::json::parse(read_file(scene));
+    EXPECT_EQ(doc["shading"], "gouraud");
+    EXPECT_EQ(doc["width"], geometry().width) << "the saved scene is the one drawn";
+
+    // The same file, edited to Phong, comes back through "load scene".
+    doc["shading"] = "phong";
+    std::ofstream(scene) << doc.dump(2);
+    click("scene_load");
+    ASSERT_TRUE(wait_until([&] { return title().find("Phong") != std::string::npos; }, 5000ms))
+        << read_file(dir_ / "viewer.err");
+
+    // A file the reader refuses: its one-line error shows in red, the scene stays Phong.
+    const auto panel = widget("panel");
+    auto red_pixels = [&] {
+        const Image img = window_image();
+        int red = 0;
+        for (int y = panel[1]; y < std::min(panel[3], img.height); ++y) {
+            for (int x = panel[0]; x < std::min(panel[2], img.width); ++x) {
+                red += near(img.at(x, y), 255, 89, 77, 40);  // ImVec4(1, 0.35, 0.3): the error
+            }
+        }
+        return red;
+    };
+    const int red_before = red_pixels();
+    std::ofstream(scene) << R"({"material": {"shinyness": 8}})";
+    click("scene_load");
+    ASSERT_TRUE(wait_until(
+        [&] { return read_file(dir_ / "viewer.err").find("unknown key") != std::string::npos; },
+        5000ms));
+    EXPECT_TRUE(wait_until([&] { return red_pixels() > red_before + 500; }, 5000ms))
+        << "the error is not shown in red in the panel";
+    EXPECT_NE(title().find("Phong"), std::string::npos) << title();
+    EXPECT_TRUE(coral(centre()));
 
     expect_clean_exit("Escape");
 }

@@ -177,6 +177,32 @@ void mesh_section(PanelState& s, WidgetRects& rects) {
     rects.note("obj_load");
 }
 
+void error_text(const std::string& error) {
+    if (error.empty()) {
+        return;
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
+    ImGui::TextWrapped("%s", error.c_str());
+    ImGui::PopStyleColor();
+}
+
+void scene_section(PanelState& s, WidgetRects& rects) {
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::InputTextWithHint("##scene", "scene file (or drop a .json)", s.scene_path.data(),
+                             s.scene_path.size());
+    rects.note("scene_path");
+    if (ImGui::Button("save scene")) {
+        s.save_scene_requested = true;
+    }
+    rects.note("scene_save");
+    ImGui::SameLine();
+    if (ImGui::Button("load scene")) {
+        s.load_scene_requested = true;
+    }
+    rects.note("scene_load");
+    error_text(s.scene_error);
+}
+
 void stats_section(const FrameStats& stats, const PanelInfo& info) {
     ImGui::Text("CPU %.2f ms   GPU %.2f ms", stats.latest_cpu(), stats.latest_gpu());
     ImGui::PlotLines("cpu ms", stats.cpu(), stats.count(), stats.offset(), nullptr, 0.0f, FLT_MAX,
@@ -219,11 +245,8 @@ void draw_panel(PanelState& s, const FrameStats& stats, const PanelInfo& info, W
     if (ImGui::Button("save PNG + JSON (F12)")) {
         s.screenshot_requested = true;
     }
-    if (!s.error.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
-        ImGui::TextWrapped("%s", s.error.c_str());
-        ImGui::PopStyleColor();
-    }
+    scene_section(s, rects);
+    error_text(s.error);
     if (!s.message.empty()) {
         ImGui::TextWrapped("%s", s.message.c_str());
     }

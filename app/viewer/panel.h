@@ -55,10 +55,14 @@ struct PanelState {
     float split = 0.5f;       ///< split line, as a fraction of the width
     float diff_scale = 0.1f;  ///< |Phong − Gouraud| that maps to white
     std::array<char, 1024> obj_path{};
-    std::string error;    ///< why the draft is not drawn, or ""
-    std::string message;  ///< last screenshot path and such
+    std::array<char, 1024> scene_path{};  ///< the scene file "save scene" and "load scene" use
+    std::string error;                    ///< why the draft is not drawn, or ""
+    std::string scene_error;              ///< why the last scene save or load failed, or ""
+    std::string message;                  ///< last screenshot path and such
     bool reset_requested = false;
     bool screenshot_requested = false;
+    bool save_scene_requested = false;
+    bool load_scene_requested = false;
 };
 
 /// Screen rectangles of the panel's controls by name, written as JSON to the file named by

@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 #include "app/obj_loader.h"
+#include "app/scene_file.h"
 #include "app/viewer/screenshot.h"
 #include "engine/gpu_image.h"
 #include "engine/pipelines.h"
@@ -32,6 +34,12 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+/// Shows `path` in one of the panel's text fields (cut to the field's size).
+void set_path_field(std::array<char, 1024>& field, const std::string& path) {
+    field.fill('\0');
+    std::strncpy(field.data(), path.c_str(), field.size() - 1);
+}
+
 engine::SceneParams with_shading(engine::SceneParams p, engine::Shading shading) {
     p.shading = shading;
     return p;
@@ -46,8 +54,13 @@ Viewer::Viewer(const app::Options& options, const engine::Context& context, Wind
       orbit_(options.scene.camera),
       applied_(options.scene) {
     panel_.draft = options.scene;
-    const std::string& obj = options.scene.mesh.obj_path;
-    std::strncpy(panel_.obj_path.data(), obj.c_str(), panel_.obj_path.size() - 1);
+    set_path_field(panel_.obj_path, options.scene.mesh.obj_path);
+    // The scene field starts at the file the command line named, else beside the screenshots.
+    const std::filesystem::path scene = !options.save_scene.empty() ? options.save_scene
+                                        : !options.scene_file.empty()
+                                            ? options.scene_file
+                                            : options.out_dir / "scene.json";
+    set_path_field(panel_.scene_path, scene.string());
     info_.device = context.device_info().name;
     info_.driver = context.device_info().driver_name + " " + context.device_info().driver_info;
     second_start_ = Clock::now();
@@ -213,12 +226,65 @@ void Viewer::handle_input(const InputEvents& ev) {
         orbit_.zoom(ev.scroll);
     }
     for (const std::string& path : ev.dropped_paths) {
-        if (path.size() > 4 && path.substr(path.size() - 4) == ".obj") {
-            std::strncpy(panel_.obj_path.data(), path.c_str(), panel_.obj_path.size() - 1);
+        if (path.ends_with(".obj")) {
+            set_path_field(panel_.obj_path, path);
             panel_.draft.mesh.kind = engine::MeshKind::kObj;
             panel_.draft.mesh.obj_path = path;
+        } else if (path.ends_with(".json")) {
+            set_path_field(panel_.scene_path, path);
+            load_scene(path);
         }
     }
+}
+
+void Viewer::save_scene(const std::filesystem::path& path) {
+    if (path.empty()) {
+        panel_.scene_error = "save scene: no file named";
+        return;
+    }
+    std::error_code ec;  // an uncreatable folder shows as write_scene_file's error
+    if (path.has_parent_path()) {
+        std::filesystem::create_directories(path.parent_path(), ec);
+    }
+    if (auto saved = app::write_scene_file(path, applied_); !saved) {
+        panel_.scene_error = saved.error().message;
+        std::fprintf(stderr, "vkshade: error: %s\n", saved.error().message.c_str());
+        return;
+    }
+    panel_.scene_error.clear();
+    panel_.message = "saved scene " + path.string();
+    std::printf("vkshade: saved scene %s\n", path.c_str());
+    std::fflush(stdout);
+}
+
+void Viewer::load_scene(const std::filesystem::path& path) {
+    if (path.empty()) {
+        panel_.scene_error = "load scene: no file named";
+        return;
+    }
+    // Over the drawn parameters, so keys the file leaves out keep what is on screen.
+    auto loaded = app::read_scene_file(path, applied_);
+    if (!loaded) {
+        panel_.scene_error = loaded.error().message;  // the current scene keeps drawing
+        std::fprintf(stderr, "vkshade: error: %s\n", loaded.error().message.c_str());
+        return;
+    }
+    if (!before_load_) {
+        before_load_ = applied_;
+    }
+    panel_.draft = *loaded;
+    orbit_.restart(loaded->camera);
+    set_path_field(panel_.obj_path, loaded->mesh.obj_path);
+    panel_.scene_error.clear();
+    panel_.message = "loaded scene " + path.string();
+}
+
+void Viewer::restore_scene(const engine::SceneParams& scene, const std::string& error) {
+    panel_.draft = scene;
+    orbit_.restart(scene.camera);
+    set_path_field(panel_.obj_path, scene.mesh.obj_path);
+    panel_.scene_error = error;
+    panel_.message.clear();
 }
 
 void Viewer::apply_draft(VkExtent2D extent, double t) {
@@ -227,12 +293,17 @@ void Viewer::apply_draft(VkExtent2D extent, double t) {
         panel_.draft = engine::SceneParams{};
         orbit_.restart(panel_.draft.camera);
         panel_.view = ViewMode::kSingle;
+        panel_.scene_error.clear();
     }
     engine::SceneParams candidate = panel_.draft;
     candidate.camera = orbit_.apply(panel_.draft.camera);
     candidate.width = extent.width;
     candidate.height = extent.height;
     if (auto valid = engine::validate(candidate); !valid) {
+        if (before_load_) {  // a loaded scene that does not fit this window: keep the old one
+            restore_scene(*std::exchange(before_load_, std::nullopt), valid.error().message);
+            return;
+        }
         panel_.error = valid.error().message;  // the last valid parameters keep drawing
         return;
     }
@@ -249,6 +320,13 @@ void Viewer::apply_draft(VkExtent2D extent, double t) {
                                           : engine::Shading::kPhong;
         ready = renderer_.prepare(with_shading(candidate, other), t);
     }
+    if (!ready && before_load_) {
+        // A loaded scene whose mesh does not load: the whole scene from before comes back.
+        restore_scene(*std::exchange(before_load_, std::nullopt), ready.error().message);
+        (void)renderer_.prepare(applied_, t);
+        return;
+    }
+    before_load_.reset();
     if (!ready) {
         load_error_ = ready.error().message;
         panel_.draft.mesh = applied_.mesh;  // do not retry a failing file every frame
@@ -312,7 +390,13 @@ engine::Result<void> Viewer::frame(double t) {
     draw_panel(panel_, stats_, info_, rects_);
     draw_view_overlay(panel_, extent);
     ImGui::Render();
+    if (std::exchange(panel_.load_scene_requested, false)) {
+        load_scene(panel_.scene_path.data());
+    }
     apply_draft(extent, t);
+    if (std::exchange(panel_.save_scene_requested, false)) {
+        save_scene(panel_.scene_path.data());  // after apply_draft: what this frame draws
+    }
 
     auto begun = loop_->begin(extent);
     if (!begun) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -45,6 +46,13 @@ class Viewer {
     /// Validates the draft (with the orbit camera and window size) and prepares the renderer;
     /// keeps the last valid parameters and reports why on failure.
     void apply_draft(VkExtent2D extent, double t);
+    /// Writes the drawn parameters (applied_) to `path`; errors go to the panel.
+    void save_scene(const std::filesystem::path& path);
+    /// Reads `path` over the drawn parameters into the draft; apply_draft then draws it or, if it
+    /// cannot, restores the scene from before the load. Errors go to the panel.
+    void load_scene(const std::filesystem::path& path);
+    /// Back to `scene` after a loaded scene failed to draw.
+    void restore_scene(const engine::SceneParams& scene, const std::string& error);
     engine::Result<void> ensure_targets(FrameData& data, uint32_t slot, VkExtent2D extent);
     void record_scene(const Frame& frame, double t);
     engine::Result<void> take_screenshot(uint32_t slot);
@@ -68,6 +76,8 @@ class Viewer {
     WidgetRects rects_;
     engine::SceneParams applied_;  // the last valid parameters: what is drawn
     std::string load_error_;       // sticky until the mesh changes again
+    // The scene before a load, until apply_draft has drawn the loaded one (or restored this).
+    std::optional<engine::SceneParams> before_load_;
     bool dragging_split_ = false;
     // --verbose: timings of the current second, printed once a second.
     std::vector<double> second_cpu_, second_gpu_;
