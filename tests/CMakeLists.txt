@@ -12,16 +12,6 @@ set(VKSHADE_GPU_ENV
   "VK_ICD_FILENAMES=${VKSHADE_LVP_ICD}"
   "VK_DRIVER_FILES=${VKSHADE_LVP_ICD}"
   "LP_NUM_THREADS=2")
-# Under the sanitizers, lavapipe is preloaded so that it stays mapped until exit: the loader
-# dlcloses it at vkDestroyInstance, and LeakSanitizer then sees the driver's still-referenced
-# globals as leaks from an "<unknown module>" that no suppression can name (tests/lsan.supp).
-# ASan must come first in the library list; verify_asan_link_order=0 (CMakePresets.json) allows
-# the preload after it.
-if(VKSHADE_SANITIZE)
-  file(READ "${VKSHADE_LVP_ICD}" VKSHADE_LVP_ICD_JSON)
-  string(JSON VKSHADE_LVP_LIBRARY GET "${VKSHADE_LVP_ICD_JSON}" ICD library_path)
-  list(APPEND VKSHADE_GPU_ENV "LD_PRELOAD=${VKSHADE_LVP_LIBRARY}")
-endif()
 
 add_executable(vkshade_unit_tests
   test_mesh_normals.cpp
@@ -126,7 +116,11 @@ gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
 
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
-# between commands (a missing barrier) is a message, and any message fails the test.
+# between commands (a missing barrier) is a message, and any message fails the test. Under the asan
+# preset this entry does not check leaks: with synchronization validation the layer (which the
+# loader dlcloses, so LeakSanitizer cannot name it) keeps ~750 KB at exit; the same tests' leak
+# check is the plain entries'.
 add_test(NAME gpu_tests_sync_validation COMMAND vkshade_gpu_tests)
 set_tests_properties(gpu_tests_sync_validation PROPERTIES
-  ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1" TIMEOUT 600)
+  ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
+  TIMEOUT 600)
