@@ -65,14 +65,17 @@ Result<void> for_each_line(std::string_view text, const std::string& name, Fn fn
     size_t line_number = 0;
     size_t start = 0;
     while (start < text.size()) {
-        const size_t end = std::min(text.find('\n', start), text.size());
+        // Lines end where tinyobjloader ends them: at "\n", "\r\n" or a lone "\r". (A fuzzer
+        // finding: with "\n" only, a face after a lone "\r" reached tinyobjloader unchecked.)
+        const size_t end = std::min(text.find_first_of("\r\n", start), text.size());
+        const size_t next = text.substr(end).starts_with("\r\n") ? end + 2 : end + 1;
         ++line_number;
         if (end - start > kMaxLineBytes) {
             return invalid(name + ":" + std::to_string(line_number) + ": the line is longer than " +
                            std::to_string(kMaxLineBytes) + " bytes");
         }
         const std::vector<std::string_view> words = split_words(text.substr(start, end - start));
-        start = end + 1;
+        start = next;
         if (words.empty() || words[0].starts_with('#')) {
             continue;
         }
@@ -232,6 +235,15 @@ glm::vec3 attrib_vec3(const std::vector<tinyobj::real_t>& values, int index) {
     return {values[i], values[i + 1], values[i + 2]};
 }
 
+bool corners_in_range(const tinyobj::attrib_t& attrib,
+                      const std::vector<tinyobj::index_t>& corners) {
+    const auto vertices = static_cast<int64_t>(attrib.vertices.size() / 3);
+    const auto normals = static_cast<int64_t>(attrib.normals.size() / 3);
+    return std::ranges::all_of(corners, [&](const tinyobj::index_t& c) {
+        return c.vertex_index >= 0 && c.vertex_index < vertices && c.normal_index < normals;
+    });
+}
+
 /// Whether every corner names a normal and none of those normals is zero.
 bool has_usable_normals(const tinyobj::attrib_t& attrib,
                         const std::vector<tinyobj::index_t>& corners) {
@@ -334,6 +346,11 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
         return invalid(name + ": the OBJ file has no faces ('f' lines)");
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    // The line checks above should make this impossible; if tinyobjloader ever reads a line
+    // differently, an index out of range is still an error, not a read past the arrays.
+    if (!corners_in_range(attrib, corners)) {
+        return invalid(name + ": a face index is out of range");
+    }
     Mesh mesh;
     if (params.normals == engine::NormalsMode::kFile && has_usable_normals(attrib, corners)) {
         mesh = mesh_with_file_normals(attrib, corners);

@@ -143,6 +143,18 @@ TEST(FuzzFinding, ControlCharactersInArgumentsAreEscapedInErrors) {
     EXPECT_EQ(options.error().message, "unknown option '--tut\\x0ava\x98l' (see --help)");
 }
 
+// Fuzzer finding 3 (fuzz_obj_loader in the clean-clone CI run, 60 s): tinyobjloader also ends a
+// line at a lone "\r", the checks only at "\n", so a face hidden after "\r" in a comment was not
+// checked and its index read past the vertex array (ASan: heap-buffer-overflow).
+TEST(FuzzFinding, AFaceAfterALoneCarriageReturnIsCheckedLikeAnyLine) {
+    const std::string message = obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\n#\rf 1 2 5\n");
+    expect_one_line_naming(message, "m.obj:5: ");
+    EXPECT_NE(message.find("out of range"), std::string::npos) << message;
+    // "\r\n" stays one line break: the line numbers of a Windows file are the editor's.
+    expect_one_line_naming(obj_error("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 4\r\n"), "m.obj:4: ");
+    EXPECT_EQ(obj_error("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r"), "");
+}
+
 TEST(HostileJson, DeepNestingIsRefusedWithoutExhaustingTheStack) {
     // 100000 levels would overflow the stack of any recursive walk (dump, destruction, lookup).
     const std::string deep = std::string(100000, '[') + std::string(100000, ']');
