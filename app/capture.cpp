@@ -267,12 +267,12 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
         summary["gpu_ms_p95"] = percentile(timings.gpu, 0.95);
     }
     nlohmann::json doc = {{"vkshade_version", "0.1.0"},
-                                {"scene", scene_to_json(options.scene)},
-                                {"device", device_json(context.device_info())},
-                                {"pipelines", created["pipelines_created"]},
-                                {"engine", created},
-                                {"summary", summary},
-                                {"frames", timings.per_frame}};
+                          {"scene", scene_to_json(options.scene)},
+                          {"device", device_json(context.device_info())},
+                          {"pipelines", created["pipelines_created"]},
+                          {"engine", created},
+                          {"summary", summary},
+                          {"frames", timings.per_frame}};
     mark_progress(doc, options, first, end);
     return write_json_atomic(options.out_dir / "capture.json", doc);
 }
@@ -374,8 +374,7 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
         std::fprintf(stderr,
                      "vkshade: stopped by %s after %d of %d frames; %s/capture.json is marked "
                      "partial (--resume continues it)\n",
-                     stop_signal_name(stop_signal()), end, options.frames,
-                     options.out_dir.c_str());
+                     stop_signal_name(stop_signal()), end, options.frames, options.out_dir.c_str());
     }
     const double fps = double(end - first) / wall_s;
     char line[256];

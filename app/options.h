@@ -39,7 +39,8 @@ struct Options {
     ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm
     bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
     std::string help_text;                     ///< filled for kHelp
-    bool resume = false;  ///< --resume: continue the partial capture in out_dir (app/capture_resume.h)
+    bool resume =
+        false;  ///< --resume: continue the partial capture in out_dir (app/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
     std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
 };

@@ -27,8 +27,9 @@ void GpuTest::SetUpTestSuite() {
     }
     engine::ContextOptions options;
     options.validation = true;
-    // ctest runs the GPU tests once more with VKSHADE_SYNC_VALIDATION=1 (gpu_tests_sync_validation):
-    // the layer then also reports hazards between commands, which plain validation cannot see.
+    // ctest runs the GPU tests once more with VKSHADE_SYNC_VALIDATION=1
+    // (gpu_tests_sync_validation): the layer then also reports hazards between commands, which
+    // plain validation cannot see.
     const char* sync = std::getenv("VKSHADE_SYNC_VALIDATION");
     options.synchronization_validation = sync != nullptr && std::string_view(sync) == "1";
     auto context = engine::Context::create(options);

@@ -214,8 +214,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--light-pos", "1,nan,2"}, "--light-pos"},
         BadInput{{"--size", "0x600"}, "--size"}, BadInput{{"--size", "99999x600"}, "--size"},
         BadInput{{"--frames", "0"}, "--frames"}, BadInput{{"--frames", "-3"}, "--frames"},
-        BadInput{{"--mesh", "dodecahedron"}, "--mesh"}, BadInput{{"--shading", "flat"}, "--shading"},
-        BadInput{{"--gpu", "7"}, "--gpu"},
+        BadInput{{"--mesh", "dodecahedron"}, "--mesh"},
+        BadInput{{"--shading", "flat"}, "--shading"}, BadInput{{"--gpu", "7"}, "--gpu"},
         BadInput{{"--out", "/proc/vkshade-cannot-write-here"}, "--out"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) {
         std::string name = std::to_string(param_info.index);
