@@ -17,6 +17,7 @@ option(VKSHADE_WERROR "Treat warnings as errors" OFF)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
 include(Dependencies)
+include(VulkanNodiscard)
 include(Shaders)
 
 add_subdirectory(shaders)

@@ -30,7 +30,12 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(
         ++counter->counts.warnings;
     }
     if (counter->print) {
-        std::fprintf(stderr, "vkshade: validation %s: %s\n", error ? "error" : "warning",
+        // The loader reports through the same messenger; its messages count the same, but are
+        // labelled as the loader's.
+        const bool loader = data->pMessageIdName != nullptr &&
+                            std::strcmp(data->pMessageIdName, "Loader Message") == 0;
+        std::fprintf(stderr, "vkshade: %s %s: %s\n", loader ? "loader" : "validation",
+                     error ? "error" : "warning",
                      data->pMessage != nullptr ? data->pMessage : "(no message)");
     }
     return VK_FALSE;  // the call that triggered it goes on, as the spec requires
@@ -51,9 +56,16 @@ VkDebugUtilsMessengerCreateInfoEXT messenger_info(MessageCounter* counter) {
 
 bool layer_available(const char* name) {
     uint32_t count = 0;
-    vkEnumerateInstanceLayerProperties(&count, nullptr);
+    if (vkEnumerateInstanceLayerProperties(&count, nullptr) != VK_SUCCESS) {
+        return false;
+    }
     std::vector<VkLayerProperties> layers(count);
-    vkEnumerateInstanceLayerProperties(&count, layers.data());
+    // VK_INCOMPLETE (a layer appeared in between) still lists the layers that fit.
+    if (const VkResult r = vkEnumerateInstanceLayerProperties(&count, layers.data());
+        r != VK_SUCCESS && r != VK_INCOMPLETE) {
+        return false;
+    }
+    layers.resize(count);
     return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
         return std::strcmp(l.layerName, name) == 0;
     });
@@ -153,11 +165,16 @@ DeviceInfo describe(VkPhysicalDevice device, uint32_t index) {
     return info;
 }
 
-std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
+Result<std::vector<VkPhysicalDevice>> physical_devices(VkInstance instance) {
     uint32_t count = 0;
-    vkEnumeratePhysicalDevices(instance, &count, nullptr);
+    if (VkResult r = vkEnumeratePhysicalDevices(instance, &count, nullptr); r != VK_SUCCESS) {
+        return vk_fail("vkEnumeratePhysicalDevices", r);
+    }
     std::vector<VkPhysicalDevice> devices(count);
-    vkEnumeratePhysicalDevices(instance, &count, devices.data());
+    if (VkResult r = vkEnumeratePhysicalDevices(instance, &count, devices.data());
+        r != VK_SUCCESS && r != VK_INCOMPLETE) {
+        return vk_fail("vkEnumeratePhysicalDevices", r);
+    }
     devices.resize(count);
     return devices;
 }
@@ -201,7 +218,11 @@ struct Choice {
 };
 
 Result<Choice> choose_device(VkInstance instance, const ContextOptions& options) {
-    const std::vector<VkPhysicalDevice> devices = physical_devices(instance);
+    const auto listed = physical_devices(instance);
+    if (!listed) {
+        return std::unexpected(listed.error());
+    }
+    const std::vector<VkPhysicalDevice>& devices = *listed;
     if (devices.empty()) {
         return fail(Error::Kind::kNoDevice,
                     "no Vulkan device found; install mesa-vulkan-drivers for the CPU driver "
@@ -257,7 +278,9 @@ struct Context::State {
 
     ~State() {
         if (device != VK_NULL_HANDLE) {
-            vkDeviceWaitIdle(device);
+            // Teardown: nothing is left to report a lost device to, and destroying is allowed
+            // after a loss, so the result only decides nothing.
+            (void)vkDeviceWaitIdle(device);
             if (pool != VK_NULL_HANDLE) {
                 vkDestroyCommandPool(device, pool, nullptr);
             }
@@ -357,10 +380,13 @@ Result<std::vector<DeviceInfo>> Context::list_devices() {
     }
     std::vector<DeviceInfo> infos;
     const auto devices = physical_devices(*instance);
-    for (uint32_t i = 0; i < devices.size(); ++i) {
-        infos.push_back(describe(devices[i], i));
+    for (uint32_t i = 0; devices && i < devices->size(); ++i) {
+        infos.push_back(describe((*devices)[i], i));
     }
     vkDestroyInstance(*instance, nullptr);
+    if (!devices) {
+        return std::unexpected(devices.error());
+    }
     if (infos.empty()) {
         return fail(Error::Kind::kNoDevice,
                     "no Vulkan device found; install mesa-vulkan-drivers for the CPU driver "
@@ -437,22 +463,35 @@ Result<void> Context::submit_and_wait(const std::function<void(VkCommandBuffer)>
     VkCommandBufferBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    vkBeginCommandBuffer(cmd, &begin);
-    record(cmd);
-    VkResult r = vkEndCommandBuffer(cmd);
+    // The first call that fails is the one named; the buffer is freed on every path.
+    const char* failed = "vkBeginCommandBuffer (one-time commands)";
+    VkResult r = vkBeginCommandBuffer(cmd, &begin);
+    if (r == VK_SUCCESS) {
+        record(cmd);
+        failed = "vkEndCommandBuffer (one-time commands)";
+        r = vkEndCommandBuffer(cmd);
+    }
     if (r == VK_SUCCESS) {
         VkSubmitInfo submit{};
         submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
         submit.commandBufferCount = 1;
         submit.pCommandBuffers = &cmd;
+        failed = "vkQueueSubmit (one-time commands)";
         r = vkQueueSubmit(state_->queue, 1, &submit, VK_NULL_HANDLE);
-        if (r == VK_SUCCESS) {
-            r = vkQueueWaitIdle(state_->queue);
-        }
+    }
+    if (r == VK_SUCCESS) {
+        failed = "vkQueueWaitIdle (one-time commands)";
+        r = vkQueueWaitIdle(state_->queue);
+    }
+    if (r != VK_SUCCESS) {
+        // After a failed submit or wait the buffer may still be pending (a lost device, too, may
+        // still run it); the queue drains in finite time before it is freed. The first error is
+        // the one reported.
+        (void)vkQueueWaitIdle(state_->queue);
     }
     vkFreeCommandBuffers(state_->device, state_->pool, 1, &cmd);
     if (r != VK_SUCCESS) {
-        return vk_fail("vkQueueSubmit (one-time commands)", r);
+        return vk_fail(failed, r);
     }
     return {};
 }

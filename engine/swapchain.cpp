@@ -46,7 +46,11 @@ Result<SwapchainStatus> status_of(const char* call, VkResult r) {
 Result<VkSurfaceFormatKHR> choose_surface_format(const Context& context, VkSurfaceKHR surface,
                                                  const std::vector<VkFormat>& preferred) {
     uint32_t count = 0;
-    vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device(), surface, &count, nullptr);
+    if (VkResult r = vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device(), surface,
+                                                          &count, nullptr);
+        r != VK_SUCCESS) {
+        return vk_fail("vkGetPhysicalDeviceSurfaceFormatsKHR", r);
+    }
     std::vector<VkSurfaceFormatKHR> formats(count);
     if (VkResult r = vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device(), surface,
                                                           &count, formats.data());
@@ -72,7 +76,11 @@ Result<VkPresentModeKHR> choose_present_mode(const Context& context, VkSurfaceKH
         return VK_PRESENT_MODE_FIFO_KHR;  // the only mode every implementation must support
     }
     uint32_t count = 0;
-    vkGetPhysicalDeviceSurfacePresentModesKHR(context.physical_device(), surface, &count, nullptr);
+    if (VkResult r = vkGetPhysicalDeviceSurfacePresentModesKHR(context.physical_device(), surface,
+                                                               &count, nullptr);
+        r != VK_SUCCESS) {
+        return vk_fail("vkGetPhysicalDeviceSurfacePresentModesKHR", r);
+    }
     std::vector<VkPresentModeKHR> modes(count);
     if (VkResult r = vkGetPhysicalDeviceSurfacePresentModesKHR(context.physical_device(), surface,
                                                                &count, modes.data());
@@ -158,9 +166,15 @@ Result<Swapchain> Swapchain::create(const Context& context, VkSurfaceKHR surface
         return vk_fail("vkCreateSwapchainKHR", r);
     }
     uint32_t count = 0;
-    vkGetSwapchainImagesKHR(device, s.swapchain_, &count, nullptr);
+    if (VkResult r = vkGetSwapchainImagesKHR(device, s.swapchain_, &count, nullptr);
+        r != VK_SUCCESS) {
+        return vk_fail("vkGetSwapchainImagesKHR", r);
+    }
     s.images_.resize(count);
-    vkGetSwapchainImagesKHR(device, s.swapchain_, &count, s.images_.data());
+    if (VkResult r = vkGetSwapchainImagesKHR(device, s.swapchain_, &count, s.images_.data());
+        r != VK_SUCCESS) {
+        return vk_fail("vkGetSwapchainImagesKHR", r);
+    }
 
     for (VkImage image : s.images_) {
         VkImageViewCreateInfo view_info{};

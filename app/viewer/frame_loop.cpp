@@ -155,7 +155,7 @@ FrameLoop::FrameLoop(FrameLoop&& other) noexcept
 
 FrameLoop::~FrameLoop() {
     if (context_ != nullptr) {
-        wait_idle();
+        (void)wait_idle();  // teardown: a lost device has nothing left to wait for
         for (FrameData& f : frames_) {
             if (f.cmd != VK_NULL_HANDLE) {
                 vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &f.cmd);
@@ -164,10 +164,13 @@ FrameLoop::~FrameLoop() {
     }
 }
 
-void FrameLoop::wait_idle() const {
+engine::Result<void> FrameLoop::wait_idle() const {
     if (context_ != nullptr) {
-        vkDeviceWaitIdle(context_->device());
+        if (VkResult r = vkDeviceWaitIdle(context_->device()); r != VK_SUCCESS) {
+            return engine::vk_fail("vkDeviceWaitIdle", r);
+        }
     }
+    return {};
 }
 
 engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
@@ -176,7 +179,9 @@ engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
         return false;  // minimised: wait for a size instead of failing
     }
     // The old swapchain's images may still be read by presentation or a pending frame.
-    wait_idle();
+    if (auto idle = wait_idle(); !idle) {
+        return std::unexpected(idle.error());
+    }
     engine::SwapchainConfig config;
     config.extent = extent;
     config.vsync = vsync_;
@@ -235,17 +240,23 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     if (*status == engine::SwapchainStatus::kSuboptimal) {
         recreate_pending_ = true;  // draw and present this one, then rebuild
     }
-    vkResetFences(context_->device(), 1, &fence);
+    if (VkResult r = vkResetFences(context_->device(), 1, &fence); r != VK_SUCCESS) {
+        return engine::vk_fail("vkResetFences", r);
+    }
     next_slot_ = (next_slot_ + 1) % kFramesInFlight;
 
     frame.cmd = f.cmd;
     frame.extent = swapchain_.extent();
     frame.framebuffer = swapchain_.framebuffer(frame.image);
-    vkResetCommandBuffer(f.cmd, 0);
+    if (VkResult r = vkResetCommandBuffer(f.cmd, 0); r != VK_SUCCESS) {
+        return engine::vk_fail("vkResetCommandBuffer", r);
+    }
     VkCommandBufferBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    vkBeginCommandBuffer(f.cmd, &begin);
+    if (VkResult r = vkBeginCommandBuffer(f.cmd, &begin); r != VK_SUCCESS) {
+        return engine::vk_fail("vkBeginCommandBuffer", r);
+    }
     if (f.queries) {
         vkCmdResetQueryPool(f.cmd, f.queries.get(), 0, 2);
         vkCmdWriteTimestamp(f.cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, f.queries.get(), 0);

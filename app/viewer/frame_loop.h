@@ -80,7 +80,7 @@ class FrameLoop {
     std::optional<double> last_gpu_ms() const { return last_gpu_ms_; }
     uint32_t swapchains_created() const { return swapchains_created_; }
     /// Waits for every submitted frame (before resources they use change or go away).
-    void wait_idle() const;
+    [[nodiscard]] engine::Result<void> wait_idle() const;
 
   private:
     engine::Result<bool> recreate(VkExtent2D extent);

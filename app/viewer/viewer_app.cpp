@@ -69,7 +69,7 @@ Viewer::Viewer(const app::Options& options, const engine::Context& context, Wind
 Viewer::~Viewer() {
     // Every frame in flight must finish before the objects it uses are destroyed.
     if (loop_) {
-        loop_->wait_idle();
+        (void)loop_->wait_idle();  // teardown: a lost device has nothing left to wait for
     }
 }
 
@@ -82,8 +82,12 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
         return std::unexpected(surface.error());
     }
     VkBool32 can_present = VK_FALSE;
-    vkGetPhysicalDeviceSurfaceSupportKHR(context.physical_device(), context.queue_family(),
-                                         *surface, &can_present);
+    if (VkResult r = vkGetPhysicalDeviceSurfaceSupportKHR(
+            context.physical_device(), context.queue_family(), *surface, &can_present);
+        r != VK_SUCCESS) {
+        vkDestroySurfaceKHR(context.instance(), *surface, nullptr);
+        return engine::vk_fail("vkGetPhysicalDeviceSurfaceSupportKHR", r);
+    }
     if (can_present != VK_TRUE) {
         vkDestroySurfaceKHR(context.instance(), *surface, nullptr);
         return engine::fail(engine::Error::Kind::kNoDevice,
@@ -167,8 +171,7 @@ engine::Result<void> Viewer::run() {
         }
         settle = std::max(settle - 1, 0);
     }
-    loop_->wait_idle();
-    return {};
+    return loop_->wait_idle();
 }
 
 void Viewer::handle_key(int key) {
@@ -287,7 +290,7 @@ void Viewer::restore_scene(const engine::SceneParams& scene, const std::string& 
     panel_.message.clear();
 }
 
-void Viewer::apply_draft(VkExtent2D extent, double t) {
+engine::Result<void> Viewer::apply_draft(VkExtent2D extent, double t) {
     if (panel_.reset_requested) {
         panel_.reset_requested = false;
         panel_.draft = engine::SceneParams{};
@@ -302,15 +305,17 @@ void Viewer::apply_draft(VkExtent2D extent, double t) {
     if (auto valid = engine::validate(candidate); !valid) {
         if (before_load_) {  // a loaded scene that does not fit this window: keep the old one
             restore_scene(*std::exchange(before_load_, std::nullopt), valid.error().message);
-            return;
+            return {};
         }
         panel_.error = valid.error().message;  // the last valid parameters keep drawing
-        return;
+        return {};
     }
     const bool mesh_changed = !(candidate.mesh == applied_.mesh);
     if (mesh_changed) {
         // The old mesh's buffers may still be read by a frame in flight.
-        loop_->wait_idle();
+        if (auto idle = loop_->wait_idle(); !idle) {
+            return idle;
+        }
     }
     auto ready = renderer_.prepare(candidate, t);
     if (ready && panel_.view != ViewMode::kSingle) {
@@ -324,7 +329,7 @@ void Viewer::apply_draft(VkExtent2D extent, double t) {
         // A loaded scene whose mesh does not load: the whole scene from before comes back.
         restore_scene(*std::exchange(before_load_, std::nullopt), ready.error().message);
         (void)renderer_.prepare(applied_, t);
-        return;
+        return {};
     }
     before_load_.reset();
     if (!ready) {
@@ -332,13 +337,14 @@ void Viewer::apply_draft(VkExtent2D extent, double t) {
         panel_.draft.mesh = applied_.mesh;  // do not retry a failing file every frame
         (void)renderer_.prepare(applied_, t);
         panel_.error = load_error_;
-        return;
+        return {};
     }
     if (mesh_changed) {
         load_error_.clear();
     }
     panel_.error = load_error_;
     applied_ = candidate;
+    return {};
 }
 
 engine::Result<void> Viewer::ensure_targets(FrameData& data, uint32_t slot, VkExtent2D extent) {
@@ -393,7 +399,9 @@ engine::Result<void> Viewer::frame(double t) {
     if (std::exchange(panel_.load_scene_requested, false)) {
         load_scene(panel_.scene_path.data());
     }
-    apply_draft(extent, t);
+    if (auto applied = apply_draft(extent, t); !applied) {
+        return applied;
+    }
     if (std::exchange(panel_.save_scene_requested, false)) {
         save_scene(panel_.scene_path.data());  // after apply_draft: what this frame draws
     }
@@ -441,7 +449,9 @@ engine::Result<void> Viewer::frame(double t) {
 }
 
 engine::Result<void> Viewer::take_screenshot(uint32_t slot) {
-    loop_->wait_idle();
+    if (auto idle = loop_->wait_idle(); !idle) {
+        return idle;
+    }
     FrameData& data = loop_->data(slot);
     auto a = data.scene_a.read_back(context_);
     if (!a) {

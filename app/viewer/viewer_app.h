@@ -45,7 +45,7 @@ class Viewer {
     void handle_key(int key);
     /// Validates the draft (with the orbit camera and window size) and prepares the renderer;
     /// keeps the last valid parameters and reports why on failure.
-    void apply_draft(VkExtent2D extent, double t);
+    engine::Result<void> apply_draft(VkExtent2D extent, double t);
     /// Writes the drawn parameters (applied_) to `path`; errors go to the panel.
     void save_scene(const std::filesystem::path& path);
     /// Reads `path` over the drawn parameters into the draft; apply_draft then draws it or, if it
