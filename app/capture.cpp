@@ -10,6 +10,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -156,13 +157,21 @@ Timings collect_timings(const std::vector<FrameRecord>& frames, int first, int e
     return t;
 }
 
+/// How far render_frames got: frames [first, end) were handed to the encoders; `error` is the
+/// Vulkan failure that ended it early (a lost device, memory), if one did.
+struct RenderOutcome {
+    int end = 0;
+    std::optional<engine::Error> error;
+};
+
 /// Renders frames from `first` on and feeds the encoders; frame k+1 renders while frame k is
 /// encoded. Stops submitting when a stop signal arrives or an image could not be written (a full
-/// disk), after the frames in flight; returns the end of the frames rendered.
-engine::Result<int> render_frames(const Options& options, engine::OffscreenRenderer& renderer,
-                                  EncoderPool& encoders, std::vector<FrameRecord>& frames,
-                                  int first) {
+/// disk), after the frames in flight. A Vulkan error stops it at once: the frames in flight are
+/// dropped (a lost device's images cannot be trusted), the ones before them are kept.
+RenderOutcome render_frames(const Options& options, engine::OffscreenRenderer& renderer,
+                            EncoderPool& encoders, std::vector<FrameRecord>& frames, int first) {
     const bool progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
+    RenderOutcome outcome{first, std::nullopt};
     std::deque<std::pair<int, uint32_t>> in_flight;  // (frame, slot)
     auto collect = [&]() -> engine::Result<void> {
         const auto [frame, slot] = in_flight.front();
@@ -177,19 +186,20 @@ engine::Result<int> render_frames(const Options& options, engine::OffscreenRende
             return read;
         }
         encoders.push(options.out_dir / frame_file_name(frame, options.format), std::move(image));
+        outcome.end = frame + 1;
         if (progress) {
             std::fprintf(stderr, "\rvkshade: frame %d/%d", frame + 1, options.frames);
         }
         return {};
     };
-    int end = first;
     for (int frame = first; frame < options.frames; ++frame) {
         if (stop_signal() != 0 || encoders.failed()) {
             break;
         }
         if (in_flight.size() == renderer.frames_in_flight()) {
             if (auto c = collect(); !c) {
-                return std::unexpected(c.error());
+                outcome.error = c.error();
+                return outcome;
             }
         }
         // A fixed timestep: frame k is at t = k / fps on every run, so images are reproducible.
@@ -197,20 +207,21 @@ engine::Result<int> render_frames(const Options& options, engine::OffscreenRende
         frames[static_cast<size_t>(frame)].t = t;
         auto slot = renderer.submit(options.scene, t);
         if (!slot) {
-            return std::unexpected(slot.error());
+            outcome.error = slot.error();
+            return outcome;
         }
         in_flight.emplace_back(frame, *slot);
-        end = frame + 1;
     }
     while (!in_flight.empty()) {
         if (auto c = collect(); !c) {
-            return std::unexpected(c.error());
+            outcome.error = c.error();
+            return outcome;
         }
     }
     if (progress) {
         std::fputc('\n', stderr);
     }
-    return end;
+    return outcome;
 }
 
 engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::json& doc) {
@@ -218,8 +229,10 @@ engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::jso
     return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
 }
 
-/// capture.json's account of how far the capture got: frames [0, end) are on disk.
-void mark_progress(nlohmann::json& doc, const Options& options, int first, int end) {
+/// capture.json's account of how far the capture got: frames [0, end) are on disk; `failure` is
+/// the error that ended it early, if one did.
+void mark_progress(nlohmann::json& doc, const Options& options, int first, int end,
+                   const engine::Error* failure = nullptr) {
     doc["partial"] = end < options.frames;
     doc["frames_completed"] = end;
     doc["frames_requested"] = options.frames;
@@ -228,6 +241,9 @@ void mark_progress(nlohmann::json& doc, const Options& options, int first, int e
     }
     if (const int signal_number = stop_signal(); signal_number != 0 && end < options.frames) {
         doc["stopped_by"] = stop_signal_name(signal_number);
+    }
+    if (failure != nullptr) {
+        doc["stopped_by"] = failure->message;
     }
 }
 
@@ -252,7 +268,7 @@ engine::Result<void> write_partial_capture_json(const Options& options,
 engine::Result<void> write_capture_json(const Options& options, const engine::Context& context,
                                         const nlohmann::json& created, const Timings& timings,
                                         double wall_s, const EncoderPool& encoders, int first,
-                                        int end) {
+                                        int end, const engine::Error* failure) {
     const double fps = double(end - first) / wall_s;
     nlohmann::json summary = {{"frames", end - first},
                               {"wall_s", wall_s},
@@ -273,7 +289,7 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
                           {"engine", created},
                           {"summary", summary},
                           {"frames", timings.per_frame}};
-    mark_progress(doc, options, first, end);
+    mark_progress(doc, options, first, end, failure);
     return write_json_atomic(options.out_dir / "capture.json", doc);
 }
 
@@ -319,6 +335,9 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!cache) {
         return std::unexpected(cache.error());
     }
+    if (!cache->warning().empty()) {
+        std::fprintf(stderr, "vkshade: warning: %s\n", cache->warning().c_str());
+    }
     const auto format =
         scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
     // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
@@ -344,31 +363,40 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     EncoderPool encoders(threads, 2 * size_t{threads}, options.format);
     std::vector<FrameRecord> frames(static_cast<size_t>(options.frames));
     const auto start = Clock::now();
-    const auto rendered = render_frames(options, *renderer, encoders, frames, first);
-    if (!rendered) {
-        return std::unexpected(rendered.error());
-    }
-    const int end = *rendered;
+    const RenderOutcome rendered = render_frames(options, *renderer, encoders, frames, first);
+    const int end = rendered.end;
+    const engine::Error* failure = rendered.error ? &*rendered.error : nullptr;
+    // The frames handed over are written even after a Vulkan error: a capture that dies at frame
+    // 9,000 keeps the 9,000 (a disk error, though, is the one to report).
     if (auto written = encoders.finish(); !written) {
         return written;
     }
     const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-    // A cache that cannot be written costs the next run time, not this run its images.
-    const auto saved = cache->save();
+    // A cache that cannot be written costs the next run time, not this run its images. After a
+    // failure the device has nothing trustworthy to save.
+    const auto saved = failure == nullptr ? cache->save() : engine::Result<void>{};
     const nlohmann::json created = engine_json(*renderer, *cache);
     if (options.verbose) {
         print_verbose(created, threads, options.format);
-        if (!saved) {
-            std::fprintf(stderr, "vkshade: warning: %s\n", saved.error().message.c_str());
-        }
+    }
+    if (!saved) {
+        std::fprintf(stderr, "vkshade: warning: %s (the pipeline cache was not saved)\n",
+                     saved.error().message.c_str());
     }
 
     const Timings timings =
         collect_timings(frames, first, end, resume->earlier_frames, options.format);
-    if (auto w =
-            write_capture_json(options, context, created, timings, wall_s, encoders, first, end);
+    if (auto w = write_capture_json(options, context, created, timings, wall_s, encoders, first,
+                                    end, failure);
         !w) {
         return w;
+    }
+    if (failure != nullptr) {
+        engine::Error error = *failure;
+        error.message += " (after " + std::to_string(end) + " of " +
+                         std::to_string(options.frames) + " frames; " + options.out_dir.string() +
+                         "/capture.json is marked partial, --resume continues it)";
+        return std::unexpected(std::move(error));
     }
     if (end < options.frames) {
         std::fprintf(stderr,

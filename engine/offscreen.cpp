@@ -81,14 +81,15 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
-    if (context_ == nullptr) {
-        return;  // moved from
+    if (context_ == nullptr || slots_.empty()) {
+        return;  // moved from (the defaulted move leaves context_ set, but slots_ empty)
     }
+    // Everything this renderer submitted must finish before its buffers, images and command
+    // buffers go: also work whose vkQueueSubmit reported an error (after VK_ERROR_DEVICE_LOST
+    // the submission may still run), which no slot's fence would cover. A lost device returns
+    // from the wait in finite time; its result changes nothing here, in teardown.
+    (void)vkQueueWaitIdle(context_->queue());
     for (Slot& s : slots_) {
-        if (s.pending) {
-            VkFence fence = s.fence.get();
-            vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
-        }
         if (s.cmd != VK_NULL_HANDLE) {
             vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &s.cmd);
         }
@@ -121,7 +122,9 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     scene_.update_uniforms(index, params, t);
     VkCommandBuffer cmd = s.cmd;
     VkFence fence = s.fence.get();
-    vkResetFences(context_->device(), 1, &fence);
+    if (VkResult res = vkResetFences(context_->device(), 1, &fence); res != VK_SUCCESS) {
+        return vk_fail("vkResetFences (frame)", res);
+    }
     VkSubmitInfo submit{};
     submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
     submit.commandBufferCount = 1;
@@ -139,11 +142,15 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& 
     Slot& s = slots_[index];
     s.recorded.reset();
     VkCommandBuffer cmd = s.cmd;
-    vkResetCommandBuffer(cmd, 0);
+    if (VkResult res = vkResetCommandBuffer(cmd, 0); res != VK_SUCCESS) {
+        return vk_fail("vkResetCommandBuffer", res);
+    }
     // Not ONE_TIME_SUBMIT: the buffer is submitted again for every frame with the same pass.
     VkCommandBufferBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-    vkBeginCommandBuffer(cmd, &begin);
+    if (VkResult res = vkBeginCommandBuffer(cmd, &begin); res != VK_SUCCESS) {
+        return vk_fail("vkBeginCommandBuffer", res);
+    }
     if (s.queries) {
         vkCmdResetQueryPool(cmd, s.queries.get(), 0, 2);
         vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, s.queries.get(), 0);
@@ -180,10 +187,15 @@ Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
     timing.cpu_ms = now_ms() - s.submit_start_ms;
     if (s.queries) {
         std::array<uint64_t, 2> stamps{};
-        if (VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, 2,
-                                               sizeof(stamps), stamps.data(), sizeof(uint64_t),
-                                               VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-            q == VK_SUCCESS && stamps[1] >= stamps[0]) {
+        const VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, 2,
+                                                 sizeof(stamps), stamps.data(), sizeof(uint64_t),
+                                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        // Timestamps are optional (a frame without them has no GPU time); a lost device or
+        // exhausted memory is not.
+        if (q != VK_SUCCESS && q != VK_NOT_READY) {
+            return vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
+        }
+        if (q == VK_SUCCESS && stamps[1] >= stamps[0]) {
             timing.gpu_ms = double(stamps[1] - stamps[0]) *
                             double(context_->device_info().timestamp_period_ns) * 1e-6;
         }

@@ -154,8 +154,20 @@ Result<PipelineCache> PipelineCache::open(const Context& context, std::optional<
     info.initialDataSize = seed.size();
     info.pInitialData = seed.empty() ? nullptr : seed.data();
     VkPipelineCache cache = VK_NULL_HANDLE;
-    if (VkResult r = vkCreatePipelineCache(c.device_, &info, nullptr, &cache); r != VK_SUCCESS) {
-        return vk_fail("vkCreatePipelineCache", r);
+    VkResult r = vkCreatePipelineCache(c.device_, &info, nullptr, &cache);
+    if (r != VK_SUCCESS && !seed.empty()) {
+        info.initialDataSize = 0;  // the driver may refuse the file's data: try an empty cache
+        info.pInitialData = nullptr;
+        c.load_ = Load::kIgnored;
+        r = vkCreatePipelineCache(c.device_, &info, nullptr, &cache);
+    }
+    if (r != VK_SUCCESS) {
+        c.path_.clear();  // nothing to save
+        c.message_ = std::string("pipeline cache: not used (vkCreatePipelineCache failed: ") +
+                     vk_result_name(r) + ")";
+        c.warning_ = "vkCreatePipelineCache failed: " + std::string(vk_result_name(r)) +
+                     "; pipelines are built without a cache";
+        return c;
     }
     c.cache_ = PipelineCacheHandle(c.device_, cache);
     return c;

@@ -35,8 +35,9 @@ class PipelineCache {
     static std::optional<std::filesystem::path> default_folder();
 
     /// Creates the cache for `context`'s device, seeded from its file in `folder` when that file
-    /// is valid. `folder` nullopt: an in-memory cache that save() does not write. Fails only when
-    /// Vulkan cannot create a cache.
+    /// is valid. `folder` nullopt: an in-memory cache that save() does not write. A cache is only
+    /// a speed-up: when the driver cannot create one (even unseeded), get() is VK_NULL_HANDLE and
+    /// warning() says why. Never fails today; Result keeps the door open.
     static Result<PipelineCache> open(const Context& context,
                                       std::optional<std::filesystem::path> folder);
     PipelineCache() = default;
@@ -45,6 +46,8 @@ class PipelineCache {
     Load load() const { return load_; }
     /// One line for --verbose: "loaded 20480 bytes from ...", "ignored ...: checksum mismatch".
     const std::string& load_message() const { return message_; }
+    /// Non-empty when the cache could not be created: one line for the user, the run goes on.
+    const std::string& warning() const { return warning_; }
     /// The file this cache reads and writes; empty without a folder.
     const std::filesystem::path& path() const { return path_; }
     size_t loaded_bytes() const { return loaded_bytes_; }
@@ -57,6 +60,7 @@ class PipelineCache {
     VkDevice device_ = VK_NULL_HANDLE;
     PipelineCacheHandle cache_;
     std::filesystem::path path_;
+    std::string warning_;
     Load load_ = Load::kNone;
     std::string message_;
     size_t loaded_bytes_ = 0;
