@@ -53,6 +53,14 @@ Result<Buffer> Buffer::create(const Context& context, VkDeviceSize size, VkBuffe
         return fail(Error::Kind::kVulkan,
                     "no memory type for a buffer of " + std::to_string(size) + " bytes");
     }
+    // More than the whole heap can never succeed: say so, instead of asking the driver.
+    if (const VkDeviceSize heap = context.heap_bytes_of_type(*type); req.size > heap) {
+        return fail(Error::Kind::kVulkan,
+                    "vkAllocateMemory (buffer) failed: VK_ERROR_OUT_OF_DEVICE_MEMORY: " +
+                        mebibytes(req.size) + " is more than the device's whole " +
+                        mebibytes(heap) + " memory heap",
+                    VK_ERROR_OUT_OF_DEVICE_MEMORY);
+    }
     VkMemoryAllocateInfo alloc{};
     alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
     alloc.allocationSize = req.size;

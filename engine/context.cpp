@@ -431,6 +431,22 @@ bool Context::validation_enabled() const {
     return state_->validation;
 }
 
+VkDeviceSize Context::heap_bytes_of_type(uint32_t type) const {
+    return state_->memory.memoryHeaps[state_->memory.memoryTypes[type].heapIndex].size;
+}
+
+Context::Heap Context::largest_heap_with(VkMemoryPropertyFlags flags) const {
+    Heap best;
+    for (uint32_t i = 0; i < state_->memory.memoryTypeCount; ++i) {
+        const VkMemoryType& t = state_->memory.memoryTypes[i];
+        const VkDeviceSize bytes = state_->memory.memoryHeaps[t.heapIndex].size;
+        if ((t.propertyFlags & flags) == flags && bytes > best.bytes) {
+            best = {t.heapIndex, bytes};
+        }
+    }
+    return best;
+}
+
 std::optional<uint32_t> Context::find_memory_type(uint32_t type_bits,
                                                   VkMemoryPropertyFlags required,
                                                   VkMemoryPropertyFlags preferred) const {

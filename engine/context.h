@@ -83,6 +83,15 @@ class Context {
     /// also has `preferred`; nullopt when none fits.
     std::optional<uint32_t> find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
                                              VkMemoryPropertyFlags preferred = 0) const;
+    /// The size of the heap that memory type `type` allocates from.
+    VkDeviceSize heap_bytes_of_type(uint32_t type) const;
+    /// The largest heap that has a memory type with all of `flags` (0 when none has): where
+    /// allocations with those flags can go at most.
+    struct Heap {
+        uint32_t index = 0;
+        VkDeviceSize bytes = 0;
+    };
+    Heap largest_heap_with(VkMemoryPropertyFlags flags) const;
 
     /// Records `record` into a one-time command buffer, submits it and waits (uploads, set-up).
     Result<void> submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;

@@ -1,6 +1,8 @@
 // engine/error.cpp — names of VkResult codes for error messages.
 #include "engine/error.h"
 
+#include <cstdio>
+
 namespace engine {
 
 const char* vk_result_name(VkResult result) {
@@ -35,6 +37,17 @@ const char* vk_result_name(VkResult result) {
         default:
             return "VK_ERROR_UNKNOWN";
     }
+}
+
+std::string mebibytes(uint64_t bytes) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1u << 20));
+    return text;
+}
+
+bool is_out_of_memory(const Error& error) {
+    return error.vk_result == VK_ERROR_OUT_OF_HOST_MEMORY ||
+           error.vk_result == VK_ERROR_OUT_OF_DEVICE_MEMORY;
 }
 
 std::unexpected<Error> vk_fail(const char* call, VkResult result) {

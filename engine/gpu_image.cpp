@@ -36,6 +36,14 @@ Result<GpuImage> GpuImage::create(const Context& context, VkFormat format, VkExt
         vkDestroyImage(device, image, nullptr);
         return fail(Error::Kind::kVulkan, "no memory type for an image");
     }
+    if (const VkDeviceSize heap = context.heap_bytes_of_type(*type); req.size > heap) {
+        vkDestroyImage(device, image, nullptr);
+        return fail(Error::Kind::kVulkan,
+                    "vkAllocateMemory (image) failed: VK_ERROR_OUT_OF_DEVICE_MEMORY: " +
+                        mebibytes(req.size) + " is more than the device's whole " +
+                        mebibytes(heap) + " memory heap",
+                    VK_ERROR_OUT_OF_DEVICE_MEMORY);
+    }
     VkMemoryAllocateInfo alloc{};
     alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
     alloc.allocationSize = req.size;

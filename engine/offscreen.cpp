@@ -24,11 +24,38 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
                                                     uint32_t width, uint32_t height,
                                                     uint32_t frames_in_flight, MeshLoader loader,
                                                     VkPipelineCache cache) {
+    // The images and read-back buffers a size needs, against the heaps they come from: a size
+    // that cannot fit is bad input, refused before anything is allocated or written.
+    const VkDeviceSize pixels = VkDeviceSize{width} * height;
+    const VkDeviceSize image_bytes = pixels * (bytes_per_pixel(format) + 4);  // colour + depth
+    const VkDeviceSize readback_bytes = pixels * bytes_per_pixel(format) * frames_in_flight;
+    const std::string size_flag = "--size " + std::to_string(width) + "x" + std::to_string(height);
+    const Context::Heap local = context.largest_heap_with(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    const Context::Heap host = context.largest_heap_with(VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+    const bool fits = local.index == host.index
+                          ? image_bytes + readback_bytes <= local.bytes
+                          : image_bytes <= local.bytes && readback_bytes <= host.bytes;
+    if (!fits) {
+        return fail(Error::Kind::kInvalidInput,
+                    size_flag + ": needs " + mebibytes(image_bytes) + " of device memory for its " +
+                        "images and " + mebibytes(readback_bytes) + " for " +
+                        std::to_string(frames_in_flight) +
+                        " read-back buffers; the device's largest heap has " +
+                        mebibytes(local.bytes));
+    }
+    // Running out anyway (other programs hold memory) names the size too.
+    const auto with_size = [&](Error e) {
+        if (is_out_of_memory(e)) {
+            e.message += " (" + size_flag + " needs " + mebibytes(image_bytes + readback_bytes) +
+                         " for its images and read-back buffers)";
+        }
+        return std::unexpected(std::move(e));
+    };
     OffscreenRenderer r;
     r.context_ = &context;
     auto target = RenderTarget::create(context, format, width, height);
     if (!target) {
-        return std::unexpected(target.error());
+        return with_size(target.error());
     }
     r.target_ = std::move(*target);
     auto scene = SceneRenderer::create(context, r.target_.render_pass(), frames_in_flight,
@@ -73,7 +100,7 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
         auto readback = Buffer::create(context, r.target_.image_bytes(),
                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::kReadback);
         if (!readback) {
-            return std::unexpected(readback.error());
+            return with_size(readback.error());
         }
         s.readback = std::move(*readback);
     }

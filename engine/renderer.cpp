@@ -167,7 +167,15 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         }
         auto gpu = upload(*context_, *mesh);
         if (!gpu) {
-            return std::unexpected(gpu.error());
+            Error e = gpu.error();
+            if (is_out_of_memory(e)) {  // name what was too big: the tessellation or the model
+                e.message += " (the mesh: " + std::to_string(mesh->triangle_count()) +
+                             " triangles, " +
+                             mebibytes(mesh->vertices.size() * sizeof(mesh->vertices[0]) +
+                                       mesh->indices.size() * sizeof(mesh->indices[0])) +
+                             ")";
+            }
+            return std::unexpected(std::move(e));
         }
         object_ = std::move(*gpu);
         object_params_ = params.mesh;
