@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/capture_folder.h"
 #include "tests/child_process.h"
 
 namespace {
@@ -21,6 +22,10 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 using vkshade_test::ChildOptions;
+using vkshade_test::is_complete_png;
+using vkshade_test::leftover_temporaries;
+using vkshade_test::read_file;
+using vkshade_test::read_json;
 using vkshade_test::run_child;
 
 std::string test_id() {
@@ -38,38 +43,8 @@ fs::path log_dir(const std::string& name) {
     return fs::path(VKSHADE_TEST_OUTPUT_DIR) / test_id() / ("log_" + name);
 }
 
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-nlohmann::json read_json(const fs::path& path) {
-    return nlohmann::json::parse(read_file(path), nullptr, false);
-}
-
 std::string frame(int k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", k);
-    return name;
-}
-
-/// Whether `path` is a whole PNG: signature first, IEND chunk last.
-bool is_complete_png(const fs::path& path) {
-    const std::string bytes = read_file(path);
-    return bytes.size() > 20 && bytes.compare(1, 3, "PNG") == 0 &&
-           bytes.compare(bytes.size() - 8, 4, "IEND") == 0;
-}
-
-std::vector<std::string> leftover_temporaries(const fs::path& dir) {
-    std::vector<std::string> found;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        if (e.path().filename().string().find(".tmp-") != std::string::npos) {
-            found.push_back(e.path().filename().string());
-        }
-    }
-    return found;
+    return vkshade_test::frame_name(k);
 }
 
 // Small frames keep each one cheap; a capture this long never ends before the signal.
