@@ -13,6 +13,20 @@ set(VKSHADE_GPU_ENV
   "VK_DRIVER_FILES=${VKSHADE_LVP_ICD}"
   "LP_NUM_THREADS=2")
 
+# VK_LAYER_VKSHADE_fault (tests/fault_layer/): a Vulkan layer that makes a chosen call fail, so the
+# robustness tests meet VK_ERROR_DEVICE_LOST and out-of-memory in a real run. It is an implicit
+# layer: a test sets XDG_DATA_HOME to VKSHADE_FAULT_LAYER_HOME (where its manifest is) and
+# VKSHADE_FAULT_LAYER=1. (Enabled through VK_INSTANCE_LAYERS instead, the loader reports a warning
+# to the debug messenger, which the validation counter would count.)
+add_library(VkLayer_vkshade_fault MODULE fault_layer/fault_layer.cpp)
+target_link_libraries(VkLayer_vkshade_fault PRIVATE Vulkan::Headers vkshade_warnings)
+set(VKSHADE_FAULT_LAYER_HOME "${CMAKE_CURRENT_BINARY_DIR}/fault_layer")
+set_target_properties(VkLayer_vkshade_fault PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY "${VKSHADE_FAULT_LAYER_HOME}")
+set(VKSHADE_FAULT_LAYER_LIBRARY "${VKSHADE_FAULT_LAYER_HOME}/libVkLayer_vkshade_fault.so")
+configure_file(fault_layer/VkLayer_vkshade_fault.json.in
+  "${VKSHADE_FAULT_LAYER_HOME}/vulkan/implicit_layer.d/VkLayer_vkshade_fault.json" @ONLY)
+
 add_executable(vkshade_unit_tests
   test_mesh_normals.cpp
   test_normal_matrix.cpp
@@ -95,24 +109,11 @@ target_link_libraries(vkshade_viewer_tests PRIVATE nlohmann_json::nlohmann_json 
 target_compile_definitions(vkshade_viewer_tests PRIVATE
   VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
   VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"
+  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}"
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output")
-add_dependencies(vkshade_viewer_tests vkshade vkshade_viewer)
+add_dependencies(vkshade_viewer_tests vkshade vkshade_viewer VkLayer_vkshade_fault)
 gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)
-
-# VK_LAYER_VKSHADE_fault (tests/fault_layer/): a Vulkan layer that makes a chosen call fail, so the
-# robustness tests meet VK_ERROR_DEVICE_LOST and out-of-memory in a real run. It is an implicit
-# layer: a test sets XDG_DATA_HOME to VKSHADE_FAULT_LAYER_HOME (where its manifest is) and
-# VKSHADE_FAULT_LAYER=1. (Enabled through VK_INSTANCE_LAYERS instead, the loader reports a warning
-# to the debug messenger, which the validation counter would count.)
-add_library(VkLayer_vkshade_fault MODULE fault_layer/fault_layer.cpp)
-target_link_libraries(VkLayer_vkshade_fault PRIVATE Vulkan::Headers vkshade_warnings)
-set(VKSHADE_FAULT_LAYER_HOME "${CMAKE_CURRENT_BINARY_DIR}/fault_layer")
-set_target_properties(VkLayer_vkshade_fault PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY "${VKSHADE_FAULT_LAYER_HOME}")
-set(VKSHADE_FAULT_LAYER_LIBRARY "${VKSHADE_FAULT_LAYER_HOME}/libVkLayer_vkshade_fault.so")
-configure_file(fault_layer/VkLayer_vkshade_fault.json.in
-  "${VKSHADE_FAULT_LAYER_HOME}/vulkan/implicit_layer.d/VkLayer_vkshade_fault.json" @ONLY)
 
 # Robustness (issue 7): hostile input, Ctrl-C / SIGTERM, --resume and a full disk, through the
 # library and the binary (tests/test_robustness.cpp, tests/test_signals.cpp).

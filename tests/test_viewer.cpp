@@ -272,11 +272,13 @@ class ViewerSession : public ::testing::Test {
         return out;
     }
 
-    void start_viewer(const std::vector<std::string>& extra = {}) {
+    void start_viewer(const std::vector<std::string>& extra = {},
+                      const std::vector<std::string>& extra_env = {}) {
         std::vector<std::string> args{VKSHADE_BINARY, "--validation", "--out",
                                       (dir_ / "shots").string()};
         args.insert(args.end(), extra.begin(), extra.end());
         auto e = env();
+        e.insert(e.end(), extra_env.begin(), extra_env.end());
         e.push_back("VKSHADE_VIEWER_WIDGETS=" + (dir_ / "widgets.json").string());
         viewer_ = Child(args, e, dir_ / "viewer.out", dir_ / "viewer.err");
         ASSERT_GT(viewer_.pid(), 0);
@@ -702,6 +704,24 @@ TEST_F(ViewerSession, SaveSceneWritesTheDrawnSceneAndLoadSceneReadsItBackOrShows
     EXPECT_TRUE(coral(centre()));
 
     expect_clean_exit("Escape");
+}
+
+TEST_F(ViewerSession, ADeviceLostWhilePresentingEndsWithOneLineNamingItAndNoHang) {
+    // VK_LAYER_VKSHADE_fault (tests/fault_layer/) loses the device at the 150th present; with
+    // --move-light the viewer draws continuously, so that comes a few seconds after the window.
+    ASSERT_NO_FATAL_FAILURE(start_viewer(
+        {"--move-light"}, {"XDG_DATA_HOME=" VKSHADE_FAULT_LAYER_HOME, "VKSHADE_FAULT_LAYER=1",
+                           "VKSHADE_FAULT=vkQueuePresentKHR@150=VK_ERROR_DEVICE_LOST"}));
+    ASSERT_TRUE(wait_until([&] { return !viewer_.running(); }, 60000ms))
+        << "the viewer did not end after losing its device";
+    const std::string err = read_file(dir_ / "viewer.err");
+    EXPECT_EQ(viewer_.exit_code(), 1) << err;
+    EXPECT_NE(err.find("VK_LAYER_VKSHADE_fault: call 150 of vkQueuePresentKHR"), std::string::npos)
+        << err;
+    EXPECT_NE(err.find("vkshade: error: vkQueuePresentKHR failed: VK_ERROR_DEVICE_LOST\n"),
+              std::string::npos)
+        << err;
+    EXPECT_EQ(err.find("validation"), std::string::npos) << err;
 }
 
 }  // namespace
