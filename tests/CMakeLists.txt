@@ -12,6 +12,12 @@ set(VKSHADE_GPU_ENV
   "VK_ICD_FILENAMES=${VKSHADE_LVP_ICD}"
   "VK_DRIVER_FILES=${VKSHADE_LVP_ICD}"
   "LP_NUM_THREADS=2")
+# gtest_discover_tests (CMake 3.25) flattens PROPERTIES into key-value pairs and drops escaped
+# separators, so a list value would set ENVIRONMENT to its first entry and make the rest a bogus
+# property. The discovered tests get the one variable that matters, the driver; add_test entries
+# (set_tests_properties) take the whole list. LP_NUM_THREADS is lavapipe's default (one thread per
+# core) on CI's 2 cores anyway.
+set(VKSHADE_GPU_ENV_PROPERTY "VK_ICD_FILENAMES=${VKSHADE_LVP_ICD}")
 
 # VK_LAYER_VKSHADE_fault (tests/fault_layer/): a Vulkan layer that makes a chosen call fail, so the
 # robustness tests meet VK_ERROR_DEVICE_LOST and out-of-memory in a real run. It is an implicit
@@ -50,7 +56,7 @@ target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::g
 target_compile_definitions(vkshade_gpu_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu_test_output")
 gtest_discover_tests(vkshade_gpu_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
 add_executable(vkshade_cli_tests test_cli.cpp)
@@ -61,7 +67,7 @@ target_compile_definitions(vkshade_cli_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_test_output")
 add_dependencies(vkshade_cli_tests vkshade)
 gtest_discover_tests(vkshade_cli_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # Performance features as a user runs them: vkshade bench, --format, --verbose (tests/test_bench.cpp).
 add_executable(vkshade_bench_tests test_bench.cpp)
@@ -72,7 +78,7 @@ target_compile_definitions(vkshade_bench_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_test_output")
 add_dependencies(vkshade_bench_tests vkshade)
 gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.
 add_executable(vkshade_accuracy_tests
@@ -84,7 +90,7 @@ target_link_libraries(vkshade_accuracy_tests PRIVATE vkshade_app stb_headers GTe
 target_compile_definitions(vkshade_accuracy_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/accuracy_test_output")
 gtest_discover_tests(vkshade_accuracy_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # Scenes and meshes: OBJ loading, the sample scenes in scenes/ (rendered and replayed through the
 # binary), the teapot.
@@ -100,7 +106,7 @@ target_compile_definitions(vkshade_scene_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene_test_output")
 add_dependencies(vkshade_scene_tests vkshade)
 gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/test_viewer.cpp).
 add_executable(vkshade_viewer_tests test_viewer.cpp)
@@ -113,7 +119,7 @@ target_compile_definitions(vkshade_viewer_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output")
 add_dependencies(vkshade_viewer_tests vkshade vkshade_viewer VkLayer_vkshade_fault)
 gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 120)
 
 # Robustness (issue 7): hostile input, Ctrl-C / SIGTERM, --resume and a full disk, through the
 # library and the binary (tests/test_robustness.cpp, tests/test_signals.cpp).
@@ -131,7 +137,7 @@ target_compile_definitions(vkshade_robustness_tests PRIVATE
   VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
 add_dependencies(vkshade_robustness_tests vkshade VkLayer_vkshade_fault)
 gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
 # between commands (a missing barrier) is a message, and any message fails the test. Under the asan
