@@ -41,7 +41,11 @@ const char* vk_result_name(VkResult result) {
 
 std::string mebibytes(uint64_t bytes) {
     char text[48];
-    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1u << 20));
+    if (bytes < (1u << 20)) {
+        std::snprintf(text, sizeof text, "%.1f KiB", double(bytes) / 1024.0);
+    } else {
+        std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1u << 20));
+    }
     return text;
 }
 

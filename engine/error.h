@@ -41,7 +41,7 @@ std::unexpected<Error> vk_fail(const char* call, VkResult result);
 /// The enum name of a VkResult ("VK_ERROR_DEVICE_LOST").
 const char* vk_result_name(VkResult result);
 
-/// A size for a message: "4096.0 MiB".
+/// A size for a message: "4096.0 MiB" (or "12.5 KiB" below a mebibyte).
 std::string mebibytes(uint64_t bytes);
 
 /// True for VK_ERROR_OUT_OF_HOST_MEMORY and VK_ERROR_OUT_OF_DEVICE_MEMORY.

@@ -110,9 +110,12 @@ const char* to_string(VkPresentModeKHR mode) {
     }
 }
 
-bool Swapchain::surface_is_zero_sized(const Context& context, VkSurfaceKHR surface) {
+Result<bool> Swapchain::surface_is_zero_sized(const Context& context, VkSurfaceKHR surface) {
     auto caps = capabilities(context, surface);
-    return caps && (caps->currentExtent.width == 0 || caps->currentExtent.height == 0);
+    if (!caps) {
+        return std::unexpected(caps.error());
+    }
+    return caps->currentExtent.width == 0 || caps->currentExtent.height == 0;
 }
 
 Result<Swapchain> Swapchain::create(const Context& context, VkSurfaceKHR surface,

@@ -50,7 +50,7 @@ class Swapchain {
                                     VkSwapchainKHR old = VK_NULL_HANDLE);
 
     /// Whether a swapchain for `surface` would be 0×0 now (minimised); then create() would fail.
-    static bool surface_is_zero_sized(const Context& context, VkSurfaceKHR surface);
+    static Result<bool> surface_is_zero_sized(const Context& context, VkSurfaceKHR surface);
 
     Swapchain() = default;
     Swapchain(Swapchain&& other) noexcept;

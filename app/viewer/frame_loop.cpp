@@ -174,9 +174,15 @@ engine::Result<void> FrameLoop::wait_idle() const {
 }
 
 engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
-    if (extent.width == 0 || extent.height == 0 ||
-        engine::Swapchain::surface_is_zero_sized(*context_, surface_.get())) {
+    if (extent.width == 0 || extent.height == 0) {
         return false;  // minimised: wait for a size instead of failing
+    }
+    auto zero = engine::Swapchain::surface_is_zero_sized(*context_, surface_.get());
+    if (!zero) {
+        return std::unexpected(zero.error());
+    }
+    if (*zero) {
+        return false;
     }
     // The old swapchain's images may still be read by presentation or a pending frame.
     if (auto idle = wait_idle(); !idle) {
@@ -215,16 +221,26 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     const uint32_t slot = next_slot_;
     FrameData& f = frames_[slot];
     VkFence fence = f.fence.get();
-    if (VkResult r = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, UINT64_MAX);
-        r != VK_SUCCESS) {
+    // Bounded, like the capture's: a device that stops signalling ends the viewer with a message
+    // instead of freezing its window.
+    constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
+    if (VkResult r = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
+        r == VK_TIMEOUT) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "a frame did not finish within 60 s (vkWaitForFences)", r);
+    } else if (r != VK_SUCCESS) {
         return engine::vk_fail("vkWaitForFences", r);
     }
     if (f.queries && f.timestamps_written) {
         uint64_t stamps[2] = {0, 0};
-        if (vkGetQueryPoolResults(context_->device(), f.queries.get(), 0, 2, sizeof(stamps), stamps,
-                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT) == VK_SUCCESS) {
+        const VkResult q =
+            vkGetQueryPoolResults(context_->device(), f.queries.get(), 0, 2, sizeof(stamps), stamps,
+                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
+        if (q == VK_SUCCESS) {
             last_gpu_ms_ = double(stamps[1] - stamps[0]) *
                            double(context_->device_info().timestamp_period_ns) * 1e-6;
+        } else if (q != VK_NOT_READY) {  // no GPU time is fine; a lost device is not
+            return engine::vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
         }
     }
     Frame frame;

@@ -8,18 +8,27 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 namespace viewer {
 
 namespace {
 
-// The backend reports Vulkan failures through this hook; it cannot return them, so they are
-// printed (and the validation layer, when on, fails the run).
+// Which backend entry point is running, for the message below.
+const char* g_backend_call = "ImGui_ImplVulkan_Init";
+
+// The backend reports Vulkan failures through this hook and cannot return them: ImGui 1.86 goes on
+// with the null handle it got (a vkCreateBuffer that failed is bound and mapped next), which
+// crashes in the driver. So a failure ends the viewer here, with one line and exit code 1; no
+// destructor runs, as none could safely touch the half-built objects. Nothing is lost: the viewer
+// writes screenshots and scenes through a temporary file and a rename.
 void check_vk_result(VkResult r) {
-    if (r != VK_SUCCESS) {
-        std::fprintf(stderr, "vkshade: error: ImGui's Vulkan backend: %s\n",
-                     engine::vk_result_name(r));
+    if (r != VK_SUCCESS && r != VK_SUBOPTIMAL_KHR) {
+        std::fprintf(stderr, "vkshade: error: %s (ImGui's Vulkan backend) failed: %s\n",
+                     g_backend_call, engine::vk_result_name(r));
+        std::fflush(stderr);
+        std::_Exit(1);
     }
 }
 
@@ -71,6 +80,7 @@ engine::Result<Overlay> Overlay::create(const engine::Context& context, GLFWwind
         return engine::fail(engine::Error::Kind::kVulkan, "ImGui's Vulkan backend failed to start");
     }
     o.vulkan_started_ = true;
+    g_backend_call = "ImGui_ImplVulkan_CreateFontsTexture";
     auto fonts = context.submit_and_wait(
         [](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
     if (!fonts) {
@@ -104,6 +114,7 @@ void Overlay::new_frame() const {
 }
 
 void Overlay::record(VkCommandBuffer cmd) const {
+    g_backend_call = "ImGui_ImplVulkan_RenderDrawData";
     ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
 }
 
