@@ -109,7 +109,8 @@ gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/test_viewer.cpp).
-add_executable(vkshade_viewer_tests test_viewer.cpp)
+add_executable(vkshade_viewer_tests test_viewer.cpp test_viewer_faults.cpp)
+target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_viewer_tests PRIVATE nlohmann_json::nlohmann_json stb_headers
                                                    GTest::gtest_main vkshade_warnings)
 target_compile_definitions(vkshade_viewer_tests PRIVATE
