@@ -33,6 +33,13 @@ set(VKSHADE_FAULT_LAYER_LIBRARY "${VKSHADE_FAULT_LAYER_HOME}/libVkLayer_vkshade_
 configure_file(fault_layer/VkLayer_vkshade_fault.json.in
   "${VKSHADE_FAULT_LAYER_HOME}/vulkan/implicit_layer.d/VkLayer_vkshade_fault.json" @ONLY)
 
+# What the tests that run the binary share: starting it as a user's shell does
+# (tests/child_process.*) and reading what it left in --out (tests/capture_folder.*).
+add_library(vkshade_test_support STATIC child_process.cpp capture_folder.cpp)
+target_include_directories(vkshade_test_support PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json
+                                            PRIVATE vkshade_warnings)
+
 add_executable(vkshade_unit_tests
   test_mesh_normals.cpp
   test_normal_matrix.cpp
@@ -60,7 +67,7 @@ gtest_discover_tests(vkshade_gpu_tests DISCOVERY_MODE PRE_TEST
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
 add_executable(vkshade_cli_tests test_cli.cpp)
-target_link_libraries(vkshade_cli_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+target_link_libraries(vkshade_cli_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_cli_tests PRIVATE
   VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
@@ -71,7 +78,7 @@ gtest_discover_tests(vkshade_cli_tests DISCOVERY_MODE PRE_TEST
 
 # Performance features as a user runs them: vkshade bench, --format, --verbose (tests/test_bench.cpp).
 add_executable(vkshade_bench_tests test_bench.cpp)
-target_link_libraries(vkshade_bench_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+target_link_libraries(vkshade_bench_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                   vkshade_warnings)
 target_compile_definitions(vkshade_bench_tests PRIVATE
   VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
@@ -98,7 +105,7 @@ add_executable(vkshade_scene_tests
   gpu_fixture.cpp
   test_obj_loader.cpp
   test_sample_scenes.cpp)
-target_link_libraries(vkshade_scene_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
+target_link_libraries(vkshade_scene_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                   nlohmann_json::nlohmann_json vkshade_warnings)
 target_compile_definitions(vkshade_scene_tests PRIVATE
   VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
@@ -125,12 +132,10 @@ gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
 # Robustness (issue 7): hostile input, Ctrl-C / SIGTERM, --resume and a full disk, through the
 # library and the binary (tests/test_robustness.cpp, tests/test_signals.cpp).
 add_executable(vkshade_robustness_tests
-  child_process.cpp
-  capture_folder.cpp
   test_robustness.cpp
   test_signals.cpp
   test_vulkan_faults.cpp)
-target_link_libraries(vkshade_robustness_tests PRIVATE vkshade_app GTest::gtest_main
+target_link_libraries(vkshade_robustness_tests PRIVATE vkshade_test_support vkshade_app GTest::gtest_main
                                                        nlohmann_json::nlohmann_json vkshade_warnings)
 target_compile_definitions(vkshade_robustness_tests PRIVATE
   VKSHADE_BINARY="$<TARGET_FILE:vkshade>"

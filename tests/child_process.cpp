@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include <csignal>
-#include <fstream>
-#include <sstream>
 #include <thread>
+
+#include "tests/capture_folder.h"
 
 extern char** environ;
 
@@ -17,13 +17,6 @@ namespace vkshade_test {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::vector<std::string> child_environment(const std::vector<std::string>& extra) {
     std::vector<std::string> env;
@@ -44,10 +37,11 @@ std::vector<std::string> child_environment(const std::vector<std::string>& extra
 
 /// In the forked child: only async-signal-safe calls until execve.
 [[noreturn]] void exec_child(const char* binary, char* const* argv, char* const* envp,
-                             const fs::path& log_dir, const ChildOptions& options) {
+                             const char* out_path, const char* err_path,
+                             const ChildOptions& options) {
     const int in = open("/dev/null", O_RDONLY);
-    const int out = open((log_dir / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open((log_dir / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int out = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(in, STDIN_FILENO);
     dup2(out, STDOUT_FILENO);
     dup2(err, STDERR_FILENO);
@@ -79,10 +73,14 @@ Child::Child(const fs::path& binary, const std::vector<std::string>& args, const
         envp.push_back(e.data());
     }
     envp.push_back(nullptr);
+    // Everything the child needs is built before fork(): after it, only async-signal-safe calls.
     const std::string path = binary.string();
+    const std::string out_path = (log_dir / "stdout.txt").string();
+    const std::string err_path = (log_dir / "stderr.txt").string();
     pid_ = fork();
     if (pid_ == 0) {
-        exec_child(path.c_str(), argv.data(), envp.data(), log_dir, options);
+        exec_child(path.c_str(), argv.data(), envp.data(), out_path.c_str(), err_path.c_str(),
+                   options);
     }
 }
 
@@ -116,11 +114,11 @@ int Child::wait(std::chrono::seconds limit) {
 }
 
 std::string Child::out() const {
-    return read_text(log_dir_ / "stdout.txt");
+    return read_file(log_dir_ / "stdout.txt");
 }
 
 std::string Child::err() const {
-    return read_text(log_dir_ / "stderr.txt");
+    return read_file(log_dir_ / "stderr.txt");
 }
 
 bool wait_for_file(const fs::path& path, std::chrono::seconds limit) {

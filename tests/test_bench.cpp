@@ -5,11 +5,6 @@
 // engine's own account of what it created; speed is measured by the bench, never asserted here.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -35,25 +30,15 @@
 #pragma GCC diagnostic pop
 
 #include "app/frame_encoder.h"
-
-extern char** environ;
+#include "tests/capture_folder.h"
+#include "tests/child_process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using RunResult = vkshade_test::RunOutput;
+using vkshade_test::read_file;
 
 fs::path test_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -65,46 +50,9 @@ fs::path test_dir() {
 
 /// Runs vkshade with `args`, no DISPLAY, and XDG_CACHE_HOME in the test's folder.
 RunResult run_vkshade(const std::vector<std::string>& args) {
-    const fs::path dir = test_dir() / "io";
-    fs::create_directories(dir);
-    std::vector<std::string> env;
-    for (char** e = environ; *e != nullptr; ++e) {
-        const std::string_view entry = *e;
-        if (!entry.starts_with("DISPLAY=") && !entry.starts_with("WAYLAND_DISPLAY=") &&
-            !entry.starts_with("XDG_CACHE_HOME=")) {
-            env.emplace_back(entry);
-        }
-    }
-    env.push_back("XDG_CACHE_HOME=" + (test_dir() / "cache").string());
-    std::vector<std::string> argv_s{VKSHADE_BINARY};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv, envp;
-    for (std::string& a : argv_s) {
-        argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    for (std::string& e : env) {
-        envp.push_back(e.data());
-    }
-    envp.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (dir / "stdout.txt").c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir / "stderr.txt").c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    RunResult result;
-    pid_t pid = 0;
-    if (posix_spawn(&pid, VKSHADE_BINARY, &actions, nullptr, argv.data(), envp.data()) == 0) {
-        int status = 0;
-        waitpid(pid, &status, 0);
-        result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    posix_spawn_file_actions_destroy(&actions);
-    result.out = read_file(dir / "stdout.txt");
-    result.err = read_file(dir / "stderr.txt");
-    return result;
+    vkshade_test::ChildOptions options;
+    options.extra_env = {"XDG_CACHE_HOME=" + (test_dir() / "cache").string()};
+    return vkshade_test::run_child(VKSHADE_BINARY, args, test_dir() / "io", options);
 }
 
 fs::path fresh(const std::string& name) {

@@ -1,11 +1,6 @@
 // tests/test_cli.cpp — vkshade as a user runs it: files written, exit codes, one-line errors.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -18,27 +13,16 @@
 
 #include <nlohmann/json.hpp>
 
-extern char** environ;
+#include "tests/capture_folder.h"
+#include "tests/child_process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
+using RunResult = vkshade_test::RunOutput;
+using vkshade_test::read_file;
 
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-/// Runs the vkshade binary with `args` and the test's environment, minus DISPLAY (headless must
-/// not need one), plus `extra_env` ("NAME=value").
 /// A folder name unique to the running test: ctest runs tests in parallel processes.
 std::string test_id() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -47,57 +31,14 @@ std::string test_id() {
     return id;
 }
 
+/// Runs the vkshade binary with `args` and the test's environment, minus DISPLAY (headless must
+/// not need one), plus `extra_env` ("NAME=value").
 RunResult run_vkshade(const std::vector<std::string>& args,
                       const std::vector<std::string>& extra_env = {}) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "io" / test_id();
-    fs::create_directories(dir);
-    const fs::path out_file = dir / "stdout.txt";
-    const fs::path err_file = dir / "stderr.txt";
-
-    std::vector<std::string> env;
-    for (char** e = environ; *e != nullptr; ++e) {
-        const std::string entry = *e;
-        const std::string name = entry.substr(0, entry.find('='));
-        bool overridden = name == "DISPLAY" || name == "WAYLAND_DISPLAY";
-        for (const std::string& x : extra_env) {
-            overridden = overridden || x.substr(0, x.find('=')) == name;
-        }
-        if (!overridden) {
-            env.push_back(entry);
-        }
-    }
-    env.insert(env.end(), extra_env.begin(), extra_env.end());
-
-    std::vector<std::string> argv_s{VKSHADE_BINARY};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv, envp;
-    for (std::string& a : argv_s) {
-        argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    for (std::string& e : env) {
-        envp.push_back(e.data());
-    }
-    envp.push_back(nullptr);
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_file.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    RunResult result;
-    if (posix_spawn(&pid, VKSHADE_BINARY, &actions, nullptr, argv.data(), envp.data()) == 0) {
-        int status = 0;
-        waitpid(pid, &status, 0);
-        result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    posix_spawn_file_actions_destroy(&actions);
-    result.out = read_file(out_file);
-    result.err = read_file(err_file);
-    return result;
+    vkshade_test::ChildOptions options;
+    options.extra_env = extra_env;
+    return vkshade_test::run_child(VKSHADE_BINARY, args,
+                                   fs::path(VKSHADE_TEST_OUTPUT_DIR) / "io" / test_id(), options);
 }
 
 fs::path fresh_dir(const std::string& name) {

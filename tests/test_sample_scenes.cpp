@@ -3,11 +3,6 @@
 // refused by the binary with one line, exit code 2 and nothing written.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -24,9 +19,9 @@
 #include "app/obj_loader.h"
 #include "app/scene_file.h"
 #include "engine/teapot.h"
+#include "tests/capture_folder.h"
+#include "tests/child_process.h"
 #include "tests/gpu_fixture.h"
-
-extern char** environ;
 
 namespace vkshade_test {
 namespace {
@@ -218,18 +213,8 @@ TEST(Teapot, IsGeneratedFrom32PatchesFacingOutwardWithFiniteUnitNormals) {
 
 // --- the binary ---
 
-struct RunResult {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using RunResult = vkshade_test::RunOutput;
+using vkshade_test::read_file;
 
 /// A folder unique to the running test (ctest runs tests in parallel processes).
 fs::path test_dir() {
@@ -242,32 +227,7 @@ fs::path test_dir() {
 }
 
 RunResult run_vkshade(const std::vector<std::string>& args) {
-    const fs::path dir = test_dir();
-    std::vector<std::string> argv_s{VKSHADE_BINARY};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : argv_s) {
-        argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (dir / "stdout.txt").c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir / "stderr.txt").c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    RunResult run;
-    if (posix_spawn(&pid, VKSHADE_BINARY, &actions, nullptr, argv.data(), environ) == 0) {
-        int status = 0;
-        waitpid(pid, &status, 0);
-        run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    posix_spawn_file_actions_destroy(&actions);
-    run.out = read_file(dir / "stdout.txt");
-    run.err = read_file(dir / "stderr.txt");
-    return run;
+    return vkshade_test::run_child(VKSHADE_BINARY, args, test_dir());
 }
 
 class SampleSceneCli : public ::testing::TestWithParam<std::string> {};
