@@ -283,14 +283,21 @@ VKAPI_ATTR void VKAPI_CALL fault_GetPhysicalDeviceMemoryProperties(
     }
 }
 
+/// The loader's link to the next layer in a create-info chain (the VK_LAYER_LINK_INFO entry).
+template <typename Link>
+Link* find_link(const void* next, VkStructureType type) {
+    auto* link = static_cast<Link*>(const_cast<void*>(next));
+    while (link != nullptr && !(link->sType == type && link->function == VK_LAYER_LINK_INFO)) {
+        link = static_cast<Link*>(const_cast<void*>(link->pNext));
+    }
+    return link;
+}
+
 VKAPI_ATTR VkResult VKAPI_CALL fault_CreateInstance(const VkInstanceCreateInfo* info,
                                                     const VkAllocationCallbacks* allocator,
                                                     VkInstance* instance) {
-    auto* link = static_cast<VkLayerInstanceCreateInfo*>(const_cast<void*>(info->pNext));
-    while (link != nullptr && !(link->sType == VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO &&
-                                link->function == VK_LAYER_LINK_INFO)) {
-        link = static_cast<VkLayerInstanceCreateInfo*>(const_cast<void*>(link->pNext));
-    }
+    auto* link = find_link<VkLayerInstanceCreateInfo>(
+        info->pNext, VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO);
     if (link == nullptr) {
         return VK_ERROR_INITIALIZATION_FAILED;
     }
@@ -335,11 +342,8 @@ VKAPI_ATTR VkResult VKAPI_CALL fault_CreateDevice(VkPhysicalDevice physical,
                                                   const VkDeviceCreateInfo* info,
                                                   const VkAllocationCallbacks* allocator,
                                                   VkDevice* device) {
-    auto* link = static_cast<VkLayerDeviceCreateInfo*>(const_cast<void*>(info->pNext));
-    while (link != nullptr && !(link->sType == VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO &&
-                                link->function == VK_LAYER_LINK_INFO)) {
-        link = static_cast<VkLayerDeviceCreateInfo*>(const_cast<void*>(link->pNext));
-    }
+    auto* link = find_link<VkLayerDeviceCreateInfo>(info->pNext,
+                                                    VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO);
     if (link == nullptr) {
         return VK_ERROR_INITIALIZATION_FAILED;
     }
