@@ -2,10 +2,10 @@
 // tests: it makes one chosen call of one chosen Vulkan function fail, so a real vkshade run meets
 // VK_ERROR_DEVICE_LOST or out-of-memory where a driver could return it.
 //
-// The test enables it through the loader's environment (the layer sits between vkshade and the
-// validation layer, so validation sees only calls that really happened):
-//   VK_LAYER_PATH=<dir of VkLayer_vkshade_fault.json>:/usr/share/vulkan/explicit_layer.d
-//   VK_INSTANCE_LAYERS=VK_LAYER_VKSHADE_fault
+// It is an implicit layer, so the loader puts it above the application's layers (between vkshade
+// and the validation layer: validation sees only calls that really happened). A test enables it
+// through the environment; its manifest is in <build>/tests/fault_layer/vulkan/implicit_layer.d:
+//   XDG_DATA_HOME=<build>/tests/fault_layer   VKSHADE_FAULT_LAYER=1
 // and chooses what fails:
 //   VKSHADE_FAULT=vkQueueSubmit@7=VK_ERROR_DEVICE_LOST   the 7th vkQueueSubmit returns that
 //   VKSHADE_FAULT_CALLS=FILE     at vkDestroyInstance, write "name count" for each hooked function
