@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/input_file.h"
+#include "app/options.h"
 #include "app/scene_json.h"
 #include "engine/png.h"
 
@@ -263,7 +264,9 @@ Result<SceneParams> parse_scene_json(std::string_view text, const std::string& n
     SceneReader reader(folder);
     reader.object(scene, capture ? "scene" : "", scene_fields(reader, params));
     if (reader.error()) {
-        return invalid(name + ": " + *reader.error());
+        // Keys and strings are quoted from the file: a "\n" escape in a key would otherwise split
+        // the error line (fuzzer finding 4).
+        return invalid(name + ": " + one_line(*reader.error()));
     }
     if (auto valid = engine::validate(params); !valid) {
         return invalid(name + ": " + valid.error().message);

@@ -155,6 +155,19 @@ TEST(FuzzFinding, AFaceAfterALoneCarriageReturnIsCheckedLikeAnyLine) {
     EXPECT_EQ(obj_error("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r"), "");
 }
 
+// Fuzzer finding 4 (fuzz_scene_file in the clean-clone CI run, 60 s, after the code changed and so
+// did the coverage the seeded run follows): a key written with a JSON escape, "sc\nee:ding", came
+// back raw in "unknown key 'sc<newline>ee:ding'", a two-line error. (String values were already
+// safe: they are shown as JSON, escapes and all.)
+TEST(FuzzFinding, AnEscapedNewlineInAJsonKeyOrValueStaysInsideTheErrorLine) {
+    const std::string key = scene_error("{\"sc\\nee:ding\":\"gouraud\"}");
+    expect_one_line_naming(key, "s.json: ");
+    EXPECT_NE(key.find("unknown key 'sc\\x0aee:ding'"), std::string::npos) << key;
+    const std::string value = scene_error("{\"shading\":\"gou\\rraud\"}");
+    expect_one_line_naming(value, "s.json: ");
+    EXPECT_NE(value.find("got string \"gou\\rraud\""), std::string::npos) << value;
+}
+
 TEST(HostileJson, DeepNestingIsRefusedWithoutExhaustingTheStack) {
     // 100000 levels would overflow the stack of any recursive walk (dump, destruction, lookup).
     const std::string deep = std::string(100000, '[') + std::string(100000, ']');
