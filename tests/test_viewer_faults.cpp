@@ -88,7 +88,10 @@ std::vector<std::string> fault_env(const std::string& fault, const fs::path& cal
     return e;
 }
 
-class ViewerCall : public ViewerSession, public ::testing::WithParamInterface<ViewerCase> {};
+class ViewerCall : public ViewerSession, public ::testing::WithParamInterface<ViewerCase> {
+  protected:
+    bool wants_window_manager() const override { return false; }  // the viewer ends on its own
+};
 
 TEST_P(ViewerCall, EndsWithOneLineNamingItAndNoHang) {
     const ViewerCase c = GetParam();

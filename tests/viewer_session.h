@@ -210,6 +210,9 @@ class ViewerSession : public ::testing::Test {
         start_x();
     }
 
+    /// Tests that never touch the window (the fault sweep) skip jwm: one process fewer to wait for.
+    virtual bool wants_window_manager() const { return true; }
+
     void start_x() {
         int fds[2];
         ASSERT_EQ(pipe(fds), 0);
@@ -227,6 +230,9 @@ class ViewerSession : public ::testing::Test {
         close(fds[0]);
         ASSERT_FALSE(number.empty()) << "Xvfb did not start: " << read_file(dir_ / "xvfb.err");
         display_ = ":" + number;
+        if (!wants_window_manager()) {
+            return;
+        }
         wm_ = Child({"jwm", "-f", VKSHADE_JWMRC}, env(), dir_ / "jwm.out", dir_ / "jwm.err");
         ASSERT_GT(wm_.pid(), 0) << "cannot start jwm (Debian package jwm)";
         // jwm owns the WM_S0 selection once it manages the screen.
@@ -235,7 +241,7 @@ class ViewerSession : public ::testing::Test {
                 return sh("xprop -root _NET_SUPPORTING_WM_CHECK").find("window id") !=
                        std::string::npos;
             },
-            10000ms))
+            30000ms))  // under ASan on 2 busy cores jwm has taken over 10 s
             << "jwm did not start: " << read_file(dir_ / "jwm.err");
     }
 
