@@ -1,6 +1,7 @@
 # The vkshade executable: options, headless capture, viewer.
 add_library(vkshade_app STATIC
   options.cpp
+  text.cpp
   capture.cpp
   capture_resume.cpp
   input_file.cpp

@@ -13,6 +13,7 @@
 #include "app/capture.h"
 #include "app/commands.h"
 #include "app/options.h"
+#include "app/text.h"
 #include "app/scene_file.h"
 #include "app/stop_signal.h"
 #include "app/viewer_entry.h"

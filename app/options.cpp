@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "app/scene_file.h"
+#include "app/text.h"
 
 namespace app {
 namespace {
@@ -51,18 +52,6 @@ std::unexpected<Error> invalid(const std::string& message) {
     return engine::fail(Error::Kind::kInvalidInput, message);
 }
 
-std::string show(double value) {
-    char buffer[64];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return ec == std::errc{} ? std::string(buffer, end) : std::string("?");
-}
-std::string show(const glm::dvec3& v) {
-    return show(v.x) + "," + show(v.y) + "," + show(v.z);
-}
-std::string show(int value) {
-    return std::to_string(value);
-}
-
 /// Runs `use` on the parsed value, or passes the parse error on (std::expected::and_then is C++23
 /// library support that GCC 12 lacks).
 template <typename T, typename Use>
@@ -72,81 +61,6 @@ Result<void> store(const Result<T>& parsed, Use use) {
     }
     use(*parsed);
     return {};
-}
-
-// from_chars rejects a leading '+'; accept one so "+1" means what it says.
-std::string_view strip_plus(std::string_view text) {
-    return text.size() > 1 && text[0] == '+' && text[1] != '-' ? text.substr(1) : text;
-}
-
-/// Reads the whole of `text` as a T; "1.5x", "", "nan", "inf" and "1e999" are refused.
-template <typename T>
-Result<T> parse_number(const std::string& flag, std::string_view text) {
-    const std::string_view digits = strip_plus(text);
-    T value{};
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    const bool whole = !digits.empty() && end == digits.data() + digits.size();
-    if (ec == std::errc::invalid_argument || !whole) {
-        const char* kind = std::is_integral_v<T> ? "an integer" : "a number";
-        return invalid(flag + ": '" + std::string(text) + "' is not " + kind);
-    }
-    bool finite = ec == std::errc{};
-    if constexpr (std::is_floating_point_v<T>) {
-        finite = finite && std::isfinite(value);  // from_chars reads "nan" and "inf"
-    }
-    if (!finite) {
-        const char* why = std::is_integral_v<T> ? "' is out of range" : "' is not a finite number";
-        return invalid(flag + ": '" + std::string(text) + why);
-    }
-    return value;
-}
-
-Result<long long> parse_integer(const std::string& flag, std::string_view text, long long min,
-                                long long max) {
-    const auto value = parse_number<long long>(flag, text);
-    if (value && (*value < min || *value > max)) {
-        return invalid(flag + ": must be an integer in " + std::to_string(min) + ".." +
-                       std::to_string(max) + ", got " + std::string(text));
-    }
-    return value;
-}
-
-std::vector<std::string_view> split(std::string_view text, char separator) {
-    std::vector<std::string_view> parts;
-    size_t start = 0;
-    for (size_t at = text.find(separator); at != std::string_view::npos;
-         at = text.find(separator, start)) {
-        parts.push_back(text.substr(start, at - start));
-        start = at + 1;
-    }
-    parts.push_back(text.substr(start));
-    return parts;
-}
-
-/// Exactly `count` comma-separated numbers; `form` ("X,Y,Z") is what the error says was expected.
-Result<std::vector<double>> parse_list(const std::string& flag, std::string_view text, size_t count,
-                                       std::string_view form) {
-    const auto parts = split(text, ',');
-    if (parts.size() != count) {
-        return invalid(flag + ": expected " + std::string(form) + ", got '" + std::string(text) +
-                       "'");
-    }
-    std::vector<double> values;
-    for (const std::string_view part : parts) {
-        const auto value = parse_number<double>(flag, part);
-        if (!value) {  // name the whole list too: "'' is not a number" alone hides where
-            return invalid(value.error().message + " (in '" + std::string(text) + "')");
-        }
-        values.push_back(*value);
-    }
-    return values;
-}
-
-std::string lower(std::string_view text) {
-    std::string out(text);
-    std::ranges::transform(out, out.begin(),
-                           [](char c) { return static_cast<char>(std::tolower(c)); });
-    return out;
 }
 
 // --- setters: a scene field reached by a member-pointer path, or a function for special shapes ---
@@ -523,14 +437,6 @@ void add_value_flags(CLI::App& cli, const std::vector<FlagGroup>& groups,
 
 }  // namespace
 
-Result<glm::dvec3> parse_vec3(const std::string& flag, const std::string& text) {
-    const auto v = parse_list(flag, text, 3, "X,Y,Z (three comma-separated numbers)");
-    if (!v) {
-        return std::unexpected(v.error());
-    }
-    return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
-}
-
 /// parse_options before its error message is made one line.
 static Result<Options> parse_options_as_typed(int argc, const char* const* argv) {
     Options options;
@@ -583,21 +489,6 @@ static Result<Options> parse_options_as_typed(int argc, const char* const* argv)
         return invalid("--resume: needs --frames N (it continues a capture)");
     }
     return options;
-}
-
-std::string one_line(std::string_view text) {
-    std::string out;
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (byte < 0x20 || byte == 0x7f) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\x%02x", unsigned{byte});
-            out += escaped;
-        } else {
-            out += c;
-        }
-    }
-    return out;
 }
 
 Result<Options> parse_options(int argc, const char* const* argv) {

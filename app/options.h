@@ -49,11 +49,4 @@ struct Options {
 /// and range, and the resulting SceneParams passes engine::validate. Errors name the flag.
 engine::Result<Options> parse_options(int argc, const char* const* argv);
 
-/// `text` with control characters (a newline in a flag value or a file name) written as "\xNN",
-/// so an error that quotes the user's text stays one line.
-std::string one_line(std::string_view text);
-
-/// Parses "X,Y,Z" into three finite doubles; the error names `flag`.
-engine::Result<glm::dvec3> parse_vec3(const std::string& flag, const std::string& text);
-
 }  // namespace app

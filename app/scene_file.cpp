@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "app/input_file.h"
-#include "app/options.h"
+#include "app/text.h"
 #include "app/scene_json.h"
 #include "engine/png.h"
 

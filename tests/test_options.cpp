@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/options.h"
+#include "app/text.h"
 
 namespace {
 
