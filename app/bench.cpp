@@ -22,10 +22,10 @@
 #include "app/bench_measure.h"
 #include "app/bench_table.h"
 #include "app/commands.h"
+#include "engine/atomic_file.h"
 #include "engine/context.h"
 #include "engine/mesh.h"
 #include "engine/pipeline_cache.h"
-#include "engine/png.h"
 
 namespace app {
 namespace {

@@ -23,9 +23,9 @@
 #include "app/obj_loader.h"
 #include "app/scene_json.h"
 #include "app/stop_signal.h"
+#include "engine/atomic_file.h"
 #include "engine/offscreen.h"
 #include "engine/pipeline_cache.h"
-#include "engine/png.h"
 
 namespace app {
 

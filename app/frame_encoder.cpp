@@ -9,6 +9,7 @@
 #include <cstring>
 #include <string>
 
+#include "engine/atomic_file.h"
 #include "engine/png.h"
 
 namespace app {

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "app/input_file.h"
-#include "app/text.h"
 #include "app/scene_json.h"
-#include "engine/png.h"
+#include "app/text.h"
+#include "engine/atomic_file.h"
 
 namespace app {
 namespace {

@@ -10,6 +10,7 @@ add_library(vkshade_engine STATIC
   reference_renderer.cpp
   image_compare.cpp
   png.cpp
+  atomic_file.cpp
   context.cpp
   buffer.cpp
   gpu_image.cpp

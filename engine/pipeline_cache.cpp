@@ -8,7 +8,7 @@
 #include <iterator>
 #include <vector>
 
-#include "engine/png.h"
+#include "engine/atomic_file.h"
 
 namespace engine {
 

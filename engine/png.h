@@ -1,4 +1,4 @@
-// engine/png.h — PNG encoding (stb_image_write) with atomic writes.
+// engine/png.h — PNG encoding (stb_image_write); write_png writes through engine/atomic_file.h.
 #pragma once
 
 #include <cstdint>
@@ -12,11 +12,6 @@ namespace engine {
 
 /// Encodes an RGBA8 image as PNG bytes. `compression` is zlib's level 0..9 (stb's default is 8).
 std::vector<uint8_t> encode_png(const ImageRgba8& image, int compression = 8);
-
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so a reader
-/// never sees a half-written file. The error names the file.
-Result<void> write_file_atomic(const std::filesystem::path& path,
-                               const std::vector<uint8_t>& bytes);
 
 /// encode_png + write_file_atomic.
 Result<void> write_png(const std::filesystem::path& path, const ImageRgba8& image,

@@ -18,6 +18,7 @@
 #include <string>
 #include <utility>
 
+#include "engine/atomic_file.h"
 #include "engine/image_compare.h"
 #include "engine/lighting.h"
 #include "engine/mesh.h"

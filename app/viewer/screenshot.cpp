@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/scene_json.h"
+#include "engine/atomic_file.h"
 #include "engine/image_compare.h"
 #include "engine/png.h"
 
