@@ -1,37 +1,28 @@
-# The vkshade executable: options, headless capture, viewer.
-add_library(vkshade_app STATIC
-  options.cpp
-  text.cpp
-  capture.cpp
-  capture_resume.cpp
-  input_file.cpp
-  stop_signal.cpp
-  frame_encoder.cpp
-  scene_json.cpp
-  scene_file.cpp
-  obj_loader.cpp
-  report.cpp
-  report_sweep.cpp
-  report_extreme.cpp
-  report_writer.cpp
-  report_markdown.cpp
-  bench.cpp
-  bench_measure.cpp
-  bench_table.cpp)
-target_include_directories(vkshade_app PUBLIC "${PROJECT_SOURCE_DIR}")
-# zlib (zlib1g-dev): the capture's fast PNG encoder (app/frame_encoder.cpp).
-find_package(ZLIB REQUIRED)
-target_link_libraries(vkshade_app
-  PUBLIC vkshade_engine CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE vkshade_warnings ZLIB::ZLIB tinyobjloader::tinyobjloader)
+# The vkshade executable and its parts. Each folder is one target; an arrow only points down:
+#   main.cpp -> cli, capture, report, bench, scene_io, common (and dlopens the viewer module)
+#   viewer   -> cli, scene_io                 (libvkshade_viewer.so: window, swapchain, ImGui)
+#   bench    -> capture, cli                  (vkshade bench)
+#   report   -> cli                           (vkshade report; runs report_plots.py)
+#   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
+#   cli      -> scene_io, common              (the flag table; --scene is read while parsing)
+#   scene_io -> common                        (OBJ files, scene files and their JSON)
+#   common                                    (text parsers, the stop signal)
+# and every part uses the engine's libraries (engine/CMakeLists.txt).
+add_subdirectory(common)
+add_subdirectory(scene_io)
+add_subdirectory(cli)
+add_subdirectory(capture)
+add_subdirectory(report)
+add_subdirectory(bench)
+
+# Everything the executable links, for the tests and fuzzers that drive the same code.
+add_library(vkshade_app INTERFACE)
+target_link_libraries(vkshade_app INTERFACE vkshade_common vkshade_scene_io vkshade_cli
+                                            vkshade_capture vkshade_report vkshade_bench
+                                            vkshade_reference vkshade_rendering)
 
 add_executable(vkshade main.cpp)
 target_link_libraries(vkshade PRIVATE vkshade_app vkshade_warnings ${CMAKE_DL_LIBS})
 # The viewer module (app/viewer/) is loaded with dlopen from the executable's folder.
 add_subdirectory(viewer)
 set_target_properties(vkshade PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
-# `vkshade report` runs its plotting script from next to the executable (copied there at configure
-# time), or from the source tree when the copy is missing.
-configure_file(report_plots.py "${PROJECT_BINARY_DIR}/report_plots.py" COPYONLY)
-set_source_files_properties(report_writer.cpp PROPERTIES COMPILE_DEFINITIONS
-  "VKSHADE_REPORT_PLOTS_SOURCE=\"${CMAKE_CURRENT_SOURCE_DIR}/report_plots.py\"")

@@ -10,14 +10,14 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/capture.h"
-#include "app/commands.h"
-#include "app/options.h"
-#include "app/text.h"
-#include "app/scene_file.h"
-#include "app/stop_signal.h"
-#include "app/viewer_entry.h"
-#include "engine/context.h"
+#include "app/capture/capture.h"
+#include "app/cli/commands.h"
+#include "app/cli/options.h"
+#include "app/cli/viewer_entry.h"
+#include "app/common/stop_signal.h"
+#include "app/common/text.h"
+#include "app/scene_io/scene_file.h"
+#include "engine/core/context.h"
 
 namespace {
 

@@ -35,29 +35,29 @@ configure_file(fault_layer/VkLayer_vkshade_fault.json.in
 
 # What the tests that run the binary share: starting it as a user's shell does
 # (tests/child_process.*) and reading what it left in --out (tests/capture_folder.*).
-add_library(vkshade_test_support STATIC child_process.cpp capture_folder.cpp)
+add_library(vkshade_test_support STATIC support/child_process.cpp support/capture_folder.cpp)
 target_include_directories(vkshade_test_support PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json
                                             PRIVATE vkshade_warnings)
 
 add_executable(vkshade_unit_tests
-  test_mesh_normals.cpp
-  test_normal_matrix.cpp
-  test_reference_renderer.cpp
-  test_params.cpp
-  test_options.cpp
-  test_scene_file.cpp)
+  unit/test_mesh_normals.cpp
+  unit/test_normal_matrix.cpp
+  unit/test_reference_renderer.cpp
+  unit/test_params.cpp
+  unit/test_options.cpp
+  unit/test_scene_file.cpp)
 target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                  vkshade_warnings)
 gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
 add_executable(vkshade_gpu_tests
-  gpu_fixture.cpp
-  test_render_default.cpp
-  test_reference_match.cpp
-  test_seed_observations.cpp
-  test_leave_out.cpp
-  test_pipeline_cache.cpp)
+  support/gpu_fixture.cpp
+  gpu/test_render_default.cpp
+  gpu/test_reference_match.cpp
+  gpu/test_seed_observations.cpp
+  gpu/test_leave_out.cpp
+  gpu/test_pipeline_cache.cpp)
 target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_gpu_tests PRIVATE
@@ -66,7 +66,7 @@ gtest_discover_tests(vkshade_gpu_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
-add_executable(vkshade_cli_tests test_cli.cpp)
+add_executable(vkshade_cli_tests cli/test_cli.cpp)
 target_link_libraries(vkshade_cli_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_cli_tests PRIVATE
@@ -76,8 +76,8 @@ add_dependencies(vkshade_cli_tests vkshade)
 gtest_discover_tests(vkshade_cli_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
-# Performance features as a user runs them: vkshade bench, --format, --verbose (tests/test_bench.cpp).
-add_executable(vkshade_bench_tests test_bench.cpp)
+# Performance features as a user runs them: vkshade bench, --format, --verbose (tests/cli/test_bench.cpp).
+add_executable(vkshade_bench_tests cli/test_bench.cpp)
 target_link_libraries(vkshade_bench_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                   vkshade_warnings)
 target_compile_definitions(vkshade_bench_tests PRIVATE
@@ -89,9 +89,9 @@ gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
 
 # Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.
 add_executable(vkshade_accuracy_tests
-  gpu_fixture.cpp
-  test_report.cpp
-  test_extreme_cases.cpp)
+  support/gpu_fixture.cpp
+  accuracy/test_report.cpp
+  accuracy/test_extreme_cases.cpp)
 target_link_libraries(vkshade_accuracy_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                      nlohmann_json::nlohmann_json vkshade_warnings)
 target_compile_definitions(vkshade_accuracy_tests PRIVATE
@@ -102,9 +102,9 @@ gtest_discover_tests(vkshade_accuracy_tests DISCOVERY_MODE PRE_TEST
 # Scenes and meshes: OBJ loading, the sample scenes in scenes/ (rendered and replayed through the
 # binary), the teapot.
 add_executable(vkshade_scene_tests
-  gpu_fixture.cpp
-  test_obj_loader.cpp
-  test_sample_scenes.cpp)
+  support/gpu_fixture.cpp
+  scenes/test_obj_loader.cpp
+  scenes/test_sample_scenes.cpp)
 target_link_libraries(vkshade_scene_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                   nlohmann_json::nlohmann_json vkshade_warnings)
 target_compile_definitions(vkshade_scene_tests PRIVATE
@@ -115,8 +115,8 @@ add_dependencies(vkshade_scene_tests vkshade)
 gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
-# The desktop viewer in a real window under Xvfb, driven with xdotool (tests/test_viewer.cpp).
-add_executable(vkshade_viewer_tests test_viewer.cpp test_viewer_faults.cpp)
+# The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
+add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_faults.cpp)
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_viewer_tests PRIVATE nlohmann_json::nlohmann_json stb_headers
                                                    GTest::gtest_main vkshade_warnings)
@@ -130,11 +130,11 @@ gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 120)
 
 # Robustness (issue 7): hostile input, Ctrl-C / SIGTERM, --resume and a full disk, through the
-# library and the binary (tests/test_robustness.cpp, tests/test_signals.cpp).
+# library and the binary (tests/robustness/test_robustness.cpp, tests/robustness/test_signals.cpp).
 add_executable(vkshade_robustness_tests
-  test_robustness.cpp
-  test_signals.cpp
-  test_vulkan_faults.cpp)
+  robustness/test_robustness.cpp
+  robustness/test_signals.cpp
+  robustness/test_vulkan_faults.cpp)
 target_link_libraries(vkshade_robustness_tests PRIVATE vkshade_test_support vkshade_app GTest::gtest_main
                                                        nlohmann_json::nlohmann_json vkshade_warnings)
 target_compile_definitions(vkshade_robustness_tests PRIVATE

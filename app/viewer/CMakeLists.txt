@@ -18,7 +18,7 @@ add_library(vkshade_viewer MODULE
 # (libstb-dev): it must follow libimgui.a on the link line, so it joins imgui_lib's interface.
 find_library(VKSHADE_STB_LIBRARY stb REQUIRED)
 target_link_libraries(imgui_lib INTERFACE ${VKSHADE_STB_LIBRARY})
-target_link_libraries(vkshade_viewer PRIVATE vkshade_app vkshade_viewer_shaders PkgConfig::GLFW
+target_link_libraries(vkshade_viewer PRIVATE vkshade_cli vkshade_scene_io vkshade_rendering vkshade_viewer_shaders PkgConfig::GLFW
                                              imgui_lib vkshade_warnings)
 # A symbol missing from the module would only show at dlopen time; fail at link time instead.
 target_link_options(vkshade_viewer PRIVATE "LINKER:--no-undefined")

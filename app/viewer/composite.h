@@ -10,9 +10,9 @@
 
 #include <vector>
 
-#include "engine/context.h"
-#include "engine/error.h"
-#include "engine/handle.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
 
 namespace viewer {
 

@@ -13,10 +13,10 @@
 #include <optional>
 
 #include "app/viewer/scene_targets.h"
-#include "engine/context.h"
-#include "engine/error.h"
-#include "engine/handle.h"
-#include "engine/swapchain.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
+#include "engine/core/swapchain.h"
 
 namespace viewer {
 

@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "engine/scene_params.h"
+#include "engine/scene/scene_params.h"
 
 namespace viewer {
 

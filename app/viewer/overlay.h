@@ -7,9 +7,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "engine/context.h"
-#include "engine/error.h"
-#include "engine/handle.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
 
 struct GLFWwindow;
 

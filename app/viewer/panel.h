@@ -13,7 +13,7 @@
 #include <vulkan/vulkan.h>
 
 #include "app/viewer/composite.h"
-#include "engine/scene_params.h"
+#include "engine/scene/scene_params.h"
 
 namespace viewer {
 

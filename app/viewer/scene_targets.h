@@ -10,12 +10,12 @@
 
 #include <vulkan/vulkan.h>
 
-#include "engine/buffer.h"
-#include "engine/context.h"
-#include "engine/error.h"
-#include "engine/gpu_image.h"
-#include "engine/handle.h"
-#include "engine/image.h"
+#include "engine/core/buffer.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/gpu_image.h"
+#include "engine/core/handle.h"
+#include "engine/image/image.h"
 
 namespace viewer {
 

@@ -6,10 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/scene_json.h"
-#include "engine/atomic_file.h"
-#include "engine/image_compare.h"
-#include "engine/png.h"
+#include "app/scene_io/scene_json.h"
+#include "engine/core/atomic_file.h"
+#include "engine/image/image_compare.h"
+#include "engine/image/png.h"
 
 namespace viewer {
 

@@ -10,10 +10,10 @@
 #include <filesystem>
 
 #include "app/viewer/composite.h"
-#include "engine/context.h"
-#include "engine/error.h"
-#include "engine/image.h"
-#include "engine/scene_params.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/image/image.h"
+#include "engine/scene/scene_params.h"
 
 namespace viewer {
 

@@ -10,11 +10,11 @@
 #include <cstring>
 #include <utility>
 
-#include "app/obj_loader.h"
-#include "app/scene_file.h"
+#include "app/scene_io/obj_loader.h"
+#include "app/scene_io/scene_file.h"
 #include "app/viewer/screenshot.h"
-#include "engine/gpu_image.h"
-#include "engine/pipelines.h"
+#include "engine/core/gpu_image.h"
+#include "engine/rendering/pipelines.h"
 
 namespace viewer {
 

@@ -12,15 +12,15 @@
 #include <optional>
 #include <vector>
 
-#include "app/options.h"
+#include "app/cli/options.h"
 #include "app/viewer/composite.h"
 #include "app/viewer/frame_loop.h"
 #include "app/viewer/orbit_camera.h"
 #include "app/viewer/overlay.h"
 #include "app/viewer/panel.h"
 #include "app/viewer/window.h"
-#include "engine/context.h"
-#include "engine/renderer.h"
+#include "engine/core/context.h"
+#include "engine/rendering/renderer.h"
 
 namespace viewer {
 

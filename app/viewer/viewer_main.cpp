@@ -5,10 +5,10 @@
 // failure, or (with --validation) any validation message; 2 bad input.
 #include <cstdio>
 
+#include "app/cli/viewer_entry.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/window.h"
-#include "app/viewer_entry.h"
-#include "engine/context.h"
+#include "engine/core/context.h"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "app/obj_loader.h"
+#include "app/scene_io/obj_loader.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/options.h"
+#include "app/cli/options.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // More arguments than this only repeat what shorter inputs reach, more slowly.
@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     argv.push_back(nullptr);
     const auto options = app::parse_options(static_cast<int>(args.size()), argv.data());
     if (!options && options.error().message.find('\n') != std::string::npos) {
-        __builtin_trap();  // every error is one line (app/options.h)
+        __builtin_trap();  // every error is one line (app/cli/options.h)
     }
     return 0;
 }

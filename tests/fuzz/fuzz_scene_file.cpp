@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "app/scene_file.h"
+#include "app/scene_io/scene_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -1,0 +1,354 @@
+// app/bench/bench.cpp — `vkshade bench`: the frame-time grid, the floor, the fit and the other
+// targets.
+//
+// Bad flags are refused before anything is created or written (exit 2, one line naming the flag).
+// Measurements are in app/bench_measure.*, the table and Markdown in app/bench_table.*; this file
+// decides what to measure (full or --quick), runs it in an order that keeps the peak-memory
+// measurement first (a fresh process), and writes the JSON.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/bench/bench_measure.h"
+#include "app/bench/bench_table.h"
+#include "app/cli/commands.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/context.h"
+#include "engine/core/pipeline_cache.h"
+#include "engine/scene/mesh.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchOptions {
+    fs::path out = "bench.json";
+    std::optional<fs::path> markdown;
+    bool quick = false;
+    bool validation = false;
+    bool help = false;
+};
+
+constexpr const char* kUsage =
+    "usage: vkshade bench [--out FILE.json] [--markdown FILE.md] [--quick] [--validation]\n"
+    "  --out FILE.json     where the results go (default bench.json)\n"
+    "  --markdown FILE.md  also write the table as Markdown (for the README)\n"
+    "  --quick             a small subset (2 sizes, 2 meshes, few frames) for tests\n"
+    "  --validation        enable the Vulkan validation layer; any message fails the bench\n";
+
+engine::Result<void> check_output_file(const std::string& flag, const fs::path& path) {
+    const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    std::error_code ec;
+    if (path.filename().empty() || fs::is_directory(path, ec)) {
+        return engine::fail(engine::Error::Kind::kInvalidInput,
+                            flag + " " + path.string() + ": must name a file, not a folder");
+    }
+    if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0) {
+        return engine::fail(engine::Error::Kind::kInvalidInput,
+                            flag + " " + path.string() + ": the folder " + parent.string() +
+                                " does not exist or is not writable");
+    }
+    return {};
+}
+
+engine::Result<BenchOptions> parse_bench_options(int argc, const char* const* argv) {
+    BenchOptions o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        auto value = [&]() -> engine::Result<fs::path> {
+            if (i + 1 >= argc || std::string_view(argv[i + 1]).starts_with("--")) {
+                return engine::fail(engine::Error::Kind::kInvalidInput,
+                                    std::string(arg) + ": needs a file name");
+            }
+            return fs::path(argv[++i]);
+        };
+        if (arg == "--quick") {
+            o.quick = true;
+        } else if (arg == "--validation") {
+            o.validation = true;
+        } else if (arg == "--help" || arg == "-h") {
+            o.help = true;
+        } else if (arg == "--out" || arg == "--markdown") {
+            auto path = value();
+            if (!path) {
+                return std::unexpected(path.error());
+            }
+            if (auto ok = check_output_file(std::string(arg), *path); !ok) {
+                return std::unexpected(ok.error());
+            }
+            (arg == "--out" ? o.out : o.markdown.emplace()) = *path;
+        } else {
+            return engine::fail(
+                engine::Error::Kind::kInvalidInput,
+                std::string(arg) + ": unknown bench flag (see vkshade bench --help)");
+        }
+    }
+    return o;
+}
+
+/// What one bench run measures.
+struct Plan {
+    std::vector<Resolution> sizes;
+    std::vector<std::pair<std::string, int>> meshes;  ///< label, triangles (0: the cube)
+    int warmup = 3;
+    int measured = 10;  ///< frames per round
+    int rounds = 3;     ///< the round with the lowest median is reported
+    Resolution terms_size;
+    std::pair<std::string, int> terms_mesh;
+    Resolution memory_size;
+    int memory_short = 100;
+    int memory_long = 10000;
+    int overlap_frames = 120;
+    Resolution overlap_size{800, 600};
+    int overlap_repeats = 3;
+    int startup_repeats = 3;
+};
+
+Plan make_plan(bool quick) {
+    Plan p;
+    if (quick) {
+        p.sizes = {{160, 120}, {320, 240}};
+        p.meshes = {{"cube", 0}, {"sphere 1k", 1000}};
+        p.warmup = 1;
+        p.measured = 4;
+        p.rounds = 1;
+        p.terms_size = {320, 240};
+        p.terms_mesh = {"sphere 1k", 1000};
+        p.memory_size = {64, 48};
+        p.memory_long = 300;
+        p.overlap_frames = 8;
+        p.overlap_size = {160, 120};
+        p.overlap_repeats = 1;
+        p.startup_repeats = 1;
+        return p;
+    }
+    p.sizes = {{640, 480}, {800, 600}, {1280, 720}, {1920, 1080}, {3840, 2160}};
+    p.meshes = {{"cube", 0},
+                {"sphere 1k", 1000},
+                {"sphere 16k", 16000},
+                {"sphere 260k", 260000},
+                {"sphere 1M", 1000000}};
+    p.terms_size = {1920, 1080};
+    p.terms_mesh = {"sphere 16k", 16000};
+    p.memory_size = {320, 240};
+    return p;
+}
+
+/// Meshes by name, generated once and shared by every renderer through the mesh loader.
+class MeshBank {
+  public:
+    engine::MeshParams params(const std::pair<std::string, int>& mesh) {
+        engine::MeshParams p;
+        if (mesh.second == 0) {
+            return p;  // the default cube
+        }
+        p.kind = engine::MeshKind::kObj;  // served by loader(), not read from disk
+        p.obj_path = "bench:" + mesh.first;
+        specs_->emplace(p.obj_path, sphere_of(mesh.second));
+        return p;
+    }
+    engine::MeshLoader loader() const {
+        return [specs = specs_,
+                meshes = meshes_](const engine::MeshParams& p) -> engine::Result<engine::Mesh> {
+            auto cached = meshes->find(p.obj_path);
+            if (cached == meshes->end()) {
+                auto mesh = engine::make_mesh(specs->at(p.obj_path));
+                if (!mesh) {
+                    return mesh;
+                }
+                cached = meshes->emplace(p.obj_path, std::move(*mesh)).first;
+            }
+            return cached->second;
+        };
+    }
+
+  private:
+    std::shared_ptr<std::map<std::string, engine::MeshParams>> specs_ =
+        std::make_shared<std::map<std::string, engine::MeshParams>>();
+    std::shared_ptr<std::map<std::string, engine::Mesh>> meshes_ =
+        std::make_shared<std::map<std::string, engine::Mesh>>();
+};
+
+engine::Result<void> run_grid(const engine::Context& context, const Plan& plan,
+                              VkPipelineCache cache, BenchResults& results) {
+    MeshBank bank;
+    for (const Resolution& size : plan.sizes) {
+        auto renderer =
+            engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm, size.width,
+                                              size.height, 2, bank.loader(), cache);
+        if (!renderer) {
+            return std::unexpected(renderer.error());
+        }
+        engine::SceneParams scene;
+        scene.width = size.width;
+        scene.height = size.height;
+        auto floor = time_frames(*renderer, scene, engine::FrameContent::kClearOnly, plan.warmup,
+                                 plan.measured, plan.rounds);
+        if (!floor) {
+            return std::unexpected(floor.error());
+        }
+        results.floors.push_back({size, *floor});
+        for (const auto& mesh : plan.meshes) {
+            scene.mesh = bank.params(mesh);
+            for (engine::Shading shading : {engine::Shading::kPhong, engine::Shading::kGouraud}) {
+                scene.shading = shading;
+                auto stats = time_frames(*renderer, scene, engine::FrameContent::kScene,
+                                         plan.warmup, plan.measured, plan.rounds);
+                if (!stats) {
+                    return std::unexpected(stats.error());
+                }
+                results.grid.push_back({shading, size, mesh.first,
+                                        renderer->scene().triangle_count(), *stats,
+                                        floor->cpu_median});
+            }
+            if (::isatty(STDERR_FILENO) != 0) {
+                std::fprintf(stderr, "\rvkshade bench: %ux%u %-12s", size.width, size.height,
+                             mesh.first.c_str());
+            }
+        }
+    }
+    if (::isatty(STDERR_FILENO) != 0) {
+        std::fputc('\n', stderr);
+    }
+    return {};
+}
+
+/// The same frame with terms left out: the specialization-constant variants' saving.
+engine::Result<void> run_terms(const engine::Context& context, const Plan& plan,
+                               VkPipelineCache cache, BenchResults& results) {
+    MeshBank bank;
+    const Resolution size = plan.terms_size;
+    auto renderer =
+        engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm, size.width,
+                                          size.height, 2, bank.loader(), cache);
+    if (!renderer) {
+        return std::unexpected(renderer.error());
+    }
+    engine::SceneParams scene;
+    scene.width = size.width;
+    scene.height = size.height;
+    scene.mesh = bank.params(plan.terms_mesh);
+    const std::vector<std::tuple<std::string, double, double>> variants{
+        {"all terms", 1.0, 0.5}, {"no specular", 1.0, 0.0}, {"ambient only", 0.0, 0.0}};
+    for (engine::Shading shading : {engine::Shading::kPhong, engine::Shading::kGouraud}) {
+        for (const auto& [label, diffuse, specular] : variants) {
+            scene.shading = shading;
+            scene.material.diffuse = diffuse;
+            scene.material.specular = specular;
+            auto stats = time_frames(*renderer, scene, engine::FrameContent::kScene, plan.warmup,
+                                     plan.measured, plan.rounds);
+            if (!stats) {
+                return std::unexpected(stats.error());
+            }
+            results.terms.push_back(
+                {shading, label, engine::describe(engine::key_for(scene)), *stats});
+        }
+    }
+    results.terms_size = size;
+    results.terms_mesh = plan.terms_mesh.first;
+    return {};
+}
+
+engine::Result<void> run_all(const engine::Context& context, const Plan& plan,
+                             BenchResults& results) {
+    // First, while the process is fresh: a peak-RSS measurement after other work means little.
+    auto memory = measure_memory(context, plan.memory_size.width, plan.memory_size.height,
+                                 plan.memory_short, plan.memory_long);
+    if (!memory) {
+        return std::unexpected(memory.error());
+    }
+    results.memory = *memory;
+    auto cache = engine::PipelineCache::open(context, engine::PipelineCache::default_folder());
+    if (!cache) {
+        return std::unexpected(cache.error());
+    }
+    if (auto g = run_grid(context, plan, cache->get(), results); !g) {
+        return g;
+    }
+    if (auto t = run_terms(context, plan, cache->get(), results); !t) {
+        return t;
+    }
+    (void)cache->save();  // a cache that cannot be written only costs the next run time
+    const fs::path scratch =
+        fs::temp_directory_path() / ("vkshade-bench-" + std::to_string(::getpid()));
+    for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kPpm}) {
+        auto o = measure_overlap(context, format, plan.overlap_frames, plan.overlap_size.width,
+                                 plan.overlap_size.height, plan.overlap_repeats, scratch);
+        if (!o) {
+            fs::remove_all(scratch);
+            return std::unexpected(o.error());
+        }
+        results.overlap.push_back(*o);
+    }
+    auto startup = measure_startup(scratch, plan.startup_repeats);
+    fs::remove_all(scratch);
+    if (!startup) {
+        return std::unexpected(startup.error());
+    }
+    results.startup = *startup;
+    results.fits = fit_costs(results.grid);
+    return {};
+}
+
+int fail_with(const engine::Error& error) {
+    std::fprintf(stderr, "vkshade: error: %s\n", error.message.c_str());
+    return error.kind == engine::Error::Kind::kInvalidInput ? 2 : 1;
+}
+
+engine::Result<void> write_text(const fs::path& path, const std::string& text) {
+    return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
+}
+
+}  // namespace
+
+int run_bench_command(int argc, const char* const* argv) {
+    auto options = parse_bench_options(argc, argv);
+    if (!options) {
+        return fail_with(options.error());
+    }
+    if (options->help) {
+        std::cout << kUsage;
+        return 0;
+    }
+    engine::ContextOptions context_options;
+    context_options.validation = options->validation;
+    auto context = engine::Context::create(context_options);
+    if (!context) {
+        return fail_with(context.error());
+    }
+    BenchResults results;
+    results.quick = options->quick;
+    results.machine = describe_machine(*context);
+    if (auto run = run_all(*context, make_plan(options->quick), results); !run) {
+        return fail_with(run.error());
+    }
+    std::cout << format_table(results);
+    if (auto w = write_text(options->out, to_json(results).dump(2) + "\n"); !w) {
+        return fail_with(w.error());
+    }
+    if (options->markdown) {
+        if (auto w = write_text(*options->markdown, to_markdown(results)); !w) {
+            return fail_with(w.error());
+        }
+    }
+    if (options->validation && context->validation_counts().total() > 0) {
+        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
+                     context->validation_counts().total());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,36 @@
+// app/capture/capture.h — headless capture (`--frames N`): render, read back, encode, write, time.
+//
+// Never touches GLFW, ImGui or a surface (the viewer is a separate module loaded only by the
+// viewer mode). Frames are rendered with two frames in flight, each slot submitting its recorded
+// command buffer again while only the uniforms change, and encoded by worker threads, so
+// rendering, read-back and encoding overlap. Images go to <out>/frame_NNNN.png (or .ppm) through a
+// temporary file and a rename; <out>/capture.json records every parameter, the device and driver,
+// what the engine created and per-frame CPU and GPU milliseconds. Pipelines come from the on-disk
+// pipeline cache (engine/core/pipeline_cache.h), which the capture updates.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "app/cli/options.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+
+namespace app {
+
+/// Runs the capture `options` describe on `context`; prints progress (when stderr is a terminal
+/// and not --quiet) and the one-line summary to `out`. With --verbose, lists on stderr what the
+/// engine created and which window-system libraries the process has mapped.
+engine::Result<void> run_capture(const Options& options, const engine::Context& context,
+                                 std::ostream& out);
+
+/// The window-system libraries mapped into this process (GLFW, Xlib, the viewer module, GL), from
+/// /proc/self/maps. Headless runs must report none. (Mesa's Vulkan driver maps its own xcb and
+/// wayland-client WSI libraries in every process; those are not counted.)
+std::vector<std::string> mapped_window_system_libraries();
+
+/// The number of encoder threads a capture uses on this machine.
+unsigned capture_encoder_threads();
+
+}  // namespace app

@@ -1,0 +1,88 @@
+// app/capture/capture_resume.cpp — reading an earlier capture.json and the frames on disk for
+// --resume.
+#include "app/capture/capture_resume.h"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+#include "app/capture/frame_encoder.h"
+#include "app/scene_io/scene_json.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::unexpected<engine::Error> invalid(const std::string& message) {
+    return engine::fail(engine::Error::Kind::kInvalidInput, message);
+}
+
+const char* format_name(ImageFormat format) {
+    return format == ImageFormat::kPng ? "png" : "ppm";
+}
+
+engine::Result<nlohmann::json> read_capture_json(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return invalid("--resume: " + path.string() + " not found: there is no capture to resume");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+    if (!doc.is_object() || !doc.contains("scene")) {
+        return invalid("--resume: " + path.string() + " is not a capture.json");
+    }
+    return doc;
+}
+
+/// Removes "<name>.tmp-<pid>" files a killed run left behind: never complete, never needed.
+void remove_temporaries(const fs::path& dir) {
+    std::error_code ec;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+        if (entry.path().filename().string().find(".tmp-") != std::string::npos) {
+            fs::remove(entry.path(), ec);
+        }
+    }
+}
+
+}  // namespace
+
+engine::Result<ResumePoint> find_resume_point(const Options& options) {
+    ResumePoint point;
+    if (!options.resume) {
+        return point;
+    }
+    const fs::path json_path = options.out_dir / "capture.json";
+    auto doc = read_capture_json(json_path);
+    if (!doc) {
+        return std::unexpected(doc.error());
+    }
+    if ((*doc)["scene"] != scene_to_json(options.scene)) {
+        return invalid("--resume: " + json_path.string() +
+                       " was captured with other scene parameters; resume with the same flags");
+    }
+    const nlohmann::json& summary = doc->value("summary", nlohmann::json::object());
+    if (summary.is_object() && summary.contains("format") &&
+        summary["format"] != format_name(options.format)) {
+        return invalid("--resume: " + json_path.string() + " was captured as " +
+                       summary["format"].dump() + ", not " + format_name(options.format));
+    }
+    while (point.first_frame < options.frames &&
+           fs::exists(options.out_dir / frame_file_name(point.first_frame, options.format))) {
+        ++point.first_frame;
+    }
+    const nlohmann::json& frames = doc->value("frames", nlohmann::json::array());
+    for (const nlohmann::json& f : frames.is_array() ? frames : nlohmann::json::array()) {
+        const nlohmann::json* index = f.is_object() && f.contains("frame") ? &f["frame"] : nullptr;
+        if (index != nullptr && index->is_number_integer() &&
+            index->get<int64_t>() < point.first_frame && index->get<int64_t>() >= 0) {
+            point.earlier_frames.push_back(f);
+        }
+    }
+    remove_temporaries(options.out_dir);
+    return point;
+}
+
+}  // namespace app

@@ -1,0 +1,16 @@
+// app/cli/commands.h — the subcommands beside the viewer and capture: `vkshade report`, `vkshade
+// bench`.
+//
+// Each takes the arguments after its name (argv[0] is the subcommand) and returns the process exit
+// code: 0 success, 1 a device or I/O failure, 2 bad input.
+#pragma once
+
+namespace app {
+
+/// `vkshade report [--out DIR] [--quick] [--size WxH]`: the error-against-run-time study.
+int run_report_command(int argc, const char* const* argv);
+
+/// `vkshade bench [--out FILE.json] [--quick]`: the performance table.
+int run_bench_command(int argc, const char* const* argv);
+
+}  // namespace app

@@ -1,0 +1,52 @@
+// app/cli/options.h — the command line: what vkshade was asked to do, and with which SceneParams.
+//
+// Parsing never exits or prints: it returns Options or an Error of kind kInvalidInput whose message
+// is the one line the user sees ("--shininess: must be finite and >= 0, got -1"). `--help` text is
+// returned as a value so main decides where it goes.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/scene/scene_params.h"
+
+namespace app {
+
+enum class Mode {
+    kViewer,    ///< no --frames: open the window
+    kCapture,   ///< --frames N: headless capture
+    kListGpus,  ///< --list-gpus
+    kHelp,      ///< --help: print Options::help_text, exit 0
+};
+
+/// How capture writes its frames (`--format`).
+enum class ImageFormat { kPng, kPpm };
+
+struct Options {
+    Mode mode = Mode::kViewer;
+    engine::SceneParams scene;
+    int frames = 0;                            ///< >= 1 in capture mode
+    std::filesystem::path out_dir = "frames";  ///< --out
+    std::optional<uint32_t> gpu_index;         ///< --gpu N
+    bool validation = false;                   ///< --validation
+    bool quiet = false;                        ///< --quiet: no progress line
+    bool verbose = false;                      ///< --verbose: list what the engine created
+    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm
+    bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
+    std::string help_text;                     ///< filled for kHelp
+    bool resume = false;               ///< --resume: continue the partial capture in out_dir
+                                       ///< (app/capture/capture_resume.h)
+    std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
+    std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
+};
+
+/// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness
+/// and range, and the resulting SceneParams passes engine::validate. Errors name the flag.
+engine::Result<Options> parse_options(int argc, const char* const* argv);
+
+}  // namespace app

@@ -1,0 +1,60 @@
+// app/common/stop_signal.cpp — the async-signal-safe handler behind StopOnSignals.
+#include "app/common/stop_signal.h"
+
+#include <atomic>
+#include <csignal>
+
+namespace app {
+namespace {
+
+// A lock-free atomic is what a signal handler may write (a plain int is not guaranteed to be).
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+struct sigaction g_previous_int {};
+struct sigaction g_previous_term {};
+
+extern "C" void record_stop_signal(int signal_number) {
+    int expected = 0;
+    g_stop_signal.compare_exchange_strong(expected, signal_number);
+}
+
+void install(int signal_number, struct sigaction& previous) {
+    struct sigaction action {};
+    action.sa_handler = record_stop_signal;
+    sigemptyset(&action.sa_mask);
+    // SA_RESETHAND: the second Ctrl-C gets the default action (the user insists). SA_RESTART:
+    // blocking calls in the driver and in file writes resume instead of failing with EINTR.
+    action.sa_flags = static_cast<int>(SA_RESETHAND | SA_RESTART);  // int in POSIX, bits unsigned
+    sigaction(signal_number, &action, &previous);
+}
+
+}  // namespace
+
+StopOnSignals::StopOnSignals() {
+    g_stop_signal.store(0);
+    install(SIGINT, g_previous_int);
+    install(SIGTERM, g_previous_term);
+}
+
+StopOnSignals::~StopOnSignals() {
+    sigaction(SIGINT, &g_previous_int, nullptr);
+    sigaction(SIGTERM, &g_previous_term, nullptr);
+}
+
+int stop_signal() {
+    return g_stop_signal.load();
+}
+
+const char* stop_signal_name(int signal_number) {
+    switch (signal_number) {
+        case SIGINT:
+            return "SIGINT";
+        case SIGTERM:
+            return "SIGTERM";
+        default:
+            return "a signal";
+    }
+}
+
+}  // namespace app

@@ -1,0 +1,27 @@
+// app/common/stop_signal.h — Ctrl-C (SIGINT) and SIGTERM as a request to stop a capture cleanly.
+//
+// A capture of thousands of frames must not leave a truncated file or lose the frames it finished:
+// while a StopOnSignals is alive, the first SIGINT or SIGTERM only records the signal; the capture
+// loop polls stop_signal(), lets the frames in flight finish, writes capture.json marked partial
+// and main exits with 128 + the signal (130, 143), as a shell reports a process killed by it. The
+// handler resets itself (SA_RESETHAND), so a second Ctrl-C kills the process at once.
+#pragma once
+
+namespace app {
+
+/// Installs the SIGINT/SIGTERM handlers for its lifetime and restores the previous ones after.
+class StopOnSignals {
+  public:
+    StopOnSignals();
+    ~StopOnSignals();
+    StopOnSignals(const StopOnSignals&) = delete;
+    StopOnSignals& operator=(const StopOnSignals&) = delete;
+};
+
+/// The signal that asked the process to stop (SIGINT, SIGTERM), or 0 while none has arrived.
+int stop_signal();
+
+/// "SIGINT", "SIGTERM" or "signal N", for messages.
+const char* stop_signal_name(int signal_number);
+
+}  // namespace app

@@ -1,0 +1,284 @@
+// app/report/report_sweep.cpp — renders, times and measures every case of the report's sweep.
+#include "app/report/report_sweep.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "engine/reference/sphere_truth.h"
+#include "engine/rendering/offscreen.h"
+
+namespace app {
+namespace {
+
+using engine::Shading;
+
+double now_s() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+double median(std::vector<double> values) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    const size_t mid = values.size() / 2;
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid),
+                     values.end());
+    double m = values[mid];
+    if (values.size() % 2 == 0) {
+        m = (m +
+             *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid))) /
+            2.0;
+    }
+    return m;
+}
+
+/// The mesh of a sweep scene: the UV sphere of radius 1 (make_mesh would build radius 0.5).
+engine::Result<engine::Mesh> load_sweep_mesh(const engine::MeshParams& params) {
+    return engine::make_sphere(params.sphere_rings, params.sphere_segments, 1.0f);
+}
+
+/// Where the sweep keeps an error map: a coarse Gouraud sphere that misses the highest
+/// shininess's highlight next to the Phong sphere of the same mesh, and a mid tessellation at
+/// shininess 32.
+bool wants_map(const SweepConfig& config, int rings, double shininess) {
+    const double highest = *std::max_element(config.shininess.begin(), config.shininess.end());
+    return (rings == 16 && shininess == highest) || (rings == 64 && shininess == 32.0);
+}
+
+ErrorMap make_map(const CaseResult& c, const engine::ImageRgba32f& gpu,
+                  const engine::ImageRgba32f& truth, const std::vector<uint8_t>& mask) {
+    ErrorMap map{c.rings, c.shininess, c.shading, gpu.width, gpu.height, {}, gpu};
+    map.error.resize(gpu.pixels.size());
+    for (size_t i = 0; i < gpu.pixels.size(); ++i) {
+        float e = std::numeric_limits<float>::quiet_NaN();
+        if (mask[i] == 0) {
+            const glm::vec4 d = glm::abs(gpu.pixels[i] - truth.pixels[i]);
+            e = std::max({d.r, d.g, d.b});
+        }
+        map.error[i] = e;
+    }
+    return map;
+}
+
+struct Timings {
+    double gpu_ms = 0.0;
+    double cpu_ms = 0.0;
+};
+
+/// One warm-up frame (mesh upload, pipeline creation), then `frames` timed ones; the pixels of
+/// the last stay readable in `slot`.
+engine::Result<Timings> time_frames(engine::OffscreenRenderer& renderer,
+                                    const engine::SceneParams& params, int frames, uint32_t& slot) {
+    std::vector<double> gpu, cpu;
+    for (int i = 0; i <= frames; ++i) {
+        const double start = now_s();
+        auto submitted = renderer.submit(params, 0.0);
+        if (!submitted) {
+            return std::unexpected(submitted.error());
+        }
+        auto timing = renderer.wait(*submitted);
+        if (!timing) {
+            return std::unexpected(timing.error());
+        }
+        slot = *submitted;
+        if (i == 0) {
+            continue;
+        }
+        cpu.push_back((now_s() - start) * 1000.0);
+        if (!timing->gpu_ms) {
+            return engine::fail(engine::Error::Kind::kNoDevice,
+                                "the device returned no timestamps; the report needs GPU times");
+        }
+        gpu.push_back(*timing->gpu_ms);
+    }
+    return Timings{median(gpu), median(cpu)};
+}
+
+/// Renders, times and measures one case against the exact sphere.
+engine::Result<CaseResult> run_case(engine::OffscreenRenderer& renderer, const SweepConfig& config,
+                                    const engine::SceneParams& params,
+                                    const engine::SphereTruthImage& truth, SweepResult& out) {
+    uint32_t slot = 0;
+    auto timings = time_frames(renderer, params, config.frames, slot);
+    if (!timings) {
+        return std::unexpected(timings.error());
+    }
+    auto gpu = renderer.read_rgba32f(slot);
+    if (!gpu) {
+        return std::unexpected(gpu.error());
+    }
+    CaseResult c;
+    c.rings = params.mesh.sphere_rings;
+    c.segments = params.mesh.sphere_segments;
+    c.shininess = params.material.shininess;
+    c.shading = params.shading;
+    c.triangles = renderer.scene().triangle_count();
+    c.gpu_ms = timings->gpu_ms;
+    c.cpu_ms = timings->cpu_ms;
+    c.frames = config.frames;
+    c.non_finite = engine::count_non_finite(*gpu);
+    // The background is black and the ambient term is not: a pixel the mesh covers has red > 0.
+    std::vector<uint8_t> covered(gpu->pixels.size());
+    uint64_t either = 0;
+    for (size_t i = 0; i < covered.size(); ++i) {
+        covered[i] = gpu->pixels[i].r > 0.0f ? 1 : 0;
+        either += (covered[i] != 0 || truth.covered[i] != 0) ? 1u : 0u;
+    }
+    const std::vector<uint8_t> mask =
+        engine::both_covered_mask(covered, truth.covered, params.width, params.height);
+    c.error = engine::compare_images(*gpu, truth.color, mask);
+    c.band_fraction = either > 0 ? double(either - c.error.compared) / double(either) : 0.0;
+    if (wants_map(config, c.rings, c.shininess)) {
+        out.maps.push_back(make_map(c, *gpu, truth.color, mask));
+    }
+    return c;
+}
+
+}  // namespace
+
+SweepConfig default_sweep() {
+    return SweepConfig{{8, 16, 32, 64, 128, 256, 512}, {8.0, 32.0, 128.0, 512.0}, 800, 600, 20};
+}
+
+SweepConfig quick_sweep() {
+    return SweepConfig{{8, 16, 32, 64, 128, 256}, {32.0, 512.0}, 320, 240, 10};
+}
+
+engine::SceneParams sweep_scene(int rings, double shininess, Shading shading, uint32_t width,
+                                uint32_t height) {
+    engine::SceneParams p;
+    p.shading = shading;
+    // Built by load_sweep_mesh through the renderer's mesh-loader hook; the path only names it.
+    p.mesh.kind = engine::MeshKind::kObj;
+    p.mesh.obj_path = "vkshade-report:uv-sphere-radius-1";
+    p.mesh.sphere_rings = rings;
+    p.mesh.sphere_segments = 2 * rings;
+    p.material.shininess = shininess;
+    p.light.draw_lamp = false;
+    p.clear_color = glm::dvec3(0.0);
+    p.width = width;
+    p.height = height;
+    return p;
+}
+
+engine::Result<SweepResult> run_sweep(const engine::Context& context, const SweepConfig& config,
+                                      const SweepProgress& progress) {
+    const double start = now_s();
+    SweepResult out;
+    out.config = config;
+    auto renderer = engine::OffscreenRenderer::create(
+        context, engine::ColorFormat::kRgba32f, config.width, config.height, 1, load_sweep_mesh);
+    if (!renderer) {
+        return std::unexpected(renderer.error());
+    }
+    // The truth depends on the shininess only: one ray-cast per shininess serves every mesh.
+    std::vector<engine::SphereTruthImage> truths;
+    for (double s : config.shininess) {
+        truths.push_back(engine::render_sphere_truth(
+            sweep_scene(8, s, Shading::kPhong, config.width, config.height), engine::Sphere{}));
+    }
+    const size_t total = config.rings.size() * config.shininess.size() * 2;
+    // Rings outermost: the renderer uploads each mesh once and reuses it for the other cases.
+    for (int rings : config.rings) {
+        for (Shading shading : {Shading::kGouraud, Shading::kPhong}) {
+            for (size_t k = 0; k < config.shininess.size(); ++k) {
+                const engine::SceneParams params =
+                    sweep_scene(rings, config.shininess[k], shading, config.width, config.height);
+                auto c = run_case(*renderer, config, params, truths[k], out);
+                if (!c) {
+                    return std::unexpected(c.error());
+                }
+                out.cases.push_back(*c);
+                if (progress) {
+                    progress(out.cases.size(), total);
+                }
+            }
+        }
+    }
+    out.normals = normal_errors(config.rings);
+    out.wall_s = now_s() - start;
+    return out;
+}
+
+std::vector<NormalErrorRow> normal_errors(const std::vector<int>& rings) {
+    std::vector<NormalErrorRow> rows;
+    for (int r : rings) {
+        for (auto w : {engine::NormalWeighting::kUnweighted, engine::NormalWeighting::kArea,
+                       engine::NormalWeighting::kAngle}) {
+            const engine::Mesh mesh = engine::make_sphere(r, 2 * r, 1.0f, w);
+            NormalErrorRow row{r, w, 0.0, 0.0};
+            for (const engine::Vertex& v : mesh.vertices) {
+                const glm::dvec3 n(v.normal);
+                const glm::dvec3 exact(v.position);
+                const double angle =
+                    std::atan2(glm::length(glm::cross(n, exact)), glm::dot(n, exact));
+                row.max_deg = std::max(row.max_deg, angle * 180.0 / std::numbers::pi);
+                row.mean_deg += angle * 180.0 / std::numbers::pi;
+            }
+            row.mean_deg /= double(mesh.vertices.size());
+            rows.push_back(row);
+        }
+    }
+    return rows;
+}
+
+std::optional<CaseResult> coarsest_reaching(const SweepResult& result, double shininess,
+                                            Shading shading, double threshold) {
+    std::optional<CaseResult> best;
+    for (const CaseResult& c : result.cases) {
+        if (c.shininess == shininess && c.shading == shading && c.error.rmse <= threshold &&
+            (!best || c.triangles < best->triangles)) {
+            best = c;
+        }
+    }
+    return best;
+}
+
+std::optional<double> loglog_slope(const SweepResult& result, double shininess, Shading shading,
+                                   int min_rings) {
+    std::vector<double> xs, ys;
+    for (const CaseResult& c : result.cases) {
+        if (c.shininess == shininess && c.shading == shading && c.rings >= min_rings &&
+            c.error.rmse > 0.0) {
+            xs.push_back(std::log(double(c.rings)));
+            ys.push_back(std::log(c.error.rmse));
+        }
+    }
+    if (xs.size() < 2) {
+        return std::nullopt;
+    }
+    const double n = double(xs.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t i = 0; i < xs.size(); ++i) {
+        sx += xs[i];
+        sy += ys[i];
+        sxx += xs[i] * xs[i];
+        sxy += xs[i] * ys[i];
+    }
+    // Error ~ rings^slope; the slope against h = π/rings is its negative.
+    return -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+int asymptotic_min_rings(double shininess) {
+    return static_cast<int>(std::ceil(std::numbers::pi * std::sqrt(std::max(shininess, 1.0))));
+}
+
+const char* to_string(engine::NormalWeighting weighting) {
+    switch (weighting) {
+        case engine::NormalWeighting::kUnweighted:
+            return "unweighted";
+        case engine::NormalWeighting::kArea:
+            return "area";
+        case engine::NormalWeighting::kAngle:
+            return "angle";
+    }
+    return "unknown";
+}
+
+}  // namespace app

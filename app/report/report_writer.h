@@ -1,0 +1,40 @@
+// app/report/report_writer.h — the files `vkshade report` writes: report.md, report.csv,
+// report.json, the error maps for the heat maps, and the plots (drawn by app/report/report_plots.py
+// with matplotlib).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/report/report_extreme.h"
+#include "app/report/report_sweep.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+
+namespace app {
+
+/// Everything one report shows.
+struct ReportData {
+    SweepResult sweep;
+    std::vector<ExtremeResult> extreme;
+    std::vector<RefusalResult> refused;
+    engine::DeviceInfo device;
+    std::string command;  ///< how the report was run, quoted in report.md
+    double total_wall_s = 0.0;
+};
+
+/// RMSE the report asks each mode to reach: one 8-bit step.
+inline constexpr double kTargetRmse = 1.0 / 255.0;
+
+/// Writes report.csv, report.json, report.md and maps/*.npy into `dir` (created), then runs the
+/// plotting script, which adds the PNG plots. Files are written whole (temporary file + rename).
+engine::Result<void> write_report(const ReportData& data, const std::filesystem::path& dir);
+
+/// The plotting script: next to the executable when installed there, else in the source tree.
+std::filesystem::path plot_script_path();
+
+/// The report's findings as Markdown bullet points, computed from the data (also in report.md).
+std::string findings(const ReportData& data);
+
+}  // namespace app

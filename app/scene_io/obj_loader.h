@@ -1,0 +1,35 @@
+// app/scene_io/obj_loader.h — Wavefront OBJ files as engine meshes (tinyobjloader), with strict
+// checking.
+//
+// Every line is checked before tinyobjloader sees the text, because tinyobjloader reads a bad
+// number as 0 and skips bad faces silently: here a malformed line, a face index out of range or a
+// NaN/infinite coordinate is an error naming the file and the line.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "engine/core/error.h"
+#include "engine/rendering/renderer.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/scene_params.h"
+
+namespace app {
+
+/// Loads params.obj_path: polygons triangulated (quads along their shorter diagonal, n-gons by ear
+/// clipping), normals per params.normals (the file's when every corner has one, else smooth:
+/// welded vertices with averaged face normals, hard edges above params.crease_angle_deg), and
+/// unless !params.fit, centred on its bounding box with the largest side scaled to 1 (the cube's
+/// side). Errors are kInvalidInput: "FILE: cannot open ...", "FILE:LINE: ...".
+engine::Result<engine::Mesh> load_obj_mesh(const engine::MeshParams& params);
+
+/// load_obj_mesh for text already in memory; `name` stands for the file in messages.
+engine::Result<engine::Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
+                                            const engine::MeshParams& params);
+
+/// The renderer's MeshLoader for a scene. When `mesh` is an OBJ it is loaded now, so a bad file
+/// is refused before a capture writes anything, and handed to the renderer on its first request;
+/// later requests (a changed mesh) load from disk.
+engine::Result<engine::MeshLoader> make_mesh_loader(const engine::MeshParams& mesh);
+
+}  // namespace app

@@ -1,0 +1,14 @@
+# vkshade_core: errors, RAII handles, the Vulkan context (instance, device, queue, messenger),
+# buffers and images with their memory, the pipeline cache file, the swapchain, atomic file writes.
+add_library(vkshade_core STATIC
+  error.cpp
+  atomic_file.cpp
+  context.cpp
+  buffer.cpp
+  gpu_image.cpp
+  pipeline_cache.cpp
+  swapchain.cpp)
+target_include_directories(vkshade_core PUBLIC "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(vkshade_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+                                               GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(vkshade_core PUBLIC Vulkan::Vulkan glm::glm PRIVATE vkshade_warnings)

@@ -1,0 +1,50 @@
+// engine/core/error.h — the error type every fallible engine call returns.
+//
+// Nothing in the engine aborts or exits: a step that can fail returns Result<T>, holding either the
+// value or an Error that names the call that failed, the VkResult (when Vulkan failed) and a
+// sentence for the user. Only main() decides to exit.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <expected>
+#include <string>
+#include <utility>
+
+namespace engine {
+
+/// What went wrong, for the user: `message` is one sentence naming the input or the operation.
+struct Error {
+    enum class Kind {
+        kInvalidInput,  ///< a bad flag, parameter, file or value: exit code 2
+        kNoDevice,      ///< no usable Vulkan device or driver: exit code 1
+        kVulkan,        ///< a Vulkan call failed at run time: exit code 1
+        kIo,            ///< a file could not be read or written: exit code 1
+    };
+    Kind kind = Kind::kVulkan;
+    std::string message;
+    VkResult vk_result = VK_SUCCESS;  ///< VK_SUCCESS unless a Vulkan call failed
+};
+
+template <typename T>
+using Result = std::expected<T, Error>;
+
+/// Shorthand for returning an error from a function that returns Result<T>.
+inline std::unexpected<Error> fail(Error::Kind kind, std::string message,
+                                   VkResult vk_result = VK_SUCCESS) {
+    return std::unexpected(Error{kind, std::move(message), vk_result});
+}
+
+/// An error for a failed Vulkan call: "vkCreateDevice failed: VK_ERROR_OUT_OF_HOST_MEMORY".
+std::unexpected<Error> vk_fail(const char* call, VkResult result);
+
+/// The enum name of a VkResult ("VK_ERROR_DEVICE_LOST").
+const char* vk_result_name(VkResult result);
+
+/// A size for a message: "4096.0 MiB" (or "12.5 KiB" below a mebibyte).
+std::string mebibytes(uint64_t bytes);
+
+/// True for VK_ERROR_OUT_OF_HOST_MEMORY and VK_ERROR_OUT_OF_DEVICE_MEMORY.
+bool is_out_of_memory(const Error& error);
+
+}  // namespace engine

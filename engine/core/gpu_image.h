@@ -1,0 +1,37 @@
+// engine/core/gpu_image.h — a 2D image with its own memory and one view (attachments, read-back
+// sources).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
+
+namespace engine {
+
+class GpuImage {
+  public:
+    /// A device-local, single-mip 2D image of `format` with a view covering `aspect`.
+    static Result<GpuImage> create(const Context& context, VkFormat format, VkExtent2D extent,
+                                   VkImageUsageFlags usage, VkImageAspectFlags aspect);
+    GpuImage() = default;
+
+    VkImage image() const { return image_.get(); }
+    VkImageView view() const { return view_.get(); }
+    VkFormat format() const { return format_; }
+    VkExtent2D extent() const { return extent_; }
+
+  private:
+    // Declaration order = creation order: the view goes first, then the image, then the memory.
+    MemoryHandle memory_;
+    ImageHandle image_;
+    ImageViewHandle view_;
+    VkFormat format_ = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent_{0, 0};
+};
+
+/// The first depth format the device can use as a depth attachment (D32_SFLOAT preferred).
+Result<VkFormat> choose_depth_format(const Context& context);
+
+}  // namespace engine

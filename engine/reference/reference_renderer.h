@@ -1,0 +1,38 @@
+// engine/reference/reference_renderer.h — the CPU reference image of a scene, in double.
+//
+// Ray-casts every pixel centre against the mesh (and the lamp cube), so barycentrics are exactly
+// perspective-correct, and shades with engine::shade: per pixel with the interpolated normal for
+// Phong, per vertex with interpolated colours for Gouraud. It uses the same model, normal and
+// projection matrices as the GPU path (engine/scene/transform.h) and the same pixel-centre
+// convention (pixel (x, y) covers NDC ((x+0.5)/W·2−1, (y+0.5)/H·2−1), row 0 at the top).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/image/image.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/scene_params.h"
+
+namespace engine {
+
+/// Patch id of the background and of the lamp in ReferenceImage::patch.
+inline constexpr int32_t kBackgroundPatch = -1;
+inline constexpr int32_t kLampPatch = -2;
+
+struct ReferenceImage {
+    ImageRgba32f color;          ///< unclamped linear colour; background = clear colour, alpha 1
+    std::vector<int32_t> patch;  ///< per pixel: mesh patch id, kLampPatch or kBackgroundPatch
+    /// Per pixel 1 where the comparison must not look: within 1 pixel (8-neighbourhood) of a pixel
+    /// with a different patch id (silhouettes, the cube's edges, the lamp's outline).
+    std::vector<uint8_t> mask;
+
+    double masked_fraction() const;
+};
+
+/// Renders `mesh` as `params` describe (shading mode, transform, camera, light at time t, material,
+/// size, clear colour; the lamp when params.light.draw_lamp). Values are linear and unclamped;
+/// params.srgb is ignored (the comparison happens before encoding).
+ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t = 0.0);
+
+}  // namespace engine

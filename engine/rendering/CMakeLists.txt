@@ -1,0 +1,10 @@
+# vkshade_rendering: drawing a SceneParams: render targets and their read-back, the Phong, Gouraud
+# and lamp pipelines (with the embedded SPIR-V), the scene renderer, the offscreen frame loop.
+add_library(vkshade_rendering STATIC
+  render_target.cpp
+  pipelines.cpp
+  renderer.cpp
+  offscreen.cpp)
+target_link_libraries(vkshade_rendering
+  PUBLIC vkshade_core vkshade_image vkshade_scene
+  PRIVATE vkshade_shaders vkshade_warnings)

@@ -1,0 +1,278 @@
+// engine/rendering/offscreen.cpp — frame slots, submission, fences, timestamps and read-back.
+#include "engine/rendering/offscreen.h"
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+
+namespace engine {
+
+namespace {
+
+double now_ms() {
+    using Clock = std::chrono::steady_clock;
+    return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+}
+
+// Bounded, so a lost device ends with an error instead of a hang.
+constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
+
+}  // namespace
+
+Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, ColorFormat format,
+                                                    uint32_t width, uint32_t height,
+                                                    uint32_t frames_in_flight, MeshLoader loader,
+                                                    VkPipelineCache cache) {
+    // The images and read-back buffers a size needs, against the heaps they come from: a size
+    // that cannot fit is bad input, refused before anything is allocated or written.
+    const VkDeviceSize pixels = VkDeviceSize{width} * height;
+    const VkDeviceSize image_bytes = pixels * (bytes_per_pixel(format) + 4);  // colour + depth
+    const VkDeviceSize readback_bytes = pixels * bytes_per_pixel(format) * frames_in_flight;
+    const std::string size_flag = "--size " + std::to_string(width) + "x" + std::to_string(height);
+    const Context::Heap local = context.largest_heap_with(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    const Context::Heap host = context.largest_heap_with(VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
+    const bool fits = local.index == host.index
+                          ? image_bytes + readback_bytes <= local.bytes
+                          : image_bytes <= local.bytes && readback_bytes <= host.bytes;
+    if (!fits) {
+        return fail(Error::Kind::kInvalidInput,
+                    size_flag + ": needs " + mebibytes(image_bytes) + " of device memory for its " +
+                        "images and " + mebibytes(readback_bytes) + " for " +
+                        std::to_string(frames_in_flight) +
+                        " read-back buffers; the device's largest heap has " +
+                        mebibytes(local.bytes));
+    }
+    // Running out anyway (other programs hold memory) names the size too.
+    const auto with_size = [&](Error e) {
+        if (is_out_of_memory(e)) {
+            e.message += " (" + size_flag + " needs " + mebibytes(image_bytes + readback_bytes) +
+                         " for its images and read-back buffers)";
+        }
+        return std::unexpected(std::move(e));
+    };
+    OffscreenRenderer r;
+    r.context_ = &context;
+    auto target = RenderTarget::create(context, format, width, height);
+    if (!target) {
+        return with_size(target.error());
+    }
+    r.target_ = std::move(*target);
+    auto scene = SceneRenderer::create(context, r.target_.render_pass(), frames_in_flight,
+                                       std::move(loader), cache);
+    if (!scene) {
+        return std::unexpected(scene.error());
+    }
+    r.scene_ = std::move(*scene);
+
+    VkDevice device = context.device();
+    for (uint32_t i = 0; i < frames_in_flight; ++i) {
+        Slot slot;
+        VkCommandBufferAllocateInfo alloc{};
+        alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+        alloc.commandPool = context.command_pool();
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &slot.cmd); res != VK_SUCCESS) {
+            return vk_fail("vkAllocateCommandBuffers", res);
+        }
+        r.slots_.push_back(std::move(slot));  // owned from here: freed by the destructor
+        Slot& s = r.slots_.back();
+        VkFenceCreateInfo fence_info{};
+        fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+        VkFence fence = VK_NULL_HANDLE;
+        if (VkResult res = vkCreateFence(device, &fence_info, nullptr, &fence); res != VK_SUCCESS) {
+            return vk_fail("vkCreateFence", res);
+        }
+        s.fence = FenceHandle(device, fence);
+        if (context.device_info().timestamp_period_ns > 0.0f) {
+            VkQueryPoolCreateInfo query_info{};
+            query_info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+            query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+            query_info.queryCount = 2;
+            VkQueryPool pool = VK_NULL_HANDLE;
+            if (VkResult res = vkCreateQueryPool(device, &query_info, nullptr, &pool);
+                res != VK_SUCCESS) {
+                return vk_fail("vkCreateQueryPool", res);
+            }
+            s.queries = QueryPoolHandle(device, pool);
+        }
+        auto readback = Buffer::create(context, r.target_.image_bytes(),
+                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::kReadback);
+        if (!readback) {
+            return with_size(readback.error());
+        }
+        s.readback = std::move(*readback);
+    }
+    return r;
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+    if (context_ == nullptr || slots_.empty()) {
+        return;  // moved from (the defaulted move leaves context_ set, but slots_ empty)
+    }
+    // Everything this renderer submitted must finish before its buffers, images and command
+    // buffers go: also work whose vkQueueSubmit reported an error (after VK_ERROR_DEVICE_LOST
+    // the submission may still run), which no slot's fence would cover. A lost device returns
+    // from the wait in finite time; its result changes nothing here, in teardown.
+    (void)vkQueueWaitIdle(context_->queue());
+    for (Slot& s : slots_) {
+        if (s.cmd != VK_NULL_HANDLE) {
+            vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &s.cmd);
+        }
+    }
+}
+
+Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
+                                           FrameContent content) {
+    const uint32_t index = next_slot_;
+    Slot& s = slots_[index];
+    if (s.pending) {
+        if (auto waited = wait(index); !waited) {
+            return std::unexpected(waited.error());
+        }
+    }
+    if (auto prepared = scene_.prepare(params, t); !prepared) {
+        return std::unexpected(prepared.error());
+    }
+    s.submit_start_ms = now_ms();
+    RecordedPass pass = scene_.pass_for(target_.framebuffer(), target_.extent(), params, t);
+    if (content == FrameContent::kClearOnly) {
+        pass.object_pipeline = VK_NULL_HANDLE;
+        pass.lamp_pipeline = VK_NULL_HANDLE;
+    }
+    if (!s.recorded || !(*s.recorded == pass)) {
+        if (auto recorded = record_slot(index, pass); !recorded) {
+            return std::unexpected(recorded.error());
+        }
+    }
+    scene_.update_uniforms(index, params, t);
+    VkCommandBuffer cmd = s.cmd;
+    VkFence fence = s.fence.get();
+    if (VkResult res = vkResetFences(context_->device(), 1, &fence); res != VK_SUCCESS) {
+        return vk_fail("vkResetFences (frame)", res);
+    }
+    VkSubmitInfo submit{};
+    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd;
+    if (VkResult res = vkQueueSubmit(context_->queue(), 1, &submit, fence); res != VK_SUCCESS) {
+        return vk_fail("vkQueueSubmit (frame)", res);
+    }
+    s.pending = true;
+    ++counters_.frames_submitted;
+    next_slot_ = (next_slot_ + 1) % static_cast<uint32_t>(slots_.size());
+    return index;
+}
+
+Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& pass) {
+    Slot& s = slots_[index];
+    s.recorded.reset();
+    VkCommandBuffer cmd = s.cmd;
+    if (VkResult res = vkResetCommandBuffer(cmd, 0); res != VK_SUCCESS) {
+        return vk_fail("vkResetCommandBuffer", res);
+    }
+    // Not ONE_TIME_SUBMIT: the buffer is submitted again for every frame with the same pass.
+    VkCommandBufferBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+    if (VkResult res = vkBeginCommandBuffer(cmd, &begin); res != VK_SUCCESS) {
+        return vk_fail("vkBeginCommandBuffer", res);
+    }
+    if (s.queries) {
+        vkCmdResetQueryPool(cmd, s.queries.get(), 0, 2);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, s.queries.get(), 0);
+    }
+    scene_.record_pass(cmd, index, pass);
+    target_.record_copy_to(cmd, s.readback);
+    if (s.queries) {
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, s.queries.get(), 1);
+    }
+    if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
+        return vk_fail("vkEndCommandBuffer", res);
+    }
+    s.recorded = pass;
+    ++counters_.command_buffers_recorded;
+    return {};
+}
+
+Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
+    Slot& s = slots_[index];
+    if (!s.pending) {
+        return fail(Error::Kind::kVulkan, "wait() on a frame slot that was not submitted");
+    }
+    VkFence fence = s.fence.get();
+    const VkResult res = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
+    s.pending = false;
+    if (res == VK_TIMEOUT) {
+        return fail(Error::Kind::kVulkan, "a frame did not finish within 60 s (vkWaitForFences)",
+                    res);
+    }
+    if (res != VK_SUCCESS) {
+        return vk_fail("vkWaitForFences (frame)", res);
+    }
+    FrameTiming timing;
+    timing.cpu_ms = now_ms() - s.submit_start_ms;
+    if (s.queries) {
+        std::array<uint64_t, 2> stamps{};
+        const VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, 2,
+                                                 sizeof(stamps), stamps.data(), sizeof(uint64_t),
+                                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        // Timestamps are optional (a frame without them has no GPU time); a lost device or
+        // exhausted memory is not.
+        if (q != VK_SUCCESS && q != VK_NOT_READY) {
+            return vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
+        }
+        if (q == VK_SUCCESS && stamps[1] >= stamps[0]) {
+            timing.gpu_ms = double(stamps[1] - stamps[0]) *
+                            double(context_->device_info().timestamp_period_ns) * 1e-6;
+        }
+    }
+    return timing;
+}
+
+Result<ImageRgba8> OffscreenRenderer::read_rgba8(uint32_t slot) const {
+    return target_.read_rgba8(slots_[slot].readback);
+}
+
+Result<void> OffscreenRenderer::read_rgba8_into(uint32_t slot, ImageRgba8& image) const {
+    if (target_.format() == ColorFormat::kRgba32f) {
+        return fail(Error::Kind::kVulkan, "read_rgba8_into needs an 8-bit render target");
+    }
+    const Buffer& buffer = slots_[slot].readback;
+    if (auto r = buffer.invalidate(); !r) {
+        return r;
+    }
+    image.width = target_.extent().width;
+    image.height = target_.extent().height;
+    image.bytes.resize(target_.image_bytes());  // no allocation once the image has this size
+    std::memcpy(image.bytes.data(), buffer.mapped(), image.bytes.size());
+    return {};
+}
+
+Result<ImageRgba32f> OffscreenRenderer::read_rgba32f(uint32_t slot) const {
+    return target_.read_rgba32f(slots_[slot].readback);
+}
+
+Result<ImageRgba32f> OffscreenRenderer::render_rgba32f(const SceneParams& params, double t) {
+    auto slot = submit(params, t);
+    if (!slot) {
+        return std::unexpected(slot.error());
+    }
+    if (auto timing = wait(*slot); !timing) {
+        return std::unexpected(timing.error());
+    }
+    return read_rgba32f(*slot);
+}
+
+Result<ImageRgba8> OffscreenRenderer::render_rgba8(const SceneParams& params, double t) {
+    auto slot = submit(params, t);
+    if (!slot) {
+        return std::unexpected(slot.error());
+    }
+    if (auto timing = wait(*slot); !timing) {
+        return std::unexpected(timing.error());
+    }
+    return read_rgba8(*slot);
+}
+
+}  // namespace engine

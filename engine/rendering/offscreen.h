@@ -1,0 +1,96 @@
+// engine/rendering/offscreen.h — headless rendering: frames in flight into one offscreen target,
+// read back.
+//
+// Each frame slot has its own command buffer, fence, read-back buffer and timestamp queries, so a
+// capture can record and submit frame k+1 while frame k is being read back and encoded. The colour
+// and depth attachments are shared; the render pass's external dependencies order the frames.
+// A slot keeps its recorded command buffer and submits it again while the frame's RecordedPass is
+// unchanged: a steady frame only rewrites its uniform buffer and creates no Vulkan object.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <optional>
+#include <vector>
+
+#include "engine/core/buffer.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
+#include "engine/image/image.h"
+#include "engine/rendering/render_target.h"
+#include "engine/rendering/renderer.h"
+
+namespace engine {
+
+struct FrameTiming {
+    double cpu_ms = 0.0;           ///< host time from recording to the fence, read-back included
+    std::optional<double> gpu_ms;  ///< timestamp queries; nullopt without timestamp support
+};
+
+/// What a submitted frame draws: the scene, or only the clear (the bench's floor).
+enum class FrameContent { kScene, kClearOnly };
+
+/// What the offscreen renderer did, for tests and --verbose.
+struct OffscreenCounters {
+    uint64_t frames_submitted = 0;
+    uint64_t command_buffers_recorded = 0;  ///< re-records; the rest re-submitted as recorded
+};
+
+class OffscreenRenderer {
+  public:
+    /// `cache` (may be VK_NULL_HANDLE) is used for every pipeline the scene builds.
+    static Result<OffscreenRenderer> create(const Context& context, ColorFormat format,
+                                            uint32_t width, uint32_t height,
+                                            uint32_t frames_in_flight = 2, MeshLoader loader = {},
+                                            VkPipelineCache cache = VK_NULL_HANDLE);
+    OffscreenRenderer() = default;
+    OffscreenRenderer(OffscreenRenderer&&) noexcept = default;
+    OffscreenRenderer& operator=(OffscreenRenderer&&) noexcept = default;
+    ~OffscreenRenderer();
+
+    /// Records and submits one frame of `params` at time t into the next free slot, waiting for
+    /// that slot's previous frame first (which must have been collected with wait()). Returns the
+    /// slot.
+    Result<uint32_t> submit(const SceneParams& params, double t,
+                            FrameContent content = FrameContent::kScene);
+
+    /// Waits for the frame in `slot` and returns its timing; its pixels are then readable with
+    /// read_rgba8 / read_rgba32f until the slot is submitted again.
+    Result<FrameTiming> wait(uint32_t slot);
+
+    Result<ImageRgba8> read_rgba8(uint32_t slot) const;
+    Result<ImageRgba32f> read_rgba32f(uint32_t slot) const;
+    /// read_rgba8 into `image`, reusing its storage: a capture loop allocates nothing per frame.
+    Result<void> read_rgba8_into(uint32_t slot, ImageRgba8& image) const;
+
+    /// submit + wait + read, for tests and one-off frames.
+    Result<ImageRgba32f> render_rgba32f(const SceneParams& params, double t = 0.0);
+    Result<ImageRgba8> render_rgba8(const SceneParams& params, double t = 0.0);
+
+    const SceneRenderer& scene() const { return scene_; }
+    const RenderTarget& target() const { return target_; }
+    uint32_t frames_in_flight() const { return static_cast<uint32_t>(slots_.size()); }
+    const OffscreenCounters& counters() const { return counters_; }
+
+  private:
+    struct Slot {
+        VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool in the destructor
+        FenceHandle fence;
+        QueryPoolHandle queries;
+        Buffer readback;
+        bool pending = false;  // submitted, not yet waited for
+        double submit_start_ms = 0.0;
+        std::optional<RecordedPass> recorded;  // what cmd holds, once recorded
+    };
+    Result<void> record_slot(uint32_t index, const RecordedPass& pass);
+
+    const Context* context_ = nullptr;
+    RenderTarget target_;
+    SceneRenderer scene_;
+    std::vector<Slot> slots_;
+    uint32_t next_slot_ = 0;
+    OffscreenCounters counters_;
+};
+
+}  // namespace engine

@@ -1,0 +1,276 @@
+// engine/rendering/pipelines.cpp — pipeline layouts, embedded shader modules and lazy pipeline
+// creation.
+#include "engine/rendering/pipelines.h"
+
+#include <array>
+#include <cassert>
+#include <span>
+
+#include <glm/mat3x3.hpp>
+
+#include "engine/rendering/shader_interface.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/transform.h"
+
+// SPIR-V compiled at build time by glslangValidator (cmake/Shaders.cmake); regenerate with
+//   glslangValidator --target-env vulkan1.0 -Os --vn kPhongVert -o phong.vert.h shaders/phong.vert
+#include "shaders/gouraud.frag.h"
+#include "shaders/gouraud.vert.h"
+#include "shaders/lamp.frag.h"
+#include "shaders/lamp.vert.h"
+#include "shaders/phong.frag.h"
+#include "shaders/phong.vert.h"
+
+namespace engine {
+
+namespace {
+
+struct ProgramCode {
+    std::span<const uint32_t> vert;
+    std::span<const uint32_t> frag;
+};
+
+ProgramCode code_for(Program program) {
+    switch (program) {
+        case Program::kPhong:
+            return {kPhongVert, kPhongFrag};
+        case Program::kGouraud:
+            return {kGouraudVert, kGouraudFrag};
+        case Program::kLamp:
+            return {kLampVert, kLampFrag};
+    }
+    return {};
+}
+
+Result<ShaderModuleHandle> make_module(VkDevice device, std::span<const uint32_t> code) {
+    VkShaderModuleCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+    info.codeSize = code.size_bytes();
+    info.pCode = code.data();
+    VkShaderModule module = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateShaderModule(device, &info, nullptr, &module); r != VK_SUCCESS) {
+        return vk_fail("vkCreateShaderModule", r);
+    }
+    return ShaderModuleHandle(device, module);
+}
+
+}  // namespace
+
+const char* to_string(Program program) {
+    switch (program) {
+        case Program::kPhong:
+            return "phong";
+        case Program::kGouraud:
+            return "gouraud";
+        case Program::kLamp:
+            return "lamp";
+    }
+    return "?";
+}
+
+PipelineKey key_for(const SceneParams& params) {
+    PipelineKey key;
+    key.program = params.shading == Shading::kPhong ? Program::kPhong : Program::kGouraud;
+    key.terms = 0;
+    if (params.material.ambient != 0.0) {
+        key.terms |= kTermAmbient;
+    }
+    if (params.material.diffuse != 0.0) {
+        key.terms |= kTermDiffuse;
+    }
+    if (params.material.specular != 0.0) {
+        key.terms |= kTermSpecular;
+    }
+    key.front_ccw = glm::determinant(glm::dmat3(model_matrix(params.transform))) >= 0.0;
+    return key;
+}
+
+std::string describe(const PipelineKey& key) {
+    std::string terms;
+    const std::array<std::pair<uint32_t, const char*>, 3> names{
+        {{kTermAmbient, "ambient"}, {kTermDiffuse, "diffuse"}, {kTermSpecular, "specular"}}};
+    for (const auto& [bit, name] : names) {
+        if ((key.terms & bit) != 0) {
+            terms += terms.empty() ? name : std::string("+") + name;
+        }
+    }
+    if (key.program == Program::kLamp) {
+        terms = "unlit";
+    }
+    return std::string(to_string(key.program)) + "[" + (terms.empty() ? "black" : terms) + ", " +
+           (key.front_ccw ? "ccw" : "cw") + "]";
+}
+
+Result<Pipelines> Pipelines::create(const Context& context, VkRenderPass render_pass,
+                                    VkPipelineCache cache) {
+    Pipelines p;
+    p.device_ = context.device();
+    p.render_pass_ = render_pass;
+    p.cache_ = cache;
+
+    VkDescriptorSetLayoutBinding binding{};
+    binding.binding = 0;
+    binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    binding.descriptorCount = 1;
+    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutCreateInfo set_info{};
+    set_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+    set_info.bindingCount = 1;
+    set_info.pBindings = &binding;
+    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateDescriptorSetLayout(p.device_, &set_info, nullptr, &set_layout);
+        r != VK_SUCCESS) {
+        return vk_fail("vkCreateDescriptorSetLayout", r);
+    }
+    p.set_layout_ = DescriptorSetLayoutHandle(p.device_, set_layout);
+
+    VkPushConstantRange range{};
+    range.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    range.offset = 0;
+    range.size = sizeof(DrawConstants);
+    VkPipelineLayoutCreateInfo layout_info{};
+    layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+    layout_info.setLayoutCount = 1;
+    layout_info.pSetLayouts = &set_layout;
+    layout_info.pushConstantRangeCount = 1;
+    layout_info.pPushConstantRanges = &range;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    if (VkResult r = vkCreatePipelineLayout(p.device_, &layout_info, nullptr, &layout);
+        r != VK_SUCCESS) {
+        return vk_fail("vkCreatePipelineLayout", r);
+    }
+    p.layout_ = PipelineLayoutHandle(p.device_, layout);
+    return p;
+}
+
+Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
+    PipelineKey key = requested;
+    if (key.program == Program::kLamp) {
+        key.terms = kAllTerms;
+    }
+    for (size_t i = 0; i < keys_.size(); ++i) {
+        if (keys_[i] == key) {
+            return pipelines_[i].get();
+        }
+    }
+    auto pipeline = build(key);
+    if (!pipeline) {
+        return std::unexpected(pipeline.error());
+    }
+    keys_.push_back(key);
+    pipelines_.push_back(std::move(*pipeline));
+    return pipelines_.back().get();
+}
+
+Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
+    const ProgramCode code = code_for(key.program);
+    auto vert = make_module(device_, code.vert);
+    auto frag = make_module(device_, code.frag);
+    if (!vert || !frag) {
+        return std::unexpected(vert ? frag.error() : vert.error());
+    }
+
+    // Terms left out are compiled out through the specialization constants of lighting.glsl.
+    const std::array<VkBool32, 3> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
+                                        (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
+                                        (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE};
+    std::array<VkSpecializationMapEntry, 3> entries{};
+    for (uint32_t i = 0; i < entries.size(); ++i) {
+        entries[i] = {kSpecAmbient + i, i * uint32_t{sizeof(VkBool32)}, sizeof(VkBool32)};
+    }
+    VkSpecializationInfo spec{};
+    spec.mapEntryCount = static_cast<uint32_t>(entries.size());
+    spec.pMapEntries = entries.data();
+    spec.dataSize = sizeof(terms);
+    spec.pData = terms.data();
+
+    std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
+    stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = vert->get();
+    stages[0].pName = "main";
+    stages[0].pSpecializationInfo = &spec;
+    stages[1] = stages[0];
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = frag->get();
+
+    const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    const std::array<VkVertexInputAttributeDescription, 2> attributes{{
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+    }};
+    VkPipelineVertexInputStateCreateInfo vertex_input{};
+    vertex_input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+    vertex_input.vertexBindingDescriptionCount = 1;
+    vertex_input.pVertexBindingDescriptions = &binding;
+    // The lamp reads positions only; an unused attribute would draw a validation warning.
+    vertex_input.vertexAttributeDescriptionCount = key.program == Program::kLamp ? 1 : 2;
+    vertex_input.pVertexAttributeDescriptions = attributes.data();
+
+    VkPipelineInputAssemblyStateCreateInfo assembly{};
+    assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+    VkPipelineViewportStateCreateInfo viewport{};
+    viewport.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+
+    VkPipelineRasterizationStateCreateInfo raster{};
+    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_BACK_BIT;
+    // Meshes are counter-clockwise seen from outside; the projection's Y flip keeps that CCW in
+    // Vulkan's framebuffer coordinates. A mirroring model matrix reverses it.
+    raster.frontFace = key.front_ccw ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+
+    VkPipelineMultisampleStateCreateInfo multisample{};
+    multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+    VkPipelineDepthStencilStateCreateInfo depth{};
+    depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+
+    VkPipelineColorBlendAttachmentState blend_attachment{};
+    blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                      VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    VkPipelineColorBlendStateCreateInfo blend{};
+    blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
+    blend.attachmentCount = 1;
+    blend.pAttachments = &blend_attachment;
+
+    const std::array<VkDynamicState, 2> dynamic_states{VK_DYNAMIC_STATE_VIEWPORT,
+                                                       VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{};
+    dynamic.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
+    dynamic.dynamicStateCount = static_cast<uint32_t>(dynamic_states.size());
+    dynamic.pDynamicStates = dynamic_states.data();
+
+    VkGraphicsPipelineCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+    info.stageCount = static_cast<uint32_t>(stages.size());
+    info.pStages = stages.data();
+    info.pVertexInputState = &vertex_input;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = layout_.get();
+    info.renderPass = render_pass_;
+    info.subpass = 0;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateGraphicsPipelines(device_, cache_, 1, &info, nullptr, &pipeline);
+        r != VK_SUCCESS) {
+        return vk_fail("vkCreateGraphicsPipelines", r);
+    }
+    return PipelineHandle(device_, pipeline);
+}
+
+}  // namespace engine

@@ -1,0 +1,70 @@
+// engine/rendering/pipelines.h — the Phong, Gouraud and lamp graphics pipelines, created on first
+// use.
+//
+// A pipeline is described by a plain PipelineKey before it is built. Nothing is created up front:
+// a headless Phong capture builds one Phong pipeline and never a Gouraud one, and a term whose
+// strength is 0 selects a specialization-constant variant without it. The set counts what it
+// created so tests can assert it.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
+#include "engine/scene/scene_params.h"
+
+namespace engine {
+
+enum class Program { kPhong, kGouraud, kLamp };
+
+/// Which lighting terms a pipeline evaluates (bit set of kTermAmbient | kTermDiffuse | ...).
+enum Term : uint32_t { kTermAmbient = 1, kTermDiffuse = 2, kTermSpecular = 4, kAllTerms = 7 };
+
+struct PipelineKey {
+    Program program = Program::kPhong;
+    uint32_t terms = kAllTerms;  ///< ignored (kAllTerms) for the lamp
+    bool front_ccw = true;       ///< false for mirrored transforms (det < 0 flips the winding)
+    bool operator==(const PipelineKey&) const = default;
+};
+
+/// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, and the
+/// winding of its transform.
+PipelineKey key_for(const SceneParams& params);
+/// "phong[ambient+diffuse+specular, ccw]", for --verbose and test messages.
+std::string describe(const PipelineKey& key);
+const char* to_string(Program program);
+
+class Pipelines {
+  public:
+    /// Creates the descriptor-set and pipeline layouts; pipelines come later, from get().
+    /// `cache` may be VK_NULL_HANDLE.
+    static Result<Pipelines> create(const Context& context, VkRenderPass render_pass,
+                                    VkPipelineCache cache = VK_NULL_HANDLE);
+    Pipelines() = default;
+
+    /// The pipeline for `key`, built the first time it is asked for.
+    Result<VkPipeline> get(const PipelineKey& key);
+
+    VkPipelineLayout layout() const { return layout_.get(); }
+    VkDescriptorSetLayout set_layout() const { return set_layout_.get(); }
+    /// Every pipeline built so far, in creation order.
+    const std::vector<PipelineKey>& created() const { return keys_; }
+
+  private:
+    Result<PipelineHandle> build(const PipelineKey& key) const;
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkRenderPass render_pass_ = VK_NULL_HANDLE;
+    VkPipelineCache cache_ = VK_NULL_HANDLE;
+    DescriptorSetLayoutHandle set_layout_;
+    PipelineLayoutHandle layout_;
+    std::vector<PipelineKey> keys_;  // parallel to pipelines_
+    std::vector<PipelineHandle> pipelines_;
+};
+
+}  // namespace engine

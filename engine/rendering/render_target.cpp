@@ -1,0 +1,204 @@
+// engine/rendering/render_target.cpp — offscreen attachments, render pass, framebuffer and
+// read-back copy.
+#include "engine/rendering/render_target.h"
+
+#include <array>
+#include <cstring>
+#include <string>
+
+namespace engine {
+
+VkFormat vk_format(ColorFormat format) {
+    switch (format) {
+        case ColorFormat::kRgba8Unorm:
+            return VK_FORMAT_R8G8B8A8_UNORM;
+        case ColorFormat::kRgba8Srgb:
+            return VK_FORMAT_R8G8B8A8_SRGB;
+        case ColorFormat::kRgba32f:
+            return VK_FORMAT_R32G32B32A32_SFLOAT;
+    }
+    return VK_FORMAT_UNDEFINED;
+}
+
+uint32_t bytes_per_pixel(ColorFormat format) {
+    return format == ColorFormat::kRgba32f ? 16 : 4;
+}
+
+Result<RenderPassHandle> create_render_pass(const Context& context, VkFormat color_format,
+                                            VkFormat depth_format,
+                                            VkImageLayout final_color_layout) {
+    std::array<VkAttachmentDescription, 2> attachments{};
+    attachments[0].format = color_format;
+    attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
+    attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    attachments[0].finalLayout = final_color_layout;
+    attachments[1] = attachments[0];
+    attachments[1].format = depth_format;
+    attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+
+    VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &color_ref;
+    subpass.pDepthStencilAttachment = &depth_ref;
+
+    std::array<VkSubpassDependency, 2> deps{};
+    // Before the pass: the previous frame's copy (or presentation) read the colour image and its
+    // depth tests wrote the depth image; both attachments are shared between frames in flight.
+    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+    deps[0].dstSubpass = 0;
+    deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT |
+                           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                           VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                           VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                           VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    deps[0].srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    // After the pass: the copy to the read-back buffer (or presentation) reads the colour.
+    deps[1].srcSubpass = 0;
+    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+    deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+
+    VkRenderPassCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+    info.attachmentCount = static_cast<uint32_t>(attachments.size());
+    info.pAttachments = attachments.data();
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    info.dependencyCount = static_cast<uint32_t>(deps.size());
+    info.pDependencies = deps.data();
+    VkRenderPass pass = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateRenderPass(context.device(), &info, nullptr, &pass); r != VK_SUCCESS) {
+        return vk_fail("vkCreateRenderPass", r);
+    }
+    return RenderPassHandle(context.device(), pass);
+}
+
+Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat format,
+                                          uint32_t width, uint32_t height) {
+    const uint32_t limit = context.limits().maxImageDimension2D;
+    if (width == 0 || height == 0 || width > limit || height > limit) {
+        return fail(Error::Kind::kInvalidInput,
+                    "--size " + std::to_string(width) + "x" + std::to_string(height) +
+                        ": each side must be between 1 and the device's maximum image size " +
+                        std::to_string(limit));
+    }
+    RenderTarget target;
+    target.format_ = format;
+    const VkExtent2D extent{width, height};
+    auto color =
+        GpuImage::create(context, vk_format(format), extent,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT);
+    if (!color) {
+        return std::unexpected(color.error());
+    }
+    target.color_ = std::move(*color);
+    auto depth_format = choose_depth_format(context);
+    if (!depth_format) {
+        return std::unexpected(depth_format.error());
+    }
+    auto depth =
+        GpuImage::create(context, *depth_format, extent,
+                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+    if (!depth) {
+        return std::unexpected(depth.error());
+    }
+    target.depth_ = std::move(*depth);
+    auto pass = create_render_pass(context, vk_format(format), *depth_format,
+                                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    if (!pass) {
+        return std::unexpected(pass.error());
+    }
+    target.render_pass_ = std::move(*pass);
+
+    const std::array<VkImageView, 2> views{target.color_.view(), target.depth_.view()};
+    VkFramebufferCreateInfo fb{};
+    fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+    fb.renderPass = target.render_pass_.get();
+    fb.attachmentCount = static_cast<uint32_t>(views.size());
+    fb.pAttachments = views.data();
+    fb.width = width;
+    fb.height = height;
+    fb.layers = 1;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateFramebuffer(context.device(), &fb, nullptr, &framebuffer);
+        r != VK_SUCCESS) {
+        return vk_fail("vkCreateFramebuffer", r);
+    }
+    target.framebuffer_ = FramebufferHandle(context.device(), framebuffer);
+    return target;
+}
+
+VkDeviceSize RenderTarget::image_bytes() const {
+    const VkExtent2D e = extent();
+    return VkDeviceSize{e.width} * e.height * bytes_per_pixel(format_);
+}
+
+void RenderTarget::record_copy_to(VkCommandBuffer cmd, const Buffer& buffer) const {
+    VkBufferImageCopy region{};
+    region.bufferOffset = 0;
+    region.bufferRowLength = 0;  // tightly packed
+    region.bufferImageHeight = 0;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent().width, extent().height, 1};
+    vkCmdCopyImageToBuffer(cmd, color_.image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.get(),
+                           1, &region);
+    // The fence wait alone does not make device writes visible to the host: this barrier does.
+    VkBufferMemoryBarrier barrier{};
+    barrier.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.buffer = buffer.get();
+    barrier.offset = 0;
+    barrier.size = VK_WHOLE_SIZE;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
+                         nullptr, 1, &barrier, 0, nullptr);
+}
+
+Result<ImageRgba32f> RenderTarget::read_rgba32f(const Buffer& buffer) const {
+    if (format_ != ColorFormat::kRgba32f) {
+        return fail(Error::Kind::kVulkan, "read_rgba32f needs an RGBA32F render target");
+    }
+    if (auto r = buffer.invalidate(); !r) {
+        return std::unexpected(r.error());
+    }
+    ImageRgba32f image;
+    image.width = extent().width;
+    image.height = extent().height;
+    image.pixels.resize(size_t{image.width} * image.height);
+    std::memcpy(image.pixels.data(), buffer.mapped(), image_bytes());
+    return image;
+}
+
+Result<ImageRgba8> RenderTarget::read_rgba8(const Buffer& buffer) const {
+    if (format_ == ColorFormat::kRgba32f) {
+        return fail(Error::Kind::kVulkan, "read_rgba8 needs an 8-bit render target");
+    }
+    if (auto r = buffer.invalidate(); !r) {
+        return std::unexpected(r.error());
+    }
+    ImageRgba8 image;
+    image.width = extent().width;
+    image.height = extent().height;
+    image.bytes.resize(image_bytes());
+    std::memcpy(image.bytes.data(), buffer.mapped(), image_bytes());
+    return image;
+}
+
+}  // namespace engine

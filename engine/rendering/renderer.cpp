@@ -1,0 +1,327 @@
+// engine/rendering/renderer.cpp — frame set-up in double, uniform and push-constant data, draw
+// recording.
+#include "engine/rendering/renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <array>
+#include <cassert>
+#include <cstring>
+
+#include "engine/scene/transform.h"
+
+namespace engine {
+
+FrameSetup frame_setup(const SceneParams& params, double t) {
+    FrameSetup s;
+    s.model = model_matrix(params.transform);
+    s.normal_matrix = normal_matrix(s.model);
+    s.view = camera_relative_view(params.camera);
+    s.proj = projection(params.camera, double(params.width) / double(params.height));
+    s.eye = params.camera.eye;
+    s.light_pos = light_position_at(params.light, t);
+    return s;
+}
+
+bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
+    if (!params.light.draw_lamp) {
+        return false;
+    }
+    // Conservative: the lamp is out of view only when all 8 corners lie outside the same clip
+    // plane.
+    const glm::dmat4 view_proj = setup.proj * setup.view;
+    const double h = params.light.lamp_size / 2.0;
+    std::array<int, 6> outside{};
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 offset((corner & 1) ? h : -h, (corner & 2) ? h : -h,
+                                (corner & 4) ? h : -h);
+        const glm::dvec4 c = view_proj * glm::dvec4(setup.light_pos + offset - setup.eye, 1.0);
+        outside[0] += c.x < -c.w;
+        outside[1] += c.x > c.w;
+        outside[2] += c.y < -c.w;
+        outside[3] += c.y > c.w;
+        outside[4] += c.z < 0.0;
+        outside[5] += c.z > c.w;
+    }
+    for (int count : outside) {
+        if (count == 8) {
+            return false;
+        }
+    }
+    return true;
+}
+
+namespace {
+
+DrawConstants draw_constants(const glm::dmat4& model, const glm::dmat3& normal,
+                             const glm::dvec3& eye, const glm::dvec3& color) {
+    // Camera-relative in double first: only the small difference is rounded to float.
+    const glm::dmat4 relative = glm::translate(glm::dmat4(1.0), -eye) * model;
+    DrawConstants dc{};
+    dc.model = glm::mat4(relative);
+    for (int i = 0; i < 3; ++i) {
+        dc.normal_matrix[i] = glm::vec4(glm::vec3(normal[i]), 0.0f);
+    }
+    dc.color = glm::vec4(glm::vec3(color), 1.0f);
+    return dc;
+}
+
+FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
+    FrameUniforms u{};
+    u.view_proj = glm::mat4(s.proj * s.view);
+    u.light_pos = glm::vec4(glm::vec3(s.light_pos - s.eye), 1.0f);
+    u.light_color = glm::vec4(glm::vec3(params.light.color), 1.0f);
+    u.material = glm::vec4(glm::dvec4(params.material.ambient, params.material.diffuse,
+                                      params.material.specular, params.material.shininess));
+    u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    return u;
+}
+
+}  // namespace
+
+Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass render_pass,
+                                            uint32_t frames_in_flight, MeshLoader loader,
+                                            VkPipelineCache cache) {
+    assert(frames_in_flight > 0 && "a renderer needs at least one frame slot");
+    SceneRenderer r;
+    r.context_ = &context;
+    r.render_pass_ = render_pass;
+    r.loader_ = std::move(loader);
+    auto pipelines = Pipelines::create(context, render_pass, cache);
+    if (!pipelines) {
+        return std::unexpected(pipelines.error());
+    }
+    r.pipelines_ = std::move(*pipelines);
+
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frames_in_flight};
+    VkDescriptorPoolCreateInfo pool_info{};
+    pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+    pool_info.maxSets = frames_in_flight;
+    pool_info.poolSizeCount = 1;
+    pool_info.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    if (VkResult res = vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool);
+        res != VK_SUCCESS) {
+        return vk_fail("vkCreateDescriptorPool", res);
+    }
+    r.descriptor_pool_ = DescriptorPoolHandle(context.device(), pool);
+
+    for (uint32_t i = 0; i < frames_in_flight; ++i) {
+        auto ubo = Buffer::create(context, sizeof(FrameUniforms),
+                                  VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::kUpload);
+        if (!ubo) {
+            return std::unexpected(ubo.error());
+        }
+        VkDescriptorSetLayout layout = r.pipelines_.set_layout();
+        VkDescriptorSetAllocateInfo alloc{};
+        alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+        alloc.descriptorPool = pool;
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &layout;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        if (VkResult res = vkAllocateDescriptorSets(context.device(), &alloc, &set);
+            res != VK_SUCCESS) {
+            return vk_fail("vkAllocateDescriptorSets", res);
+        }
+        VkDescriptorBufferInfo buffer_info{ubo->get(), 0, sizeof(FrameUniforms)};
+        VkWriteDescriptorSet write{};
+        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        write.dstSet = set;
+        write.dstBinding = 0;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        write.pBufferInfo = &buffer_info;
+        vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+        r.uniforms_.push_back(std::move(*ubo));
+        r.descriptor_sets_.push_back(set);
+    }
+    return r;
+}
+
+Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, const Mesh& mesh) {
+    if (mesh.vertices.empty() || mesh.indices.empty()) {
+        return fail(Error::Kind::kInvalidInput, "the mesh has no triangles");
+    }
+    auto vertices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.vertices)),
+                                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    if (!vertices) {
+        return std::unexpected(vertices.error());
+    }
+    auto indices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.indices)),
+                                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    if (!indices) {
+        return std::unexpected(indices.error());
+    }
+    return GpuMesh{std::move(*vertices), std::move(*indices),
+                   static_cast<uint32_t>(mesh.indices.size())};
+}
+
+Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
+    if (auto valid = validate(params); !valid) {
+        return valid;
+    }
+    if (!object_params_ || !(*object_params_ == params.mesh)) {
+        Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
+                                                                          : make_mesh(params.mesh);
+        if (!mesh) {
+            return std::unexpected(mesh.error());
+        }
+        auto gpu = upload(*context_, *mesh);
+        if (!gpu) {
+            Error e = gpu.error();
+            if (is_out_of_memory(e)) {  // name what was too big: the tessellation or the model
+                e.message += " (the mesh: " + std::to_string(mesh->triangle_count()) +
+                             " triangles, " +
+                             mebibytes(mesh->vertices.size() * sizeof(mesh->vertices[0]) +
+                                       mesh->indices.size() * sizeof(mesh->indices[0])) +
+                             ")";
+            }
+            return std::unexpected(std::move(e));
+        }
+        object_ = std::move(*gpu);
+        object_params_ = params.mesh;
+        object_triangles_ = mesh->triangle_count();
+        ++counters_.mesh_uploads;
+    }
+    const PipelineKey object_key = key_for(params);
+    auto object_pipeline = pipelines_.get(object_key);
+    if (!object_pipeline) {
+        return std::unexpected(object_pipeline.error());
+    }
+    object_pipeline_ = *object_pipeline;
+    note_variant(object_key);
+    lamp_pipeline_ = VK_NULL_HANDLE;
+    if (lamp_in_view(params, frame_setup(params, t))) {
+        if (!lamp_) {
+            auto gpu = upload(*context_, make_cube(1.0f));
+            if (!gpu) {
+                return std::unexpected(gpu.error());
+            }
+            lamp_ = std::move(*gpu);
+        }
+        auto lamp_pipeline = pipelines_.get(PipelineKey{Program::kLamp, kAllTerms, true});
+        if (!lamp_pipeline) {
+            return std::unexpected(lamp_pipeline.error());
+        }
+        lamp_pipeline_ = *lamp_pipeline;
+        note_variant(PipelineKey{Program::kLamp, kAllTerms, true});
+    }
+    return {};
+}
+
+void SceneRenderer::note_variant(const PipelineKey& key) {
+    for (const PipelineKey& used : variants_used_) {
+        if (used == key) {
+            return;
+        }
+    }
+    variants_used_.push_back(key);
+}
+
+bool RecordedPass::operator==(const RecordedPass& o) const {
+    // DrawConstants are plain floats without padding: equal bytes are equal push constants.
+    return framebuffer == o.framebuffer && width == o.width && height == o.height &&
+           clear == o.clear && object_pipeline == o.object_pipeline &&
+           object_vertices == o.object_vertices && object_indices == o.object_indices &&
+           object_index_count == o.object_index_count && lamp_pipeline == o.lamp_pipeline &&
+           std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
+           std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
+}
+
+RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D extent,
+                                     const SceneParams& params, double t) const {
+    assert(object_pipeline_ != VK_NULL_HANDLE && "prepare() must succeed before pass_for()");
+    const FrameSetup setup = frame_setup(params, t);
+    RecordedPass pass;
+    pass.framebuffer = framebuffer;
+    pass.width = extent.width;
+    pass.height = extent.height;
+    pass.clear = glm::vec4(glm::vec3(params.clear_color), 1.0f);
+    pass.object_pipeline = object_pipeline_;
+    pass.object_vertices = object_->vertices.get();
+    pass.object_indices = object_->indices.get();
+    pass.object_index_count = object_->index_count;
+    pass.object = draw_constants(setup.model, setup.normal_matrix, setup.eye, params.object_color);
+    pass.lamp_pipeline = lamp_pipeline_;
+    if (lamp_pipeline_ != VK_NULL_HANDLE) {
+        // Only the size: lamp.vert adds the light position from the frame uniforms, so a moving
+        // light does not change what is recorded.
+        DrawConstants lamp{};
+        lamp.model = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(params.light.lamp_size)));
+        lamp.color = glm::vec4(glm::vec3(params.light.color), 1.0f);
+        pass.lamp = lamp;
+    }
+    return pass;
+}
+
+void SceneRenderer::update_uniforms(uint32_t slot, const SceneParams& params, double t) {
+    assert(slot < uniforms_.size() && "frame slot out of range");
+    const FrameUniforms uniforms = frame_uniforms(params, frame_setup(params, t));
+    std::memcpy(uniforms_[slot].mapped(), &uniforms, sizeof(uniforms));
+    ++counters_.uniform_updates;
+}
+
+void SceneRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer,
+                           VkExtent2D extent, const SceneParams& params, double t) {
+    update_uniforms(slot, params, t);
+    record_pass(cmd, slot, pass_for(framebuffer, extent, params, t));
+}
+
+void SceneRenderer::record_pass(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass) {
+    std::array<VkClearValue, 2> clears{};
+    clears[0].color = {{pass.clear.r, pass.clear.g, pass.clear.b, 1.0f}};
+    clears[1].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+    begin.renderPass = render_pass_;
+    begin.framebuffer = pass.framebuffer;
+    begin.renderArea = {{0, 0}, {pass.width, pass.height}};
+    begin.clearValueCount = static_cast<uint32_t>(clears.size());
+    begin.pClearValues = clears.data();
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    record_draw_commands(cmd, slot, pass);
+    vkCmdEndRenderPass(cmd);
+}
+
+void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent,
+                                 const SceneParams& params, double t) {
+    update_uniforms(slot, params, t);
+    record_draw_commands(cmd, slot, pass_for(VK_NULL_HANDLE, extent, params, t));
+}
+
+void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
+                                         const RecordedPass& pass) {
+    assert(slot < uniforms_.size() && "frame slot out of range");
+    const VkViewport viewport{0.0f, 0.0f, float(pass.width), float(pass.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, {pass.width, pass.height}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    VkPipelineLayout layout = pipelines_.layout();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1,
+                            &descriptor_sets_[slot], 0, nullptr);
+    constexpr VkShaderStageFlags kStages =
+        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkDeviceSize zero = 0;
+
+    if (pass.object_pipeline != VK_NULL_HANDLE) {  // null: a clear-only frame
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.object_pipeline);
+        vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.object), &pass.object);
+        vkCmdBindVertexBuffers(cmd, 0, 1, &pass.object_vertices, &zero);
+        vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, pass.object_index_count, 1, 0, 0, 0);
+        ++counters_.object_draws;
+    }
+
+    if (pass.lamp_pipeline != VK_NULL_HANDLE) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.lamp_pipeline);
+        vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.lamp), &pass.lamp);
+        VkBuffer lamp_vb = lamp_->vertices.get();
+        vkCmdBindVertexBuffers(cmd, 0, 1, &lamp_vb, &zero);
+        vkCmdBindIndexBuffer(cmd, lamp_->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, lamp_->index_count, 1, 0, 0, 0);
+        ++counters_.lamp_draws;
+    }
+    ++counters_.frames_recorded;
+}
+
+}  // namespace engine

@@ -1,0 +1,139 @@
+// engine/rendering/renderer.h — records a SceneParams into a render pass: the object and the lamp.
+//
+// SceneRenderer is shared by every path (offscreen capture, tests, report, viewer): it owns the
+// pipelines for one render pass, the GPU copies of the meshes, and one uniform buffer per frame in
+// flight. It builds only what a scene uses — the pipeline of its shading mode and terms, the lamp
+// pipeline only once the lamp is in view — and counts what it built and drew. Per-frame data that
+// depends on t lives in the uniform buffer, so a caller can keep a recorded command buffer and
+// submit it again while only the uniforms change (see RecordedPass).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/core/buffer.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
+#include "engine/rendering/pipelines.h"
+#include "engine/rendering/shader_interface.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/scene_params.h"
+
+namespace engine {
+
+/// Loads the mesh of a MeshParams that make_mesh cannot build (an OBJ file); set by the app.
+using MeshLoader = std::function<Result<Mesh>(const MeshParams&)>;
+
+/// What the renderer has done so far; tests assert on these instead of on timings.
+struct RenderCounters {
+    uint64_t frames_recorded = 0;  ///< render passes (or draw sets) recorded into command buffers
+    uint64_t object_draws = 0;     ///< object draws recorded
+    uint64_t lamp_draws = 0;       ///< lamp draws recorded
+    uint64_t mesh_uploads = 0;
+    uint64_t uniform_updates = 0;  ///< per-frame uniform writes (one per frame rendered)
+};
+
+/// Everything a recorded render pass holds besides the per-frame uniforms. Two frames with equal
+/// RecordedPass values record the same commands, so a command buffer recorded for the first can be
+/// submitted again for the second: only the uniform buffer (camera, light, material) is rewritten.
+struct RecordedPass {
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    uint32_t width = 0;
+    uint32_t height = 0;
+    glm::vec4 clear{0.0f};
+    VkPipeline object_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: only the clear
+    VkBuffer object_vertices = VK_NULL_HANDLE;
+    VkBuffer object_indices = VK_NULL_HANDLE;
+    uint32_t object_index_count = 0;
+    DrawConstants object{};
+    VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
+    DrawConstants lamp{};
+
+    bool operator==(const RecordedPass& other) const;
+};
+
+/// The per-frame values both the GPU path and the CPU reference derive from SceneParams.
+struct FrameSetup {
+    glm::dmat4 model;          ///< world space
+    glm::dmat3 normal_matrix;  ///< cofactor·sign(det) of the model's 3×3
+    glm::dmat4 view;           ///< camera-relative (no translation)
+    glm::dmat4 proj;
+    glm::dvec3 eye;        ///< world space
+    glm::dvec3 light_pos;  ///< world space, at time t
+};
+FrameSetup frame_setup(const SceneParams& params, double t);
+
+/// Whether any part of the lamp cube can be inside the view frustum (a conservative test).
+bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
+
+class SceneRenderer {
+  public:
+    /// `frames_in_flight` uniform buffers; record() with slot < frames_in_flight.
+    static Result<SceneRenderer> create(const Context& context, VkRenderPass render_pass,
+                                        uint32_t frames_in_flight, MeshLoader loader = {},
+                                        VkPipelineCache cache = VK_NULL_HANDLE);
+    SceneRenderer() = default;
+
+    /// Uploads the mesh when params.mesh changed and builds the pipelines the scene needs.
+    /// Refuses invalid parameters (engine::validate) before anything reaches the GPU.
+    Result<void> prepare(const SceneParams& params, double t);
+
+    /// Records the whole render pass into `cmd` for `framebuffer`: clear, object, lamp. The uniform
+    /// buffer of `slot` must not be in use by the GPU (its previous frame's fence has signalled).
+    /// prepare() must have succeeded for the same params and t.
+    void record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer, VkExtent2D extent,
+                const SceneParams& params, double t);
+
+    /// Records only the draws, inside a render pass the caller began (the viewer adds its overlay).
+    void record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent,
+                      const SceneParams& params, double t);
+
+    /// The commands a frame of `params` at t needs, as a comparable value (prepare() first).
+    RecordedPass pass_for(VkFramebuffer framebuffer, VkExtent2D extent, const SceneParams& params,
+                          double t) const;
+    /// Writes the frame's uniforms — everything that depends on t — into the buffer of `slot`,
+    /// which the GPU must not be reading.
+    void update_uniforms(uint32_t slot, const SceneParams& params, double t);
+    /// Records the render pass `pass` describes (clear, object, lamp) with the descriptor set of
+    /// `slot`. The uniforms are not written: call update_uniforms() before each submission.
+    void record_pass(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass);
+
+    const Pipelines& pipelines() const { return pipelines_; }
+    const RenderCounters& counters() const { return counters_; }
+    /// The distinct pipeline keys prepare() chose for a frame so far, in first-use order.
+    const std::vector<PipelineKey>& variants_used() const { return variants_used_; }
+    size_t triangle_count() const { return object_triangles_; }
+
+  private:
+    struct GpuMesh {
+        Buffer vertices;
+        Buffer indices;
+        uint32_t index_count = 0;
+    };
+    static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
+    void note_variant(const PipelineKey& key);
+    void record_draw_commands(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass);
+
+    const Context* context_ = nullptr;
+    VkRenderPass render_pass_ = VK_NULL_HANDLE;
+    MeshLoader loader_;
+    Pipelines pipelines_;
+    DescriptorPoolHandle descriptor_pool_;
+    std::vector<Buffer> uniforms_;
+    std::vector<VkDescriptorSet> descriptor_sets_;  // freed with the pool
+    std::optional<MeshParams> object_params_;
+    std::optional<GpuMesh> object_;
+    std::optional<GpuMesh> lamp_;
+    size_t object_triangles_ = 0;
+    // Resolved by prepare() for record().
+    VkPipeline object_pipeline_ = VK_NULL_HANDLE;
+    VkPipeline lamp_pipeline_ = VK_NULL_HANDLE;
+    RenderCounters counters_;
+    std::vector<PipelineKey> variants_used_;
+};
+
+}  // namespace engine

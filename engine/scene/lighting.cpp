@@ -1,0 +1,72 @@
+// engine/scene/lighting.cpp — the reference lighting model; keep in step with
+// shaders/lighting.glsl.
+#include "engine/scene/lighting.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace engine {
+
+namespace {
+// Below this length a direction is undefined; the GLSL uses the same value. It is far below any
+// distance a float scene can resolve, yet its square (1e-60 in double, 0 in float) is never
+// needed: both sides test the length itself.
+constexpr double kMinLength = 1e-30;
+
+// Two points closer than this fraction of their distance from the camera coincide (the GLSL uses
+// the same rule): float positions carry ~1e-7 relative rounding, so on the GPU the direction of a
+// shorter difference is noise, and a light exactly on a vertex would light it from a random side.
+constexpr double kCoincidentFraction = 1e-5;
+
+// The unit direction from p to q, or `fallback` where the points coincide.
+glm::dvec3 direction_between(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& fallback) {
+    const glm::dvec3 d = q - p;
+    const double size = std::max(glm::length(p), glm::length(q));
+    return glm::length(d) > kCoincidentFraction * size ? safe_normalize(d, fallback) : fallback;
+}
+}  // namespace
+
+glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback) {
+    const double len = glm::length(v);
+    if (!(len > kMinLength) || !std::isfinite(len)) {
+        return fallback;
+    }
+    return v / len;
+}
+
+double specular_power(double x, double shininess) {
+    if (!(x > 0.0)) {
+        return 0.0;
+    }
+    if (shininess == 0.0) {
+        return 1.0;
+    }
+    // exp2(s·log2 x), as the shader computes it: for x in (0, 1] the exponent is <= 0, so a huge
+    // shininess underflows to 0 instead of producing inf or NaN.
+    return std::exp2(shininess * std::log2(std::min(x, 1.0)));
+}
+
+glm::dvec3 shade(const LightingInputs& in) {
+    const glm::dvec3 to_eye = in.view_pos - in.position;
+    // Fallback chain (DESIGN.md): a zero normal faces the eye; an eye or light on the surface looks
+    // or shines along the normal.
+    const glm::dvec3 n =
+        safe_normalize(in.normal, safe_normalize(to_eye, glm::dvec3(0.0, 0.0, 1.0)));
+    const glm::dvec3 v = direction_between(in.position, in.view_pos, n);
+    const glm::dvec3 l = direction_between(in.position, in.light_pos, n);
+
+    const double n_dot_l = glm::dot(n, l);
+    const glm::dvec3 ambient = in.material.ambient * in.light_color;
+    const glm::dvec3 diffuse = in.material.diffuse * std::max(n_dot_l, 0.0) * in.light_color;
+    glm::dvec3 specular(0.0);
+    if (n_dot_l > 0.0) {
+        const glm::dvec3 r = glm::reflect(-l, n);
+        specular = in.material.specular * specular_power(glm::dot(v, r), in.material.shininess) *
+                   in.light_color;
+    }
+    return (ambient + diffuse + specular) * in.object_color;
+}
+
+}  // namespace engine

@@ -1,0 +1,36 @@
+// engine/scene/lighting.h — the C++ twin of shaders/lighting.glsl, in double.
+//
+// One definition of the lighting model (DESIGN.md), with the same robust conventions as the GLSL:
+// no normalize of a zero vector, no pow of a base <= 0, shininess 0 is a flat lobe, and no
+// specular where n·l <= 0, and points closer than 1e-5 of their distance from the camera count
+// as coincident (a light or eye on the surface shines or looks along the normal, instead of along
+// float rounding noise). Tests compare the GPU images against this.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "engine/scene/scene_params.h"
+
+namespace engine {
+
+/// Inputs of one lighting evaluation, all in the same (camera-relative or world) space.
+struct LightingInputs {
+    glm::dvec3 position;  ///< surface point P
+    glm::dvec3 normal;    ///< interpolated normal; need not be unit or non-zero
+    glm::dvec3 light_pos;
+    glm::dvec3 view_pos;
+    glm::dvec3 light_color;
+    glm::dvec3 object_color;
+    Material material;
+};
+
+/// v / |v|, or `fallback` when |v| is too small to divide by (the same threshold as the GLSL).
+glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback);
+
+/// max(x, 0)^shininess with the conventions above: 0 for x <= 0, 1 for shininess 0 and x > 0.
+double specular_power(double x, double shininess);
+
+/// The shaded colour (ambient + diffuse + specular) · objectColor, unclamped.
+glm::dvec3 shade(const LightingInputs& in);
+
+}  // namespace engine

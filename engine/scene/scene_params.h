@@ -1,0 +1,105 @@
+// engine/scene/scene_params.h — SceneParams, the one plain value that describes a frame.
+//
+// Defaults are the seed's scene (DESIGN.md). The flags, the scene file and the GUI all edit this
+// value; the engine renders whatever it holds, so the viewer, `--frames` and the tests agree.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+
+#include "engine/core/error.h"
+
+namespace engine {
+
+enum class Shading { kPhong, kGouraud };
+enum class MeshKind { kCube, kSphere, kTorus, kPlane, kObj, kTeapot };
+
+/// Where an OBJ model's vertex normals come from (`--normals`).
+enum class NormalsMode {
+    kFile,    ///< the file's normals when every face corner has one, else smooth (the default)
+    kSmooth,  ///< averaged face normals around each welded vertex, as for the sphere
+    kFlat,    ///< one normal per triangle
+};
+
+/// Light and surface strengths of the lighting model (DESIGN.md).
+struct Material {
+    double ambient = 0.1;     ///< ka, >= 0
+    double diffuse = 1.0;     ///< kd, >= 0
+    double specular = 0.5;    ///< ks, >= 0
+    double shininess = 32.0;  ///< >= 0; 0 is a flat lobe
+};
+
+struct MeshParams {
+    MeshKind kind = MeshKind::kCube;
+    std::string obj_path;       ///< used when kind == kObj
+    int sphere_rings = 32;      ///< latitude bands, >= 2
+    int sphere_segments = 64;   ///< longitude slices, >= 3
+    int torus_rings = 48;       ///< slices around the main axis, >= 3
+    int torus_segments = 24;    ///< slices around the tube, >= 3
+    double torus_major = 0.35;  ///< distance from the centre to the tube's centre
+    double torus_minor = 0.15;  ///< tube radius
+    int teapot_segments = 8;    ///< quads per side of each of the teapot's 32 Bézier patches, >= 1
+    NormalsMode normals = NormalsMode::kFile;  ///< OBJ normals (`--normals`)
+    /// OBJ smooth normals: faces meeting at more than this angle keep a hard edge; 180 smooths all.
+    double crease_angle_deg = 180.0;
+    bool fit = true;  ///< OBJ: centre the model and scale its largest side to 1 (`--no-fit`)
+
+    bool operator==(const MeshParams&) const = default;
+};
+
+/// The object's transform: model = T · R · S (as glm::translate/rotate/scale compose).
+struct Transform {
+    glm::dvec3 translate{0.0, 0.0, 0.0};
+    double rotate_deg = 0.0;
+    glm::dvec3 rotate_axis{0.0, 1.0, 0.0};
+    glm::dvec3 scale{1.0, 1.0, 1.0};
+};
+
+struct Light {
+    glm::dvec3 position{1.2, 1.0, 2.0};
+    glm::dvec3 color{1.0, 1.0, 1.0};
+    bool moving = false;     ///< the seed's bonus: x = 1 + 2 sin t, y = 1, z = 2 sin(t/2)
+    double speed = 1.0;      ///< multiplies t in the motion formula
+    bool draw_lamp = true;   ///< the unlit lamp cube at the light position
+    double lamp_size = 0.2;  ///< side of the lamp cube
+};
+
+struct Camera {
+    glm::dvec3 eye{0.0, 0.0, 3.0};
+    glm::dvec3 target{0.0, 0.0, 0.0};
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    double fov_deg = 45.0;  ///< vertical field of view, in (0, 180)
+    double near_plane = 0.1;
+    double far_plane = 100.0;
+};
+
+struct SceneParams {
+    Shading shading = Shading::kPhong;
+    MeshParams mesh;
+    Transform transform;
+    Material material;
+    glm::dvec3 object_color{1.0, 0.5, 0.31};
+    Light light;
+    Camera camera;
+    glm::dvec3 clear_color{0.1, 0.1, 0.1};
+    uint32_t width = 800;
+    uint32_t height = 600;
+    bool srgb = false;  ///< gamma-correct output instead of writing linear values to UNORM
+    double fps = 60.0;  ///< capture time step: t = frame / fps
+};
+
+/// Checks every value before it can reach the GPU: NaN, infinities, negative strengths or
+/// shininess, zero sizes, bad tessellation, degenerate camera. The error names the parameter with
+/// its flag spelling ("--shininess: must be finite and >= 0, got nan").
+Result<void> validate(const SceneParams& params);
+
+/// The light position at capture time t (seconds); the fixed position when the light is not moving.
+glm::dvec3 light_position_at(const Light& light, double t);
+
+const char* to_string(Shading shading);
+const char* to_string(MeshKind kind);
+const char* to_string(NormalsMode mode);
+
+}  // namespace engine

@@ -1,0 +1,166 @@
+// tests/cli/test_bench.cpp — `vkshade bench`, the capture's formats and --verbose, as a user runs
+// them.
+//
+// Spawns the binary (like tests/cli/test_cli.cpp) with XDG_CACHE_HOME pointed at the test's folder,
+// so the pipeline cache it writes stays out of the user's. Asserts on files, exit codes and the
+// engine's own account of what it created; speed is measured by the bench, never asserted here.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+// stb is C-style code: keep its warnings out of a build that treats ours as errors.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb_image.h>
+#pragma GCC diagnostic pop
+
+#include "app/capture/frame_encoder.h"
+#include "tests/support/capture_folder.h"
+#include "tests/support/child_process.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using RunResult = vkshade_test::RunOutput;
+using vkshade_test::read_file;
+
+fs::path test_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string id = std::string(info->test_suite_name()) + "_" + info->name();
+    std::ranges::replace(id, '/', '_');
+    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / id;
+    return dir;
+}
+
+/// Runs vkshade with `args`, no DISPLAY, and XDG_CACHE_HOME in the test's folder.
+RunResult run_vkshade(const std::vector<std::string>& args) {
+    vkshade_test::ChildOptions options;
+    options.extra_env = {"XDG_CACHE_HOME=" + (test_dir() / "cache").string()};
+    return vkshade_test::run_child(VKSHADE_BINARY, args, test_dir() / "io", options);
+}
+
+fs::path fresh(const std::string& name) {
+    const fs::path dir = test_dir() / name;
+    fs::remove_all(dir);
+    return dir;
+}
+
+TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
+    const fs::path out = fresh("quick");
+    fs::create_directories(out);
+    const RunResult r =
+        run_vkshade({"bench", "--quick", "--validation", "--out", (out / "bench.json").string(),
+                     "--markdown", (out / "bench.md").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto doc = nlohmann::json::parse(read_file(out / "bench.json"));
+    // --quick: 2 sizes × 2 meshes × 2 modes, one floor per size.
+    ASSERT_EQ(doc["grid"].size(), 8u);
+    ASSERT_EQ(doc["floors"].size(), 2u);
+    std::set<std::string> modes;
+    for (const auto& row : doc["grid"]) {
+        modes.insert(row["mode"].get<std::string>());
+        EXPECT_GT(row["cpu_ms_median"].get<double>(), 0.0);
+        EXPECT_GT(row["gpu_ms_median"].get<double>(), 0.0) << "lavapipe has timestamps";
+        EXPECT_GE(row["cpu_ms_p95"].get<double>(), row["cpu_ms_median"].get<double>());
+    }
+    EXPECT_EQ(modes, (std::set<std::string>{"phong", "gouraud"}));
+    ASSERT_EQ(doc["fit"].size(), 2u);
+    // The terms rows name the variant each frame used: no specular term when ks = 0.
+    const auto& terms = doc["terms"]["rows"];
+    ASSERT_EQ(terms.size(), 6u);
+    EXPECT_EQ(terms[1]["variant"], "phong[ambient+diffuse, ccw]");
+    EXPECT_EQ(terms[2]["variant"], "phong[ambient, ccw]");
+    // Steady state: no command buffer re-recorded and no pipeline created after the first frames.
+    const auto& memory = doc["memory"];
+    EXPECT_EQ(memory["command_buffers_recorded_short"], memory["command_buffers_recorded_long"]);
+    EXPECT_EQ(memory["pipelines_short"], memory["pipelines_long"]);
+    EXPECT_EQ(doc["overlap"].size(), 2u);
+    EXPECT_GT(doc["startup"]["cold_cache_s"].get<double>(), 0.0);
+    EXPECT_NE(r.out.find("fit phong"), std::string::npos) << r.out;
+    EXPECT_NE(read_file(out / "bench.md").find("| phong | 160x120 | cube |"), std::string::npos);
+}
+
+TEST(Bench, RefusesBadFlagsWithCode2AndWritesNothing) {
+    const fs::path out = fresh("refused");
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"bench", "--bogus"}, std::vector<std::string>{"bench", "--out"},
+          std::vector<std::string>{"bench", "--out", (out / "missing" / "b.json").string()},
+          std::vector<std::string>{"bench", "--out", fs::temp_directory_path().string()}}) {
+        const RunResult r = run_vkshade(args);
+        EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(args.size() > 2 ? "--out" : args.back()), std::string::npos) << r.err;
+        EXPECT_TRUE(r.out.empty());
+    }
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CaptureVerbose, ListsOnlyWhatTheSceneNeedsAndNoWindowSystem) {
+    const fs::path out = fresh("verbose");
+    const RunResult r =
+        run_vkshade({"--frames", "3", "--size", "160x120", "--verbose", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("created pipeline phong[ambient+diffuse+specular, ccw]"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("gouraud"), std::string::npos) << "a Phong capture builds no Gouraud";
+    EXPECT_EQ(r.err.find("created pipeline lamp"), std::string::npos) << "the lamp is out of view";
+    EXPECT_NE(r.err.find("window-system libraries mapped: none"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("recorded 2 command buffers for 3 frames"), std::string::npos) << r.err;
+    const auto doc = nlohmann::json::parse(read_file(out / "capture.json"));
+    EXPECT_EQ(doc["engine"]["command_buffers_recorded"], 2);
+    EXPECT_EQ(doc["engine"]["lamp_draws_recorded"], 0);
+}
+
+TEST(CaptureFormat, PpmWritesBinaryPpmFramesOfTheRequestedSize) {
+    const fs::path out = fresh("ppm");
+    const RunResult r = run_vkshade(
+        {"--frames", "2", "--size", "40x30", "--format", "ppm", "--quiet", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string ppm = read_file(out / "frame_0001.ppm");
+    const std::string header = "P6\n40 30\n255\n";
+    ASSERT_EQ(ppm.size(), header.size() + 40 * 30 * 3);
+    EXPECT_EQ(ppm.substr(0, header.size()), header);
+    EXPECT_FALSE(fs::exists(out / "frame_0000.png"));
+}
+
+TEST(FastPng, DecodesToExactlyTheImagesRgb) {
+    engine::ImageRgba8 image;
+    image.width = 37;  // odd sizes: no row padding assumptions
+    image.height = 11;
+    for (uint32_t i = 0; i < image.width * image.height; ++i) {
+        const auto v = static_cast<uint8_t>((i * 97u) & 0xffu);
+        image.bytes.insert(image.bytes.end(),
+                           {v, static_cast<uint8_t>(255 - v), static_cast<uint8_t>(i & 7u), 255});
+    }
+    const std::vector<uint8_t> png = app::encode_png_fast(image);
+    int w = 0, h = 0, channels = 0;
+    stbi_uc* pixels =
+        stbi_load_from_memory(png.data(), static_cast<int>(png.size()), &w, &h, &channels, 4);
+    ASSERT_NE(pixels, nullptr) << stbi_failure_reason();
+    EXPECT_EQ(w, 37);
+    EXPECT_EQ(h, 11);
+    EXPECT_EQ(channels, 3) << "opaque frames are written as RGB";
+    const std::vector<uint8_t> decoded(pixels, pixels + 37 * 11 * 4);
+    stbi_image_free(pixels);
+    EXPECT_EQ(decoded, image.bytes);
+}
+
+}  // namespace

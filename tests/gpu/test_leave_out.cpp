@@ -1,0 +1,203 @@
+// tests/gpu/test_leave_out.cpp — the engine does no work a scene does not need, by its own
+// counters.
+//
+// Pipelines only for the modes and terms a run uses, the lamp only in view, no re-recording of a
+// command buffer whose contents did not change, no window-system library in a headless process.
+// Every assertion reads a counter or a list the engine keeps, never a timing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "app/capture/capture.h"
+#include "engine/rendering/offscreen.h"
+#include "engine/rendering/pipelines.h"
+#include "tests/support/gpu_fixture.h"
+
+namespace vkshade_test {
+namespace {
+
+using engine::Program;
+
+engine::SceneParams small_scene() {
+    engine::SceneParams p;
+    p.width = 64;
+    p.height = 48;
+    return p;
+}
+
+engine::OffscreenRenderer make_renderer(uint32_t frames_in_flight = 2) {
+    auto r = engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba8Unorm,
+                                               64, 48, frames_in_flight);
+    EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
+    return std::move(*r);
+}
+
+/// Renders `frames` frames at t = k / fps, two in flight, the way a capture does.
+void render_frames(engine::OffscreenRenderer& r, const engine::SceneParams& params, int frames) {
+    std::deque<uint32_t> pending;
+    for (int k = 0; k < frames; ++k) {
+        if (pending.size() == r.frames_in_flight()) {
+            ASSERT_TRUE(r.wait(pending.front()).has_value());
+            pending.pop_front();
+        }
+        auto slot = r.submit(params, double(k) / params.fps);
+        ASSERT_TRUE(slot.has_value()) << slot.error().message;
+        pending.push_back(*slot);
+    }
+    for (uint32_t slot : pending) {
+        ASSERT_TRUE(r.wait(slot).has_value());
+    }
+}
+
+size_t count_program(const std::vector<engine::PipelineKey>& keys, Program program) {
+    return static_cast<size_t>(std::ranges::count_if(
+        keys, [&](const engine::PipelineKey& k) { return k.program == program; }));
+}
+
+class LeaveOut : public GpuTest {};
+
+TEST_F(LeaveOut, PhongCaptureCreatesNoGouraudPipeline) {
+    engine::OffscreenRenderer r = make_renderer();
+    render_frames(r, small_scene(), 4);
+    const auto& created = r.scene().pipelines().created();
+    EXPECT_EQ(count_program(created, Program::kPhong), 1u);
+    EXPECT_EQ(count_program(created, Program::kGouraud), 0u);
+}
+
+TEST_F(LeaveOut, GouraudPipelineIsCreatedOnFirstUseOnly) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    render_frames(r, params, 2);
+    ASSERT_EQ(count_program(r.scene().pipelines().created(), Program::kGouraud), 0u);
+    params.shading = engine::Shading::kGouraud;
+    render_frames(r, params, 2);
+    EXPECT_EQ(count_program(r.scene().pipelines().created(), Program::kGouraud), 1u);
+    params.shading = engine::Shading::kPhong;  // switching back reuses what exists
+    render_frames(r, params, 2);
+    EXPECT_EQ(r.scene().pipelines().created().size(), 2u);
+}
+
+struct TermCase {
+    double ambient, diffuse, specular;
+    uint32_t expected_terms;
+    const char* name;
+};
+
+class ZeroStrengthTerm : public GpuTest, public ::testing::WithParamInterface<TermCase> {};
+
+TEST_P(ZeroStrengthTerm, SelectsTheVariantWithoutIt) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    params.material.ambient = GetParam().ambient;
+    params.material.diffuse = GetParam().diffuse;
+    params.material.specular = GetParam().specular;
+    render_frames(r, params, 2);
+    const auto& used = r.scene().variants_used();
+    ASSERT_EQ(used.size(), 1u);
+    EXPECT_EQ(used[0].program, Program::kPhong);
+    EXPECT_EQ(used[0].terms, GetParam().expected_terms) << engine::describe(used[0]);
+    ASSERT_EQ(r.scene().pipelines().created().size(), 1u);
+    EXPECT_EQ(r.scene().pipelines().created()[0].terms, GetParam().expected_terms);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Terms, ZeroStrengthTerm,
+    ::testing::Values(
+        TermCase{0.1, 1.0, 0.5, engine::kAllTerms, "AllTerms"},
+        TermCase{0.1, 1.0, 0.0, engine::kTermAmbient | engine::kTermDiffuse, "NoSpecular"},
+        TermCase{0.1, 0.0, 0.0, engine::kTermAmbient, "AmbientOnly"},
+        TermCase{0.0, 1.0, 0.5, engine::kTermDiffuse | engine::kTermSpecular, "NoAmbient"}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST_F(LeaveOut, LampOutOfViewIsNeitherDrawnNorBuilt) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    params.light.position = {0.0, 0.0, 10.0};  // behind the camera at z = 3
+    render_frames(r, params, 3);
+    EXPECT_EQ(count_program(r.scene().pipelines().created(), Program::kLamp), 0u);
+    EXPECT_EQ(r.scene().counters().lamp_draws, 0u);
+    EXPECT_GT(r.scene().counters().object_draws, 0u);
+}
+
+TEST_F(LeaveOut, LampSwitchedOffIsNeitherDrawnNorBuilt) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    params.light.position = {0.5, 0.5, 1.0};  // in view
+    params.light.draw_lamp = false;
+    render_frames(r, params, 3);
+    EXPECT_EQ(count_program(r.scene().pipelines().created(), Program::kLamp), 0u);
+    EXPECT_EQ(r.scene().counters().lamp_draws, 0u);
+}
+
+TEST_F(LeaveOut, LampInViewIsDrawnWithItsPipeline) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    params.light.position = {0.5, 0.5, 1.0};
+    render_frames(r, params, 3);
+    EXPECT_EQ(count_program(r.scene().pipelines().created(), Program::kLamp), 1u);
+    EXPECT_GT(r.scene().counters().lamp_draws, 0u);
+}
+
+TEST_F(LeaveOut, SteadyFramesReuseTheRecordedCommandBuffers) {
+    engine::OffscreenRenderer r = make_renderer();
+    render_frames(r, small_scene(), 20);
+    EXPECT_EQ(r.counters().frames_submitted, 20u);
+    EXPECT_EQ(r.counters().command_buffers_recorded, 2u) << "one recording per frame slot";
+    EXPECT_EQ(r.scene().counters().uniform_updates, 20u) << "the uniforms are written per frame";
+    EXPECT_EQ(r.scene().counters().mesh_uploads, 1u);
+    EXPECT_EQ(r.scene().pipelines().created().size(), 1u);
+}
+
+TEST_F(LeaveOut, AMovingLightChangesOnlyTheUniforms) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    params.light.moving = true;
+    params.light.draw_lamp = false;  // the lamp entering or leaving the view would re-record
+    render_frames(r, params, 12);
+    EXPECT_EQ(r.counters().command_buffers_recorded, 2u);
+    EXPECT_EQ(r.scene().counters().uniform_updates, 12u);
+}
+
+TEST_F(LeaveOut, AChangedParameterReRecordsEachSlotOnce) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    render_frames(r, params, 4);
+    params.object_color = {0.2, 0.9, 0.3};  // a push constant: part of the recorded commands
+    render_frames(r, params, 4);
+    EXPECT_EQ(r.counters().command_buffers_recorded, 4u);
+}
+
+TEST_F(LeaveOut, AReusedCommandBufferRendersWhatAFreshRecordingRenders) {
+    // The moving light with its lamp in view: frame 5 from a renderer that re-submits recorded
+    // commands must equal frame 5 rendered from scratch. The lamp moves through the uniforms.
+    engine::SceneParams params = small_scene();
+    params.light.moving = true;
+    params.light.position = {0.5, 0.5, 1.0};
+    const double t5 = 5.0 / params.fps;
+    ASSERT_TRUE(engine::lamp_in_view(params, engine::frame_setup(params, t5)));
+    engine::OffscreenRenderer reused = make_renderer(1);
+    engine::ImageRgba8 last;
+    for (int k = 0; k <= 5; ++k) {
+        auto image = reused.render_rgba8(params, double(k) / params.fps);
+        ASSERT_TRUE(image.has_value());
+        last = std::move(*image);
+    }
+    EXPECT_LT(reused.counters().command_buffers_recorded, 6u) << "some frames were re-submitted";
+    engine::OffscreenRenderer fresh = make_renderer(1);
+    auto expected = fresh.render_rgba8(params, t5);
+    ASSERT_TRUE(expected.has_value());
+    EXPECT_EQ(last.bytes, expected->bytes) << "exactly equal: the same commands and uniforms";
+}
+
+TEST_F(LeaveOut, AHeadlessProcessMapsNoWindowSystemLibrary) {
+    engine::OffscreenRenderer r = make_renderer();
+    render_frames(r, small_scene(), 2);
+    const std::vector<std::string> libs = app::mapped_window_system_libraries();
+    EXPECT_TRUE(libs.empty()) << "mapped: " << (libs.empty() ? "" : libs.front());
+}
+
+}  // namespace
+}  // namespace vkshade_test

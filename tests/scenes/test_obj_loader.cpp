@@ -1,0 +1,343 @@
+// tests/scenes/test_obj_loader.cpp — OBJ files written by the tests: polygons, normals, indices,
+// fitting, the errors for malformed lines, and a million-triangle model that loads and renders.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <string>
+
+#include "app/scene_io/obj_loader.h"
+#include "engine/scene/crease_normals.h"
+#include "tests/support/gpu_fixture.h"
+
+namespace vkshade_test {
+namespace {
+
+namespace fs = std::filesystem;
+using engine::Mesh;
+using engine::MeshParams;
+
+MeshParams obj_params(engine::NormalsMode normals = engine::NormalsMode::kFile, bool fit = false) {
+    MeshParams p;
+    p.kind = engine::MeshKind::kObj;
+    p.obj_path = "test.obj";
+    p.normals = normals;
+    p.fit = fit;
+    return p;
+}
+
+Mesh parse_ok(const std::string& text, const MeshParams& params = obj_params()) {
+    auto mesh = app::parse_obj_mesh(text, "test.obj", params);
+    EXPECT_TRUE(mesh.has_value()) << mesh.error().message;
+    return mesh ? std::move(*mesh) : Mesh{};
+}
+
+double total_area(const Mesh& mesh) {
+    double area = 0.0;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        const glm::dvec3 a(mesh.vertices[mesh.indices[3 * t]].position);
+        const glm::dvec3 b(mesh.vertices[mesh.indices[3 * t + 1]].position);
+        const glm::dvec3 c(mesh.vertices[mesh.indices[3 * t + 2]].position);
+        area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    return area;
+}
+
+// A unit cube as 8 shared corners and 6 counter-clockwise quads, without normals.
+const char* const kCubeObj = R"(# cube
+v -0.5 -0.5 -0.5
+v  0.5 -0.5 -0.5
+v  0.5  0.5 -0.5
+v -0.5  0.5 -0.5
+v -0.5 -0.5  0.5
+v  0.5 -0.5  0.5
+v  0.5  0.5  0.5
+v -0.5  0.5  0.5
+f 1 4 3 2
+f 5 6 7 8
+f 1 5 8 4
+f 2 3 7 6
+f 1 2 6 5
+f 4 8 7 3
+)";
+
+TEST(ObjLoader, AQuadBecomesTwoCounterClockwiseTriangles) {
+    const Mesh mesh = parse_ok("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    ASSERT_EQ(mesh.triangle_count(), 2u);
+    EXPECT_EQ(mesh.vertices.size(), 4u);
+    EXPECT_DOUBLE_EQ(total_area(mesh), 1.0);
+    for (const engine::Vertex& v : mesh.vertices) {
+        EXPECT_EQ(v.normal, glm::vec3(0, 0, 1)) << "CCW seen from +Z: the smooth normal is +Z";
+    }
+}
+
+TEST(ObjLoader, AnNGonBecomesNMinusTwoTrianglesCoveringItsArea) {
+    std::string text;
+    constexpr int kSides = 7;
+    for (int i = 0; i < kSides; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / kSides;
+        text += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+    }
+    text += "f 1 2 3 4 5 6 7\n";
+    const Mesh mesh = parse_ok(text);
+    EXPECT_EQ(mesh.triangle_count(), size_t{kSides - 2});
+    // The regular heptagon's area, with the 6-decimal vertices: equal to 1e-5.
+    const double expected = 0.5 * kSides * std::sin(2.0 * std::numbers::pi / kSides);
+    EXPECT_NEAR(total_area(mesh), expected, 1e-5);
+}
+
+TEST(ObjLoader, NegativeIndicesCountBackFromTheLatestVertex) {
+    const Mesh relative = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 0 0 1\nf -4 -2 -1\n");
+    const Mesh absolute = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 0 0 1\nf 1 3 4\n");
+    ASSERT_EQ(relative.triangle_count(), 2u);
+    for (size_t i = 0; i < relative.indices.size(); ++i) {
+        EXPECT_EQ(relative.vertices[relative.indices[i]].position,
+                  absolute.vertices[absolute.indices[i]].position);
+    }
+}
+
+TEST(ObjLoader, TheFilesNormalsAreUsedWhenEveryCornerHasOne) {
+    // A tilted normal, not the face's geometric +Z, and not unit length: it is normalised.
+    const Mesh mesh = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 2 2\nf 1//1 2//1 3//1\n");
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    for (const engine::Vertex& v : mesh.vertices) {
+        EXPECT_NEAR(v.normal.y, std::sqrt(0.5f), 1e-6f);
+        EXPECT_NEAR(v.normal.z, std::sqrt(0.5f), 1e-6f);
+    }
+    const Mesh smooth = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 2 2\nf 1//1 2//1 3//1\n",
+                                 obj_params(engine::NormalsMode::kSmooth));
+    EXPECT_EQ(smooth.vertices[0].normal, glm::vec3(0, 0, 1)) << "--normals smooth ignores them";
+}
+
+TEST(ObjLoader, CornersWithoutNormalsMakeTheWholeModelSmooth) {
+    const Mesh mesh = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 1 0 0\nf 1/1/1 2/1 3\n");
+    for (const engine::Vertex& v : mesh.vertices) {
+        EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+    }
+}
+
+TEST(ObjLoader, MissingNormalsGiveWeldedSmoothNormalsAndFlatOrCreaseKeepEdgesHard) {
+    const Mesh smooth = parse_ok(kCubeObj);
+    EXPECT_EQ(smooth.vertices.size(), 8u);
+    for (const engine::Vertex& v : smooth.vertices) {
+        // Unweighted triangle normals around a corner: each face counts once or twice, as the
+        // corner is on its quad's split diagonal or not, so n is between (1,1,1)/√3 (cos 1) and
+        // (2,2,1)/3 (cos 0.962) in that octant: outward along the corner's diagonal.
+        EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
+        EXPECT_GT(glm::dot(v.normal, glm::normalize(v.position)), 0.96f);
+    }
+    MeshParams crease = obj_params(engine::NormalsMode::kSmooth);
+    crease.crease_angle_deg = 60.0;  // the cube's faces meet at 90°: every edge stays hard
+    for (const Mesh& hard :
+         {parse_ok(kCubeObj, crease), parse_ok(kCubeObj, obj_params(engine::NormalsMode::kFlat))}) {
+        EXPECT_EQ(hard.vertices.size(), 24u) << "each corner split once per face";
+        for (const engine::Vertex& v : hard.vertices) {
+            const float largest =
+                std::max({std::abs(v.normal.x), std::abs(v.normal.y), std::abs(v.normal.z)});
+            EXPECT_EQ(largest, 1.0f) << "an axis normal";
+        }
+    }
+}
+
+TEST(CreaseNormals, A180DegreeCreaseIsExactlyTheSmoothNormals) {
+    Mesh a = engine::make_sphere(6, 9);
+    Mesh b = a;
+    engine::compute_crease_normals(a, 180.0);
+    engine::compute_smooth_normals(b);
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    for (size_t i = 0; i < a.vertices.size(); ++i) {
+        EXPECT_EQ(a.vertices[i].normal, b.vertices[i].normal);
+    }
+}
+
+TEST(CreaseNormals, DegenerateFacesGetAFiniteNormalFromTheirNeighbours) {
+    // Triangle 2 is zero-area (collinear); its corners take the first real face's normal.
+    Mesh mesh;
+    mesh.vertices = {{{0, 0, 0}, {}}, {{1, 0, 0}, {}}, {{0, 1, 0}, {}}, {{2, 0, 0}, {}}};
+    mesh.indices = {0, 1, 2, 0, 1, 3};
+    engine::compute_crease_normals(mesh, 30.0);
+    for (const engine::Vertex& v : mesh.vertices) {
+        EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+    }
+}
+
+TEST(ObjLoader, FittingCentresTheModelAndScalesItsLargestSideToOne) {
+    const char* text = "v 10 20 30\nv 14 20 30\nv 10 22 31\nf 1 2 3\n";
+    const Mesh fitted = parse_ok(text, obj_params(engine::NormalsMode::kFile, true));
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const engine::Vertex& v : fitted.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    EXPECT_EQ(lo, glm::vec3(-0.5f, -0.25f, -0.125f));
+    EXPECT_EQ(hi, glm::vec3(0.5f, 0.25f, 0.125f));
+    const Mesh kept = parse_ok(text);
+    EXPECT_EQ(kept.vertices[0].position, glm::vec3(10, 20, 30)) << "--no-fit keeps coordinates";
+}
+
+struct BadObj {
+    std::string text;
+    int line;
+    std::string mentions;
+};
+
+class MalformedObj : public ::testing::TestWithParam<BadObj> {};
+
+TEST_P(MalformedObj, IsRefusedNamingTheFileAndLine) {
+    const auto mesh = app::parse_obj_mesh(GetParam().text, "model.obj", obj_params());
+    ASSERT_FALSE(mesh.has_value());
+    const std::string& message = mesh.error().message;
+    EXPECT_EQ(mesh.error().kind, engine::Error::Kind::kInvalidInput);
+    EXPECT_EQ(message.rfind("model.obj:" + std::to_string(GetParam().line) + ": ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find(GetParam().mentions), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+const std::string kTri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Lines, MalformedObj,
+    ::testing::Values(BadObj{"v 0 0 0\nv 1 abc 0\n", 2, "vertex"}, BadObj{"v 0 0\n", 1, "vertex"},
+                      BadObj{"# nan\nv nan 0 0\n", 2, "finite"},
+                      BadObj{"v 1e39 0 0\n", 1, "finite"}, BadObj{"v inf 0 0\n", 1, "finite"},
+                      BadObj{"vn 0 1\n", 1, "normal"},
+                      BadObj{kTri + "f 1 2\n", 4, "at least 3 corners"},
+                      BadObj{kTri + "f 1 2 4\n", 4, "vertex index 4"},
+                      BadObj{kTri + "f 1 2 0\n", 4, "non-zero"},
+                      BadObj{kTri + "f -4 -2 -1\n", 4, "vertex index -4"},
+                      BadObj{kTri + "f 1/1 2/1 3/1\n", 4, "texture coordinate index 1"},
+                      BadObj{kTri + "f 1//2 2//2 3//2\nvn 0 0 1\n", 4, "normal index 2"},
+                      BadObj{kTri + "f 1//x 2 3\n", 4, "bad face corner '1//x'"},
+                      BadObj{kTri + "\n\nf 1/2/3/4 2 3\n", 6, "bad face corner"}));
+
+TEST(ObjLoader, AFileWithoutFacesIsRefused) {
+    const auto mesh = app::parse_obj_mesh(kTri, "points.obj", obj_params());
+    ASSERT_FALSE(mesh.has_value());
+    EXPECT_NE(mesh.error().message.find("points.obj: the OBJ file has no faces"), std::string::npos)
+        << mesh.error().message;
+}
+
+TEST(ObjLoader, AMissingFileIsRefusedNamingIt) {
+    MeshParams p = obj_params();
+    p.obj_path = "/nonexistent/vkshade/model.obj";
+    const auto mesh = app::load_obj_mesh(p);
+    ASSERT_FALSE(mesh.has_value());
+    EXPECT_EQ(mesh.error().kind, engine::Error::Kind::kInvalidInput);
+    EXPECT_NE(mesh.error().message.find("/nonexistent/vkshade/model.obj"), std::string::npos);
+    EXPECT_FALSE(app::make_mesh_loader(p).has_value()) << "refused before any rendering";
+}
+
+fs::path output_dir() {
+    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "obj_loader";
+    fs::create_directories(dir);
+    return dir;
+}
+
+/// A torus of `rings` × `segments` quads (2·rings·segments triangles) as OBJ text on disk.
+fs::path write_torus_obj(const fs::path& path, int rings, int segments) {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    for (int i = 0; i < rings; ++i) {
+        const double u = 2.0 * std::numbers::pi * i / rings;
+        for (int j = 0; j < segments; ++j) {
+            const double v = 2.0 * std::numbers::pi * j / segments;
+            const double r = 1.0 + 0.4 * std::cos(v);
+            std::fprintf(f, "v %.6f %.6f %.6f\n", r * std::cos(u), 0.4 * std::sin(v),
+                         r * std::sin(u));
+        }
+    }
+    auto at = [&](int i, int j) { return (i % rings) * segments + (j % segments) + 1; };
+    for (int i = 0; i < rings; ++i) {
+        for (int j = 0; j < segments; ++j) {
+            std::fprintf(f, "f %d %d %d %d\n", at(i, j), at(i, j + 1), at(i + 1, j + 1),
+                         at(i + 1, j));
+        }
+    }
+    std::fclose(f);
+    return path;
+}
+
+/// Renders `params` with the app's OBJ loader, as a capture does.
+engine::ImageRgba32f render_with_loader(const engine::SceneParams& params) {
+    auto loader = app::make_mesh_loader(params.mesh);
+    EXPECT_TRUE(loader.has_value()) << loader.error().message;
+    if (!loader) {
+        return {};
+    }
+    auto renderer =
+        engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba32f,
+                                          params.width, params.height, 1, std::move(*loader));
+    EXPECT_TRUE(renderer.has_value()) << renderer.error().message;
+    if (!renderer) {
+        return {};
+    }
+    auto image = renderer->render_rgba32f(params);
+    EXPECT_TRUE(image.has_value()) << image.error().message;
+    return image ? std::move(*image) : engine::ImageRgba32f{};
+}
+
+size_t object_pixels(const engine::ImageRgba32f& image, const engine::SceneParams& params) {
+    const glm::vec4 clear(glm::vec3(params.clear_color), 1.0f);
+    size_t n = 0;
+    for (const glm::vec4& p : image.pixels) {
+        n += p != clear;
+    }
+    return n;
+}
+
+TEST_F(GpuTest, AnObjModelRendersLikeTheBuiltInMesh) {
+    // The cube OBJ with --normals flat is the seed's cube up to its triangulation, which the
+    // face-on view below does not show: the front face is uniformly lit except for its highlight.
+    const fs::path path = output_dir() / "cube.obj";
+    std::ofstream(path) << kCubeObj;
+    engine::SceneParams params;
+    params.mesh = obj_params(engine::NormalsMode::kFlat, true);
+    params.mesh.obj_path = path.string();
+    params.width = 80;
+    params.height = 60;
+    params.light.draw_lamp = false;
+    const engine::ImageRgba32f obj = render_with_loader(params);
+    engine::SceneParams builtin = params;
+    builtin.mesh = {};
+    const engine::ImageRgba32f cube = render_float(builtin);
+    EXPECT_EQ(engine::count_non_finite(obj), 0u);
+    ASSERT_EQ(obj.pixels.size(), cube.pixels.size());
+    // Same geometry and normals; only the quads' split diagonals may differ (flat normals make
+    // them invisible), so images agree to float rounding.
+    EXPECT_LT(engine::compare_images(obj, cube, {}).max_abs, 1e-4);
+}
+
+TEST_F(GpuTest, AMillionTriangleObjLoadsAndRenders) {
+    const fs::path path = write_torus_obj(output_dir() / "million.obj", 1000, 500);
+    engine::SceneParams params;
+    params.mesh = obj_params(engine::NormalsMode::kFile, true);
+    params.mesh.obj_path = path.string();
+    params.width = 96;
+    params.height = 72;
+    params.transform.rotate_deg = 70.0;  // the torus lies in XZ: tilt it towards the camera
+    params.transform.rotate_axis = {1.0, 0.0, 0.0};
+    const auto start = std::chrono::steady_clock::now();
+    auto mesh = app::load_obj_mesh(params.mesh);
+    const double load_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_TRUE(mesh.has_value()) << mesh.error().message;
+    EXPECT_EQ(mesh->triangle_count(), 1'000'000u);
+    EXPECT_EQ(mesh->vertices.size(), 500'000u) << "welded: one vertex per grid point";
+    RecordProperty("load_ms", std::to_string(load_ms));  // measured, not asserted
+    std::printf("million-triangle OBJ load: %.0f ms\n", load_ms);
+    const engine::ImageRgba32f image = render_with_loader(params);
+    EXPECT_EQ(engine::count_non_finite(image), 0u);
+    // The tilted ring covers about 7% of the image; 2% proves it was drawn, not clipped away.
+    EXPECT_GT(object_pixels(image, params), image.pixels.size() / 50) << "the torus is in view";
+    fs::remove(path);  // 30 MB
+}
+
+}  // namespace
+}  // namespace vkshade_test

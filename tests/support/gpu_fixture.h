@@ -1,0 +1,51 @@
+// tests/support/gpu_fixture.h — the shared lavapipe context with validation, and image assertions.
+//
+// Every GPU test derives from GpuTest: one Vulkan context (validation layer on) serves the whole
+// binary, and TearDown fails the test if the layer reported anything while it ran. No device is a
+// failure, never a skip.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "engine/core/context.h"
+#include "engine/image/image.h"
+#include "engine/image/image_compare.h"
+#include "engine/reference/reference_renderer.h"
+#include "engine/rendering/offscreen.h"
+#include "engine/scene/scene_params.h"
+
+namespace vkshade_test {
+
+class GpuTest : public ::testing::Test {
+  public:
+    static void SetUpTestSuite();
+    void SetUp() override;
+    void TearDown() override;
+
+    /// The shared context; valid once SetUp succeeded.
+    static engine::Context& context();
+
+    /// Renders `params` at time t into a fresh RGBA32F target (or 8-bit with `format`).
+    engine::ImageRgba32f render_float(const engine::SceneParams& params, double t = 0.0);
+    engine::ImageRgba8 render_8bit(const engine::SceneParams& params, double t = 0.0);
+
+    /// Writes actual, expected and difference PNGs for a failed comparison next to the test log
+    /// (VKSHADE_TEST_OUTPUT_DIR/<test name>_*.png) and returns the folder.
+    std::filesystem::path save_failure_images(const engine::ImageRgba32f& actual,
+                                              const engine::ImageRgba32f& expected,
+                                              const engine::ReferenceImage& ref);
+
+  private:
+    engine::ValidationCounts before_{};
+};
+
+/// Average colour of the pixels in a square of side 2r+1 around (x, y).
+glm::vec4 average(const engine::ImageRgba32f& image, uint32_t x, uint32_t y, uint32_t r = 1);
+
+/// Sum of R+G+B over the image (a measure of total brightness).
+double total_brightness(const engine::ImageRgba32f& image);
+
+}  // namespace vkshade_test

@@ -1,0 +1,430 @@
+// tests/support/viewer_session.h — the viewer tests' harness: an X session (Xvfb + jwm) per test,
+// the viewer started in it, input through xdotool and screenshots of the X screen.
+//
+// Each test starts its own Xvfb (on a free display it picks with -displayfd), a small window
+// manager (jwm, so minimise, restore and the close request behave as on a desktop) and
+// `vkshade --validation`. Missing Xvfb, jwm or xdotool fail the tests: CI installs them
+// (cmake/install-deps.sh). Every wait polls with a timeout. stb_image's implementation is in
+// tests/test_viewer.cpp.
+#pragma once
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <stb_image.h>
+
+extern char** environ;
+
+namespace vkshade_viewer_test {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+inline std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// Polls `done` every 50 ms until it holds or `timeout` passes.
+inline bool wait_until(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
+    const auto end = Clock::now() + timeout;
+    while (Clock::now() < end) {
+        if (done()) {
+            return true;
+        }
+        std::this_thread::sleep_for(50ms);
+    }
+    return done();
+}
+
+/// A child process, killed (SIGTERM, then SIGKILL) when it goes out of scope.
+class Child {
+  public:
+    Child() = default;
+    Child(const std::vector<std::string>& args, const std::vector<std::string>& env,
+          const fs::path& out, const fs::path& err, int keep_fd = -1) {
+        std::vector<std::string> a = args, e = env;
+        std::vector<char*> argv, envp;
+        for (std::string& s : a)
+            argv.push_back(s.data());
+        argv.push_back(nullptr);
+        for (std::string& s : e)
+            envp.push_back(s.data());
+        envp.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(),
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(),
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        (void)keep_fd;  // inherited: spawned children keep descriptors without FD_CLOEXEC
+        if (posix_spawnp(&pid_, argv[0], &actions, nullptr, argv.data(), envp.data()) != 0) {
+            pid_ = -1;
+        }
+        posix_spawn_file_actions_destroy(&actions);
+    }
+    Child(Child&& o) noexcept
+        : pid_(std::exchange(o.pid_, -1)), status_(o.status_), exited_(o.exited_) {}
+    Child& operator=(Child&& o) noexcept {
+        std::swap(pid_, o.pid_);
+        std::swap(status_, o.status_);
+        std::swap(exited_, o.exited_);
+        return *this;
+    }
+    ~Child() {
+        if (pid_ > 0 && running()) {
+            kill(pid_, SIGTERM);
+            if (!wait_until([&] { return !running(); }, 2000ms)) {
+                kill(pid_, SIGKILL);
+                waitpid(pid_, &status_, 0);
+            }
+        }
+    }
+    pid_t pid() const { return pid_; }
+    bool running() {
+        if (pid_ <= 0 || exited_) {
+            return false;
+        }
+        if (waitpid(pid_, &status_, WNOHANG) == pid_) {
+            exited_ = true;
+        }
+        return !exited_;
+    }
+    /// The exit code, or 128 + signal; -1 while running.
+    int exit_code() {
+        if (running()) {
+            return -1;
+        }
+        return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
+    }
+
+  private:
+    pid_t pid_ = -1;
+    int status_ = 0;
+    bool exited_ = false;
+};
+
+struct Rgb {
+    int r = 0, g = 0, b = 0;
+};
+
+/// An RGB image (from the X screen or a PNG), row 0 at the top.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgb;
+    Rgb at(int x, int y) const {
+        const size_t i = (size_t(y) * size_t(width) + size_t(x)) * 3;
+        return {rgb[i], rgb[i + 1], rgb[i + 2]};
+    }
+    Image crop(int x0, int y0, int w, int h) const {
+        Image out{w, h, {}};
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const Rgb p = at(x0 + x, y0 + y);
+                out.rgb.insert(out.rgb.end(), {uint8_t(p.r), uint8_t(p.g), uint8_t(p.b)});
+            }
+        }
+        return out;
+    }
+};
+
+inline Image load_png(const fs::path& path) {
+    int w = 0, h = 0, n = 0;
+    unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 3);
+    Image img;
+    if (data != nullptr) {
+        img.width = w;
+        img.height = h;
+        img.rgb.assign(data, data + size_t(w) * size_t(h) * 3);
+        stbi_image_free(data);
+    }
+    return img;
+}
+
+/// Largest per-channel difference between a and b over columns [x0, x1) (same sizes).
+inline int max_diff(const Image& a, const Image& b, int x0, int x1) {
+    int worst = 0;
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            const Rgb p = a.at(x, y), q = b.at(x, y);
+            worst =
+                std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+        }
+    }
+    return worst;
+}
+
+/// Fraction of pixels in columns [x0, x1) that differ by more than `threshold` in some channel.
+inline double changed_fraction(const Image& a, const Image& b, int x0, int x1, int threshold) {
+    size_t changed = 0, total = 0;
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = x0; x < x1; ++x, ++total) {
+            const Rgb p = a.at(x, y), q = b.at(x, y);
+            changed += std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)}) >
+                       threshold;
+        }
+    }
+    return total == 0 ? 0.0 : double(changed) / double(total);
+}
+
+inline bool coral(const Rgb& p) {
+    return p.r > 150 && p.r > p.g + 30 && p.g > p.b;
+}
+
+inline bool near(const Rgb& p, int r, int g, int b, int tolerance) {
+    return std::abs(p.r - r) <= tolerance && std::abs(p.g - g) <= tolerance &&
+           std::abs(p.b - b) <= tolerance;
+}
+
+/// One X session: Xvfb + jwm, and the viewer started in it.
+class ViewerSession : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::path(VKSHADE_TEST_OUTPUT_DIR) / info->name();
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        start_x();
+    }
+
+    /// Tests that never touch the window (the fault sweep) skip jwm: one process fewer to wait for.
+    virtual bool wants_window_manager() const { return true; }
+
+    void start_x() {
+        int fds[2];
+        ASSERT_EQ(pipe(fds), 0);
+        // -displayfd: Xvfb picks a free display number and writes it to the pipe when ready.
+        xvfb_ = Child({"Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x800x24",
+                       "-nolisten", "tcp"},
+                      base_env(), dir_ / "xvfb.out", dir_ / "xvfb.err", fds[1]);
+        close(fds[1]);
+        ASSERT_GT(xvfb_.pid(), 0) << "cannot start Xvfb (Debian package xvfb)";
+        std::string number;
+        char c = 0;
+        while (read(fds[0], &c, 1) == 1 && c != '\n') {
+            number += c;
+        }
+        close(fds[0]);
+        ASSERT_FALSE(number.empty()) << "Xvfb did not start: " << read_file(dir_ / "xvfb.err");
+        display_ = ":" + number;
+        if (!wants_window_manager()) {
+            return;
+        }
+        wm_ = Child({"jwm", "-f", VKSHADE_JWMRC}, env(), dir_ / "jwm.out", dir_ / "jwm.err");
+        ASSERT_GT(wm_.pid(), 0) << "cannot start jwm (Debian package jwm)";
+        // jwm owns the WM_S0 selection once it manages the screen.
+        ASSERT_TRUE(wait_until(
+            [&] {
+                return sh("xprop -root _NET_SUPPORTING_WM_CHECK").find("window id") !=
+                       std::string::npos;
+            },
+            30000ms))  // under ASan on 2 busy cores jwm has taken over 10 s
+            << "jwm did not start: " << read_file(dir_ / "jwm.err");
+    }
+
+    static std::vector<std::string> base_env() {
+        std::vector<std::string> env;
+        for (char** e = environ; *e != nullptr; ++e) {
+            const std::string entry = *e;
+            if (entry.rfind("DISPLAY=", 0) != 0 && entry.rfind("WAYLAND_DISPLAY=", 0) != 0) {
+                env.push_back(entry);
+            }
+        }
+        return env;
+    }
+    std::vector<std::string> env() const {
+        auto e = base_env();
+        e.push_back("DISPLAY=" + display_);
+        return e;
+    }
+
+    /// Runs a shell command on the test's display and returns its stdout.
+    std::string sh(const std::string& command) const {
+        const std::string full = "DISPLAY=" + display_ + " " + command + " 2>/dev/null";
+        FILE* p = popen(full.c_str(), "r");
+        std::string out;
+        if (p == nullptr) {
+            return out;
+        }
+        std::array<char, 4096> buf{};
+        size_t n = 0;
+        while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) {
+            out.append(buf.data(), n);
+        }
+        pclose(p);
+        return out;
+    }
+
+    void start_viewer(const std::vector<std::string>& extra = {},
+                      const std::vector<std::string>& extra_env = {}) {
+        std::vector<std::string> args{VKSHADE_BINARY, "--validation", "--out",
+                                      (dir_ / "shots").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        auto e = env();
+        e.insert(e.end(), extra_env.begin(), extra_env.end());
+        e.push_back("VKSHADE_VIEWER_WIDGETS=" + (dir_ / "widgets.json").string());
+        viewer_ = Child(args, e, dir_ / "viewer.out", dir_ / "viewer.err");
+        ASSERT_GT(viewer_.pid(), 0);
+        ASSERT_TRUE(wait_until(
+            [&] {
+                window_ = sh("xdotool search --name '^vkshade'");
+                return !window_.empty() || !viewer_.running();
+            },
+            20000ms));
+        ASSERT_FALSE(window_.empty()) << "no viewer window: " << read_file(dir_ / "viewer.err");
+        window_ = window_.substr(0, window_.find('\n'));
+        activate();
+        ASSERT_TRUE(wait_until([&] { return coral(centre()); }, 20000ms))
+            << "the lit cube never appeared at the window's centre";
+        ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "widgets.json"); }, 5000ms));
+    }
+
+    void activate() const { sh("xdotool windowactivate --sync " + window_); }
+    void key(const std::string& k) const { sh("xdotool key " + k); }
+
+    struct Geometry {
+        int x = 0, y = 0, width = 0, height = 0;
+    };
+    /// The window's client area in root coordinates. From xwininfo: xdotool's getwindowgeometry
+    /// adds a reparenting window manager's frame offset twice.
+    Geometry geometry() const {
+        std::istringstream out(sh("xwininfo -id " + window_));
+        Geometry g;
+        std::string line;
+        auto value = [&](const char* key, int& v) {
+            if (const auto at = line.find(key); at != std::string::npos) {
+                v = std::atoi(line.c_str() + at + std::strlen(key));
+            }
+        };
+        while (std::getline(out, line)) {
+            value("Absolute upper-left X:", g.x);
+            value("Absolute upper-left Y:", g.y);
+            value("Width:", g.width);
+            value("Height:", g.height);
+        }
+        return g;
+    }
+    std::string title() const { return sh("xdotool getwindowname " + window_); }
+
+    /// The viewer window's pixels, from a screenshot of the whole X screen.
+    Image window_image() const {
+        const std::string ppm = sh("xwd -root -silent | convert xwd:- ppm:-");
+        Image screen;
+        std::istringstream in(ppm);
+        std::string magic;
+        int maxval = 0;
+        // P6, then width, height and maxval, each possibly after a "#..." comment line.
+        auto next_number = [&](int& v) {
+            while (in >> std::ws && in.peek() == '#') {
+                std::string comment;
+                std::getline(in, comment);
+            }
+            in >> v;
+        };
+        in >> magic;
+        next_number(screen.width);
+        next_number(screen.height);
+        next_number(maxval);
+        in.get();
+        if (magic != "P6" || screen.width <= 0) {
+            return {};
+        }
+        screen.rgb.resize(size_t(screen.width) * size_t(screen.height) * 3);
+        in.read(reinterpret_cast<char*>(screen.rgb.data()), std::streamsize(screen.rgb.size()));
+        const Geometry g = geometry();
+        if (g.width <= 0 || g.x + g.width > screen.width || g.y + g.height > screen.height) {
+            return {};
+        }
+        return screen.crop(g.x, g.y, g.width, g.height);
+    }
+    Rgb centre() const {
+        const Image img = window_image();
+        return img.width > 0 ? img.at(img.width / 2, img.height / 2) : Rgb{};
+    }
+
+    /// The panel's control rectangles (window pixels) the viewer wrote for the test.
+    std::array<int, 4> widget(const std::string& name) const {
+        const auto doc = nlohmann::json::parse(read_file(dir_ / "widgets.json"));
+        return doc.at(name).get<std::array<int, 4>>();
+    }
+    int panel_right() const { return widget("panel")[2] + 2; }
+    /// Clicks the middle of the panel control `name`.
+    void click(const std::string& name) const {
+        const Geometry g = geometry();
+        const auto r = widget(name);
+        sh("xdotool mousemove " + std::to_string(g.x + (r[0] + r[2]) / 2) + " " +
+           std::to_string(g.y + (r[1] + r[3]) / 2) + " sleep 0.3 click 1");
+    }
+
+    /// Waits for the viewer to leave a frame like `before` (an input took effect and settled).
+    Image wait_for_change(const Image& before, int x0) const {
+        Image now;
+        wait_until(
+            [&] {
+                now = window_image();
+                return now.width == before.width &&
+                       changed_fraction(now, before, x0, now.width, 8) > 0.001;
+            },
+            10000ms);
+        std::this_thread::sleep_for(300ms);  // the settle frames after the input
+        return window_image();
+    }
+
+    double cpu_seconds() const {
+        std::istringstream stat(read_file("/proc/" + std::to_string(viewer_.pid()) + "/stat"));
+        std::string field;
+        std::vector<std::string> fields;
+        while (stat >> field) {
+            fields.push_back(field);
+        }
+        if (fields.size() < 15) {
+            return -1.0;
+        }
+        // utime and stime (fields 14 and 15) in clock ticks.
+        const double ticks = double(std::stoll(fields[13]) + std::stoll(fields[14]));
+        return ticks / double(sysconf(_SC_CLK_TCK));
+    }
+
+    /// Presses Esc (or Alt+F4 through the window manager) and expects a clean exit.
+    void expect_clean_exit(const std::string& close_key) {
+        activate();
+        key(close_key);
+        ASSERT_TRUE(wait_until([&] { return !viewer_.running(); }, 15000ms))
+            << "the viewer did not close on " << close_key;
+        const std::string err = read_file(dir_ / "viewer.err");
+        EXPECT_EQ(viewer_.exit_code(), 0) << err;
+        EXPECT_EQ(err.find("validation"), std::string::npos) << err;
+    }
+
+    fs::path dir_;
+    std::string display_;
+    std::string window_;
+    Child xvfb_;  // declared first: destroyed last
+    Child wm_;
+    Child viewer_;
+};
+
+}  // namespace vkshade_viewer_test

@@ -1,0 +1,286 @@
+// tests/unit/test_options.cpp — the command line: every flag lands in Options, every bad value is
+// refused with one line that names the flag, and --help documents every flag.
+#include <gtest/gtest.h>
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "app/cli/options.h"
+#include "app/common/text.h"
+
+namespace {
+
+using app::Mode;
+using app::Options;
+
+engine::Result<Options> parse(std::initializer_list<const char*> args) {
+    std::vector<const char*> argv = {"vkshade"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return app::parse_options(static_cast<int>(argv.size()), argv.data());
+}
+
+Options parse_ok(std::initializer_list<const char*> args) {
+    auto result = parse(args);
+    EXPECT_TRUE(result.has_value()) << result.error().message;
+    return result.has_value() ? *result : Options{};
+}
+
+/// Expects `args` to be refused with a one-line kInvalidInput message containing `needle`
+/// (usually the flag's name).
+void expect_refused(std::initializer_list<const char*> args, const std::string& needle) {
+    const auto result = parse(args);
+    ASSERT_FALSE(result.has_value()) << "accepted: " << *args.begin();
+    const std::string& message = result.error().message;
+    EXPECT_EQ(result.error().kind, engine::Error::Kind::kInvalidInput);
+    EXPECT_NE(message.find(needle), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST(ParseOptions, NoFlagsGiveTheDefaultSceneInTheViewer) {
+    const Options o = parse_ok({});
+    const engine::SceneParams d;
+    EXPECT_EQ(o.mode, Mode::kViewer);
+    EXPECT_EQ(o.frames, 0);
+    EXPECT_EQ(o.out_dir, "frames");
+    EXPECT_FALSE(o.gpu_index.has_value());
+    EXPECT_FALSE(o.validation);
+    EXPECT_FALSE(o.quiet);
+    EXPECT_EQ(o.scene.shading, d.shading);
+    EXPECT_EQ(o.scene.mesh.kind, d.mesh.kind);
+    EXPECT_EQ(o.scene.mesh.sphere_rings, d.mesh.sphere_rings);
+    EXPECT_EQ(o.scene.mesh.torus_major, d.mesh.torus_major);
+    EXPECT_EQ(o.scene.material.ambient, d.material.ambient);
+    EXPECT_EQ(o.scene.material.shininess, d.material.shininess);
+    EXPECT_EQ(o.scene.object_color, d.object_color);
+    EXPECT_EQ(o.scene.light.position, d.light.position);
+    EXPECT_EQ(o.scene.light.color, d.light.color);
+    EXPECT_EQ(o.scene.light.moving, d.light.moving);
+    EXPECT_EQ(o.scene.light.draw_lamp, d.light.draw_lamp);
+    EXPECT_EQ(o.scene.camera.eye, d.camera.eye);
+    EXPECT_EQ(o.scene.camera.fov_deg, d.camera.fov_deg);
+    EXPECT_EQ(o.scene.transform.scale, d.transform.scale);
+    EXPECT_EQ(o.scene.clear_color, d.clear_color);
+    EXPECT_EQ(o.scene.width, d.width);
+    EXPECT_EQ(o.scene.height, d.height);
+    EXPECT_EQ(o.scene.srgb, d.srgb);
+    EXPECT_EQ(o.scene.fps, d.fps);
+}
+
+TEST(ParseOptions, OutputFlagsLandInOptions) {
+    const Options o =
+        parse_ok({"--frames", "5", "--out", "shots", "--size", "640x480", "--clear-color",
+                  "0,0.25,1", "--srgb", "--fps", "30", "--gpu", "1", "--validation", "--quiet"});
+    EXPECT_EQ(o.mode, Mode::kCapture);
+    EXPECT_EQ(o.frames, 5);
+    EXPECT_EQ(o.out_dir, "shots");
+    EXPECT_EQ(o.scene.width, 640u);
+    EXPECT_EQ(o.scene.height, 480u);
+    EXPECT_EQ(o.scene.clear_color, glm::dvec3(0.0, 0.25, 1.0));
+    EXPECT_TRUE(o.scene.srgb);
+    EXPECT_EQ(o.scene.fps, 30.0);
+    EXPECT_EQ(o.gpu_index, 1u);
+    EXPECT_TRUE(o.validation);
+    EXPECT_TRUE(o.quiet);
+}
+
+TEST(ParseOptions, MeshFlagsLandInOptions) {
+    const Options o = parse_ok({"--shading", "gouraud", "--mesh", "torus", "--sphere-rings", "8",
+                                "--sphere-segments", "9", "--torus-rings", "10", "--torus-segments",
+                                "11", "--torus-radii", "0.5,0.2"});
+    EXPECT_EQ(o.scene.shading, engine::Shading::kGouraud);
+    EXPECT_EQ(o.scene.mesh.kind, engine::MeshKind::kTorus);
+    EXPECT_EQ(o.scene.mesh.sphere_rings, 8);
+    EXPECT_EQ(o.scene.mesh.sphere_segments, 9);
+    EXPECT_EQ(o.scene.mesh.torus_rings, 10);
+    EXPECT_EQ(o.scene.mesh.torus_segments, 11);
+    EXPECT_EQ(o.scene.mesh.torus_major, 0.5);
+    EXPECT_EQ(o.scene.mesh.torus_minor, 0.2);
+    EXPECT_EQ(parse_ok({"--mesh", "sphere"}).scene.mesh.kind, engine::MeshKind::kSphere);
+    EXPECT_EQ(parse_ok({"--mesh", "plane"}).scene.mesh.kind, engine::MeshKind::kPlane);
+    EXPECT_EQ(parse_ok({"--mesh", "cube"}).scene.mesh.kind, engine::MeshKind::kCube);
+    EXPECT_EQ(parse_ok({"--shading", "phong"}).scene.shading, engine::Shading::kPhong);
+}
+
+TEST(ParseOptions, ObjFileIsAnObjMesh) {
+    const Options o = parse_ok({"--mesh", "models/model.obj"});
+    EXPECT_EQ(o.scene.mesh.kind, engine::MeshKind::kObj);
+    EXPECT_EQ(o.scene.mesh.obj_path, "models/model.obj");
+}
+
+TEST(ParseOptions, MaterialAndLightFlagsLandInOptions) {
+    const Options o = parse_ok({"--ambient",
+                                "0.2",
+                                "--diffuse",
+                                "0.7",
+                                "--specular",
+                                "0.9",
+                                "--shininess",
+                                "64",
+                                "--object-color",
+                                "0.1,0.2,0.3",
+                                "--light-color",
+                                "1,0.5,0",
+                                "--light-pos",
+                                "-1,2.5,3",
+                                "--move-light",
+                                "--light-speed",
+                                "2",
+                                "--no-lamp",
+                                "--lamp-size",
+                                "0.5"});
+    EXPECT_EQ(o.scene.material.ambient, 0.2);
+    EXPECT_EQ(o.scene.material.diffuse, 0.7);
+    EXPECT_EQ(o.scene.material.specular, 0.9);
+    EXPECT_EQ(o.scene.material.shininess, 64.0);
+    EXPECT_EQ(o.scene.object_color, glm::dvec3(0.1, 0.2, 0.3));
+    EXPECT_EQ(o.scene.light.color, glm::dvec3(1.0, 0.5, 0.0));
+    EXPECT_EQ(o.scene.light.position, glm::dvec3(-1.0, 2.5, 3.0));
+    EXPECT_TRUE(o.scene.light.moving);
+    EXPECT_EQ(o.scene.light.speed, 2.0);
+    EXPECT_FALSE(o.scene.light.draw_lamp);
+    EXPECT_EQ(o.scene.light.lamp_size, 0.5);
+}
+
+TEST(ParseOptions, CameraAndTransformFlagsLandInOptions) {
+    const Options o =
+        parse_ok({"--camera-pos", "1,2,5", "--camera-target", "0,1,0", "--camera-up", "0,0,1",
+                  "--fov", "60", "--near", "0.5", "--far", "50", "--translate", "1,-2,3",
+                  "--rotate", "30:1,0,0", "--scale", "2,-1,0"});
+    EXPECT_EQ(o.scene.camera.eye, glm::dvec3(1.0, 2.0, 5.0));
+    EXPECT_EQ(o.scene.camera.target, glm::dvec3(0.0, 1.0, 0.0));
+    EXPECT_EQ(o.scene.camera.up, glm::dvec3(0.0, 0.0, 1.0));
+    EXPECT_EQ(o.scene.camera.fov_deg, 60.0);
+    EXPECT_EQ(o.scene.camera.near_plane, 0.5);
+    EXPECT_EQ(o.scene.camera.far_plane, 50.0);
+    EXPECT_EQ(o.scene.transform.translate, glm::dvec3(1.0, -2.0, 3.0));
+    EXPECT_EQ(o.scene.transform.rotate_deg, 30.0);
+    EXPECT_EQ(o.scene.transform.rotate_axis, glm::dvec3(1.0, 0.0, 0.0));
+    EXPECT_EQ(o.scene.transform.scale, glm::dvec3(2.0, -1.0, 0.0));  // singular, mirrored: legal
+}
+
+TEST(ParseOptions, SingleScaleIsUniform) {
+    EXPECT_EQ(parse_ok({"--scale", "1.5"}).scene.transform.scale, glm::dvec3(1.5));
+}
+
+TEST(ParseOptions, EqualsFormAndLastRepeatWin) {
+    EXPECT_EQ(parse_ok({"--ambient=0.3"}).scene.material.ambient, 0.3);
+    EXPECT_EQ(parse_ok({"--ambient", "0.3", "--ambient", "0.4"}).scene.material.ambient, 0.4);
+}
+
+TEST(ParseOptions, ListGpusWinsOverFrames) {
+    EXPECT_EQ(parse_ok({"--list-gpus"}).mode, Mode::kListGpus);
+    EXPECT_EQ(parse_ok({"--frames", "3", "--list-gpus"}).mode, Mode::kListGpus);
+}
+
+TEST(ParseOptions, RefusesBadFrameCounts) {
+    expect_refused({"--frames", "0"}, "--frames");
+    expect_refused({"--frames", "-1"}, "--frames");
+    expect_refused({"--frames", "abc"}, "--frames");
+    expect_refused({"--frames", "2.5"}, "--frames");
+    expect_refused({"--frames", "99999999999999999999"}, "--frames");
+}
+
+TEST(ParseOptions, RefusesUnknownFlagsAndArguments) {
+    expect_refused({"--bogus"}, "unknown option '--bogus'");
+    expect_refused({"-x"}, "unknown option '-x'");
+    expect_refused({"stray"}, "unexpected argument 'stray'");
+    expect_refused({"--ambient"}, "--ambient");  // missing value
+    // CLI11 takes "--diffuse" as --ambient's value; the message must say so.
+    expect_refused({"--ambient", "--diffuse", "1"}, "--ambient: '--diffuse' is not a number");
+}
+
+TEST(ParseOptions, RefusesMalformedVectorsNamingTheFlag) {
+    for (const char* bad : {"1,2", "1,2,3,4", "a,b,c", "1,,2", "", "1,2,3,", "1;2;3"}) {
+        expect_refused({"--light-color", bad}, "--light-color");
+        expect_refused({"--camera-pos", bad}, "--camera-pos");
+    }
+    expect_refused({"--rotate", "30"}, "--rotate");
+    expect_refused({"--rotate", "x:0,1,0"}, "--rotate");
+    expect_refused({"--torus-radii", "0.3"}, "--torus-radii");
+    expect_refused({"--scale", "1,2"}, "--scale");
+}
+
+TEST(ParseOptions, RefusesNumbersThatAreNotWhollyFiniteNumbers) {
+    for (const char* bad : {"1.5x", "", "nan", "NaN", "inf", "-inf", "1e999", " 1", "0x10"}) {
+        expect_refused({"--ambient", bad}, "--ambient");
+    }
+    expect_refused({"--light-pos", "1,nan,0"}, "--light-pos");
+    expect_refused({"--translate", "inf,0,0"}, "--translate");
+    expect_refused({"--ambient", "1.5x"}, "--ambient: '1.5x' is not a number");
+}
+
+TEST(ParseOptions, RefusesValuesThatValidateRejects) {
+    expect_refused({"--shininess", "-1"}, "--shininess");
+    expect_refused({"--ambient", "-0.5"}, "--ambient");
+    expect_refused({"--light-color", "1,-1,1"}, "--light-color");
+    expect_refused({"--fov", "180"}, "--fov");
+    expect_refused({"--near", "0"}, "--near");
+    expect_refused({"--far", "0.01"}, "--far");
+    expect_refused({"--camera-target", "0,0,3"}, "--camera-target");
+    expect_refused({"--camera-up", "0,0,1"}, "--camera-up");
+    expect_refused({"--rotate", "45:0,0,0"}, "--rotate");
+    expect_refused({"--fps", "0"}, "--fps");
+    expect_refused({"--sphere-rings", "1"}, "--sphere-rings");
+    expect_refused({"--torus-segments", "2"}, "--torus-segments");
+    expect_refused({"--torus-radii", "0.3,0"}, "--torus-radii");
+    expect_refused({"--lamp-size", "0"}, "--lamp-size");
+    expect_refused({"--gpu", "-1"}, "--gpu");
+}
+
+TEST(ParseOptions, RefusesBadSizes) {
+    for (const char* bad : {"0x600", "800x0", "800", "99999x1", "-1x600", "800x600x2", "axb"}) {
+        expect_refused({"--size", bad}, "--size");
+    }
+    EXPECT_EQ(parse_ok({"--size", "16384x1"}).scene.width, 16384u);
+}
+
+TEST(ParseOptions, RefusesUnknownMeshAndShading) {
+    expect_refused({"--mesh", "bogus"},
+                   "--mesh: unknown mesh 'bogus' (expected cube, sphere, torus, plane, teapot or "
+                   "a .obj file)");
+    expect_refused({"--mesh", ".obj"}, "--mesh");
+    expect_refused({"--shading", "flat"}, "--shading");
+    expect_refused({"--out", ""}, "--out");
+}
+
+TEST(ParseOptions, HelpDocumentsEveryFlag) {
+    const Options o = parse_ok({"--help"});
+    EXPECT_EQ(o.mode, Mode::kHelp);
+    for (const char* flag : {"--frames",       "--out",
+                             "--shading",      "--mesh",
+                             "--sphere-rings", "--sphere-segments",
+                             "--torus-rings",  "--torus-segments",
+                             "--torus-radii",  "--ambient",
+                             "--diffuse",      "--specular",
+                             "--shininess",    "--light-color",
+                             "--object-color", "--light-pos",
+                             "--move-light",   "--light-speed",
+                             "--no-lamp",      "--lamp-size",
+                             "--camera-pos",   "--camera-target",
+                             "--camera-up",    "--fov",
+                             "--near",         "--far",
+                             "--translate",    "--rotate",
+                             "--scale",        "--size",
+                             "--clear-color",  "--srgb",
+                             "--fps",          "--gpu",
+                             "--list-gpus",    "--validation",
+                             "--quiet",        "--help"}) {
+        EXPECT_NE(o.help_text.find(flag), std::string::npos) << flag;
+    }
+    // Defaults are shown next to their flags.
+    EXPECT_NE(o.help_text.find("800x600"), std::string::npos);
+    EXPECT_NE(o.help_text.find("1,0.5,0.31"), std::string::npos);
+    EXPECT_EQ(parse_ok({"-h"}).mode, Mode::kHelp);
+}
+
+TEST(ParseVec3, ParsesThreeFiniteNumbers) {
+    const auto v = app::parse_vec3("--light-pos", "1,-2.5,3e2");
+    ASSERT_TRUE(v.has_value()) << v.error().message;
+    EXPECT_EQ(*v, glm::dvec3(1.0, -2.5, 300.0));
+    const auto bad = app::parse_vec3("--light-pos", "1,2");
+    ASSERT_FALSE(bad.has_value());
+    EXPECT_TRUE(bad.error().message.starts_with("--light-pos: ")) << bad.error().message;
+}
+
+}  // namespace

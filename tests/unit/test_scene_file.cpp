@@ -1,0 +1,264 @@
+// tests/unit/test_scene_file.cpp — scene files: every key round-trips, capture.json is a scene
+// file, flags override the file, and typos, wrong types and missing files are refused naming the
+// key and the file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/options.h"
+#include "app/scene_io/scene_file.h"
+#include "app/scene_io/scene_json.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using engine::SceneParams;
+using nlohmann::json;
+
+/// A scene where every field differs from the default, so reading back the defaults' value for
+/// any key would show.
+SceneParams every_field_changed() {
+    SceneParams p;
+    p.shading = engine::Shading::kGouraud;
+    p.mesh.kind = engine::MeshKind::kTeapot;
+    p.mesh.obj_path = "/models/bunny.obj";
+    p.mesh.sphere_rings = 7;
+    p.mesh.sphere_segments = 9;
+    p.mesh.torus_rings = 11;
+    p.mesh.torus_segments = 13;
+    p.mesh.torus_major = 0.4;
+    p.mesh.torus_minor = 0.1;
+    p.mesh.teapot_segments = 5;
+    p.mesh.normals = engine::NormalsMode::kFlat;
+    p.mesh.crease_angle_deg = 33.5;
+    p.mesh.fit = false;
+    p.transform = {{0.1, 0.2, 0.3}, 12.5, {1.0, 0.0, 0.0}, {2.0, 3.0, 4.0}};
+    p.material = {0.2, 0.7, 0.9, 64.0};
+    p.object_color = {0.3, 0.6, 0.9};
+    p.light = {{-1.0, 2.0, 3.0}, {0.9, 0.8, 0.7}, true, 2.5, false, 0.3};
+    p.camera = {{0.5, 1.5, 4.0}, {0.1, 0.0, 0.0}, {0.0, 1.0, 0.1}, 50.0, 0.2, 50.0};
+    p.clear_color = {0.2, 0.3, 0.4};
+    p.width = 321;
+    p.height = 123;
+    p.srgb = true;
+    p.fps = 24.0;
+    return p;
+}
+
+engine::Result<SceneParams> parse(const std::string& text, const SceneParams& base = {}) {
+    return app::parse_scene_json(text, "scene.json", "/scenes", base);
+}
+
+std::string refusal(const std::string& text) {
+    const auto result = parse(text);
+    EXPECT_FALSE(result.has_value()) << "accepted: " << text;
+    if (result.has_value()) {
+        return {};
+    }
+    EXPECT_EQ(result.error().kind, engine::Error::Kind::kInvalidInput);
+    EXPECT_EQ(result.error().message.find('\n'), std::string::npos) << "one line";
+    EXPECT_EQ(result.error().message.rfind("scene.json: ", 0), 0u) << result.error().message;
+    return result.error().message;
+}
+
+fs::path temp_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const fs::path dir = fs::temp_directory_path() / "vkshade_scene_file_tests" / info->name();
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void write(const fs::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+}
+
+TEST(SceneFile, EveryKeyThatSceneToJsonWritesIsReadBack) {
+    const SceneParams changed = every_field_changed();
+    const json written = app::scene_to_json(changed);
+    const auto read = parse(written.dump());
+    ASSERT_TRUE(read.has_value()) << read.error().message;
+    EXPECT_EQ(app::scene_to_json(*read), written);
+    // Each key is compared to the default too, so a key the reader ignored could not pass above.
+    const json defaults = app::scene_to_json(SceneParams{});
+    for (const auto& [key, value] : written.items()) {
+        EXPECT_NE(value, defaults.at(key)) << key << " must differ from its default in this test";
+    }
+    EXPECT_EQ(read->mesh, changed.mesh);
+}
+
+TEST(SceneFile, DoublesRoundTripBitExactly) {
+    SceneParams p;
+    p.material.shininess = 0.1 + 0.2;  // 0.30000000000000004
+    p.light.position = {1.0 / 3.0, -2.0e-300, 6.02214076e23};
+    const auto read = parse(app::scene_to_json(p).dump());
+    ASSERT_TRUE(read.has_value()) << read.error().message;
+    EXPECT_EQ(read->material.shininess, p.material.shininess);
+    EXPECT_EQ(read->light.position, p.light.position);
+}
+
+TEST(SceneFile, ACaptureJsonIsReadThroughItsSceneObject) {
+    const json capture = {{"vkshade_version", "0.1.0"},
+                          {"scene", app::scene_to_json(every_field_changed())},
+                          {"device", {{"name", "llvmpipe"}}},
+                          {"frames", json::array({{{"frame", 0}, {"cpu_ms", 1.5}}})}};
+    const auto read = parse(capture.dump());
+    ASSERT_TRUE(read.has_value()) << read.error().message;
+    EXPECT_EQ(app::scene_to_json(*read), capture["scene"]);
+}
+
+TEST(SceneFile, KeysLeftOutKeepTheBaseValues) {
+    SceneParams base;
+    base.width = 99;
+    const auto read = parse(R"({"material": {"shininess": 64}, "description": "a note"})", base);
+    ASSERT_TRUE(read.has_value()) << read.error().message;
+    EXPECT_EQ(read->material.shininess, 64.0);
+    EXPECT_EQ(read->material.ambient, 0.1);
+    EXPECT_EQ(read->width, 99u);
+}
+
+TEST(SceneFile, UnknownKeysAreRefusedWithTheirFullName) {
+    EXPECT_NE(refusal(R"({"material": {"shinyness": 64}})").find("'material.shinyness'"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"widht": 64})").find("unknown key 'widht'"), std::string::npos);
+    EXPECT_NE(refusal(R"({"scene": {"camera": {"fov": 30}}})").find("'scene.camera.fov'"),
+              std::string::npos);
+}
+
+struct WrongType {
+    std::string text;
+    std::string key;
+};
+
+class SceneFileWrongType : public ::testing::TestWithParam<WrongType> {};
+
+TEST_P(SceneFileWrongType, IsRefusedNamingTheKey) {
+    const std::string message = refusal(GetParam().text);
+    EXPECT_NE(message.find("'" + GetParam().key + "' must be"), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Keys, SceneFileWrongType,
+    ::testing::Values(WrongType{R"({"width": 1.5})", "width"},
+                      WrongType{R"({"height": -3})", "height"},
+                      WrongType{R"({"material": {"ambient": "0.1"}})", "material.ambient"},
+                      WrongType{R"({"light": {"position": [1, 2]}})", "light.position"},
+                      WrongType{R"({"object_color": [1, "a", 2]})", "object_color"},
+                      WrongType{R"({"srgb": 1})", "srgb"},
+                      WrongType{R"({"shading": "flat"})", "shading"},
+                      WrongType{R"({"mesh": {"kind": 3}})", "mesh.kind"},
+                      WrongType{R"({"mesh": {"sphere_rings": 2.5}})", "mesh.sphere_rings"},
+                      WrongType{R"({"mesh": {"normals": "wobbly"}})", "mesh.normals"},
+                      WrongType{R"({"camera": 5})", "camera"},
+                      WrongType{R"({"light": {"moving": null}})", "light.moving"}));
+
+TEST(SceneFile, TheTopLevelMustBeAnObject) {
+    EXPECT_NE(refusal("[1, 2, 3]").find("must be an object"), std::string::npos);
+}
+
+TEST(SceneFile, MalformedJsonNamesTheFileAndLine) {
+    const std::string message = refusal("{\n  \"width\": 64,\n  \"height\": \n}");
+    EXPECT_NE(message.find("not valid JSON"), std::string::npos) << message;
+    EXPECT_NE(message.find("line 4"), std::string::npos) << message;
+}
+
+TEST(SceneFile, ValuesThatFailValidationNameTheFile) {
+    const std::string message = refusal(R"({"material": {"shininess": -1}})");
+    EXPECT_NE(message.find("--shininess"), std::string::npos) << message;
+}
+
+TEST(SceneFile, AMissingFileIsRefusedNamingIt) {
+    const auto result = app::read_scene_file("/nonexistent/vkshade/scene.json");
+    ASSERT_FALSE(result.has_value());
+    EXPECT_EQ(result.error().kind, engine::Error::Kind::kInvalidInput);
+    EXPECT_NE(result.error().message.find("/nonexistent/vkshade/scene.json"), std::string::npos);
+}
+
+TEST(SceneFile, ARelativeObjPathIsTakenFromTheFilesFolder) {
+    const auto read = parse(R"({"mesh": {"kind": "obj", "obj_path": "models/a.obj"}})");
+    ASSERT_TRUE(read.has_value()) << read.error().message;
+    EXPECT_EQ(read->mesh.obj_path, "/scenes/models/a.obj");
+}
+
+TEST(SceneFile, WriteThenReadGivesTheSameScene) {
+    const fs::path path = temp_dir() / "saved.json";
+    ASSERT_TRUE(app::write_scene_file(path, every_field_changed()).has_value());
+    const auto read = app::read_scene_file(path);
+    ASSERT_TRUE(read.has_value()) << read.error().message;
+    EXPECT_EQ(app::scene_to_json(*read), app::scene_to_json(every_field_changed()));
+}
+
+TEST(SceneFile, WritingToAMissingFolderIsRefusedNamingThePath) {
+    const auto written = app::write_scene_file("/nonexistent/vkshade/out.json", SceneParams{});
+    ASSERT_FALSE(written.has_value());
+    EXPECT_EQ(written.error().kind, engine::Error::Kind::kInvalidInput);
+    EXPECT_NE(written.error().message.find("--save-scene /nonexistent/vkshade/out.json"),
+              std::string::npos)
+        << written.error().message;
+}
+
+engine::Result<app::Options> parse_args(std::vector<std::string> args) {
+    args.insert(args.begin(), "vkshade");
+    std::vector<const char*> argv;
+    for (const std::string& a : args) {
+        argv.push_back(a.c_str());
+    }
+    return app::parse_options(static_cast<int>(argv.size()), argv.data());
+}
+
+TEST(SceneFileOptions, FlagsOverrideTheSceneFileWhateverTheirOrder) {
+    const fs::path path = temp_dir() / "scene.json";
+    write(path, R"({"material": {"shininess": 8, "ambient": 0.3},
+                    "light": {"moving": false, "draw_lamp": true}, "srgb": false,
+                    "mesh": {"fit": true}})");
+    const auto o = parse_args({"--shininess", "64", "--move-light", "--no-lamp", "--srgb",
+                               "--no-fit", "--scene", path.string()});
+    ASSERT_TRUE(o.has_value()) << o.error().message;
+    EXPECT_EQ(o->scene.material.shininess, 64.0) << "the flag wins";
+    EXPECT_EQ(o->scene.material.ambient, 0.3) << "the file wins over the default";
+    EXPECT_TRUE(o->scene.light.moving);
+    EXPECT_FALSE(o->scene.light.draw_lamp);
+    EXPECT_TRUE(o->scene.srgb);
+    EXPECT_FALSE(o->scene.mesh.fit);
+}
+
+TEST(SceneFileOptions, MeshFlagsReachTheScene) {
+    const auto o = parse_args({"--mesh", "model.obj", "--normals", "flat", "--crease-angle", "40",
+                               "--teapot-segments", "3"});
+    ASSERT_TRUE(o.has_value()) << o.error().message;
+    EXPECT_EQ(o->scene.mesh.kind, engine::MeshKind::kObj);
+    EXPECT_EQ(o->scene.mesh.normals, engine::NormalsMode::kFlat);
+    EXPECT_EQ(o->scene.mesh.crease_angle_deg, 40.0);
+    EXPECT_EQ(o->scene.mesh.teapot_segments, 3);
+    const auto teapot = parse_args({"--mesh", "teapot"});
+    ASSERT_TRUE(teapot.has_value()) << teapot.error().message;
+    EXPECT_EQ(teapot->scene.mesh.kind, engine::MeshKind::kTeapot);
+}
+
+TEST(SceneFileOptions, BadMeshFlagValuesAreRefusedNamingTheFlag) {
+    for (const auto& [args, flag] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+             {{"--normals", "bumpy"}, "--normals"},
+             {{"--crease-angle", "181"}, "--crease-angle"},
+             {{"--crease-angle", "-1"}, "--crease-angle"},
+             {{"--teapot-segments", "0"}, "--teapot-segments"}}) {
+        const auto o = parse_args(args);
+        ASSERT_FALSE(o.has_value()) << args[0];
+        EXPECT_NE(o.error().message.find(flag), std::string::npos) << o.error().message;
+    }
+}
+
+TEST(SceneFileOptions, ASceneFileErrorIsAParseError) {
+    const fs::path path = temp_dir() / "typo.json";
+    write(path, R"({"light": {"colour": [1, 1, 1]}})");
+    const auto o = parse_args({"--scene", path.string()});
+    ASSERT_FALSE(o.has_value());
+    EXPECT_NE(o.error().message.find(path.string()), std::string::npos) << o.error().message;
+    EXPECT_NE(o.error().message.find("'light.colour'"), std::string::npos) << o.error().message;
+}
+
+}  // namespace
