@@ -33,6 +33,7 @@
 #include "app/capture/frame_encoder.h"
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
+#include "tests/support/test_dir.h"
 
 namespace {
 
@@ -41,13 +42,7 @@ namespace fs = std::filesystem;
 using RunResult = vkshade_test::RunOutput;
 using vkshade_test::read_file;
 
-fs::path test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string id = std::string(info->test_suite_name()) + "_" + info->name();
-    std::ranges::replace(id, '/', '_');
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / id;
-    return dir;
-}
+using vkshade_test::test_dir;
 
 /// Runs vkshade with `args`, no DISPLAY, and XDG_CACHE_HOME in the test's folder.
 RunResult run_vkshade(const std::vector<std::string>& args) {
@@ -56,14 +51,8 @@ RunResult run_vkshade(const std::vector<std::string>& args) {
     return vkshade_test::run_child(VKSHADE_BINARY, args, test_dir() / "io", options);
 }
 
-fs::path fresh(const std::string& name) {
-    const fs::path dir = test_dir() / name;
-    fs::remove_all(dir);
-    return dir;
-}
-
 TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
-    const fs::path out = fresh("quick");
+    const fs::path out = vkshade_test::fresh_dir("quick");
     fs::create_directories(out);
     const RunResult r =
         run_vkshade({"bench", "--quick", "--validation", "--out", (out / "bench.json").string(),
@@ -98,7 +87,7 @@ TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
 }
 
 TEST(Bench, RefusesBadFlagsWithCode2AndWritesNothing) {
-    const fs::path out = fresh("refused");
+    const fs::path out = vkshade_test::fresh_dir("refused");
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"bench", "--bogus"}, std::vector<std::string>{"bench", "--out"},
           std::vector<std::string>{"bench", "--out", (out / "missing" / "b.json").string()},
@@ -113,7 +102,7 @@ TEST(Bench, RefusesBadFlagsWithCode2AndWritesNothing) {
 }
 
 TEST(CaptureVerbose, ListsOnlyWhatTheSceneNeedsAndNoWindowSystem) {
-    const fs::path out = fresh("verbose");
+    const fs::path out = vkshade_test::fresh_dir("verbose");
     const RunResult r =
         run_vkshade({"--frames", "3", "--size", "160x120", "--verbose", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -130,7 +119,7 @@ TEST(CaptureVerbose, ListsOnlyWhatTheSceneNeedsAndNoWindowSystem) {
 }
 
 TEST(CaptureFormat, PpmWritesBinaryPpmFramesOfTheRequestedSize) {
-    const fs::path out = fresh("ppm");
+    const fs::path out = vkshade_test::fresh_dir("ppm");
     const RunResult r = run_vkshade(
         {"--frames", "2", "--size", "40x30", "--format", "ppm", "--quiet", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -15,6 +15,7 @@
 
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
+#include "tests/support/test_dir.h"
 
 namespace {
 
@@ -23,13 +24,7 @@ namespace fs = std::filesystem;
 using RunResult = vkshade_test::RunOutput;
 using vkshade_test::read_file;
 
-/// A folder name unique to the running test: ctest runs tests in parallel processes.
-std::string test_id() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string id = std::string(info->test_suite_name()) + "_" + info->name();
-    std::ranges::replace(id, '/', '_');
-    return id;
-}
+using vkshade_test::fresh_dir;
 
 /// Runs the vkshade binary with `args` and the test's environment, minus DISPLAY (headless must
 /// not need one), plus `extra_env` ("NAME=value").
@@ -37,14 +32,7 @@ RunResult run_vkshade(const std::vector<std::string>& args,
                       const std::vector<std::string>& extra_env = {}) {
     vkshade_test::ChildOptions options;
     options.extra_env = extra_env;
-    return vkshade_test::run_child(VKSHADE_BINARY, args,
-                                   fs::path(VKSHADE_TEST_OUTPUT_DIR) / "io" / test_id(), options);
-}
-
-fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / test_id() / name;
-    fs::remove_all(dir);
-    return dir;
+    return vkshade_test::run_child(VKSHADE_BINARY, args, vkshade_test::test_dir("io"), options);
 }
 
 std::vector<std::string> pngs_in(const fs::path& dir) {

@@ -15,6 +15,7 @@
 #include "app/scene_io/scene_file.h"
 #include "engine/core/error.h"
 #include "tests/support/child_process.h"
+#include "tests/support/test_dir.h"
 
 namespace {
 
@@ -43,14 +44,8 @@ void expect_one_line_naming(const std::string& message, const std::string& name)
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
-fs::path test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) /
-                         (std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using vkshade_test::fresh_dir;
+using vkshade_test::test_dir;
 
 TEST(HostileObj, ATruncatedFileIsRefusedNamingTheLine) {
     const std::string message = obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 1 1");
@@ -238,7 +233,7 @@ TEST(HostileCli, ACaptureOfAHostileObjWritesNothingAndExits2) {
     std::ofstream(dir / "bad.obj") << "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n";
     const auto run = vkshade_test::run_child(
         VKSHADE_BINARY,
-        {"--frames", "1", "--mesh", (dir / "bad.obj").string(), "--out", (dir / "out").string()},
+        {"--frames", "1", "--mesh", (dir / "bad.obj").string(), "--out", fresh_dir("out").string()},
         dir / "log");
     EXPECT_EQ(run.exit_code, 2) << run.err;
     EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;

@@ -17,6 +17,7 @@
 
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
+#include "tests/support/test_dir.h"
 
 namespace {
 
@@ -29,19 +30,10 @@ using vkshade_test::read_file;
 using vkshade_test::read_json;
 using vkshade_test::run_child;
 
-std::string test_id() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    return std::string(info->test_suite_name()) + "_" + info->name();
-}
-
-fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / test_id() / name;
-    fs::remove_all(dir);
-    return dir;
-}
+using vkshade_test::fresh_dir;
 
 fs::path log_dir(const std::string& name) {
-    return fs::path(VKSHADE_TEST_OUTPUT_DIR) / test_id() / ("log_" + name);
+    return vkshade_test::test_dir() / ("log_" + name);
 }
 
 std::string frame(int k) {

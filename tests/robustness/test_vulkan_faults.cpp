@@ -24,6 +24,7 @@
 
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
+#include "tests/support/test_dir.h"
 
 namespace {
 
@@ -93,16 +94,7 @@ const std::vector<CallCase> kCaptureCalls = {
 
 constexpr int kFrames = 3;
 
-std::string test_id() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string id = std::string(info->test_suite_name()) + "_" + info->name();
-    std::replace(id.begin(), id.end(), '/', '_');
-    return id;
-}
-
-fs::path test_dir() {
-    return fs::path(VKSHADE_TEST_OUTPUT_DIR) / test_id();
-}
+using vkshade_test::test_dir;
 
 struct FaultRun {
     int exit_code = -1;

@@ -22,6 +22,7 @@
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/test_dir.h"
 
 namespace vkshade_test {
 namespace {
@@ -216,15 +217,7 @@ TEST(Teapot, IsGeneratedFrom32PatchesFacingOutwardWithFiniteUnitNormals) {
 using RunResult = vkshade_test::RunOutput;
 using vkshade_test::read_file;
 
-/// A folder unique to the running test (ctest runs tests in parallel processes).
-fs::path test_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string id = std::string(info->test_suite_name()) + "_" + info->name();
-    std::ranges::replace(id, '/', '_');
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "scenes" / id;
-    fs::create_directories(dir);
-    return dir;
-}
+using vkshade_test::test_dir;
 
 RunResult run_vkshade(const std::vector<std::string>& args) {
     return vkshade_test::run_child(VKSHADE_BINARY, args, test_dir());

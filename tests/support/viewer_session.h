@@ -33,6 +33,8 @@
 
 #include <stb_image.h>
 
+#include "tests/support/test_dir.h"
+
 extern char** environ;
 
 namespace vkshade_viewer_test {
@@ -203,8 +205,7 @@ inline bool near(const Rgb& p, int r, int g, int b, int tolerance) {
 class ViewerSession : public ::testing::Test {
   protected:
     void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::path(VKSHADE_TEST_OUTPUT_DIR) / info->name();
+        dir_ = fs::path(VKSHADE_TEST_OUTPUT_DIR) / vkshade_test::test_id();
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         start_x();
