@@ -46,7 +46,8 @@ add_executable(vkshade_unit_tests
   unit/test_reference_renderer.cpp
   unit/test_params.cpp
   unit/test_options.cpp
-  unit/test_scene_file.cpp)
+  unit/test_scene_file.cpp
+  unit/test_stats.cpp)
 target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                  vkshade_warnings)
 gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

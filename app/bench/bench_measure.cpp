@@ -19,6 +19,7 @@
 
 #include "app/capture/capture.h"
 #include "app/capture/frame_encoder.h"
+#include "app/common/stats.h"
 
 extern char** environ;
 
@@ -94,17 +95,6 @@ engine::Result<void> render_loop(engine::OffscreenRenderer& r, const engine::Sce
 }
 
 }  // namespace
-
-double quantile(std::vector<double> values, double p) {
-    if (values.empty()) {
-        return 0.0;
-    }
-    std::sort(values.begin(), values.end());
-    const double rank = p * double(values.size() - 1);
-    const auto lo = static_cast<size_t>(rank);
-    const size_t hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (values[hi] - values[lo]) * (rank - double(lo));
-}
 
 double OverlapResult::ratio() const {
     const double slower = std::max(render_only_s, encode_only_s);

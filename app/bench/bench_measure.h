@@ -28,9 +28,6 @@ struct FrameStats {
     int frames = 0;
 };
 
-/// The p-quantile of `values` (linear interpolation); 0 for none.
-double quantile(std::vector<double> values, double p);
-
 /// Renders warmup + rounds × measured frames of `params` in a two-frames-in-flight loop without
 /// reading pixels back to an image or writing files, and returns the statistics of the round with
 /// the lowest median (robust against bursts of load from other processes).

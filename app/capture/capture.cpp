@@ -21,6 +21,7 @@
 
 #include "app/capture/capture_resume.h"
 #include "app/capture/frame_encoder.h"
+#include "app/common/stats.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/obj_loader.h"
 #include "app/scene_io/scene_json.h"
@@ -48,17 +49,6 @@ engine::Result<void> prepare_out_dir(const fs::path& dir) {
                             "--out " + dir.string() + ": the folder is not writable");
     }
     return {};
-}
-
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) {
-        return 0.0;
-    }
-    std::sort(values.begin(), values.end());
-    const double rank = p * double(values.size() - 1);
-    const auto lo = static_cast<size_t>(rank);
-    const size_t hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (values[hi] - values[lo]) * (rank - double(lo));
 }
 
 nlohmann::json device_json(const engine::DeviceInfo& d) {
@@ -277,11 +267,11 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
                               {"format", options.format == ImageFormat::kPng ? "png" : "ppm"},
                               {"encoder_threads", encoders.threads()},
                               {"encode_busy_s", encoders.busy_s()},
-                              {"cpu_ms_median", percentile(timings.cpu, 0.5)},
-                              {"cpu_ms_p95", percentile(timings.cpu, 0.95)}};
+                              {"cpu_ms_median", quantile(timings.cpu, 0.5)},
+                              {"cpu_ms_p95", quantile(timings.cpu, 0.95)}};
     if (!timings.gpu.empty()) {
-        summary["gpu_ms_median"] = percentile(timings.gpu, 0.5);
-        summary["gpu_ms_p95"] = percentile(timings.gpu, 0.95);
+        summary["gpu_ms_median"] = quantile(timings.gpu, 0.5);
+        summary["gpu_ms_p95"] = quantile(timings.gpu, 0.95);
     }
     nlohmann::json doc = {{"vkshade_version", "0.1.0"},
                           {"scene", scene_to_json(options.scene)},
@@ -407,15 +397,15 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     }
     const double fps = double(end - first) / wall_s;
     char line[256];
-    std::snprintf(
-        line, sizeof(line),
-        "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f "
-        "(GPU median %s) | %.1f frames/s",
-        end - first, engine::to_string(scene.shading), scene.width, scene.height,
-        options.out_dir.c_str(), percentile(timings.cpu, 0.5), percentile(timings.cpu, 0.95),
-        timings.gpu.empty() ? "n/a"
-                            : (std::to_string(percentile(timings.gpu, 0.5)).substr(0, 5)).c_str(),
-        fps);
+    std::snprintf(line, sizeof(line),
+                  "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f "
+                  "(GPU median %s) | %.1f frames/s",
+                  end - first, engine::to_string(scene.shading), scene.width, scene.height,
+                  options.out_dir.c_str(), quantile(timings.cpu, 0.5), quantile(timings.cpu, 0.95),
+                  timings.gpu.empty()
+                      ? "n/a"
+                      : (std::to_string(quantile(timings.gpu, 0.5)).substr(0, 5)).c_str(),
+                  fps);
     out << line << '\n';
     return {};
 }

@@ -1,4 +1,4 @@
 # vkshade_common: what every front end shares: the text parsers (numbers, lists, one-line
-# messages) and the SIGINT/SIGTERM stop flag.
-add_library(vkshade_common STATIC text.cpp stop_signal.cpp)
+# messages), the SIGINT/SIGTERM stop flag, and the statistics every figure is computed with.
+add_library(vkshade_common STATIC text.cpp stop_signal.cpp stats.cpp)
 target_link_libraries(vkshade_common PUBLIC vkshade_core PRIVATE vkshade_warnings)

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 
+#include "app/common/stats.h"
 #include "engine/reference/sphere_truth.h"
 #include "engine/rendering/offscreen.h"
 
@@ -20,22 +21,6 @@ using engine::Shading;
 double now_s() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
-}
-
-double median(std::vector<double> values) {
-    if (values.empty()) {
-        return 0.0;
-    }
-    const size_t mid = values.size() / 2;
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid),
-                     values.end());
-    double m = values[mid];
-    if (values.size() % 2 == 0) {
-        m = (m +
-             *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid))) /
-            2.0;
-    }
-    return m;
 }
 
 /// The mesh of a sweep scene: the UV sphere of radius 1 (make_mesh would build radius 0.5).

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <utility>
 
+#include "app/common/stats.h"
 #include "app/scene_io/obj_loader.h"
 #include "app/scene_io/scene_file.h"
 #include "app/viewer/screenshot.h"
@@ -24,14 +25,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
-    }
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
 }
 
 /// Shows `path` in one of the panel's text fields (cut to the field's size).
@@ -503,7 +496,7 @@ void Viewer::report_timing(double cpu_ms) {
         "gpu %.2f ms\n",
         e.width, e.height, engine::to_string(applied_.shading), to_string(panel_.view),
         second_cpu_.size(), elapsed / 1000.0, double(second_cpu_.size()) * 1000.0 / elapsed,
-        median(second_cpu_), median(second_gpu_));
+        app::median(second_cpu_), app::median(second_gpu_));
     std::fflush(stdout);
     second_cpu_.clear();
     second_gpu_.clear();
