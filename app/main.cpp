@@ -14,27 +14,17 @@
 #include "app/cli/commands.h"
 #include "app/cli/options.h"
 #include "app/cli/viewer_entry.h"
+#include "app/common/command.h"
 #include "app/common/stop_signal.h"
-#include "app/common/text.h"
 #include "app/scene_io/scene_file.h"
 #include "engine/core/context.h"
 
 namespace {
 
-int exit_code(const engine::Error& error) {
-    return error.kind == engine::Error::Kind::kInvalidInput ? 2 : 1;
-}
-
-int report(const engine::Error& error) {
-    // one_line: a file name or value with a newline in it must not split the error line.
-    std::fprintf(stderr, "vkshade: error: %s\n", app::one_line(error.message).c_str());
-    return exit_code(error);
-}
-
 int list_gpus() {
     auto devices = engine::Context::list_devices();
     if (!devices) {
-        return report(devices.error());
+        return app::report_error(devices.error());
     }
     for (const engine::DeviceInfo& d : *devices) {
         std::printf("%u: %s (%s) driver %s %s, Vulkan %s, driver version %u\n", d.index,
@@ -75,10 +65,10 @@ int run_capture(const app::Options& options) {
     context_options.gpu_index = options.gpu_index;
     auto context = engine::Context::create(context_options);
     if (!context) {
-        return report(context.error());
+        return app::report_error(context.error());
     }
     if (auto done = app::run_capture(options, *context, std::cout); !done) {
-        return report(done.error());
+        return app::report_error(done.error());
     }
     if (options.validation && context->validation_counts().total() > 0) {
         std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
@@ -93,7 +83,7 @@ int run_capture(const app::Options& options) {
 
 int save_scene(const app::Options& options) {
     if (auto written = app::write_scene_file(options.save_scene, options.scene); !written) {
-        return report(written.error());
+        return app::report_error(written.error());
     }
     return 0;
 }
@@ -109,7 +99,7 @@ int main(int argc, char** argv) {
     }
     auto options = app::parse_options(argc, argv);
     if (!options) {
-        return report(options.error());
+        return app::report_error(options.error());
     }
     switch (options->mode) {
         case app::Mode::kHelp:

@@ -23,6 +23,7 @@
 #include "app/bench/bench_measure.h"
 #include "app/bench/bench_table.h"
 #include "app/cli/commands.h"
+#include "app/common/command.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/context.h"
 #include "engine/core/pipeline_cache.h"
@@ -302,11 +303,6 @@ engine::Result<void> run_all(const engine::Context& context, const Plan& plan,
     return {};
 }
 
-int fail_with(const engine::Error& error) {
-    std::fprintf(stderr, "vkshade: error: %s\n", error.message.c_str());
-    return error.kind == engine::Error::Kind::kInvalidInput ? 2 : 1;
-}
-
 engine::Result<void> write_text(const fs::path& path, const std::string& text) {
     return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
 }
@@ -316,7 +312,7 @@ engine::Result<void> write_text(const fs::path& path, const std::string& text) {
 int run_bench_command(int argc, const char* const* argv) {
     auto options = parse_bench_options(argc, argv);
     if (!options) {
-        return fail_with(options.error());
+        return report_error(options.error());
     }
     if (options->help) {
         std::cout << kUsage;
@@ -326,21 +322,21 @@ int run_bench_command(int argc, const char* const* argv) {
     context_options.validation = options->validation;
     auto context = engine::Context::create(context_options);
     if (!context) {
-        return fail_with(context.error());
+        return report_error(context.error());
     }
     BenchResults results;
     results.quick = options->quick;
     results.machine = describe_machine(*context);
     if (auto run = run_all(*context, make_plan(options->quick), results); !run) {
-        return fail_with(run.error());
+        return report_error(run.error());
     }
     std::cout << format_table(results);
     if (auto w = write_text(options->out, to_json(results).dump(2) + "\n"); !w) {
-        return fail_with(w.error());
+        return report_error(w.error());
     }
     if (options->markdown) {
         if (auto w = write_text(*options->markdown, to_markdown(results)); !w) {
-            return fail_with(w.error());
+            return report_error(w.error());
         }
     }
     if (options->validation && context->validation_counts().total() > 0) {

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "app/cli/commands.h"
+#include "app/common/command.h"
 #include "app/report/report_extreme.h"
 #include "app/report/report_sweep.h"
 #include "app/report/report_writer.h"
@@ -102,25 +103,12 @@ double seconds_now() {
         .count();
 }
 
-std::string command_line(int argc, const char* const* argv) {
-    std::string text = "vkshade";
-    for (int i = 0; i < argc; ++i) {
-        text += std::string(" ") + argv[i];
-    }
-    return text;
-}
-
-int fail_with(const engine::Error& error) {
-    std::fprintf(stderr, "vkshade: error: %s\n", error.message.c_str());
-    return error.kind == engine::Error::Kind::kInvalidInput ? 2 : 1;
-}
-
 }  // namespace
 
 int run_report_command(int argc, const char* const* argv) {
     auto options = parse_report_options(argc, argv);
     if (!options) {
-        return fail_with(options.error());
+        return report_error(options.error());
     }
     if (options->help) {
         std::fputs(kUsage, stdout);
@@ -135,7 +123,7 @@ int run_report_command(int argc, const char* const* argv) {
     context_options.validation = options->validation;
     auto context = engine::Context::create(context_options);
     if (!context) {
-        return fail_with(context.error());
+        return report_error(context.error());
     }
     const double start = seconds_now();
     const bool progress = isatty(fileno(stderr)) != 0;
@@ -148,14 +136,14 @@ int run_report_command(int argc, const char* const* argv) {
         std::fprintf(stderr, "\n");
     }
     if (!sweep) {
-        return fail_with(sweep.error());
+        return report_error(sweep.error());
     }
     ReportData data{std::move(*sweep),        {}, {}, context->device_info(),
                     command_line(argc, argv), 0.0};
     for (const ExtremeCase& c : extreme_cases(context->device_info().max_image_dimension_2d)) {
         auto result = run_extreme_case(*context, c);
         if (!result) {
-            return fail_with(result.error());
+            return report_error(result.error());
         }
         data.extreme.push_back(*result);
     }
@@ -164,7 +152,7 @@ int run_report_command(int argc, const char* const* argv) {
     }
     data.total_wall_s = seconds_now() - start;
     if (auto written = write_report(data, options->out_dir); !written) {
-        return fail_with(written.error());
+        return report_error(written.error());
     }
     if (options->validation && context->validation_counts().total() > 0) {
         std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
