@@ -3,6 +3,8 @@
 
 #include <utility>
 
+#include "engine/core/render_pass.h"
+
 namespace viewer {
 
 Surface::Surface(Surface&& other) noexcept
@@ -31,42 +33,16 @@ namespace {
 // PRESENT_SRC_KHR for presentation.
 engine::Result<engine::RenderPassHandle> create_window_pass(const engine::Context& context,
                                                             VkFormat format) {
-    VkAttachmentDescription color{};
-    color.format = format;
-    color.samples = VK_SAMPLE_COUNT_1_BIT;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    color.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    color.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-    VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkSubpassDescription subpass{};
-    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    subpass.colorAttachmentCount = 1;
-    subpass.pColorAttachments = &ref;
+    engine::RenderPassDesc desc;
+    desc.name = "window";
+    desc.color_format = format;
+    desc.color_load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    desc.color_final_layout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
     // The submit waits for the acquire semaphore at COLOR_ATTACHMENT_OUTPUT; the layout
-    // transition from UNDEFINED must wait there too, not at the top of the pipe.
-    VkSubpassDependency dep{};
-    dep.srcSubpass = VK_SUBPASS_EXTERNAL;
-    dep.dstSubpass = 0;
-    dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    dep.srcAccessMask = 0;
-    dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    VkRenderPassCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
-    info.attachmentCount = 1;
-    info.pAttachments = &color;
-    info.subpassCount = 1;
-    info.pSubpasses = &subpass;
-    info.dependencyCount = 1;
-    info.pDependencies = &dep;
-    VkRenderPass pass = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateRenderPass(context.device(), &info, nullptr, &pass); r != VK_SUCCESS) {
-        return engine::vk_fail("vkCreateRenderPass (window)", r);
-    }
-    return engine::RenderPassHandle(context.device(), pass);
+    // transition from UNDEFINED must wait there too, not at the top of the pipe. Presentation
+    // waits on the render-finished semaphore, so no dependency after.
+    desc.before = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0};
+    return engine::create_render_pass(context, desc);
 }
 
 engine::Result<void> create_frame_data(const engine::Context& context, FrameData& f) {

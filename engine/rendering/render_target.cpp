@@ -1,5 +1,5 @@
-// engine/rendering/render_target.cpp — offscreen attachments, render pass, framebuffer and
-// read-back copy.
+// engine/rendering/render_target.cpp — offscreen attachments, their render pass and framebuffer,
+// and the read-back copy.
 #include "engine/rendering/render_target.h"
 
 #include <array>
@@ -22,69 +22,6 @@ VkFormat vk_format(ColorFormat format) {
 
 uint32_t bytes_per_pixel(ColorFormat format) {
     return format == ColorFormat::kRgba32f ? 16 : 4;
-}
-
-Result<RenderPassHandle> create_render_pass(const Context& context, VkFormat color_format,
-                                            VkFormat depth_format,
-                                            VkImageLayout final_color_layout) {
-    std::array<VkAttachmentDescription, 2> attachments{};
-    attachments[0].format = color_format;
-    attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
-    attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    attachments[0].finalLayout = final_color_layout;
-    attachments[1] = attachments[0];
-    attachments[1].format = depth_format;
-    attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-
-    VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
-    VkSubpassDescription subpass{};
-    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    subpass.colorAttachmentCount = 1;
-    subpass.pColorAttachments = &color_ref;
-    subpass.pDepthStencilAttachment = &depth_ref;
-
-    std::array<VkSubpassDependency, 2> deps{};
-    // Before the pass: the previous frame's copy (or presentation) read the colour image and its
-    // depth tests wrote the depth image; both attachments are shared between frames in flight.
-    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
-    deps[0].dstSubpass = 0;
-    deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT |
-                           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                           VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-    deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                           VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
-                           VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-    deps[0].srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
-                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    // After the pass: the copy to the read-back buffer (or presentation) reads the colour.
-    deps[1].srcSubpass = 0;
-    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
-    deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
-    deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-
-    VkRenderPassCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
-    info.attachmentCount = static_cast<uint32_t>(attachments.size());
-    info.pAttachments = attachments.data();
-    info.subpassCount = 1;
-    info.pSubpasses = &subpass;
-    info.dependencyCount = static_cast<uint32_t>(deps.size());
-    info.pDependencies = deps.data();
-    VkRenderPass pass = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateRenderPass(context.device(), &info, nullptr, &pass); r != VK_SUCCESS) {
-        return vk_fail("vkCreateRenderPass", r);
-    }
-    return RenderPassHandle(context.device(), pass);
 }
 
 Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat format,
@@ -118,8 +55,17 @@ Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat fo
         return std::unexpected(depth.error());
     }
     target.depth_ = std::move(*depth);
-    auto pass = create_render_pass(context, vk_format(format), *depth_format,
-                                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    RenderPassDesc pass_desc;
+    pass_desc.name = "offscreen";
+    pass_desc.color_format = vk_format(format);
+    pass_desc.depth_format = *depth_format;
+    pass_desc.color_final_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    // The previous frame's copy into the read-back buffer read the colour image; this frame's
+    // copy reads it after the pass.
+    pass_desc.before = {
+        VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0};
+    pass_desc.after = {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT};
+    auto pass = create_render_pass(context, pass_desc);
     if (!pass) {
         return std::unexpected(pass.error());
     }

@@ -14,6 +14,7 @@
 #include "engine/core/error.h"
 #include "engine/core/gpu_image.h"
 #include "engine/core/handle.h"
+#include "engine/core/render_pass.h"
 #include "engine/image/image.h"
 
 namespace engine {
@@ -56,11 +57,5 @@ class RenderTarget {
     RenderPassHandle render_pass_;
     FramebufferHandle framebuffer_;
 };
-
-/// A render pass with one colour and one depth attachment, cleared on load. `final_color_layout`
-/// is TRANSFER_SRC_OPTIMAL offscreen or PRESENT_SRC_KHR for a swapchain.
-Result<RenderPassHandle> create_render_pass(const Context& context, VkFormat color_format,
-                                            VkFormat depth_format,
-                                            VkImageLayout final_color_layout);
 
 }  // namespace engine
