@@ -8,6 +8,7 @@ add_library(vkshade_core STATIC
   gpu_image.cpp
   pipeline_cache.cpp
   render_pass.cpp
+  graphics_pipeline.cpp
   swapchain.cpp)
 target_include_directories(vkshade_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(vkshade_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS

@@ -8,6 +8,7 @@
 
 #include <glm/mat3x3.hpp>
 
+#include "engine/core/graphics_pipeline.h"
 #include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/transform.h"
@@ -40,18 +41,6 @@ ProgramCode code_for(Program program) {
             return {kLampVert, kLampFrag};
     }
     return {};
-}
-
-Result<ShaderModuleHandle> make_module(VkDevice device, std::span<const uint32_t> code) {
-    VkShaderModuleCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-    info.codeSize = code.size_bytes();
-    info.pCode = code.data();
-    VkShaderModule module = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateShaderModule(device, &info, nullptr, &module); r != VK_SUCCESS) {
-        return vk_fail("vkCreateShaderModule", r);
-    }
-    return ShaderModuleHandle(device, module);
 }
 
 }  // namespace
@@ -164,8 +153,8 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
 
 Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
     const ProgramCode code = code_for(key.program);
-    auto vert = make_module(device_, code.vert);
-    auto frag = make_module(device_, code.frag);
+    auto vert = create_shader_module(device_, code.vert, to_string(key.program));
+    auto frag = create_shader_module(device_, code.frag, to_string(key.program));
     if (!vert || !frag) {
         return std::unexpected(vert ? frag.error() : vert.error());
     }
@@ -184,93 +173,30 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
     spec.dataSize = sizeof(terms);
     spec.pData = terms.data();
 
-    std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
-    stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vert->get();
-    stages[0].pName = "main";
-    stages[0].pSpecializationInfo = &spec;
-    stages[1] = stages[0];
-    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = frag->get();
-
-    const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    const std::array<VkVertexInputBindingDescription, 1> bindings{
+        {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}}};
     const std::array<VkVertexInputAttributeDescription, 2> attributes{{
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
     }};
-    VkPipelineVertexInputStateCreateInfo vertex_input{};
-    vertex_input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
-    vertex_input.vertexBindingDescriptionCount = 1;
-    vertex_input.pVertexBindingDescriptions = &binding;
+
+    GraphicsPipelineDesc desc;
+    desc.name = to_string(key.program);
+    desc.vertex = vert->get();
+    desc.fragment = frag->get();
+    desc.specialization = &spec;
+    desc.bindings = bindings;
     // The lamp reads positions only; an unused attribute would draw a validation warning.
-    vertex_input.vertexAttributeDescriptionCount = key.program == Program::kLamp ? 1 : 2;
-    vertex_input.pVertexAttributeDescriptions = attributes.data();
-
-    VkPipelineInputAssemblyStateCreateInfo assembly{};
-    assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-
-    VkPipelineViewportStateCreateInfo viewport{};
-    viewport.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-
-    VkPipelineRasterizationStateCreateInfo raster{};
-    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_BACK_BIT;
+    desc.attributes = std::span(attributes).first(key.program == Program::kLamp ? 1 : 2);
+    desc.cull = VK_CULL_MODE_BACK_BIT;
     // Meshes are counter-clockwise seen from outside; the projection's Y flip keeps that CCW in
     // Vulkan's framebuffer coordinates. A mirroring model matrix reverses it.
-    raster.frontFace = key.front_ccw ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
-    raster.lineWidth = 1.0f;
-
-    VkPipelineMultisampleStateCreateInfo multisample{};
-    multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-
-    VkPipelineDepthStencilStateCreateInfo depth{};
-    depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
-    depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;
-
-    VkPipelineColorBlendAttachmentState blend_attachment{};
-    blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                      VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    VkPipelineColorBlendStateCreateInfo blend{};
-    blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blend_attachment;
-
-    const std::array<VkDynamicState, 2> dynamic_states{VK_DYNAMIC_STATE_VIEWPORT,
-                                                       VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic{};
-    dynamic.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
-    dynamic.dynamicStateCount = static_cast<uint32_t>(dynamic_states.size());
-    dynamic.pDynamicStates = dynamic_states.data();
-
-    VkGraphicsPipelineCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-    info.stageCount = static_cast<uint32_t>(stages.size());
-    info.pStages = stages.data();
-    info.pVertexInputState = &vertex_input;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depth;
-    info.pColorBlendState = &blend;
-    info.pDynamicState = &dynamic;
-    info.layout = layout_.get();
-    info.renderPass = render_pass_;
-    info.subpass = 0;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateGraphicsPipelines(device_, cache_, 1, &info, nullptr, &pipeline);
-        r != VK_SUCCESS) {
-        return vk_fail("vkCreateGraphicsPipelines", r);
-    }
-    return PipelineHandle(device_, pipeline);
+    desc.front_face = key.front_ccw ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
+    desc.depth_test = true;
+    desc.layout = layout_.get();
+    desc.render_pass = render_pass_;
+    desc.cache = cache_;
+    return create_graphics_pipeline(device_, desc);
 }
 
 }  // namespace engine
