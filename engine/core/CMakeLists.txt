@@ -4,6 +4,7 @@ add_library(vkshade_core STATIC
   error.cpp
   atomic_file.cpp
   context.cpp
+  memory.cpp
   buffer.cpp
   gpu_image.cpp
   pipeline_cache.cpp

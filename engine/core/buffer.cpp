@@ -2,6 +2,9 @@
 #include "engine/core/buffer.h"
 
 #include <cstring>
+#include <utility>
+
+#include "engine/core/memory.h"
 
 namespace engine {
 
@@ -48,28 +51,13 @@ Result<Buffer> Buffer::create(const Context& context, VkDeviceSize size, VkBuffe
     VkMemoryRequirements req{};
     vkGetBufferMemoryRequirements(device, raw, &req);
     const MemoryFlags flags = flags_for(use);
-    const auto type = context.find_memory_type(req.memoryTypeBits, flags.required, flags.preferred);
-    if (!type) {
-        return fail(Error::Kind::kVulkan,
-                    "no memory type for a buffer of " + std::to_string(size) + " bytes");
+    auto allocation = allocate_memory(context, req, flags.required, flags.preferred, "buffer");
+    if (!allocation) {
+        return std::unexpected(allocation.error());
     }
-    // More than the whole heap can never succeed: say so, instead of asking the driver.
-    if (const VkDeviceSize heap = context.heap_bytes_of_type(*type); req.size > heap) {
-        return fail(Error::Kind::kVulkan,
-                    "vkAllocateMemory (buffer) failed: VK_ERROR_OUT_OF_DEVICE_MEMORY: " +
-                        mebibytes(req.size) + " is more than the device's whole " +
-                        mebibytes(heap) + " memory heap",
-                    VK_ERROR_OUT_OF_DEVICE_MEMORY);
-    }
-    VkMemoryAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = *type;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    if (VkResult r = vkAllocateMemory(device, &alloc, nullptr, &memory); r != VK_SUCCESS) {
-        return vk_fail("vkAllocateMemory (buffer)", r);
-    }
-    buffer.memory_ = MemoryHandle(device, memory);
+    const VkDeviceMemory memory = allocation->memory.get();
+    buffer.memory_ = std::move(allocation->memory);
+    buffer.coherent_ = (allocation->flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
     if (VkResult r = vkBindBufferMemory(device, raw, memory, 0); r != VK_SUCCESS) {
         return vk_fail("vkBindBufferMemory", r);
     }
@@ -78,10 +66,6 @@ Result<Buffer> Buffer::create(const Context& context, VkDeviceSize size, VkBuffe
             r != VK_SUCCESS) {
             return vk_fail("vkMapMemory", r);
         }
-        VkPhysicalDeviceMemoryProperties props{};
-        vkGetPhysicalDeviceMemoryProperties(context.physical_device(), &props);
-        buffer.coherent_ =
-            (props.memoryTypes[*type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
     }
     return buffer;
 }

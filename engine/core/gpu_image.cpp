@@ -2,6 +2,9 @@
 #include "engine/core/gpu_image.h"
 
 #include <array>
+#include <utility>
+
+#include "engine/core/memory.h"
 
 namespace engine {
 
@@ -28,34 +31,17 @@ Result<GpuImage> GpuImage::create(const Context& context, VkFormat format, VkExt
     if (VkResult r = vkCreateImage(device, &info, nullptr, &image); r != VK_SUCCESS) {
         return vk_fail("vkCreateImage", r);
     }
+    // Owned at once, so every failure below destroys it.
+    out.image_ = ImageHandle(device, image);
     VkMemoryRequirements req{};
     vkGetImageMemoryRequirements(device, image, &req);
-    const auto type =
-        context.find_memory_type(req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (!type) {
-        vkDestroyImage(device, image, nullptr);
-        return fail(Error::Kind::kVulkan, "no memory type for an image");
+    auto allocation =
+        allocate_memory(context, req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "image");
+    if (!allocation) {
+        return std::unexpected(allocation.error());
     }
-    if (const VkDeviceSize heap = context.heap_bytes_of_type(*type); req.size > heap) {
-        vkDestroyImage(device, image, nullptr);
-        return fail(Error::Kind::kVulkan,
-                    "vkAllocateMemory (image) failed: VK_ERROR_OUT_OF_DEVICE_MEMORY: " +
-                        mebibytes(req.size) + " is more than the device's whole " +
-                        mebibytes(heap) + " memory heap",
-                    VK_ERROR_OUT_OF_DEVICE_MEMORY);
-    }
-    VkMemoryAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = *type;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    if (VkResult r = vkAllocateMemory(device, &alloc, nullptr, &memory); r != VK_SUCCESS) {
-        vkDestroyImage(device, image, nullptr);
-        return vk_fail("vkAllocateMemory (image)", r);
-    }
-    out.memory_ = MemoryHandle(device, memory);
-    out.image_ = ImageHandle(device, image);
-    if (VkResult r = vkBindImageMemory(device, image, memory, 0); r != VK_SUCCESS) {
+    out.memory_ = std::move(allocation->memory);
+    if (VkResult r = vkBindImageMemory(device, image, out.memory_.get(), 0); r != VK_SUCCESS) {
         return vk_fail("vkBindImageMemory", r);
     }
 
