@@ -10,6 +10,8 @@ add_library(vkshade_core STATIC
   pipeline_cache.cpp
   render_pass.cpp
   graphics_pipeline.cpp
+  pipeline_layout.cpp
+  commands.cpp
   swapchain.cpp)
 target_include_directories(vkshade_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(vkshade_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS

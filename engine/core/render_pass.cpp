@@ -91,4 +91,22 @@ Result<RenderPassHandle> create_render_pass(const Context& context, const Render
     return RenderPassHandle(context.device(), pass);
 }
 
+Result<FramebufferHandle> create_framebuffer(VkDevice device, VkRenderPass pass,
+                                             std::span<const VkImageView> attachments,
+                                             VkExtent2D extent, const char* name) {
+    VkFramebufferCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+    info.renderPass = pass;
+    info.attachmentCount = static_cast<uint32_t>(attachments.size());
+    info.pAttachments = attachments.data();
+    info.width = extent.width;
+    info.height = extent.height;
+    info.layers = 1;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateFramebuffer(device, &info, nullptr, &framebuffer); r != VK_SUCCESS) {
+        return vk_fail((std::string("vkCreateFramebuffer (") + name + ")").c_str(), r);
+    }
+    return FramebufferHandle(device, framebuffer);
+}
+
 }  // namespace engine

@@ -8,6 +8,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <span>
+
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
@@ -37,5 +39,11 @@ struct RenderPassDesc {
 
 /// Builds `desc`: the colour is stored; depth, when present, is cleared on load and not stored.
 Result<RenderPassHandle> create_render_pass(const Context& context, const RenderPassDesc& desc);
+
+/// A framebuffer of `pass` over `attachments` (colour, then depth when the pass has one).
+/// `name` goes into the error: "vkCreateFramebuffer (scene) failed: ...".
+Result<FramebufferHandle> create_framebuffer(VkDevice device, VkRenderPass pass,
+                                             std::span<const VkImageView> attachments,
+                                             VkExtent2D extent, const char* name);
 
 }  // namespace engine

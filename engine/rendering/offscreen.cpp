@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "engine/core/commands.h"
+
 namespace engine {
 
 namespace {
@@ -14,9 +16,6 @@ double now_ms() {
     using Clock = std::chrono::steady_clock;
     return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
 }
-
-// Bounded, so a lost device ends with an error instead of a hang.
-constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
 
 }  // namespace
 
@@ -67,36 +66,24 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
 
     VkDevice device = context.device();
     for (uint32_t i = 0; i < frames_in_flight; ++i) {
-        Slot slot;
-        VkCommandBufferAllocateInfo alloc{};
-        alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-        alloc.commandPool = context.command_pool();
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &slot.cmd); res != VK_SUCCESS) {
-            return vk_fail("vkAllocateCommandBuffers", res);
+        auto cmd = allocate_command_buffer(context);
+        if (!cmd) {
+            return std::unexpected(cmd.error());
         }
+        Slot slot;
+        slot.cmd = *cmd;
         r.slots_.push_back(std::move(slot));  // owned from here: freed by the destructor
         Slot& s = r.slots_.back();
-        VkFenceCreateInfo fence_info{};
-        fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-        VkFence fence = VK_NULL_HANDLE;
-        if (VkResult res = vkCreateFence(device, &fence_info, nullptr, &fence); res != VK_SUCCESS) {
-            return vk_fail("vkCreateFence", res);
+        auto fence = create_fence(device, /*signaled=*/false);
+        if (!fence) {
+            return std::unexpected(fence.error());
         }
-        s.fence = FenceHandle(device, fence);
-        if (context.device_info().timestamp_period_ns > 0.0f) {
-            VkQueryPoolCreateInfo query_info{};
-            query_info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
-            query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-            query_info.queryCount = 2;
-            VkQueryPool pool = VK_NULL_HANDLE;
-            if (VkResult res = vkCreateQueryPool(device, &query_info, nullptr, &pool);
-                res != VK_SUCCESS) {
-                return vk_fail("vkCreateQueryPool", res);
-            }
-            s.queries = QueryPoolHandle(device, pool);
+        s.fence = std::move(*fence);
+        auto queries = create_timestamp_queries(context);
+        if (!queries) {
+            return std::unexpected(queries.error());
         }
+        s.queries = std::move(*queries);
         auto readback = Buffer::create(context, r.target_.image_bytes(),
                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::kReadback);
         if (!readback) {
@@ -179,13 +166,12 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& 
         return vk_fail("vkBeginCommandBuffer", res);
     }
     if (s.queries) {
-        vkCmdResetQueryPool(cmd, s.queries.get(), 0, 2);
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, s.queries.get(), 0);
+        record_timestamp_start(cmd, s.queries.get());
     }
     scene_.record_pass(cmd, index, pass);
     target_.record_copy_to(cmd, s.readback);
     if (s.queries) {
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, s.queries.get(), 1);
+        record_timestamp_end(cmd, s.queries.get());
     }
     if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
         return vk_fail("vkEndCommandBuffer", res);
@@ -200,32 +186,20 @@ Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
     if (!s.pending) {
         return fail(Error::Kind::kVulkan, "wait() on a frame slot that was not submitted");
     }
-    VkFence fence = s.fence.get();
-    const VkResult res = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
+    const VkFence fence = s.fence.get();
     s.pending = false;
-    if (res == VK_TIMEOUT) {
-        return fail(Error::Kind::kVulkan, "a frame did not finish within 60 s (vkWaitForFences)",
-                    res);
-    }
-    if (res != VK_SUCCESS) {
-        return vk_fail("vkWaitForFences (frame)", res);
+    if (auto waited = wait_for_fences(context_->device(), {&fence, 1}, "vkWaitForFences (frame)");
+        !waited) {
+        return std::unexpected(waited.error());
     }
     FrameTiming timing;
     timing.cpu_ms = now_ms() - s.submit_start_ms;
     if (s.queries) {
-        std::array<uint64_t, 2> stamps{};
-        const VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, 2,
-                                                 sizeof(stamps), stamps.data(), sizeof(uint64_t),
-                                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-        // Timestamps are optional (a frame without them has no GPU time); a lost device or
-        // exhausted memory is not.
-        if (q != VK_SUCCESS && q != VK_NOT_READY) {
-            return vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
+        auto gpu_ms = read_timestamps_ms(*context_, s.queries.get());
+        if (!gpu_ms) {
+            return std::unexpected(gpu_ms.error());
         }
-        if (q == VK_SUCCESS && stamps[1] >= stamps[0]) {
-            timing.gpu_ms = double(stamps[1] - stamps[0]) *
-                            double(context_->device_info().timestamp_period_ns) * 1e-6;
-        }
+        timing.gpu_ms = *gpu_ms;
     }
     return timing;
 }

@@ -9,6 +9,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "engine/core/graphics_pipeline.h"
+#include "engine/core/pipeline_layout.h"
 #include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/transform.h"
@@ -102,33 +103,18 @@ Result<Pipelines> Pipelines::create(const Context& context, VkRenderPass render_
     binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     binding.descriptorCount = 1;
     binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    VkDescriptorSetLayoutCreateInfo set_info{};
-    set_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    set_info.bindingCount = 1;
-    set_info.pBindings = &binding;
-    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateDescriptorSetLayout(p.device_, &set_info, nullptr, &set_layout);
-        r != VK_SUCCESS) {
-        return vk_fail("vkCreateDescriptorSetLayout", r);
+    auto set_layout = create_set_layout(p.device_, {&binding, 1});
+    if (!set_layout) {
+        return std::unexpected(set_layout.error());
     }
-    p.set_layout_ = DescriptorSetLayoutHandle(p.device_, set_layout);
-
-    VkPushConstantRange range{};
-    range.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    range.offset = 0;
-    range.size = sizeof(DrawConstants);
-    VkPipelineLayoutCreateInfo layout_info{};
-    layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &set_layout;
-    layout_info.pushConstantRangeCount = 1;
-    layout_info.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    if (VkResult r = vkCreatePipelineLayout(p.device_, &layout_info, nullptr, &layout);
-        r != VK_SUCCESS) {
-        return vk_fail("vkCreatePipelineLayout", r);
+    p.set_layout_ = std::move(*set_layout);
+    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                    sizeof(DrawConstants)};
+    auto layout = create_pipeline_layout(p.device_, p.set_layout_.get(), range);
+    if (!layout) {
+        return std::unexpected(layout.error());
     }
-    p.layout_ = PipelineLayoutHandle(p.device_, layout);
+    p.layout_ = std::move(*layout);
     return p;
 }
 
