@@ -116,6 +116,15 @@ add_dependencies(vkshade_scene_tests vkshade)
 gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
+# The compare views the viewer shows (split, difference, sRGB), rendered headless (engine/view/).
+add_executable(vkshade_view_tests support/gpu_fixture.cpp viewer/test_compare_view.cpp)
+target_link_libraries(vkshade_view_tests PRIVATE vkshade_app vkshade_view stb_headers GTest::gtest_main
+                                                 vkshade_warnings)
+target_compile_definitions(vkshade_view_tests PRIVATE
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/view_test_output")
+gtest_discover_tests(vkshade_view_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
 add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_faults.cpp)
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")

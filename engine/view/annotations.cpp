@@ -1,0 +1,141 @@
+// engine/view/annotations.cpp — the split line, the labels and the colour scale, in pixels.
+#include "engine/view/annotations.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace engine::view {
+
+namespace {
+
+/// Appends labels as glyph indices; a label that does not fit the block is left out.
+class Writer {
+  public:
+    Writer(AnnotationBlock& block, int scale) : block_(block), scale_(scale) {}
+
+    int width_of(std::string_view text) const {
+        return text.empty() ? 0 : int(text.size()) * kGlyphAdvance * scale_ - scale_;
+    }
+    int height() const { return kGlyphHeight * scale_; }
+
+    void add(int32_t x, int32_t y, std::string_view text) {
+        if (count_ == kMaxLabels || used_ + int(text.size()) > kMaxTextBytes) {
+            return;
+        }
+        const int first = used_;
+        for (char c : text) {
+            const size_t glyph = kGlyphs.find(c);
+            const uint32_t index = glyph == std::string_view::npos ? 0u : uint32_t(glyph);
+            block_.text[size_t(used_ / 4)] |= index << (8 * (used_ % 4));
+            ++used_;
+        }
+        const size_t at = size_t(count_) * 4;
+        block_.labels[at] = x;
+        block_.labels[at + 1] = y;
+        block_.labels[at + 2] = first;
+        block_.labels[at + 3] = int32_t(text.size());
+        ++count_;
+        block_.misc[0] = count_;
+    }
+
+  private:
+    AnnotationBlock& block_;
+    int scale_;
+    int count_ = 0;
+    int used_ = 0;
+};
+
+void split_annotations(const ViewSettings& s, uint32_t width, uint32_t height, int scale,
+                       AnnotationBlock& block) {
+    Writer w(block, scale);
+    const float split_x = s.split * float(width);
+    const int line = std::max(2, scale);
+    const int x0 = int(std::lround(split_x)) - line / 2;
+    block.misc[2] = x0;
+    block.misc[3] = x0 + line;
+    const int margin = 4 * scale;
+    const int y = int(height) - margin - w.height();
+    w.add(x0 - margin - w.width_of("Phong"), y, "Phong");
+    w.add(x0 + line + margin, y, "Gouraud");
+}
+
+void difference_annotations(const ViewSettings& s, uint32_t width, uint32_t height, int scale,
+                            AnnotationBlock& block) {
+    Writer w(block, scale);
+    const int margin = 8 * scale, pad = 4 * scale, gap = 2 * scale;
+    // Three thirds, each wide enough for "0.000333", the longest number the scale can show.
+    const int bar_width = 3 * 50 * scale, bar_height = kGlyphHeight * scale;
+    PixelRect box;
+    box.x1 = int(width) - margin;
+    box.y1 = int(height) - margin;
+    box.x0 = box.x1 - bar_width - 2 * pad;
+    box.y0 = box.y1 - (2 * pad + 2 * w.height() + 2 * gap + bar_height);
+    const PixelRect bar{box.x0 + pad, box.y0 + pad + w.height() + gap, box.x1 - pad,
+                        box.y0 + pad + w.height() + gap + bar_height};
+    block.box = {box.x0, box.y0, box.x1, box.y1};
+    block.bar = {bar.x0, bar.y0, bar.x1, bar.y1};
+    w.add(bar.x0, box.y0 + pad, "|Phong - Gouraud|");
+    const int numbers_y = bar.y1 + gap;
+    // 0, a third, two thirds and all of the scale under the bar: the ends align with the bar's
+    // ends (so the last number never leaves the box), the middle two centre on their thirds and
+    // move left as far as the number after them needs.
+    std::array<std::string, 4> text;
+    std::array<int, 4> x{};
+    for (int i = 0; i <= 3; ++i) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof(buffer), "%.3g", double(s.diff_scale) * i / 3.0);
+        text[size_t(i)] = buffer;
+        const int at = bar.x0 + (bar.x1 - bar.x0) * i / 3;
+        const int text_width = w.width_of(buffer);
+        x[size_t(i)] = i == 0 ? at : i == 3 ? at - text_width : at - text_width / 2;
+    }
+    for (int i = 2; i >= 1; --i) {
+        const int next = x[size_t(i) + 1] - 2 * gap;
+        x[size_t(i)] = std::min(x[size_t(i)], next - w.width_of(text[size_t(i)]));
+    }
+    for (int i = 0; i <= 3; ++i) {
+        w.add(x[size_t(i)], numbers_y, text[size_t(i)]);
+    }
+}
+
+}  // namespace
+
+const char* to_string(ViewMode mode) {
+    switch (mode) {
+        case ViewMode::kSingle:
+            return "single";
+        case ViewMode::kSplit:
+            return "split";
+        case ViewMode::kDifference:
+            return "difference";
+    }
+    return "single";
+}
+
+AnnotationBlock annotate(const ViewSettings& settings, uint32_t width, uint32_t height) {
+    AnnotationBlock block;
+    const int scale = std::max(1, int(std::lround(2.0f * settings.ui_scale)));
+    block.misc[1] = scale;
+    block.misc[2] = block.misc[3] = -1;  // no line
+    if (settings.mode == ViewMode::kSplit) {
+        split_annotations(settings, width, height, scale, block);
+    } else if (settings.mode == ViewMode::kDifference) {
+        difference_annotations(settings, width, height, scale, block);
+    }
+    return block;
+}
+
+PixelRect label_rect(const AnnotationBlock& block, int index) {
+    if (index < 0 || index >= block.misc[0]) {
+        return {};
+    }
+    const size_t at = size_t(index) * 4;
+    const int scale = block.misc[1];
+    const int32_t x = block.labels[at], y = block.labels[at + 1], n = block.labels[at + 3];
+    return {x, y, x + n * kGlyphAdvance * scale - scale, y + kGlyphHeight * scale};
+}
+
+}  // namespace engine::view

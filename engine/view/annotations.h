@@ -1,0 +1,56 @@
+// engine/view/annotations.h — what the compare views draw over the images: the split line with
+// "Phong" and "Gouraud" beside it, or the heat map's colour scale with its numbers, laid out in
+// pixels of the view region.
+//
+// The composite shader (shaders/composite.frag) draws them with its built-in 5×8 font, so the
+// viewer and a headless render of the same view show the same pixels with no font file and no
+// ImGui. Text is stored as glyph indices into that font (kGlyphs below lists its characters in
+// the shader's order).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "engine/view/view_settings.h"
+
+namespace engine::view {
+
+/// The font's characters, in the order of composite.frag's glyph table; any other character is
+/// drawn as a space.
+inline constexpr std::string_view kGlyphs = " 0123456789.-+|PGadeghnoru";
+inline constexpr int kGlyphWidth = 5;    ///< pixels of the font, before scaling
+inline constexpr int kGlyphHeight = 8;   ///< 7 above the baseline, 1 for descenders
+inline constexpr int kGlyphAdvance = 6;  ///< one column between characters
+inline constexpr int kMaxLabels = 8;
+inline constexpr int kMaxTextBytes = 128;
+
+/// A rectangle [x0, x1) × [y0, y1) in view-region pixels; empty when x1 <= x0.
+struct PixelRect {
+    int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    bool contains(const PixelRect& r) const {
+        return r.x0 >= x0 && r.y0 >= y0 && r.x1 <= x1 && r.y1 <= y1;
+    }
+};
+
+/// Mirrors composite.frag's `Annotations` uniform block (std140).
+struct AnnotationBlock {
+    std::array<int32_t, 4 * kMaxLabels> labels{};    ///< per label: x, y, first byte, byte count
+    std::array<uint32_t, kMaxTextBytes / 4> text{};  ///< glyph indices, 4 per word, low byte first
+    std::array<int32_t, 4> bar{};                    ///< colour scale rectangle x0, y0, x1, y1
+    std::array<int32_t, 4> box{};                    ///< dark backing behind the scale
+    std::array<int32_t, 4> misc{};                   ///< label count, glyph scale, line x0, x1
+};
+static_assert(sizeof(AnnotationBlock) == 16 * kMaxLabels + kMaxTextBytes + 48,
+              "must match composite.frag's Annotations block");
+
+/// The annotations of `settings` in a view region of `width` × `height` pixels. Every label lies
+/// inside the region when the region is large enough to hold it (the numbers of a 300 px wide
+/// region still fit).
+AnnotationBlock annotate(const ViewSettings& settings, uint32_t width, uint32_t height);
+
+/// The rectangle label `index` of `block` covers (for tests), or an empty one.
+PixelRect label_rect(const AnnotationBlock& block, int index);
+
+}  // namespace engine::view

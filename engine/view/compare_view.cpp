@@ -1,0 +1,129 @@
+// engine/view/compare_view.cpp — float targets per slot, both shading modes, the composite.
+#include "engine/view/compare_view.h"
+
+#include <utility>
+
+namespace engine::view {
+
+namespace {
+
+SceneParams with_shading(SceneParams p, Shading shading) {
+    p.shading = shading;
+    return p;
+}
+
+bool compares(const ViewSettings& settings) {
+    return settings.mode != ViewMode::kSingle;
+}
+
+}  // namespace
+
+bool needs_float_targets(const ViewSettings& settings, bool srgb) {
+    return compares(settings) || srgb;
+}
+
+Result<CompareView> CompareView::create(const Context& context, VkRenderPass output_pass,
+                                        uint32_t slots, MeshLoader loader, VkPipelineCache cache) {
+    CompareView v;
+    v.context_ = &context;
+    auto depth = choose_depth_format(context);
+    if (!depth) {
+        return std::unexpected(depth.error());
+    }
+    v.depth_format_ = *depth;
+    auto pass = create_scene_pass(context, *depth);
+    if (!pass) {
+        return std::unexpected(pass.error());
+    }
+    v.scene_pass_ = std::move(*pass);
+    auto renderer =
+        SceneRenderer::create(context, v.scene_pass_.get(), slots, std::move(loader), cache);
+    if (!renderer) {
+        return std::unexpected(renderer.error());
+    }
+    v.renderer_ = std::move(*renderer);
+    auto composite = Composite::create(context, output_pass, slots);
+    if (!composite) {
+        return std::unexpected(composite.error());
+    }
+    v.composite_ = std::move(*composite);
+    v.slots_.resize(slots);
+    return v;
+}
+
+Result<void> CompareView::prepare(const SceneParams& params, const ViewSettings& settings,
+                                  double t) {
+    if (!compares(settings)) {
+        return renderer_.prepare(params, t);
+    }
+    if (auto phong = renderer_.prepare(with_shading(params, Shading::kPhong), t); !phong) {
+        return phong;
+    }
+    return renderer_.prepare(with_shading(params, Shading::kGouraud), t);
+}
+
+Result<void> CompareView::ensure_targets(uint32_t slot, VkExtent2D extent, bool both) {
+    SlotTargets& t = slots_[slot];
+    const VkExtent2D have = t.a.extent();
+    const bool resized =
+        !t.a.exists() || have.width != extent.width || have.height != extent.height;
+    if (!resized && t.b.exists() == both) {
+        return {};
+    }
+    // This slot's previous frame has finished: nothing in flight uses its images.
+    for (SceneTarget* target : {&t.a, &t.b}) {
+        if (target == &t.b && !both) {
+            t.b = SceneTarget{};
+            break;
+        }
+        if (!resized && target->exists()) {
+            continue;
+        }
+        auto fresh = SceneTarget::create(*context_, scene_pass_.get(), depth_format_, extent);
+        if (!fresh) {
+            return std::unexpected(fresh.error());
+        }
+        *target = std::move(*fresh);
+        ++targets_created_;
+    }
+    // The single view binds its one image twice: the shader reads only the first.
+    composite_.bind_images(slot, t.a.view(), both ? t.b.view() : t.a.view());
+    return {};
+}
+
+Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
+                                        const SceneParams& params, const ViewSettings& settings,
+                                        double t) {
+    const bool both = compares(settings);
+    if (auto ready = ensure_targets(slot, {params.width, params.height}, both); !ready) {
+        return ready;
+    }
+    SlotTargets& targets = slots_[slot];
+    const VkExtent2D extent{params.width, params.height};
+    if (!both) {
+        if (auto ready = renderer_.prepare(params, t); !ready) {
+            return ready;
+        }
+        renderer_.record(cmd, slot, targets.a.framebuffer(), extent, params, t);
+        return {};
+    }
+    // Both draws write the same uniforms into the slot's buffer (only the pipeline differs).
+    const SceneParams phong = with_shading(params, Shading::kPhong);
+    const SceneParams gouraud = with_shading(params, Shading::kGouraud);
+    if (auto ready = renderer_.prepare(phong, t); !ready) {
+        return ready;
+    }
+    renderer_.record(cmd, slot, targets.a.framebuffer(), extent, phong, t);
+    if (auto ready = renderer_.prepare(gouraud, t); !ready) {
+        return ready;
+    }
+    renderer_.record(cmd, slot, targets.b.framebuffer(), extent, gouraud, t);
+    return {};
+}
+
+void CompareView::record_composite(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
+                                   const ViewSettings& settings, bool srgb) {
+    composite_.record(cmd, slot, region, settings, srgb);
+}
+
+}  // namespace engine::view

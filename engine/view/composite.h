@@ -1,0 +1,62 @@
+// engine/view/composite.h — the pass that shows the compare views' float scene images in an
+// 8-bit output (the viewer's swapchain image, or a headless render target).
+//
+// One small pipeline (shaders/composite.vert/.frag) covers the three views: one image with the
+// output encoding, Phong | Gouraud split at a column, and the |Phong − Gouraud| heat map, each
+// with its annotations (engine/view/annotations.h). It draws into a region of a render pass the
+// caller began, so the viewer's panel (ImGui, in the same pass) sits beside it.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <vector>
+
+#include "engine/core/buffer.h"
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
+#include "engine/view/annotations.h"
+#include "engine/view/view_settings.h"
+
+namespace engine::view {
+
+/// Mirrors the push-constant block of composite.frag.
+struct CompositeConstants {
+    int32_t mode = 0;
+    int32_t srgb = 0;
+    float split_x = 0.0f;
+    float full_scale = 0.1f;
+    int32_t origin_x = 0;
+    int32_t origin_y = 0;
+};
+static_assert(sizeof(CompositeConstants) == 24, "must match composite.frag's push constants");
+
+class Composite {
+  public:
+    /// A pipeline for `render_pass` (subpass 0) and `slots` descriptor sets and annotation
+    /// buffers, one per frame in flight.
+    static Result<Composite> create(const Context& context, VkRenderPass render_pass,
+                                    uint32_t slots);
+    Composite() = default;
+
+    /// Points slot `slot`'s descriptor set at the scene images (after they were recreated); `b`
+    /// may equal `a` for the single view. The set must not be in use by a pending frame.
+    void bind_images(uint32_t slot, VkImageView a, VkImageView b);
+
+    /// Records the draw into `region` inside the render pass the caller began; writes the slot's
+    /// annotations (the slot's previous frame must have finished). `srgb` encodes the output.
+    void record(VkCommandBuffer cmd, uint32_t slot, VkRect2D region, const ViewSettings& settings,
+                bool srgb);
+
+  private:
+    VkDevice device_ = VK_NULL_HANDLE;
+    Handle<VkSampler, vkDestroySampler> sampler_;
+    DescriptorSetLayoutHandle set_layout_;
+    PipelineLayoutHandle layout_;
+    PipelineHandle pipeline_;
+    DescriptorPoolHandle pool_;
+    std::vector<VkDescriptorSet> sets_;  // freed with the pool
+    std::vector<Buffer> annotations_;    // one AnnotationBlock per slot, mapped
+};
+
+}  // namespace engine::view

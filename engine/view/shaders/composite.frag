@@ -1,0 +1,130 @@
+#version 450
+// The compare views in a view region: one image (with the output encoding), Phong | Gouraud split
+// at a line, or |Phong − Gouraud| as a heat map, plus their annotations (engine/view/
+// annotations.h): the line, the "Phong"/"Gouraud" labels, the colour scale and its numbers, drawn
+// with a built-in 5x8 font so that a headless render shows exactly what the viewer shows. The
+// scene images hold linear float values; the encoding (as-is or sRGB) happens here because the
+// output is UNORM. The heat map is the GPU twin of engine::difference_heat_map.
+layout(set = 0, binding = 0) uniform sampler2D image_a;  // the shading mode drawn (Phong in compare)
+layout(set = 0, binding = 1) uniform sampler2D image_b;  // Gouraud (compare views only)
+
+layout(set = 0, binding = 2, std140) uniform Annotations {
+    ivec4 labels[8];  // x, y, first byte of its text, byte count
+    uvec4 text[8];    // glyph indices, one byte each, low byte first
+    ivec4 bar;        // colour scale x0, y0, x1, y1 (empty when x1 <= x0)
+    ivec4 box;        // its dark backing
+    ivec4 misc;       // label count, glyph scale, line x0, line x1
+} ann;
+
+layout(push_constant) uniform Composite {
+    int mode;          // 0 one image, 1 split, 2 difference
+    int srgb;          // 1: sRGB-encode the shaded values
+    float split_x;     // split: pixels left of this column (region pixels) come from image_a
+    float full_scale;  // difference: |a − b| that maps to white
+    ivec2 origin;      // the view region's corner in the framebuffer
+} pc;
+
+layout(location = 0) out vec4 out_color;
+
+// 5x7 glyphs and a row for descenders, one row per entry (bit 4 = leftmost column), in the
+// order of annotations.h's kGlyphs: " 0123456789.-+|PGadeghnoru".
+const uint kFont[26 * 8] = uint[](
+    0, 0, 0, 0, 0, 0, 0, 0,         // space
+    14, 17, 19, 21, 25, 17, 14, 0,  // 0
+    4, 12, 4, 4, 4, 4, 14, 0,       // 1
+    14, 17, 1, 2, 4, 8, 31, 0,      // 2
+    31, 2, 4, 2, 1, 17, 14, 0,      // 3
+    2, 6, 10, 18, 31, 2, 2, 0,      // 4
+    31, 16, 30, 1, 1, 17, 14, 0,    // 5
+    6, 8, 16, 30, 17, 17, 14, 0,    // 6
+    31, 1, 2, 4, 8, 8, 8, 0,        // 7
+    14, 17, 17, 14, 17, 17, 14, 0,  // 8
+    14, 17, 17, 15, 1, 2, 12, 0,    // 9
+    0, 0, 0, 0, 0, 12, 12, 0,       // .
+    0, 0, 0, 31, 0, 0, 0, 0,        // -
+    0, 4, 4, 31, 4, 4, 0, 0,        // +
+    4, 4, 4, 4, 4, 4, 4, 0,         // |
+    30, 17, 17, 30, 16, 16, 16, 0,  // P
+    14, 17, 16, 23, 17, 17, 15, 0,  // G
+    0, 0, 14, 1, 15, 17, 15, 0,     // a
+    1, 1, 13, 19, 17, 17, 15, 0,    // d
+    0, 0, 14, 17, 31, 16, 14, 0,    // e
+    0, 0, 15, 17, 17, 15, 1, 14,    // g
+    16, 16, 22, 25, 17, 17, 17, 0,  // h
+    0, 0, 22, 25, 17, 17, 17, 0,    // n
+    0, 0, 14, 17, 17, 17, 14, 0,    // o
+    0, 0, 22, 25, 16, 16, 16, 0,    // r
+    0, 0, 17, 17, 17, 19, 13, 0);   // u
+
+vec3 encode(vec3 c) {
+    c = clamp(c, 0.0, 1.0);
+    if (pc.srgb != 0) {
+        c = mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, greaterThan(c, vec3(0.0031308)));
+    }
+    return c;
+}
+
+// Black -> red -> yellow -> white in three equal thirds of x in [0, 3].
+vec3 heat(float x) {
+    return clamp(vec3(x, x - 1.0, x - 2.0), 0.0, 1.0);
+}
+
+bool inside(ivec2 p, ivec4 r) {
+    return p.x >= r.x && p.y >= r.y && p.x < r.z && p.y < r.w;
+}
+
+uint glyph_at(int byte_index) {
+    const uint word = ann.text[byte_index / 16][(byte_index / 4) % 4];
+    return (word >> (8 * (byte_index % 4))) & 0xffu;
+}
+
+// Whether a label's glyph covers p.
+bool text_at(ivec2 p) {
+    const int scale = ann.misc.y;
+    for (int i = 0; i < ann.misc.x; ++i) {
+        const ivec4 l = ann.labels[i];
+        const ivec2 q = (p - l.xy) / scale;
+        if (p.x < l.x || p.y < l.y || q.y >= 8 || q.x >= 6 * l.w) {
+            continue;
+        }
+        const int column = q.x % 6;
+        if (column == 5) {
+            return false;  // the gap between characters
+        }
+        const uint row = kFont[glyph_at(l.z + q.x / 6) * 8 + uint(q.y)];
+        return ((row >> uint(4 - column)) & 1u) != 0u;
+    }
+    return false;
+}
+
+vec3 annotate(ivec2 p, vec3 c) {
+    if (p.x >= ann.misc.z && p.x < ann.misc.w) {
+        c = vec3(0.9);  // the split line
+    }
+    if (inside(p, ann.box)) {
+        c = vec3(20.0 / 255.0);
+    }
+    if (inside(p, ann.bar)) {
+        c = heat(3.0 * (float(p.x - ann.bar.x) + 0.5) / float(ann.bar.z - ann.bar.x));
+    }
+    return text_at(p) ? vec3(1.0) : c;
+}
+
+void main() {
+    const ivec2 p = ivec2(gl_FragCoord.xy) - pc.origin;
+    const vec3 a = texelFetch(image_a, p, 0).rgb;
+    if (pc.mode == 0) {
+        out_color = vec4(encode(a), 1.0);
+        return;
+    }
+    const vec3 b = texelFetch(image_b, p, 0).rgb;
+    vec3 c;
+    if (pc.mode == 1) {
+        c = encode(float(p.x) + 0.5 < pc.split_x ? a : b);
+    } else {
+        // Three equal thirds of the scale: red rises first, then green (yellow), then blue (white).
+        const vec3 d = abs(a - b);
+        c = heat(3.0 * min(max(d.r, max(d.g, d.b)) / pc.full_scale, 1.0));
+    }
+    out_color = vec4(annotate(p, c), 1.0);
+}
