@@ -14,6 +14,8 @@ packages=(
   # libraries
   libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libstb-dev
   libtinyobjloader-dev libgtest-dev libbenchmark-dev
+  # Xlib's headers: the viewer's X error handler (a window destroyed from outside closes it)
+  libx11-dev
   # zlib for the capture's fast PNG encoder
   zlib1g-dev
   # testing the viewer in a real X window, and the report's plots

@@ -70,6 +70,11 @@ Result<void> set_frames(const std::string& flag, const std::string& text, Option
                  [&](long long n) { o.frames = static_cast<int>(n); });
 }
 
+Result<void> set_quit_after(const std::string& flag, const std::string& text, Options& o) {
+    return store(parse_integer(flag, text, 1, kIntMax),
+                 [&](long long n) { o.quit_after = static_cast<int>(n); });
+}
+
 Result<void> set_gpu(const std::string& flag, const std::string& text, Options& o) {
     return store(parse_integer(flag, text, 0, kUint32Max),
                  [&](long long n) { o.gpu_index = static_cast<uint32_t>(n); });
@@ -230,6 +235,10 @@ FlagGroup output_flags() {
          {"--format", "png|ppm", "image format of captured frames", "png", set_format},
          {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
           set_vsync},
+         {"--quit-after", "N",
+          "viewer: draw N frames back to back, print a one-line summary (frame-to-frame ms, "
+          "frames/s) and quit",
+          "", set_quit_after},
          {"--gpu", "N", "use device N of --list-gpus", "the best device", set_gpu}}};
 }
 

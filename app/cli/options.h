@@ -43,6 +43,8 @@ struct Options {
                                        ///< (app/capture/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
     std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
+    /// --quit-after N: the viewer draws N frames back to back, prints a summary and quits (0: off)
+    int quit_after = 0;
 };
 
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness

@@ -1,25 +1,28 @@
-# libvkshade_viewer.so: window, swapchain, ImGui overlay. Loaded by the executable with dlopen.
-# The composite shaders are viewer-only, so they are compiled here rather than into the engine.
-vkshade_add_shaders(TARGET vkshade_viewer_shaders SOURCES
-  shaders/composite.vert shaders/composite.frag)
-
+# libvkshade_viewer.so: window, swapchain, ImGui panel. Loaded by the executable with dlopen.
 add_library(vkshade_viewer MODULE
   viewer_main.cpp
   viewer_app.cpp
   window.cpp
   frame_loop.cpp
-  scene_targets.cpp
-  composite.cpp
+  scene_view.cpp
   overlay.cpp
   panel.cpp
+  panel_cache.cpp
+  panel_sections.cpp
+  widget_rects.cpp
+  frame_stats.cpp
+  file_actions.cpp
   orbit_camera.cpp
   screenshot.cpp)
 # Debian's libimgui.a leaves the font rasteriser (stb_truetype, stb_rect_pack) to libstb
 # (libstb-dev): it must follow libimgui.a on the link line, so it joins imgui_lib's interface.
 find_library(VKSHADE_STB_LIBRARY stb REQUIRED)
 target_link_libraries(imgui_lib INTERFACE ${VKSHADE_STB_LIBRARY})
-target_link_libraries(vkshade_viewer PRIVATE vkshade_cli vkshade_scene_io vkshade_rendering vkshade_viewer_shaders PkgConfig::GLFW
-                                             imgui_lib vkshade_warnings)
+# Xlib directly for one thing: an error handler, so a window destroyed by another X client closes
+# the viewer instead of ending it in Xlib's default handler (libx11-dev).
+find_package(X11 REQUIRED)
+target_link_libraries(vkshade_viewer PRIVATE vkshade_cli vkshade_scene_io vkshade_view PkgConfig::GLFW
+                                             imgui_lib vkshade_common X11::X11 vkshade_warnings)
 # A symbol missing from the module would only show at dlopen time; fail at link time instead.
 target_link_options(vkshade_viewer PRIVATE "LINKER:--no-undefined")
 set_target_properties(vkshade_viewer PROPERTIES PREFIX "lib" OUTPUT_NAME "vkshade_viewer"

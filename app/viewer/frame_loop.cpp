@@ -1,9 +1,10 @@
 // app/viewer/frame_loop.cpp — swapchain (re)creation, acquire, submit, present, GPU timestamps.
 #include "app/viewer/frame_loop.h"
 
+#include <algorithm>
 #include <utility>
 
-#include "engine/core/render_pass.h"
+#include "engine/core/commands.h"
 
 namespace viewer {
 
@@ -27,60 +28,47 @@ Surface::~Surface() {
     }
 }
 
-namespace {
-
-// The window's pass: colour only (the composite covers every pixel, ImGui draws on top), left in
-// PRESENT_SRC_KHR for presentation.
-engine::Result<engine::RenderPassHandle> create_window_pass(const engine::Context& context,
-                                                            VkFormat format) {
+engine::RenderPassDesc window_pass_desc(VkFormat color, VkFormat depth,
+                                        VkImageLayout final_layout) {
     engine::RenderPassDesc desc;
     desc.name = "window";
-    desc.color_format = format;
-    desc.color_load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    desc.color_final_layout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-    // The submit waits for the acquire semaphore at COLOR_ATTACHMENT_OUTPUT; the layout
-    // transition from UNDEFINED must wait there too, not at the top of the pipe. Presentation
-    // waits on the render-finished semaphore, so no dependency after.
-    desc.before = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0};
-    return engine::create_render_pass(context, desc);
+    desc.color_format = color;
+    desc.depth_format = depth;
+    desc.color_final_layout = final_layout;
+    // The submit waits for the acquire semaphore at COLOR_ATTACHMENT_OUTPUT, so the layout
+    // transition from UNDEFINED must wait there too, not at the top of the pipe; the panel's
+    // image was last read by a copy. Presentation waits on the render-finished semaphore.
+    desc.before = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                   0};
+    desc.after = {VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT};
+    return desc;
 }
 
+namespace {
+
 engine::Result<void> create_frame_data(const engine::Context& context, FrameData& f) {
-    const VkDevice device = context.device();
-    VkCommandBufferAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-    alloc.commandPool = context.command_pool();
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    if (VkResult r = vkAllocateCommandBuffers(device, &alloc, &f.cmd); r != VK_SUCCESS) {
-        return engine::vk_fail("vkAllocateCommandBuffers", r);
+    auto cmd = engine::allocate_command_buffer(context);
+    if (!cmd) {
+        return std::unexpected(cmd.error());
     }
-    VkFenceCreateInfo fence_info{};
-    fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-    fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // the first begin() must not wait forever
-    VkFence fence = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateFence(device, &fence_info, nullptr, &fence); r != VK_SUCCESS) {
-        return engine::vk_fail("vkCreateFence", r);
+    f.cmd = *cmd;
+    // Waited for only once submitted (FrameData::in_flight).
+    auto fence = engine::create_fence(context.device(), /*signaled=*/false);
+    if (!fence) {
+        return std::unexpected(fence.error());
     }
-    f.fence = engine::FenceHandle(device, fence);
-    VkSemaphoreCreateInfo sem_info{};
-    sem_info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-    VkSemaphore semaphore = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateSemaphore(device, &sem_info, nullptr, &semaphore); r != VK_SUCCESS) {
-        return engine::vk_fail("vkCreateSemaphore", r);
+    f.fence = std::move(*fence);
+    auto semaphore = engine::create_semaphore(context.device());
+    if (!semaphore) {
+        return std::unexpected(semaphore.error());
     }
-    f.image_ready = engine::SemaphoreHandle(device, semaphore);
-    if (context.device_info().timestamp_period_ns > 0.0f) {
-        VkQueryPoolCreateInfo query_info{};
-        query_info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
-        query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        query_info.queryCount = 2;
-        VkQueryPool pool = VK_NULL_HANDLE;
-        if (VkResult r = vkCreateQueryPool(device, &query_info, nullptr, &pool); r != VK_SUCCESS) {
-            return engine::vk_fail("vkCreateQueryPool", r);
-        }
-        f.queries = engine::QueryPoolHandle(device, pool);
+    f.image_ready = std::move(*semaphore);
+    auto queries = engine::create_timestamp_queries(context);
+    if (!queries) {
+        return std::unexpected(queries.error());
     }
+    f.queries = std::move(*queries);
     return {};
 }
 
@@ -91,8 +79,8 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context, Surf
     FrameLoop loop;
     loop.context_ = &context;
     loop.vsync_ = vsync;
-    // UNORM: the composite shader writes the output encoding itself (DESIGN.md: values as they
-    // are by default, sRGB when asked), and ImGui's colours stay as ImGui means them.
+    // UNORM: the scene's shaders write values as they are (DESIGN.md's default encoding), as into
+    // the capture's RGBA8 UNORM target, and ImGui's colours stay as ImGui means them.
     auto format = engine::choose_surface_format(
         context, surface.get(), {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM});
     if (!format) {
@@ -100,16 +88,32 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context, Surf
     }
     loop.format_ = *format;
     loop.surface_ = std::move(surface);
-    auto pass = create_window_pass(context, loop.format_.format);
-    if (!pass) {
-        return std::unexpected(pass.error());
+    auto depth = engine::choose_depth_format(context);
+    if (!depth) {
+        return std::unexpected(depth.error());
     }
-    loop.render_pass_ = std::move(*pass);
+    loop.depth_format_ = *depth;
+    // Two variants: left for presentation, or for the panel's copy into the image first.
+    for (bool copy_after : {false, true}) {
+        auto pass = engine::create_render_pass(
+            context, window_pass_desc(loop.format_.format, loop.depth_format_,
+                                      copy_after ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                                                 : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR));
+        if (!pass) {
+            return std::unexpected(pass.error());
+        }
+        (copy_after ? loop.copy_render_pass_ : loop.render_pass_) = std::move(*pass);
+    }
     for (FrameData& f : loop.frames_) {
         if (auto r = create_frame_data(context, f); !r) {
             return std::unexpected(r.error());
         }
     }
+    auto idle_fence = engine::create_fence(context.device(), /*signaled=*/false);
+    if (!idle_fence) {
+        return std::unexpected(idle_fence.error());
+    }
+    loop.idle_fence_ = std::move(*idle_fence);
     if (auto made = loop.recreate(extent); !made) {
         return std::unexpected(made.error());
     }
@@ -121,12 +125,20 @@ FrameLoop::FrameLoop(FrameLoop&& other) noexcept
       surface_(std::move(other.surface_)),
       vsync_(other.vsync_),
       format_(other.format_),
+      depth_format_(other.depth_format_),
       render_pass_(std::move(other.render_pass_)),
+      copy_render_pass_(std::move(other.copy_render_pass_)),
       swapchain_(std::move(other.swapchain_)),
+      depth_(std::move(other.depth_)),
+      framebuffers_(std::move(other.framebuffers_)),
       frames_(std::move(other.frames_)),
+      idle_fence_(std::move(other.idle_fence_)),
+      idle_pending_(other.idle_pending_),
+      lost_(other.lost_),
+      stuck_(other.stuck_),
       next_slot_(other.next_slot_),
       last_gpu_ms_(other.last_gpu_ms_),
-      swapchains_created_(other.swapchains_created_),
+      gpu_times_(std::move(other.gpu_times_)),
       recreate_pending_(other.recreate_pending_) {}
 
 FrameLoop::~FrameLoop() {
@@ -140,11 +152,101 @@ FrameLoop::~FrameLoop() {
     }
 }
 
-engine::Result<void> FrameLoop::wait_idle() const {
-    if (context_ != nullptr) {
+void FrameLoop::note_error(const engine::Error& error) {
+    if (error.vk_result == VK_ERROR_DEVICE_LOST) {
+        lost_ = true;
+    } else if (error.vk_result == VK_TIMEOUT) {
+        stuck_ = true;
+    }
+}
+
+engine::Result<void> FrameLoop::wait_idle() {
+    if (context_ == nullptr || !idle_fence_) {
+        return {};
+    }
+    if (stuck_) {
+        // A wait already gave up on this device; another would only add a minute to the exit.
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "the device stopped answering (a wait timed out)", VK_TIMEOUT);
+    }
+    if (lost_) {
+        // On a lost device vkDeviceWaitIdle returns in finite time (the spec says so), and it is
+        // the one wait after which every submission counts as finished.
         if (VkResult r = vkDeviceWaitIdle(context_->device()); r != VK_SUCCESS) {
             return engine::vk_fail("vkDeviceWaitIdle", r);
         }
+        return {};
+    }
+    const bool any_in_flight =
+        std::any_of(frames_.begin(), frames_.end(), [](const FrameData& f) { return f.in_flight; });
+    if (!any_in_flight && !idle_pending_) {
+        return {};  // nothing submitted since the last wait (uploads wait for themselves)
+    }
+    // vkQueueWaitIdle with a bound: an empty submission's fence signals once everything submitted
+    // before it has finished (every frame, and what presentation waits for). After a failed wait
+    // the submission is still pending: the next call waits for it again rather than submit twice.
+    const VkFence fence = idle_fence_.get();
+    if (!idle_pending_) {
+        if (VkResult r = vkQueueSubmit(context_->queue(), 0, nullptr, fence); r != VK_SUCCESS) {
+            idle_pending_ = true;  // a lost device may still have taken it
+            auto failed = engine::vk_fail("vkQueueSubmit (wait for the frames in flight)", r);
+            note_error(failed.error());
+            return failed;
+        }
+        idle_pending_ = true;
+    }
+    if (auto waited = engine::wait_for_fences(context_->device(), {&fence, 1}); !waited) {
+        note_error(waited.error());
+        return waited;
+    }
+    idle_pending_ = false;
+    if (VkResult r = vkResetFences(context_->device(), 1, &fence); r != VK_SUCCESS) {
+        return engine::vk_fail("vkResetFences", r);
+    }
+    for (FrameData& f : frames_) {
+        f.in_flight = false;
+        if (auto read = read_gpu_time(f); !read) {
+            return read;
+        }
+    }
+    return {};
+}
+
+engine::Result<void> FrameLoop::read_gpu_time(FrameData& f) {
+    if (!f.queries || !f.timestamps_pending) {
+        return {};
+    }
+    auto ms = engine::read_timestamps_ms(*context_, f.queries.get());
+    if (!ms) {
+        note_error(ms.error());
+        return std::unexpected(ms.error());
+    }
+    f.timestamps_pending = false;
+    if (*ms) {
+        last_gpu_ms_ = *ms;
+        gpu_times_.push_back(**ms);
+    }
+    return {};
+}
+
+engine::Result<void> FrameLoop::create_window_targets() {
+    framebuffers_.clear();
+    depth_ = engine::GpuImage{};
+    auto depth = engine::GpuImage::create(*context_, depth_format_, swapchain_.extent(),
+                                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                          VK_IMAGE_ASPECT_DEPTH_BIT);
+    if (!depth) {
+        return std::unexpected(depth.error());
+    }
+    depth_ = std::move(*depth);
+    for (uint32_t i = 0; i < swapchain_.image_count(); ++i) {
+        const std::array<VkImageView, 2> views{swapchain_.view(i), depth_.view()};
+        auto framebuffer = engine::create_framebuffer(context_->device(), render_pass_.get(), views,
+                                                      swapchain_.extent(), "swapchain");
+        if (!framebuffer) {
+            return std::unexpected(framebuffer.error());
+        }
+        framebuffers_.push_back(std::move(*framebuffer));
     }
     return {};
 }
@@ -160,7 +262,7 @@ engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
     if (*zero) {
         return false;
     }
-    // The old swapchain's images may still be read by presentation or a pending frame.
+    // The old swapchain's images may still be read by a pending frame.
     if (auto idle = wait_idle(); !idle) {
         return std::unexpected(idle.error());
     }
@@ -168,13 +270,16 @@ engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
     config.extent = extent;
     config.vsync = vsync_;
     config.format = format_;
-    auto fresh = engine::Swapchain::create(*context_, surface_.get(), config, render_pass_.get(),
-                                           swapchain_.get());
+    config.extra_usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;  // the panel's copy, where supported
+    auto fresh = engine::Swapchain::create(*context_, surface_.get(), config, swapchain_.get());
     if (!fresh) {
         return std::unexpected(fresh.error());
     }
+    framebuffers_.clear();           // they name the old images
     swapchain_ = std::move(*fresh);  // retires and destroys the old one
-    ++swapchains_created_;
+    if (auto targets = create_window_targets(); !targets) {
+        return std::unexpected(targets.error());
+    }
     recreate_pending_ = false;
     return true;
 }
@@ -196,28 +301,15 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     }
     const uint32_t slot = next_slot_;
     FrameData& f = frames_[slot];
-    VkFence fence = f.fence.get();
-    // Bounded, like the capture's: a device that stops signalling ends the viewer with a message
-    // instead of freezing its window.
-    constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
-    if (VkResult r = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
-        r == VK_TIMEOUT) {
-        return engine::fail(engine::Error::Kind::kVulkan,
-                            "a frame did not finish within 60 s (vkWaitForFences)", r);
-    } else if (r != VK_SUCCESS) {
-        return engine::vk_fail("vkWaitForFences", r);
-    }
-    if (f.queries && f.timestamps_written) {
-        uint64_t stamps[2] = {0, 0};
-        const VkResult q =
-            vkGetQueryPoolResults(context_->device(), f.queries.get(), 0, 2, sizeof(stamps), stamps,
-                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
-        if (q == VK_SUCCESS) {
-            last_gpu_ms_ = double(stamps[1] - stamps[0]) *
-                           double(context_->device_info().timestamp_period_ns) * 1e-6;
-        } else if (q != VK_NOT_READY) {  // no GPU time is fine; a lost device is not
-            return engine::vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
+    if (f.in_flight) {
+        const VkFence fence = f.fence.get();
+        if (auto waited = engine::wait_for_fences(context_->device(), {&fence, 1}); !waited) {
+            return std::unexpected(waited.error());
         }
+        f.in_flight = false;
+    }
+    if (auto read = read_gpu_time(f); !read) {
+        return std::unexpected(read.error());
     }
     Frame frame;
     frame.slot = slot;
@@ -232,14 +324,10 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     if (*status == engine::SwapchainStatus::kSuboptimal) {
         recreate_pending_ = true;  // draw and present this one, then rebuild
     }
-    if (VkResult r = vkResetFences(context_->device(), 1, &fence); r != VK_SUCCESS) {
-        return engine::vk_fail("vkResetFences", r);
-    }
     next_slot_ = (next_slot_ + 1) % kFramesInFlight;
-
     frame.cmd = f.cmd;
     frame.extent = swapchain_.extent();
-    frame.framebuffer = swapchain_.framebuffer(frame.image);
+    frame.framebuffer = framebuffers_[frame.image].get();
     if (VkResult r = vkResetCommandBuffer(f.cmd, 0); r != VK_SUCCESS) {
         return engine::vk_fail("vkResetCommandBuffer", r);
     }
@@ -250,20 +338,54 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
         return engine::vk_fail("vkBeginCommandBuffer", r);
     }
     if (f.queries) {
-        vkCmdResetQueryPool(f.cmd, f.queries.get(), 0, 2);
-        vkCmdWriteTimestamp(f.cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, f.queries.get(), 0);
+        engine::record_timestamp_start(f.cmd, f.queries.get());
     }
     return std::optional<Frame>(frame);
+}
+
+void FrameLoop::begin_pass(const Frame& frame, VkRect2D area, const float (&clear)[3],
+                           bool copy_after) const {
+    std::array<VkClearValue, 2> clears{};
+    clears[0].color = {{clear[0], clear[1], clear[2], 1.0f}};
+    clears[1].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+    begin.renderPass = copy_after ? copy_render_pass_.get() : render_pass_.get();
+    begin.framebuffer = frame.framebuffer;
+    begin.renderArea = area;
+    begin.clearValueCount = static_cast<uint32_t>(clears.size());
+    begin.pClearValues = clears.data();
+    vkCmdBeginRenderPass(frame.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+}
+
+void FrameLoop::to_present(const Frame& frame) const {
+    VkImageMemoryBarrier b{};
+    b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+    b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.dstAccessMask = 0;  // presentation waits on the render-finished semaphore
+    b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = swapchain_.image(frame.image);
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(frame.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
 engine::Result<void> FrameLoop::end(const Frame& frame) {
     FrameData& f = frames_[frame.slot];
     if (f.queries) {
-        vkCmdWriteTimestamp(f.cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, f.queries.get(), 1);
-        f.timestamps_written = true;
+        engine::record_timestamp_end(f.cmd, f.queries.get());
     }
     if (VkResult r = vkEndCommandBuffer(f.cmd); r != VK_SUCCESS) {
         return engine::vk_fail("vkEndCommandBuffer", r);
+    }
+    // Reset only now, right before the submit that signals it again: a frame abandoned after
+    // begin() leaves its fence as it was.
+    const VkFence fence = f.fence.get();
+    if (VkResult r = vkResetFences(context_->device(), 1, &fence); r != VK_SUCCESS) {
+        return engine::vk_fail("vkResetFences", r);
     }
     const VkSemaphore wait = f.image_ready.get();
     const VkSemaphore signal = swapchain_.render_finished(frame.image);
@@ -277,9 +399,11 @@ engine::Result<void> FrameLoop::end(const Frame& frame) {
     submit.pCommandBuffers = &f.cmd;
     submit.signalSemaphoreCount = 1;
     submit.pSignalSemaphores = &signal;
-    if (VkResult r = vkQueueSubmit(context_->queue(), 1, &submit, f.fence.get()); r != VK_SUCCESS) {
+    if (VkResult r = vkQueueSubmit(context_->queue(), 1, &submit, fence); r != VK_SUCCESS) {
         return engine::vk_fail("vkQueueSubmit", r);
     }
+    f.in_flight = true;
+    f.timestamps_pending = static_cast<bool>(f.queries);
     auto status = swapchain_.present(frame.image);
     if (!status) {
         return std::unexpected(status.error());

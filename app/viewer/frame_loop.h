@@ -1,26 +1,37 @@
-// app/viewer/frame_loop.h — the window's surface and swapchain, and the frames in flight.
+// app/viewer/frame_loop.h — the window's surface, swapchain, render pass and frames in flight.
 //
-// Each FrameData owns what one frame in flight needs: a command buffer, a fence, the semaphore
-// that acquire signals, timestamp queries, and the scene images it draws into. begin() waits for
-// the slot's previous frame, acquires a swapchain image and hands back a recording command buffer;
-// end() submits and presents. A swapchain that is OUT_OF_DATE or SUBOPTIMAL, or whose size no
-// longer matches the window, is recreated; a 0×0 window yields no frame until it has a size again.
+// The window pass draws straight into the swapchain image: colour (cleared to the scene's clear
+// colour) and a depth image of the same size, so the single view's scene, a compare view's
+// composite and ImGui's panel all go into one pass. Each FrameData owns what one frame in flight
+// needs: a command buffer, a fence, the semaphore that acquire signals and timestamp queries.
+// begin() waits for the slot's previous frame, acquires an image and hands back a recording
+// command buffer; end() submits and presents. Every wait is bounded (engine/core/commands.h). A
+// swapchain that is OUT_OF_DATE or SUBOPTIMAL, or whose size no longer matches the window, is
+// recreated; a 0×0 window yields no frame until it has a size again.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <array>
 #include <optional>
+#include <vector>
 
-#include "app/viewer/scene_targets.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
+#include "engine/core/gpu_image.h"
 #include "engine/core/handle.h"
+#include "engine/core/render_pass.h"
 #include "engine/core/swapchain.h"
 
 namespace viewer {
 
 inline constexpr uint32_t kFramesInFlight = 2;
+
+/// The window pass and the passes that must be compatible with it (the panel cache's: ImGui's
+/// one pipeline draws into both), differing only in the colour's final layout. Compatible passes
+/// have identical dependencies, so every one carries what any of them needs: before, the acquire
+/// semaphore's wait stage and earlier copies; after, the copies that read or write the colour.
+engine::RenderPassDesc window_pass_desc(VkFormat color, VkFormat depth, VkImageLayout final_layout);
 
 /// Owns a VkSurfaceKHR (destroyed with the instance's vkDestroySurfaceKHR).
 class Surface {
@@ -39,18 +50,17 @@ class Surface {
 };
 
 struct FrameData {
-    VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the context's pool
+    VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed by ~FrameLoop
     engine::FenceHandle fence;
     engine::SemaphoreHandle image_ready;
     engine::QueryPoolHandle queries;  // start and end timestamps
-    bool timestamps_written = false;
-    SceneTarget scene_a;  // the drawn mode (Phong in the compare views)
-    SceneTarget scene_b;  // Gouraud, for the compare views
+    bool in_flight = false;           // submitted, not yet waited for (its fence will signal)
+    bool timestamps_pending = false;  // written by a frame whose times were not read yet
 };
 
 /// A frame being recorded.
 struct Frame {
-    uint32_t slot = 0;   ///< index of the FrameData (and of SceneRenderer's uniform buffer)
+    uint32_t slot = 0;   ///< index of the FrameData (and of the renderers' uniform buffers)
     uint32_t image = 0;  ///< swapchain image
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkExtent2D extent{0, 0};
@@ -70,31 +80,67 @@ class FrameLoop {
     /// Waits for the slot's previous frame, acquires an image and begins the command buffer.
     /// nullopt when there is nothing to draw into now (0×0 window, swapchain just recreated).
     engine::Result<std::optional<Frame>> begin(VkExtent2D window_extent);
+    /// Begins the window pass on `frame`, clearing `area` to `clear`. With `copy_after` the pass
+    /// leaves the image for end_pass_and_copy instead of presentation.
+    void begin_pass(const Frame& frame, VkRect2D area, const float (&clear)[3],
+                    bool copy_after) const;
+    /// Ends a pass begun with copy_after, records `copy` (which writes the image in
+    /// TRANSFER_DST_OPTIMAL) and readies the image for presentation.
+    template <typename Copy>
+    void end_pass_and_copy(const Frame& frame, Copy&& copy) const {
+        vkCmdEndRenderPass(frame.cmd);
+        copy(frame.cmd, swapchain_.image(frame.image));
+        to_present(frame);
+    }
     /// Ends the command buffer, submits it and presents.
     engine::Result<void> end(const Frame& frame);
 
-    FrameData& data(uint32_t slot) { return frames_[slot]; }
+    /// The window pass (any of its two variants: they are compatible).
     VkRenderPass render_pass() const { return render_pass_.get(); }
+    /// Whether end_pass_and_copy can be used (the surface lets the swapchain be a copy target).
+    bool can_copy_into_image() const {
+        return (swapchain_.usage() & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
+    }
+    VkFormat color_format() const { return format_.format; }
+    VkFormat depth_format() const { return depth_format_; }
+    VkImageView depth_view() const { return depth_.view(); }
     const engine::Swapchain& swapchain() const { return swapchain_; }
-    /// GPU time of the last frame whose fence was waited, from its timestamps.
+    /// GPU time of the last finished frame whose timestamps were read.
     std::optional<double> last_gpu_ms() const { return last_gpu_ms_; }
-    uint32_t swapchains_created() const { return swapchains_created_; }
-    /// Waits for every submitted frame (before resources they use change or go away).
-    [[nodiscard]] engine::Result<void> wait_idle() const;
+    /// Every GPU time read since clear_gpu_times(), oldest first.
+    const std::vector<double>& gpu_times() const { return gpu_times_; }
+    void clear_gpu_times() { gpu_times_.clear(); }
+    /// Waits (bounded, engine::kGpuTimeoutNs) for everything submitted to the queue, e.g. before
+    /// resources the frames in flight use change or go away, and reads their GPU times.
+    [[nodiscard]] engine::Result<void> wait_idle();
+    /// Notes a failure from anywhere in a frame, so the waits on the way out fit it: none after a
+    /// timeout (the device stopped answering), vkDeviceWaitIdle after a lost device.
+    void note_error(const engine::Error& error);
 
   private:
     engine::Result<bool> recreate(VkExtent2D extent);
+    engine::Result<void> create_window_targets();
+    engine::Result<void> read_gpu_time(FrameData& f);
+    void to_present(const Frame& frame) const;
 
     const engine::Context* context_ = nullptr;
     Surface surface_;
     bool vsync_ = true;
     VkSurfaceFormatKHR format_{};
-    engine::RenderPassHandle render_pass_;
+    VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
+    engine::RenderPassHandle render_pass_;       // ends in PRESENT_SRC_KHR
+    engine::RenderPassHandle copy_render_pass_;  // ends in TRANSFER_DST_OPTIMAL, for a copy
     engine::Swapchain swapchain_;
+    engine::GpuImage depth_;  // one for all frames: the pass orders their depth writes
+    std::vector<engine::FramebufferHandle> framebuffers_;  // one per swapchain image
     std::array<FrameData, kFramesInFlight> frames_;
+    engine::FenceHandle idle_fence_;  // wait_idle's
+    bool idle_pending_ = false;       // submitted with idle_fence_, not yet seen to finish
+    bool lost_ = false;               // a call reported VK_ERROR_DEVICE_LOST
+    bool stuck_ = false;              // a wait ran out of time
     uint32_t next_slot_ = 0;
     std::optional<double> last_gpu_ms_;
-    uint32_t swapchains_created_ = 0;
+    std::vector<double> gpu_times_;
     bool recreate_pending_ = false;
 };
 

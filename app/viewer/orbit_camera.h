@@ -27,6 +27,13 @@ class OrbitCamera {
     void reset() { *this = OrbitCamera(start_); }
     /// Makes `camera` the new start (reset to defaults).
     void restart(const engine::Camera& camera) { *this = OrbitCamera(camera); }
+    /// Moves to `camera`'s eye and target (typed into the panel); reset() still returns to the
+    /// start.
+    void move_to(const engine::Camera& camera) {
+        const engine::Camera start = start_;
+        *this = OrbitCamera(camera);
+        start_ = start;
+    }
 
     /// `camera` with this orbit's eye and target.
     engine::Camera apply(engine::Camera camera) const;

@@ -4,12 +4,16 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_vulkan.h>
+#include <imgui_internal.h>  // ClosePopupToLevel: 1.86 has no public call that closes them all
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <utility>
+
+#include "engine/core/pipeline_layout.h"
 
 namespace viewer {
 
@@ -32,33 +36,38 @@ void check_vk_result(VkResult r) {
     }
 }
 
+void scale_ui(float scale) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().ScaleAllSizes(scale);
+    // The built-in bitmap font rendered at the scaled size rather than stretched afterwards.
+    ImFontConfig font;
+    font.SizePixels = 13.0f * scale;
+    io.Fonts->AddFontDefault(&font);
+}
+
 }  // namespace
 
 engine::Result<Overlay> Overlay::create(const engine::Context& context, GLFWwindow* window,
                                         VkRenderPass render_pass, uint32_t min_image_count,
-                                        uint32_t image_count) {
+                                        uint32_t image_count, float ui_scale) {
     Overlay o;
     // The font texture is the only descriptor the 1.86 backend allocates.
     const std::array<VkDescriptorPoolSize, 1> sizes{
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
-    VkDescriptorPoolCreateInfo pool_info{};
-    pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-    pool_info.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-    pool_info.maxSets = 4;
-    pool_info.poolSizeCount = static_cast<uint32_t>(sizes.size());
-    pool_info.pPoolSizes = sizes.data();
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool);
-        r != VK_SUCCESS) {
-        return engine::vk_fail("vkCreateDescriptorPool (ImGui)", r);
+    auto pool = engine::create_descriptor_pool(context.device(), sizes, 4,
+                                               VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT,
+                                               "vkCreateDescriptorPool (ImGui)");
+    if (!pool) {
+        return std::unexpected(pool.error());
     }
-    o.pool_ = engine::DescriptorPoolHandle(context.device(), pool);
+    o.pool_ = std::move(*pool);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini in the user's folder
-    ImGui::StyleColorsDark();
+    scale_ui(ui_scale);
     if (!ImGui_ImplGlfw_InitForVulkan(window, true)) {
         return engine::fail(engine::Error::Kind::kVulkan, "ImGui's GLFW backend failed to start");
     }
@@ -70,7 +79,7 @@ engine::Result<Overlay> Overlay::create(const engine::Context& context, GLFWwind
     info.Device = context.device();
     info.QueueFamily = context.queue_family();
     info.Queue = context.queue();
-    info.DescriptorPool = pool;
+    info.DescriptorPool = o.pool_.get();
     info.Subpass = 0;
     info.MinImageCount = std::max(min_image_count, 2u);
     info.ImageCount = std::max(image_count, info.MinImageCount);
@@ -93,6 +102,9 @@ engine::Result<Overlay> Overlay::create(const engine::Context& context, GLFWwind
 Overlay::Overlay(Overlay&& other) noexcept
     : glfw_started_(std::exchange(other.glfw_started_, false)),
       vulkan_started_(std::exchange(other.vulkan_started_, false)),
+      close_popups_(other.close_popups_),
+      last_display_(other.last_display_),
+      last_scale_(other.last_scale_),
       pool_(std::move(other.pool_)) {}
 
 Overlay::~Overlay() {
@@ -107,10 +119,26 @@ Overlay::~Overlay() {
     }
 }
 
-void Overlay::new_frame() const {
+void Overlay::new_frame() {
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    // A window destroyed from outside makes GLFW return sizes it never read from the server;
+    // ImGui asserts on them. The viewer stops at its next check (Window::gone); until then the
+    // last good size stands.
+    ImGuiIO& io = ImGui::GetIO();
+    const auto usable = [](float v) { return std::isfinite(v) && v >= 0.0f && v <= 65536.0f; };
+    if (usable(io.DisplaySize.x) && usable(io.DisplaySize.y) &&
+        usable(io.DisplayFramebufferScale.x) && usable(io.DisplayFramebufferScale.y)) {
+        last_display_ = io.DisplaySize;
+        last_scale_ = io.DisplayFramebufferScale;
+    } else {
+        io.DisplaySize = last_display_;
+        io.DisplayFramebufferScale = last_scale_;
+    }
     ImGui::NewFrame();
+    if (std::exchange(close_popups_, false) && popup_open()) {
+        ImGui::ClosePopupToLevel(0, /*restore_focus_to_window_under_popup=*/true);
+    }
 }
 
 void Overlay::record(VkCommandBuffer cmd) const {
@@ -124,6 +152,10 @@ bool Overlay::wants_mouse() const {
 
 bool Overlay::wants_keyboard() const {
     return ImGui::GetIO().WantTextInput;
+}
+
+bool Overlay::popup_open() const {
+    return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
 }
 
 }  // namespace viewer

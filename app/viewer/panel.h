@@ -1,93 +1,74 @@
-// app/viewer/panel.h — the ImGui control panel and the view overlays (split line, colour scale).
+// app/viewer/panel.h — the ImGui control panel, docked at the left of the window.
 //
-// The panel edits a draft SceneParams; the viewer validates the draft (engine::validate, the same
-// check as the flags) before anything reaches the renderer, and shows the error in the panel
-// while the last valid parameters keep drawing. Every control mirrors a flag of DESIGN.md and
-// starts from the value the command line gave.
+// The panel edits a draft SceneParams and the view settings; the viewer validates the draft
+// (engine::validate, the same check as the flags) before anything reaches the renderer, and shows
+// the error in the panel while the last valid parameters keep drawing. Every control mirrors a
+// flag of DESIGN.md and starts from the value the command line gave. The panel takes a column of
+// the window (resizable by its right edge, collapsible to a strip with Tab or its « button); the
+// 3D view is the rest, so the panel never covers the model.
 #pragma once
-
-#include <array>
-#include <map>
-#include <string>
 
 #include <vulkan/vulkan.h>
 
-#include "app/viewer/composite.h"
+#include <array>
+#include <optional>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "app/viewer/frame_stats.h"
+#include "app/viewer/widget_rects.h"
 #include "engine/scene/scene_params.h"
+#include "engine/view/view_settings.h"
 
 namespace viewer {
 
-/// CPU and GPU frame times over the last few seconds, for the plot.
-class FrameStats {
-  public:
-    static constexpr int kSamples = 240;
-    void push(double cpu_ms, double gpu_ms);
-    const float* cpu() const { return cpu_.data(); }
-    const float* gpu() const { return gpu_.data(); }
-    int count() const { return count_; }
-    int offset() const { return head_; }  ///< oldest sample, for ImGui::PlotLines
-    double latest_cpu() const { return latest_cpu_; }
-    double latest_gpu() const { return latest_gpu_; }
+using engine::view::ViewMode;
 
-  private:
-    std::array<float, kSamples> cpu_{};
-    std::array<float, kSamples> gpu_{};
-    int head_ = 0;
-    int count_ = 0;
-    double latest_cpu_ = 0.0;
-    double latest_gpu_ = 0.0;
-};
+/// The panel column's background, drawn by a clear rather than by ImGui (cheaper on lavapipe).
+inline constexpr float kPanelBackground[3] = {0.08f, 0.08f, 0.09f};
 
-/// Facts the stats section shows.
+/// Facts the stats section shows, set when they change.
 struct PanelInfo {
     std::string device;
     std::string driver;
-    VkExtent2D extent{0, 0};
+    VkExtent2D view{0, 0};  ///< the 3D view's size in pixels
     size_t triangles = 0;
     std::string pipeline;  ///< e.g. "phong[ambient+diffuse+specular, ccw]"
     const char* present_mode = "";
+    glm::dvec3 light_now{0.0};  ///< where the (moving) light is this frame
+    engine::Camera camera;      ///< the camera drawn (the orbit applied)
 };
 
 /// What the panel edits and what it asks the viewer to do.
 struct PanelState {
     engine::SceneParams draft;
-    ViewMode view = ViewMode::kSingle;
-    float split = 0.5f;       ///< split line, as a fraction of the width
-    float diff_scale = 0.1f;  ///< |Phong − Gouraud| that maps to white
+    engine::view::ViewSettings view;
+    float width = 0.0f;  ///< the panel's width in ImGui units (0: the default for the UI scale)
+    bool collapsed = false;
     std::array<char, 1024> obj_path{};
     std::array<char, 1024> scene_path{};  ///< the scene file "save scene" and "load scene" use
     std::string error;                    ///< why the draft is not drawn, or ""
     std::string scene_error;              ///< why the last scene save or load failed, or ""
     std::string message;                  ///< last screenshot path and such
+    std::optional<engine::Camera> camera_request;  ///< typed into the camera fields
     bool reset_requested = false;
+    bool reset_camera_requested = false;
     bool screenshot_requested = false;
     bool save_scene_requested = false;
     bool load_scene_requested = false;
 };
 
-/// Screen rectangles of the panel's controls by name, written as JSON to the file named by
-/// VKSHADE_VIEWER_WIDGETS when set, so the Xvfb test can click and drag real controls.
-class WidgetRects {
-  public:
-    WidgetRects();
-    /// Records the last ImGui item under `name`.
-    void note(const std::string& name);
-    /// Records the current ImGui window under `name`.
-    void note_window(const std::string& name);
-    /// Writes the file when the layout changed since the last write.
-    void flush();
+/// The panel's width when the viewer opens, in pixels at `ui_scale` (the window is this much wider
+/// than --size, so the 3D view starts at the size the scene asks for).
+int default_panel_width(float ui_scale);
 
-  private:
-    std::string path_;
-    std::map<std::string, std::array<int, 4>> rects_;
-    std::string written_;
-};
+/// Draws the panel for this ImGui frame and returns the width it takes from the left of the
+/// window, in ImGui units (the 3D view is the rest).
+float draw_panel(PanelState& state, const FramePlot& stats, const PanelInfo& info,
+                 WidgetRects& rects);
 
-/// Draws the panel window for this ImGui frame.
-void draw_panel(PanelState& state, const FrameStats& stats, const PanelInfo& info,
-                WidgetRects& rects);
-
-/// Draws the split line and the "Phong" / "Gouraud" labels, or the heat map's colour scale.
-void draw_view_overlay(const PanelState& state, VkExtent2D extent);
+/// Shows `path` in one of the panel's text fields (cut to the field's size).
+void set_path_field(std::array<char, 1024>& field, const std::string& path);
 
 }  // namespace viewer

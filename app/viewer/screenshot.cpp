@@ -1,4 +1,4 @@
-// app/viewer/screenshot.cpp — composing the view on the CPU and writing PNG + JSON.
+// app/viewer/screenshot.cpp — writing the PNG and the JSON beside it.
 #include "app/viewer/screenshot.h"
 
 #include <cstdio>
@@ -8,30 +8,9 @@
 
 #include "app/scene_io/scene_json.h"
 #include "engine/core/atomic_file.h"
-#include "engine/image/image_compare.h"
 #include "engine/image/png.h"
 
 namespace viewer {
-
-engine::ImageRgba8 compose_view(const ScreenshotInput& in) {
-    const bool srgb = in.params->srgb;
-    if (in.view == ViewMode::kDifference && in.b != nullptr) {
-        return engine::difference_heat_map(*in.a, *in.b, {}, double(in.diff_scale));
-    }
-    if (in.view == ViewMode::kSplit && in.b != nullptr) {
-        engine::ImageRgba32f joined = *in.a;
-        for (uint32_t y = 0; y < joined.height; ++y) {
-            for (uint32_t x = 0; x < joined.width; ++x) {
-                // composite.frag compares the pixel centre x + 0.5 with the split column.
-                if (float(x) + 0.5f >= in.split_x) {
-                    joined.at(x, y) = in.b->at(x, y);
-                }
-            }
-        }
-        return engine::to_rgba8(joined, srgb);
-    }
-    return engine::to_rgba8(*in.a, srgb);
-}
 
 engine::Result<std::filesystem::path> save_screenshot(const ScreenshotInput& in,
                                                       const std::filesystem::path& dir) {
@@ -52,14 +31,15 @@ engine::Result<std::filesystem::path> save_screenshot(const ScreenshotInput& in,
             break;
         }
     }
-    if (auto written = engine::write_png(png, compose_view(in)); !written) {
+    if (auto written = engine::write_png(png, *in.image); !written) {
         return std::unexpected(written.error());
     }
     nlohmann::json doc = {
         {"image", png.filename().string()},
-        {"view", to_string(in.view)},
-        {"split_x", in.split_x},
-        {"difference_full_scale", in.diff_scale},
+        {"view", engine::view::to_string(in.view.mode)},
+        {"split", in.view.split},
+        {"split_x", in.view.split * float(in.image->width)},
+        {"difference_full_scale", in.view.diff_scale},
         {"scene", app::scene_to_json(*in.params)},
         {"device", {{"name", in.device->name}, {"driver", in.device->driver_name}}},
     };

@@ -1,4 +1,4 @@
-// app/viewer/viewer_app.cpp — the viewer's loop: input, validation, recording, timing.
+// app/viewer/viewer_app.cpp — the viewer's loop: input, layout, validation, recording, timing.
 #include "app/viewer/viewer_app.h"
 
 #define GLFW_INCLUDE_NONE
@@ -6,16 +6,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <utility>
 
-#include "app/common/stats.h"
 #include "app/scene_io/obj_loader.h"
-#include "app/scene_io/scene_file.h"
-#include "app/viewer/screenshot.h"
-#include "engine/core/gpu_image.h"
-#include "engine/rendering/pipelines.h"
+#include "engine/view/annotations.h"
 
 namespace viewer {
 
@@ -23,19 +18,35 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The panel's live numbers (frame times, the moving light's position) change at most this often:
+// readable, and the panel's pixels can be reused in between (panel_cache.h).
+constexpr std::chrono::milliseconds kLiveRefresh{250};
+
+// Frames drawn after the last input, so ImGui's hover and active states settle.
+constexpr int kSettleFrames = 3;
+
 double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-/// Shows `path` in one of the panel's text fields (cut to the field's size).
-void set_path_field(std::array<char, 1024>& field, const std::string& path) {
-    field.fill('\0');
-    std::strncpy(field.data(), path.c_str(), field.size() - 1);
-}
-
-engine::SceneParams with_shading(engine::SceneParams p, engine::Shading shading) {
-    p.shading = shading;
-    return p;
+engine::Result<Surface> create_surface(const engine::Context& context, const Window& window) {
+    auto surface = window.create_surface(context.instance());
+    if (!surface) {
+        return std::unexpected(surface.error());
+    }
+    Surface owned(context.instance(), *surface);
+    VkBool32 can_present = VK_FALSE;
+    if (VkResult r = vkGetPhysicalDeviceSurfaceSupportKHR(
+            context.physical_device(), context.queue_family(), owned.get(), &can_present);
+        r != VK_SUCCESS) {
+        return engine::vk_fail("vkGetPhysicalDeviceSurfaceSupportKHR", r);
+    }
+    if (can_present != VK_TRUE) {
+        return engine::fail(engine::Error::Kind::kNoDevice,
+                            "device '" + context.device_info().name +
+                                "' cannot present to this window; try another --gpu");
+    }
+    return owned;
 }
 
 }  // namespace
@@ -44,19 +55,16 @@ Viewer::Viewer(const app::Options& options, const engine::Context& context, Wind
     : options_(options),
       context_(context),
       window_(window),
+      files_(options, context, app::load_obj_mesh),
       orbit_(options.scene.camera),
-      applied_(options.scene) {
+      log_(options.quit_after > 0) {
     panel_.draft = options.scene;
     set_path_field(panel_.obj_path, options.scene.mesh.obj_path);
-    // The scene field starts at the file the command line named, else beside the screenshots.
-    const std::filesystem::path scene = !options.save_scene.empty() ? options.save_scene
-                                        : !options.scene_file.empty()
-                                            ? options.scene_file
-                                            : options.out_dir / "scene.json";
-    set_path_field(panel_.scene_path, scene.string());
+    set_path_field(panel_.scene_path, files_.initial_scene_path().string());
     info_.device = context.device_info().name;
     info_.driver = context.device_info().driver_name + " " + context.device_info().driver_info;
-    second_start_ = Clock::now();
+    ui_scale_ = window.content_scale();
+    panel_.view.ui_scale = ui_scale_;
 }
 
 Viewer::~Viewer() {
@@ -70,107 +78,157 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
                                                        const engine::Context& context,
                                                        Window& window) {
     std::unique_ptr<Viewer> v(new Viewer(options, context, window));
-    auto surface = window.create_surface(context.instance());
+    auto surface = create_surface(context, window);
     if (!surface) {
         return std::unexpected(surface.error());
     }
-    VkBool32 can_present = VK_FALSE;
-    if (VkResult r = vkGetPhysicalDeviceSurfaceSupportKHR(
-            context.physical_device(), context.queue_family(), *surface, &can_present);
-        r != VK_SUCCESS) {
-        vkDestroySurfaceKHR(context.instance(), *surface, nullptr);
-        return engine::vk_fail("vkGetPhysicalDeviceSurfaceSupportKHR", r);
-    }
-    if (can_present != VK_TRUE) {
-        vkDestroySurfaceKHR(context.instance(), *surface, nullptr);
-        return engine::fail(engine::Error::Kind::kNoDevice,
-                            "device '" + context.device_info().name +
-                                "' cannot present to this window; try another --gpu");
-    }
-    auto loop = FrameLoop::create(context, Surface(context.instance(), *surface),
-                                  window.framebuffer_extent(), options.vsync);
+    auto loop =
+        FrameLoop::create(context, std::move(*surface), window.framebuffer_extent(), options.vsync);
     if (!loop) {
         return std::unexpected(loop.error());
     }
     v->loop_.emplace(std::move(*loop));
-    auto depth = engine::choose_depth_format(context);
-    if (!depth) {
-        return std::unexpected(depth.error());
-    }
-    v->depth_format_ = *depth;
-    auto pass = create_scene_pass(context, *depth);
-    if (!pass) {
-        return std::unexpected(pass.error());
-    }
-    v->scene_pass_ = std::move(*pass);
-    auto renderer = engine::SceneRenderer::create(context, v->scene_pass_.get(), kFramesInFlight,
-                                                  app::load_obj_mesh);
-    if (!renderer) {
-        return std::unexpected(renderer.error());
-    }
-    v->renderer_ = std::move(*renderer);
     // The command line's scene must draw before the window shows anything (a bad OBJ file is
     // refused here with exit code 2, as in capture mode).
+    engine::SceneParams first = options.scene;
     const VkExtent2D extent = v->loop_->swapchain().extent();
-    v->applied_.width = extent.width;
-    v->applied_.height = extent.height;
-    if (auto ready = v->renderer_.prepare(v->applied_, 0.0); !ready) {
-        return std::unexpected(ready.error());
+    first.width = extent.width;
+    first.height = extent.height;
+    auto scene = SceneView::create(context, v->loop_->render_pass(), app::load_obj_mesh, first);
+    if (!scene) {
+        return std::unexpected(scene.error());
     }
-    auto composite = Composite::create(context, v->loop_->render_pass(), kFramesInFlight);
-    if (!composite) {
-        return std::unexpected(composite.error());
+    v->scene_ = std::move(*scene);
+    auto applied = v->scene_.apply(first, v->panel_.view, 0.0, *v->loop_);
+    if (!applied) {
+        return std::unexpected(applied.error());
     }
-    v->composite_ = std::move(*composite);
+    if (*applied) {
+        return std::unexpected(**applied);
+    }
     const engine::Swapchain& sc = v->loop_->swapchain();
     auto overlay = Overlay::create(context, window.get(), v->loop_->render_pass(),
-                                   sc.min_image_count(), sc.image_count());
+                                   sc.min_image_count(), sc.image_count(), v->ui_scale_);
     if (!overlay) {
         return std::unexpected(overlay.error());
     }
     v->overlay_.emplace(std::move(*overlay));
+    auto cache = PanelCache::create(context, v->loop_->color_format(), v->loop_->depth_format());
+    if (!cache) {
+        return std::unexpected(cache.error());
+    }
+    v->panel_cache_ = std::move(*cache);
     return v;
 }
 
 engine::Result<void> Viewer::run() {
-    // Frames drawn after the last input, so ImGui's hover and active states settle.
-    constexpr int kSettleFrames = 3;
-    int settle = kSettleFrames;
-    double t = 0.0;
+    settle_ = kSettleFrames;
     Clock::time_point last = Clock::now();
-    while (!window_.should_close()) {
+    while (!window_.should_close() && !window_.gone()) {
+        if (options_.quit_after > 0 && log_.frames() >= size_t(options_.quit_after)) {
+            break;
+        }
         const VkExtent2D extent = window_.framebuffer_extent();
         const bool hidden = window_.iconified() || extent.width == 0 || extent.height == 0;
-        const bool busy = applied_.light.moving || settle > 0;
-        window_.process_events(/*block=*/hidden || !busy);
+        const engine::Light& light = scene_.applied().light;
+        const bool animating = light.moving && light.speed != 0.0;
+        // --quit-after measures frames back to back; otherwise an unchanged scene sleeps.
+        const bool busy = animating || settle_ > 0 || options_.quit_after > 0;
+        const bool block = hidden || !busy;
+        window_.process_events(block);
+        continuous_ = !block;
         const InputEvents events = window_.take_events();
         if (events.any) {
-            settle = kSettleFrames;
+            settle_ = kSettleFrames;
         }
         const Clock::time_point now = Clock::now();
         // Time runs only while the light moves, and never jumps by the time spent asleep.
         const double dt = std::min(std::chrono::duration<double>(now - last).count(), 0.1);
         last = now;
+        if (window_.gone()) {
+            break;
+        }
         if (window_.iconified() || window_.framebuffer_extent().width == 0 ||
             window_.framebuffer_extent().height == 0) {
             continue;  // nothing to draw into: the next iteration sleeps until restored
         }
         handle_input(events);
-        if (applied_.light.moving) {
-            t += dt;
+        if (animating) {
+            t_ += dt;
         }
-        if (auto done = frame(t); !done) {
+        if (auto done = frame(t_); !done) {
+            if (window_.gone_after_sync()) {
+                break;  // destroyed from outside mid-frame: its surface is lost, as it should be
+            }
+            loop_->note_error(done.error());  // the waits on the way out depend on it
             return done;
         }
-        settle = std::max(settle - 1, 0);
+        settle_ = std::max(settle_ - 1, 0);
     }
-    return loop_->wait_idle();
+    if (auto idle = loop_->wait_idle(); !idle) {
+        return idle;
+    }
+    print_summary();
+    return {};
+}
+
+void Viewer::print_summary() {
+    for (double ms : loop_->gpu_times()) {
+        log_.gpu_time(ms);
+    }
+    loop_->clear_gpu_times();
+    if (options_.quit_after > 0) {
+        const VkExtent2D e = loop_->swapchain().extent();
+        char what[160];
+        std::snprintf(what, sizeof(what), "%s, %s view %ux%u in a %ux%u window, %s present",
+                      engine::to_string(scene_.applied().shading),
+                      engine::view::to_string(scene_.view().mode), region_.extent.width,
+                      region_.extent.height, e.width, e.height,
+                      engine::to_string(loop_->swapchain().present_mode()));
+        std::printf("%s\n", log_.summary(what).c_str());
+    }
+    if (options_.verbose) {
+        // What was made, by the viewer's own counters (the tests read this line).
+        const SceneViewCounters c = scene_.counters();
+        std::printf(
+            "vkshade: viewer made %llu compare views (freed %llu) with %llu float "
+            "targets; panel drawn %llu times in %zu frames\n",
+            static_cast<unsigned long long>(c.compare_views_created),
+            static_cast<unsigned long long>(c.compare_views_destroyed),
+            static_cast<unsigned long long>(c.float_targets_created),
+            static_cast<unsigned long long>(panel_cache_.refreshes()), log_.frames());
+    }
+    std::fflush(stdout);
+}
+
+VkRect2D Viewer::view_region(float panel_width) const {
+    const VkExtent2D fb = window_.framebuffer_extent();
+    const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+    const uint32_t x = std::min(uint32_t(std::lround(panel_width * scale)), fb.width - 1);
+    return {{int32_t(x), 0}, {fb.width - x, fb.height}};
+}
+
+void Viewer::toggle_motion(double t) {
+    engine::Light& light = panel_.draft.light;
+    if (light.moving) {
+        // Stopping leaves the light where it is, instead of jumping back to its fixed position.
+        light.position = engine::light_position_at(scene_.applied().light, t);
+    }
+    light.moving = !light.moving;
 }
 
 void Viewer::handle_key(int key) {
     switch (key) {
         case GLFW_KEY_ESCAPE:
-            window_.request_close();
+            // What is open closes first; only Esc with nothing open quits.
+            if (overlay_->popup_open()) {
+                overlay_->close_popups();
+            } else {
+                window_.request_close();
+            }
+            break;
+        case GLFW_KEY_TAB:
+            panel_.collapsed = !panel_.collapsed;
             break;
         case GLFW_KEY_G:
             panel_.draft.shading = engine::Shading::kGouraud;
@@ -179,13 +237,13 @@ void Viewer::handle_key(int key) {
             panel_.draft.shading = engine::Shading::kPhong;
             break;
         case GLFW_KEY_SPACE:
-            panel_.draft.light.moving = !panel_.draft.light.moving;
+            toggle_motion(t_);
             break;
         case GLFW_KEY_R:
             orbit_.reset();
             break;
         case GLFW_KEY_C:
-            panel_.view = static_cast<ViewMode>((static_cast<int>(panel_.view) + 1) % 3);
+            panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 3);
             break;
         case GLFW_KEY_F12:
             panel_.screenshot_requested = true;
@@ -195,17 +253,12 @@ void Viewer::handle_key(int key) {
     }
 }
 
-void Viewer::handle_input(const InputEvents& ev) {
-    if (!overlay_->wants_keyboard()) {
-        for (int key : ev.keys_pressed) {
-            handle_key(key);
-        }
-    }
+void Viewer::handle_mouse(const InputEvents& ev) {
     const bool mouse_free = !overlay_->wants_mouse();
-    const VkExtent2D extent = window_.framebuffer_extent();
-    const double split_px = double(panel_.split) * double(extent.width);
-    if (ev.pressed[GLFW_MOUSE_BUTTON_LEFT] && mouse_free && panel_.view == ViewMode::kSplit &&
-        std::abs(ev.press_x - split_px) < 8.0) {
+    const double split_px =
+        double(region_.offset.x) + double(panel_.view.split) * double(region_.extent.width);
+    if (ev.pressed[GLFW_MOUSE_BUTTON_LEFT] && mouse_free && panel_.view.mode == ViewMode::kSplit &&
+        std::abs(ev.press_x - split_px) < 8.0 * double(ui_scale_)) {
         dragging_split_ = true;
     }
     if (!window_.button_down(GLFW_MOUSE_BUTTON_LEFT)) {
@@ -214,297 +267,233 @@ void Viewer::handle_input(const InputEvents& ev) {
     if (dragging_split_) {
         double x = 0.0, y = 0.0;
         window_.cursor(x, y);
-        panel_.split = std::clamp(float(x / std::max(double(extent.width), 1.0)), 0.0f, 1.0f);
+        const double width = std::max(double(region_.extent.width), 1.0);
+        panel_.view.split = std::clamp(float((x - double(region_.offset.x)) / width), 0.0f, 1.0f);
     } else if (mouse_free) {
         orbit_.orbit(ev.drag_dx[GLFW_MOUSE_BUTTON_LEFT], ev.drag_dy[GLFW_MOUSE_BUTTON_LEFT]);
         orbit_.pan(ev.drag_dx[GLFW_MOUSE_BUTTON_RIGHT], ev.drag_dy[GLFW_MOUSE_BUTTON_RIGHT],
-                   double(extent.height), applied_.camera.fov_deg);
+                   double(region_.extent.height), scene_.applied().camera.fov_deg);
         orbit_.zoom(ev.scroll);
     }
-    for (const std::string& path : ev.dropped_paths) {
-        if (path.ends_with(".obj")) {
-            set_path_field(panel_.obj_path, path);
-            panel_.draft.mesh.kind = engine::MeshKind::kObj;
-            panel_.draft.mesh.obj_path = path;
-        } else if (path.ends_with(".json")) {
-            set_path_field(panel_.scene_path, path);
-            load_scene(path);
+}
+
+void Viewer::handle_input(const InputEvents& ev) {
+    for (int key : ev.keys_pressed) {
+        // A text field takes every key, Esc included (ImGui ends the edit with it).
+        if (!overlay_->wants_keyboard()) {
+            handle_key(key);
         }
     }
+    handle_mouse(ev);
+    files_.drop(ev.dropped_paths, panel_, orbit_, scene_.applied());
 }
 
-void Viewer::save_scene(const std::filesystem::path& path) {
-    if (path.empty()) {
-        panel_.scene_error = "save scene: no file named";
-        return;
-    }
-    std::error_code ec;  // an uncreatable folder shows as write_scene_file's error
-    if (path.has_parent_path()) {
-        std::filesystem::create_directories(path.parent_path(), ec);
-    }
-    if (auto saved = app::write_scene_file(path, applied_); !saved) {
-        panel_.scene_error = saved.error().message;
-        std::fprintf(stderr, "vkshade: error: %s\n", saved.error().message.c_str());
-        return;
-    }
-    panel_.scene_error.clear();
-    panel_.message = "saved scene " + path.string();
-    std::printf("vkshade: saved scene %s\n", path.c_str());
-    std::fflush(stdout);
-}
-
-void Viewer::load_scene(const std::filesystem::path& path) {
-    if (path.empty()) {
-        panel_.scene_error = "load scene: no file named";
-        return;
-    }
-    // Over the drawn parameters, so keys the file leaves out keep what is on screen.
-    auto loaded = app::read_scene_file(path, applied_);
-    if (!loaded) {
-        panel_.scene_error = loaded.error().message;  // the current scene keeps drawing
-        std::fprintf(stderr, "vkshade: error: %s\n", loaded.error().message.c_str());
-        return;
-    }
-    if (!before_load_) {
-        before_load_ = applied_;
-    }
-    panel_.draft = *loaded;
-    orbit_.restart(loaded->camera);
-    set_path_field(panel_.obj_path, loaded->mesh.obj_path);
-    panel_.scene_error.clear();
-    panel_.message = "loaded scene " + path.string();
-}
-
-void Viewer::restore_scene(const engine::SceneParams& scene, const std::string& error) {
-    panel_.draft = scene;
-    orbit_.restart(scene.camera);
-    set_path_field(panel_.obj_path, scene.mesh.obj_path);
-    panel_.scene_error = error;
-    panel_.message.clear();
-}
-
-engine::Result<void> Viewer::apply_draft(VkExtent2D extent, double t) {
-    if (panel_.reset_requested) {
-        panel_.reset_requested = false;
+engine::Result<void> Viewer::apply_draft(VkExtent2D region, double t) {
+    if (std::exchange(panel_.reset_requested, false)) {
         panel_.draft = engine::SceneParams{};
         orbit_.restart(panel_.draft.camera);
-        panel_.view = ViewMode::kSingle;
+        panel_.view = engine::view::ViewSettings{};
+        panel_.view.ui_scale = ui_scale_;
         panel_.scene_error.clear();
+        set_path_field(panel_.obj_path, "");
+    }
+    if (auto camera = std::exchange(panel_.camera_request, std::nullopt)) {
+        orbit_.move_to(*camera);
+    }
+    if (std::exchange(panel_.reset_camera_requested, false)) {
+        orbit_.reset();
     }
     engine::SceneParams candidate = panel_.draft;
     candidate.camera = orbit_.apply(panel_.draft.camera);
-    candidate.width = extent.width;
-    candidate.height = extent.height;
-    if (auto valid = engine::validate(candidate); !valid) {
-        if (before_load_) {  // a loaded scene that does not fit this window: keep the old one
-            restore_scene(*std::exchange(before_load_, std::nullopt), valid.error().message);
-            return {};
+    candidate.width = region.width;
+    candidate.height = region.height;
+    const bool mesh_changed = !(candidate.mesh == scene_.applied().mesh);
+    auto outcome = scene_.apply(candidate, panel_.view, t, *loop_);
+    if (!outcome) {
+        return std::unexpected(outcome.error());
+    }
+    const engine::Error* refusal = *outcome ? &**outcome : nullptr;
+    if (files_.settle_load(panel_, orbit_, refusal)) {
+        return {};  // a loaded scene that cannot be drawn: the one from before is back
+    }
+    if (refusal == nullptr) {
+        if (mesh_changed) {
+            mesh_error_.clear();
         }
-        panel_.error = valid.error().message;  // the last valid parameters keep drawing
+        panel_.error = mesh_error_;
         return {};
     }
-    const bool mesh_changed = !(candidate.mesh == applied_.mesh);
-    if (mesh_changed) {
-        // The old mesh's buffers may still be read by a frame in flight.
-        if (auto idle = loop_->wait_idle(); !idle) {
-            return idle;
-        }
+    if (engine::validate(candidate)) {
+        // Valid but not drawable: its mesh did not load. Do not retry the file every frame.
+        mesh_error_ = refusal->message;
+        panel_.draft.mesh = scene_.applied().mesh;
     }
-    auto ready = renderer_.prepare(candidate, t);
-    if (ready && panel_.view != ViewMode::kSingle) {
-        // The compare views draw both modes; Gouraud's pipeline is built on first use.
-        const engine::Shading other = candidate.shading == engine::Shading::kPhong
-                                          ? engine::Shading::kGouraud
-                                          : engine::Shading::kPhong;
-        ready = renderer_.prepare(with_shading(candidate, other), t);
-    }
-    if (!ready && before_load_) {
-        // A loaded scene whose mesh does not load: the whole scene from before comes back.
-        restore_scene(*std::exchange(before_load_, std::nullopt), ready.error().message);
-        (void)renderer_.prepare(applied_, t);
-        return {};
-    }
-    before_load_.reset();
-    if (!ready) {
-        load_error_ = ready.error().message;
-        panel_.draft.mesh = applied_.mesh;  // do not retry a failing file every frame
-        (void)renderer_.prepare(applied_, t);
-        panel_.error = load_error_;
-        return {};
-    }
-    if (mesh_changed) {
-        load_error_.clear();
-    }
-    panel_.error = load_error_;
-    applied_ = candidate;
+    panel_.error = refusal->message;
     return {};
 }
 
-engine::Result<void> Viewer::ensure_targets(FrameData& data, uint32_t slot, VkExtent2D extent) {
-    const VkExtent2D have = data.scene_a.extent();
-    if (have.width == extent.width && have.height == extent.height) {
-        return {};
+void Viewer::update_info(double t) {
+    const engine::SceneParams& drawn = scene_.applied();
+    info_.view = region_.extent;
+    info_.present_mode = engine::to_string(loop_->swapchain().present_mode());
+    info_.triangles = scene_.triangle_count();
+    info_.camera = drawn.camera;
+    const Clock::time_point now = Clock::now();
+    if (!continuous_ || now - live_shown_ >= kLiveRefresh) {
+        live_shown_ = now;
+        info_.light_now = engine::light_position_at(drawn.light, t);
+        plot_shown_ = plot_;
     }
-    // This slot's fence has signalled: nothing in flight uses its images.
-    for (SceneTarget* target : {&data.scene_a, &data.scene_b}) {
-        auto fresh = SceneTarget::create(context_, scene_pass_.get(), depth_format_, extent);
-        if (!fresh) {
-            return std::unexpected(fresh.error());
-        }
-        *target = std::move(*fresh);
+    const std::string pipeline = scene_.describe();
+    if (pipeline != info_.pipeline) {
+        info_.pipeline = pipeline;
     }
-    composite_.bind_images(slot, data.scene_a.view(), data.scene_b.view());
-    return {};
 }
 
-void Viewer::record_scene(const Frame& frame, double t) {
-    FrameData& data = loop_->data(frame.slot);
-    if (panel_.view == ViewMode::kSingle) {
-        (void)renderer_.prepare(applied_, t);
-        renderer_.record(frame.cmd, frame.slot, data.scene_a.framebuffer(), frame.extent, applied_,
-                         t);
-        return;
+void Viewer::build_ui(double t) {
+    overlay_->new_frame();
+    update_info(t);
+    const bool was_moving = panel_.draft.light.moving;
+    const float panel_width = draw_panel(panel_, plot_shown_, info_, rects_);
+    if (was_moving && !panel_.draft.light.moving) {
+        panel_.draft.light.moving = true;  // the checkbox, as Space: stop where it is
+        toggle_motion(t);
     }
-    // Compare views: Phong on the left (image a), Gouraud on the right (image b). Both draws
-    // write the same uniforms into the slot's buffer (only the pipeline differs).
-    const engine::SceneParams phong = with_shading(applied_, engine::Shading::kPhong);
-    const engine::SceneParams gouraud = with_shading(applied_, engine::Shading::kGouraud);
-    (void)renderer_.prepare(phong, t);
-    renderer_.record(frame.cmd, frame.slot, data.scene_a.framebuffer(), frame.extent, phong, t);
-    (void)renderer_.prepare(gouraud, t);
-    renderer_.record(frame.cmd, frame.slot, data.scene_b.framebuffer(), frame.extent, gouraud, t);
+    region_ = view_region(panel_width);
+    if (rects_.enabled()) {
+        note_for_tests();
+    }
+    rects_.flush();
+    ImGui::Render();
+}
+
+void Viewer::note_for_tests() {
+    const VkOffset2D o = region_.offset;
+    rects_.note_rect("view",
+                     {o.x, o.y, o.x + int(region_.extent.width), o.y + int(region_.extent.height)});
+    rects_.note_value("popup_open", overlay_->popup_open() ? 1.0 : 0.0);
+    rects_.note_value("panel_collapsed", panel_.collapsed ? 1.0 : 0.0);
+    rects_.note_value("shown_cpu_ms", plot_shown_.latest_cpu());
+    rects_.note_value("shown_gpu_ms", plot_shown_.latest_gpu().value_or(-1.0));
+    rects_.note_value("ui_scale", double(ui_scale_));
+    const auto bar =
+        engine::view::annotate(scene_.view(), region_.extent.width, region_.extent.height).bar;
+    rects_.note_rect("scale_bar", {o.x + bar[0], o.y + bar[1], o.x + bar[2], o.y + bar[3]});
+}
+
+engine::Result<void> Viewer::record(const Frame& f, double t) {
+    if (auto recorded = scene_.record_before_pass(f, t); !recorded) {
+        return recorded;
+    }
+    // The panel's column: left of the view region, the window's height.
+    const VkExtent2D column{uint32_t(region_.offset.x), f.extent.height};
+    PanelCache::Plan plan = loop_->can_copy_into_image()
+                                ? panel_cache_.plan(*ImGui::GetDrawData(), column)
+                                : PanelCache::Plan::kDirect;
+    if (plan == PanelCache::Plan::kRefresh) {
+        if (auto sized = panel_cache_.ensure_size(column, loop_->depth_view(),
+                                                  [&] { return loop_->wait_idle(); });
+            !sized) {
+            return sized;
+        }
+        panel_cache_.begin_refresh(f.cmd, column);
+        overlay_->record(f.cmd);
+        vkCmdEndRenderPass(f.cmd);
+    }
+    const glm::dvec3 c = scene_.applied().clear_color;
+    const float clear[3] = {float(c.r), float(c.g), float(c.b)};
+    if (plan == PanelCache::Plan::kDirect) {
+        loop_->begin_pass(f, {{0, 0}, f.extent}, clear, /*copy_after=*/false);
+        // The panel's background, where ImGui draws none (panel.cpp).
+        VkClearAttachment attachment{};
+        attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+        attachment.clearValue.color = {
+            {kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f}};
+        const VkClearRect rect{{{0, 0}, column}, 0, 1};
+        if (column.width > 0) {
+            vkCmdClearAttachments(f.cmd, 1, &attachment, 1, &rect);
+        }
+        scene_.record_in_pass(f, region_, t);
+        overlay_->record(f.cmd);
+        vkCmdEndRenderPass(f.cmd);
+        return {};
+    }
+    // Only the view is drawn; the panel's pixels come from the cache.
+    loop_->begin_pass(f, region_, clear, /*copy_after=*/true);
+    scene_.record_in_pass(f, region_, t);
+    loop_->end_pass_and_copy(f, [&](VkCommandBuffer cmd, VkImage image) {
+        panel_cache_.record_copy(cmd, image, column);
+    });
+    return {};
 }
 
 engine::Result<void> Viewer::frame(double t) {
     const Clock::time_point start = Clock::now();
-    const VkExtent2D extent = window_.framebuffer_extent();
-    overlay_->new_frame();
-    info_.extent = loop_->swapchain().extent();
-    info_.present_mode = engine::to_string(loop_->swapchain().present_mode());
-    info_.triangles = renderer_.triangle_count();
-    info_.pipeline = engine::describe(engine::key_for(applied_));
-    if (panel_.view != ViewMode::kSingle) {
-        info_.pipeline = "phong | gouraud (both)";
+    if (settle_ == 1 && !continuous_) {
+        // The last frame before the viewer sleeps: show the GPU time of the one before it rather
+        // than a time two frames old (or none, right after start).
+        if (auto idle = loop_->wait_idle(); !idle) {
+            return idle;
+        }
     }
-    draw_panel(panel_, stats_, info_, rects_);
-    draw_view_overlay(panel_, extent);
-    ImGui::Render();
+    plot_.push_gpu(loop_->last_gpu_ms());
+    build_ui(t);
     if (std::exchange(panel_.load_scene_requested, false)) {
-        load_scene(panel_.scene_path.data());
+        files_.load_scene(panel_, orbit_, scene_.applied());
     }
-    if (auto applied = apply_draft(extent, t); !applied) {
+    if (auto applied = apply_draft(region_.extent, t); !applied) {
         return applied;
     }
     if (std::exchange(panel_.save_scene_requested, false)) {
-        save_scene(panel_.scene_path.data());  // after apply_draft: what this frame draws
+        files_.save_scene(panel_, scene_.applied());  // after apply_draft: what this frame draws
     }
-
-    auto begun = loop_->begin(extent);
+    const Clock::time_point wait_start = Clock::now();
+    auto begun = loop_->begin(window_.framebuffer_extent());
+    const double waited_ms = ms_since(wait_start);
     if (!begun) {
         return std::unexpected(begun.error());
     }
     if (!*begun) {
-        return {};  // minimised or swapchain rebuilt: the next iteration draws
+        panel_cache_.invalidate();  // minimised or swapchain rebuilt: the next iteration draws
+        return {};
     }
-    const Frame& f = **begun;
-    if (auto ready = ensure_targets(loop_->data(f.slot), f.slot, f.extent); !ready) {
-        return ready;
+    if (auto recorded = record(**begun, t); !recorded) {
+        return recorded;
     }
-    record_scene(f, t);
-
-    VkRenderPassBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    begin.renderPass = loop_->render_pass();
-    begin.framebuffer = f.framebuffer;
-    begin.renderArea = {{0, 0}, f.extent};
-    vkCmdBeginRenderPass(f.cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    CompositeConstants constants;
-    constants.mode = static_cast<int32_t>(panel_.view);
-    constants.srgb = applied_.srgb ? 1 : 0;
-    constants.split_x = panel_.split * float(f.extent.width);
-    constants.full_scale = panel_.diff_scale;
-    composite_.record(f.cmd, f.slot, f.extent, constants);
-    overlay_->record(f.cmd);
-    vkCmdEndRenderPass(f.cmd);
-    if (auto ended = loop_->end(f); !ended) {
+    if (auto ended = loop_->end(**begun); !ended) {
         return ended;
     }
     window_.set_title(title());
-    if (panel_.screenshot_requested) {
-        panel_.screenshot_requested = false;
-        if (auto shot = take_screenshot(f.slot); !shot) {
-            panel_.message = "screenshot failed: " + shot.error().message;
-            std::fprintf(stderr, "vkshade: error: %s\n", shot.error().message.c_str());
-        }
+    if (std::exchange(panel_.screenshot_requested, false)) {
+        files_.screenshot(panel_, scene_.applied(), scene_.view(), t);
     }
-    report_timing(ms_since(start));
+    report_frame(ms_since(start) - waited_ms);
     return {};
 }
 
-engine::Result<void> Viewer::take_screenshot(uint32_t slot) {
-    if (auto idle = loop_->wait_idle(); !idle) {
-        return idle;
+void Viewer::report_frame(double cpu_ms) {
+    const Clock::time_point now = Clock::now();
+    plot_.push_cpu(cpu_ms);
+    plot_.set_interval(log_.presented(now, continuous_));
+    for (double ms : loop_->gpu_times()) {
+        log_.gpu_time(ms);
     }
-    FrameData& data = loop_->data(slot);
-    auto a = data.scene_a.read_back(context_);
-    if (!a) {
-        return std::unexpected(a.error());
-    }
-    std::optional<engine::ImageRgba32f> b;
-    if (panel_.view != ViewMode::kSingle) {
-        auto read = data.scene_b.read_back(context_);
-        if (!read) {
-            return std::unexpected(read.error());
-        }
-        b = std::move(*read);
-    }
-    ScreenshotInput in;
-    in.a = &*a;
-    in.b = b ? &*b : nullptr;
-    in.view = panel_.view;
-    in.split_x = panel_.split * float(a->width);
-    in.diff_scale = panel_.diff_scale;
-    in.params = &applied_;
-    in.device = &context_.device_info();
-    auto path = save_screenshot(in, options_.out_dir);
-    if (!path) {
-        return std::unexpected(path.error());
-    }
-    std::filesystem::path json = *path;
-    json.replace_extension(".json");
-    std::printf("vkshade: saved %s and %s\n", path->c_str(), json.c_str());
-    std::fflush(stdout);
-    panel_.message = "saved " + path->string();
-    return {};
-}
-
-void Viewer::report_timing(double cpu_ms) {
-    const double gpu_ms = loop_->last_gpu_ms().value_or(0.0);
-    stats_.push(cpu_ms, gpu_ms);
+    loop_->clear_gpu_times();
     if (!options_.verbose) {
         return;
     }
-    second_cpu_.push_back(cpu_ms);
-    second_gpu_.push_back(gpu_ms);
-    const double elapsed = ms_since(second_start_);
-    if (elapsed < 1000.0) {
-        return;
+    char what[96];
+    std::snprintf(what, sizeof(what), "%ux%u %s %s", region_.extent.width, region_.extent.height,
+                  engine::to_string(scene_.applied().shading),
+                  engine::view::to_string(scene_.view().mode));
+    if (const std::string line = log_.second_line(now, what); !line.empty()) {
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
     }
-    const VkExtent2D e = loop_->swapchain().extent();
-    std::printf(
-        "vkshade: viewer %ux%u %s %s: %zu frames in %.2f s (%.1f fps), median cpu %.2f ms, "
-        "gpu %.2f ms\n",
-        e.width, e.height, engine::to_string(applied_.shading), to_string(panel_.view),
-        second_cpu_.size(), elapsed / 1000.0, double(second_cpu_.size()) * 1000.0 / elapsed,
-        app::median(second_cpu_), app::median(second_gpu_));
-    std::fflush(stdout);
-    second_cpu_.clear();
-    second_gpu_.clear();
-    second_start_ = Clock::now();
 }
 
-std::string Viewer::title() const {
-    switch (panel_.view) {
+const char* Viewer::title() const {
+    switch (scene_.view().mode) {
         case ViewMode::kSplit:
             return "vkshade - Phong | Gouraud";
         case ViewMode::kDifference:
@@ -512,7 +501,8 @@ std::string Viewer::title() const {
         case ViewMode::kSingle:
             break;
     }
-    return applied_.shading == engine::Shading::kPhong ? "vkshade - Phong" : "vkshade - Gouraud";
+    return scene_.applied().shading == engine::Shading::kPhong ? "vkshade - Phong"
+                                                               : "vkshade - Gouraud";
 }
 
 }  // namespace viewer

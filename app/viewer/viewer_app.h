@@ -1,33 +1,37 @@
-// app/viewer/viewer_app.h — the interactive viewer: one window, its frame loop, panel and input.
+// app/viewer/viewer_app.h — the interactive viewer: one window and the loop that ties its parts.
 //
-// Viewer ties the pieces together and owns the loop: wait for input (or animate), apply the
-// panel's edits after validation, draw the scene into float images, show them through the
-// composite pass with ImGui on top, present. It does no work it need not do: with no animation
-// and no input it sleeps in glfwWaitEvents.
+// Each part has one job: FrameLoop (frame_loop.h) owns the swapchain and the frames in flight;
+// SceneView (scene_view.h) what the 3D view draws; the panel (panel.h) the controls; FileActions
+// (file_actions.h) scene files and screenshots; Overlay (overlay.h) ImGui. Viewer runs the loop:
+// wait for input (or animate), lay out the panel and the view region beside it, apply the panel's
+// edits after validation, record the view and ImGui into the swapchain image, present. With no
+// animation and no input it sleeps in glfwWaitEvents.
 #pragma once
 
 #include <chrono>
-#include <filesystem>
 #include <memory>
 #include <optional>
-#include <vector>
 
 #include "app/cli/options.h"
-#include "app/viewer/composite.h"
+#include "app/viewer/file_actions.h"
 #include "app/viewer/frame_loop.h"
+#include "app/viewer/frame_stats.h"
 #include "app/viewer/orbit_camera.h"
 #include "app/viewer/overlay.h"
 #include "app/viewer/panel.h"
+#include "app/viewer/panel_cache.h"
+#include "app/viewer/scene_view.h"
+#include "app/viewer/widget_rects.h"
 #include "app/viewer/window.h"
 #include "engine/core/context.h"
-#include "engine/rendering/renderer.h"
 
 namespace viewer {
 
 class Viewer {
   public:
-    /// Builds the swapchain, pipelines and overlay for `window` on `context`; both must outlive
-    /// the viewer.
+    using Clock = std::chrono::steady_clock;
+    /// Builds the swapchain, renderer and overlay for `window` on `context`; both must outlive
+    /// the viewer. The command line's scene must draw: a bad OBJ file is refused here (exit 2).
     static engine::Result<std::unique_ptr<Viewer>> create(const app::Options& options,
                                                           const engine::Context& context,
                                                           Window& window);
@@ -35,53 +39,59 @@ class Viewer {
     Viewer& operator=(const Viewer&) = delete;
     ~Viewer();
 
-    /// Runs until the window closes or Esc; the error of a failed frame otherwise.
+    /// Runs until the window closes, Esc, or --quit-after frames; the error of a failed frame
+    /// otherwise.
     engine::Result<void> run();
 
   private:
     Viewer(const app::Options& options, const engine::Context& context, Window& window);
     engine::Result<void> frame(double t);
+    /// Lays out and draws the ImGui frame (the panel beside the view region).
+    void build_ui(double t);
+    /// Writes what the Xvfb tests read (widget_rects.h): the view region, the scale's bar, states.
+    void note_for_tests();
+    /// Records the view and the panel into `frame`, through the panel cache where it can.
+    engine::Result<void> record(const Frame& frame, double t);
+    /// The 3D view: the window right of the panel, in framebuffer pixels.
+    VkRect2D view_region(float panel_width) const;
     void handle_input(const InputEvents& events);
     void handle_key(int key);
-    /// Validates the draft (with the orbit camera and window size) and prepares the renderer;
-    /// keeps the last valid parameters and reports why on failure.
-    engine::Result<void> apply_draft(VkExtent2D extent, double t);
-    /// Writes the drawn parameters (applied_) to `path`; errors go to the panel.
-    void save_scene(const std::filesystem::path& path);
-    /// Reads `path` over the drawn parameters into the draft; apply_draft then draws it or, if it
-    /// cannot, restores the scene from before the load. Errors go to the panel.
-    void load_scene(const std::filesystem::path& path);
-    /// Back to `scene` after a loaded scene failed to draw.
-    void restore_scene(const engine::SceneParams& scene, const std::string& error);
-    engine::Result<void> ensure_targets(FrameData& data, uint32_t slot, VkExtent2D extent);
-    void record_scene(const Frame& frame, double t);
-    engine::Result<void> take_screenshot(uint32_t slot);
-    void report_timing(double cpu_ms);
-    std::string title() const;
+    void handle_mouse(const InputEvents& events);
+    /// Toggles the light's motion; stopping leaves it where it is.
+    void toggle_motion(double t);
+    /// Tries the panel's draft (with the orbit camera and the region's size) and shows why it was
+    /// refused, if it was.
+    engine::Result<void> apply_draft(VkExtent2D region, double t);
+    void update_info(double t);
+    void report_frame(double cpu_ms);
+    const char* title() const;
+    /// --quit-after's one-line summary and, with --verbose, what the viewer made.
+    void print_summary();
 
     const app::Options& options_;
     const engine::Context& context_;
     Window& window_;
-    VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
     std::optional<FrameLoop> loop_;
-    engine::RenderPassHandle scene_pass_;
-    engine::SceneRenderer renderer_;
-    Composite composite_;
+    SceneView scene_;
+    PanelCache panel_cache_;
     std::optional<Overlay> overlay_;  // destroyed first: it draws into the window pass
+    FileActions files_;
 
     OrbitCamera orbit_;
     PanelState panel_;
-    FrameStats stats_;
     PanelInfo info_;
+    FramePlot plot_;
+    FramePlot plot_shown_;            // what the panel shows: plot_ as of its last refresh
+    Clock::time_point live_shown_{};  // when the panel's live numbers were last refreshed
+    FrameLog log_;
     WidgetRects rects_;
-    engine::SceneParams applied_;  // the last valid parameters: what is drawn
-    std::string load_error_;       // sticky until the mesh changes again
-    // The scene before a load, until apply_draft has drawn the loaded one (or restored this).
-    std::optional<engine::SceneParams> before_load_;
+    VkRect2D region_{};  // where the last frame drew the view
+    float ui_scale_ = 1.0f;
+    double t_ = 0.0;          // the light's animation time
+    std::string mesh_error_;  // a mesh that failed to load: sticky until the mesh changes
     bool dragging_split_ = false;
-    // --verbose: timings of the current second, printed once a second.
-    std::vector<double> second_cpu_, second_gpu_;
-    std::chrono::steady_clock::time_point second_start_;
+    bool continuous_ = false;  // the last frame followed the one before it without a sleep
+    int settle_ = 0;           // frames still to draw after the last input
 };
 
 }  // namespace viewer

@@ -3,10 +3,17 @@
 #include "app/viewer/window.h"
 
 #include <GLFW/glfw3.h>
+#include <X11/Xlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <utility>
+
+// GLFW's native X11 access, declared here because glfw3native.h also pulls in Xrandr's headers,
+// which the viewer does not otherwise need (the function is part of libglfw's X11 build).
+extern "C" ::Window glfwGetX11Window(GLFWwindow* window);
+extern "C" Display* glfwGetX11Display(void);
 
 namespace viewer {
 
@@ -21,6 +28,34 @@ std::string& last_glfw_error() {
 
 void on_glfw_error(int /*code*/, const char* description) {
     last_glfw_error() = description != nullptr ? description : "unknown GLFW error";
+}
+
+// The X error handler is process-wide (Xlib's), so its state is too: one viewer window.
+::Window g_x11_window = 0;
+bool g_x11_window_gone = false;
+XErrorHandler g_x11_default_handler = nullptr;
+
+int on_x11_error(Display* display, XErrorEvent* error) {
+    if (g_x11_window != 0 && error->resourceid == g_x11_window &&
+        (error->error_code == BadWindow || error->error_code == BadDrawable)) {
+        g_x11_window_gone = true;  // destroyed from outside: the loop ends as on a close
+        return 0;
+    }
+    return g_x11_default_handler != nullptr ? g_x11_default_handler(display, error) : 0;
+}
+
+// GLFW 3.3 puts Xlib's default handler back after its own calls (XSetErrorHandler(NULL)), so ours
+// is installed again before each round of event processing; it costs no round trip.
+void install_x11_error_handler() {
+    XErrorHandler previous = XSetErrorHandler(on_x11_error);
+    if (previous != on_x11_error) {
+        g_x11_default_handler = previous;
+    }
+}
+
+// Beyond these the panel is unreadably small or larger than any window.
+float usable_scale(float scale) {
+    return std::isfinite(scale) ? std::clamp(scale, 0.5f, 4.0f) : 1.0f;
 }
 
 }  // namespace
@@ -67,6 +102,14 @@ std::vector<std::string> GlfwSession::required_instance_extensions() {
     return out;
 }
 
+float GlfwSession::content_scale() {
+    float x = 1.0f, y = 1.0f;
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor(); monitor != nullptr) {
+        glfwGetMonitorContentScale(monitor, &x, &y);
+    }
+    return usable_scale(x);
+}
+
 struct Window::State {
     InputEvents events;
     double last_x = 0.0, last_y = 0.0;
@@ -84,6 +127,9 @@ engine::Result<Window> Window::create(int width, int height, const std::string& 
     }
     Window w;
     w.window_ = handle;
+    g_x11_window = glfwGetX11Window(handle);
+    g_x11_window_gone = false;
+    install_x11_error_handler();
     w.state_ = new State();
     w.title_ = title;
     glfwSetWindowUserPointer(handle, w.state_);
@@ -105,7 +151,14 @@ Window::Window(Window&& other) noexcept
 
 Window::~Window() {
     if (window_ != nullptr) {
+        // On a window already gone the destroy's requests fail: take their errors now, while the
+        // handler that knows the window is installed.
+        install_x11_error_handler();
         glfwDestroyWindow(window_);
+        if (Display* display = glfwGetX11Display(); display != nullptr) {
+            XSync(display, False);
+        }
+        g_x11_window = 0;
     }
     delete state_;
 }
@@ -137,11 +190,17 @@ void Window::request_close() const {
     glfwSetWindowShouldClose(window_, GLFW_TRUE);
 }
 
-void Window::set_title(const std::string& title) {
-    if (title != title_) {
+void Window::set_title(const char* title) {
+    if (title_ != title) {
         title_ = title;
-        glfwSetWindowTitle(window_, title.c_str());
+        glfwSetWindowTitle(window_, title);
     }
+}
+
+float Window::content_scale() const {
+    float x = 1.0f, y = 1.0f;
+    glfwGetWindowContentScale(window_, &x, &y);
+    return usable_scale(x);
 }
 
 void Window::cursor(double& x, double& y) const {
@@ -152,7 +211,23 @@ bool Window::button_down(int button) const {
     return glfwGetMouseButton(window_, button) == GLFW_PRESS;
 }
 
+bool Window::gone() const {
+    return g_x11_window_gone;
+}
+
+bool Window::gone_after_sync() const {
+    install_x11_error_handler();
+    if (Display* display = glfwGetX11Display(); display != nullptr) {
+        XSync(display, False);
+        // A request about the window, so a window destroyed without any pending error reports it.
+        XWindowAttributes attributes;
+        XGetWindowAttributes(display, glfwGetX11Window(window_), &attributes);
+    }
+    return g_x11_window_gone;
+}
+
 void Window::process_events(bool block) const {
+    install_x11_error_handler();
     if (block) {
         glfwWaitEvents();
     } else {

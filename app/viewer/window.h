@@ -29,6 +29,8 @@ class GlfwSession {
 
     /// The instance extensions GLFW needs for a surface (VK_KHR_surface + the platform's).
     static std::vector<std::string> required_instance_extensions();
+    /// The primary monitor's content scale (1 at 96 dpi), before any window exists.
+    static float content_scale();
 
   private:
     bool active_ = false;
@@ -63,8 +65,18 @@ class Window {
     VkExtent2D framebuffer_extent() const;
     bool iconified() const;
     bool should_close() const;
+    /// Whether the window was destroyed from outside (another X client, `xdotool windowclose`):
+    /// the X server then answers every request about it with an error, which the viewer takes
+    /// as a close rather than Xlib's default (print and exit 1).
+    bool gone() const;
+    /// gone() after a round trip to the X server, so an error it has not delivered yet counts:
+    /// for a surface that was just reported lost.
+    bool gone_after_sync() const;
     void request_close() const;
-    void set_title(const std::string& title);
+    /// Sets the title when it differs from the current one (X11 round trip otherwise).
+    void set_title(const char* title);
+    /// The monitor's content scale (1 at 96 dpi; Xft.dpi / 96 on X11).
+    float content_scale() const;
     /// The cursor position in framebuffer pixels.
     void cursor(double& x, double& y) const;
     bool button_down(int button) const;

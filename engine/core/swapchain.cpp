@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "engine/core/commands.h"
+
 namespace engine {
 
 namespace {
@@ -118,9 +120,60 @@ Result<bool> Swapchain::surface_is_zero_sized(const Context& context, VkSurfaceK
     return caps->currentExtent.width == 0 || caps->currentExtent.height == 0;
 }
 
+namespace {
+
+// One more image than the minimum, so the driver never makes acquire wait for its own work.
+uint32_t image_count_for(const VkSurfaceCapabilitiesKHR& caps) {
+    uint32_t images = caps.minImageCount + 1;
+    if (caps.maxImageCount > 0) {
+        images = std::min(images, caps.maxImageCount);
+    }
+    return images;
+}
+
+VkSwapchainCreateInfoKHR create_info(VkSurfaceKHR surface, const VkSurfaceCapabilitiesKHR& caps,
+                                     const SwapchainConfig& config, VkExtent2D extent,
+                                     VkPresentModeKHR mode, VkSwapchainKHR old) {
+    VkSwapchainCreateInfoKHR info{};
+    info.sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR;
+    info.surface = surface;
+    info.minImageCount = image_count_for(caps);
+    info.imageFormat = config.format.format;
+    info.imageColorSpace = config.format.colorSpace;
+    info.imageExtent = extent;
+    info.imageArrayLayers = 1;
+    info.imageUsage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (config.extra_usage & caps.supportedUsageFlags);
+    info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;  // one queue family draws and presents
+    info.preTransform = caps.currentTransform;
+    info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+    if ((caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR) == 0) {
+        info.compositeAlpha = VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR;
+    }
+    info.presentMode = mode;
+    info.clipped = VK_TRUE;
+    info.oldSwapchain = old;
+    return info;
+}
+
+Result<ImageViewHandle> create_view(VkDevice device, VkImage image, VkFormat format) {
+    VkImageViewCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+    info.image = image;
+    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    info.format = format;
+    info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateImageView(device, &info, nullptr, &view); r != VK_SUCCESS) {
+        return vk_fail("vkCreateImageView (swapchain)", r);
+    }
+    return ImageViewHandle(device, view);
+}
+
+}  // namespace
+
 Result<Swapchain> Swapchain::create(const Context& context, VkSurfaceKHR surface,
-                                    const SwapchainConfig& config, VkRenderPass render_pass,
-                                    VkSwapchainKHR old) {
+                                    const SwapchainConfig& config, VkSwapchainKHR old) {
     auto caps = capabilities(context, surface);
     if (!caps) {
         return std::unexpected(caps.error());
@@ -133,92 +186,49 @@ Result<Swapchain> Swapchain::create(const Context& context, VkSurfaceKHR surface
     if (!mode) {
         return std::unexpected(mode.error());
     }
-    // One more than the minimum, so the driver never makes acquire wait for its own work.
-    uint32_t images = caps->minImageCount + 1;
-    if (caps->maxImageCount > 0) {
-        images = std::min(images, caps->maxImageCount);
-    }
-
-    VkSwapchainCreateInfoKHR info{};
-    info.sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR;
-    info.surface = surface;
-    info.minImageCount = images;
-    info.imageFormat = config.format.format;
-    info.imageColorSpace = config.format.colorSpace;
-    info.imageExtent = extent;
-    info.imageArrayLayers = 1;
-    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-    info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;  // one queue family draws and presents
-    info.preTransform = caps->currentTransform;
-    info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-    if ((caps->supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR) == 0) {
-        info.compositeAlpha = VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR;
-    }
-    info.presentMode = *mode;
-    info.clipped = VK_TRUE;
-    info.oldSwapchain = old;
-
+    const VkSwapchainCreateInfoKHR info = create_info(surface, *caps, config, extent, *mode, old);
     Swapchain s;
     s.context_ = &context;
     s.extent_ = extent;
     s.format_ = config.format;
     s.present_mode_ = *mode;
     s.min_image_count_ = caps->minImageCount;
-    const VkDevice device = context.device();
-    if (VkResult r = vkCreateSwapchainKHR(device, &info, nullptr, &s.swapchain_); r != VK_SUCCESS) {
+    s.usage_ = info.imageUsage;
+    if (VkResult r = vkCreateSwapchainKHR(context.device(), &info, nullptr, &s.swapchain_);
+        r != VK_SUCCESS) {
         return vk_fail("vkCreateSwapchainKHR", r);
     }
-    uint32_t count = 0;
-    if (VkResult r = vkGetSwapchainImagesKHR(device, s.swapchain_, &count, nullptr);
-        r != VK_SUCCESS) {
-        return vk_fail("vkGetSwapchainImagesKHR", r);
-    }
-    s.images_.resize(count);
-    if (VkResult r = vkGetSwapchainImagesKHR(device, s.swapchain_, &count, s.images_.data());
-        r != VK_SUCCESS) {
-        return vk_fail("vkGetSwapchainImagesKHR", r);
-    }
-
-    for (VkImage image : s.images_) {
-        VkImageViewCreateInfo view_info{};
-        view_info.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
-        view_info.image = image;
-        view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        view_info.format = config.format.format;
-        view_info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        VkImageView view = VK_NULL_HANDLE;
-        if (VkResult r = vkCreateImageView(device, &view_info, nullptr, &view); r != VK_SUCCESS) {
-            return vk_fail("vkCreateImageView (swapchain)", r);
-        }
-        s.views_.emplace_back(device, view);
-
-        if (render_pass != VK_NULL_HANDLE) {
-            VkFramebufferCreateInfo fb{};
-            fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-            fb.renderPass = render_pass;
-            fb.attachmentCount = 1;
-            fb.pAttachments = &view;
-            fb.width = extent.width;
-            fb.height = extent.height;
-            fb.layers = 1;
-            VkFramebuffer framebuffer = VK_NULL_HANDLE;
-            if (VkResult r = vkCreateFramebuffer(device, &fb, nullptr, &framebuffer);
-                r != VK_SUCCESS) {
-                return vk_fail("vkCreateFramebuffer (swapchain)", r);
-            }
-            s.framebuffers_.emplace_back(device, framebuffer);
-        }
-
-        VkSemaphoreCreateInfo sem_info{};
-        sem_info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-        VkSemaphore semaphore = VK_NULL_HANDLE;
-        if (VkResult r = vkCreateSemaphore(device, &sem_info, nullptr, &semaphore);
-            r != VK_SUCCESS) {
-            return vk_fail("vkCreateSemaphore", r);
-        }
-        s.render_finished_.emplace_back(device, semaphore);
+    if (auto images = s.create_image_objects(); !images) {
+        return std::unexpected(images.error());
     }
     return s;
+}
+
+Result<void> Swapchain::create_image_objects() {
+    const VkDevice device = context_->device();
+    uint32_t count = 0;
+    if (VkResult r = vkGetSwapchainImagesKHR(device, swapchain_, &count, nullptr);
+        r != VK_SUCCESS) {
+        return vk_fail("vkGetSwapchainImagesKHR", r);
+    }
+    images_.resize(count);
+    if (VkResult r = vkGetSwapchainImagesKHR(device, swapchain_, &count, images_.data());
+        r != VK_SUCCESS) {
+        return vk_fail("vkGetSwapchainImagesKHR", r);
+    }
+    for (VkImage image : images_) {
+        auto view = create_view(device, image, format_.format);
+        if (!view) {
+            return std::unexpected(view.error());
+        }
+        views_.push_back(std::move(*view));
+        auto semaphore = create_semaphore(device);
+        if (!semaphore) {
+            return std::unexpected(semaphore.error());
+        }
+        render_finished_.push_back(std::move(*semaphore));
+    }
+    return {};
 }
 
 Swapchain::Swapchain(Swapchain&& other) noexcept
@@ -228,9 +238,9 @@ Swapchain::Swapchain(Swapchain&& other) noexcept
       format_(other.format_),
       present_mode_(other.present_mode_),
       min_image_count_(other.min_image_count_),
+      usage_(other.usage_),
       images_(std::move(other.images_)),
       views_(std::move(other.views_)),
-      framebuffers_(std::move(other.framebuffers_)),
       render_finished_(std::move(other.render_finished_)) {}
 
 Swapchain& Swapchain::operator=(Swapchain&& other) noexcept {
@@ -242,9 +252,9 @@ Swapchain& Swapchain::operator=(Swapchain&& other) noexcept {
         format_ = other.format_;
         present_mode_ = other.present_mode_;
         min_image_count_ = other.min_image_count_;
+        usage_ = other.usage_;
         images_ = std::move(other.images_);
         views_ = std::move(other.views_);
-        framebuffers_ = std::move(other.framebuffers_);
         render_finished_ = std::move(other.render_finished_);
     }
     return *this;
@@ -255,9 +265,8 @@ Swapchain::~Swapchain() {
 }
 
 void Swapchain::destroy() {
-    // Framebuffers and views refer to the swapchain's images: they go first.
+    // The views refer to the swapchain's images: they go first.
     render_finished_.clear();
-    framebuffers_.clear();
     views_.clear();
     images_.clear();
     if (swapchain_ != VK_NULL_HANDLE) {
@@ -267,8 +276,14 @@ void Swapchain::destroy() {
 }
 
 Result<SwapchainStatus> Swapchain::acquire(VkSemaphore image_ready, uint32_t& image_index) {
-    const VkResult r = vkAcquireNextImageKHR(context_->device(), swapchain_, UINT64_MAX,
+    // Bounded like the fence waits: a presentation engine that never hands an image back ends the
+    // viewer with a message instead of freezing it.
+    const VkResult r = vkAcquireNextImageKHR(context_->device(), swapchain_, kGpuTimeoutNs,
                                              image_ready, VK_NULL_HANDLE, &image_index);
+    if (r == VK_TIMEOUT || r == VK_NOT_READY) {
+        return fail(Error::Kind::kVulkan,
+                    "no swapchain image became available within 60 s (vkAcquireNextImageKHR)", r);
+    }
     return status_of("vkAcquireNextImageKHR", r);
 }
 

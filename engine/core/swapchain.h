@@ -1,8 +1,9 @@
-// engine/core/swapchain.h — a VkSwapchainKHR for a surface, its image views, framebuffers and the
-// per-image "rendering finished" semaphores.
+// engine/core/swapchain.h — a VkSwapchainKHR for a surface, its image views and the per-image
+// "rendering finished" semaphores.
 //
 // The engine knows nothing of windows: the caller creates the VkSurfaceKHR (the viewer uses GLFW)
-// and passes the framebuffer size it wants. A swapchain is immutable; on resize, OUT_OF_DATE or
+// and passes the framebuffer size it wants; it also makes the framebuffers (the viewer's pair each
+// image with a depth image of the same size). A swapchain is immutable; on resize, OUT_OF_DATE or
 // SUBOPTIMAL the caller creates a new one, passing the old one so the driver can recycle it.
 #pragma once
 
@@ -22,6 +23,8 @@ struct SwapchainConfig {
     VkExtent2D extent{0, 0};  ///< wanted size (the window's framebuffer); clamped to the surface
     bool vsync = true;        ///< FIFO; false prefers MAILBOX, then IMMEDIATE, then FIFO
     VkSurfaceFormatKHR format{VK_FORMAT_B8G8R8A8_UNORM, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR};
+    /// Usage beyond COLOR_ATTACHMENT, where the surface supports it (see Swapchain::usage()).
+    VkImageUsageFlags extra_usage = 0;
 };
 
 /// The outcome of acquire/present that is not an error: the caller recreates on kOutOfDate, and
@@ -41,12 +44,12 @@ const char* to_string(VkPresentModeKHR mode);
 
 class Swapchain {
   public:
-    /// Creates the swapchain, one view and (when `render_pass` is set) one framebuffer per image.
-    /// Fails with kVulkan when the surface's current extent is 0×0 (a minimised window): the
-    /// caller should wait for a non-zero size instead. `old` may be VK_NULL_HANDLE; it is retired
-    /// but must still be destroyed by its owner (after its images are no longer in use).
+    /// Creates the swapchain and one view and semaphore per image. Fails with kVulkan when the
+    /// surface's current extent is 0×0 (a minimised window): the caller should wait for a non-zero
+    /// size instead. `old` may be VK_NULL_HANDLE; it is retired but must still be destroyed by its
+    /// owner (after its images are no longer in use).
     static Result<Swapchain> create(const Context& context, VkSurfaceKHR surface,
-                                    const SwapchainConfig& config, VkRenderPass render_pass,
+                                    const SwapchainConfig& config,
                                     VkSwapchainKHR old = VK_NULL_HANDLE);
 
     /// Whether a swapchain for `surface` would be 0×0 now (minimised); then create() would fail.
@@ -60,7 +63,8 @@ class Swapchain {
     ~Swapchain();
 
     /// Acquires the next image, signalling `image_ready` when it can be written. On kOutOfDate
-    /// nothing was acquired and the semaphore is untouched.
+    /// nothing was acquired and the semaphore is untouched. Waits at most kGpuTimeoutNs
+    /// (engine/core/commands.h); longer is an error.
     Result<SwapchainStatus> acquire(VkSemaphore image_ready, uint32_t& image_index);
 
     /// Queues image `image_index` for presentation after its rendering-finished semaphore.
@@ -72,13 +76,17 @@ class Swapchain {
     VkPresentModeKHR present_mode() const { return present_mode_; }
     uint32_t image_count() const { return static_cast<uint32_t>(images_.size()); }
     uint32_t min_image_count() const { return min_image_count_; }
+    /// The images' usage: COLOR_ATTACHMENT and what of SwapchainConfig::extra_usage the surface
+    /// supports.
+    VkImageUsageFlags usage() const { return usage_; }
     VkImage image(uint32_t index) const { return images_[index]; }
-    VkFramebuffer framebuffer(uint32_t index) const { return framebuffers_[index].get(); }
+    VkImageView view(uint32_t index) const { return views_[index].get(); }
     /// Signalled by the frame that renders image `index`, waited on by its presentation. One per
     /// image, not per frame in flight: presentation may hold a semaphore after the frame's fence.
     VkSemaphore render_finished(uint32_t index) const { return render_finished_[index].get(); }
 
   private:
+    Result<void> create_image_objects();
     void destroy();
 
     const Context* context_ = nullptr;
@@ -87,9 +95,9 @@ class Swapchain {
     VkSurfaceFormatKHR format_{};
     VkPresentModeKHR present_mode_ = VK_PRESENT_MODE_FIFO_KHR;
     uint32_t min_image_count_ = 0;
+    VkImageUsageFlags usage_ = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     std::vector<VkImage> images_;  // owned by the swapchain
     std::vector<ImageViewHandle> views_;
-    std::vector<FramebufferHandle> framebuffers_;
     std::vector<SemaphoreHandle> render_finished_;
 };
 

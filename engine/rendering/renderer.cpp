@@ -220,8 +220,8 @@ void SceneRenderer::note_variant(const PipelineKey& key) {
 
 bool RecordedPass::operator==(const RecordedPass& o) const {
     // DrawConstants are plain floats without padding: equal bytes are equal push constants.
-    return framebuffer == o.framebuffer && width == o.width && height == o.height &&
-           clear == o.clear && object_pipeline == o.object_pipeline &&
+    return framebuffer == o.framebuffer && x == o.x && y == o.y && width == o.width &&
+           height == o.height && clear == o.clear && object_pipeline == o.object_pipeline &&
            object_vertices == o.object_vertices && object_indices == o.object_indices &&
            object_index_count == o.object_index_count && lamp_pipeline == o.lamp_pipeline &&
            std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
@@ -283,17 +283,21 @@ void SceneRenderer::record_pass(VkCommandBuffer cmd, uint32_t slot, const Record
     vkCmdEndRenderPass(cmd);
 }
 
-void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent,
+void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
                                  const SceneParams& params, double t) {
     update_uniforms(slot, params, t);
-    record_draw_commands(cmd, slot, pass_for(VK_NULL_HANDLE, extent, params, t));
+    RecordedPass pass = pass_for(VK_NULL_HANDLE, region.extent, params, t);
+    pass.x = region.offset.x;
+    pass.y = region.offset.y;
+    record_draw_commands(cmd, slot, pass);
 }
 
 void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
                                          const RecordedPass& pass) {
     assert(slot < uniforms_.size() && "frame slot out of range");
-    const VkViewport viewport{0.0f, 0.0f, float(pass.width), float(pass.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, {pass.width, pass.height}};
+    const VkViewport viewport{float(pass.x),      float(pass.y), float(pass.width),
+                              float(pass.height), 0.0f,          1.0f};
+    const VkRect2D scissor{{pass.x, pass.y}, {pass.width, pass.height}};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     VkPipelineLayout layout = pipelines_.layout();

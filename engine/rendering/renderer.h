@@ -42,6 +42,8 @@ struct RenderCounters {
 /// submitted again for the second: only the uniform buffer (camera, light, material) is rewritten.
 struct RecordedPass {
     VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    int32_t x = 0;  ///< the viewport's corner in the framebuffer (the viewer's view region)
+    int32_t y = 0;
     uint32_t width = 0;
     uint32_t height = 0;
     glm::vec4 clear{0.0f};
@@ -88,8 +90,10 @@ class SceneRenderer {
     void record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer, VkExtent2D extent,
                 const SceneParams& params, double t);
 
-    /// Records only the draws, inside a render pass the caller began (the viewer adds its overlay).
-    void record_draws(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent,
+    /// Records only the draws, inside a render pass the caller began, into `region` of its
+    /// framebuffer (the viewer draws its panel beside it). params.width × height is the region's
+    /// size: it sets the aspect.
+    void record_draws(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
                       const SceneParams& params, double t);
 
     /// The commands a frame of `params` at t needs, as a comparable value (prepare() first).

@@ -192,8 +192,15 @@ inline double changed_fraction(const Image& a, const Image& b, int x0, int x1, i
     return total == 0 ? 0.0 : double(changed) / double(total);
 }
 
+/// The lit default cube's face (a bright coral).
 inline bool coral(const Rgb& p) {
     return p.r > 150 && p.r > p.g + 30 && p.g > p.b;
+}
+
+/// The object under any white light: the lighting model scales the object colour (1, 0.5, 0.31),
+/// so its channels keep that order however bright or dark the face is (not the background grey).
+inline bool coral_hue(const Rgb& p) {
+    return p.r > 40 && p.r > p.g && p.g > p.b;
 }
 
 inline bool near(const Rgb& p, int r, int g, int b, int tolerance) {
@@ -280,7 +287,7 @@ class ViewerSession : public ::testing::Test {
     }
 
     void start_viewer(const std::vector<std::string>& extra = {},
-                      const std::vector<std::string>& extra_env = {}) {
+                      const std::vector<std::string>& extra_env = {}, bool wait_for_cube = true) {
         std::vector<std::string> args{VKSHADE_BINARY, "--validation", "--out",
                                       (dir_ / "shots").string()};
         args.insert(args.end(), extra.begin(), extra.end());
@@ -298,9 +305,11 @@ class ViewerSession : public ::testing::Test {
         ASSERT_FALSE(window_.empty()) << "no viewer window: " << read_file(dir_ / "viewer.err");
         window_ = window_.substr(0, window_.find('\n'));
         activate();
-        ASSERT_TRUE(wait_until([&] { return coral(centre()); }, 20000ms))
-            << "the lit cube never appeared at the window's centre";
-        ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "widgets.json"); }, 5000ms));
+        ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "widgets.json"); }, 20000ms));
+        if (wait_for_cube) {
+            ASSERT_TRUE(wait_until([&] { return coral(view_centre()); }, 20000ms))
+                << "the lit cube never appeared at the centre of the 3D view";
+        }
     }
 
     void activate() const { sh("xdotool windowactivate --sync " + window_); }
@@ -366,12 +375,46 @@ class ViewerSession : public ::testing::Test {
         return img.width > 0 ? img.at(img.width / 2, img.height / 2) : Rgb{};
     }
 
+    /// The 3D view beside the panel (window pixels), as the viewer last laid it out.
+    std::array<int, 4> view_rect() const { return widget("view"); }
+    /// The 3D view's pixels; empty while the layout and the window disagree (during a resize).
+    Image view_image() const {
+        const Image img = window_image();
+        const auto v = view_rect();
+        if (img.width == 0 || v[0] < 0 || v[2] > img.width || v[3] > img.height || v[2] <= v[0]) {
+            return {};
+        }
+        return img.crop(v[0], v[1], v[2] - v[0], v[3] - v[1]);
+    }
+    Rgb view_centre() const {
+        const Image v = view_image();
+        return v.width > 0 ? v.at(v.width / 2, v.height / 2) : Rgb{};
+    }
+    /// A number the viewer wrote beside the rectangles (widget_rects.h).
+    double widget_value(const std::string& name) const {
+        const auto doc = nlohmann::json::parse(read_file(dir_ / "widgets.json"));
+        return doc.at(name).get<double>();
+    }
+    std::vector<std::string> clipped_widgets() const {
+        const auto doc = nlohmann::json::parse(read_file(dir_ / "widgets.json"));
+        return doc.at("clipped").get<std::vector<std::string>>();
+    }
+
     /// The panel's control rectangles (window pixels) the viewer wrote for the test.
     std::array<int, 4> widget(const std::string& name) const {
         const auto doc = nlohmann::json::parse(read_file(dir_ / "widgets.json"));
         return doc.at(name).get<std::array<int, 4>>();
     }
+    bool has_widget(const std::string& name) const {
+        const auto doc = nlohmann::json::parse(read_file(dir_ / "widgets.json"));
+        return doc.contains(name);
+    }
     int panel_right() const { return widget("panel")[2] + 2; }
+    /// Moves the pointer to window pixel (x, y).
+    void move_to(int x, int y) const {
+        const Geometry g = geometry();
+        sh("xdotool mousemove " + std::to_string(g.x + x) + " " + std::to_string(g.y + y));
+    }
     /// Clicks the middle of the panel control `name`.
     void click(const std::string& name) const {
         const Geometry g = geometry();

@@ -1,6 +1,6 @@
 // tests/viewer/test_viewer.cpp — the desktop viewer as a user meets it: a real window under Xvfb,
 // driven with real input through xdotool, seen through screenshots of the X screen (the harness is
-// tests/support/viewer_session.h).
+// tests/support/viewer_session.h). The controls one by one are in test_viewer_controls.cpp.
 #include "tests/support/viewer_session.h"
 
 // After the harness (which includes stb_image.h for its declarations): the implementation, once.
@@ -35,60 +35,64 @@ TEST(ViewerWithoutDisplay, ExitsWithCode1AndOneLineSuggestingFrames) {
 TEST_F(ViewerSession, KeysSwitchShadingAndF12SavesTheViewWithoutThePanel) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     EXPECT_NE(title().find("Phong"), std::string::npos) << title();
-    const Image phong = window_image();
-    const int x0 = panel_right();
-    ASSERT_GT(phong.width, x0);
+    const auto view = view_rect();
+    // The view is --size (800x600 by default), beside the panel.
+    EXPECT_EQ(view[2] - view[0], 800);
+    EXPECT_EQ(view[3] - view[1], 600);
+    EXPECT_GE(view[0], widget("panel")[2]);
+    const Image window = window_image();
     // The panel is drawn: most of its rectangle is not the clear colour (26, 26, 26).
     const auto panel = widget("panel");
     int panel_pixels = 0, covered = 0;
     for (int y = panel[1]; y < panel[3]; y += 4) {
         for (int x = panel[0]; x < panel[2]; x += 4, ++panel_pixels) {
-            covered += !near(phong.at(x, y), 26, 26, 26, 2);
+            covered += !near(window.at(x, y), 26, 26, 26, 2);
         }
     }
     EXPECT_GT(covered, panel_pixels / 2) << "the ImGui panel is not on screen";
-    // Away from the cube and the panel: the clear colour.
+    const Image phong = view_image();
+    ASSERT_EQ(phong.width, 800);
+    // Away from the cube: the clear colour.
     EXPECT_TRUE(near(phong.at(phong.width - 10, 10), 26, 26, 26, 1));
 
     key("g");
     ASSERT_TRUE(wait_until([&] { return title().find("Gouraud") != std::string::npos; }, 5000ms));
-    const Image gouraud = wait_for_change(phong, x0);
+    const Image gouraud_window = wait_for_change(window, view[0]);
+    const Image gouraud = gouraud_window.crop(view[0], 0, 800, 600);
     // Gouraud interpolates the vertex colours across the front face: its highlight changes.
-    EXPECT_GT(changed_fraction(gouraud, phong, x0, phong.width, 8), 0.01);
+    EXPECT_GT(changed_fraction(gouraud, phong, 0, phong.width, 8), 0.01);
     EXPECT_TRUE(coral(gouraud.at(gouraud.width / 2, gouraud.height / 2)));
 
     key("p");
     ASSERT_TRUE(wait_until([&] { return title().find("Phong") != std::string::npos; }, 5000ms));
-    const Image back = wait_for_change(gouraud, x0);
-    // The same parameters draw the same pixels again (the panel's stats text excluded).
-    EXPECT_LE(max_diff(back, phong, x0, phong.width), 1);
+    wait_for_change(gouraud_window, view[0]);
+    // The same parameters draw the same pixels again.
+    EXPECT_LE(max_diff(view_image(), phong, 0, phong.width), 1);
 
     key("F12");
     ASSERT_TRUE(wait_until(
         [&] { return read_file(dir_ / "viewer.out").find("saved") != std::string::npos; },
         10000ms));
     const Image shot = load_png(dir_ / "shots" / "screenshot_0000.png");
+    // The view alone, as on screen: no panel in it.
     ASSERT_EQ(shot.width, phong.width);
     ASSERT_EQ(shot.height, phong.height);
-    // Without the overlay: where the panel is on screen, the PNG shows the clear colour.
-    EXPECT_TRUE(near(shot.at(panel[0] + 20, panel[1] + 20), 26, 26, 26, 1));
-    EXPECT_LE(max_diff(shot, phong, x0, phong.width), 1) << "the PNG is the view on screen";
+    EXPECT_LE(max_diff(shot, phong, 0, phong.width), 1) << "the PNG is the view on screen";
     const auto doc = nlohmann::json::parse(read_file(dir_ / "shots" / "screenshot_0000.json"));
     EXPECT_EQ(doc["scene"]["shading"], "phong");
     EXPECT_EQ(doc["view"], "single");
     EXPECT_EQ(doc["scene"]["width"], phong.width);
 
-    // The viewer's image is the capture's image for the same parameters (±1 LSB: both quantise
-    // the same float values, one on the GPU, one on the CPU).
-    const std::string size = std::to_string(phong.width) + "x" + std::to_string(phong.height);
-    Child capture({VKSHADE_BINARY, "--frames", "1", "--quiet", "--size", size, "--out",
-                   (dir_ / "capture").string()},
-                  base_env(), dir_ / "capture.out", dir_ / "capture.err");
+    // The viewer's image is the capture's image for the same parameters: the single view draws
+    // straight into the 8-bit UNORM swapchain image, as --frames into its RGBA8 UNORM target.
+    Child capture(
+        {VKSHADE_BINARY, "--frames", "1", "--quiet", "--out", (dir_ / "capture").string()},
+        base_env(), dir_ / "capture.out", dir_ / "capture.err");
     ASSERT_TRUE(wait_until([&] { return !capture.running(); }, 30000ms));
     ASSERT_EQ(capture.exit_code(), 0) << read_file(dir_ / "capture.err");
     const Image headless = load_png(dir_ / "capture" / "frame_0000.png");
     ASSERT_EQ(headless.width, shot.width);
-    EXPECT_LE(max_diff(headless, shot, 0, shot.width), 1);
+    EXPECT_LE(max_diff(headless, phong, 0, phong.width), 1);
 
     expect_clean_exit("Escape");
 }
@@ -97,7 +101,7 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     const Image before = window_image();
     const int x0 = panel_right();
-    const Rgb lit = before.at(before.width / 2, before.height / 2);
+    const Rgb lit = view_centre();
 
     // Drag the diffuse slider's handle past its left end: diffuse 0 leaves ambient + specular.
     const auto g = geometry();
@@ -111,7 +115,7 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
        std::to_string(g.x + diffuse[0] + 40) + " " + std::to_string(y) + " sleep 0.3 mousemove " +
        past_left + " sleep 0.3 mouseup 1");
     const Image dark = wait_for_change(before, x0);
-    const Rgb unlit = dark.at(dark.width / 2, dark.height / 2);
+    const Rgb unlit = view_centre();
     EXPECT_LT(unlit.r, lit.r - 80) << "diffuse 0 must darken the face";
     key("F12");
     ASSERT_TRUE(
@@ -120,14 +124,12 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
     EXPECT_EQ(doc["scene"]["material"]["diffuse"], 0.0);
 
     // "reset to defaults" brings the lit face back.
-    const auto reset = widget("reset");
-    sh("xdotool mousemove " + std::to_string(g.x + reset[0] + 20) + " " +
-       std::to_string(g.y + (reset[1] + reset[3]) / 2) + " sleep 0.3 click 1");
-    EXPECT_TRUE(wait_until([&] { return coral(centre()); }, 10000ms))
+    click("reset");
+    EXPECT_TRUE(wait_until([&] { return coral(view_centre()); }, 10000ms))
         << "reset did not restore diffuse";
 
     // Space starts the light's motion: frames keep changing without input.
-    sh("xdotool mousemove " + std::to_string(g.x + g.width - 20) + " " + std::to_string(g.y + 20));
+    move_to(g.width - 20, 20);
     key("space");
     Image first = wait_for_change(dark, x0);
     EXPECT_TRUE(wait_until(
@@ -147,7 +149,8 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
     std::printf("idle viewer CPU: %.2f %% of one core\n", idle * 100.0);
     EXPECT_LT(idle, 0.03) << "idle CPU use must be near zero";
 
-    // Resize: the swapchain follows, the cube stays at the centre.
+    // Resize: the swapchain follows, the cube stays at the centre of the view beside the panel
+    // (lit from where Space stopped the light, so not the default's bright face).
     sh("xdotool windowsize " + window_ + " 640 480");
     ASSERT_TRUE(wait_until(
         [&] {
@@ -155,7 +158,7 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
             return gg.width == 640 && gg.height == 480;
         },
         5000ms));
-    EXPECT_TRUE(wait_until([&] { return coral(centre()); }, 10000ms));
+    EXPECT_TRUE(wait_until([&] { return coral_hue(view_centre()); }, 10000ms));
     for (int i = 0; i < 6; ++i) {  // a burst of resizes, as a user dragging the corner
         sh("xdotool windowsize " + window_ + " " + std::to_string(500 + 40 * i) + " " +
            std::to_string(400 + 20 * i));
@@ -167,10 +170,7 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
         },
         5000ms));
     EXPECT_TRUE(wait_until(
-        [&] {
-            const Image img = window_image();
-            return img.width == 700 && coral(img.at(350, 250));
-        },
+        [&] { return view_rect()[2] == 700 && view_rect()[3] == 500 && coral_hue(view_centre()); },
         10000ms));
 
     // Minimise and restore.
@@ -187,13 +187,10 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
     ASSERT_TRUE(wait_until(
         [&] { return sh("xwininfo -id " + window_).find("IsViewable") != std::string::npos; },
         5000ms));
-    EXPECT_TRUE(wait_until([&] { return coral(centre()) || centre().r > 0; }, 10000ms));
-    EXPECT_TRUE(wait_until(
-        [&] {
-            const Image img = window_image();
-            return img.width == 700 && img.at(350, 250).r > 40;
-        },
-        10000ms));
+    // Restored: the window is its size again and the lit cube is drawn at the view's centre.
+    EXPECT_TRUE(wait_until([&] { return window_image().width == 700 && coral_hue(view_centre()); },
+                           10000ms))
+        << "after restoring, the cube is not drawn";
 
     // The close request from the window manager (Alt+F4, as the title bar's close button).
     expect_clean_exit("alt+F4");
@@ -202,49 +199,73 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
 TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     const int x0 = panel_right();
-    const Image phong = window_image();
+    const Image phong_window = window_image();
+    const Image phong = view_image();
     key("g");
-    const Image gouraud = wait_for_change(phong, x0);
+    const Image gouraud_window = wait_for_change(phong_window, x0);
+    const Image gouraud = view_image();
     key("p");
-    wait_for_change(gouraud, x0);
+    wait_for_change(gouraud_window, x0);
 
     key("c");  // split view: Phong left of the line, Gouraud right of it
     ASSERT_TRUE(
         wait_until([&] { return title().find("Phong | Gouraud") != std::string::npos; }, 5000ms));
-    const Image split = wait_for_change(phong, x0);
+    const Image split_window = wait_for_change(phong_window, x0);
+    const Image split = view_image();
     const int mid = split.width / 2;
-    // Left of the line: Phong's pixels; right of it: Gouraud's (the line and labels excluded).
-    EXPECT_LE(max_diff(split.crop(0, 0, split.width, split.height - 40),
-                       phong.crop(0, 0, split.width, split.height - 40), x0, mid - 3),
+    // Left of the line: Phong's pixels; right of it: Gouraud's (the line and the labels at the
+    // bottom excluded).
+    const int h = split.height - 40;
+    EXPECT_LE(
+        max_diff(split.crop(0, 0, split.width, h), phong.crop(0, 0, split.width, h), 0, mid - 3),
+        1);
+    EXPECT_LE(max_diff(split.crop(0, 0, split.width, h), gouraud.crop(0, 0, split.width, h),
+                       mid + 3, split.width),
               1);
-    EXPECT_LE(max_diff(split.crop(0, 0, split.width, split.height - 40),
-                       gouraud.crop(0, 0, split.width, split.height - 40), mid + 3, split.width),
-              1);
+    // The line and the labels are drawn: bright pixels on the line, text near the bottom.
+    EXPECT_GT(split.at(mid, split.height / 2).r, 200);
+    int label = 0;
+    for (int yy = h; yy < split.height; ++yy) {
+        for (int xx = mid - 100; xx < mid + 100; ++xx) {
+            label += near(split.at(xx, yy), 255, 255, 255, 0) && std::abs(xx - mid) > 2;
+        }
+    }
+    EXPECT_GT(label, 50) << "the Phong / Gouraud labels";
+    key("F12");
+    ASSERT_TRUE(
+        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0000.json"); }, 10000ms));
+    // The PNG is the view as on screen, line and labels included (the same composite, headless).
+    EXPECT_LE(max_diff(load_png(dir_ / "shots" / "screenshot_0000.png"), split, 0, split.width), 1);
 
     key("c");  // difference view
     ASSERT_TRUE(
         wait_until([&] { return title().find("|Phong - Gouraud|") != std::string::npos; }, 5000ms));
-    const Image diff = wait_for_change(split, x0);
+    wait_for_change(split_window, x0);
+    const Image diff = view_image();
     // Equal pixels are black; where the highlight differs the heat map is red or brighter.
     EXPECT_TRUE(near(diff.at(diff.width - 10, 10), 0, 0, 0, 0));
     int hot = 0;
     for (int yy = diff.height / 4; yy < 3 * diff.height / 4; ++yy) {
-        for (int xx = x0; xx < diff.width; ++xx) {
+        for (int xx = 0; xx < diff.width; ++xx) {
             hot += diff.at(xx, yy).r > 100;
         }
     }
     EXPECT_GT(hot, 200) << "the difference of Phong and Gouraud must show on the cube";
-    // The colour scale: black at its left end, white at its right end (bottom right corner).
-    EXPECT_TRUE(near(diff.at(diff.width - 234, diff.height - 36), 0, 0, 0, 12));
-    EXPECT_TRUE(near(diff.at(diff.width - 18, diff.height - 36), 255, 255, 255, 12));
+    // The colour scale: black at its left end, white at its right end, inside the view.
+    const auto bar = widget("scale_bar");
+    const auto v = view_rect();
+    ASSERT_GT(bar[2], bar[0]);
+    EXPECT_GE(bar[0], v[0]);
+    EXPECT_LE(bar[2], v[2]);
+    const int bar_y = (bar[1] + bar[3]) / 2 - v[1];
+    EXPECT_TRUE(near(diff.at(bar[0] - v[0] + 1, bar_y), 0, 0, 0, 12));
+    EXPECT_TRUE(near(diff.at(bar[2] - v[0] - 2, bar_y), 255, 255, 255, 12));
     key("F12");
     ASSERT_TRUE(
-        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0000.json"); }, 10000ms));
-    const Image shot = load_png(dir_ / "shots" / "screenshot_0000.png");
+        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0001.json"); }, 10000ms));
+    const Image shot = load_png(dir_ / "shots" / "screenshot_0001.png");
     ASSERT_EQ(shot.width, diff.width);
-    EXPECT_LE(max_diff(shot.crop(0, 0, shot.width, shot.height - 70),
-                       diff.crop(0, 0, shot.width, shot.height - 70), x0, shot.width),
-              1);
+    EXPECT_LE(max_diff(shot, diff, 0, shot.width), 1) << "scale and numbers included";
 
     expect_clean_exit("Escape");
 }
@@ -261,7 +282,8 @@ TEST_F(ViewerSession, SaveSceneWritesTheDrawnSceneAndLoadSceneReadsItBackOrShows
         << read_file(dir_ / "viewer.err");
     auto doc = nlohmann::json::parse(read_file(scene));
     EXPECT_EQ(doc["shading"], "gouraud");
-    EXPECT_EQ(doc["width"], geometry().width) << "the saved scene is the one drawn";
+    const auto view = view_rect();
+    EXPECT_EQ(doc["width"], view[2] - view[0]) << "the saved scene is the one drawn";
 
     // The same file, edited to Phong, comes back through "load scene".
     doc["shading"] = "phong";
@@ -291,7 +313,7 @@ TEST_F(ViewerSession, SaveSceneWritesTheDrawnSceneAndLoadSceneReadsItBackOrShows
     EXPECT_TRUE(wait_until([&] { return red_pixels() > red_before + 500; }, 5000ms))
         << "the error is not shown in red in the panel";
     EXPECT_NE(title().find("Phong"), std::string::npos) << title();
-    EXPECT_TRUE(coral(centre()));
+    EXPECT_TRUE(coral(view_centre()));
 
     expect_clean_exit("Escape");
 }

@@ -57,10 +57,10 @@ const std::vector<ViewerCase> kViewerCalls = {
     {"vkCreatePipelineLayout"},
     {"vkCreateShaderModule"},
     {"vkCreateGraphicsPipelines"},
-    {"vkCreateSampler"},
-    {"vkCreateImage", 1, "VK_ERROR_OUT_OF_HOST_MEMORY", kFonts},
+    {"vkCreateSampler", 1, "VK_ERROR_OUT_OF_HOST_MEMORY", "ImGui_ImplVulkan_Init"},
+    {"vkCreateImage"},  // the window's depth image
     {"vkAllocateMemory", 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
-    {"vkBindImageMemory", 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY", kFonts},
+    {"vkBindImageMemory", 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
     {"vkCreateBuffer"},
     {"vkBindBufferMemory", 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
     {"vkMapMemory", 1, "VK_ERROR_MEMORY_MAP_FAILED"},
@@ -69,7 +69,6 @@ const std::vector<ViewerCase> kViewerCalls = {
     {"vkEndCommandBuffer"},
     {"vkQueueSubmit", 1, kLost},
     {"vkQueueWaitIdle", 1, kLost},
-    {"vkDeviceWaitIdle", 1, kLost},
     {"vkWaitForFences", 1, kLost},
     {"vkResetFences"},
     {"vkResetCommandBuffer"},
@@ -77,6 +76,11 @@ const std::vector<ViewerCase> kViewerCalls = {
     {"vkAcquireNextImageKHR", 1, kLost},
     {"vkQueuePresentKHR", 1, kLost},
 };
+
+/// Called in a session but not swept: the context's destructor waits for the device once, after
+/// the viewer's own (bounded) waits, with nothing left that a failure could change. The viewer
+/// itself calls vkDeviceWaitIdle only after a lost device, where the spec bounds it.
+const std::set<std::string> kTeardownOnly = {"vkDeviceWaitIdle"};
 
 /// The fault layer's environment for one run; `fault` "" fails nothing.
 std::vector<std::string> fault_env(const std::string& fault, const fs::path& calls = {}) {
@@ -134,16 +138,18 @@ INSTANTIATE_TEST_SUITE_P(Sweep, ViewerCall, ::testing::ValuesIn(kViewerCalls),
                          });
 
 // ImGui's backend reports its failures through a callback it then ignores (1.86 binds and maps
-// the buffer it failed to create); the viewer ends at the first one. The engine never flushes
-// mapped memory, so the second flush is the backend's upload of the panel's first frame.
-INSTANTIATE_TEST_SUITE_P(ImGuiDrawing, ViewerCall,
-                         ::testing::Values(ViewerCase{"vkFlushMappedMemoryRanges", 2,
-                                                      "VK_ERROR_OUT_OF_HOST_MEMORY",
-                                                      "ImGui_ImplVulkan_RenderDrawData"}),
-                         [](const ::testing::TestParamInfo<ViewerCase>& param) {
-                             return std::string(param.param.function) + "_" +
-                                    std::to_string(param.param.call);
-                         });
+// the buffer it failed to create); the viewer ends at the first one. Its font texture is the
+// second image the viewer makes (after the window's depth image). The engine never flushes mapped
+// memory, so the second flush is the backend's upload of the panel's first frame.
+INSTANTIATE_TEST_SUITE_P(
+    ImGuiDrawing, ViewerCall,
+    ::testing::Values(ViewerCase{"vkCreateImage", 2, "VK_ERROR_OUT_OF_HOST_MEMORY", kFonts},
+                      ViewerCase{"vkBindImageMemory", 2, "VK_ERROR_OUT_OF_DEVICE_MEMORY", kFonts},
+                      ViewerCase{"vkFlushMappedMemoryRanges", 2, "VK_ERROR_OUT_OF_HOST_MEMORY",
+                                 "ImGui_ImplVulkan_RenderDrawData"}),
+    [](const ::testing::TestParamInfo<ViewerCase>& param) {
+        return std::string(param.param.function) + "_" + std::to_string(param.param.call);
+    });
 
 TEST_F(ViewerSession, TheSweepCoversEveryCallTheViewerMakes) {
     const fs::path calls = dir_ / "calls.txt";
@@ -162,6 +168,9 @@ TEST_F(ViewerSession, TheSweepCoversEveryCallTheViewerMakes) {
     }
     ASSERT_FALSE(called.empty()) << "the layer wrote no counts to " << calls;
     for (const std::string& f : called) {
+        if (kTeardownOnly.contains(f)) {
+            continue;
+        }
         EXPECT_TRUE(swept.contains(f)) << "the viewer now calls " << f
                                        << ": add it to kViewerCalls (and to tests/fault_layer if "
                                           "the layer does not hook it yet)";
@@ -172,16 +181,17 @@ TEST_F(ViewerSession, TheSweepCoversEveryCallTheViewerMakes) {
 }
 
 TEST_F(ViewerSession, ADeviceLostWhilePresentingEndsWithOneLineNamingItAndNoHang) {
-    // VK_LAYER_VKSHADE_fault (tests/fault_layer/) loses the device at the 150th present; with
-    // --move-light the viewer draws continuously, so that comes a few seconds after the window.
+    // VK_LAYER_VKSHADE_fault (tests/fault_layer/) loses the device at the 1000th present; with
+    // --move-light the viewer draws continuously (a few hundred frames a second on lavapipe), so
+    // that comes a few seconds after the window.
     ASSERT_NO_FATAL_FAILURE(start_viewer(
         {"--move-light"}, {"XDG_DATA_HOME=" VKSHADE_FAULT_LAYER_HOME, "VKSHADE_FAULT_LAYER=1",
-                           "VKSHADE_FAULT=vkQueuePresentKHR@150=VK_ERROR_DEVICE_LOST"}));
+                           "VKSHADE_FAULT=vkQueuePresentKHR@1000=VK_ERROR_DEVICE_LOST"}));
     ASSERT_TRUE(wait_until([&] { return !viewer_.running(); }, 60000ms))
         << "the viewer did not end after losing its device";
     const std::string err = read_file(dir_ / "viewer.err");
     EXPECT_EQ(viewer_.exit_code(), 1) << err;
-    EXPECT_NE(err.find("VK_LAYER_VKSHADE_fault: call 150 of vkQueuePresentKHR"), std::string::npos)
+    EXPECT_NE(err.find("VK_LAYER_VKSHADE_fault: call 1000 of vkQueuePresentKHR"), std::string::npos)
         << err;
     EXPECT_NE(err.find("vkshade: error: vkQueuePresentKHR failed: VK_ERROR_DEVICE_LOST\n"),
               std::string::npos)

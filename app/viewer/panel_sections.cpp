@@ -1,0 +1,237 @@
+// app/viewer/panel_sections.cpp — the controls of each panel section.
+#include "app/viewer/panel_sections.h"
+
+#include <imgui.h>
+
+#include <cfloat>
+#include <cstdio>
+
+namespace viewer::sections {
+
+namespace {
+
+bool slider(const char* label, double& value, double lo, double hi, const char* format,
+            ImGuiSliderFlags flags = 0) {
+    return ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &lo, &hi, format, flags);
+}
+
+/// A colour with three value fields and a picker; `rects` checks that "1.000" fits each field.
+void color_edit(const char* label, const char* name, glm::dvec3& color, WidgetRects& rects) {
+    float c[3] = {float(color.r), float(color.g), float(color.b)};
+    const float width = ImGui::CalcItemWidth();
+    if (ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float)) {
+        color = glm::dvec3(double(c[0]), double(c[1]), double(c[2]));
+    }
+    // ColorEdit3's own split of its width: the swatch, then three fields.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float square = ImGui::GetFrameHeight();
+    const float fields = width - square - style.ItemInnerSpacing.x;
+    rects.note(name, "1.000", (fields - 2.0f * style.ItemInnerSpacing.x) / 3.0f);
+}
+
+bool drag3(const char* label, glm::dvec3& v, float speed) {
+    return ImGui::DragScalarN(label, ImGuiDataType_Double, &v.x, 3, speed, nullptr, nullptr,
+                              "%.2f");
+}
+
+}  // namespace
+
+void error_text(const std::string& error) {
+    if (error.empty()) {
+        return;
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
+    ImGui::TextWrapped("%s", error.c_str());
+    ImGui::PopStyleColor();
+}
+
+void view(PanelState& s, WidgetRects& rects) {
+    int mode = static_cast<int>(s.view.mode);
+    ImGui::RadioButton("single", &mode, 0);
+    rects.note("view_single");
+    ImGui::SameLine();
+    ImGui::RadioButton("split", &mode, 1);
+    rects.note("view_split");
+    ImGui::SameLine();
+    ImGui::RadioButton("diff", &mode, 2);
+    rects.note("view_difference");
+    s.view.mode = static_cast<ViewMode>(mode);
+    // Split and difference show both modes: the choice of one means nothing there.
+    const bool compare = s.view.mode != ViewMode::kSingle;
+    ImGui::BeginDisabled(compare);
+    bool gouraud = s.draft.shading == engine::Shading::kGouraud;
+    if (ImGui::Checkbox("Gouraud (per vertex)", &gouraud)) {
+        s.draft.shading = gouraud ? engine::Shading::kGouraud : engine::Shading::kPhong;
+    }
+    ImGui::EndDisabled();
+    rects.note("gouraud");
+    if (compare && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip("split and diff show Phong and Gouraud together");
+    }
+    if (s.view.mode == ViewMode::kSplit) {
+        ImGui::SliderFloat("split at", &s.view.split, 0.0f, 1.0f, "%.2f");
+        rects.note("split");
+    } else if (s.view.mode == ViewMode::kDifference) {
+        ImGui::SliderFloat("white at", &s.view.diff_scale, 0.001f, 1.0f, "%.3f",
+                           ImGuiSliderFlags_Logarithmic);
+        rects.note("diff_scale");
+    }
+    ImGui::Checkbox("sRGB output", &s.draft.srgb);
+    rects.note("srgb");
+}
+
+void material(PanelState& s, WidgetRects& rects) {
+    engine::Material& m = s.draft.material;
+    slider("ambient", m.ambient, 0.0, 1.0, "%.3f");
+    rects.note("ambient");
+    slider("diffuse", m.diffuse, 0.0, 1.0, "%.3f");
+    rects.note("diffuse");
+    slider("specular", m.specular, 0.0, 1.0, "%.3f");
+    rects.note("specular");
+    // Logarithmic: 1..1024 spans three decades evenly. Ctrl+click types any value; validation
+    // refuses what the flag would refuse.
+    slider("shininess", m.shininess, 1.0, 1024.0, "%.1f",
+           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
+    rects.note("shininess");
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Ctrl+click to type a value");
+    }
+    color_edit("object", "object_color", s.draft.object_color, rects);
+}
+
+void light(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
+    engine::Light& l = s.draft.light;
+    color_edit("light", "light_color", l.color, rects);
+    if (l.moving) {
+        // The orbit decides the position: show where the light is now instead of the field.
+        glm::dvec3 now = info.light_now;
+        ImGui::BeginDisabled();
+        drag3("position", now, 0.0f);
+        ImGui::EndDisabled();
+    } else {
+        drag3("position", l.position, 0.01f);
+    }
+    rects.note("light_pos");
+    ImGui::Checkbox("moving light (Space)", &l.moving);
+    rects.note("moving");
+    slider("speed", l.speed, 0.0, 5.0, "%.2f");
+    rects.note("speed");
+    ImGui::Checkbox("lamp", &l.draw_lamp);
+    rects.note("lamp");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    slider("##lamp_size", l.lamp_size, 0.01, 1.0, "size %.2f", ImGuiSliderFlags_Logarithmic);
+    rects.note("lamp_size", "size 0.20");
+}
+
+void camera(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
+    engine::Camera shown = info.camera;
+    bool edited = drag3("eye", shown.eye, 0.01f);
+    rects.note("camera_pos");
+    edited = drag3("target", shown.target, 0.01f) || edited;
+    rects.note("camera_target");
+    if (edited) {
+        s.camera_request = shown;
+    }
+    slider("fov", s.draft.camera.fov_deg, 1.0, 179.0, "%.1f deg");
+    rects.note("fov");
+    if (ImGui::Button("reset camera (R)")) {
+        s.reset_camera_requested = true;
+    }
+    rects.note("camera_reset");
+}
+
+void mesh(PanelState& s, WidgetRects& rects) {
+    engine::MeshParams& m = s.draft.mesh;
+    static constexpr engine::MeshKind kKinds[] = {
+        engine::MeshKind::kCube, engine::MeshKind::kSphere, engine::MeshKind::kTorus,
+        engine::MeshKind::kPlane, engine::MeshKind::kTeapot};
+    // "##kind": the label must differ from the "mesh" header's, or ImGui gives both one ID and
+    // the combo never opens.
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (ImGui::BeginCombo("##mesh_kind", m.kind == engine::MeshKind::kObj
+                                             ? "OBJ file"
+                                             : engine::to_string(m.kind))) {
+        for (engine::MeshKind kind : kKinds) {
+            if (ImGui::Selectable(engine::to_string(kind), kind == m.kind)) {
+                m.kind = kind;
+            }
+            if (rects.enabled()) {
+                rects.note(std::string("mesh_item_") + engine::to_string(kind));
+            }
+        }
+        if (m.kind == engine::MeshKind::kObj) {
+            ImGui::Selectable("OBJ file", true);
+        }
+        ImGui::EndCombo();
+    }
+    rects.note("mesh");
+    if (m.kind == engine::MeshKind::kSphere) {
+        ImGui::SliderInt("rings", &m.sphere_rings, 2, 128);
+        ImGui::SliderInt("segments", &m.sphere_segments, 3, 256);
+    } else if (m.kind == engine::MeshKind::kTorus) {
+        ImGui::SliderInt("rings", &m.torus_rings, 3, 256);
+        ImGui::SliderInt("segments", &m.torus_segments, 3, 128);
+    } else if (m.kind == engine::MeshKind::kTeapot) {
+        ImGui::SliderInt("segments", &m.teapot_segments, 1, 64);
+    }
+    const char* hint = "OBJ file (or drop one)";
+    const float button =
+        ImGui::CalcTextSize("load OBJ").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - button -
+                            ImGui::GetStyle().ItemSpacing.x);
+    ImGui::InputTextWithHint("##obj", hint, s.obj_path.data(), s.obj_path.size());
+    rects.note("obj_path", hint);
+    ImGui::SameLine();
+    if (ImGui::Button("load OBJ")) {
+        m.kind = engine::MeshKind::kObj;
+        m.obj_path = s.obj_path.data();
+    }
+    rects.note("obj_load");
+}
+
+void scene(PanelState& s, WidgetRects& rects) {
+    const char* hint = "scene file (or drop a .json)";
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::InputTextWithHint("##scene", hint, s.scene_path.data(), s.scene_path.size());
+    rects.note("scene_path", hint);
+    if (ImGui::Button("save scene")) {
+        s.save_scene_requested = true;
+    }
+    rects.note("scene_save");
+    ImGui::SameLine();
+    if (ImGui::Button("load scene")) {
+        s.load_scene_requested = true;
+    }
+    rects.note("scene_load");
+    error_text(s.scene_error);
+    if (ImGui::Button("save PNG + JSON (F12)")) {
+        s.screenshot_requested = true;
+    }
+    rects.note("screenshot");
+    if (ImGui::Button("reset to defaults")) {
+        s.reset_requested = true;
+    }
+    rects.note("reset");
+}
+
+void stats(const FramePlot& stats, const PanelInfo& info) {
+    const double interval = stats.latest_interval();
+    ImGui::Text("frame %.2f ms (%.0f/s)", interval, interval > 0.0 ? 1000.0 / interval : 0.0);
+    if (stats.latest_gpu()) {
+        ImGui::Text("CPU %.2f ms   GPU %.2f ms", stats.latest_cpu(), *stats.latest_gpu());
+    } else {
+        ImGui::Text("CPU %.2f ms   GPU -", stats.latest_cpu());
+    }
+    ImGui::PlotLines("cpu ms", stats.cpu(), stats.count(), stats.offset(), nullptr, 0.0f, FLT_MAX,
+                     ImVec2(0, 2.5f * ImGui::GetFontSize()));
+    ImGui::PlotLines("gpu ms", stats.gpu(), stats.count(), stats.offset(), nullptr, 0.0f, FLT_MAX,
+                     ImVec2(0, 2.5f * ImGui::GetFontSize()));
+    ImGui::TextWrapped("%s", info.device.c_str());
+    ImGui::TextWrapped("driver %s", info.driver.c_str());
+    ImGui::TextWrapped("view %ux%u, %s, %zu triangles", info.view.width, info.view.height,
+                       info.present_mode, info.triangles);
+    ImGui::TextWrapped("drawing %s", info.pipeline.c_str());
+}
+
+}  // namespace viewer::sections
