@@ -126,7 +126,8 @@ gtest_discover_tests(vkshade_view_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
-add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_faults.cpp)
+add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_controls.cpp
+                                    viewer/test_viewer_faults.cpp)
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_viewer_tests PRIVATE nlohmann_json::nlohmann_json stb_headers
                                                    GTest::gtest_main vkshade_warnings)
@@ -162,5 +163,19 @@ gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
 # check is the plain entries'.
 add_test(NAME gpu_tests_sync_validation COMMAND vkshade_gpu_tests)
 set_tests_properties(gpu_tests_sync_validation PROPERTIES
+  ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
+  TIMEOUT 600)
+
+# The viewer and its compare views once more with synchronization validation: single view, split,
+# difference, resizes and the panel's cache (VKSHADE_SYNC_VALIDATION=1 reaches the viewer's
+# context through app/viewer/viewer_main.cpp under --validation, and the view tests' through the
+# GPU fixture). Any message fails the test, as in the plain entries.
+add_test(NAME viewer_tests_sync_validation COMMAND vkshade_viewer_tests
+  "--gtest_filter=ViewerSession.KeysSwitch*:ViewerSession.CompareViews*:ViewerSession.SliderLightResize*:ViewerSession.ThePanelResizes*:ViewerSession.TheMeshList*:ViewerSession.ValidationIsOn*")
+set_tests_properties(viewer_tests_sync_validation PROPERTIES
+  ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
+  TIMEOUT 600)
+add_test(NAME view_tests_sync_validation COMMAND vkshade_view_tests)
+set_tests_properties(view_tests_sync_validation PROPERTIES
   ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
   TIMEOUT 600)

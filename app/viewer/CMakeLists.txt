@@ -2,6 +2,7 @@
 add_library(vkshade_viewer MODULE
   viewer_main.cpp
   viewer_app.cpp
+  viewer_input.cpp
   window.cpp
   frame_loop.cpp
   scene_view.cpp

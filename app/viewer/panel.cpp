@@ -66,7 +66,12 @@ void draw_sections(PanelState& s, const FramePlot& stats, const PanelInfo& info,
     if (ImGui::CollapsingHeader("light", ImGuiTreeNodeFlags_DefaultOpen)) {
         sections::light(s, info, rects);
     }
-    if (ImGui::CollapsingHeader("camera")) {
+    const bool camera_open = ImGui::CollapsingHeader("camera");
+    if (rects.enabled()) {  // a header spans the window's padding by design: no clipping check
+        const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+        rects.note_rect("section_camera", {int(min.x), int(min.y), int(max.x), int(max.y)});
+    }
+    if (camera_open) {
         sections::camera(s, info, rects);
     }
     if (ImGui::CollapsingHeader("mesh", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -87,7 +92,8 @@ void draw_sections(PanelState& s, const FramePlot& stats, const PanelInfo& info,
 }  // namespace
 
 int default_panel_width(float ui_scale) {
-    return int(std::lround(kDefaultWidth * kFontPixels * ui_scale));
+    // Whole pixels, as ImGui sizes its windows.
+    return int(std::floor(kDefaultWidth * kFontPixels * ui_scale));
 }
 
 void set_path_field(std::array<char, 1024>& field, const std::string& path) {
@@ -103,7 +109,7 @@ float draw_panel(PanelState& s, const FramePlot& stats, const PanelInfo& info, W
         width = draw_collapsed(s, display.y, rects);
     } else {
         if (s.width <= 0.0f) {
-            s.width = kDefaultWidth * em;
+            s.width = std::floor(kDefaultWidth * em);
         }
         // The view keeps at least 40% of the window; the panel its smallest readable width.
         const float min_width = std::min(kMinWidth * em, display.x);

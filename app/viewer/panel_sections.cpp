@@ -27,6 +27,12 @@ void color_edit(const char* label, const char* name, glm::dvec3& color, WidgetRe
     const float square = ImGui::GetFrameHeight();
     const float fields = width - square - style.ItemInnerSpacing.x;
     rects.note(name, "1.000", (fields - 2.0f * style.ItemInnerSpacing.x) / 3.0f);
+    if (rects.enabled()) {  // the swatch that opens the picker: right of the fields
+        const ImVec2 min = ImGui::GetItemRectMin();
+        const int right = int(min.x + width);
+        rects.note_rect(std::string(name) + "_swatch",
+                        {right - int(square), int(min.y), right, int(min.y + square)});
+    }
 }
 
 bool drag3(const char* label, glm::dvec3& v, float speed) {

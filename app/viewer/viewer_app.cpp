@@ -156,7 +156,8 @@ engine::Result<void> Viewer::run() {
         if (animating) {
             t_ += dt;
         }
-        if (auto done = frame(t_); !done) {
+        const bool last_before_sleep = !animating && settle_ == 1 && options_.quit_after == 0;
+        if (auto done = frame(t_, last_before_sleep); !done) {
             if (window_.gone_after_sync()) {
                 break;  // destroyed from outside mid-frame: its surface is lost, as it should be
             }
@@ -208,86 +209,6 @@ VkRect2D Viewer::view_region(float panel_width) const {
     return {{int32_t(x), 0}, {fb.width - x, fb.height}};
 }
 
-void Viewer::toggle_motion(double t) {
-    engine::Light& light = panel_.draft.light;
-    if (light.moving) {
-        // Stopping leaves the light where it is, instead of jumping back to its fixed position.
-        light.position = engine::light_position_at(scene_.applied().light, t);
-    }
-    light.moving = !light.moving;
-}
-
-void Viewer::handle_key(int key) {
-    switch (key) {
-        case GLFW_KEY_ESCAPE:
-            // What is open closes first; only Esc with nothing open quits.
-            if (overlay_->popup_open()) {
-                overlay_->close_popups();
-            } else {
-                window_.request_close();
-            }
-            break;
-        case GLFW_KEY_TAB:
-            panel_.collapsed = !panel_.collapsed;
-            break;
-        case GLFW_KEY_G:
-            panel_.draft.shading = engine::Shading::kGouraud;
-            break;
-        case GLFW_KEY_P:
-            panel_.draft.shading = engine::Shading::kPhong;
-            break;
-        case GLFW_KEY_SPACE:
-            toggle_motion(t_);
-            break;
-        case GLFW_KEY_R:
-            orbit_.reset();
-            break;
-        case GLFW_KEY_C:
-            panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 3);
-            break;
-        case GLFW_KEY_F12:
-            panel_.screenshot_requested = true;
-            break;
-        default:
-            break;
-    }
-}
-
-void Viewer::handle_mouse(const InputEvents& ev) {
-    const bool mouse_free = !overlay_->wants_mouse();
-    const double split_px =
-        double(region_.offset.x) + double(panel_.view.split) * double(region_.extent.width);
-    if (ev.pressed[GLFW_MOUSE_BUTTON_LEFT] && mouse_free && panel_.view.mode == ViewMode::kSplit &&
-        std::abs(ev.press_x - split_px) < 8.0 * double(ui_scale_)) {
-        dragging_split_ = true;
-    }
-    if (!window_.button_down(GLFW_MOUSE_BUTTON_LEFT)) {
-        dragging_split_ = false;
-    }
-    if (dragging_split_) {
-        double x = 0.0, y = 0.0;
-        window_.cursor(x, y);
-        const double width = std::max(double(region_.extent.width), 1.0);
-        panel_.view.split = std::clamp(float((x - double(region_.offset.x)) / width), 0.0f, 1.0f);
-    } else if (mouse_free) {
-        orbit_.orbit(ev.drag_dx[GLFW_MOUSE_BUTTON_LEFT], ev.drag_dy[GLFW_MOUSE_BUTTON_LEFT]);
-        orbit_.pan(ev.drag_dx[GLFW_MOUSE_BUTTON_RIGHT], ev.drag_dy[GLFW_MOUSE_BUTTON_RIGHT],
-                   double(region_.extent.height), scene_.applied().camera.fov_deg);
-        orbit_.zoom(ev.scroll);
-    }
-}
-
-void Viewer::handle_input(const InputEvents& ev) {
-    for (int key : ev.keys_pressed) {
-        // A text field takes every key, Esc included (ImGui ends the edit with it).
-        if (!overlay_->wants_keyboard()) {
-            handle_key(key);
-        }
-    }
-    handle_mouse(ev);
-    files_.drop(ev.dropped_paths, panel_, orbit_, scene_.applied());
-}
-
 engine::Result<void> Viewer::apply_draft(VkExtent2D region, double t) {
     if (std::exchange(panel_.reset_requested, false)) {
         panel_.draft = engine::SceneParams{};
@@ -332,14 +253,14 @@ engine::Result<void> Viewer::apply_draft(VkExtent2D region, double t) {
     return {};
 }
 
-void Viewer::update_info(double t) {
+void Viewer::update_info(double t, bool live) {
     const engine::SceneParams& drawn = scene_.applied();
     info_.view = region_.extent;
     info_.present_mode = engine::to_string(loop_->swapchain().present_mode());
     info_.triangles = scene_.triangle_count();
     info_.camera = drawn.camera;
     const Clock::time_point now = Clock::now();
-    if (!continuous_ || now - live_shown_ >= kLiveRefresh) {
+    if (live || now - live_shown_ >= kLiveRefresh) {
         live_shown_ = now;
         info_.light_now = engine::light_position_at(drawn.light, t);
         plot_shown_ = plot_;
@@ -350,9 +271,9 @@ void Viewer::update_info(double t) {
     }
 }
 
-void Viewer::build_ui(double t) {
+void Viewer::build_ui(double t, bool live) {
     overlay_->new_frame();
-    update_info(t);
+    update_info(t, live);
     const bool was_moving = panel_.draft.light.moving;
     const float panel_width = draw_panel(panel_, plot_shown_, info_, rects_);
     if (was_moving && !panel_.draft.light.moving) {
@@ -427,17 +348,18 @@ engine::Result<void> Viewer::record(const Frame& f, double t) {
     return {};
 }
 
-engine::Result<void> Viewer::frame(double t) {
+engine::Result<void> Viewer::frame(double t, bool last_before_sleep) {
     const Clock::time_point start = Clock::now();
-    if (settle_ == 1 && !continuous_) {
-        // The last frame before the viewer sleeps: show the GPU time of the one before it rather
-        // than a time two frames old (or none, right after start).
+    if (last_before_sleep) {
+        // The panel of this frame stays on screen: show the GPU time of the frame before it
+        // rather than one two frames old (or none, right after start).
         if (auto idle = loop_->wait_idle(); !idle) {
             return idle;
         }
     }
     plot_.push_gpu(loop_->last_gpu_ms());
-    build_ui(t);
+    const engine::Light& light = scene_.applied().light;
+    build_ui(t, /*live=*/!(light.moving && light.speed != 0.0) || options_.quit_after > 0);
     if (std::exchange(panel_.load_scene_requested, false)) {
         files_.load_scene(panel_, orbit_, scene_.applied());
     }

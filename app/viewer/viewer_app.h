@@ -45,9 +45,10 @@ class Viewer {
 
   private:
     Viewer(const app::Options& options, const engine::Context& context, Window& window);
-    engine::Result<void> frame(double t);
+    /// One frame at light time t; `last_before_sleep`: no frame follows until the next input.
+    engine::Result<void> frame(double t, bool last_before_sleep);
     /// Lays out and draws the ImGui frame (the panel beside the view region).
-    void build_ui(double t);
+    void build_ui(double t, bool live);
     /// Writes what the Xvfb tests read (widget_rects.h): the view region, the scale's bar, states.
     void note_for_tests();
     /// Records the view and the panel into `frame`, through the panel cache where it can.
@@ -62,7 +63,8 @@ class Viewer {
     /// Tries the panel's draft (with the orbit camera and the region's size) and shows why it was
     /// refused, if it was.
     engine::Result<void> apply_draft(VkExtent2D region, double t);
-    void update_info(double t);
+    /// `live`: refresh the numbers that change every frame (else 4 times a second).
+    void update_info(double t, bool live);
     void report_frame(double cpu_ms);
     const char* title() const;
     /// --quit-after's one-line summary and, with --verbose, what the viewer made.

@@ -45,18 +45,27 @@ Result<GpuImage> GpuImage::create(const Context& context, VkFormat format, VkExt
         return vk_fail("vkBindImageMemory", r);
     }
 
-    VkImageViewCreateInfo view_info{};
-    view_info.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
-    view_info.image = image;
-    view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view_info.format = format;
-    view_info.subresourceRange = {aspect, 0, 1, 0, 1};
-    VkImageView view = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateImageView(device, &view_info, nullptr, &view); r != VK_SUCCESS) {
-        return vk_fail("vkCreateImageView", r);
+    auto view = create_image_view(device, image, format, aspect, "vkCreateImageView");
+    if (!view) {
+        return std::unexpected(view.error());
     }
-    out.view_ = ImageViewHandle(device, view);
+    out.view_ = std::move(*view);
     return out;
+}
+
+Result<ImageViewHandle> create_image_view(VkDevice device, VkImage image, VkFormat format,
+                                          VkImageAspectFlags aspect, const char* call) {
+    VkImageViewCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+    info.image = image;
+    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    info.format = format;
+    info.subresourceRange = {aspect, 0, 1, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateImageView(device, &info, nullptr, &view); r != VK_SUCCESS) {
+        return vk_fail(call, r);
+    }
+    return ImageViewHandle(device, view);
 }
 
 Result<VkFormat> choose_depth_format(const Context& context) {

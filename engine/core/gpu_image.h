@@ -31,6 +31,11 @@ class GpuImage {
     VkExtent2D extent_{0, 0};
 };
 
+/// A 2D view of one mip and layer of `image` (the GpuImage's own, a swapchain image). `call` names
+/// it in errors: "vkCreateImageView (swapchain) failed: ...".
+Result<ImageViewHandle> create_image_view(VkDevice device, VkImage image, VkFormat format,
+                                          VkImageAspectFlags aspect, const char* call);
+
 /// The first depth format the device can use as a depth attachment (D32_SFLOAT preferred).
 Result<VkFormat> choose_depth_format(const Context& context);
 

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "engine/core/commands.h"
+#include "engine/core/gpu_image.h"
 
 namespace engine {
 
@@ -156,20 +157,6 @@ VkSwapchainCreateInfoKHR create_info(VkSurfaceKHR surface, const VkSurfaceCapabi
     return info;
 }
 
-Result<ImageViewHandle> create_view(VkDevice device, VkImage image, VkFormat format) {
-    VkImageViewCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
-    info.image = image;
-    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    info.format = format;
-    info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView view = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateImageView(device, &info, nullptr, &view); r != VK_SUCCESS) {
-        return vk_fail("vkCreateImageView (swapchain)", r);
-    }
-    return ImageViewHandle(device, view);
-}
-
 }  // namespace
 
 Result<Swapchain> Swapchain::create(const Context& context, VkSurfaceKHR surface,
@@ -217,7 +204,8 @@ Result<void> Swapchain::create_image_objects() {
         return vk_fail("vkGetSwapchainImagesKHR", r);
     }
     for (VkImage image : images_) {
-        auto view = create_view(device, image, format_.format);
+        auto view = create_image_view(device, image, format_.format, VK_IMAGE_ASPECT_COLOR_BIT,
+                                      "vkCreateImageView (swapchain)");
         if (!view) {
             return std::unexpected(view.error());
         }

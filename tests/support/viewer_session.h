@@ -198,14 +198,27 @@ inline bool coral(const Rgb& p) {
 }
 
 /// The object under any white light: the lighting model scales the object colour (1, 0.5, 0.31),
-/// so its channels keep that order however bright or dark the face is (not the background grey).
+/// so its channels keep that order however bright or dark the face is, down to ambient alone
+/// (26, 13, 8); the background is grey (26, 26, 26).
 inline bool coral_hue(const Rgb& p) {
-    return p.r > 40 && p.r > p.g && p.g > p.b;
+    return p.r > p.g + 5 && p.g > p.b;
 }
 
 inline bool near(const Rgb& p, int r, int g, int b, int tolerance) {
     return std::abs(p.r - r) <= tolerance && std::abs(p.g - g) <= tolerance &&
            std::abs(p.b - b) <= tolerance;
+}
+
+/// This process's environment without DISPLAY or WAYLAND_DISPLAY (a headless child's).
+inline std::vector<std::string> environment_without_display() {
+    std::vector<std::string> env;
+    for (char** e = environ; *e != nullptr; ++e) {
+        const std::string entry = *e;
+        if (entry.rfind("DISPLAY=", 0) != 0 && entry.rfind("WAYLAND_DISPLAY=", 0) != 0) {
+            env.push_back(entry);
+        }
+    }
+    return env;
 }
 
 /// One X session: Xvfb + jwm, and the viewer started in it.
@@ -253,16 +266,7 @@ class ViewerSession : public ::testing::Test {
             << "jwm did not start: " << read_file(dir_ / "jwm.err");
     }
 
-    static std::vector<std::string> base_env() {
-        std::vector<std::string> env;
-        for (char** e = environ; *e != nullptr; ++e) {
-            const std::string entry = *e;
-            if (entry.rfind("DISPLAY=", 0) != 0 && entry.rfind("WAYLAND_DISPLAY=", 0) != 0) {
-                env.push_back(entry);
-            }
-        }
-        return env;
-    }
+    static std::vector<std::string> base_env() { return environment_without_display(); }
     std::vector<std::string> env() const {
         auto e = base_env();
         e.push_back("DISPLAY=" + display_);
@@ -307,8 +311,8 @@ class ViewerSession : public ::testing::Test {
         activate();
         ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "widgets.json"); }, 20000ms));
         if (wait_for_cube) {
-            ASSERT_TRUE(wait_until([&] { return coral(view_centre()); }, 20000ms))
-                << "the lit cube never appeared at the centre of the 3D view";
+            ASSERT_TRUE(wait_until([&] { return coral_hue(view_centre()); }, 20000ms))
+                << "the cube never appeared at the centre of the 3D view";
         }
     }
 

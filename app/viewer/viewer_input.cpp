@@ -1,0 +1,93 @@
+// app/viewer/viewer_input.cpp — the viewer's keys and mouse: shortcuts, the orbit camera, the split
+// line, dropped files. What ImGui takes (a text field, a click on the panel) never reaches them.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/viewer/viewer_app.h"
+
+namespace viewer {
+
+void Viewer::toggle_motion(double t) {
+    engine::Light& light = panel_.draft.light;
+    if (light.moving) {
+        // Stopping leaves the light where it is, instead of jumping back to its fixed position.
+        light.position = engine::light_position_at(scene_.applied().light, t);
+    }
+    light.moving = !light.moving;
+}
+
+void Viewer::handle_key(int key) {
+    switch (key) {
+        case GLFW_KEY_ESCAPE:
+            // What is open closes first; only Esc with nothing open quits.
+            if (overlay_->popup_open()) {
+                overlay_->close_popups();
+            } else {
+                window_.request_close();
+            }
+            break;
+        case GLFW_KEY_TAB:
+            panel_.collapsed = !panel_.collapsed;
+            break;
+        case GLFW_KEY_G:
+            panel_.draft.shading = engine::Shading::kGouraud;
+            break;
+        case GLFW_KEY_P:
+            panel_.draft.shading = engine::Shading::kPhong;
+            break;
+        case GLFW_KEY_SPACE:
+            toggle_motion(t_);
+            break;
+        case GLFW_KEY_R:
+            orbit_.reset();
+            break;
+        case GLFW_KEY_C:
+            panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 3);
+            break;
+        case GLFW_KEY_F12:
+            panel_.screenshot_requested = true;
+            break;
+        default:
+            break;
+    }
+}
+
+void Viewer::handle_mouse(const InputEvents& ev) {
+    const bool mouse_free = !overlay_->wants_mouse();
+    const double split_px =
+        double(region_.offset.x) + double(panel_.view.split) * double(region_.extent.width);
+    if (ev.pressed[GLFW_MOUSE_BUTTON_LEFT] && mouse_free && panel_.view.mode == ViewMode::kSplit &&
+        std::abs(ev.press_x - split_px) < 8.0 * double(ui_scale_)) {
+        dragging_split_ = true;
+    }
+    if (!window_.button_down(GLFW_MOUSE_BUTTON_LEFT)) {
+        dragging_split_ = false;
+    }
+    if (dragging_split_) {
+        double x = 0.0, y = 0.0;
+        window_.cursor(x, y);
+        const double width = std::max(double(region_.extent.width), 1.0);
+        panel_.view.split = std::clamp(float((x - double(region_.offset.x)) / width), 0.0f, 1.0f);
+    } else if (mouse_free) {
+        orbit_.orbit(ev.drag_dx[GLFW_MOUSE_BUTTON_LEFT], ev.drag_dy[GLFW_MOUSE_BUTTON_LEFT]);
+        orbit_.pan(ev.drag_dx[GLFW_MOUSE_BUTTON_RIGHT], ev.drag_dy[GLFW_MOUSE_BUTTON_RIGHT],
+                   double(region_.extent.height), scene_.applied().camera.fov_deg);
+        orbit_.zoom(ev.scroll);
+    }
+}
+
+void Viewer::handle_input(const InputEvents& ev) {
+    for (int key : ev.keys_pressed) {
+        // A text field takes every key, Esc included (ImGui ends the edit with it).
+        if (!overlay_->wants_keyboard()) {
+            handle_key(key);
+        }
+    }
+    handle_mouse(ev);
+    files_.drop(ev.dropped_paths, panel_, orbit_, scene_.applied());
+}
+
+}  // namespace viewer
