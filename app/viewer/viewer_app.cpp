@@ -358,8 +358,11 @@ engine::Result<void> Viewer::frame(double t, bool last_before_sleep) {
         }
     }
     plot_.push_gpu(loop_->last_gpu_ms());
+    // Frames drawn back to back (a moving light, --quit-after) refresh the panel's live numbers
+    // 4 times a second; frames drawn for an input show them as they are.
     const engine::Light& light = scene_.applied().light;
-    build_ui(t, /*live=*/!(light.moving && light.speed != 0.0) || options_.quit_after > 0);
+    const bool back_to_back = (light.moving && light.speed != 0.0) || options_.quit_after > 0;
+    build_ui(t, /*live=*/!back_to_back);
     if (std::exchange(panel_.load_scene_requested, false)) {
         files_.load_scene(panel_, orbit_, scene_.applied());
     }

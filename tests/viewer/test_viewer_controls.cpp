@@ -132,18 +132,24 @@ TEST_F(ViewerSession, TheSingleViewMakesNoFloatTarget) {
 
 TEST_F(ViewerSession, QuitAfterDrawsNFramesAndPrintsTheCaptureSummary) {
     const fs::path out = dir_ / "quit.out";
-    Child viewer({VKSHADE_BINARY, "--validation", "--quit-after", "30", "--vsync", "off",
-                  "--move-light", "--out", (dir_ / "shots").string()},
+    Child viewer({VKSHADE_BINARY, "--validation", "--quit-after", "120", "--vsync", "off",
+                  "--move-light", "--verbose", "--out", (dir_ / "shots").string()},
                  env(), out, dir_ / "quit.err");
     ASSERT_TRUE(wait_until([&] { return !viewer.running(); }, 60000ms));
     EXPECT_EQ(viewer.exit_code(), 0) << read_file(dir_ / "quit.err");
     const std::string text = read_file(out);
     const std::regex summary(
-        "vkshade: 30 frames \\(phong, single view 800x600 in a \\d+x600 window, \\w+ present\\) "
+        "vkshade: 120 frames \\(phong, single view 800x600 in a \\d+x600 window, \\w+ present\\) "
         "\\| frame ms median [0-9.]+, p95 [0-9.]+ \\(GPU median [0-9.]+\\) \\| [0-9.]+ "
         "frames/s\n");
     EXPECT_TRUE(std::regex_search(text, summary)) << text;
     EXPECT_EQ(read_file(dir_ / "quit.err"), "");
+    // Frames drawn back to back refresh the panel's numbers 4 times a second, so its pixels are
+    // reused in between (the panel cache's counter): far fewer redraws than frames.
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, std::regex("panel drawn (\\d+) times in 120 frames")))
+        << text;
+    EXPECT_LE(std::stoi(m[1]), 30) << text;
 }
 
 TEST_F(ViewerSession, AWindowClosedByAnotherClientEndsTheViewerWithExitCode0) {
