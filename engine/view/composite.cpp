@@ -96,7 +96,14 @@ Result<Composite> Composite::create(const Context& context, VkRenderPass render_
         return std::unexpected(sets.error());
     }
     c.sets_ = std::move(*sets);
-    for (uint32_t slot = 0; slot < slots; ++slot) {
+    if (auto buffers = c.create_annotation_buffers(context); !buffers) {
+        return std::unexpected(buffers.error());
+    }
+    return c;
+}
+
+Result<void> Composite::create_annotation_buffers(const Context& context) {
+    for (VkDescriptorSet set : sets_) {
         auto buffer = Buffer::create(context, sizeof(AnnotationBlock),
                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::kUpload);
         if (!buffer) {
@@ -105,15 +112,15 @@ Result<Composite> Composite::create(const Context& context, VkRenderPass render_
         const VkDescriptorBufferInfo info{buffer->get(), 0, sizeof(AnnotationBlock)};
         VkWriteDescriptorSet write{};
         write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        write.dstSet = c.sets_[slot];
+        write.dstSet = set;
         write.dstBinding = 2;
         write.descriptorCount = 1;
         write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         write.pBufferInfo = &info;
-        vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
-        c.annotations_.push_back(std::move(*buffer));
+        vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+        annotations_.push_back(std::move(*buffer));
     }
-    return c;
+    return {};
 }
 
 void Composite::bind_images(uint32_t slot, VkImageView a, VkImageView b) {

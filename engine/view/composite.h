@@ -49,6 +49,8 @@ class Composite {
                 bool srgb);
 
   private:
+    Result<void> create_annotation_buffers(const Context& context);
+
     VkDevice device_ = VK_NULL_HANDLE;
     Handle<VkSampler, vkDestroySampler> sampler_;
     DescriptorSetLayoutHandle set_layout_;
