@@ -1,8 +1,6 @@
 // app/viewer/scene_view.cpp — applying a candidate scene, the compare view's lifetime, recording.
 #include "app/viewer/scene_view.h"
 
-#include "engine/rendering/pipelines.h"
-
 namespace viewer {
 
 using engine::view::ViewSettings;
@@ -81,6 +79,7 @@ engine::Result<std::optional<engine::Error>> SceneView::apply(const engine::Scen
     }
     applied_ = candidate;
     view_ = view;
+    update_description();
     return Refusal{};
 }
 
@@ -104,15 +103,23 @@ size_t SceneView::triangle_count() const {
     return compare_ ? compare_->scene().triangle_count() : single_.triangle_count();
 }
 
-std::string SceneView::describe() const {
+void SceneView::update_description() {
+    const engine::PipelineKey key = engine::key_for(applied_);
+    if (described_key_ && *described_key_ == key && described_mode_ == view_.mode &&
+        described_compare_ == compare_.has_value()) {
+        return;
+    }
+    described_key_ = key;
+    described_mode_ = view_.mode;
+    described_compare_ = compare_.has_value();
     if (view_.mode != engine::view::ViewMode::kSingle) {
-        return "phong | gouraud (both), through the composite";
+        description_ = "phong | gouraud (both), through the composite";
+        return;
     }
-    std::string what = engine::describe(engine::key_for(applied_));
+    description_ = engine::describe(key);
     if (compare_) {
-        what += ", sRGB through the composite";
+        description_ += ", sRGB through the composite";
     }
-    return what;
 }
 
 SceneViewCounters SceneView::counters() const {

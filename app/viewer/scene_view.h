@@ -17,6 +17,7 @@
 #include "app/viewer/frame_loop.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
+#include "engine/rendering/pipelines.h"
 #include "engine/rendering/renderer.h"
 #include "engine/scene/scene_params.h"
 #include "engine/view/compare_view.h"
@@ -56,12 +57,14 @@ class SceneView {
     const engine::view::ViewSettings& view() const { return view_; }
     bool comparing() const { return compare_.has_value(); }
     size_t triangle_count() const;
-    /// What draws now, e.g. "phong[ambient+diffuse+specular, ccw]".
-    std::string describe() const;
+    /// What draws now, e.g. "phong[ambient+diffuse+specular, ccw]" (made when it changes, not
+    /// every frame).
+    const std::string& describe() const { return description_; }
     SceneViewCounters counters() const;
 
   private:
     engine::Result<void> sync_compare(bool needed, FrameLoop& loop);
+    void update_description();
 
     const engine::Context* context_ = nullptr;
     VkRenderPass window_pass_ = VK_NULL_HANDLE;
@@ -71,6 +74,10 @@ class SceneView {
     engine::SceneParams applied_;
     engine::view::ViewSettings view_;
     SceneViewCounters counters_;
+    std::string description_;
+    std::optional<engine::PipelineKey> described_key_;  // what description_ was made for
+    engine::view::ViewMode described_mode_ = engine::view::ViewMode::kSingle;
+    bool described_compare_ = false;
 };
 
 }  // namespace viewer

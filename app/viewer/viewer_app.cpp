@@ -265,9 +265,8 @@ void Viewer::update_info(double t, bool live) {
         info_.light_now = engine::light_position_at(drawn.light, t);
         plot_shown_ = plot_;
     }
-    const std::string pipeline = scene_.describe();
-    if (pipeline != info_.pipeline) {
-        info_.pipeline = pipeline;
+    if (scene_.describe() != info_.pipeline) {  // a copy only when it changed
+        info_.pipeline = scene_.describe();
     }
 }
 

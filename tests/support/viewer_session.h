@@ -305,13 +305,14 @@ class ViewerSession : public ::testing::Test {
                 window_ = sh("xdotool search --name '^vkshade'");
                 return !window_.empty() || !viewer_.running();
             },
-            20000ms));
+            40000ms));
         ASSERT_FALSE(window_.empty()) << "no viewer window: " << read_file(dir_ / "viewer.err");
         window_ = window_.substr(0, window_.find('\n'));
         activate();
-        ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "widgets.json"); }, 20000ms));
+        ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "widgets.json"); }, 40000ms));
         if (wait_for_cube) {
-            ASSERT_TRUE(wait_until([&] { return coral_hue(view_centre()); }, 20000ms))
+            // Generous: under the full suite on 2 busy cores a start has taken over 20 s.
+            ASSERT_TRUE(wait_until([&] { return coral_hue(view_centre()); }, 40000ms))
                 << "the cube never appeared at the centre of the 3D view";
         }
     }

@@ -39,13 +39,13 @@ TEST_F(ViewerSession, TheMeshListOpensListsEveryMeshAndChoosingSphereChangesTheI
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     const Image cube = view_image();
     click("mesh");
-    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 5000ms))
+    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 15000ms))
         << "the mesh list does not open";
     for (const char* mesh : {"cube", "sphere", "torus", "plane", "teapot"}) {
         EXPECT_TRUE(has_widget(std::string("mesh_item_") + mesh)) << mesh << " is not listed";
     }
     click("mesh_item_sphere");
-    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 5000ms));
+    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 15000ms));
     // The cube's corner becomes background: the sphere is round.
     Image sphere;
     ASSERT_TRUE(wait_until(
@@ -63,10 +63,10 @@ TEST_F(ViewerSession, TheMeshListOpensListsEveryMeshAndChoosingSphereChangesTheI
 TEST_F(ViewerSession, EscClosesAnOpenColourPickerFirstAndQuitsOnlyWhenNothingIsOpen) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     click("object_color_swatch");
-    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 5000ms))
+    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 15000ms))
         << "the colour picker did not open";
     key("Escape");
-    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 5000ms))
+    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 15000ms))
         << "Esc did not close the picker";
     std::this_thread::sleep_for(1000ms);
     EXPECT_TRUE(viewer_.running()) << "Esc in the picker quit the viewer";
@@ -193,13 +193,13 @@ TEST_F(ViewerSession, TheGouraudCheckboxDoesNothingInTheCompareViews) {
     const int x0 = panel_right();
     key("c");
     ASSERT_TRUE(
-        wait_until([&] { return title().find("Phong | Gouraud") != std::string::npos; }, 5000ms));
+        wait_until([&] { return title().find("Phong | Gouraud") != std::string::npos; }, 15000ms));
     wait_for_change(window_image(), x0);
     click("gouraud");  // disabled: both modes are shown already
     std::this_thread::sleep_for(500ms);
     key("c");
     key("c");
-    ASSERT_TRUE(wait_until([&] { return title() == "vkshade - Phong\n"; }, 5000ms)) << title();
+    ASSERT_TRUE(wait_until([&] { return title() == "vkshade - Phong\n"; }, 15000ms)) << title();
     expect_clean_exit("Escape");
 }
 
@@ -222,7 +222,7 @@ TEST_F(ViewerSession, LoadingASceneFileLeavesOutWhatItLeavesOutAsSceneDoes) {
     fs::create_directories(scene.parent_path());
     std::ofstream(scene) << R"({"shading": "gouraud"})";
     click("scene_load");
-    ASSERT_TRUE(wait_until([&] { return title().find("Gouraud") != std::string::npos; }, 5000ms))
+    ASSERT_TRUE(wait_until([&] { return title().find("Gouraud") != std::string::npos; }, 15000ms))
         << read_file(dir_ / "viewer.err");
     click("scene_save");
     ASSERT_TRUE(wait_until(
@@ -253,7 +253,7 @@ TEST_F(ViewerSession, NoControlIsClippedInAn800x600Window) {
     sh("xdotool windowsize " + window_ + " 800 600");
     ASSERT_TRUE(wait_until([&] { return view_rect()[2] == 800; }, 10000ms));
     click("section_camera");  // the one section that starts closed
-    ASSERT_TRUE(wait_until([&] { return has_widget("camera_pos"); }, 5000ms));
+    ASSERT_TRUE(wait_until([&] { return has_widget("camera_pos"); }, 15000ms));
     std::this_thread::sleep_for(500ms);
     EXPECT_EQ(clipped_widgets(), std::vector<std::string>{});
     EXPECT_TRUE(coral(view_centre()));
@@ -273,6 +273,47 @@ TEST_F(ViewerSession, ThePanelFollowsTheMonitorsContentScale) {
     expect_clean_exit("Escape");
 }
 
+int white_pixels(const Image& img) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            n += near(img.at(x, y), 255, 255, 255, 0);
+        }
+    }
+    return n;
+}
+
+TEST_F(ViewerSession, TheLampCheckboxHidesTheLampAndTheCameraFieldsMoveTheCamera) {
+    // The light between the camera and the cube: its lamp (white, the light's colour) in view.
+    ASSERT_NO_FATAL_FAILURE(start_viewer({"--light-pos", "0.6,0.5,1.6"}));
+    Image before = view_image();
+    ASSERT_GT(white_pixels(before), 100) << "the lamp is not in view";
+    click("lamp");
+    ASSERT_TRUE(wait_until([&] { return white_pixels(view_image()) == 0; }, 15000ms))
+        << "the lamp checkbox did not hide the lamp";
+    before = window_image();
+
+    click("section_camera");
+    ASSERT_TRUE(wait_until([&] { return has_widget("camera_pos"); }, 15000ms));
+    std::this_thread::sleep_for(300ms);
+    // Drag the eye's x field to the right: 0.01 per pixel.
+    const auto eye = widget("camera_pos");
+    const Geometry g = geometry();
+    const int x = g.x + eye[0] + 20, y = g.y + (eye[1] + eye[3]) / 2;
+    sh("xdotool mousemove " + std::to_string(x) + " " + std::to_string(y) +
+       " sleep 0.3 mousedown 1 sleep 0.3 mousemove " + std::to_string(x + 60) + " " +
+       std::to_string(y) + " sleep 0.3 mousemove " + std::to_string(x + 120) + " " +
+       std::to_string(y) + " sleep 0.3 mouseup 1");
+    wait_for_change(before, view_rect()[0]);
+    key("F12");
+    ASSERT_TRUE(
+        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0000.json"); }, 10000ms));
+    const auto doc = nlohmann::json::parse(read_file(dir_ / "shots" / "screenshot_0000.json"));
+    EXPECT_GT(doc["scene"]["camera"]["eye"][0].get<double>(), 0.3) << doc["scene"]["camera"];
+    EXPECT_FALSE(doc["scene"]["light"]["draw_lamp"].get<bool>());
+    expect_clean_exit("Escape");
+}
+
 TEST_F(ViewerSession, ThePanelResizesByItsEdgeAndTabCollapsesIt) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     const auto panel = widget("panel");
@@ -282,17 +323,17 @@ TEST_F(ViewerSession, ThePanelResizesByItsEdgeAndTabCollapsesIt) {
        " sleep 0.3 mousedown 1 sleep 0.3 mousemove " + std::to_string(g.x + edge + 50) + " " +
        std::to_string(g.y + y) + " sleep 0.3 mousemove " + std::to_string(g.x + edge + 100) + " " +
        std::to_string(g.y + y) + " sleep 0.3 mouseup 1");
-    ASSERT_TRUE(wait_until([&] { return view_rect()[0] > panel[2] + 60; }, 5000ms))
+    ASSERT_TRUE(wait_until([&] { return view_rect()[0] > panel[2] + 60; }, 15000ms))
         << "dragging the panel's edge did not widen it";
-    EXPECT_TRUE(wait_until([&] { return coral(view_centre()); }, 5000ms))
+    EXPECT_TRUE(wait_until([&] { return coral(view_centre()); }, 15000ms))
         << "the cube follows the view's centre";
     move_to(view_rect()[2] - 20, 20);
     key("Tab");
-    ASSERT_TRUE(wait_until([&] { return widget_value("panel_collapsed") == 1.0; }, 5000ms));
-    ASSERT_TRUE(wait_until([&] { return view_rect()[0] < 60; }, 5000ms)) << view_rect()[0];
-    EXPECT_TRUE(wait_until([&] { return coral(view_centre()); }, 5000ms));
+    ASSERT_TRUE(wait_until([&] { return widget_value("panel_collapsed") == 1.0; }, 15000ms));
+    ASSERT_TRUE(wait_until([&] { return view_rect()[0] < 60; }, 15000ms)) << view_rect()[0];
+    EXPECT_TRUE(wait_until([&] { return coral(view_centre()); }, 15000ms));
     key("Tab");
-    ASSERT_TRUE(wait_until([&] { return widget_value("panel_collapsed") == 0.0; }, 5000ms));
+    ASSERT_TRUE(wait_until([&] { return widget_value("panel_collapsed") == 0.0; }, 15000ms));
     expect_clean_exit("Escape");
 }
 
