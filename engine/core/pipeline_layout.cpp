@@ -68,4 +68,17 @@ Result<std::vector<VkDescriptorSet>> allocate_descriptor_sets(VkDevice device,
     return sets;
 }
 
+void write_uniform_buffer(VkDevice device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
+                          VkDeviceSize bytes) {
+    const VkDescriptorBufferInfo info{buffer, 0, bytes};
+    VkWriteDescriptorSet write{};
+    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    write.dstSet = set;
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    write.pBufferInfo = &info;
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
 }  // namespace engine

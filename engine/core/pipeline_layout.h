@@ -38,4 +38,9 @@ Result<std::vector<VkDescriptorSet>> allocate_descriptor_sets(
     VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout, uint32_t count,
     const char* call = "vkAllocateDescriptorSets");
 
+/// Points binding `binding` of `set` at the first `bytes` of uniform buffer `buffer`. The set must
+/// not be in use by a pending command buffer.
+void write_uniform_buffer(VkDevice device, VkDescriptorSet set, uint32_t binding, VkBuffer buffer,
+                          VkDeviceSize bytes);
+
 }  // namespace engine

@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cstring>
 
+#include "engine/core/pipeline_layout.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
@@ -123,15 +124,7 @@ Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass
             res != VK_SUCCESS) {
             return vk_fail("vkAllocateDescriptorSets", res);
         }
-        VkDescriptorBufferInfo buffer_info{ubo->get(), 0, sizeof(FrameUniforms)};
-        VkWriteDescriptorSet write{};
-        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        write.dstSet = set;
-        write.dstBinding = 0;
-        write.descriptorCount = 1;
-        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        write.pBufferInfo = &buffer_info;
-        vkUpdateDescriptorSets(context.device(), 1, &write, 0, nullptr);
+        write_uniform_buffer(context.device(), set, 0, ubo->get(), sizeof(FrameUniforms));
         r.uniforms_.push_back(std::move(*ubo));
         r.descriptor_sets_.push_back(set);
     }

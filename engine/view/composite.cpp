@@ -109,15 +109,7 @@ Result<void> Composite::create_annotation_buffers(const Context& context) {
         if (!buffer) {
             return std::unexpected(buffer.error());
         }
-        const VkDescriptorBufferInfo info{buffer->get(), 0, sizeof(AnnotationBlock)};
-        VkWriteDescriptorSet write{};
-        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        write.dstSet = set;
-        write.dstBinding = 2;
-        write.descriptorCount = 1;
-        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        write.pBufferInfo = &info;
-        vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+        write_uniform_buffer(device_, set, 2, buffer->get(), sizeof(AnnotationBlock));
         annotations_.push_back(std::move(*buffer));
     }
     return {};
