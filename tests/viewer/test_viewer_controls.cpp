@@ -3,8 +3,8 @@
 // edge and Tab, the light's motion, files, the stats, the content scale, --quit-after, and a window
 // closed from outside. The harness is tests/support/viewer_session.h.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
-#include <regex>
 
 #include "tests/support/viewer_session.h"
 
@@ -110,14 +110,17 @@ TEST_F(ViewerSession, FloatTargetsExistOnlyWhileSplitOrDifferenceIsShown) {
     wait_for_change(before, x0);
     expect_clean_exit("Escape");
     const std::string out = read_file(dir_ / "viewer.out");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(out, m,
-                                  std::regex("made (\\d+) compare views \\(freed (\\d+)\\) with "
-                                             "(\\d+) float targets")))
+    const size_t at = out.find("vkshade: viewer made ");
+    ASSERT_NE(at, std::string::npos) << out;
+    int made = -1, freed = -1, targets = -1;
+    ASSERT_EQ(std::sscanf(out.c_str() + at,
+                          "vkshade: viewer made %d compare views (freed %d) with %d float targets",
+                          &made, &freed, &targets),
+              3)
         << out;
-    EXPECT_EQ(m[1], "1") << "one compare view for split and difference together";
-    EXPECT_EQ(m[2], "1") << "freed when single view came back";
-    EXPECT_GE(std::stoi(m[3]), 2) << "Phong's and Gouraud's images";
+    EXPECT_EQ(made, 1) << "one compare view for split and difference together";
+    EXPECT_EQ(freed, 1) << "freed when single view came back";
+    EXPECT_GE(targets, 2) << "Phong's and Gouraud's images";
 }
 
 TEST_F(ViewerSession, TheSingleViewMakesNoFloatTarget) {
@@ -138,18 +141,38 @@ TEST_F(ViewerSession, QuitAfterDrawsNFramesAndPrintsTheCaptureSummary) {
     ASSERT_TRUE(wait_until([&] { return !viewer.running(); }, 60000ms));
     EXPECT_EQ(viewer.exit_code(), 0) << read_file(dir_ / "quit.err");
     const std::string text = read_file(out);
-    const std::regex summary(
-        "vkshade: 120 frames \\(phong, single view 800x600 in a \\d+x600 window, \\w+ present\\) "
-        "\\| frame ms median [0-9.]+, p95 [0-9.]+ \\(GPU median [0-9.]+\\) \\| [0-9.]+ "
-        "frames/s\n");
-    EXPECT_TRUE(std::regex_search(text, summary)) << text;
+    // "vkshade: 120 frames (phong, single view 800x600 in a WxH window, MODE present) | frame ms
+    // median M, p95 P (GPU median G) | F frames/s" (sscanf, not std::regex: GCC 12's regex
+    // warns under the sanitizer build's -O1).
+    const size_t at = text.find("vkshade: 120 frames (phong, single view 800x600 in a ");
+    ASSERT_NE(at, std::string::npos) << text;
+    unsigned window_w = 0, window_h = 0;
+    char mode[32] = {};
+    double median = -1, p95 = -1, gpu = -1, rate = -1;
+    ASSERT_EQ(std::sscanf(text.c_str() + at,
+                          "vkshade: 120 frames (phong, single view 800x600 in a %ux%u window, "
+                          "%31s present) | frame ms median %lf, p95 %lf (GPU median %lf) | %lf "
+                          "frames/s",
+                          &window_w, &window_h, mode, &median, &p95, &gpu, &rate),
+              7)
+        << text;
+    EXPECT_EQ(window_h, 600u);
+    EXPECT_GT(window_w, 800u) << "the view plus the panel";
+    EXPECT_GT(median, 0.0);
+    EXPECT_GE(p95, median);
+    EXPECT_GT(gpu, 0.0);
+    EXPECT_GT(rate, 0.0);
     EXPECT_EQ(read_file(dir_ / "quit.err"), "");
     // Frames drawn back to back refresh the panel's numbers 4 times a second, so its pixels are
     // reused in between (the panel cache's counter): far fewer redraws than frames.
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(text, m, std::regex("panel drawn (\\d+) times in 120 frames")))
-        << text;
-    EXPECT_LE(std::stoi(m[1]), 30) << text;
+    const size_t drawn_at = text.find("panel drawn ");
+    ASSERT_NE(drawn_at, std::string::npos) << text;
+    int drawn = -1, frames = -1;
+    ASSERT_EQ(
+        std::sscanf(text.c_str() + drawn_at, "panel drawn %d times in %d frames", &drawn, &frames),
+        2);
+    EXPECT_EQ(frames, 120);
+    EXPECT_LE(drawn, 30) << text;
 }
 
 TEST_F(ViewerSession, AWindowClosedByAnotherClientEndsTheViewerWithExitCode0) {
