@@ -8,7 +8,8 @@ find_package(CLI11 REQUIRED)        # libcli11-dev
 find_package(nlohmann_json 3 REQUIRED)  # nlohmann-json3-dev
 find_package(tinyobjloader REQUIRED)   # libtinyobjloader-dev (float build: tinyobjloader::tinyobjloader)
 
-# stb (libstb-dev): header-only stb_image_write for PNG encoding.
+# stb (libstb-dev): header-only stb_image_write and stb_image for PNG encoding and decoding, and
+# stb_easy_font for the text of image legends.
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 add_library(stb_headers INTERFACE)
 target_include_directories(stb_headers SYSTEM INTERFACE ${STB_INCLUDE_DIR})

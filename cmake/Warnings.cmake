@@ -18,6 +18,9 @@ if(VKSHADE_SANITIZE)
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_compile_definitions(vkshade_warnings INTERFACE _GLIBCXX_ASSERTIONS)
   target_link_options(vkshade_warnings INTERFACE -fsanitize=address,undefined)
+  # The conventional switch for checks a fuzzer cannot get past (engine/image/png_read.cpp skips
+  # the chunk CRCs, so mutated PNGs reach the decoder).
+  target_compile_definitions(vkshade_warnings INTERFACE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endif()
 
 # Fuzz build (the `fuzz` preset, clang only): coverage instrumentation for libFuzzer plus ASan and
@@ -30,4 +33,7 @@ if(VKSHADE_FUZZ)
   target_compile_options(vkshade_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(vkshade_warnings INTERFACE -fsanitize=address,undefined)
+  # The conventional switch for checks a fuzzer cannot get past (engine/image/png_read.cpp skips
+  # the chunk CRCs, so mutated PNGs reach the decoder).
+  target_compile_definitions(vkshade_warnings INTERFACE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endif()

@@ -3,7 +3,7 @@
 #   rendering  -> core, image, scene, shaders   (render targets, pipelines, scene renderer, offscreen)
 #   reference  -> scene, image                  (the CPU reference renderer, the exact sphere)
 #   scene      -> core (Error only)             (parameters, transforms, meshes, the lighting twin)
-#   image      -> core (Error only)             (CPU images, PNG, image metrics)
+#   image      -> core (Error only)             (CPU images, PNG, image metrics, heat legend)
 #   core                                        (errors, RAII handles, Vulkan context, memory, cache,
 #                                                swapchain, atomic files)
 add_subdirectory(core)

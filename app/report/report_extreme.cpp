@@ -345,16 +345,10 @@ engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context,
     r.against_baseline = c.baseline.has_value();
     r.non_finite = engine::count_non_finite(*actual);
     r.masked_fraction = ref.masked_fraction();
-    const engine::ImageErrorStats stats = engine::compare_images(*actual, expected, ref.mask);
+    const engine::ImageErrorStats stats =
+        engine::compare_images(*actual, expected, ref.mask, c.tolerance);
     r.max_error = stats.max_abs;
-    uint64_t over = 0;
-    for (size_t i = 0; i < actual->pixels.size(); ++i) {
-        if (ref.mask[i] == 0) {
-            const glm::vec4 d = glm::abs(actual->pixels[i] - expected.pixels[i]);
-            over += double(std::max({d.r, d.g, d.b})) > c.tolerance ? 1u : 0u;
-        }
-    }
-    r.frac_over_tolerance = stats.compared > 0 ? double(over) / double(stats.compared) : 0.0;
+    r.frac_over_tolerance = stats.frac_over_tolerance;
     r.pass = r.non_finite == 0 && r.frac_over_tolerance <= c.allowed_fraction;
     return r;
 }

@@ -17,8 +17,6 @@
 namespace engine {
 namespace {
 
-// Image sides beyond this are refused here; the device's own limit is checked by the engine.
-constexpr uint32_t kMaxImageSide = 16384;
 // Generated meshes above this per-axis count would need more than 2^24 vertices for no visual gain.
 constexpr int kMaxTessellation = 4096;
 // sin(angle) below which camera-up counts as parallel to the view direction: lookAt would divide

@@ -75,6 +75,10 @@ struct Camera {
     double far_plane = 100.0;
 };
 
+/// Image sides beyond this are refused by validate(); the device's own limit is checked by the
+/// engine when it creates a target.
+inline constexpr uint32_t kMaxImageSide = 16384;
+
 struct SceneParams {
     Shading shading = Shading::kPhong;
     MeshParams mesh;
