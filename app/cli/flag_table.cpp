@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "app/cli/scene_command.h"
 #include "app/common/text.h"
 
 namespace app {
@@ -205,6 +206,7 @@ Result<void> set_size(const std::string& flag, const std::string& text, Options&
     }
     o.scene.width = static_cast<uint32_t>(*width);
     o.scene.height = static_cast<uint32_t>(*height);
+    o.size_given = true;
     return {};
 }
 
@@ -358,6 +360,18 @@ void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene) {
     if (cli.count("--no-fit") > 0) {
         scene.mesh.fit = false;
     }
+}
+
+bool is_scene_flag(const std::string& name, const std::string& group) {
+    static constexpr std::string_view kSceneGroups[] = {"Mesh", "Material", "Light",
+                                                        "Camera and transform", "Scene file"};
+    static constexpr std::string_view kSceneFlags[] = {"--size", "--clear-color", "--fps",
+                                                       "--srgb", "--gpu",         "--validation"};
+    if (name == "--save-scene") {
+        return false;
+    }
+    return std::ranges::find(kSceneGroups, group) != std::end(kSceneGroups) ||
+           std::ranges::find(kSceneFlags, name) != std::end(kSceneFlags);
 }
 
 std::vector<FlagGroup> value_flag_groups() {

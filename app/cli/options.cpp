@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "app/cli/flag_table.h"
+#include "app/cli/scene_command.h"
 #include "app/common/text.h"
 #include "app/scene_io/scene_file.h"
 
@@ -77,21 +78,50 @@ void add_value_flags(CLI::App& cli, const std::vector<FlagGroup>& groups,
     }
 }
 
-}  // namespace
+// The scene command's parser keeps only the table's scene flags, then adds its own.
+void restrict_to_scene_flags(CLI::App& cli) {
+    std::vector<CLI::Option*> drop;
+    for (CLI::Option* option : cli.get_options()) {
+        const std::string name = option->get_name();
+        if (option != cli.get_help_ptr() && !is_scene_flag(name, option->get_group())) {
+            drop.push_back(option);
+        }
+    }
+    for (CLI::Option* option : drop) {
+        cli.remove_option(option);
+    }
+}
 
-/// parse_options before its error message is made one line.
-static Result<Options> parse_options_as_typed(int argc, const char* const* argv) {
-    Options options;
-    const std::vector<FlagGroup> groups = value_flag_groups();
-    CLI::App cli{
-        "vkshade: Phong vs Gouraud shading with Vulkan. Without --frames it opens a window.",
-        "vkshade"};
+// Every flag of the table, or for a scene command its scene flags and its own.
+void add_flags(CLI::App& cli, const std::vector<FlagGroup>& groups, const SceneCommand* command,
+               Options& options, std::vector<Pending>& pending, bool& list_gpus) {
     cli.set_help_flag("-h,--help", "print this help and exit");
     cli.allow_extras();
-    std::vector<Pending> pending;
     add_value_flags(cli, groups, pending);
-    bool list_gpus = false;
     add_switches(cli, options, list_gpus);
+    if (command == nullptr) {
+        return;
+    }
+    restrict_to_scene_flags(cli);
+    add_value_flags(cli, command->own_flags, pending);
+    if (command->add_own) {
+        command->add_own(cli);
+    }
+    cli.footer(command->footer);
+}
+
+/// parse_options (command == nullptr) or parse_scene_command, before the error message is made
+/// one line.
+Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCommand* command) {
+    Options options;
+    const std::vector<FlagGroup> groups = value_flag_groups();
+    CLI::App cli{command != nullptr ? command->description
+                                    : "vkshade: Phong vs Gouraud shading with Vulkan. Without "
+                                      "--frames it opens a window.",
+                 command != nullptr ? command->name : "vkshade"};
+    std::vector<Pending> pending;
+    bool list_gpus = false;
+    add_flags(cli, groups, command, options, pending, list_gpus);
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -132,13 +162,23 @@ static Result<Options> parse_options_as_typed(int argc, const char* const* argv)
     return options;
 }
 
-Result<Options> parse_options(int argc, const char* const* argv) {
-    // Errors quote what the user typed; a fuzzer finding: a newline in it split the error line.
-    auto options = parse_options_as_typed(argc, argv);
+// Errors quote what the user typed; a fuzzer finding: a newline in it split the error line.
+Result<Options> as_one_line(Result<Options> options) {
     if (!options) {
         options.error().message = one_line(options.error().message);
     }
     return options;
+}
+
+}  // namespace
+
+Result<Options> parse_options(int argc, const char* const* argv) {
+    return as_one_line(parse_as_typed(argc, argv, nullptr));
+}
+
+Result<Options> parse_scene_command(int argc, const char* const* argv,
+                                    const SceneCommand& command) {
+    return as_one_line(parse_as_typed(argc, argv, &command));
 }
 
 }  // namespace app

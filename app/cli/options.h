@@ -43,6 +43,8 @@ struct Options {
                                        ///< (app/capture/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
     std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
+    bool size_given = false;           ///< --size was on the command line (`vkshade compare`
+                                       ///< renders at its image's size otherwise)
 };
 
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness
