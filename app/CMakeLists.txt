@@ -1,8 +1,9 @@
 # The vkshade executable and its parts. Each folder is one target; an arrow only points down:
-#   main.cpp -> cli, capture, report, bench, scene_io, common (and dlopens the viewer module)
+#   main.cpp -> cli, capture, report, bench, compare, scene_io, common (and dlopens the viewer)
 #   viewer   -> cli, scene_io                 (libvkshade_viewer.so: window, swapchain, ImGui)
 #   bench    -> capture, cli                  (vkshade bench)
 #   report   -> cli                           (vkshade report; runs report_plots.py)
+#   compare  -> cli                           (vkshade compare IMAGE.png)
 #   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
 #   cli      -> scene_io, common              (the flag table; --scene is read while parsing)
 #   scene_io -> common                        (OBJ files, scene files and their JSON)
@@ -14,11 +15,13 @@ add_subdirectory(cli)
 add_subdirectory(capture)
 add_subdirectory(report)
 add_subdirectory(bench)
+add_subdirectory(compare)
 
 # Everything the executable links, for the tests and fuzzers that drive the same code.
 add_library(vkshade_app INTERFACE)
 target_link_libraries(vkshade_app INTERFACE vkshade_common vkshade_scene_io vkshade_cli
                                             vkshade_capture vkshade_report vkshade_bench
+                                            vkshade_compare
                                             vkshade_reference vkshade_rendering)
 
 add_executable(vkshade main.cpp)

@@ -1,8 +1,9 @@
 // app/main.cpp — vkshade's entry point: parse, pick the mode, map errors to exit codes.
 //
 // Exit codes: 0 success; 1 no Vulkan device, no display, a Vulkan or I/O failure; 2 bad input
-// (flags, files, parameter values); 130 / 143 a capture stopped by SIGINT / SIGTERM (its finished
-// frames and a partial capture.json are kept). Every error is one line on stderr.
+// (flags, files, parameter values); 3 `vkshade compare` found a mismatch; 130 / 143 a capture
+// stopped by SIGINT / SIGTERM (its finished frames and a partial capture.json are kept). Every
+// error is one line on stderr.
 #include <dlfcn.h>
 
 #include <cstdio>
@@ -96,6 +97,9 @@ int main(int argc, char** argv) {
     }
     if (argc > 1 && std::strcmp(argv[1], "bench") == 0) {
         return app::run_bench_command(argc - 1, argv + 1);
+    }
+    if (argc > 1 && std::strcmp(argv[1], "compare") == 0) {
+        return app::run_compare_command(argc - 1, argv + 1);
     }
     auto options = app::parse_options(argc, argv);
     if (!options) {

@@ -116,6 +116,26 @@ add_dependencies(vkshade_scene_tests vkshade)
 gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
+# `vkshade compare` (tests/compare/): PNG decoding of every format, the shared metric and its pass
+# rule, the heat map's legend, and the command against CPU-reference renderings.
+find_package(ZLIB REQUIRED)
+add_executable(vkshade_compare_tests
+  support/png_writer.cpp
+  compare/test_png_read.cpp
+  compare/test_compare_metric.cpp
+  compare/test_compare_options.cpp
+  compare/test_compare_cli.cpp
+  compare/test_compare_input.cpp)
+target_link_libraries(vkshade_compare_tests PRIVATE vkshade_test_support vkshade_app ZLIB::ZLIB
+                                                    GTest::gtest_main vkshade_warnings)
+target_compile_definitions(vkshade_compare_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/compare_test_output"
+  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
+add_dependencies(vkshade_compare_tests vkshade VkLayer_vkshade_fault)
+gtest_discover_tests(vkshade_compare_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
 add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_faults.cpp)
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,116 @@
+// app/compare/compare_options.cpp — compare's flags, added to the scene flags of the flag table.
+#include "app/compare/compare_options.h"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "app/cli/scene_command.h"
+#include "app/common/text.h"
+
+namespace app {
+namespace {
+
+using engine::Result;
+
+std::unexpected<engine::Error> invalid(const std::string& message) {
+    return engine::fail(engine::Error::Kind::kInvalidInput, message);
+}
+
+/// A setter for a number in [min, max] (max may be infinite), stored through `target`.
+Setter number_in(double* target, double min, double max, bool min_allowed) {
+    return [=](const std::string& flag, const std::string& text, Options&) -> Result<void> {
+        auto value = parse_number<double>(flag, text);
+        if (!value) {
+            return std::unexpected(value.error());
+        }
+        const bool above_min = min_allowed ? *value >= min : *value > min;
+        if (!above_min || *value > max) {
+            const std::string range = std::string(min_allowed ? ">= " : "> ") + show(min) +
+                                      (std::isfinite(max) ? " and <= " + show(max) : std::string());
+            return invalid(flag + ": must be " + range + ", got " + text);
+        }
+        *target = *value;
+        return {};
+    };
+}
+
+std::vector<FlagGroup> compare_flags(CompareOptions& o) {
+    const CompareOptions d;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    Setter set_out = [&o](const std::string& flag, const std::string& text,
+                          Options&) -> Result<void> {
+        if (text.empty()) {
+            return invalid(flag + ": the output folder must not be empty");
+        }
+        o.out_dir = text;
+        return {};
+    };
+    Setter set_frame = [&o](const std::string& flag, const std::string& text,
+                            Options&) -> Result<void> {
+        auto k = parse_integer(flag, text, 0, std::numeric_limits<int>::max());
+        if (!k) {
+            return std::unexpected(k.error());
+        }
+        o.frame = static_cast<int>(*k);
+        return {};
+    };
+    return {
+        {"Compare (8-bit levels: 1 = 1/255)",
+         {{"--max-mean", "L", "pass only if the mean |difference| (pixels x RGB) is <= L",
+           show(d.thresholds.max_mean), number_in(&o.thresholds.max_mean, 0.0, kInf, true)},
+          {"--tolerance", "L", "a pixel is within when its largest channel |difference| <= L",
+           show(d.thresholds.tolerance), number_in(&o.thresholds.tolerance, 0.0, kInf, true)},
+          {"--min-within", "P", "pass only if >= P percent of the pixels are within",
+           show(d.thresholds.min_within), number_in(&o.thresholds.min_within, 0.0, 100.0, true)},
+          {"--max-abs", "L", "pass only if no pixel's largest channel |difference| is > L",
+           "no limit", number_in(&o.thresholds.max_abs, 0.0, kInf, true)},
+          {"--diff-scale", "L", "difference.png: the |difference| drawn white", show(d.diff_scale),
+           number_in(&o.diff_scale, 0.0, kInf, false)},
+          {"--frame", "K", "with --move-light: compare with frame K (t = K / fps)", show(d.frame),
+           set_frame},
+          {"--out", "DIR",
+           "write expected.png, difference.png and compare.json into DIR (default: none)", "",
+           set_out}}}};
+}
+
+}  // namespace
+
+Result<CompareOptions> parse_compare_options(int argc, const char* const* argv) {
+    // The setters write through this pointer: it must not move while the parser runs.
+    auto o = std::make_unique<CompareOptions>();
+    SceneCommand command;
+    command.name = "vkshade compare";
+    command.description =
+        "vkshade compare: check IMAGE against vkshade's rendering of the scene the flags describe.";
+    command.footer =
+        "IMAGE is compared with the scene rendered at its size (or at --size, which IMAGE must "
+        "then\n"
+        "have), in 8-bit levels, leaving out a 1-pixel band at silhouettes and edges. Any PNG\n"
+        "colour type and depth: 16-bit samples are rounded to 8 bits, grey is R = G = B, palettes\n"
+        "are looked up; it must be opaque.\n"
+        "Exit codes: 0 match, 3 mismatch, 2 bad input (flags, scene, IMAGE), 1 no device, Vulkan\n"
+        "or I/O failure.";
+    command.own_flags = compare_flags(*o);
+    CompareOptions* target = o.get();
+    command.add_own = [target](CLI::App& cli) {
+        cli.add_option("IMAGE", target->image, "the PNG to check")
+            ->type_name("IMAGE.png")
+            ->required();
+        // The table's --size describes a capture; here the image decides the size.
+        cli.get_option("--size")
+            ->description("the size IMAGE must have (a different size is a mismatch)")
+            ->default_str("IMAGE's size");
+    };
+    auto base = parse_scene_command(argc, argv, command);
+    if (!base) {
+        return std::unexpected(base.error());
+    }
+    o->base = std::move(*base);
+    if (o->base.mode != Mode::kHelp && o->image.empty()) {
+        return invalid("IMAGE: the file name is empty (see vkshade compare --help)");
+    }
+    return std::move(*o);
+}
+
+}  // namespace app
