@@ -47,6 +47,7 @@ add_executable(vkshade_unit_tests
   unit/test_params.cpp
   unit/test_options.cpp
   unit/test_scene_file.cpp
+  unit/test_shard.cpp
   unit/test_stats.cpp)
 target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                  vkshade_warnings)

@@ -21,6 +21,7 @@
 
 #include "app/capture/capture_resume.h"
 #include "app/capture/frame_encoder.h"
+#include "app/capture/shard.h"
 #include "app/common/stats.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/obj_loader.h"
@@ -183,7 +184,7 @@ RenderOutcome render_frames(const Options& options, engine::OffscreenRenderer& r
         }
         return {};
     };
-    for (int frame = first; frame < options.frames; ++frame) {
+    for (int frame = first; frame < capture_frames(options).end; ++frame) {
         if (stop_signal() != 0 || encoders.failed()) {
             break;
         }
@@ -224,13 +225,17 @@ engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::jso
 /// the error that ended it early, if one did.
 void mark_progress(nlohmann::json& doc, const Options& options, int first, int end,
                    const engine::Error* failure = nullptr) {
-    doc["partial"] = end < options.frames;
+    const Block block = capture_frames(options);  // [0, frames), or a --shard's frames
+    doc["partial"] = end < block.end;
     doc["frames_completed"] = end;
     doc["frames_requested"] = options.frames;
-    if (first > 0) {
+    if (first > block.begin) {
         doc["resumed_from"] = first;
     }
-    if (const int signal_number = stop_signal(); signal_number != 0 && end < options.frames) {
+    if (options.shard) {
+        doc["shard"] = shard_json(*options.shard, options.frames);
+    }
+    if (const int signal_number = stop_signal(); signal_number != 0 && end < block.end) {
         doc["stopped_by"] = stop_signal_name(signal_number);
     }
     if (failure != nullptr) {
@@ -251,7 +256,7 @@ engine::Result<void> write_partial_capture_json(const Options& options,
                           {"frames", resume.earlier_frames}};
     mark_progress(doc, options, resume.first_frame, resume.first_frame);
     doc["partial"] = true;
-    return write_json_atomic(options.out_dir / "capture.json", doc);
+    return write_json_atomic(capture_record_path(options), doc);
 }
 
 /// <out>/capture.json: every parameter, the device, what the engine created, the timings of
@@ -281,7 +286,7 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
                           {"summary", summary},
                           {"frames", timings.per_frame}};
     mark_progress(doc, options, first, end, failure);
-    return write_json_atomic(options.out_dir / "capture.json", doc);
+    return write_json_atomic(capture_record_path(options), doc);
 }
 
 }  // namespace
@@ -385,15 +390,17 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (failure != nullptr) {
         engine::Error error = *failure;
         error.message += " (after " + std::to_string(end) + " of " +
-                         std::to_string(options.frames) + " frames; " + options.out_dir.string() +
-                         "/capture.json is marked partial, --resume continues it)";
+                         std::to_string(options.frames) + " frames; " +
+                         capture_record_path(options).string() +
+                         " is marked partial, --resume continues it)";
         return std::unexpected(std::move(error));
     }
-    if (end < options.frames) {
+    if (end < capture_frames(options).end) {
         std::fprintf(stderr,
-                     "vkshade: stopped by %s after %d of %d frames; %s/capture.json is marked "
-                     "partial (--resume continues it)\n",
-                     stop_signal_name(stop_signal()), end, options.frames, options.out_dir.c_str());
+                     "vkshade: stopped by %s after %d of %d frames; %s is marked partial (--resume "
+                     "continues it)\n",
+                     stop_signal_name(stop_signal()), end, options.frames,
+                     capture_record_path(options).c_str());
     }
     const double fps = double(end - first) / wall_s;
     char line[256];

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "app/capture/frame_encoder.h"
+#include "app/capture/shard.h"
 #include "app/scene_io/scene_json.h"
 
 namespace app {
@@ -37,11 +38,14 @@ engine::Result<nlohmann::json> read_capture_json(const fs::path& path) {
     return doc;
 }
 
-/// Removes "<name>.tmp-<pid>" files a killed run left behind: never complete, never needed.
-void remove_temporaries(const fs::path& dir) {
+/// Removes "<name>.tmp-<pid>" files a killed run left behind: never complete, never needed. Only
+/// this capture's own: a shard leaves the other shards' in a shared folder alone.
+void remove_temporaries(const Options& options) {
     std::error_code ec;
-    for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
-        if (entry.path().filename().string().find(".tmp-") != std::string::npos) {
+    for (const fs::directory_entry& entry : fs::directory_iterator(options.out_dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const size_t tmp = name.find(".tmp-");
+        if (tmp != std::string::npos && capture_owns_file(options, name.substr(0, tmp))) {
             fs::remove(entry.path(), ec);
         }
     }
@@ -50,11 +54,18 @@ void remove_temporaries(const fs::path& dir) {
 }  // namespace
 
 engine::Result<ResumePoint> find_resume_point(const Options& options) {
+    const Block block = capture_frames(options);  // [0, frames), or a --shard's frames
     ResumePoint point;
+    point.first_frame = block.begin;
     if (!options.resume) {
         return point;
     }
-    const fs::path json_path = options.out_dir / "capture.json";
+    const fs::path json_path = capture_record_path(options);
+    // A scheduler reruns a failed task with the same command line, --resume included, and the
+    // first try may have died before it wrote anything: a shard with no record starts afresh.
+    if (std::error_code ec; options.shard && !fs::exists(json_path, ec)) {
+        return point;
+    }
     auto doc = read_capture_json(json_path);
     if (!doc) {
         return std::unexpected(doc.error());
@@ -69,7 +80,7 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
         return invalid("--resume: " + json_path.string() + " was captured as " +
                        summary["format"].dump() + ", not " + format_name(options.format));
     }
-    while (point.first_frame < options.frames &&
+    while (point.first_frame < block.end &&
            fs::exists(options.out_dir / frame_file_name(point.first_frame, options.format))) {
         ++point.first_frame;
     }
@@ -77,11 +88,11 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
     for (const nlohmann::json& f : frames.is_array() ? frames : nlohmann::json::array()) {
         const nlohmann::json* index = f.is_object() && f.contains("frame") ? &f["frame"] : nullptr;
         if (index != nullptr && index->is_number_integer() &&
-            index->get<int64_t>() < point.first_frame && index->get<int64_t>() >= 0) {
+            index->get<int64_t>() < point.first_frame && index->get<int64_t>() >= block.begin) {
             point.earlier_frames.push_back(f);
         }
     }
-    remove_temporaries(options.out_dir);
+    remove_temporaries(options);
     return point;
 }
 

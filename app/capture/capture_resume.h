@@ -23,9 +23,10 @@ struct ResumePoint {
     nlohmann::json earlier_frames = nlohmann::json::array();  ///< per-frame records before it
 };
 
-/// For a plain capture, frame 0. With --resume, reads <out>/capture.json: a missing or unreadable
-/// file, or one whose scene or format differs from `options`, is kInvalidInput naming the file.
-/// Leftover temporary files of an interrupted run are removed.
+/// For a plain capture, frame 0 (a --shard's first frame). With --resume, reads <out>/capture.json
+/// (a shard's record, app/capture/shard.h): a missing or unreadable file, or one whose scene or
+/// format differs from `options`, is kInvalidInput naming the file; a shard whose record is
+/// missing starts afresh. Leftover temporary files of an interrupted run are removed.
 engine::Result<ResumePoint> find_resume_point(const Options& options);
 
 }  // namespace app

@@ -71,6 +71,11 @@ Result<void> set_frames(const std::string& flag, const std::string& text, Option
                  [&](long long n) { o.frames = static_cast<int>(n); });
 }
 
+Result<void> set_shard(const std::string& flag, const std::string& text, Options& o) {
+    return store(parse_shard(flag, text, process_environment()),
+                 [&](const Shard& shard) { o.shard = shard; });
+}
+
 Result<void> set_gpu(const std::string& flag, const std::string& text, Options& o) {
     return store(parse_integer(flag, text, 0, kUint32Max),
                  [&](long long n) { o.gpu_index = static_cast<uint32_t>(n); });
@@ -230,6 +235,10 @@ FlagGroup output_flags() {
          scene_flag("--clear-color", "R,G,B", "background colour", &SceneParams::clear_color),
          scene_flag("--fps", "F", "capture time step: frame k is at t = k / F", &SceneParams::fps),
          {"--format", "png|ppm", "image format of captured frames", "png", set_format},
+         {"--shard", "I/N",
+          "render only block I (from 0) of N of the --frames, for a scheduler; I, N may be auto "
+          "(Slurm array, Kubernetes Indexed Job, GNU parallel)",
+          "", set_shard},
          {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
           set_vsync},
          {"--gpu", "N", "use device N of --list-gpus", "the best device", set_gpu}}};
@@ -345,6 +354,17 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
         ->group("Output");
     cli.add_flag("--verbose", o.verbose, "list the pipelines and resources the engine created")
         ->group("Output");
+}
+
+Result<void> check_shard_option(const Options& options) {
+    if (!options.shard) {
+        return {};
+    }
+    if (options.mode != Mode::kCapture) {
+        return invalid("--shard: needs --frames N (it renders a block of a capture's frames)");
+    }
+    return check_shard_fits(*options.shard, options.frames,
+                            "--frames " + std::to_string(options.frames));
 }
 
 void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene) {

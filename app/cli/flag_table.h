@@ -41,6 +41,10 @@ std::vector<FlagGroup> value_flag_groups();
 /// `o`; --list-gpus sets `list_gpus`.
 void add_switches(CLI::App& cli, Options& o, bool& list_gpus);
 
+/// Checks --shard against the rest of the command line: it needs --frames, and no more shards than
+/// frames.
+engine::Result<void> check_shard_option(const Options& options);
+
 /// The scene file replaces the whole scene, so the switches that write into it are applied again
 /// over it: flags win over the file whatever their order on the command line.
 void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene);

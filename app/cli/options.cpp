@@ -159,6 +159,9 @@ Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCom
     if (options.resume && options.mode != Mode::kCapture) {
         return invalid("--resume: needs --frames N (it continues a capture)");
     }
+    if (auto shard = check_shard_option(options); !shard) {
+        return std::unexpected(shard.error());
+    }
     return options;
 }
 

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/cli/shard_option.h"
 #include "engine/core/error.h"
 #include "engine/scene/scene_params.h"
 
@@ -45,6 +46,8 @@ struct Options {
     std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
     bool size_given = false;           ///< --size was on the command line (`vkshade compare`
                                        ///< renders at its image's size otherwise)
+    std::optional<Shard> shard;        ///< --shard I/N: render only block I of the frames
+                                       ///< (app/capture/shard.h)
 };
 
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness
