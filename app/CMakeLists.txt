@@ -1,7 +1,8 @@
 # The vkshade executable and its parts. Each folder is one target; an arrow only points down:
-#   main.cpp -> cli, capture, report, bench, compare, scene_io, common (and dlopens the viewer)
+#   main.cpp -> cli, capture, merge, report, bench, compare, scene_io, common (dlopens the viewer)
 #   viewer   -> cli, scene_io                 (libvkshade_viewer.so: window, swapchain, ImGui)
 #   bench    -> capture, cli                  (vkshade bench)
+#   merge    -> capture, cli, common          (vkshade merge: a capture's shards put together)
 #   report   -> cli                           (vkshade report; runs report_plots.py)
 #   compare  -> cli                           (vkshade compare IMAGE.png)
 #   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
@@ -13,6 +14,7 @@ add_subdirectory(common)
 add_subdirectory(scene_io)
 add_subdirectory(cli)
 add_subdirectory(capture)
+add_subdirectory(merge)
 add_subdirectory(report)
 add_subdirectory(bench)
 add_subdirectory(compare)
@@ -20,7 +22,8 @@ add_subdirectory(compare)
 # Everything the executable links, for the tests and fuzzers that drive the same code.
 add_library(vkshade_app INTERFACE)
 target_link_libraries(vkshade_app INTERFACE vkshade_common vkshade_scene_io vkshade_cli
-                                            vkshade_capture vkshade_report vkshade_bench
+                                            vkshade_capture vkshade_merge vkshade_report
+                                            vkshade_bench
                                             vkshade_compare
                                             vkshade_reference vkshade_rendering)
 

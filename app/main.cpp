@@ -98,6 +98,9 @@ int main(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "bench") == 0) {
         return app::run_bench_command(argc - 1, argv + 1);
     }
+    if (argc > 1 && std::strcmp(argv[1], "merge") == 0) {
+        return app::run_merge_command(argc - 1, argv + 1);
+    }
     if (argc > 1 && std::strcmp(argv[1], "compare") == 0) {
         return app::run_compare_command(argc - 1, argv + 1);
     }

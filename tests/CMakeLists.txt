@@ -167,6 +167,20 @@ add_dependencies(vkshade_robustness_tests vkshade VkLayer_vkshade_fault)
 gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
+# Scale-out (issue 15, tests/scale_out/): --shard and vkshade merge through the binary: shards equal
+# a single run byte for byte, a failed shard is rerun with --resume, and every kind of bad input to
+# merge is one line, exit 2, nothing written. (The real schedulers are the "scheduler" tests below.)
+add_executable(vkshade_scale_out_tests scale_out/test_shards.cpp scale_out/test_merge_input.cpp)
+target_link_libraries(vkshade_scale_out_tests PRIVATE vkshade_test_support GTest::gtest_main
+                                                      nlohmann_json::nlohmann_json vkshade_warnings)
+target_compile_definitions(vkshade_scale_out_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/scale_out_test_output"
+  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
+add_dependencies(vkshade_scale_out_tests vkshade VkLayer_vkshade_fault)
+gtest_discover_tests(vkshade_scale_out_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
 # between commands (a missing barrier) is a message, and any message fails the test. Under the asan
 # preset this entry does not check leaks: with synchronization validation the layer (which the

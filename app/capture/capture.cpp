@@ -387,19 +387,20 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
         !w) {
         return w;
     }
+    const Block block = capture_frames(options);  // a shard counts its own frames
     if (failure != nullptr) {
         engine::Error error = *failure;
-        error.message += " (after " + std::to_string(end) + " of " +
-                         std::to_string(options.frames) + " frames; " +
+        error.message += " (after " + std::to_string(end - block.begin) + " of " +
+                         std::to_string(block.size()) + " frames; " +
                          capture_record_path(options).string() +
                          " is marked partial, --resume continues it)";
         return std::unexpected(std::move(error));
     }
-    if (end < capture_frames(options).end) {
+    if (end < block.end) {
         std::fprintf(stderr,
                      "vkshade: stopped by %s after %d of %d frames; %s is marked partial (--resume "
                      "continues it)\n",
-                     stop_signal_name(stop_signal()), end, options.frames,
+                     stop_signal_name(stop_signal()), end - block.begin, block.size(),
                      capture_record_path(options).c_str());
     }
     const double fps = double(end - first) / wall_s;

@@ -30,7 +30,7 @@ struct EnvIndex {
 Result<std::optional<long long>> env_integer(const EnvLookup& env, const char* name, long long min,
                                              const std::string& prefix) {
     const char* value = env(name);
-    if (value == nullptr) {
+    if (value == nullptr || *value == '\0') {  // NAME= in a shell means "not set"
         return std::optional<long long>{};
     }
     auto parsed = parse_integer(name, value, min, kIntMax);

@@ -1,0 +1,212 @@
+// app/merge/capture_layout.cpp — frame names and record fields for `vkshade merge`
+// (app/merge/capture_layout.h).
+#include "app/merge/capture_layout.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "app/capture/frame_encoder.h"
+#include "app/common/stats.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::unexpected<engine::Error> invalid(const std::string& message) {
+    return engine::fail(engine::Error::Kind::kInvalidInput, message);
+}
+
+std::optional<int> int_field(const json& object, const char* key) {
+    if (!object.is_object() || !object.contains(key) || !object[key].is_number_integer()) {
+        return std::nullopt;
+    }
+    const auto value = object[key].get<int64_t>();
+    if (value < 0 || value > std::numeric_limits<int>::max()) {
+        return std::nullopt;
+    }
+    return static_cast<int>(value);
+}
+
+/// Fills the shard's range from the record's "shard" object; false when a field is missing.
+bool read_shard_fields(const json& shard, ShardRecord& r) {
+    const auto index = int_field(shard, "index");
+    const auto count = int_field(shard, "count");
+    const auto first = int_field(shard, "first_frame");
+    const auto end = int_field(shard, "end_frame");
+    const auto frames = int_field(shard, "frames");
+    if (!index || !count || !first || !end || !frames || *count < 1 || *index >= *count) {
+        return false;
+    }
+    r.shard = Shard{*index, *count};
+    r.block = Block{*first, *end};
+    r.frames = *frames;
+    return true;
+}
+
+/// The format the record's summary names; false when it names none we write.
+bool read_format(const json& doc, ShardRecord& r) {
+    const json summary = doc.value("summary", json::object());
+    const std::string format = summary.is_object() ? summary.value("format", "") : "";
+    if (format != "png" && format != "ppm") {
+        return false;
+    }
+    r.format = format == "png" ? ImageFormat::kPng : ImageFormat::kPpm;
+    return true;
+}
+
+engine::Result<json> parse_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return invalid("merge: cannot read " + path.string() + " (" + std::strerror(errno) + ")");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    json doc = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+    if (doc.is_discarded() || !doc.is_object()) {
+        return invalid("merge: " + path.string() + " is not a shard record (not a JSON object)");
+    }
+    return doc;
+}
+
+std::vector<double> frame_values(const std::vector<ShardRecord>& shards, const char* key) {
+    std::vector<double> values;
+    for (const ShardRecord& s : shards) {
+        for (const json& f : record_frames(s)) {
+            if (f.contains(key) && f[key].is_number()) {
+                values.push_back(f[key].get<double>());
+            }
+        }
+    }
+    return values;
+}
+
+double summary_number(const ShardRecord& s, const char* key) {
+    const json& summary = s.doc["summary"];
+    return summary.contains(key) && summary[key].is_number() ? summary[key].get<double>() : 0.0;
+}
+
+/// A single run's summary fields, computed over every shard's frames and runs.
+json summary_over(const std::vector<ShardRecord>& shards) {
+    double wall_sum = 0.0, wall_max = 0.0, encode_busy = 0.0, rendered = 0.0;
+    for (const ShardRecord& s : shards) {
+        const double wall = summary_number(s, "wall_s");
+        wall_sum += wall;
+        wall_max = std::max(wall_max, wall);
+        encode_busy += summary_number(s, "encode_busy_s");
+        rendered += summary_number(s, "frames");
+    }
+    const std::vector<double> cpu = frame_values(shards, "cpu_ms");
+    const std::vector<double> gpu = frame_values(shards, "gpu_ms");
+    json summary = {{"frames", shards.front().frames},
+                    {"format", shards.front().doc["summary"]["format"]},
+                    {"shards", shards.size()},
+                    {"wall_s_sum", wall_sum},
+                    {"wall_s_max", wall_max},
+                    {"frames_per_s_per_shard", wall_sum > 0.0 ? rendered / wall_sum : 0.0},
+                    {"encode_busy_s", encode_busy},
+                    {"cpu_ms_median", quantile(cpu, 0.5)},
+                    {"cpu_ms_p95", quantile(cpu, 0.95)}};
+    if (!gpu.empty()) {
+        summary["gpu_ms_median"] = quantile(gpu, 0.5);
+        summary["gpu_ms_p95"] = quantile(gpu, 0.95);
+    }
+    return summary;
+}
+
+json shard_entry(const ShardRecord& s) {
+    return {{"index", s.shard.index},
+            {"first_frame", s.block.begin},
+            {"end_frame", s.block.end},
+            {"folder", s.dir.string()},
+            {"record", s.path.filename().string()},
+            {"device", s.doc.value("device", json::object())},
+            {"engine", s.doc.value("engine", json::object())},
+            {"summary", s.doc["summary"]}};
+}
+
+}  // namespace
+
+std::string capture_frame_file(int frame, int /*frames*/, ImageFormat format) {
+    return frame_file_name(frame, format);
+}
+
+std::string capture_record_file() {
+    return "capture.json";
+}
+
+engine::Result<ShardRecord> read_shard_record(const fs::path& dir, const fs::path& path) {
+    auto doc = parse_file(path);
+    if (!doc) {
+        return std::unexpected(doc.error());
+    }
+    ShardRecord r;
+    r.dir = dir;
+    r.path = path;
+    const auto completed = int_field(*doc, "frames_completed");
+    if (!doc->contains("shard") || !read_shard_fields((*doc)["shard"], r) ||
+        !doc->contains("scene") || !(*doc)["scene"].is_object() || !read_format(*doc, r) ||
+        !completed || !doc->contains("partial") || !(*doc)["partial"].is_boolean()) {
+        return invalid("merge: " + path.string() +
+                       " is not a shard record (it lacks the shard, scene, summary format, "
+                       "partial or frames_completed field)");
+    }
+    r.partial = (*doc)["partial"].get<bool>();
+    r.frames_completed = *completed;
+    if (doc->contains("stopped_by") && (*doc)["stopped_by"].is_string()) {
+        r.stopped_by = (*doc)["stopped_by"].get<std::string>();
+    }
+    if (!doc->contains("frames") || !(*doc)["frames"].is_array()) {
+        (*doc)["frames"] = json::array();
+    }
+    r.doc = std::move(*doc);
+    return r;
+}
+
+const json& record_scene(const ShardRecord& record) {
+    return record.doc["scene"];
+}
+
+std::string record_version(const ShardRecord& record) {
+    const json& v = record.doc.contains("vkshade_version") ? record.doc["vkshade_version"] : json();
+    return v.is_string() ? v.get<std::string>() : "";
+}
+
+const json& record_frames(const ShardRecord& record) {
+    return record.doc["frames"];
+}
+
+json merged_capture_json(const std::vector<ShardRecord>& shards) {
+    const ShardRecord& first = shards.front();
+    json frames = json::array();
+    json entries = json::array();
+    for (const ShardRecord& s : shards) {
+        for (const json& f : record_frames(s)) {
+            frames.push_back(f);
+        }
+        entries.push_back(shard_entry(s));
+    }
+    std::stable_sort(frames.begin(), frames.end(), [](const json& a, const json& b) {
+        return a["frame"].get<int64_t>() < b["frame"].get<int64_t>();
+    });
+    json doc = {{"vkshade_version", first.doc["vkshade_version"]},
+                {"scene", record_scene(first)},
+                {"device", first.doc.value("device", json::object())},
+                {"pipelines", first.doc.value("pipelines", json::array())},
+                {"engine", first.doc.value("engine", json::object())},
+                {"summary", summary_over(shards)},
+                {"frames", std::move(frames)},
+                {"partial", false},
+                {"frames_completed", first.frames},
+                {"frames_requested", first.frames},
+                {"shards", std::move(entries)}};
+    return doc;
+}
+
+}  // namespace app

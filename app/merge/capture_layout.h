@@ -1,0 +1,62 @@
+// app/merge/capture_layout.h — a capture folder as `vkshade merge` reads and writes it: how frames
+// are named and where a record keeps each field.
+//
+// The one place in app/merge/ that knows app/capture's naming and capture.json's field names, so
+// that a change there (frame-name width, per-frame timings streamed to a file beside the record)
+// is followed here and nowhere else. A shard record (app/capture/shard.h) is read into a
+// ShardRecord; the merged capture.json is built from all of them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/options.h"
+#include "app/cli/shard_option.h"
+#include "engine/core/error.h"
+
+namespace app {
+
+/// The file name of frame `frame` of a capture of `frames` frames in `format`, as the capture
+/// names it (app/capture/frame_encoder.h).
+std::string capture_frame_file(int frame, int frames, ImageFormat format);
+
+/// The name of the record a whole (or merged) capture writes: "capture.json".
+std::string capture_record_file();
+
+/// One shard's record, with the fields merge checks pulled out.
+struct ShardRecord {
+    std::filesystem::path dir;   ///< the folder it was found in, as given
+    std::filesystem::path path;  ///< dir / its file name
+    Shard shard;
+    Block block;     ///< the frames its record says it covers
+    int frames = 0;  ///< the whole capture's --frames
+    ImageFormat format = ImageFormat::kPng;
+    bool partial = true;
+    int frames_completed = 0;  ///< frames [block.begin, frames_completed) are on disk
+    std::string stopped_by;    ///< why it stopped early, when its record says
+    nlohmann::json doc;        ///< the whole record
+};
+
+/// Reads the shard record at `path` (found in `dir`). A file that cannot be read, is not JSON or
+/// lacks a field is kInvalidInput, one line naming the file.
+engine::Result<ShardRecord> read_shard_record(const std::filesystem::path& dir,
+                                              const std::filesystem::path& path);
+
+/// The scene a record was rendered from, for comparing shards.
+const nlohmann::json& record_scene(const ShardRecord& record);
+/// The vkshade version that wrote it.
+std::string record_version(const ShardRecord& record);
+/// The per-frame records (frame number, file, t, timings) it holds.
+const nlohmann::json& record_frames(const ShardRecord& record);
+
+/// The capture.json of the whole capture, from its shards in index order (each complete): every
+/// field a single run writes, with the scene, pipelines, frame count and per-frame records equal
+/// to a single run's except each frame's timings, which are its shard's. A single run's device
+/// and engine fields are shard 0's; "shards" keeps each shard's range, record, device, engine and
+/// summary, and "summary" is over all shards.
+nlohmann::json merged_capture_json(const std::vector<ShardRecord>& shards);
+
+}  // namespace app

@@ -1,0 +1,210 @@
+// app/merge/merge.cpp — `vkshade merge --out DIR [--move] SHARD_DIR...`: checks the shards of a
+// capture, copies or moves their frames into DIR and writes the capture.json a single run would.
+//
+// Everything is checked first (app/merge/merge_plan.h): bad input is one line, exit 2, and nothing
+// is written to --out, which is not even created. Frames are copied through a temporary name and
+// a rename, and capture.json is written last, so a folder with a capture.json is a whole capture.
+#include <unistd.h>
+
+// GCC 12's false -Wnull-dereference in libstdc++'s string code when CLI11's parser is inlined
+// (app/cli/options.cpp says more).
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "app/common/command.h"
+#include "app/common/text.h"
+#include "app/merge/merge_plan.h"
+#include "engine/core/atomic_file.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+using engine::Result;
+
+std::unexpected<engine::Error> invalid(const std::string& message) {
+    return engine::fail(engine::Error::Kind::kInvalidInput, "merge: " + message);
+}
+
+std::unexpected<engine::Error> io_error(const std::string& message) {
+    return engine::fail(engine::Error::Kind::kIo, "merge: " + message);
+}
+
+struct MergeOptions {
+    fs::path out;
+    std::vector<fs::path> dirs;
+    bool move = false;
+    bool help = false;
+    std::string help_text;
+};
+
+Result<MergeOptions> parse_merge_options(int argc, const char* const* argv) {
+    MergeOptions o;
+    CLI::App cli{
+        "vkshade merge: put the shards of a capture (vkshade --frames N --shard I/N) "
+        "back together into one capture.",
+        "vkshade merge"};
+    cli.set_help_flag("-h,--help", "print this help and exit");
+    cli.add_option("--out", o.out, "the merged capture's folder: new, empty or a shard folder")
+        ->type_name("DIR")
+        ->required();
+    cli.add_flag("--move", o.move, "move the frames instead of copying them");
+    cli.add_option("SHARD_DIR", o.dirs, "the shards' --out folders (one, if they shared it)")
+        ->required();
+    cli.footer(
+        "Checks that the shards are every shard of one capture (scene, --frames, format), each\n"
+        "finished, no frame missing or twice, before it writes anything.\n"
+        "Exit codes: 0 merged, 2 bad input (nothing written), 1 an I/O failure.");
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        o.help = true;
+        o.help_text = cli.help();
+        return o;
+    } catch (const CLI::ParseError& e) {
+        return invalid(one_line(e.what()) + " (see vkshade merge --help)");
+    }
+    if (o.out.empty()) {
+        return invalid("--out: the output folder must not be empty");
+    }
+    return o;
+}
+
+bool same_folder(const fs::path& a, const fs::path& b) {
+    std::error_code ec1, ec2;
+    return fs::weakly_canonical(a, ec1) == fs::weakly_canonical(b, ec2) && !ec1 && !ec2;
+}
+
+/// Whether the capture can be written to `out`: a folder that is one of the shard folders, or
+/// one that holds no capture yet and that this process may write.
+Result<void> check_out(const fs::path& out, const MergePlan& plan) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(out, ec);
+    if (fs::exists(status) && !fs::is_directory(status)) {
+        return invalid("--out " + out.string() + " is not a folder");
+    }
+    const bool is_shard_folder = std::ranges::any_of(
+        plan.shards, [&](const ShardRecord& s) { return same_folder(s.dir, out); });
+    if (!is_shard_folder && fs::exists(out / capture_record_file(), ec)) {
+        return invalid("--out " + out.string() + " already holds a capture (" +
+                       capture_record_file() +
+                       "); merge into a new folder or into the folder the shards shared");
+    }
+    fs::path existing = fs::absolute(out, ec);
+    while (!fs::exists(existing, ec) && existing.has_parent_path() &&
+           existing != existing.parent_path()) {
+        existing = existing.parent_path();
+    }
+    if (::access(existing.c_str(), W_OK) != 0) {
+        return invalid("--out " + out.string() + ": " + existing.string() + " is not writable");
+    }
+    return {};
+}
+
+/// Copies `from` to `to` through a temporary name in `to`'s folder and a rename.
+Result<void> copy_whole(const fs::path& from, const fs::path& to) {
+    const fs::path tmp = to.string() + ".tmp-" + std::to_string(::getpid());
+    std::error_code ec;
+    fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
+    if (!ec) {
+        fs::rename(tmp, to, ec);
+    }
+    if (ec) {
+        fs::remove(tmp, ec);
+        return io_error("cannot copy " + from.string() + " to " + to.string() + " (" +
+                        ec.message() + ")");
+    }
+    return {};
+}
+
+Result<void> transfer(const fs::path& from, const fs::path& to, bool move) {
+    if (!move) {
+        return copy_whole(from, to);
+    }
+    std::error_code ec;
+    fs::rename(from, to, ec);
+    if (ec == std::errc::cross_device_link) {  // another file system: copy, then remove
+        if (auto copied = copy_whole(from, to); !copied) {
+            return copied;
+        }
+        fs::remove(from, ec);
+    }
+    if (ec) {
+        return io_error("cannot move " + from.string() + " to " + to.string() + " (" +
+                        ec.message() + ")");
+    }
+    return {};
+}
+
+/// Brings every frame into `out`; returns how many were copied or moved.
+Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move) {
+    int moved = 0;
+    for (const ShardRecord& s : plan.shards) {
+        if (same_folder(s.dir, out)) {
+            continue;  // a shared folder merged in place: its frames are where they belong
+        }
+        for (int k = s.block.begin; k < s.block.end; ++k) {
+            const fs::path from = frame_source(plan, s, k);
+            if (auto done = transfer(from, out / from.filename(), move); !done) {
+                return std::unexpected(done.error());
+            }
+            ++moved;
+        }
+    }
+    return moved;
+}
+
+Result<std::string> run_merge(const MergeOptions& o) {
+    auto plan = plan_merge(o.dirs);
+    if (!plan) {
+        return std::unexpected(plan.error());
+    }
+    if (auto out = check_out(o.out, *plan); !out) {
+        return std::unexpected(out.error());
+    }
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec) {
+        return io_error("cannot create --out " + o.out.string() + " (" + ec.message() + ")");
+    }
+    auto moved = gather_frames(*plan, o.out, o.move);
+    if (!moved) {
+        return std::unexpected(moved.error());
+    }
+    const std::string text = merged_capture_json(plan->shards).dump(2) + "\n";
+    const fs::path record = o.out / capture_record_file();
+    if (auto w = engine::write_file_atomic(record, {text.begin(), text.end()}); !w) {
+        return std::unexpected(w.error());
+    }
+    return "vkshade merge: " + std::to_string(plan->frames) + " frames from " +
+           std::to_string(plan->shards.size()) + " shards (" + std::to_string(*moved) +
+           (o.move ? " moved" : " copied") + ") -> " + record.string();
+}
+
+}  // namespace
+
+int run_merge_command(int argc, const char* const* argv) {
+    auto options = parse_merge_options(argc, argv);
+    if (!options) {
+        return report_error(options.error());
+    }
+    if (options->help) {
+        std::fputs(options->help_text.c_str(), stdout);
+        return 0;
+    }
+    auto line = run_merge(*options);
+    if (!line) {
+        return report_error(line.error());
+    }
+    std::printf("%s\n", line->c_str());
+    return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,31 @@
+// app/merge/merge_plan.h — what `vkshade merge` will do, worked out and checked before anything
+// is written: the shards found in the folders, and where each frame comes from.
+//
+// Every check of the "bad input" list happens here: an unreadable folder, a folder with no
+// shard record, a record that is not one, shards of another scene, frame count, format, shard
+// count or vkshade version, a shard given twice (overlapping), a record whose frames are not its
+// block, a half-written shard (a task killed mid-way: its record is marked partial), a missing
+// shard and a missing frame file. Each is kInvalidInput, one line naming the folder or file.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "app/merge/capture_layout.h"
+#include "engine/core/error.h"
+
+namespace app {
+
+struct MergePlan {
+    std::vector<ShardRecord> shards;  ///< one per index 0..N-1, in index order
+    int frames = 0;                   ///< the whole capture's --frames
+    ImageFormat format = ImageFormat::kPng;
+};
+
+/// Finds and checks the shard records in `dirs` (one folder is fine: shards that shared it).
+engine::Result<MergePlan> plan_merge(const std::vector<std::filesystem::path>& dirs);
+
+/// Where frame `frame` of `plan` is now: the folder of the shard that rendered it / its name.
+std::filesystem::path frame_source(const MergePlan& plan, const ShardRecord& shard, int frame);
+
+}  // namespace app
