@@ -20,6 +20,9 @@ packages=(
   xvfb xdotool x11-apps x11-utils imagemagick python3-matplotlib python3-numpy
   # a small window manager for the viewer tests: minimise/restore and the close request need one
   jwm
+  # the scale-out tests' real schedulers: GNU parallel, and a single-node Slurm (its controller,
+  # node daemon and client commands) with munge for its authentication
+  parallel slurmctld slurmd slurm-client munge
   # the fuzz preset: libFuzzer and clang's sanitizer runtimes (clang 14's headers cannot compile
   # libstdc++ 12's std::expected; clang 19 can)
   clang-19 libclang-rt-19-dev

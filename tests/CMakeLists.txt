@@ -181,6 +181,22 @@ add_dependencies(vkshade_scale_out_tests vkshade VkLayer_vkshade_fault)
 gtest_discover_tests(vkshade_scale_out_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
+# The real schedulers (issue 15), label "scheduler" (ctest -L scheduler): GNU parallel runs 4 shards
+# into one shared folder (tests/scale_out/gnu_parallel_test.sh); a real single-node Slurm, whose
+# munged, slurmctld and slurmd tests/scale_out/slurm_test.sh starts with a throw-away slurm.conf
+# and stops after, runs `sbatch --wait --array=0-3` of the README's sbatch script. Each merged
+# capture must equal a single run byte for byte. About 1 s and 12 s on the 2-core machine. The
+# Slurm test needs root (CI runs as root) and fails, never skips, when a daemon does not come up.
+set(VKSHADE_SCHEDULER_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/scheduler_test_output")
+add_test(NAME scheduler_gnu_parallel
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/gnu_parallel_test.sh"
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/gnu_parallel")
+add_test(NAME scheduler_slurm
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/slurm_test.sh"
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/slurm")
+set_tests_properties(scheduler_gnu_parallel scheduler_slurm PROPERTIES
+  LABELS scheduler ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 180)
+
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
 # between commands (a missing barrier) is a message, and any message fails the test. Under the asan
 # preset this entry does not check leaks: with synchronization validation the layer (which the
