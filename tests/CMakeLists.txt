@@ -169,8 +169,12 @@ gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
 
 # Scale-out (issue 15, tests/scale_out/): --shard and vkshade merge through the binary: shards equal
 # a single run byte for byte, a failed shard is rerun with --resume, and every kind of bad input to
-# merge is one line, exit 2, nothing written. (The real schedulers are the "scheduler" tests below.)
-add_executable(vkshade_scale_out_tests scale_out/test_shards.cpp scale_out/test_merge_input.cpp)
+# merge is one line, exit 2, nothing written; `vkshade report --shard/--merge` equals one report.
+# (The real schedulers are the "scheduler" tests below.)
+add_executable(vkshade_scale_out_tests
+  scale_out/test_shards.cpp
+  scale_out/test_merge_input.cpp
+  scale_out/test_report_shards.cpp)
 target_link_libraries(vkshade_scale_out_tests PRIVATE vkshade_test_support GTest::gtest_main
                                                       nlohmann_json::nlohmann_json vkshade_warnings)
 target_compile_definitions(vkshade_scale_out_tests PRIVATE

@@ -1,26 +1,12 @@
 // app/capture/shard.cpp — a shard's frames, record name and record object (app/capture/shard.h).
 #include "app/capture/shard.h"
 
-#include <charconv>
-#include <cstdio>
-
 #include "app/capture/frame_encoder.h"
 
 namespace app {
 namespace {
 
 constexpr std::string_view kPrefix = "shard-";
-constexpr std::string_view kMiddle = "-of-";
-constexpr std::string_view kSuffix = ".json";
-
-std::optional<int> whole_int(std::string_view text) {
-    int value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
-        return std::nullopt;
-    }
-    return value;
-}
 
 }  // namespace
 
@@ -29,28 +15,11 @@ Block capture_frames(const Options& options) {
 }
 
 std::string shard_record_name(const Shard& shard) {
-    const int width = static_cast<int>(std::to_string(shard.count).size());
-    char name[64];
-    std::snprintf(name, sizeof name, "shard-%0*d-of-%d.json", width, shard.index, shard.count);
-    return name;
+    return shard_file_name(kPrefix, shard);
 }
 
 std::optional<Shard> parse_shard_record_name(std::string_view name) {
-    if (!name.starts_with(kPrefix) || !name.ends_with(kSuffix)) {
-        return std::nullopt;
-    }
-    const std::string_view core =
-        name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
-    const size_t middle = core.find(kMiddle);
-    if (middle == std::string_view::npos) {
-        return std::nullopt;
-    }
-    const auto index = whole_int(core.substr(0, middle));
-    const auto count = whole_int(core.substr(middle + kMiddle.size()));
-    if (!index || !count || *count < 1 || *index < 0 || *index >= *count) {
-        return std::nullopt;
-    }
-    return Shard{*index, *count};
+    return parse_shard_file_name(kPrefix, name);
 }
 
 std::filesystem::path capture_record_path(const Options& options) {

@@ -2,6 +2,8 @@
 // parallel (app/cli/shard_option.h).
 #include "app/cli/shard_option.h"
 
+#include <charconv>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <optional>
@@ -113,6 +115,15 @@ bool is_auto(std::string_view text) {
     return lower(text) == "auto";
 }
 
+std::optional<int> whole_int(std::string_view text) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
+        return std::nullopt;
+    }
+    return value;
+}
+
 }  // namespace
 
 Block shard_block(const Shard& shard, int total) {
@@ -124,6 +135,34 @@ Block shard_block(const Shard& shard, int total) {
 
 EnvLookup process_environment() {
     return [](const char* name) -> const char* { return std::getenv(name); };
+}
+
+std::string shard_file_name(std::string_view prefix, const Shard& shard) {
+    const int width = static_cast<int>(std::to_string(shard.count).size());
+    char name[48];
+    std::snprintf(name, sizeof name, "%0*d-of-%d.json", width, shard.index, shard.count);
+    return std::string(prefix) + name;
+}
+
+std::optional<Shard> parse_shard_file_name(std::string_view prefix, std::string_view name) {
+    constexpr std::string_view kMiddle = "-of-";
+    constexpr std::string_view kSuffix = ".json";
+    if (!name.starts_with(prefix) || !name.ends_with(kSuffix) ||
+        name.size() < prefix.size() + kSuffix.size()) {
+        return std::nullopt;
+    }
+    const std::string_view core =
+        name.substr(prefix.size(), name.size() - prefix.size() - kSuffix.size());
+    const size_t middle = core.find(kMiddle);
+    if (middle == std::string_view::npos) {
+        return std::nullopt;
+    }
+    const auto index = whole_int(core.substr(0, middle));
+    const auto count = whole_int(core.substr(middle + kMiddle.size()));
+    if (!index || !count || *count < 1 || *index < 0 || *index >= *count) {
+        return std::nullopt;
+    }
+    return Shard{*index, *count};
 }
 
 std::string to_string(const Shard& shard) {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -48,6 +49,13 @@ EnvLookup process_environment();
 /// inconsistent value is kInvalidInput, one line naming the variable.
 engine::Result<Shard> parse_shard(const std::string& flag, std::string_view text,
                                   const EnvLookup& env);
+
+/// "<prefix>02-of-16.json" (prefix "shard-"): the file a shard writes its record to, I padded to
+/// the digits of N so that the names sort in shard order.
+std::string shard_file_name(std::string_view prefix, const Shard& shard);
+
+/// The shard whose record `name` is, if it is "<prefix>I-of-N.json" with 0 <= I < N.
+std::optional<Shard> parse_shard_file_name(std::string_view prefix, std::string_view name);
 
 /// "2/4": how the shard is written in messages.
 std::string to_string(const Shard& shard);

@@ -4,7 +4,9 @@ add_library(vkshade_report STATIC
   report_sweep.cpp
   report_extreme.cpp
   report_writer.cpp
-  report_markdown.cpp)
+  report_markdown.cpp
+  report_shard.cpp
+  report_shard_json.cpp)
 target_link_libraries(vkshade_report
   PUBLIC vkshade_cli vkshade_rendering vkshade_reference vkshade_image
   PRIVATE vkshade_warnings)

@@ -2,8 +2,11 @@
 // write.
 //
 // Bad flags are refused before anything is created or written (exit 2, one line naming the flag).
+// `--shard I/N` runs block I of the cases and writes a shard record; `--merge DIR...` writes the
+// report of the shards in DIR... (app/report/report_shard.h).
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -12,10 +15,12 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/common/command.h"
 #include "app/report/report_extreme.h"
+#include "app/report/report_shard.h"
 #include "app/report/report_sweep.h"
 #include "app/report/report_writer.h"
 #include "engine/core/context.h"
@@ -29,6 +34,8 @@ struct ReportOptions {
     std::optional<std::pair<uint32_t, uint32_t>> size;
     bool validation = false;
     bool help = false;
+    std::optional<Shard> shard;                     ///< --shard I/N
+    std::vector<std::filesystem::path> merge_dirs;  ///< --merge DIR...
 };
 
 constexpr uint32_t kMaxSide = 16384;
@@ -40,7 +47,10 @@ constexpr const char* kUsage =
     "  --quick        the small sweep the tests run (rings 8..256, shininess 32 and 512, "
     "320x240)\n"
     "  --size WxH     image size of the sweep (default 800x600; --quick: 320x240)\n"
-    "  --validation   enable the Vulkan validation layer; any message fails the report\n";
+    "  --validation   enable the Vulkan validation layer; any message fails the report\n"
+    "  --shard I/N    run block I (from 0) of N of the cases and write --out/report-shard-I-of-N\n"
+    "                 .json; I, N may be auto (Slurm array, Kubernetes Indexed Job, GNU parallel)\n"
+    "  --merge DIR... write the report of the shards in DIR... into --out, as one run writes it\n";
 
 std::optional<uint32_t> parse_side(std::string_view text) {
     uint32_t value = 0;
@@ -74,6 +84,23 @@ engine::Result<ReportOptions> parse_report_options(int argc, const char* const* 
             o.validation = true;
         } else if (arg == "--help" || arg == "-h") {
             o.help = true;
+        } else if (arg == "--merge") {
+            while (i + 1 < argc && !std::string_view(argv[i + 1]).starts_with("--")) {
+                o.merge_dirs.emplace_back(argv[++i]);
+            }
+            if (o.merge_dirs.empty()) {
+                return engine::fail(engine::Error::Kind::kInvalidInput,
+                                    "--merge: needs the shards' folders");
+            }
+        } else if (arg == "--shard") {
+            if (!has_value) {
+                return engine::fail(engine::Error::Kind::kInvalidInput, "--shard: needs a value");
+            }
+            auto shard = parse_shard("--shard", argv[++i], process_environment());
+            if (!shard) {
+                return std::unexpected(shard.error());
+            }
+            o.shard = *shard;
         } else if (arg == "--out" || arg == "--size") {
             if (!has_value || std::string_view(argv[i + 1]).empty()) {
                 return engine::fail(engine::Error::Kind::kInvalidInput,
@@ -95,12 +122,115 @@ engine::Result<ReportOptions> parse_report_options(int argc, const char* const* 
                 "report: unknown argument '" + std::string(arg) + "' (see vkshade report --help)");
         }
     }
+    if (!o.merge_dirs.empty() && (o.shard || o.quick || o.size)) {
+        return engine::fail(engine::Error::Kind::kInvalidInput,
+                            "--merge: the sweep is the shards'; --shard, --quick and --size do "
+                            "not apply");
+    }
     return o;
 }
 
 double seconds_now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
+}
+
+/// Which cases a run measures: all of them, or a --shard's blocks.
+struct Work {
+    std::optional<Shard> shard;
+    Block cases;
+    Block extreme;
+};
+
+size_t passed(const std::vector<ExtremeResult>& results) {
+    return static_cast<size_t>(
+        std::ranges::count_if(results, [](const ExtremeResult& e) { return e.pass; }));
+}
+
+/// Measures the sweep cases and extreme cases of `work` on `context`.
+engine::Result<ReportData> measure(const engine::Context& context, const SweepConfig& config,
+                                   const Work& work, const std::vector<ExtremeCase>& extreme,
+                                   std::string command) {
+    const double start = seconds_now();
+    const bool progress = isatty(fileno(stderr)) != 0;
+    auto sweep = run_sweep(
+        context, config,
+        [progress](size_t done, size_t total) {
+            if (progress) {
+                std::fprintf(stderr, "\rvkshade report: sweep case %zu/%zu", done, total);
+            }
+        },
+        work.shard ? std::optional<Block>(work.cases) : std::nullopt);
+    if (progress) {
+        std::fprintf(stderr, "\n");
+    }
+    if (!sweep) {
+        return std::unexpected(sweep.error());
+    }
+    ReportData data{std::move(*sweep), {}, {}, context.device_info(), std::move(command), 0.0};
+    for (int i = work.extreme.begin; i < work.extreme.end; ++i) {
+        auto result = run_extreme_case(context, extreme[static_cast<size_t>(i)]);
+        if (!result) {
+            return std::unexpected(result.error());
+        }
+        data.extreme.push_back(*result);
+    }
+    if (!work.shard) {  // a shard leaves the CPU-only part to the merge
+        for (const RefusedInput& input : refused_inputs()) {
+            data.refused.push_back(check_refusal(input));
+        }
+    }
+    data.total_wall_s = seconds_now() - start;
+    return data;
+}
+
+/// `vkshade report --merge DIR...`: the shards' report, as one run writes it.
+int run_report_merge(const ReportOptions& options, int argc, const char* const* argv) {
+    auto merged = read_report_shards(options.merge_dirs, command_line(argc, argv));
+    if (!merged) {
+        return report_error(merged.error());
+    }
+    if (auto written = write_merged_report(*merged, options.out_dir); !written) {
+        return report_error(written.error());
+    }
+    const ReportData& data = merged->data;
+    std::printf("vkshade report: %zu cases from the shards, %zu/%zu extreme cases pass; wrote %s\n",
+                data.sweep.cases.size(), passed(data.extreme), data.extreme.size(),
+                (options.out_dir / "report.md").c_str());
+    return 0;
+}
+
+/// Writes what `work` measured: the report, or the shard's record.
+engine::Result<std::string> write_result(const ReportOptions& options, const Work& work,
+                                         const SweepConfig& config, size_t extreme_total,
+                                         const ReportData& data) {
+    char line[256];
+    if (!work.shard) {
+        if (auto written = write_report(data, options.out_dir); !written) {
+            return std::unexpected(written.error());
+        }
+        std::snprintf(line, sizeof line,
+                      "vkshade report: %zu cases in %.1f s, %zu/%zu extreme cases pass; wrote %s",
+                      data.sweep.cases.size(), data.total_wall_s, passed(data.extreme),
+                      data.extreme.size(), (options.out_dir / "report.md").c_str());
+        return line;
+    }
+    const ReportShard shard{*work.shard,
+                            work.cases,
+                            work.extreme,
+                            static_cast<int>(sweep_case_count(config)),
+                            static_cast<int>(extreme_total),
+                            data};
+    if (auto written = write_report_shard(shard, options.out_dir); !written) {
+        return std::unexpected(written.error());
+    }
+    std::snprintf(line, sizeof line,
+                  "vkshade report: shard %s: %d of %d cases and %d of %zu extreme cases in %.1f "
+                  "s; wrote %s",
+                  to_string(*work.shard).c_str(), work.cases.size(), shard.cases_total,
+                  work.extreme.size(), extreme_total, data.total_wall_s,
+                  (options.out_dir / report_shard_record_name(*work.shard)).c_str());
+    return line;
 }
 
 }  // namespace
@@ -114,10 +244,20 @@ int run_report_command(int argc, const char* const* argv) {
         std::fputs(kUsage, stdout);
         return 0;
     }
+    if (!options->merge_dirs.empty()) {
+        return run_report_merge(*options, argc, argv);
+    }
     SweepConfig config = options->quick ? quick_sweep() : default_sweep();
     if (options->size) {
         config.width = options->size->first;
         config.height = options->size->second;
+    }
+    const int cases = static_cast<int>(sweep_case_count(config));
+    if (options->shard) {
+        if (auto fits = check_shard_fits(*options->shard, cases, std::to_string(cases) + " cases");
+            !fits) {
+            return report_error(fits.error());
+        }
     }
     engine::ContextOptions context_options;
     context_options.validation = options->validation;
@@ -125,47 +265,33 @@ int run_report_command(int argc, const char* const* argv) {
     if (!context) {
         return report_error(context.error());
     }
-    const double start = seconds_now();
-    const bool progress = isatty(fileno(stderr)) != 0;
-    auto sweep = run_sweep(*context, config, [progress](size_t done, size_t total) {
-        if (progress) {
-            std::fprintf(stderr, "\rvkshade report: sweep case %zu/%zu", done, total);
+    const std::vector<ExtremeCase> extreme =
+        extreme_cases(context->device_info().max_image_dimension_2d);
+    const int extremes = static_cast<int>(extreme.size());
+    Work work{options->shard, {0, cases}, {0, extremes}};
+    if (options->shard) {
+        if (auto fits = check_shard_fits(*options->shard, extremes,
+                                         std::to_string(extremes) + " extreme cases");
+            !fits) {
+            return report_error(fits.error());
         }
-    });
-    if (progress) {
-        std::fprintf(stderr, "\n");
+        work.cases = shard_block(*options->shard, cases);
+        work.extreme = shard_block(*options->shard, extremes);
     }
-    if (!sweep) {
-        return report_error(sweep.error());
+    auto data = measure(*context, config, work, extreme, command_line(argc, argv));
+    if (!data) {
+        return report_error(data.error());
     }
-    ReportData data{std::move(*sweep),        {}, {}, context->device_info(),
-                    command_line(argc, argv), 0.0};
-    for (const ExtremeCase& c : extreme_cases(context->device_info().max_image_dimension_2d)) {
-        auto result = run_extreme_case(*context, c);
-        if (!result) {
-            return report_error(result.error());
-        }
-        data.extreme.push_back(*result);
-    }
-    for (const RefusedInput& input : refused_inputs()) {
-        data.refused.push_back(check_refusal(input));
-    }
-    data.total_wall_s = seconds_now() - start;
-    if (auto written = write_report(data, options->out_dir); !written) {
-        return report_error(written.error());
+    auto line = write_result(*options, work, config, extreme.size(), *data);
+    if (!line) {
+        return report_error(line.error());
     }
     if (options->validation && context->validation_counts().total() > 0) {
         std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
                      context->validation_counts().total());
         return 1;
     }
-    size_t passed = 0;
-    for (const ExtremeResult& e : data.extreme) {
-        passed += e.pass ? 1 : 0;
-    }
-    std::printf("vkshade report: %zu cases in %.1f s, %zu/%zu extreme cases pass; wrote %s\n",
-                data.sweep.cases.size(), data.total_wall_s, passed, data.extreme.size(),
-                (options->out_dir / "report.md").c_str());
+    std::printf("%s\n", line->c_str());
     return 0;
 }
 

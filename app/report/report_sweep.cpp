@@ -152,8 +152,13 @@ engine::SceneParams sweep_scene(int rings, double shininess, Shading shading, ui
     return p;
 }
 
+size_t sweep_case_count(const SweepConfig& config) {
+    return config.rings.size() * config.shininess.size() * 2;
+}
+
 engine::Result<SweepResult> run_sweep(const engine::Context& context, const SweepConfig& config,
-                                      const SweepProgress& progress) {
+                                      const SweepProgress& progress,
+                                      const std::optional<Block>& cases) {
     const double start = now_s();
     SweepResult out;
     out.config = config;
@@ -162,20 +167,28 @@ engine::Result<SweepResult> run_sweep(const engine::Context& context, const Swee
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
-    // The truth depends on the shininess only: one ray-cast per shininess serves every mesh.
-    std::vector<engine::SphereTruthImage> truths;
-    for (double s : config.shininess) {
-        truths.push_back(engine::render_sphere_truth(
-            sweep_scene(8, s, Shading::kPhong, config.width, config.height), engine::Sphere{}));
-    }
-    const size_t total = config.rings.size() * config.shininess.size() * 2;
+    // The truth depends on the shininess only: one ray-cast per shininess serves every mesh; a
+    // shard casts only those its cases need.
+    std::vector<std::optional<engine::SphereTruthImage>> truths(config.shininess.size());
+    const Block block = cases.value_or(Block{0, static_cast<int>(sweep_case_count(config))});
+    const auto total = static_cast<size_t>(block.size());
+    int index = -1;
     // Rings outermost: the renderer uploads each mesh once and reuses it for the other cases.
     for (int rings : config.rings) {
         for (Shading shading : {Shading::kGouraud, Shading::kPhong}) {
             for (size_t k = 0; k < config.shininess.size(); ++k) {
+                if (++index < block.begin || index >= block.end) {
+                    continue;
+                }
                 const engine::SceneParams params =
                     sweep_scene(rings, config.shininess[k], shading, config.width, config.height);
-                auto c = run_case(*renderer, config, params, truths[k], out);
+                if (!truths[k]) {
+                    truths[k] = engine::render_sphere_truth(
+                        sweep_scene(8, config.shininess[k], Shading::kPhong, config.width,
+                                    config.height),
+                        engine::Sphere{});
+                }
+                auto c = run_case(*renderer, config, params, *truths[k], out);
                 if (!c) {
                     return std::unexpected(c.error());
                 }
@@ -186,7 +199,9 @@ engine::Result<SweepResult> run_sweep(const engine::Context& context, const Swee
             }
         }
     }
-    out.normals = normal_errors(config.rings);
+    if (!cases) {
+        out.normals = normal_errors(config.rings);
+    }
     out.wall_s = now_s() - start;
     return out;
 }

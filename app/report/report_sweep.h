@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/shard_option.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/image/image_compare.h"
@@ -83,9 +84,15 @@ struct SweepResult {
 /// Called after each case with (done, total) for progress output; may be empty.
 using SweepProgress = std::function<void(size_t, size_t)>;
 
-/// Runs the sweep on `context`. Fails on a Vulkan error or when the device has no timestamps.
+/// The number of cases of `config`: rings × shininess × the two shading modes.
+size_t sweep_case_count(const SweepConfig& config);
+
+/// Runs the sweep on `context` (only the cases numbered `cases`, in the sweep's order, when given:
+/// a `vkshade report --shard`; normals are then left to the merge). Fails on a Vulkan error or
+/// when the device has no timestamps.
 engine::Result<SweepResult> run_sweep(const engine::Context& context, const SweepConfig& config,
-                                      const SweepProgress& progress = {});
+                                      const SweepProgress& progress = {},
+                                      const std::optional<Block>& cases = std::nullopt);
 
 /// The angular error of each weighting's vertex normals on the sphere of every `rings`.
 std::vector<NormalErrorRow> normal_errors(const std::vector<int>& rings);

@@ -65,13 +65,6 @@ json answer_json(const ReportData& data, double shininess) {
     return a;
 }
 
-std::string map_stem(const ErrorMap& m) {
-    char buffer[96];
-    std::snprintf(buffer, sizeof buffer, "%s_r%d_s%g", engine::to_string(m.shading), m.rings,
-                  m.shininess);
-    return buffer;
-}
-
 json report_json(const ReportData& data) {
     const SweepConfig& cfg = data.sweep.config;
     json doc;
@@ -107,8 +100,8 @@ json report_json(const ReportData& data) {
         doc["maps"].push_back({{"mode", engine::to_string(m.shading)},
                                {"rings", m.rings},
                                {"shininess", m.shininess},
-                               {"error", "maps/" + map_stem(m) + "_error.npy"},
-                               {"image", "maps/" + map_stem(m) + "_image.png"}});
+                               {"error", map_path_stem(m) + "_error.npy"},
+                               {"image", map_path_stem(m) + "_image.png"}});
     }
     for (const ExtremeResult& e : data.extreme) {
         doc["extreme"].push_back({{"name", e.name},
@@ -166,15 +159,24 @@ std::vector<uint8_t> npy_bytes(const ErrorMap& m) {
     return out;
 }
 
-engine::Result<void> write_maps(const ReportData& data, const fs::path& dir) {
+}  // namespace
+
+std::string map_path_stem(const ErrorMap& m) {
+    char buffer[96];
+    std::snprintf(buffer, sizeof buffer, "maps/%s_r%d_s%g", engine::to_string(m.shading), m.rings,
+                  m.shininess);
+    return buffer;
+}
+
+engine::Result<void> write_report_maps(const std::vector<ErrorMap>& maps, const fs::path& dir) {
     std::error_code ec;
     fs::create_directories(dir / "maps", ec);
     if (ec) {
         return engine::fail(engine::Error::Kind::kIo,
                             "cannot create " + (dir / "maps").string() + ": " + ec.message());
     }
-    for (const ErrorMap& m : data.sweep.maps) {
-        const fs::path stem = dir / "maps" / map_stem(m);
+    for (const ErrorMap& m : maps) {
+        const fs::path stem = dir / map_path_stem(m);
         if (auto w = engine::write_file_atomic(stem.string() + "_error.npy", npy_bytes(m)); !w) {
             return w;
         }
@@ -187,7 +189,7 @@ engine::Result<void> write_maps(const ReportData& data, const fs::path& dir) {
 }
 
 /// Runs `/usr/bin/python3 script dir`, its output to dir/plots.log.
-engine::Result<void> run_plots(const fs::path& dir) {
+engine::Result<void> run_report_plots(const fs::path& dir) {
     const fs::path script = plot_script_path();
     if (!fs::exists(script)) {
         return engine::fail(
@@ -216,8 +218,6 @@ engine::Result<void> run_plots(const fs::path& dir) {
     return {};
 }
 
-}  // namespace
-
 fs::path plot_script_path() {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -230,6 +230,16 @@ fs::path plot_script_path() {
 std::string report_markdown(const ReportData& data);  // app/report/report_markdown.cpp
 
 engine::Result<void> write_report(const ReportData& data, const fs::path& dir) {
+    if (auto w = write_report_tables(data, dir); !w) {
+        return w;
+    }
+    if (auto w = write_report_maps(data.sweep.maps, dir); !w) {
+        return w;
+    }
+    return run_report_plots(dir);
+}
+
+engine::Result<void> write_report_tables(const ReportData& data, const fs::path& dir) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) {
@@ -245,10 +255,7 @@ engine::Result<void> write_report(const ReportData& data, const fs::path& dir) {
             return w;
         }
     }
-    if (auto w = write_maps(data, dir); !w) {
-        return w;
-    }
-    return run_plots(dir);
+    return {};
 }
 
 }  // namespace app

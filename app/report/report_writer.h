@@ -31,6 +31,18 @@ inline constexpr double kTargetRmse = 1.0 / 255.0;
 /// plotting script, which adds the PNG plots. Files are written whole (temporary file + rename).
 engine::Result<void> write_report(const ReportData& data, const std::filesystem::path& dir);
 
+/// The parts of write_report, for `vkshade report --merge` (app/report/report_shard.h), whose
+/// maps were written by the shards: report.csv, report.json and report.md into `dir` (created);
+/// maps/<stem>_error.npy and _image.png for each map; the plots from those files.
+engine::Result<void> write_report_tables(const ReportData& data, const std::filesystem::path& dir);
+engine::Result<void> write_report_maps(const std::vector<ErrorMap>& maps,
+                                       const std::filesystem::path& dir);
+engine::Result<void> run_report_plots(const std::filesystem::path& dir);
+
+/// "maps/phong_r16_s512": where a map's files go under a report's folder, less "_error.npy" or
+/// "_image.png".
+std::string map_path_stem(const ErrorMap& map);
+
 /// The plotting script: next to the executable when installed there, else in the source tree.
 std::filesystem::path plot_script_path();
 
