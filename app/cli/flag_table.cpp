@@ -236,8 +236,8 @@ FlagGroup output_flags() {
          scene_flag("--fps", "F", "capture time step: frame k is at t = k / F", &SceneParams::fps),
          {"--format", "png|ppm", "image format of captured frames", "png", set_format},
          {"--shard", "I/N",
-          "render only block I (from 0) of N of the --frames, for a scheduler; I, N may be auto "
-          "(Slurm array, Kubernetes Indexed Job, GNU parallel)",
+          "render block I (from 0) of N of the --frames; I, N may be auto (Slurm, Kubernetes, "
+          "GNU parallel)",
           "", set_shard},
          {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
           set_vsync},

@@ -41,15 +41,16 @@ struct ReportOptions {
 constexpr uint32_t kMaxSide = 16384;
 
 constexpr const char* kUsage =
-    "usage: vkshade report [--out DIR] [--quick] [--size WxH] [--validation]\n"
+    "usage: vkshade report [--out DIR] [--quick] [--size WxH] [--validation] [--shard I/N]\n"
+    "       vkshade report --merge DIR... [--out DIR]\n"
     "  --out DIR      folder for report.md, report.csv, report.json and the plots (default "
     "report)\n"
     "  --quick        the small sweep the tests run (rings 8..256, shininess 32 and 512, "
     "320x240)\n"
     "  --size WxH     image size of the sweep (default 800x600; --quick: 320x240)\n"
     "  --validation   enable the Vulkan validation layer; any message fails the report\n"
-    "  --shard I/N    run block I (from 0) of N of the cases and write --out/report-shard-I-of-N\n"
-    "                 .json; I, N may be auto (Slurm array, Kubernetes Indexed Job, GNU parallel)\n"
+    "  --shard I/N    run block I (from 0) of N of the cases into --out/report-shard-I-of-N.json;\n"
+    "                 I, N may be auto (Slurm, Kubernetes, GNU parallel)\n"
     "  --merge DIR... write the report of the shards in DIR... into --out, as one run writes it\n";
 
 std::optional<uint32_t> parse_side(std::string_view text) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,29 @@ TEST(Shard, AnAutoIndexWithNoSchedulerIsOneLineNamingTheVariablesAndWritesNothin
     EXPECT_NE(r.err.find("SLURM_ARRAY_TASK_COUNT"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Shard, ResumeInASharedFolderRemovesOnlyItsOwnTemporaries) {
+    const fs::path shared = fresh_dir("shared");
+    render(scene_args(kFrames), shared, "0/2");
+    // Leftovers of a killed shard 0 and files shard 1 may be writing at this moment.
+    const std::vector<std::string> own = {frame_name(1) + ".tmp-999999",
+                                          "shard-0-of-2.json.tmp-999999"};
+    const std::vector<std::string> others = {frame_name(7) + ".tmp-999998",
+                                             "shard-1-of-2.json.tmp-999998"};
+    for (const std::string& name : own) {
+        std::ofstream(shared / name) << "half";
+    }
+    for (const std::string& name : others) {
+        std::ofstream(shared / name) << "being written";
+    }
+    render(scene_args(kFrames), shared, "0/2", {"--resume"});
+    for (const std::string& name : own) {
+        EXPECT_FALSE(fs::exists(shared / name)) << name;
+    }
+    for (const std::string& name : others) {
+        EXPECT_TRUE(fs::exists(shared / name)) << name;
+    }
 }
 
 TEST(Merge, ShardsInTheirOwnFoldersMergeToTheSingleRunByteForByte) {
