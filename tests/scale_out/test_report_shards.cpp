@@ -121,6 +121,8 @@ fs::path edited_copy(const fs::path& from, const std::string& name, const std::s
     return to;
 }
 
+void expect_bad_shards_refused(const fs::path& a, const fs::path& b);
+
 TEST(ReportShards, MergeToTheSingleRunsReportAndRefuseBadShards) {
     const fs::path single = fresh_dir("single"), a = fresh_dir("a"), b = fresh_dir("b");
     Child whole(VKSHADE_BINARY, report_args(single), test_dir() / "log_single");
@@ -149,6 +151,11 @@ TEST(ReportShards, MergeToTheSingleRunsReportAndRefuseBadShards) {
         }
     }
 
+    expect_bad_shards_refused(a, b);
+}
+
+/// Each kind of bad shard set, built from the good shards `a` and `b` of the test above.
+void expect_bad_shards_refused(const fs::path& a, const fs::path& b) {
     const fs::path out = test_dir() / "refused_out";
     fs::remove_all(out);
     const std::string rec_b = "report-shard-1-of-2.json";
