@@ -24,7 +24,7 @@ namespace {
 int list_gpus() {
     auto devices = engine::Context::list_devices();
     if (!devices) {
-        return app::report_error(devices.error());
+        return app::report_error(app::for_command_line(devices.error()));
     }
     for (const engine::DeviceInfo& d : *devices) {
         std::printf("%u: %s (%s) driver %s %s, Vulkan %s, driver version %u\n", d.index,
@@ -65,10 +65,10 @@ int run_capture(const app::Options& options) {
     context_options.gpu_index = options.gpu_index;
     auto context = engine::Context::create(context_options);
     if (!context) {
-        return app::report_error(context.error());
+        return app::report_error(app::for_command_line(context.error(), options.sources));
     }
     if (auto done = app::run_capture(options, *context, std::cout); !done) {
-        return app::report_error(done.error());
+        return app::report_error(app::for_command_line(done.error(), options.sources));
     }
     if (options.validation && context->validation_counts().total() > 0) {
         std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",

@@ -15,6 +15,13 @@ namespace {
 
 using engine::Error;
 using engine::Result;
+using P = engine::Param;
+namespace L = engine::limits;
+
+/// A bound for --help, as the engine's messages write it ("1e6").
+std::string num(double value) {
+    return engine::format_number(value);
+}
 
 constexpr long long kIntMin = std::numeric_limits<int>::min();
 constexpr long long kIntMax = std::numeric_limits<int>::max();
@@ -55,14 +62,16 @@ Result<T> parse_as(const std::string& flag, const std::string& text) {
 /// A flag that writes one SceneParams field, e.g. scene_flag(..., &SceneParams::light,
 /// &Light::color); its --help default is read from a default SceneParams, so it cannot drift.
 template <typename... Path>
-ValueFlag scene_flag(const char* name, const char* value_name, std::string help, Path... path) {
+ValueFlag scene_flag(const char* name, const char* value_name, std::string help,
+                     engine::Param param, Path... path) {
     const engine::SceneParams defaults;
     using T = std::remove_cvref_t<decltype((defaults.*....*path))>;
     Setter apply = [path...](const std::string& flag, const std::string& text, Options& o) {
         return store(parse_as<T>(flag, text),
                      [&](const T& value) { (o.scene.*....*path) = value; });
     };
-    return {name, value_name, std::move(help), show((defaults.*....*path)), std::move(apply)};
+    return {name,   value_name, std::move(help), show((defaults.*....*path)), std::move(apply),
+            {param}};
 }
 
 Result<void> set_frames(const std::string& flag, const std::string& text, Options& o) {
@@ -223,93 +232,154 @@ FlagGroup output_flags() {
         "Output",
         {{"--frames", "N", "render N frames headless into --out and exit", "", set_frames},
          {"--out", "DIR", "folder for the frames and the timing JSON", d.out_dir.string(), set_out},
-         {"--size", "WxH", "image size in pixels",
-          std::to_string(d.scene.width) + "x" + std::to_string(d.scene.height), set_size},
-         scene_flag("--clear-color", "R,G,B", "background colour", &SceneParams::clear_color),
-         scene_flag("--fps", "F", "capture time step: frame k is at t = k / F", &SceneParams::fps),
+         {"--size",
+          "WxH",
+          "image size in pixels",
+          std::to_string(d.scene.width) + "x" + std::to_string(d.scene.height),
+          set_size,
+          {P::kWidth, P::kHeight, P::kImageSize}},
+         scene_flag("--clear-color", "R,G,B", "background colour, each 0.." + num(L::kMaxColor),
+                    P::kClearColor, &SceneParams::clear_color),
+         scene_flag("--fps", "F",
+                    "capture time step: frame k is at t = k / F; F >= " + num(L::kMinFps), P::kFps,
+                    &SceneParams::fps),
          {"--format", "png|ppm", "image format of captured frames", "png", set_format},
          {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
           set_vsync},
-         {"--gpu", "N", "use device N of --list-gpus", "the best device", set_gpu}}};
+         {"--gpu", "N", "use device N of --list-gpus", "the best device", set_gpu, {P::kGpu}}}};
 }
 
 FlagGroup mesh_flags() {
     const SceneParams d;
     const std::string radii = show(d.mesh.torus_major) + "," + show(d.mesh.torus_minor);
     return {"Mesh",
-            {{"--shading", "phong|gouraud", "lighting per fragment (phong) or per vertex (gouraud)",
-              engine::to_string(d.shading), set_shading},
-             {"--mesh", "cube|sphere|torus|plane|teapot|FILE.obj", "the lit object",
-              engine::to_string(d.mesh.kind), set_mesh},
-             scene_flag("--sphere-rings", "N", "sphere latitude bands, 2..4096", &SceneParams::mesh,
-                        &MeshParams::sphere_rings),
+            {{"--shading",
+              "phong|gouraud",
+              "lighting per fragment (phong) or per vertex (gouraud)",
+              engine::to_string(d.shading),
+              set_shading,
+              {P::kShading}},
+             {"--mesh",
+              "cube|sphere|torus|plane|teapot|FILE.obj",
+              "the lit object",
+              engine::to_string(d.mesh.kind),
+              set_mesh,
+              {P::kMeshKind, P::kObjPath}},
+             scene_flag("--sphere-rings", "N", "sphere latitude bands, 2..4096", P::kSphereRings,
+                        &SceneParams::mesh, &MeshParams::sphere_rings),
              scene_flag("--sphere-segments", "N", "sphere longitude slices, 3..4096",
-                        &SceneParams::mesh, &MeshParams::sphere_segments),
+                        P::kSphereSegments, &SceneParams::mesh, &MeshParams::sphere_segments),
              scene_flag("--torus-rings", "N", "torus slices around its axis, 3..4096",
-                        &SceneParams::mesh, &MeshParams::torus_rings),
+                        P::kTorusRings, &SceneParams::mesh, &MeshParams::torus_rings),
              scene_flag("--torus-segments", "N", "torus slices around the tube, 3..4096",
-                        &SceneParams::mesh, &MeshParams::torus_segments),
-             {"--torus-radii", "MAJOR,MINOR", "torus centre-to-tube distance and tube radius",
-              radii, set_torus_radii},
-             scene_flag("--teapot-segments", "N", "quads per side of each teapot patch, 1..4096",
-                        &SceneParams::mesh, &MeshParams::teapot_segments),
-             {"--normals", "file|smooth|flat",
+                        P::kTorusSegments, &SceneParams::mesh, &MeshParams::torus_segments),
+             {"--torus-radii",
+              "MAJOR,MINOR",
+              "torus centre-to-tube distance and tube radius, each in (0, " +
+                  num(L::kMaxTorusRadius) + "]",
+              radii,
+              set_torus_radii,
+              {P::kTorusMajor, P::kTorusMinor}},
+             scene_flag(
+                 "--teapot-segments", "N",
+                 "quads per side of each teapot patch, 1.." + std::to_string(L::kMaxTeapotSegments),
+                 P::kTeapotSegments, &SceneParams::mesh, &MeshParams::teapot_segments),
+             {"--normals",
+              "file|smooth|flat",
               "OBJ normals: the file's (when every corner has one, else smooth), smooth or flat",
-              engine::to_string(d.mesh.normals), set_normals},
+              engine::to_string(d.mesh.normals),
+              set_normals,
+              {P::kNormals}},
              scene_flag("--crease-angle", "DEG",
                         "OBJ smooth normals: faces meeting above this angle keep a hard edge; 180 "
                         "smooths all",
-                        &SceneParams::mesh, &MeshParams::crease_angle_deg)}};
+                        P::kCreaseAngle, &SceneParams::mesh, &MeshParams::crease_angle_deg)}};
 }
 
 FlagGroup material_flags() {
     return {"Material",
-            {scene_flag("--ambient", "K", "ambient strength ka, >= 0", &SceneParams::material,
-                        &Material::ambient),
-             scene_flag("--diffuse", "K", "diffuse strength kd, >= 0", &SceneParams::material,
-                        &Material::diffuse),
-             scene_flag("--specular", "K", "specular strength ks, >= 0", &SceneParams::material,
-                        &Material::specular),
+            {scene_flag("--ambient", "K", "ambient strength ka, 0.." + num(L::kMaxStrength),
+                        P::kAmbient, &SceneParams::material, &Material::ambient),
+             scene_flag("--diffuse", "K", "diffuse strength kd, 0.." + num(L::kMaxStrength),
+                        P::kDiffuse, &SceneParams::material, &Material::diffuse),
+             scene_flag("--specular", "K", "specular strength ks, 0.." + num(L::kMaxStrength),
+                        P::kSpecular, &SceneParams::material, &Material::specular),
              scene_flag("--shininess", "N", "specular exponent, >= 0 (0 is a flat lobe)",
-                        &SceneParams::material, &Material::shininess),
-             scene_flag("--object-color", "R,G,B", "object colour", &SceneParams::object_color)}};
+                        P::kShininess, &SceneParams::material, &Material::shininess),
+             scene_flag("--object-color", "R,G,B", "object colour, each 0.." + num(L::kMaxColor),
+                        P::kObjectColor, &SceneParams::object_color)}};
 }
 
 FlagGroup light_flags() {
-    return {
-        "Light",
-        {scene_flag("--light-pos", "X,Y,Z", "light position (unused with --move-light)",
-                    &SceneParams::light, &Light::position),
-         scene_flag("--light-color", "R,G,B", "light colour", &SceneParams::light, &Light::color),
-         scene_flag("--light-speed", "S", "multiplies t in the --move-light orbit",
-                    &SceneParams::light, &Light::speed),
-         scene_flag("--lamp-size", "S", "side of the lamp cube drawn at the light",
-                    &SceneParams::light, &Light::lamp_size)}};
+    return {"Light",
+            {scene_flag("--light-pos", "X,Y,Z",
+                        "light position, each |X| <= " + num(L::kMaxCoordinate) +
+                            " (unused with --move-light)",
+                        P::kLightPos, &SceneParams::light, &Light::position),
+             scene_flag("--light-color", "R,G,B",
+                        "light colour, each 0.." + num(L::kMaxColor) + " (above 1 is HDR)",
+                        P::kLightColor, &SceneParams::light, &Light::color),
+             scene_flag("--light-speed", "S",
+                        "multiplies t in the --move-light orbit, |S| <= " + num(L::kMaxLightSpeed),
+                        P::kLightSpeed, &SceneParams::light, &Light::speed),
+             scene_flag(
+                 "--lamp-size", "S",
+                 "side of the lamp cube drawn at the light, in (0, " + num(L::kMaxCoordinate) + "]",
+                 P::kLampSize, &SceneParams::light, &Light::lamp_size)}};
 }
 
 FlagGroup camera_flags() {
     const Transform t;
     return {
         "Camera and transform",
-        {scene_flag("--camera-pos", "X,Y,Z", "eye position", &SceneParams::camera, &Camera::eye),
-         scene_flag("--camera-target", "X,Y,Z", "point looked at", &SceneParams::camera,
-                    &Camera::target),
-         scene_flag("--camera-up", "X,Y,Z", "up direction", &SceneParams::camera, &Camera::up),
-         scene_flag("--fov", "DEG", "vertical field of view, in (0, 180)", &SceneParams::camera,
-                    &Camera::fov_deg),
-         scene_flag("--near", "D", "near plane distance, > 0", &SceneParams::camera,
-                    &Camera::near_plane),
-         scene_flag("--far", "D", "far plane distance, > --near", &SceneParams::camera,
-                    &Camera::far_plane),
-         scene_flag("--translate", "X,Y,Z", "object translation T (model = T*R*S)",
-                    &SceneParams::transform, &Transform::translate),
-         {"--rotate", "DEG:X,Y,Z", "object rotation R: DEG degrees about axis X,Y,Z",
-          show(t.rotate_deg) + ":" + show(t.rotate_axis), set_rotate},
-         {"--scale", "X,Y,Z|S", "object scale S; zero and negative allowed", show(t.scale),
-          set_scale}}};
+        {scene_flag("--camera-pos", "X,Y,Z", "eye position, each |X| <= " + num(L::kMaxCoordinate),
+                    P::kCameraPos, &SceneParams::camera, &Camera::eye),
+         scene_flag("--camera-target", "X,Y,Z",
+                    "point looked at, each |X| <= " + num(L::kMaxCoordinate), P::kCameraTarget,
+                    &SceneParams::camera, &Camera::target),
+         scene_flag("--camera-up", "X,Y,Z", "up direction", P::kCameraUp, &SceneParams::camera,
+                    &Camera::up),
+         scene_flag("--fov", "DEG", "vertical field of view, in [" + num(L::kMinFovDeg) + ", 180)",
+                    P::kFov, &SceneParams::camera, &Camera::fov_deg),
+         scene_flag("--near", "D", "near plane distance, in (0, " + num(L::kMaxCoordinate) + "]",
+                    P::kNear, &SceneParams::camera, &Camera::near_plane),
+         scene_flag("--far", "D", "far plane distance, in (--near, " + num(L::kMaxCoordinate) + "]",
+                    P::kFar, &SceneParams::camera, &Camera::far_plane),
+         scene_flag("--translate", "X,Y,Z",
+                    "object translation T (model = T*R*S), each |X| <= " + num(L::kMaxCoordinate),
+                    P::kTranslate, &SceneParams::transform, &Transform::translate),
+         {"--rotate",
+          "DEG:X,Y,Z",
+          "object rotation R: DEG degrees about axis X,Y,Z",
+          show(t.rotate_deg) + ":" + show(t.rotate_axis),
+          set_rotate,
+          {P::kRotateAngle, P::kRotateAxis}},
+         {"--scale",
+          "X,Y,Z|S",
+          "object scale S, each |S| <= " + num(L::kMaxScale) + "; zero and negative allowed",
+          show(t.scale),
+          set_scale,
+          {P::kScale}}}};
 }
 
 }  // namespace
+
+const char* switch_of(engine::Param param) {
+    switch (param) {
+        case P::kLightMoving:
+            return "--move-light";
+        case P::kDrawLamp:
+            return "--no-lamp";
+        case P::kSrgb:
+            return "--srgb";
+        case P::kFit:
+            return "--no-fit";
+        case P::kValidation:
+            return "--validation";
+        default:
+            return nullptr;
+    }
+}
 
 /// On/off flags write straight into Options: they carry no text to convert.
 void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {

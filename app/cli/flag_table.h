@@ -27,6 +27,8 @@ struct ValueFlag {
     std::string help;
     std::string default_text;  ///< shown in --help; empty for flags with no default value
     Setter apply;
+    /// The parameters the flag sets: an engine error about one of them is worded with the flag.
+    std::vector<engine::Param> params = {};
 };
 
 struct FlagGroup {
@@ -36,6 +38,10 @@ struct FlagGroup {
 
 /// Every value flag, in the groups and order --help lists them.
 std::vector<FlagGroup> value_flag_groups();
+
+/// The switch that sets `param` (--move-light, --no-lamp, --srgb, --no-fit, --validation), or
+/// nullptr: switches carry no value, so they are not in value_flag_groups().
+const char* switch_of(engine::Param param);
 
 /// Adds the on/off switches (and the path options CLI11 stores directly) to `cli`, writing into
 /// `o`; --list-gpus sets `list_gpus`.

@@ -103,17 +103,22 @@ static Result<Options> parse_options_as_typed(int argc, const char* const* argv)
     }
     // defaults → scene file → flags (DESIGN.md): the file is read before any value flag is applied.
     if (!options.scene_file.empty()) {
-        auto loaded = read_scene_file(options.scene_file);
+        auto loaded = read_scene_file(options.scene_file, {}, &options.sources.from_scene_file);
         if (!loaded) {
             return std::unexpected(loaded.error());
         }
         reapply_scene_switches(cli, *loaded);
         options.scene = std::move(*loaded);
+        options.sources.scene_file = options.scene_file;
     }
     for (const Pending& p : pending) {
         if (auto applied = p.flag->apply(p.flag->name, p.text, options); !applied) {
             return std::unexpected(applied.error());
         }
+        // From here on the flag, not the file, is what an error about these parameters names.
+        std::erase_if(options.sources.from_scene_file, [&](engine::Param param) {
+            return std::ranges::find(p.flag->params, param) != p.flag->params.end();
+        });
     }
     if (auto extras = refuse_extras(cli.remaining()); !extras) {
         return std::unexpected(extras.error());
@@ -124,7 +129,7 @@ static Result<Options> parse_options_as_typed(int argc, const char* const* argv)
         options.mode = Mode::kCapture;
     }
     if (auto valid = engine::validate(options.scene); !valid) {
-        return std::unexpected(valid.error());
+        return std::unexpected(for_command_line(valid.error(), options.sources));
     }
     if (options.resume && options.mode != Mode::kCapture) {
         return invalid("--resume: needs --frames N (it continues a capture)");

@@ -1,8 +1,8 @@
 // app/cli/options.h — the command line: what vkshade was asked to do, and with which SceneParams.
 //
 // Parsing never exits or prints: it returns Options or an Error of kind kInvalidInput whose message
-// is the one line the user sees ("--shininess: must be finite and >= 0, got -1"). `--help` text is
-// returned as a value so main decides where it goes.
+// is the one line the user sees ("--shininess: must be a finite number >= 0, got -1"). `--help`
+// text is returned as a value so main decides where it goes.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/cli/input_names.h"
 #include "engine/core/error.h"
 #include "engine/scene/scene_params.h"
 
@@ -43,6 +44,9 @@ struct Options {
                                        ///< (app/capture/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
     std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
+    /// Which parameters the --scene file set (and no flag overrode), so that an error about one
+    /// names the file's key rather than a flag the user did not type (app/cli/input_names.h).
+    InputSources sources;
 };
 
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness

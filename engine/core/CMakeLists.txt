@@ -2,6 +2,7 @@
 # buffers and images with their memory, the pipeline cache file, the swapchain, atomic file writes.
 add_library(vkshade_core STATIC
   error.cpp
+  param.cpp
   atomic_file.cpp
   context.cpp
   buffer.cpp

@@ -103,9 +103,9 @@ Result<VkInstance> create_instance(const ContextOptions& options, MessageCounter
         VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
     if (options.validation) {
         if (!layer_available(kValidationLayer)) {
-            return fail(Error::Kind::kInvalidInput,
-                        "--validation: the Khronos validation layer is not installed "
-                        "(Debian package vulkan-validationlayers)");
+            return fail_input(Param::kValidation,
+                              "the Khronos validation layer is not installed "
+                              "(Debian package vulkan-validationlayers)");
         }
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -231,15 +231,16 @@ Result<Choice> choose_device(VkInstance instance, const ContextOptions& options)
     if (options.gpu_index) {
         const uint32_t i = *options.gpu_index;
         if (i >= devices.size()) {
-            return fail(Error::Kind::kInvalidInput,
-                        "--gpu " + std::to_string(i) + ": there are only " +
-                            std::to_string(devices.size()) + " devices (see --list-gpus)");
+            return fail_input(Param::kGpu,
+                              "there is no device " + std::to_string(i) + " (there are " +
+                                  std::to_string(devices.size()) + ", numbered from 0)",
+                              double(devices.size() - 1));
         }
         const auto family = pick_queue_family(devices[i], options);
         if (!family) {
-            return fail(Error::Kind::kInvalidInput, "--gpu " + std::to_string(i) + ": device '" +
-                                                        describe(devices[i], i).name +
-                                                        "' has no suitable graphics queue");
+            return fail_input(Param::kGpu, "device " + std::to_string(i) + " ('" +
+                                               describe(devices[i], i).name +
+                                               "') has no suitable graphics queue");
         }
         return Choice{devices[i], i, *family};
     }

@@ -54,6 +54,16 @@ bool is_out_of_memory(const Error& error) {
            error.vk_result == VK_ERROR_OUT_OF_DEVICE_MEMORY;
 }
 
+std::unexpected<Error> fail_input(Param param, std::string detail, std::optional<double> limit) {
+    Error error;
+    error.kind = Error::Kind::kInvalidInput;
+    error.message = std::string(param_name(param)) + ": " + detail;
+    error.param = param;
+    error.detail = std::move(detail);
+    error.limit = limit;
+    return std::unexpected(std::move(error));
+}
+
 std::unexpected<Error> vk_fail(const char* call, VkResult result) {
     return fail(Error::Kind::kVulkan, std::string(call) + " failed: " + vk_result_name(result),
                 result);

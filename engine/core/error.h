@@ -8,8 +8,11 @@
 #include <vulkan/vulkan.h>
 
 #include <expected>
+#include <optional>
 #include <string>
 #include <utility>
+
+#include "engine/core/param.h"
 
 namespace engine {
 
@@ -24,6 +27,13 @@ struct Error {
     Kind kind = Kind::kVulkan;
     std::string message;
     VkResult vk_result = VK_SUCCESS;  ///< VK_SUCCESS unless a Vulkan call failed
+    /// For an error about one input: which one, and `detail`, the message without the input's
+    /// name ("must be a finite number in [0, 1e6], got 1e300"), so that a front end can name the
+    /// input its own way: message is param_name(param) + ": " + detail.
+    Param param = Param::kNone;
+    std::string detail;
+    /// The accepted bound the value crossed (the largest or the smallest), when the rule is one.
+    std::optional<double> limit;
 };
 
 template <typename T>
@@ -32,8 +42,16 @@ using Result = std::expected<T, Error>;
 /// Shorthand for returning an error from a function that returns Result<T>.
 inline std::unexpected<Error> fail(Error::Kind kind, std::string message,
                                    VkResult vk_result = VK_SUCCESS) {
-    return std::unexpected(Error{kind, std::move(message), vk_result});
+    Error error;
+    error.kind = kind;
+    error.message = std::move(message);
+    error.vk_result = vk_result;
+    return std::unexpected(std::move(error));
 }
+
+/// A kInvalidInput error about `param`: "shininess: must be ...".
+std::unexpected<Error> fail_input(Param param, std::string detail,
+                                  std::optional<double> limit = std::nullopt);
 
 /// An error for a failed Vulkan call: "vkCreateDevice failed: VK_ERROR_OUT_OF_HOST_MEMORY".
 std::unexpected<Error> vk_fail(const char* call, VkResult result);

@@ -4,6 +4,7 @@ add_library(vkshade_rendering STATIC
   render_target.cpp
   pipelines.cpp
   renderer.cpp
+  draw_constants.cpp
   offscreen.cpp)
 target_link_libraries(vkshade_rendering
   PUBLIC vkshade_core vkshade_image vkshade_scene

@@ -29,24 +29,25 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
     const VkDeviceSize pixels = VkDeviceSize{width} * height;
     const VkDeviceSize image_bytes = pixels * (bytes_per_pixel(format) + 4);  // colour + depth
     const VkDeviceSize readback_bytes = pixels * bytes_per_pixel(format) * frames_in_flight;
-    const std::string size_flag = "--size " + std::to_string(width) + "x" + std::to_string(height);
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
     const Context::Heap local = context.largest_heap_with(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     const Context::Heap host = context.largest_heap_with(VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
     const bool fits = local.index == host.index
                           ? image_bytes + readback_bytes <= local.bytes
                           : image_bytes <= local.bytes && readback_bytes <= host.bytes;
     if (!fits) {
-        return fail(Error::Kind::kInvalidInput,
-                    size_flag + ": needs " + mebibytes(image_bytes) + " of device memory for its " +
-                        "images and " + mebibytes(readback_bytes) + " for " +
-                        std::to_string(frames_in_flight) +
-                        " read-back buffers; the device's largest heap has " +
-                        mebibytes(local.bytes));
+        return fail_input(Param::kImageSize,
+                          size + " needs " + mebibytes(image_bytes) + " of device memory for its " +
+                              "images and " + mebibytes(readback_bytes) + " for " +
+                              std::to_string(frames_in_flight) +
+                              " read-back buffers; the device's largest heap has " +
+                              mebibytes(local.bytes));
     }
     // Running out anyway (other programs hold memory) names the size too.
     const auto with_size = [&](Error e) {
         if (is_out_of_memory(e)) {
-            e.message += " (" + size_flag + " needs " + mebibytes(image_bytes + readback_bytes) +
+            e.message += " (the image size " + size + " needs " +
+                         mebibytes(image_bytes + readback_bytes) +
                          " for its images and read-back buffers)";
         }
         return std::unexpected(std::move(e));

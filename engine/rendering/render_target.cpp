@@ -91,10 +91,12 @@ Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat fo
                                           uint32_t width, uint32_t height) {
     const uint32_t limit = context.limits().maxImageDimension2D;
     if (width == 0 || height == 0 || width > limit || height > limit) {
-        return fail(Error::Kind::kInvalidInput,
-                    "--size " + std::to_string(width) + "x" + std::to_string(height) +
-                        ": each side must be between 1 and the device's maximum image size " +
-                        std::to_string(limit));
+        return fail_input(Param::kImageSize,
+                          std::to_string(width) + "x" + std::to_string(height) +
+                              ": each side must be between 1 and the device's maximum image "
+                              "size " +
+                              std::to_string(limit),
+                          double(limit));
     }
     RenderTarget target;
     target.format_ = format;

@@ -29,8 +29,8 @@ uint32_t bytes_per_pixel(ColorFormat format);
 
 class RenderTarget {
   public:
-    /// Fails with kInvalidInput when the size exceeds the device's maxImageDimension2D
-    /// ("--size 20000x600: ...").
+    /// Fails with kInvalidInput about Param::kImageSize when the size exceeds the device's
+    /// maxImageDimension2D ("20000x600: each side must be ...", the limit as Error::limit).
     static Result<RenderTarget> create(const Context& context, ColorFormat format, uint32_t width,
                                        uint32_t height);
     RenderTarget() = default;

@@ -1,27 +1,12 @@
-// engine/rendering/renderer.cpp — frame set-up in double, uniform and push-constant data, draw
-// recording.
+// engine/rendering/renderer.cpp — what a scene needs (meshes, pipelines) and draw recording; the
+// constants it draws with come from engine/rendering/draw_constants.h.
 #include "engine/rendering/renderer.h"
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
 #include <cassert>
 #include <cstring>
 
-#include "engine/scene/transform.h"
-
 namespace engine {
-
-FrameSetup frame_setup(const SceneParams& params, double t) {
-    FrameSetup s;
-    s.model = model_matrix(params.transform);
-    s.normal_matrix = normal_matrix(s.model);
-    s.view = camera_relative_view(params.camera);
-    s.proj = projection(params.camera, double(params.width) / double(params.height));
-    s.eye = params.camera.eye;
-    s.light_pos = light_position_at(params.light, t);
-    return s;
-}
 
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
     if (!params.light.draw_lamp) {
@@ -50,34 +35,6 @@ bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
     }
     return true;
 }
-
-namespace {
-
-DrawConstants draw_constants(const glm::dmat4& model, const glm::dmat3& normal,
-                             const glm::dvec3& eye, const glm::dvec3& color) {
-    // Camera-relative in double first: only the small difference is rounded to float.
-    const glm::dmat4 relative = glm::translate(glm::dmat4(1.0), -eye) * model;
-    DrawConstants dc{};
-    dc.model = glm::mat4(relative);
-    for (int i = 0; i < 3; ++i) {
-        dc.normal_matrix[i] = glm::vec4(glm::vec3(normal[i]), 0.0f);
-    }
-    dc.color = glm::vec4(glm::vec3(color), 1.0f);
-    return dc;
-}
-
-FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
-    FrameUniforms u{};
-    u.view_proj = glm::mat4(s.proj * s.view);
-    u.light_pos = glm::vec4(glm::vec3(s.light_pos - s.eye), 1.0f);
-    u.light_color = glm::vec4(glm::vec3(params.light.color), 1.0f);
-    u.material = glm::vec4(glm::dvec4(params.material.ambient, params.material.diffuse,
-                                      params.material.specular, params.material.shininess));
-    u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    return u;
-}
-
-}  // namespace
 
 Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass render_pass,
                                             uint32_t frames_in_flight, MeshLoader loader,
@@ -166,6 +123,9 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         if (!mesh) {
             return std::unexpected(mesh.error());
         }
+        if (auto in_range = check_mesh_range(*mesh); !in_range) {
+            return in_range;
+        }
         auto gpu = upload(*context_, *mesh);
         if (!gpu) {
             Error e = gpu.error();
@@ -241,15 +201,10 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     pass.object_vertices = object_->vertices.get();
     pass.object_indices = object_->indices.get();
     pass.object_index_count = object_->index_count;
-    pass.object = draw_constants(setup.model, setup.normal_matrix, setup.eye, params.object_color);
+    pass.object = object_constants(params, setup);
     pass.lamp_pipeline = lamp_pipeline_;
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
-        // Only the size: lamp.vert adds the light position from the frame uniforms, so a moving
-        // light does not change what is recorded.
-        DrawConstants lamp{};
-        lamp.model = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(params.light.lamp_size)));
-        lamp.color = glm::vec4(glm::vec3(params.light.color), 1.0f);
-        pass.lamp = lamp;
+        pass.lamp = lamp_constants(params);
     }
     return pass;
 }

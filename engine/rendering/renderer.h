@@ -18,6 +18,7 @@
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
+#include "engine/rendering/draw_constants.h"
 #include "engine/rendering/pipelines.h"
 #include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
@@ -55,17 +56,6 @@ struct RecordedPass {
 
     bool operator==(const RecordedPass& other) const;
 };
-
-/// The per-frame values both the GPU path and the CPU reference derive from SceneParams.
-struct FrameSetup {
-    glm::dmat4 model;          ///< world space
-    glm::dmat3 normal_matrix;  ///< cofactor·sign(det) of the model's 3×3
-    glm::dmat4 view;           ///< camera-relative (no translation)
-    glm::dmat4 proj;
-    glm::dvec3 eye;        ///< world space
-    glm::dvec3 light_pos;  ///< world space, at time t
-};
-FrameSetup frame_setup(const SceneParams& params, double t);
 
 /// Whether any part of the lamp cube can be inside the view frustum (a conservative test).
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);

@@ -90,10 +90,42 @@ struct SceneParams {
     double fps = 60.0;  ///< capture time step: t = frame / fps
 };
 
-/// Checks every value before it can reach the GPU: NaN, infinities, negative strengths or
-/// shininess, zero sizes, bad tessellation, degenerate camera. The error names the parameter with
-/// its flag spelling ("--shininess: must be finite and >= 0, got nan").
+/// The accepted ranges of validate(). A value passes them only if everything computed from it for
+/// the GPU stays finite in float, alone and with every other parameter at its own extreme: the
+/// shader multiplies a strength by two colours (3 · 1e6 · 1e6 · 1e6 = 3e18), squares
+/// camera-relative positions in length() (|scale · coordinate| + 2 · coordinate <= 2e18, squared
+/// 4e36), and projects them with up to 1 / tan(fov / 2) · aspect = 2e10 (clip 4e28); FLT_MAX is
+/// 3.4e38. tests/unit/test_float_extremes.cpp and tests/gpu/test_float_extremes.cpp check it.
+/// What is not bounded is carried safely instead: any finite shininess (clamped to FLT_MAX, which
+/// has the same lobe), any rotation axis and camera up (only their direction is used), and the
+/// normal matrix (scale-free, rescaled before the cast).
+namespace limits {
+inline constexpr double kMaxStrength = 1e6;  ///< ambient, diffuse, specular
+inline constexpr double kMaxColor = 1e6;     ///< each colour component (light, object, clear)
+inline constexpr double kMaxCoordinate =
+    1e9;                                  ///< |positions|, near, far, lamp size, mesh coordinates
+inline constexpr double kMaxScale = 1e9;  ///< |each scale component|
+inline constexpr double kMaxTorusRadius = 1e6;  ///< each torus radius
+inline constexpr double kMinFovDeg = 1e-4;      ///< the field of view, below 180
+inline constexpr double kMaxLightSpeed = 1e9;   ///< |light speed|
+inline constexpr double kMinFps = 1e-3;         ///< so t = frame / fps stays finite
+inline constexpr uint32_t kMaxImageSide = 16384;
+/// Generated meshes above this per-axis count would need more than 2^24 vertices for no gain.
+inline constexpr int kMaxTessellation = 4096;
+/// 32 patches · n² quads · 2 = 2^26 triangles at 1024, the OBJ loader's cap too; 4096 asked for
+/// 2^30 triangles (25 GB), which ended in std::bad_alloc.
+inline constexpr int kMaxTeapotSegments = 1024;
+}  // namespace limits
+
+/// Checks every value before it can reach the GPU: NaN, infinities, values outside limits::,
+/// zero sizes, bad tessellation, degenerate camera. The error carries the Param, the rule with its
+/// bounds and the bound crossed (Error::limit); its message uses the engine's names
+/// ("shininess: must be a finite number >= 0, got nan").
 Result<void> validate(const SceneParams& params);
+
+/// A number for a message, shortest round-trip form with the exponent as people write it ("0.1",
+/// "1e6", "1e-300").
+std::string format_number(double value);
 
 /// The light position at capture time t (seconds); the fixed position when the light is not moving.
 glm::dvec3 light_position_at(const Light& light, double t);

@@ -46,14 +46,23 @@ glm::dmat3 tame_magnitude(const glm::dmat3& m) {
     return scaled;
 }
 
+/// v scaled so that its largest component is ±1: the same direction, and one that glm::normalize
+/// can take whatever v's magnitude (a component of 1e-300 squares to 0, of 1e200 to infinity).
+glm::dvec3 tame_direction(const glm::dvec3& v) {
+    const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    return largest > 0.0 && std::isfinite(largest) ? v / largest : v;
+}
+
 }  // namespace
 
 glm::dmat4 model_matrix(const Transform& transform) {
     glm::dmat4 model = glm::translate(glm::dmat4(1.0), transform.translate);
     // glm::rotate normalises the axis, so a zero axis would give NaN: treat it as no rotation
     // (validate() refuses a zero axis with a nonzero angle before it gets here).
-    if (transform.rotate_deg != 0.0 && glm::length(transform.rotate_axis) > 0.0) {
-        model = glm::rotate(model, glm::radians(transform.rotate_deg), transform.rotate_axis);
+    // Only the axis's direction matters: tamed first, a tiny or huge axis rotates like a unit one.
+    const glm::dvec3 axis = tame_direction(transform.rotate_axis);
+    if (transform.rotate_deg != 0.0 && axis != glm::dvec3(0.0)) {
+        model = glm::rotate(model, glm::radians(transform.rotate_deg), axis);
     }
     return glm::scale(model, transform.scale);
 }
@@ -72,11 +81,14 @@ glm::dmat3 normal_matrix(const glm::dmat4& model) {
 }
 
 glm::dmat4 camera_relative_view(const Camera& camera) {
-    const glm::dvec3 forward = camera.target - camera.eye;
-    assert(glm::length(forward) > 0.0 && "camera target equals eye; validate() should refuse it");
-    assert(glm::length(glm::cross(forward, camera.up)) > 0.0 &&
+    // lookAt normalises the view direction and cross(forward, up): with both tamed, an eye 1e-300
+    // from its target or an up of 1e-200 gives the frame their directions define, not NaN.
+    const glm::dvec3 forward = tame_direction(camera.target - camera.eye);
+    const glm::dvec3 up = tame_direction(camera.up);
+    assert(forward != glm::dvec3(0.0) && "camera target equals eye; validate() should refuse it");
+    assert(glm::length(glm::cross(forward, up)) > 0.0 &&
            "camera up is parallel to the view direction; validate() should refuse it");
-    return glm::lookAtRH(glm::dvec3(0.0), forward, camera.up);
+    return glm::lookAtRH(glm::dvec3(0.0), forward, up);
 }
 
 glm::dmat4 projection(const Camera& camera, double aspect) {

@@ -165,12 +165,16 @@ TEST(FuzzFinding, AnEscapedNewlineInAJsonKeyOrValueStaysInsideTheErrorLine) {
 
 TEST(HostileJson, DeepNestingIsRefusedWithoutExhaustingTheStack) {
     // 100000 levels would overflow the stack of any recursive walk (dump, destruction, lookup).
+    // Kept (light.color) or streamed past unstored (a capture.json's "frames"): refused alike.
     const std::string deep = std::string(100000, '[') + std::string(100000, ']');
-    for (const std::string& text : {deep, "{\"light\": {\"color\": " + deep + "}}"}) {
+    for (const std::string& text :
+         {"{\"light\": {\"color\": " + deep + "}}", "{\"frames\": " + deep + "}"}) {
         const std::string message = scene_error(text);
         expect_one_line_naming(message, "s.json");
-        EXPECT_NE(message.find("nested"), std::string::npos) << message;
+        EXPECT_NE(message.find("nested deeper than 32 levels"), std::string::npos) << message;
     }
+    const std::string top = scene_error(deep);
+    EXPECT_NE(top.find("the top level is an array, not an object"), std::string::npos) << top;
 }
 
 TEST(HostileJson, ABinaryFileIsRefusedAsNotJson) {

@@ -335,7 +335,7 @@ TEST(DeviceMemory, ASizeBeyondTheDeviceHeapIsBadInputAndWritesNothing) {
     fs::remove_all(out);
     const int code = expect_refused(
         {"--frames", "1", "--size", "16384x16384", "--out", out.string()}, "",
-        {"vkshade: error: --size 16384x16384: needs 2048.0 MiB of device memory",
+        {"vkshade: error: --size: 16384x16384 needs 2048.0 MiB of device memory",
          "2048.0 MiB for 2 read-back buffers", "the device's largest heap has 1024.0 MiB"},
         "1024");
     EXPECT_EQ(code, 2);
@@ -349,7 +349,7 @@ TEST(DeviceMemory, RunningOutOfMemoryForTheRenderTargetNamesTheSize) {
         {"--frames", "1", "--size", "4096x4096", "--out", out.string()},
         "vkAllocateMemory@1=VK_ERROR_OUT_OF_DEVICE_MEMORY",
         {"vkshade: error: vkAllocateMemory (image) failed: VK_ERROR_OUT_OF_DEVICE_MEMORY",
-         "(--size 4096x4096 needs 256.0 MiB for its images and read-back buffers)"});
+         "(the image size 4096x4096 needs 256.0 MiB for its images and read-back buffers)"});
     EXPECT_EQ(code, 1);
     EXPECT_FALSE(fs::exists(out));
 }

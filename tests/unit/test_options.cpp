@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/input_names.h"
 #include "app/cli/options.h"
 #include "app/common/text.h"
 
@@ -226,6 +227,38 @@ TEST(ParseOptions, RefusesValuesThatValidateRejects) {
     expect_refused({"--torus-radii", "0.3,0"}, "--torus-radii");
     expect_refused({"--lamp-size", "0"}, "--lamp-size");
     expect_refused({"--gpu", "-1"}, "--gpu");
+}
+
+TEST(ParseOptions, EngineErrorsAreWordedWithTheFlag) {
+    // The engine says which parameter and which bound; the command line names its flag.
+    const auto message = [](std::initializer_list<const char*> args) {
+        const auto r = parse(args);
+        return r ? std::string("accepted") : r.error().message;
+    };
+    EXPECT_EQ(message({"--shininess", "-1"}), "--shininess: must be a finite number >= 0, got -1");
+    EXPECT_EQ(message({"--specular", "1e300", "--shininess", "4096"}),
+              "--specular: must be a finite number in [0, 1e6], got 1e300");
+    EXPECT_EQ(message({"--scale", "1e20"}),
+              "--scale: must be three finite numbers in [-1e9, 1e9], got 1e20,1e20,1e20");
+    // A flag that sets several parameters says which one the rule is about.
+    EXPECT_EQ(message({"--size", "0x600"}), "--size: width must be an integer in 1..16384, got 0");
+    EXPECT_EQ(message({"--torus-radii", "0.3,0"}),
+              "--torus-radii: torus minor radius must be a finite number in (0, 1e6], got 0");
+    EXPECT_EQ(message({"--rotate", "45:0,0,0"}),
+              "--rotate: rotation axis must be non-zero, got 0,0,0");
+    const auto r = parse({"--light-color", "1,2e6,1"});
+    ASSERT_FALSE(r.has_value());
+    EXPECT_EQ(r.error().param, engine::Param::kLightColor);
+    EXPECT_EQ(r.error().limit, engine::limits::kMaxColor);
+}
+
+TEST(ParseOptions, EveryParameterTheEngineCanRefuseHasAFlag) {
+    // Each scene parameter validate() can name, and the device ones, map to a flag.
+    for (int i = static_cast<int>(engine::Param::kShading);
+         i <= static_cast<int>(engine::Param::kValidation); ++i) {
+        const auto param = static_cast<engine::Param>(i);
+        EXPECT_TRUE(app::flag_of(param).starts_with("--")) << engine::param_name(param);
+    }
 }
 
 TEST(ParseOptions, RefusesBadSizes) {

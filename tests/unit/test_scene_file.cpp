@@ -13,6 +13,7 @@
 #include "app/cli/options.h"
 #include "app/scene_io/scene_file.h"
 #include "app/scene_io/scene_json.h"
+#include "app/scene_io/scene_schema.h"
 
 namespace {
 
@@ -95,7 +96,7 @@ TEST(SceneFile, EveryKeyThatSceneToJsonWritesIsReadBack) {
 TEST(SceneFile, DoublesRoundTripBitExactly) {
     SceneParams p;
     p.material.shininess = 0.1 + 0.2;  // 0.30000000000000004
-    p.light.position = {1.0 / 3.0, -2.0e-300, 6.02214076e23};
+    p.light.position = {1.0 / 3.0, -2.0e-300, 6.02214076e8};
     const auto read = parse(app::scene_to_json(p).dump());
     ASSERT_TRUE(read.has_value()) << read.error().message;
     EXPECT_EQ(read->material.shininess, p.material.shininess);
@@ -158,7 +159,13 @@ INSTANTIATE_TEST_SUITE_P(
                       WrongType{R"({"light": {"moving": null}})", "light.moving"}));
 
 TEST(SceneFile, TheTopLevelMustBeAnObject) {
-    EXPECT_NE(refusal("[1, 2, 3]").find("must be an object"), std::string::npos);
+    // Said in words, whatever the top level is.
+    EXPECT_NE(refusal("[1, 2, 3]").find("the top level is an array, not an object"),
+              std::string::npos);
+    EXPECT_NE(refusal("42").find("the top level is a number, not an object"), std::string::npos);
+    EXPECT_NE(refusal(R"("scene")").find("the top level is a string, not an object"),
+              std::string::npos);
+    EXPECT_NE(refusal("null").find("the top level is null, not an object"), std::string::npos);
 }
 
 TEST(SceneFile, MalformedJsonNamesTheFileAndLine) {
@@ -168,8 +175,65 @@ TEST(SceneFile, MalformedJsonNamesTheFileAndLine) {
 }
 
 TEST(SceneFile, ValuesThatFailValidationNameTheFile) {
+    // Worded with the file's key, not a flag: the user wrote the key.
     const std::string message = refusal(R"({"material": {"shininess": -1}})");
-    EXPECT_NE(message.find("--shininess"), std::string::npos) << message;
+    EXPECT_EQ(message, "scene.json: material.shininess: must be a finite number >= 0, got -1");
+}
+
+TEST(SceneFile, ADuplicateKeyIsRefusedNamingIt) {
+    // nlohmann keeps the last of two equal keys silently; which one the user meant is unknown.
+    EXPECT_NE(refusal(R"({"width": 64, "width": 32})").find("duplicate key 'width'"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"camera": {"eye": [0, 0, 3], "fov_deg": 30, "eye": [0, 0, 4]}})")
+                  .find("duplicate key 'camera.eye'"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scene": {"srgb": true}, "scene": {}})").find("duplicate key 'scene'"),
+              std::string::npos);
+    EXPECT_NE(refusal(R"({"scene": {"material": {"ambient": 0.1, "ambient": 0.2}}})")
+                  .find("duplicate key 'scene.material.ambient'"),
+              std::string::npos);
+}
+
+TEST(SceneFile, ALargeCaptureJsonIsReadWithoutBuildingItsTimings) {
+    // A capture.json's frames are streamed past; only the scene is kept, so a 60 MB file costs
+    // its text, not a 1.8 GB document (issue 13). 16 MB here keeps the test quick.
+    std::string text = R"({"frames": [)";
+    while (text.size() < (size_t{16} << 20)) {
+        text += R"({"frame": 1, "cpu_ms": 1.25, "gpu_ms": 0.5},)";
+    }
+    text += R"({"frame": 0}], "scene": {"width": 77}})";
+    const auto read = parse(text);
+    ASSERT_TRUE(read.has_value()) << read.error().message;
+    EXPECT_EQ(read->width, 77u);
+}
+
+TEST(SceneFile, TooManyValuesInTheSceneAreRefused) {
+    std::string many = R"({"description": "x", "object_color": [)";
+    for (int i = 0; i < 5000; ++i) {
+        many += "1,";
+    }
+    many += "1]}";
+    EXPECT_NE(refusal(many).find("the scene holds more than 4096 values"), std::string::npos);
+}
+
+TEST(SceneFile, EveryKeyOfTheTableIsWrittenAndReadBackByTheSameEntry) {
+    // One table drives both directions (issue 14.2): every written key is in it, and each
+    // entry's read of its own written value gives back the field.
+    const SceneParams changed = every_field_changed();
+    const json written = app::scene_to_json(changed);
+    size_t leaves_written = 0;  // an array (a vec3) flattens to one leaf per element
+    for (const app::SceneKey& key : app::scene_keys()) {
+        if (!key.write) {
+            continue;
+        }
+        leaves_written += key.write(changed).is_array() ? key.write(changed).size() : 1;
+        SceneParams read;
+        EXPECT_EQ(key.read(key.write(changed), read, "/"), std::nullopt) << key.path;
+        EXPECT_EQ(key.write(read), key.write(changed)) << key.path;
+        EXPECT_NE(key.write(SceneParams{}), key.write(changed))
+            << key.path << " must differ from its default in this test";
+    }
+    EXPECT_EQ(written.flatten().size(), leaves_written) << "scene_to_json writes the table only";
 }
 
 TEST(SceneFile, AMissingFileIsRefusedNamingIt) {
@@ -250,6 +314,22 @@ TEST(SceneFileOptions, BadMeshFlagValuesAreRefusedNamingTheFlag) {
         ASSERT_FALSE(o.has_value()) << args[0];
         EXPECT_NE(o.error().message.find(flag), std::string::npos) << o.error().message;
     }
+}
+
+TEST(SceneFileOptions, AnErrorNamesTheFileKeyOrTheFlagThatSetTheValue) {
+    const fs::path path = temp_dir() / "camera.json";
+    write(path, R"({"camera": {"near": 1, "far": 10}})");
+    // The far plane came from the file, so the file and its key are named...
+    const auto from_file = parse_args({"--scene", path.string(), "--near", "50"});
+    ASSERT_FALSE(from_file.has_value());
+    EXPECT_EQ(from_file.error().message,
+              path.string() +
+                  ": camera.far: must be a finite number (beyond the near plane) in "
+                  "(50, 1e9], got 10");
+    // ... unless a flag overrode it.
+    const auto from_flag = parse_args({"--scene", path.string(), "--near", "50", "--far", "20"});
+    ASSERT_FALSE(from_flag.has_value());
+    EXPECT_TRUE(from_flag.error().message.starts_with("--far: ")) << from_flag.error().message;
 }
 
 TEST(SceneFileOptions, ASceneFileErrorIsAParseError) {

@@ -1,0 +1,62 @@
+// engine/core/param.h — the user inputs an engine error can be about.
+//
+// The engine does not know how a front end spells its inputs (a flag, a scene-file key, a panel
+// control): an error about an input carries one of these, and each front end words it its own way
+// (app/cli/input_names.h for the command line and scene files). param_name() is the engine's own
+// neutral wording, used in Error::message.
+#pragma once
+
+namespace engine {
+
+enum class Param {
+    kNone,  ///< the error is not about one input
+    // The scene (SceneParams), in its order.
+    kShading,
+    kMeshKind,
+    kObjPath,
+    kSphereRings,
+    kSphereSegments,
+    kTorusRings,
+    kTorusSegments,
+    kTorusMajor,
+    kTorusMinor,
+    kTeapotSegments,
+    kNormals,
+    kCreaseAngle,
+    kFit,
+    kTranslate,
+    kRotateAngle,
+    kRotateAxis,
+    kScale,
+    kAmbient,
+    kDiffuse,
+    kSpecular,
+    kShininess,
+    kObjectColor,
+    kLightPos,
+    kLightColor,
+    kLightMoving,
+    kLightSpeed,
+    kDrawLamp,
+    kLampSize,
+    kCameraPos,
+    kCameraTarget,
+    kCameraUp,
+    kFov,
+    kNear,
+    kFar,
+    kClearColor,
+    kWidth,
+    kHeight,
+    kImageSize,  ///< width and height together (device limits and memory)
+    kSrgb,
+    kFps,
+    // The device.
+    kGpu,
+    kValidation,
+};
+
+/// The input in words, as the engine names it: "shininess", "torus major radius".
+const char* param_name(Param param);
+
+}  // namespace engine

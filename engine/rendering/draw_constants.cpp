@@ -1,0 +1,109 @@
+// engine/rendering/draw_constants.cpp — frame set-up in double and the conversion to the shaders'
+// float blocks (engine/rendering/draw_constants.h).
+#include "engine/rendering/draw_constants.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "engine/scene/transform.h"
+
+namespace engine {
+namespace {
+
+constexpr double kFloatMax = double(std::numeric_limits<float>::max());
+
+bool all_finite(const float* values, size_t count) {
+    return std::all_of(values, values + count, [](float v) { return std::isfinite(v); });
+}
+
+}  // namespace
+
+FrameSetup frame_setup(const SceneParams& params, double t) {
+    FrameSetup s;
+    s.model = model_matrix(params.transform);
+    s.normal_matrix = normal_matrix(s.model);
+    s.view = camera_relative_view(params.camera);
+    s.proj = projection(params.camera, double(params.width) / double(params.height));
+    s.eye = params.camera.eye;
+    s.light_pos = light_position_at(params.light, t);
+    return s;
+}
+
+float to_gpu_exponent(double shininess) {
+    return static_cast<float>(std::min(shininess, kFloatMax));
+}
+
+glm::mat3 to_gpu_normal_matrix(const glm::dmat3& normal_matrix) {
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+            largest = std::max(largest, std::abs(normal_matrix[c][r]));
+        }
+    }
+    if (largest == 0.0) {
+        return glm::mat3(0.0f);
+    }
+    // By a power of two, which is exact: the float entries keep the mantissas they would have had
+    // unscaled, only their exponent moves into float's range.
+    int exponent = 0;
+    std::frexp(largest, &exponent);
+    glm::mat3 scaled;
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+            scaled[c][r] = static_cast<float>(std::ldexp(normal_matrix[c][r], -exponent));
+        }
+    }
+    return scaled;
+}
+
+DrawConstants object_constants(const SceneParams& params, const FrameSetup& setup) {
+    // Camera-relative in double first: only the small difference is rounded to float.
+    const glm::dmat4 relative = glm::translate(glm::dmat4(1.0), -setup.eye) * setup.model;
+    DrawConstants dc{};
+    dc.model = glm::mat4(relative);
+    const glm::mat3 normal = to_gpu_normal_matrix(setup.normal_matrix);
+    for (int i = 0; i < 3; ++i) {
+        dc.normal_matrix[i] = glm::vec4(normal[i], 0.0f);
+    }
+    dc.color = glm::vec4(glm::vec3(params.object_color), 1.0f);
+    assert(is_finite(dc) && "validate() bounds the inputs so that the draw constants are finite");
+    return dc;
+}
+
+DrawConstants lamp_constants(const SceneParams& params) {
+    DrawConstants lamp{};
+    lamp.model = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(params.light.lamp_size)));
+    lamp.color = glm::vec4(glm::vec3(params.light.color), 1.0f);
+    assert(is_finite(lamp) && "validate() bounds the lamp size and the light colour");
+    return lamp;
+}
+
+FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
+    FrameUniforms u{};
+    u.view_proj = glm::mat4(s.proj * s.view);
+    u.light_pos = glm::vec4(glm::vec3(s.light_pos - s.eye), 1.0f);
+    u.light_color = glm::vec4(glm::vec3(params.light.color), 1.0f);
+    u.material =
+        glm::vec4(float(params.material.ambient), float(params.material.diffuse),
+                  float(params.material.specular), to_gpu_exponent(params.material.shininess));
+    u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    assert(is_finite(u) && "validate() bounds the inputs so that the frame uniforms are finite");
+    return u;
+}
+
+bool is_finite(const DrawConstants& constants) {
+    static_assert(sizeof(DrawConstants) % sizeof(float) == 0);
+    return all_finite(reinterpret_cast<const float*>(&constants),
+                      sizeof(constants) / sizeof(float));
+}
+
+bool is_finite(const FrameUniforms& uniforms) {
+    static_assert(sizeof(FrameUniforms) % sizeof(float) == 0);
+    return all_finite(reinterpret_cast<const float*>(&uniforms), sizeof(uniforms) / sizeof(float));
+}
+
+}  // namespace engine
