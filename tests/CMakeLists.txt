@@ -58,7 +58,8 @@ add_executable(vkshade_gpu_tests
   gpu/test_reference_match.cpp
   gpu/test_seed_observations.cpp
   gpu/test_leave_out.cpp
-  gpu/test_pipeline_cache.cpp)
+  gpu/test_pipeline_cache.cpp
+  gpu/test_float_extremes.cpp)
 target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_gpu_tests PRIVATE

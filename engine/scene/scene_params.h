@@ -95,7 +95,7 @@ struct SceneParams {
 /// shader multiplies a strength by two colours (3 · 1e6 · 1e6 · 1e6 = 3e18), squares
 /// camera-relative positions in length() (|scale · coordinate| + 2 · coordinate <= 2e18, squared
 /// 4e36), and projects them with up to 1 / tan(fov / 2) · aspect = 2e10 (clip 4e28); FLT_MAX is
-/// 3.4e38. tests/unit/test_float_extremes.cpp and tests/gpu/test_float_extremes.cpp check it.
+/// 3.4e38. tests/gpu/test_float_extremes.cpp checks it.
 /// What is not bounded is carried safely instead: any finite shininess (clamped to FLT_MAX, which
 /// has the same lobe), any rotation axis and camera up (only their direction is used), and the
 /// normal matrix (scale-free, rescaled before the cast).
