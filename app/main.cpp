@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "app/capture/capture.h"
 #include "app/cli/commands.h"
@@ -88,9 +89,7 @@ int save_scene(const app::Options& options) {
     return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "report") == 0) {
         return app::run_report_command(argc - 1, argv + 1);
     }
@@ -117,4 +116,18 @@ int main(int argc, char** argv) {
         }
     }
     return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // The engine returns errors rather than throw, but the standard library throws bad_alloc when
+    // the machine runs out of memory (a 2^26-triangle teapot on a small machine): one line and
+    // exit code 1, not std::terminate's abort.
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fputs("vkshade: error: out of memory\n", stderr);
+        return 1;
+    }
 }

@@ -47,7 +47,8 @@ add_executable(vkshade_unit_tests
   unit/test_params.cpp
   unit/test_options.cpp
   unit/test_scene_file.cpp
-  unit/test_stats.cpp)
+  unit/test_stats.cpp
+  unit/test_json_text.cpp)
 target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                  vkshade_warnings)
 gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
@@ -136,6 +137,7 @@ gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
 add_executable(vkshade_robustness_tests
   robustness/test_robustness.cpp
   robustness/test_signals.cpp
+  robustness/test_stop_phases.cpp
   robustness/test_vulkan_faults.cpp)
 target_link_libraries(vkshade_robustness_tests PRIVATE vkshade_test_support vkshade_app GTest::gtest_main
                                                        nlohmann_json::nlohmann_json vkshade_warnings)

@@ -21,6 +21,7 @@
 
 #include "app/capture/capture_resume.h"
 #include "app/capture/frame_encoder.h"
+#include "app/common/json_text.h"
 #include "app/common/stats.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/obj_loader.h"
@@ -216,7 +217,7 @@ RenderOutcome render_frames(const Options& options, engine::OffscreenRenderer& r
 }
 
 engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::json& doc) {
-    const std::string text = doc.dump(2) + "\n";
+    const std::string text = json_text(doc, 2) + "\n";
     return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
 }
 
@@ -340,6 +341,9 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
                                                       std::move(*loader), cache->get());
     if (!renderer) {
         return std::unexpected(renderer.error());
+    }
+    if (auto prepared = renderer->prepare(scene, double(first) / scene.fps); !prepared) {
+        return prepared;  // the mesh is built and uploaded before anything is written
     }
     // Every input has been checked by now (the size against the device, too): only now is
     // anything written.

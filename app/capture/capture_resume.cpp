@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "app/capture/frame_encoder.h"
+#include "app/common/json_text.h"
 #include "app/scene_io/scene_json.h"
 
 namespace app {
@@ -67,7 +68,7 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
     if (summary.is_object() && summary.contains("format") &&
         summary["format"] != format_name(options.format)) {
         return invalid("--resume: " + json_path.string() + " was captured as " +
-                       summary["format"].dump() + ", not " + format_name(options.format));
+                       json_text(summary["format"]) + ", not " + format_name(options.format));
     }
     while (point.first_frame < options.frames &&
            fs::exists(options.out_dir / frame_file_name(point.first_frame, options.format))) {

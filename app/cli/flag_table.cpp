@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "app/common/json_text.h"
 #include "app/common/text.h"
 
 namespace app {
@@ -143,6 +144,13 @@ Result<void> set_mesh(const std::string& flag, const std::string& text, Options&
         }
     }
     if (name.size() > 4 && name.ends_with(".obj")) {
+        // The path is stored in capture.json and --save-scene files, which are UTF-8: a path that
+        // is not could only be written altered, and the replay would open another file.
+        if (!is_utf8(text)) {
+            return invalid(flag + ": the path '" + utf8_or_escaped(text) +
+                           "' is not valid UTF-8, so capture.json could not record it; rename "
+                           "the file");
+        }
         o.scene.mesh.kind = MeshKind::kObj;
         o.scene.mesh.obj_path = text;
         return {};

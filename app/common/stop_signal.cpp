@@ -10,11 +10,22 @@ namespace {
 // A lock-free atomic is what a signal handler may write (a plain int is not guaranteed to be).
 std::atomic<int> g_stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free);
+// Set by the first stop_signal() call: from then on a loop polls the flag and stops cleanly.
+std::atomic<bool> g_polled{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
 
 struct sigaction g_previous_int {};
 struct sigaction g_previous_term {};
 
 extern "C" void record_stop_signal(int signal_number) {
+    if (!g_polled.load()) {
+        // Nothing polls yet (parsing, loading a model, building a mesh, allocating): nothing has
+        // been written that a clean stop would need to finish, so the signal ends the process now,
+        // as it would without a handler. SA_RESETHAND has restored the default action; the raised
+        // signal is delivered as this handler returns. raise() is async-signal-safe.
+        raise(signal_number);
+        return;
+    }
     int expected = 0;
     g_stop_signal.compare_exchange_strong(expected, signal_number);
 }
@@ -33,6 +44,7 @@ void install(int signal_number, struct sigaction& previous) {
 
 StopOnSignals::StopOnSignals() {
     g_stop_signal.store(0);
+    g_polled.store(false);
     install(SIGINT, g_previous_int);
     install(SIGTERM, g_previous_term);
 }
@@ -43,6 +55,7 @@ StopOnSignals::~StopOnSignals() {
 }
 
 int stop_signal() {
+    g_polled.store(true);
     return g_stop_signal.load();
 }
 

@@ -5,6 +5,11 @@
 // loop polls stop_signal(), lets the frames in flight finish, writes capture.json marked partial
 // and main exits with 128 + the signal (130, 143), as a shell reports a process killed by it. The
 // handler resets itself (SA_RESETHAND), so a second Ctrl-C kills the process at once.
+//
+// Before anything polls (the first stop_signal() call), a signal ends the process at once, as the
+// default action does: the steps before the capture loop (reading a 1 GB model, tessellating a
+// 2^26-triangle teapot, allocating the images) check nothing for seconds and have written nothing
+// that must be finished, so stopping within a second there means stopping now (issue 13.2).
 #pragma once
 
 namespace app {
@@ -18,7 +23,8 @@ class StopOnSignals {
     StopOnSignals& operator=(const StopOnSignals&) = delete;
 };
 
-/// The signal that asked the process to stop (SIGINT, SIGTERM), or 0 while none has arrived.
+/// The signal that asked the process to stop (SIGINT, SIGTERM), or 0 while none has arrived. The
+/// first call arms the clean stop: call it only from a loop that polls it.
 int stop_signal();
 
 /// "SIGINT", "SIGTERM" or "signal N", for messages.

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/common/json_text.h"
 #include "engine/core/atomic_file.h"
 #include "engine/image/png.h"
 
@@ -80,7 +81,7 @@ json report_json(const ReportData& data) {
                      {"api", engine::version_string(data.device.api_version)}};
     doc["config"] = {{"rings", cfg.rings},   {"shininess", cfg.shininess},
                      {"width", cfg.width},   {"height", cfg.height},
-                     {"frames", cfg.frames}, {"command", data.command}};
+                     {"frames", cfg.frames}, {"command", utf8_or_escaped(data.command)}};
     doc["sweep_wall_s"] = data.sweep.wall_s;
     doc["total_wall_s"] = data.total_wall_s;
     for (const CaseResult& c : data.sweep.cases) {
@@ -238,7 +239,7 @@ engine::Result<void> write_report(const ReportData& data, const fs::path& dir) {
     }
     const std::pair<const char*, std::string> files[] = {
         {"report.csv", report_csv(data)},
-        {"report.json", report_json(data).dump(2) + "\n"},
+        {"report.json", json_text(report_json(data), 2) + "\n"},
         {"report.md", report_markdown(data)}};
     for (const auto& [name, text] : files) {
         if (auto w = engine::write_file_atomic(dir / name, bytes_of(text)); !w) {

@@ -1,9 +1,14 @@
-// app/scene_io/input_file.cpp — type and size checks before reading, then a bounded read.
+// app/scene_io/input_file.cpp — type and size checks before reading, a non-blocking open, then a
+// bounded read.
 #include "app/scene_io/input_file.h"
 
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <system_error>
-#include <vector>
 
 namespace app {
 namespace {
@@ -12,47 +17,92 @@ std::unexpected<engine::Error> invalid(const std::string& message) {
     return engine::fail(engine::Error::Kind::kInvalidInput, message);
 }
 
+/// "a named pipe (FIFO)", "a folder": what a path that is not a regular file is, for the message.
+const char* file_kind(mode_t mode) {
+    if (S_ISDIR(mode)) {
+        return "a folder";
+    }
+    if (S_ISFIFO(mode)) {
+        return "a named pipe (FIFO)";
+    }
+    if (S_ISCHR(mode)) {
+        return "a character device";
+    }
+    if (S_ISBLK(mode)) {
+        return "a block device";
+    }
+    if (S_ISSOCK(mode)) {
+        return "a socket";
+    }
+    return "not a regular file";
+}
+
+/// Closes the descriptor on every path out of read_input_file.
+struct Descriptor {
+    int fd = -1;
+    ~Descriptor() {
+        if (fd >= 0) {
+            ::close(fd);
+        }
+    }
+};
+
 }  // namespace
 
 engine::Result<std::string> read_input_file(const std::filesystem::path& path, size_t max_bytes,
                                             const std::string& what) {
-    namespace fs = std::filesystem;
     const std::string name = path.string();
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (ec || !fs::exists(status)) {
-        return invalid(name + ": cannot open the " + what);
+    const auto not_regular = [&](mode_t mode) {
+        return invalid(name + ": " + file_kind(mode) +
+                       ", not a regular file; cannot read it as the " + what);
+    };
+    struct stat before {};
+    if (::stat(path.c_str(), &before) != 0) {
+        return invalid(name + ": cannot open the " + what + " (" + std::strerror(errno) + ")");
     }
-    if (!fs::is_regular_file(status) && !fs::is_fifo(status)) {
-        return invalid(name + ": not a regular file; cannot read it as the " + what);
+    if (!S_ISREG(before.st_mode)) {
+        return not_regular(before.st_mode);  // refused before open(): a FIFO would block in it
+    }
+    // O_NONBLOCK: should the path become a FIFO between stat and open, open returns at once
+    // instead of waiting for a writer; the fstat below then refuses it.
+    Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+    if (file.fd < 0) {
+        return invalid(name + ": cannot open the " + what + " (" + std::strerror(errno) + ")");
+    }
+    struct stat opened {};
+    if (::fstat(file.fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+        return not_regular(opened.st_mode);
     }
     const auto too_large = [&](const std::string& size) {
         return invalid(name + ": the " + what + " is too large (" + size + " bytes; the limit is " +
                        std::to_string(max_bytes) + ")");
     };
-    if (fs::is_regular_file(status)) {
-        const uintmax_t size = fs::file_size(path, ec);
-        if (!ec && size > max_bytes) {
-            return too_large(std::to_string(size));
+    if (static_cast<uintmax_t>(opened.st_size) > max_bytes) {
+        return too_large(std::to_string(opened.st_size));
+    }
+    // Read up to one past the limit: a file that grows while it is read has no size to check.
+    std::string text(static_cast<size_t>(opened.st_size), '\0');
+    size_t have = 0;
+    while (have <= max_bytes) {
+        if (have == text.size()) {
+            text.resize(std::min(max_bytes + 1, std::max<size_t>(text.size() * 2, 1 << 16)));
         }
+        const ssize_t n = ::read(file.fd, text.data() + have, text.size() - have);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n < 0) {
+            return invalid(name + ": cannot read the " + what + " (" + std::strerror(errno) + ")");
+        }
+        if (n == 0) {
+            break;
+        }
+        have += static_cast<size_t>(n);
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return invalid(name + ": cannot open the " + what);
-    }
-    // Read in blocks up to one past the limit: a pipe, or a file that grows, has no size to check.
-    std::string text;
-    std::vector<char> block(1 << 16);
-    while (in && text.size() <= max_bytes) {
-        in.read(block.data(), static_cast<std::streamsize>(block.size()));
-        text.append(block.data(), static_cast<size_t>(in.gcount()));
-    }
-    if (in.bad()) {
-        return invalid(name + ": cannot read the " + what);
-    }
-    if (text.size() > max_bytes) {
+    if (have > max_bytes) {
         return too_large("more than " + std::to_string(max_bytes));
     }
+    text.resize(have);
     return text;
 }
 

@@ -49,6 +49,11 @@ class OffscreenRenderer {
     OffscreenRenderer& operator=(OffscreenRenderer&&) noexcept = default;
     ~OffscreenRenderer();
 
+    /// Builds what a frame of `params` at t needs (the mesh, its upload, the pipelines) without
+    /// rendering it: a caller that does this before writing anything refuses a mesh beyond the
+    /// device's memory, or is stopped by a signal while tessellating, with nothing on disk.
+    Result<void> prepare(const SceneParams& params, double t) { return scene_.prepare(params, t); }
+
     /// Records and submits one frame of `params` at time t into the next free slot, waiting for
     /// that slot's previous frame first (which must have been collected with wait()). Returns the
     /// slot.

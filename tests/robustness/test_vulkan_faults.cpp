@@ -355,8 +355,8 @@ TEST(DeviceMemory, RunningOutOfMemoryForTheRenderTargetNamesTheSize) {
 }
 
 TEST(DeviceMemory, AMeshBeyondTheDeviceHeapNamesTheMesh) {
-    // A 1024 x 1024 sphere: 24 MiB of vertices, against a 16 MiB heap. Meshes are built on first
-    // use, after capture.json is written: it stays, partial with no frames.
+    // A 1024 x 1024 sphere: 24 MiB of vertices, against a 16 MiB heap. The capture builds and
+    // uploads the mesh before it writes anything, so nothing is left behind.
     const fs::path out = test_dir() / "out";
     fs::remove_all(out);
     const int code =
@@ -369,8 +369,7 @@ TEST(DeviceMemory, AMeshBeyondTheDeviceHeapNamesTheMesh) {
                         "(the mesh: 2095104 triangles"},
                        "16");
     EXPECT_EQ(code, 1);
-    expect_consistent_folder(out, false, "mesh beyond the heap");
-    EXPECT_FALSE(fs::exists(out / frame_name(0)));
+    EXPECT_FALSE(fs::exists(out)) << "refused before anything is written";
 }
 
 }  // namespace
