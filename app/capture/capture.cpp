@@ -333,7 +333,7 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     const auto format =
         scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
     // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
-    auto loader = make_mesh_loader(scene.mesh);
+    auto loader = make_mesh_loader(scene.mesh, options.verbose ? stderr : nullptr);
     if (!loader) {
         return std::unexpected(loader.error());
     }

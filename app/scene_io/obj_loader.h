@@ -1,14 +1,17 @@
 // app/scene_io/obj_loader.h — Wavefront OBJ files as engine meshes (tinyobjloader), with strict
 // checking.
 //
-// Every line is checked before tinyobjloader sees the text, because tinyobjloader reads a bad
-// number as 0 and skips bad faces silently: here a malformed line, a face index out of range or a
-// NaN/infinite coordinate is an error naming the file and the line.
+// Every line is checked before tinyobjloader sees the text (app/scene_io/obj_lines.h), because
+// tinyobjloader reads a bad number as 0 and skips bad faces silently: here a malformed line, a face
+// index out of range, a NaN/infinite coordinate or a control byte is an error naming the file and
+// the line.
 #pragma once
 
+#include <cstdio>
 #include <string>
 #include <string_view>
 
+#include "app/scene_io/obj_lines.h"
 #include "engine/core/error.h"
 #include "engine/rendering/renderer.h"
 #include "engine/scene/mesh.h"
@@ -20,16 +23,24 @@ namespace app {
 /// clipping), normals per params.normals (the file's when every corner has one, else smooth:
 /// welded vertices with averaged face normals, hard edges above params.crease_angle_deg), and
 /// unless !params.fit, centred on its bounding box with the largest side scaled to 1 (the cube's
-/// side). Errors are kInvalidInput: "FILE: cannot open ...", "FILE:LINE: ...".
+/// side). Errors are kInvalidInput: "FILE: cannot open ...", "FILE:LINE: ..." (a malformed
+/// statement, an index out of range, a NaN or infinite coordinate, a NUL or other control byte).
 engine::Result<engine::Mesh> load_obj_mesh(const engine::MeshParams& params);
+
+/// load_obj_mesh that also tells what the file holds that is not drawn (when `ignored` is given).
+/// A name of its own: load_obj_mesh is passed around as a MeshLoader.
+engine::Result<engine::Mesh> load_obj_model(const engine::MeshParams& params, ObjIgnored* ignored);
 
 /// load_obj_mesh for text already in memory; `name` stands for the file in messages.
 engine::Result<engine::Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
-                                            const engine::MeshParams& params);
+                                            const engine::MeshParams& params,
+                                            ObjIgnored* ignored = nullptr);
 
 /// The renderer's MeshLoader for a scene. When `mesh` is an OBJ it is loaded now, so a bad file
 /// is refused before a capture writes anything, and handed to the renderer on its first request;
-/// later requests (a changed mesh) load from disk.
-engine::Result<engine::MeshLoader> make_mesh_loader(const engine::MeshParams& mesh);
+/// later requests (a changed mesh) load from disk. With `verbose`, the statements the file holds
+/// that are not drawn are counted there in one line (describe_ignored).
+engine::Result<engine::MeshLoader> make_mesh_loader(const engine::MeshParams& mesh,
+                                                    std::FILE* verbose = nullptr);
 
 }  // namespace app

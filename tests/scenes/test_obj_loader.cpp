@@ -15,7 +15,9 @@
 
 #include "app/scene_io/obj_loader.h"
 #include "engine/scene/crease_normals.h"
+#include "tests/support/child_process.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/test_dir.h"
 
 namespace vkshade_test {
 namespace {
@@ -205,18 +207,58 @@ const std::string kTri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Lines, MalformedObj,
-    ::testing::Values(BadObj{"v 0 0 0\nv 1 abc 0\n", 2, "vertex"}, BadObj{"v 0 0\n", 1, "vertex"},
-                      BadObj{"# nan\nv nan 0 0\n", 2, "finite"},
-                      BadObj{"v 1e39 0 0\n", 1, "finite"}, BadObj{"v inf 0 0\n", 1, "finite"},
-                      BadObj{"vn 0 1\n", 1, "normal"},
-                      BadObj{kTri + "f 1 2\n", 4, "at least 3 corners"},
-                      BadObj{kTri + "f 1 2 4\n", 4, "vertex index 4"},
-                      BadObj{kTri + "f 1 2 0\n", 4, "non-zero"},
-                      BadObj{kTri + "f -4 -2 -1\n", 4, "vertex index -4"},
-                      BadObj{kTri + "f 1/1 2/1 3/1\n", 4, "texture coordinate index 1"},
-                      BadObj{kTri + "f 1//2 2//2 3//2\nvn 0 0 1\n", 4, "normal index 2"},
-                      BadObj{kTri + "f 1//x 2 3\n", 4, "bad face corner '1//x'"},
-                      BadObj{kTri + "\n\nf 1/2/3/4 2 3\n", 6, "bad face corner"}));
+    ::testing::Values(
+        BadObj{"v 0 0 0\nv 1 abc 0\n", 2, "vertex"}, BadObj{"v 0 0\n", 1, "vertex"},
+        BadObj{"# nan\nv nan 0 0\n", 2, "finite"}, BadObj{"v 1e39 0 0\n", 1, "finite"},
+        BadObj{"v inf 0 0\n", 1, "finite"}, BadObj{"vn 0 1\n", 1, "normal"},
+        BadObj{kTri + "f 1 2\n", 4, "at least 3 corners"},
+        BadObj{kTri + "f 1 2 4\n", 4, "vertex index 4"}, BadObj{kTri + "f 1 2 0\n", 4, "non-zero"},
+        BadObj{kTri + "f -4 -2 -1\n", 4, "vertex index -4"},
+        BadObj{kTri + "f 1/1 2/1 3/1\n", 4, "texture coordinate index 1"},
+        BadObj{kTri + "f 1//2 2//2 3//2\nvn 0 0 1\n", 4, "normal index 2"},
+        BadObj{kTri + "f 1//x 2 3\n", 4, "bad face corner '1//x'"},
+        BadObj{kTri + "\n\nf 1/2/3/4 2 3\n", 6, "bad face corner"},
+        // A NUL cut the line for tinyobjloader: the line vanished and a later one
+        // took the blame. Control bytes are refused where they are, comments too.
+        BadObj{kTri + std::string("\0f 1 2 3\n", 8), 4, "a control byte (0x00) at column 1"},
+        BadObj{kTri + std::string("f 1 2\0 3\n", 9), 4, "(0x00) at column 6"},
+        BadObj{"# exported \x1b[1m\n" + kTri, 1, "(0x1B) at column 12"},
+        BadObj{kTri + "f 1 2 3\x7f\n", 4, "(0x7F)"}, BadObj{kTri + "f 1 2\v3\n", 4, "(0x0B)"}));
+
+TEST(ObjLoader, StatementsThatAreNotDrawnAreCountedByKeyword) {
+    const std::string text = "mtllib m.mtl\no thing\n" + kTri +
+                             "usemtl red\nf 1 2 3\nusemtl blue\nfoo 1 2\nusemtl red\n";
+    app::ObjIgnored ignored;
+    const auto mesh = app::parse_obj_mesh(text, "m.obj", obj_params(), &ignored);
+    ASSERT_TRUE(mesh.has_value()) << mesh.error().message;
+    EXPECT_EQ(ignored.statements, 6);
+    ASSERT_FALSE(ignored.by_keyword.empty());
+    EXPECT_EQ(ignored.by_keyword[0], (std::pair<std::string, int64_t>{"usemtl", 3}));
+    EXPECT_EQ(app::describe_ignored("m.obj", ignored),
+              "m.obj: ignored 6 statement(s) that vkshade does not draw: usemtl 3, foo 1, mtllib "
+              "1, o 1");
+}
+
+TEST(ObjLoader, VerboseCountsTheStatementsACaptureDidNotDraw) {
+    const fs::path dir = vkshade_test::test_dir();
+    const fs::path obj = dir / "tagged.obj";
+    std::ofstream(obj) << "o tri\ng a\n" << kTri << "f 1 2 3\nwobble 3\n";
+    const auto r =
+        vkshade_test::run_child(VKSHADE_BINARY,
+                                {"--frames", "1", "--size", "32x24", "--quiet", "--verbose",
+                                 "--mesh", obj.string(), "--out", (dir / "out").string()},
+                                dir / "log");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(obj.string() + ": ignored 3 statement(s) that vkshade does not draw"),
+              std::string::npos)
+        << r.err;
+    const auto quiet =
+        vkshade_test::run_child(VKSHADE_BINARY,
+                                {"--frames", "1", "--size", "32x24", "--quiet", "--mesh",
+                                 obj.string(), "--out", (dir / "out2").string()},
+                                dir / "log2");
+    EXPECT_EQ(quiet.err.find("ignored"), std::string::npos) << "only with --verbose";
+}
 
 TEST(ObjLoader, AFileWithoutFacesIsRefused) {
     const auto mesh = app::parse_obj_mesh(kTri, "points.obj", obj_params());
