@@ -81,7 +81,8 @@ engine::Result<std::string> read_input_file(const std::filesystem::path& path, s
         return too_large(std::to_string(opened.st_size));
     }
     // Read up to one past the limit: a file that grows while it is read has no size to check.
-    std::string text(static_cast<size_t>(opened.st_size), '\0');
+    // One byte more than the size, so the read that finds the end needs no larger buffer.
+    std::string text(static_cast<size_t>(opened.st_size) + 1, '\0');
     size_t have = 0;
     while (have <= max_bytes) {
         if (have == text.size()) {
