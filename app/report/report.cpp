@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/common/command.h"
@@ -166,7 +167,51 @@ int run_report_command(int argc, const char* const* argv) {
     std::printf("vkshade report: %zu cases in %.1f s, %zu/%zu extreme cases pass; wrote %s\n",
                 data.sweep.cases.size(), data.total_wall_s, passed, data.extreme.size(),
                 (options->out_dir / "report.md").c_str());
-    return 0;
+    // A failed case is a finding the caller (CI, a script) must not miss: not exit code 0.
+    std::string summary;
+    const int code = report_exit_code(data, options->out_dir, summary);
+    if (code != 0) {
+        std::fprintf(stderr, "%s\n", summary.c_str());
+    }
+    return code;
+}
+
+int report_exit_code(const ReportData& data, const std::filesystem::path& dir,
+                     std::string& summary) {
+    std::vector<std::string> failed;
+    for (const ExtremeResult& e : data.extreme) {
+        if (!e.pass) {
+            failed.push_back(e.name);
+        }
+    }
+    std::vector<std::string> accepted;
+    for (const RefusalResult& r : data.refused) {
+        if (!r.refused) {
+            accepted.push_back(r.input.flag + " " + r.input.value);
+        }
+    }
+    if (failed.empty() && accepted.empty()) {
+        summary.clear();
+        return 0;
+    }
+    const auto list = [](const std::vector<std::string>& names) {
+        std::string text;
+        for (size_t i = 0; i < names.size() && i < 5; ++i) {
+            text += (i == 0 ? "" : ", ") + names[i];
+        }
+        return names.size() > 5 ? text + ", ..." : text;
+    };
+    summary = "vkshade report: ";
+    if (!failed.empty()) {
+        summary += std::to_string(failed.size()) + " of " + std::to_string(data.extreme.size()) +
+                   " extreme cases fail: " + list(failed) + "; ";
+    }
+    if (!accepted.empty()) {
+        summary +=
+            std::to_string(accepted.size()) + " bad inputs were accepted: " + list(accepted) + "; ";
+    }
+    summary += "see " + (dir / "report.md").string();
+    return kChecksFailed;
 }
 
 }  // namespace app

@@ -34,6 +34,13 @@ engine::Result<void> write_report(const ReportData& data, const std::filesystem:
 /// The plotting script: next to the executable when installed there, else in the source tree.
 std::filesystem::path plot_script_path();
 
+/// What `vkshade report` exits with after writing its files: 0 when every extreme case passes and
+/// every bad input was refused, else kChecksFailed. `summary` gets the line it prints:
+/// "vkshade report: 2 of 39 extreme cases fail: shininess_1e6_phong, ...; see DIR/report.md".
+inline constexpr int kChecksFailed = 3;
+int report_exit_code(const ReportData& data, const std::filesystem::path& dir,
+                     std::string& summary);
+
 /// The report's findings as Markdown bullet points, computed from the data (also in report.md).
 std::string findings(const ReportData& data);
 

@@ -205,6 +205,28 @@ TEST_F(ReportSweep, ReportWritesMarkdownCsvJsonAndReadablePlots) {
     }
 }
 
+TEST(ReportExitCode, IsZeroOnlyWhenEveryExtremeCasePassesAndEveryBadInputIsRefused) {
+    app::ReportData data;
+    data.extreme.resize(3);
+    for (size_t i = 0; i < data.extreme.size(); ++i) {
+        data.extreme[i].name = "case_" + std::to_string(i);
+        data.extreme[i].pass = true;
+    }
+    data.refused.push_back({{"--ambient", "nan"}, true, "--ambient: 'nan' is not a finite number"});
+    std::string summary;
+    EXPECT_EQ(app::report_exit_code(data, "out", summary), 0);
+    EXPECT_EQ(summary, "");
+
+    data.extreme[1].pass = false;
+    EXPECT_EQ(app::report_exit_code(data, "out", summary), app::kChecksFailed);
+    EXPECT_EQ(summary, "vkshade report: 1 of 3 extreme cases fail: case_1; see out/report.md");
+
+    data.extreme[1].pass = true;
+    data.refused.push_back({{"--fov", "inf"}, false, ""});
+    EXPECT_EQ(app::report_exit_code(data, "out", summary), app::kChecksFailed);
+    EXPECT_NE(summary.find("1 bad inputs were accepted: --fov inf"), std::string::npos) << summary;
+}
+
 struct BadReportArgs {
     std::vector<const char*> args;
     const char* must_mention;
