@@ -60,7 +60,9 @@ add_executable(vkshade_gpu_tests
   gpu/test_seed_observations.cpp
   gpu/test_leave_out.cpp
   gpu/test_pipeline_cache.cpp
-  gpu/test_float_extremes.cpp)
+  gpu/test_float_extremes.cpp
+  gpu/test_validation_canaries.cpp
+  gpu/test_capture_validation.cpp)
 target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_gpu_tests PRIVATE
@@ -150,7 +152,9 @@ gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
-# between commands (a missing barrier) is a message, and any message fails the test. Under the asan
+# between commands (a missing barrier) is a message, and any message fails the test. They include
+# whole headless captures (gpu/test_capture_validation.cpp) and a canary with a deliberate hazard
+# that must be reported in this run (gpu/test_validation_canaries.cpp). Under the asan
 # preset this entry does not check leaks: with synchronization validation the layer (which the
 # loader dlcloses, so LeakSanitizer cannot name it) keeps ~750 KB at exit; the same tests' leak
 # check is the plain entries'.
@@ -158,3 +162,15 @@ add_test(NAME gpu_tests_sync_validation COMMAND vkshade_gpu_tests)
 set_tests_properties(gpu_tests_sync_validation PROPERTIES
   ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
   TIMEOUT 600)
+
+# Compile-time promises (issue 13.7): a VkResult returned through a function pointer cannot be
+# dropped (engine::VkFunction), and no Vulkan function pointer in engine/ or app/ bypasses it.
+get_target_property(VKSHADE_VULKAN_INCLUDES Vulkan::Headers INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME compile_check_vk_function_result_is_nodiscard
+  COMMAND ${CMAKE_COMMAND} "-DCXX=${CMAKE_CXX_COMPILER}"
+          "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/dropped_vk_function_result.cpp"
+          "-DINCLUDES=${PROJECT_SOURCE_DIR};${VKSHADE_VULKAN_INCLUDES}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/nodiscard_check.cmake")
+add_test(NAME compile_check_no_raw_vulkan_function_pointers
+  COMMAND ${CMAKE_COMMAND} "-DROOT=${PROJECT_SOURCE_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/no_raw_function_pointers.cmake")

@@ -5,6 +5,7 @@ add_library(vkshade_core STATIC
   param.cpp
   atomic_file.cpp
   context.cpp
+  instance.cpp
   buffer.cpp
   gpu_image.cpp
   pipeline_cache.cpp

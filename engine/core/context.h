@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -44,6 +45,10 @@ struct ContextOptions {
     /// Chooses the queue family: default any graphics family; the viewer also asks for present.
     std::function<bool(VkPhysicalDevice, uint32_t family)> queue_filter;
     bool print_messages = true;  ///< print validation messages to stderr
+    /// Called for every message the layer or the loader reports, also during vkCreateInstance,
+    /// vkDestroyDevice (objects left alive) and vkDestroyInstance, when validation_counts() cannot
+    /// be asked: a test that outlives the Context counts them here.
+    std::function<void(bool error, std::string_view message)> on_message;
 };
 
 /// Messages the validation layer reported so far.

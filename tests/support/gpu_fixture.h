@@ -1,8 +1,9 @@
 // tests/support/gpu_fixture.h — the shared lavapipe context with validation, and image assertions.
 //
 // Every GPU test derives from GpuTest: one Vulkan context (validation layer on) serves the whole
-// binary, and TearDown fails the test if the layer reported anything while it ran. No device is a
-// failure, never a skip.
+// binary, and TearDown fails the test if the layer reported anything while it ran. Messages while
+// the context is created fail every test; messages while it is destroyed after the last test
+// (objects left alive) fail the run. No device is a failure, never a skip.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -38,9 +39,21 @@ class GpuTest : public ::testing::Test {
                                               const engine::ImageRgba32f& expected,
                                               const engine::ReferenceImage& ref);
 
+  protected:
+    /// For a canary that provokes messages on purpose: returns how many arrived since SetUp (or
+    /// the last call) and stops TearDown from failing the test for them.
+    engine::ValidationCounts accept_expected_messages();
+
   private:
     engine::ValidationCounts before_{};
 };
+
+/// Whether this run asked for synchronization validation (VKSHADE_SYNC_VALIDATION=1, set by the
+/// gpu_tests_sync_validation ctest entry).
+bool synchronization_validation_requested();
+
+/// The options of the shared context: validation on, synchronization validation as requested.
+engine::ContextOptions validating_context_options();
 
 /// Average colour of the pixels in a square of side 2r+1 around (x, y).
 glm::vec4 average(const engine::ImageRgba32f& image, uint32_t x, uint32_t y, uint32_t r = 1);
