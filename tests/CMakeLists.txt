@@ -62,7 +62,8 @@ add_executable(vkshade_gpu_tests
   gpu/test_pipeline_cache.cpp
   gpu/test_float_extremes.cpp
   gpu/test_validation_canaries.cpp
-  gpu/test_capture_validation.cpp)
+  gpu/test_capture_validation.cpp
+  gpu/test_transformed_reference.cpp)
 target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_gpu_tests PRIVATE

@@ -318,8 +318,8 @@ engine::Result<engine::ImageRgba32f> render_mesh(const engine::Context& context,
     return renderer->render_rgba32f(p);
 }
 
-engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context,
-                                               const ExtremeCase& c) {
+engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context, const ExtremeCase& c,
+                                               ExtremeImages* images) {
     auto actual = render_mesh(context, c.params, c.mesh);
     if (!actual) {
         return std::unexpected(actual.error());
@@ -356,6 +356,9 @@ engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context,
     }
     r.frac_over_tolerance = stats.compared > 0 ? double(over) / double(stats.compared) : 0.0;
     r.pass = r.non_finite == 0 && r.frac_over_tolerance <= c.allowed_fraction;
+    if (images != nullptr) {
+        *images = {std::move(*actual), std::move(expected), std::move(ref.mask)};
+    }
     return r;
 }
 

@@ -63,9 +63,16 @@ engine::Result<engine::ImageRgba32f> render_mesh(const engine::Context& context,
                                                  const engine::SceneParams& params,
                                                  const engine::Mesh& mesh);
 
-/// Renders the case and compares it as the case says.
-engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context,
-                                               const ExtremeCase& c);
+/// What a case was compared from, for the failure images of a test.
+struct ExtremeImages {
+    engine::ImageRgba32f actual;
+    engine::ImageRgba32f expected;
+    std::vector<uint8_t> mask;
+};
+
+/// Renders the case and compares it as the case says; `images`, when given, receives both images.
+engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context, const ExtremeCase& c,
+                                               ExtremeImages* images = nullptr);
 
 /// A flag value that must be refused, for the report's table.
 struct RefusedInput {

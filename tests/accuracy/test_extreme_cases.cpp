@@ -31,7 +31,8 @@ class ExtremeCase : public GpuTest, public ::testing::WithParamInterface<std::st
 TEST_P(ExtremeCase, StaysFiniteAndMatchesWithinItsTolerance) {
     const app::ExtremeCase c =
         app::extreme_case(GetParam(), context().device_info().max_image_dimension_2d);
-    auto result = app::run_extreme_case(context(), c);
+    app::ExtremeImages images;
+    auto result = app::run_extreme_case(context(), c, &images);
     ASSERT_TRUE(result.has_value()) << result.error().message;
     std::printf("[ %s ] max error %.3e (tolerance %.0e: %s), %.3f%% above, masked %.3f\n",
                 c.name.c_str(), result->max_error, c.tolerance, c.why.c_str(),
@@ -40,6 +41,10 @@ TEST_P(ExtremeCase, StaysFiniteAndMatchesWithinItsTolerance) {
     EXPECT_LE(result->frac_over_tolerance, c.allowed_fraction)
         << "max error " << result->max_error << " against tolerance " << c.tolerance;
     EXPECT_LT(result->masked_fraction, 0.2) << "the silhouette band may not hide the image";
+    if (!result->pass) {
+        ADD_FAILURE() << "images written to "
+                      << save_failure_images(images.actual, images.expected, images.mask);
+    }
 }
 
 std::vector<std::string> case_names() {
@@ -158,8 +163,7 @@ TEST_F(ExtremeProperty, MirroredCubeShadesLikeTheCubeItMirrors) {
     auto unmirrored = app::render_mesh(context(), plain, c.mesh);
     ASSERT_TRUE(mirrored.has_value() && unmirrored.has_value());
     const engine::ReferenceImage ref = engine::render_reference(plain, c.mesh);
-    const auto stats = engine::compare_images(*mirrored, *unmirrored, ref.mask);
-    EXPECT_LT(stats.max_abs, 1e-5);
+    expect_images_near(*mirrored, *unmirrored, ref.mask, 1e-5, "mirrored and plain cube");
     EXPECT_GT(total_brightness(*mirrored), 0.9 * total_brightness(*unmirrored));
 }
 

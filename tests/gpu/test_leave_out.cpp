@@ -189,7 +189,8 @@ TEST_F(LeaveOut, AReusedCommandBufferRendersWhatAFreshRecordingRenders) {
     engine::OffscreenRenderer fresh = make_renderer(1);
     auto expected = fresh.render_rgba8(params, t5);
     ASSERT_TRUE(expected.has_value());
-    EXPECT_EQ(last.bytes, expected->bytes) << "exactly equal: the same commands and uniforms";
+    // Exactly equal: the same commands and uniforms.
+    expect_images_equal(last, *expected);
 }
 
 TEST_F(LeaveOut, AHeadlessProcessMapsNoWindowSystemLibrary) {

@@ -88,9 +88,8 @@ TEST_F(GpuTest, PhongAndGouraudDifferOnTheDefaultCube) {
     const engine::ImageRgba32f phong = render_float(params);
     params.shading = Shading::kGouraud;
     const engine::ImageRgba32f gouraud = render_float(params);
-    const engine::ImageErrorStats d = engine::compare_images(phong, gouraud, {});
     // The cube's 4-vertex faces cannot carry Phong's highlight: the two modes must differ visibly.
-    EXPECT_GT(d.max_abs, 0.05);
+    expect_images_differ(phong, gouraud, 0.05, "phong and gouraud");
 }
 
 TEST_F(GpuTest, OnlyThePipelinesTheSceneUsesAreCreated) {

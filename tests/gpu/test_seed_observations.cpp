@@ -101,8 +101,8 @@ TEST_F(GpuTest, MovingLightChangesTheImageAndRepeatsExactly) {
     const engine::ImageRgba32f a = render_float(params, 0.0);
     const engine::ImageRgba32f b = render_float(params, 1.0 / 60.0 * 30);
     const engine::ImageRgba32f a_again = render_float(params, 0.0);
-    EXPECT_GT(engine::compare_images(a, b, {}).max_abs, 0.01);
-    EXPECT_EQ(engine::compare_images(a, a_again, {}).max_abs, 0.0);
+    expect_images_differ(a, b, 0.01, "t = 0 and t = 0.5");
+    expect_images_near(a_again, a, {}, 0.0, "t = 0 twice");
 }
 
 }  // namespace

@@ -353,7 +353,7 @@ TEST_F(GpuTest, AnObjModelRendersLikeTheBuiltInMesh) {
     ASSERT_EQ(obj.pixels.size(), cube.pixels.size());
     // Same geometry and normals; only the quads' split diagonals may differ (flat normals make
     // them invisible), so images agree to float rounding.
-    EXPECT_LT(engine::compare_images(obj, cube, {}).max_abs, 1e-4);
+    expect_images_near(obj, cube, {}, 1e-4, "the OBJ cube and the built-in cube");
 }
 
 TEST_F(GpuTest, AMillionTriangleObjLoadsAndRenders) {

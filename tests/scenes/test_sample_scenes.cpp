@@ -104,7 +104,7 @@ TEST_P(SampleScene, RendersInBothModesWithTheObjectInViewAndDistinctLooks) {
     // from above, covers about a fifth).
     EXPECT_GT(object_pixels(phong, params), phong.pixels.size() / 10);
     // Per-vertex and per-fragment lighting differ somewhere in every scene by more than rounding.
-    EXPECT_GT(engine::compare_images(phong, gouraud, {}).max_abs, 0.01);
+    expect_images_differ(phong, gouraud, 0.01, "phong and gouraud");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SampleScene, ::testing::ValuesIn(kSampleScenes),
@@ -184,8 +184,8 @@ TEST_F(GpuTest, FinerTessellationBringsGouraudCloserToPhong) {
 TEST_F(GpuTest, MovingLightSceneChangesWithTimeAndRepeats) {
     const SceneParams params = load_scene("moving_light", 96, 72);
     const engine::ImageRgba32f start = render(params, 0.0);
-    EXPECT_GT(engine::compare_images(start, render(params, 0.5), {}).max_abs, 0.01);
-    EXPECT_EQ(engine::compare_images(start, render(params, 0.0), {}).max_abs, 0.0);
+    expect_images_differ(start, render(params, 0.5), 0.01, "t = 0 and t = 0.5");
+    expect_images_near(render(params, 0.0), start, {}, 0.0, "t = 0 twice");
 }
 
 TEST(Teapot, IsGeneratedFrom32PatchesFacingOutwardWithFiniteUnitNormals) {

@@ -1,6 +1,8 @@
 // tests/support/gpu_fixture.cpp — the shared context, validation bookkeeping and failure images.
 #include "tests/support/gpu_fixture.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -153,15 +155,80 @@ engine::ImageRgba8 GpuTest::render_8bit(const engine::SceneParams& params, doubl
 std::filesystem::path GpuTest::save_failure_images(const engine::ImageRgba32f& actual,
                                                    const engine::ImageRgba32f& expected,
                                                    const engine::ReferenceImage& ref) {
+    return save_failure_images(actual, expected, ref.mask);
+}
+
+std::filesystem::path GpuTest::save_failure_images(const engine::ImageRgba32f& actual,
+                                                   const engine::ImageRgba32f& expected,
+                                                   const std::vector<uint8_t>& mask) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     const std::filesystem::path dir = VKSHADE_TEST_OUTPUT_DIR;
     std::filesystem::create_directories(dir);
-    const std::string stem = std::string(info->test_suite_name()) + "." + info->name();
+    std::string stem = std::string(info->test_suite_name()) + "." + info->name();
+    std::ranges::replace(stem, '/', '_');
     (void)engine::write_png(dir / (stem + "_actual.png"), engine::to_rgba8(actual));
     (void)engine::write_png(dir / (stem + "_expected.png"), engine::to_rgba8(expected));
     (void)engine::write_png(dir / (stem + "_difference.png"),
-                            engine::difference_heat_map(actual, expected, ref.mask, 0.05));
+                            engine::difference_heat_map(actual, expected, mask, 0.05));
     return dir;
+}
+
+engine::ImageErrorStats GpuTest::expect_images_near(const engine::ImageRgba32f& actual,
+                                                    const engine::ImageRgba32f& expected,
+                                                    const std::vector<uint8_t>& mask,
+                                                    double tolerance, const std::string& what) {
+    EXPECT_EQ(actual.width, expected.width) << what;
+    EXPECT_EQ(actual.height, expected.height) << what;
+    if (actual.pixels.size() != expected.pixels.size()) {
+        return {};
+    }
+    const uint64_t non_finite = engine::count_non_finite(actual);
+    const engine::ImageErrorStats stats = engine::compare_images(actual, expected, mask);
+    std::printf("[ %s ] max |diff| %.3e (tolerance %.1e), rmse %.2e at (%d, %d), %llu compared\n",
+                what.c_str(), stats.max_abs, tolerance, stats.rmse, stats.worst_x, stats.worst_y,
+                static_cast<unsigned long long>(stats.compared));
+    EXPECT_EQ(non_finite, 0u) << what;
+    EXPECT_LE(stats.max_abs, tolerance)
+        << what << ": worst pixel at (" << stats.worst_x << ", " << stats.worst_y << ")";
+    if (stats.max_abs > tolerance || non_finite > 0) {
+        ADD_FAILURE() << what << ": images written to "
+                      << save_failure_images(actual, expected, mask);
+    }
+    return stats;
+}
+
+void GpuTest::expect_images_differ(const engine::ImageRgba32f& a, const engine::ImageRgba32f& b,
+                                   double at_least, const std::string& what) {
+    ASSERT_EQ(a.pixels.size(), b.pixels.size()) << what;
+    const double max_abs = engine::compare_images(a, b, {}).max_abs;
+    EXPECT_GT(max_abs, at_least) << what << ": the images are alike";
+    if (!(max_abs > at_least)) {
+        ADD_FAILURE() << what << ": images written to " << save_failure_images(a, b);
+    }
+}
+
+namespace {
+engine::ImageRgba32f to_float(const engine::ImageRgba8& image) {
+    engine::ImageRgba32f out;
+    out.width = image.width;
+    out.height = image.height;
+    out.pixels.resize(size_t{image.width} * image.height);
+    for (size_t i = 0; i < out.pixels.size() && 4 * i + 3 < image.bytes.size(); ++i) {
+        for (int c = 0; c < 4; ++c) {
+            out.pixels[i][c] = float(image.bytes[4 * i + size_t(c)]) / 255.0f;
+        }
+    }
+    return out;
+}
+}  // namespace
+
+void GpuTest::expect_images_equal(const engine::ImageRgba8& actual,
+                                  const engine::ImageRgba8& expected) {
+    EXPECT_TRUE(actual.width == expected.width && actual.height == expected.height);
+    if (actual.bytes != expected.bytes) {
+        ADD_FAILURE() << "the images differ; written to "
+                      << save_failure_images(to_float(actual), to_float(expected));
+    }
 }
 
 glm::vec4 average(const engine::ImageRgba32f& image, uint32_t x, uint32_t y, uint32_t r) {

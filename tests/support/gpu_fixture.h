@@ -38,6 +38,23 @@ class GpuTest : public ::testing::Test {
     std::filesystem::path save_failure_images(const engine::ImageRgba32f& actual,
                                               const engine::ImageRgba32f& expected,
                                               const engine::ReferenceImage& ref);
+    std::filesystem::path save_failure_images(const engine::ImageRgba32f& actual,
+                                              const engine::ImageRgba32f& expected,
+                                              const std::vector<uint8_t>& mask = {});
+
+    /// Expects no NaN or infinity in `actual` and every compared channel (mask 0) within
+    /// `tolerance` of `expected`; on failure writes the three PNGs and names the folder. Returns
+    /// the statistics, printed with `what`.
+    engine::ImageErrorStats expect_images_near(const engine::ImageRgba32f& actual,
+                                               const engine::ImageRgba32f& expected,
+                                               const std::vector<uint8_t>& mask, double tolerance,
+                                               const std::string& what);
+    /// Expects the images to differ somewhere by more than `at_least` (two modes, two times);
+    /// on failure (they are alike) the PNGs as above.
+    void expect_images_differ(const engine::ImageRgba32f& a, const engine::ImageRgba32f& b,
+                              double at_least, const std::string& what);
+    /// Byte-exact 8-bit images; on failure the PNGs as above.
+    void expect_images_equal(const engine::ImageRgba8& actual, const engine::ImageRgba8& expected);
 
   protected:
     /// For a canary that provokes messages on purpose: returns how many arrived since SetUp (or
