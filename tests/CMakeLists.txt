@@ -48,7 +48,8 @@ add_executable(vkshade_unit_tests
   unit/test_options.cpp
   unit/test_scene_file.cpp
   unit/test_stats.cpp
-  unit/test_json_text.cpp)
+  unit/test_json_text.cpp
+  unit/test_lighting_numbers.cpp)
 target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                  vkshade_warnings)
 gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
@@ -63,7 +64,8 @@ add_executable(vkshade_gpu_tests
   gpu/test_float_extremes.cpp
   gpu/test_validation_canaries.cpp
   gpu/test_capture_validation.cpp
-  gpu/test_transformed_reference.cpp)
+  gpu/test_transformed_reference.cpp
+  gpu/test_lighting_numbers.cpp)
 target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_gpu_tests PRIVATE
