@@ -3,6 +3,7 @@ add_library(vkshade_report STATIC
   report.cpp
   report_sweep.cpp
   report_extreme.cpp
+  report_extreme_cases.cpp
   report_writer.cpp
   report_markdown.cpp)
 target_link_libraries(vkshade_report

@@ -35,6 +35,9 @@ struct ExtremeCase {
     /// documented discontinuity that float and double place on different sides of a pixel centre.
     double allowed_fraction = 0.0;
     std::string why;  ///< where the tolerance comes from
+    /// The brightest compared pixel of the expected image (red) must reach this: a case about a
+    /// highlight that is not on screen would pass without testing anything.
+    double min_peak = 0.0;
 };
 
 struct ExtremeResult {
@@ -47,6 +50,7 @@ struct ExtremeResult {
     double frac_over_tolerance = 0.0;
     uint64_t non_finite = 0;
     double masked_fraction = 0.0;
+    double peak = 0.0;  ///< the expected image's brightest compared red value
     bool pass = false;
 };
 

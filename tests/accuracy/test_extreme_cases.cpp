@@ -167,6 +167,23 @@ TEST_F(ExtremeProperty, MirroredCubeShadesLikeTheCubeItMirrors) {
     EXPECT_GT(total_brightness(*mirrored), 0.9 * total_brightness(*unmirrored));
 }
 
+TEST_F(ExtremeProperty, AHighlightCaseFailsWhenItsHighlightIsNotOnScreen) {
+    // The sharp-lobe cases look at their highlight; aimed beside it, the same case must fail
+    // rather than pass on an image with no highlight in it (as shininess 1e6 used to).
+    for (const char* name : {"shininess_1e4_phong", "shininess_1e6_gouraud"}) {
+        app::ExtremeCase c = app::extreme_case(name);
+        auto on = app::run_extreme_case(context(), c);
+        ASSERT_TRUE(on.has_value());
+        EXPECT_TRUE(on->pass) << name;
+        EXPECT_GE(on->peak, c.min_peak) << name;
+        c.params.camera.target = {0.2, 0.0, 0.0};  // looks 7.6 degrees aside
+        auto aside = app::run_extreme_case(context(), c);
+        ASSERT_TRUE(aside.has_value());
+        EXPECT_LT(aside->peak, c.min_peak) << name;
+        EXPECT_FALSE(aside->pass) << name;
+    }
+}
+
 TEST_F(ExtremeProperty, ImageWiderThanTheDeviceAllowsIsRefused) {
     const uint32_t max = context().device_info().max_image_dimension_2d;
     auto renderer =
