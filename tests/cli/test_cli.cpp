@@ -181,7 +181,12 @@ TEST(Cli, HelpDocumentsFlagsWithDefaults) {
                              "--out", "--srgb", "--gpu", "--list-gpus", "--validation"}) {
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
     }
-    EXPECT_NE(r.out.find("32"), std::string::npos) << "the default shininess is shown";
+    // The default is shown on the flag's own line ("--shininess N=32"), not just somewhere: "32"
+    // alone is also in "--sphere-rings N=32" and "2^32".
+    const size_t at = r.out.find("--shininess");
+    ASSERT_NE(at, std::string::npos);
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_NE(line.find("N=32 "), std::string::npos) << line;
 }
 
 }  // namespace
