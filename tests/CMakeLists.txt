@@ -74,7 +74,7 @@ gtest_discover_tests(vkshade_gpu_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
-add_executable(vkshade_cli_tests cli/test_cli.cpp)
+add_executable(vkshade_cli_tests cli/test_cli.cpp cli/test_headless_libraries.cpp)
 target_link_libraries(vkshade_cli_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_cli_tests PRIVATE

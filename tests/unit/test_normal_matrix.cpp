@@ -191,6 +191,43 @@ TEST(NormalMatrix, ExtremeUniformScalesStayFiniteAndParallel) {
 // ---------------------------------------------------------------------------------------------
 // model_matrix
 
+TEST(ModelMatrix, TinyAndHugeRotationAxesRotateLikeTheUnitAxis) {
+    // Only the axis's direction matters (issue 13.1): 1e-320 squares to 0 and 1e200 to infinity,
+    // which made glm::rotate's normalisation NaN.
+    Transform unit;
+    unit.rotate_deg = 30.0;
+    unit.rotate_axis = {0.0, 1.0, 0.0};
+    const glm::dmat4 expected = model_matrix(unit);
+    for (const double k : {1e-320, 1e-300, 1e200, 1.7e308}) {
+        Transform t = unit;
+        t.rotate_axis = {0.0, k, 0.0};
+        EXPECT_LT(relative_difference(model_matrix(t), expected), 1e-15) << k;
+    }
+}
+
+TEST(CameraRelativeView, ATinyOrHugeUpOrViewDirectionGivesTheSameFrame) {
+    Camera camera;
+    const glm::dmat4 expected = camera_relative_view(camera);
+    for (const double k : {1e-320, 1e-200, 1e300}) {
+        Camera c = camera;
+        c.up = {0.0, k, 0.0};
+        EXPECT_LT(relative_difference(camera_relative_view(c), expected), 1e-15) << k;
+    }
+    Camera close = camera;
+    close.eye = {0.0, 0.0, 1e-300};
+    close.target = {0.0, 0.0, 0.0};
+    EXPECT_LT(relative_difference(camera_relative_view(close), expected), 1e-15);
+}
+
+// The default test preset keeps asserts on (issue 13.6): a programmer mistake the engine asserts
+// against fails loudly in the tests instead of rendering garbage. This one reaches an assert in
+// library code (engine/scene/transform.cpp), so it shows the libraries are built with them too.
+TEST(EngineAsserts, AreOnInTheTestedBuild) {
+    Camera camera;
+    camera.target = camera.eye;  // validate() refuses this; calling past it is a programmer error
+    EXPECT_DEATH((void)camera_relative_view(camera), "camera target equals eye");
+}
+
 TEST(ModelMatrix, ComposesAsTranslateRotateScale) {
     Transform transform;
     transform.translate = {1.0, -2.0, 3.5};
