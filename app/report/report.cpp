@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/input_names.h"
 #include "app/common/command.h"
 #include "app/report/report_extreme.h"
 #include "app/report/report_sweep.h"
@@ -124,7 +125,7 @@ int run_report_command(int argc, const char* const* argv) {
     context_options.validation = options->validation;
     auto context = engine::Context::create(context_options);
     if (!context) {
-        return report_error(context.error());
+        return report_error(for_command_line(context.error()));
     }
     const double start = seconds_now();
     const bool progress = isatty(fileno(stderr)) != 0;
