@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +16,15 @@ namespace engine {
 namespace {
 
 constexpr double kFloatMax = double(std::numeric_limits<float>::max());
+
+/// A float as short as it reads back as a float ("3e30", not 2.999999894026671e30).
+std::string float_text(float value) {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    double shortest = 0.0;
+    std::from_chars(buffer, end, shortest);
+    return ec == std::errc{} ? format_number(shortest) : format_number(double(value));
+}
 
 bool all_finite(const float* values, size_t count) {
     return std::all_of(values, values + count, [](float v) { return std::isfinite(v); });
@@ -93,6 +103,30 @@ FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
     u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     assert(is_finite(u) && "validate() bounds the inputs so that the frame uniforms are finite");
     return u;
+}
+
+Result<void> check_mesh_range(const Mesh& mesh) {
+    float largest = 0.0f;
+    bool normals_finite = true;
+    for (const Vertex& v : mesh.vertices) {
+        // !(a <= b) also catches NaN: the largest stays NaN-free and the test below sees it.
+        for (int i = 0; i < 3; ++i) {
+            const float a = std::abs(v.position[i]);
+            largest = !(a <= largest) ? a : largest;
+            normals_finite = normals_finite && std::isfinite(v.normal[i]);
+        }
+    }
+    if (!(double(largest) <= limits::kMaxCoordinate)) {
+        return fail_input(Param::kObjPath,
+                          "the model has a coordinate of magnitude " + float_text(largest) +
+                              "; the largest accepted is " + format_number(limits::kMaxCoordinate) +
+                              " (a model fitted to the unit box always is in range)",
+                          limits::kMaxCoordinate);
+    }
+    if (!normals_finite) {
+        return fail_input(Param::kObjPath, "the model has a normal that is not finite");
+    }
+    return {};
 }
 
 bool is_finite(const DrawConstants& constants) {

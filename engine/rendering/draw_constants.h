@@ -13,7 +13,9 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "engine/core/error.h"
 #include "engine/rendering/shader_interface.h"
+#include "engine/scene/mesh.h"
 #include "engine/scene/scene_params.h"
 
 namespace engine {
@@ -47,6 +49,11 @@ float to_gpu_exponent(double shininess);
 /// is in [0.5, 1) (a zero matrix stays zero), so a cofactor of 1e40 or 1e-50 neither overflows nor
 /// flushes to zero in float.
 glm::mat3 to_gpu_normal_matrix(const glm::dmat3& normal_matrix);
+
+/// Refuses a mesh with a coordinate beyond ±limits::kMaxCoordinate (an OBJ kept at its own size)
+/// or a non-finite normal: beyond that bound, scaled and projected positions could overflow float
+/// on the GPU. The error is about Param::kObjPath, with the bound as its limit.
+Result<void> check_mesh_range(const Mesh& mesh);
 
 /// Whether every float in the block is finite (tests, and asserts on the way to the GPU).
 bool is_finite(const DrawConstants& constants);

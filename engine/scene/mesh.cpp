@@ -365,30 +365,6 @@ Mesh make_plane(int subdivisions) {
     return mesh;
 }
 
-Result<void> check_mesh_range(const Mesh& mesh) {
-    float largest = 0.0f;
-    bool normals_finite = true;
-    for (const Vertex& v : mesh.vertices) {
-        // !(a <= b) also catches NaN: the largest stays NaN-free and the test below sees it.
-        for (int i = 0; i < 3; ++i) {
-            const float a = std::abs(v.position[i]);
-            largest = !(a <= largest) ? a : largest;
-            normals_finite = normals_finite && std::isfinite(v.normal[i]);
-        }
-    }
-    if (!(double(largest) <= limits::kMaxCoordinate)) {
-        return fail_input(Param::kObjPath,
-                          "the model has a coordinate of magnitude " + format_number(largest) +
-                              "; the largest accepted is " + format_number(limits::kMaxCoordinate) +
-                              " (a model fitted to the unit box always is in range)",
-                          limits::kMaxCoordinate);
-    }
-    if (!normals_finite) {
-        return fail_input(Param::kObjPath, "the model has a normal that is not finite");
-    }
-    return {};
-}
-
 Result<Mesh> make_mesh(const MeshParams& params) {
     switch (params.kind) {
         case MeshKind::kCube:

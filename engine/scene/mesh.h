@@ -61,11 +61,6 @@ Mesh make_plane(int subdivisions = 1);
 /// app's loader; asking for kObj here is an input error.
 Result<Mesh> make_mesh(const MeshParams& params);
 
-/// Refuses a mesh with a coordinate beyond ±limits::kMaxCoordinate (an OBJ kept at its own size)
-/// or a non-finite normal: beyond that bound, scaled and projected positions could overflow float
-/// on the GPU. The error is about Param::kObjPath, with the bound as its limit.
-Result<void> check_mesh_range(const Mesh& mesh);
-
 /// Merges vertices whose positions are equal (exactly, or within `epsilon` per axis) and rewrites
 /// the indices; normals of merged vertices are dropped (call compute_smooth_normals after).
 void weld_vertices(Mesh& mesh, float epsilon = 0.0f);

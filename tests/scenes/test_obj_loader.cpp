@@ -239,6 +239,32 @@ TEST(ObjLoader, StatementsThatAreNotDrawnAreCountedByKeyword) {
               "1, o 1");
 }
 
+TEST(ObjLoader, AModelKeptAtItsOwnSizeBeyondTheFloatSafeRangeIsRefused) {
+    // Finite as float (3e30), but scaled and projected it could overflow on the GPU: refused with
+    // the bound (issue 13.1); fitted to the unit box, the same file renders.
+    const fs::path dir = vkshade_test::test_dir();
+    const fs::path obj = dir / "huge.obj";
+    std::ofstream(obj) << "v 0 0 0\nv 3e30 0 0\nv 0 3e30 0\nf 1 2 3\n";
+    const fs::path out = dir / "out";
+    fs::remove_all(out);
+    const auto r = vkshade_test::run_child(VKSHADE_BINARY,
+                                           {"--frames", "1", "--size", "32x24", "--no-fit",
+                                            "--mesh", obj.string(), "--out", out.string()},
+                                           dir / "log");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("vkshade: error: --mesh: the model has a coordinate of magnitude 3e30; "
+                         "the largest accepted is 1e9"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "refused before anything is written";
+    const auto fitted =
+        vkshade_test::run_child(VKSHADE_BINARY,
+                                {"--frames", "1", "--size", "32x24", "--quiet", "--mesh",
+                                 obj.string(), "--out", (dir / "fitted").string()},
+                                dir / "log2");
+    EXPECT_EQ(fitted.exit_code, 0) << fitted.err;
+}
+
 TEST(ObjLoader, VerboseCountsTheStatementsACaptureDidNotDraw) {
     const fs::path dir = vkshade_test::test_dir();
     const fs::path obj = dir / "tagged.obj";
