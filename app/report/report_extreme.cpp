@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cassert>
+#include <initializer_list>
 #include <memory>
+#include <utility>
 
 #include "app/cli/options.h"
 #include "engine/image/image_compare.h"
@@ -116,6 +118,17 @@ std::vector<RefusedInput> refused_inputs() {
     }
     for (const char* v : {"nan:0,1,0", "inf:0,1,0", "30:0,nan,0"}) {
         out.push_back({"--rotate", v});
+    }
+    // Finite as double, infinite (or overflowing) as float: beyond the bounds of engine::limits.
+    for (const auto& [flag, value] : std::initializer_list<std::pair<const char*, const char*>>{
+             {"--specular", "1e300"},
+             {"--light-color", "1e7,1,1"},
+             {"--translate", "1e10,0,0"},
+             {"--scale", "1e20"},
+             {"--fov", "1e-5"},
+             {"--fps", "1e-4"},
+             {"--teapot-segments", "4096"}}) {
+        out.push_back({flag, value});
     }
     return out;
 }
