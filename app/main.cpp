@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "app/capture/capture.h"
 #include "app/cli/commands.h"
@@ -25,7 +26,7 @@ namespace {
 int list_gpus() {
     auto devices = engine::Context::list_devices();
     if (!devices) {
-        return app::report_error(devices.error());
+        return app::report_error(app::for_command_line(devices.error()));
     }
     for (const engine::DeviceInfo& d : *devices) {
         std::printf("%u: %s (%s) driver %s %s, Vulkan %s, driver version %u\n", d.index,
@@ -66,10 +67,10 @@ int run_capture(const app::Options& options) {
     context_options.gpu_index = options.gpu_index;
     auto context = engine::Context::create(context_options);
     if (!context) {
-        return app::report_error(context.error());
+        return app::report_error(app::for_command_line(context.error(), options.sources));
     }
     if (auto done = app::run_capture(options, *context, std::cout); !done) {
-        return app::report_error(done.error());
+        return app::report_error(app::for_command_line(done.error(), options.sources));
     }
     if (options.validation && context->validation_counts().total() > 0) {
         std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
@@ -89,9 +90,7 @@ int save_scene(const app::Options& options) {
     return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "report") == 0) {
         return app::run_report_command(argc - 1, argv + 1);
     }
@@ -124,4 +123,18 @@ int main(int argc, char** argv) {
         }
     }
     return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // The engine returns errors rather than throw, but the standard library throws bad_alloc when
+    // the machine runs out of memory (a 2^26-triangle teapot on a small machine): one line and
+    // exit code 1, not std::terminate's abort.
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fputs("vkshade: error: out of memory\n", stderr);
+        return 1;
+    }
 }

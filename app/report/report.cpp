@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/input_names.h"
 #include "app/common/command.h"
 #include "app/report/report_extreme.h"
 #include "app/report/report_shard.h"
@@ -185,6 +186,17 @@ engine::Result<ReportData> measure(const engine::Context& context, const SweepCo
     return data;
 }
 
+/// 0, or kChecksFailed with one line on stderr when an extreme case failed or a bad input was
+/// accepted: a finding the caller (CI, a script) must not miss. Also for a shard's own cases.
+int checks_exit_code(const ReportData& data, const std::filesystem::path& dir) {
+    std::string summary;
+    const int code = report_exit_code(data, dir, summary);
+    if (code != 0) {
+        std::fprintf(stderr, "%s\n", summary.c_str());
+    }
+    return code;
+}
+
 /// `vkshade report --merge DIR...`: the shards' report, as one run writes it.
 int run_report_merge(const ReportOptions& options, int argc, const char* const* argv) {
     auto merged = read_report_shards(options.merge_dirs, command_line(argc, argv));
@@ -198,7 +210,7 @@ int run_report_merge(const ReportOptions& options, int argc, const char* const* 
     std::printf("vkshade report: %zu cases from the shards, %zu/%zu extreme cases pass; wrote %s\n",
                 data.sweep.cases.size(), passed(data.extreme), data.extreme.size(),
                 (options.out_dir / "report.md").c_str());
-    return 0;
+    return checks_exit_code(data, options.out_dir);
 }
 
 /// Writes what `work` measured: the report, or the shard's record.
@@ -264,7 +276,7 @@ int run_report_command(int argc, const char* const* argv) {
     context_options.validation = options->validation;
     auto context = engine::Context::create(context_options);
     if (!context) {
-        return report_error(context.error());
+        return report_error(for_command_line(context.error()));
     }
     const std::vector<ExtremeCase> extreme =
         extreme_cases(context->device_info().max_image_dimension_2d);
@@ -293,7 +305,45 @@ int run_report_command(int argc, const char* const* argv) {
         return 1;
     }
     std::printf("%s\n", line->c_str());
-    return 0;
+    return checks_exit_code(*data, options->out_dir);
+}
+
+int report_exit_code(const ReportData& data, const std::filesystem::path& dir,
+                     std::string& summary) {
+    std::vector<std::string> failed;
+    for (const ExtremeResult& e : data.extreme) {
+        if (!e.pass) {
+            failed.push_back(e.name);
+        }
+    }
+    std::vector<std::string> accepted;
+    for (const RefusalResult& r : data.refused) {
+        if (!r.refused) {
+            accepted.push_back(r.input.flag + " " + r.input.value);
+        }
+    }
+    if (failed.empty() && accepted.empty()) {
+        summary.clear();
+        return 0;
+    }
+    const auto list = [](const std::vector<std::string>& names) {
+        std::string text;
+        for (size_t i = 0; i < names.size() && i < 5; ++i) {
+            text += (i == 0 ? "" : ", ") + names[i];
+        }
+        return names.size() > 5 ? text + ", ..." : text;
+    };
+    summary = "vkshade report: ";
+    if (!failed.empty()) {
+        summary += std::to_string(failed.size()) + " of " + std::to_string(data.extreme.size()) +
+                   " extreme cases fail: " + list(failed) + "; ";
+    }
+    if (!accepted.empty()) {
+        summary +=
+            std::to_string(accepted.size()) + " bad inputs were accepted: " + list(accepted) + "; ";
+    }
+    summary += "see " + (dir / "report.md").string();
+    return kChecksFailed;
 }
 
 }  // namespace app

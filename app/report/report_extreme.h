@@ -35,6 +35,9 @@ struct ExtremeCase {
     /// documented discontinuity that float and double place on different sides of a pixel centre.
     double allowed_fraction = 0.0;
     std::string why;  ///< where the tolerance comes from
+    /// The brightest compared pixel of the expected image (red) must reach this: a case about a
+    /// highlight that is not on screen would pass without testing anything.
+    double min_peak = 0.0;
 };
 
 struct ExtremeResult {
@@ -47,6 +50,7 @@ struct ExtremeResult {
     double frac_over_tolerance = 0.0;
     uint64_t non_finite = 0;
     double masked_fraction = 0.0;
+    double peak = 0.0;  ///< the expected image's brightest compared red value
     bool pass = false;
 };
 
@@ -63,9 +67,16 @@ engine::Result<engine::ImageRgba32f> render_mesh(const engine::Context& context,
                                                  const engine::SceneParams& params,
                                                  const engine::Mesh& mesh);
 
-/// Renders the case and compares it as the case says.
-engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context,
-                                               const ExtremeCase& c);
+/// What a case was compared from, for the failure images of a test.
+struct ExtremeImages {
+    engine::ImageRgba32f actual;
+    engine::ImageRgba32f expected;
+    std::vector<uint8_t> mask;
+};
+
+/// Renders the case and compares it as the case says; `images`, when given, receives both images.
+engine::Result<ExtremeResult> run_extreme_case(const engine::Context& context, const ExtremeCase& c,
+                                               ExtremeImages* images = nullptr);
 
 /// A flag value that must be refused, for the report's table.
 struct RefusedInput {

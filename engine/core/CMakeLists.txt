@@ -2,9 +2,11 @@
 # buffers and images with their memory, the pipeline cache file, the swapchain, atomic file writes.
 add_library(vkshade_core STATIC
   error.cpp
+  param.cpp
   atomic_file.cpp
   context.cpp
   memory.cpp
+  instance.cpp
   buffer.cpp
   gpu_image.cpp
   pipeline_cache.cpp

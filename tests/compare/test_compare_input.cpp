@@ -77,7 +77,7 @@ TEST(CompareBadInput, AnImageLargerThanVkshadeRendersIsRefused) {
                    "wide.png: 20000x2 is larger than the largest image vkshade renders, 16384");
     expect_refused(
         {save(reference_png({"--size", "80x60"}), "small.png").string(), "--size", "20000x60"},
-        "--size: width and height must be in 1..16384, got 20000x60");
+        "--size: width must be an integer in 1..16384, got 20000");
 }
 
 TEST(CompareBadInput, AnOutFolderThatCannotBeCreatedIsRefused) {

@@ -335,7 +335,7 @@ TEST(DeviceMemory, ASizeBeyondTheDeviceHeapIsBadInputAndWritesNothing) {
     fs::remove_all(out);
     const int code = expect_refused(
         {"--frames", "1", "--size", "16384x16384", "--out", out.string()}, "",
-        {"vkshade: error: --size 16384x16384: needs 2048.0 MiB of device memory",
+        {"vkshade: error: --size: 16384x16384 needs 2048.0 MiB of device memory",
          "2048.0 MiB for 2 read-back buffers", "the device's largest heap has 1024.0 MiB"},
         "1024");
     EXPECT_EQ(code, 2);
@@ -349,14 +349,14 @@ TEST(DeviceMemory, RunningOutOfMemoryForTheRenderTargetNamesTheSize) {
         {"--frames", "1", "--size", "4096x4096", "--out", out.string()},
         "vkAllocateMemory@1=VK_ERROR_OUT_OF_DEVICE_MEMORY",
         {"vkshade: error: vkAllocateMemory (image) failed: VK_ERROR_OUT_OF_DEVICE_MEMORY",
-         "(--size 4096x4096 needs 256.0 MiB for its images and read-back buffers)"});
+         "(the image size 4096x4096 needs 256.0 MiB for its images and read-back buffers)"});
     EXPECT_EQ(code, 1);
     EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(DeviceMemory, AMeshBeyondTheDeviceHeapNamesTheMesh) {
-    // A 1024 x 1024 sphere: 24 MiB of vertices, against a 16 MiB heap. Meshes are built on first
-    // use, after capture.json is written: it stays, partial with no frames.
+    // A 1024 x 1024 sphere: 24 MiB of vertices, against a 16 MiB heap. The capture builds and
+    // uploads the mesh before it writes anything, so nothing is left behind.
     const fs::path out = test_dir() / "out";
     fs::remove_all(out);
     const int code =
@@ -369,8 +369,7 @@ TEST(DeviceMemory, AMeshBeyondTheDeviceHeapNamesTheMesh) {
                         "(the mesh: 2095104 triangles"},
                        "16");
     EXPECT_EQ(code, 1);
-    expect_consistent_folder(out, false, "mesh beyond the heap");
-    EXPECT_FALSE(fs::exists(out / frame_name(0)));
+    EXPECT_FALSE(fs::exists(out)) << "refused before anything is written";
 }
 
 }  // namespace
