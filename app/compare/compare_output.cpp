@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <system_error>
 
+#include "app/common/json_text.h"
 #include "app/common/text.h"
 #include "app/scene_io/scene_json.h"
 #include "engine/core/atomic_file.h"
@@ -142,7 +143,7 @@ engine::Result<void> write_compare_files(const std::filesystem::path& dir, const
             return w;
         }
     }
-    const std::string text = compare_json(r, device).dump(2) + "\n";
+    const std::string text = json_text(compare_json(r, device), 2) + "\n";
     return engine::write_file_atomic(dir / "compare.json",
                                      std::vector<uint8_t>(text.begin(), text.end()));
 }

@@ -19,6 +19,7 @@
 
 #include "app/cli/commands.h"
 #include "app/common/command.h"
+#include "app/common/json_text.h"
 #include "app/common/text.h"
 #include "app/merge/merge_plan.h"
 #include "engine/core/atomic_file.h"
@@ -178,7 +179,7 @@ Result<std::string> run_merge(const MergeOptions& o) {
     if (!moved) {
         return std::unexpected(moved.error());
     }
-    const std::string text = merged_capture_json(plan->shards).dump(2) + "\n";
+    const std::string text = json_text(merged_capture_json(plan->shards), 2) + "\n";
     const fs::path record = o.out / capture_record_file();
     if (auto w = engine::write_file_atomic(record, {text.begin(), text.end()}); !w) {
         return std::unexpected(w.error());

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "app/capture/shard.h"
+#include "app/common/json_text.h"
 
 namespace app {
 namespace {
@@ -119,7 +120,7 @@ Result<void> check_block(const ShardRecord& r) {
         const int64_t k = numbered ? f["frame"].get<int64_t>() : -1;
         if (k < r.block.begin || k >= r.block.end || !seen.insert(k).second) {
             return invalid(p + " lists a frame record outside its " + frame_span(r.block) +
-                           " or twice: " + f.dump());
+                           " or twice: " + json_text(f));
         }
     }
     return {};

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "app/common/json_text.h"
 #include "app/report/report_shard_json.h"
 #include "engine/core/atomic_file.h"
 
@@ -207,7 +208,7 @@ Result<void> write_report_shard(const ReportShard& s, const fs::path& dir) {
     if (auto maps = write_report_maps(s.data.sweep.maps, dir); !maps) {
         return maps;
     }
-    const std::string text = report_shard_json(s).dump(2) + "\n";
+    const std::string text = json_text(report_shard_json(s), 2) + "\n";
     return engine::write_file_atomic(dir / report_shard_record_name(s.shard),
                                      {text.begin(), text.end()});
 }
