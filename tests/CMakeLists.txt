@@ -34,10 +34,11 @@ configure_file(fault_layer/VkLayer_vkshade_fault.json.in
   "${VKSHADE_FAULT_LAYER_HOME}/vulkan/implicit_layer.d/VkLayer_vkshade_fault.json" @ONLY)
 
 # What the tests that run the binary share: starting it as a user's shell does
-# (tests/child_process.*) and reading what it left in --out (tests/capture_folder.*).
+# (tests/support/child_process.*, over app/common/child_process.*) and reading what it left in
+# --out (tests/support/capture_folder.*).
 add_library(vkshade_test_support STATIC support/child_process.cpp support/capture_folder.cpp)
 target_include_directories(vkshade_test_support PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json vkshade_common
                                             PRIVATE vkshade_warnings)
 
 add_executable(vkshade_unit_tests

@@ -2,11 +2,6 @@
 // timing.
 #include "app/bench/bench_measure.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,9 +14,8 @@
 
 #include "app/capture/capture.h"
 #include "app/capture/frame_encoder.h"
+#include "app/common/child_process.h"
 #include "app/common/stats.h"
-
-extern char** environ;
 
 namespace app {
 
@@ -281,39 +275,20 @@ namespace {
 /// Runs this executable with `args` and XDG_CACHE_HOME=`cache`; seconds from spawn to exit.
 engine::Result<double> timed_run(const std::vector<std::string>& args, const fs::path& cache) {
     std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    std::vector<std::string> env;
-    for (char** e = environ; *e != nullptr; ++e) {
-        if (!std::string_view(*e).starts_with("XDG_CACHE_HOME=")) {
-            env.emplace_back(*e);
-        }
+    SpawnRequest request;
+    request.binary = fs::read_symlink("/proc/self/exe", ec);
+    request.args = args;
+    request.env = child_environment({}, {"XDG_CACHE_HOME=" + cache.string()});
+    auto child = ChildProcess::spawn(request);
+    if (!child) {
+        return std::unexpected(child.error());
     }
-    env.push_back("XDG_CACHE_HOME=" + cache.string());
-    std::vector<std::string> argv_s{exe.string()};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv, envp;
-    for (std::string& a : argv_s) {
-        argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    for (std::string& e : env) {
-        envp.push_back(e.data());
-    }
-    envp.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    const auto start = Clock::now();
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    int status = 0;
-    if (spawned != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) ||
-        WEXITSTATUS(status) != 0) {
+    const ChildExit exit = child->wait();
+    if (exit.code != 0) {
         return engine::fail(engine::Error::Kind::kIo,
-                            "start-up run of " + exe.string() + " --frames 1 failed");
+                            "start-up run of " + request.binary.string() + " --frames 1 failed");
     }
-    return seconds_since(start);
+    return exit.wall_s;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 # vkshade_common: what every front end shares: the text parsers (numbers, lists, one-line
-# messages), error lines and exit codes, the SIGINT/SIGTERM stop flag, and the statistics every
-# figure is computed with.
-add_library(vkshade_common STATIC text.cpp command.cpp stop_signal.cpp stats.cpp)
+# messages), error lines and exit codes, the SIGINT/SIGTERM stop flag, the statistics every
+# figure is computed with, and starting child processes (the bench's captures, the tests' runs).
+add_library(vkshade_common STATIC text.cpp command.cpp stop_signal.cpp stats.cpp child_process.cpp)
 target_link_libraries(vkshade_common PUBLIC vkshade_core PRIVATE vkshade_warnings)

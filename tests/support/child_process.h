@@ -1,15 +1,16 @@
 // tests/support/child_process.h — starting the vkshade binary the way a user's shell does, for the
-// robustness tests: in the background (to signal it), with a file-size limit (a full disk), with
-// stdout and stderr captured to files.
+// tests that run it: in the background (to signal it), with a file-size limit (a full disk), with
+// stdout and stderr captured to files. The spawning itself is app/common/child_process.h, which
+// `vkshade bench` uses too.
 #pragma once
-
-#include <sys/types.h>
 
 #include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "app/common/child_process.h"
 
 namespace vkshade_test {
 
@@ -25,11 +26,8 @@ class Child {
   public:
     Child(const std::filesystem::path& binary, const std::vector<std::string>& args,
           const std::filesystem::path& log_dir, const ChildOptions& options = {});
-    ~Child();
-    Child(const Child&) = delete;
-    Child& operator=(const Child&) = delete;
 
-    bool started() const { return pid_ > 0; }
+    bool started() const { return child_.running(); }
     void send(int signal_number) const;
     /// The exit code (128 + signal if a signal ended it), or -1 if it ran past `limit` (it is
     /// killed then).
@@ -38,7 +36,7 @@ class Child {
     std::string err() const;
 
   private:
-    pid_t pid_ = -1;
+    app::ChildProcess child_;  // killed and reaped on destruction if still running
     std::filesystem::path log_dir_;
 };
 
