@@ -89,6 +89,23 @@ add_dependencies(vkshade_bench_tests vkshade)
 gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
+# The headless capture's resources and files: no allocation or page faults per frame, flat memory
+# over long captures, streamed records, frame names, --format none, exit codes (tests/capture/).
+# allocation_counter.cpp replaces operator new/delete for this executable only.
+add_executable(vkshade_capture_tests
+  capture/allocation_counter.cpp
+  capture/test_capture_resources.cpp
+  capture/test_capture_files.cpp
+  capture/test_frame_encoder.cpp)
+target_link_libraries(vkshade_capture_tests PRIVATE vkshade_test_support vkshade_app
+                                                    GTest::gtest_main vkshade_warnings)
+target_compile_definitions(vkshade_capture_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/capture_test_output")
+add_dependencies(vkshade_capture_tests vkshade)
+gtest_discover_tests(vkshade_capture_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
 # Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.
 add_executable(vkshade_accuracy_tests
   support/gpu_fixture.cpp

@@ -13,7 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/capture/capture.h"
-#include "app/capture/frame_encoder.h"
+#include "app/capture/encoder_pool.h"
+#include "app/capture/frame_name.h"
 #include "app/common/child_process.h"
 #include "app/common/stats.h"
 
@@ -200,14 +201,15 @@ engine::Result<double> encode_only_s(const engine::ImageRgba8& frame, ImageForma
                                      int frames, const fs::path& dir) {
     fs::create_directories(dir);
     const unsigned threads = capture_encoder_threads();
-    EncoderPool pool(threads, 2 * size_t{threads}, format);
+    // The capture's arrangement: threads + 1 slots, each frame encoded where it lies (here the
+    // one image stands in for every slot's read-back buffer).
+    const uint32_t slots = threads + 1;
+    EncoderPool pool(threads, slots, format, dir, frame_name_digits(frames));
     const auto start = Clock::now();
     for (int i = 0; i < frames; ++i) {
-        engine::ImageRgba8 image = pool.take_image();
-        image.width = frame.width;
-        image.height = frame.height;
-        image.bytes.assign(frame.bytes.begin(), frame.bytes.end());  // stands in for read-back
-        pool.push(dir / frame_file_name(i, format), std::move(image));
+        const auto slot = static_cast<uint32_t>(i) % slots;
+        pool.wait_until_released(slot);
+        pool.push(i, slot, pixels_of(frame));
     }
     if (auto done = pool.finish(); !done) {
         return std::unexpected(done.error());

@@ -1,14 +1,15 @@
-// app/capture/capture.cpp — the capture loop, capture.json and the --verbose account of what was
-// created.
+// app/capture/capture.cpp — run_capture: set up, render, finish, record and summarise a capture.
 #include "app/capture/capture.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <deque>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -17,15 +18,12 @@
 #include <thread>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "app/capture/capture_loop.h"
+#include "app/capture/capture_record.h"
 #include "app/capture/capture_resume.h"
-#include "app/capture/frame_encoder.h"
-#include "app/common/stats.h"
+#include "app/capture/encoder_pool.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/obj_loader.h"
-#include "app/scene_io/scene_json.h"
-#include "engine/core/atomic_file.h"
 #include "engine/core/pipeline_cache.h"
 #include "engine/rendering/offscreen.h"
 
@@ -35,253 +33,109 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Creates `dir` and proves it writable, before any frame is rendered.
+std::unexpected<engine::Error> bad_out_dir(const fs::path& dir, const std::string& why) {
+    return engine::fail(engine::Error::Kind::kInvalidInput, "--out " + dir.string() + ": " + why);
+}
+
+/// Creates `dir` and proves it writable by creating (and removing) a file in it, before any
+/// frame is rendered: access(W_OK) says yes to root for read-only file systems like /sys, where
+/// only a real create fails.
 engine::Result<void> prepare_out_dir(const fs::path& dir) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) {
-        return engine::fail(engine::Error::Kind::kInvalidInput,
-                            "--out " + dir.string() + ": cannot create the folder (" +
-                                (ec ? ec.message() : "not a folder") + ")");
+        return bad_out_dir(dir, "cannot create the folder (" +
+                                    (ec ? ec.message() : std::string("not a folder")) + ")");
     }
-    if (::access(dir.c_str(), W_OK) != 0) {
-        return engine::fail(engine::Error::Kind::kInvalidInput,
-                            "--out " + dir.string() + ": the folder is not writable");
+    const fs::path probe = dir / (".vkshade-probe-" + std::to_string(::getpid()));
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd < 0) {
+        return bad_out_dir(
+            dir, std::string("the folder is not writable (") + std::strerror(errno) + ")");
     }
+    ::close(fd);
+    ::unlink(probe.c_str());
     return {};
 }
 
-nlohmann::json device_json(const engine::DeviceInfo& d) {
-    return {{"name", d.name},
-            {"type", engine::to_string(d.type)},
-            {"driver", d.driver_name},
-            {"driver_info", d.driver_info},
-            {"api_version", engine::version_string(d.api_version)},
-            {"driver_version", d.driver_version}};
-}
-
-struct FrameRecord {
-    double t = 0.0;
-    engine::FrameTiming timing;
+/// The pipeline cache and the renderer a capture of `options` needs, created (and every input
+/// checked, the size against the device too) before anything is written.
+struct Renderer {
+    engine::PipelineCache cache;
+    engine::OffscreenRenderer renderer;
 };
-
-/// What the engine created and did, for capture.json and --verbose.
-nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
-                           const engine::PipelineCache& cache) {
-    nlohmann::json created = nlohmann::json::array();
-    for (const engine::PipelineKey& key : renderer.scene().pipelines().created()) {
-        created.push_back(engine::describe(key));
+engine::Result<Renderer> create_renderer(const Options& options, const engine::Context& context) {
+    const engine::SceneParams& scene = options.scene;
+    auto cache = engine::PipelineCache::open(context, engine::PipelineCache::default_folder());
+    if (!cache) {
+        return std::unexpected(cache.error());
     }
-    nlohmann::json used = nlohmann::json::array();
-    for (const engine::PipelineKey& key : renderer.scene().variants_used()) {
-        used.push_back(engine::describe(key));
+    if (!cache->warning().empty()) {
+        std::fprintf(stderr, "vkshade: warning: %s\n", cache->warning().c_str());
     }
-    const engine::RenderCounters& c = renderer.scene().counters();
-    return {{"pipelines_created", created},
-            {"variants_used", used},
-            {"frames_submitted", renderer.counters().frames_submitted},
-            {"command_buffers_recorded", renderer.counters().command_buffers_recorded},
-            {"object_draws_recorded", c.object_draws},
-            {"lamp_draws_recorded", c.lamp_draws},
-            {"uniform_updates", c.uniform_updates},
-            {"mesh_uploads", c.mesh_uploads},
-            {"triangles", renderer.scene().triangle_count()},
-            {"frames_in_flight", renderer.frames_in_flight()},
-            {"pipeline_cache", cache.load_message()}};
+    const auto format =
+        scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
+    // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
+    auto loader = make_mesh_loader(scene.mesh);
+    if (!loader) {
+        return std::unexpected(loader.error());
+    }
+    const auto read_back =
+        options.format == ImageFormat::kNone ? engine::ReadBack::kNone : engine::ReadBack::kCopy;
+    // Frames are encoded where they were read back: one more slot than encoder threads lets every
+    // thread encode while the next frame renders.
+    const uint32_t slots = options.format == ImageFormat::kNone ? 2 : capture_encoder_threads() + 1;
+    auto renderer =
+        engine::OffscreenRenderer::create(context, format, scene.width, scene.height, slots,
+                                          std::move(*loader), cache->get(), read_back);
+    if (!renderer) {
+        return std::unexpected(renderer.error());
+    }
+    return Renderer{std::move(*cache), std::move(*renderer)};
 }
 
-void print_verbose(const nlohmann::json& created, unsigned threads, ImageFormat format) {
-    std::fprintf(stderr, "vkshade: %s\n", created["pipeline_cache"].get<std::string>().c_str());
-    for (const auto& key : created["pipelines_created"]) {
-        std::fprintf(stderr, "vkshade: created pipeline %s\n", key.get<std::string>().c_str());
+/// The one-line summary: frame interval, GPU time and latency, each under its own name.
+std::string summary_line(const Options& options, const FrameLog& log, const CaptureOutcome& o) {
+    const engine::SceneParams& scene = options.scene;
+    const std::optional<double> gpu = log.gpu_ms_median();
+    char gpu_text[32] = "n/a";
+    if (gpu) {
+        std::snprintf(gpu_text, sizeof(gpu_text), "%.3f", *gpu);
     }
-    for (const auto& key : created["variants_used"]) {
-        std::fprintf(stderr, "vkshade: used variant %s\n", key.get<std::string>().c_str());
-    }
-    std::fprintf(stderr,
-                 "vkshade: created %u frame slots (command buffer, fence, timestamps, read-back) "
-                 "and %u %s encoder threads\n",
-                 created["frames_in_flight"].get<unsigned>(), threads,
-                 format == ImageFormat::kPng ? "png" : "ppm");
-    std::fprintf(stderr,
-                 "vkshade: uploaded %llu mesh(es) (%zu triangles); recorded %llu command buffers "
-                 "for %llu frames (%llu object draws, %llu lamp draws)\n",
-                 created["mesh_uploads"].get<unsigned long long>(),
-                 created["triangles"].get<size_t>(),
-                 created["command_buffers_recorded"].get<unsigned long long>(),
-                 created["frames_submitted"].get<unsigned long long>(),
-                 created["object_draws_recorded"].get<unsigned long long>(),
-                 created["lamp_draws_recorded"].get<unsigned long long>());
-    std::string libs;
-    for (const std::string& lib : mapped_window_system_libraries()) {
-        libs += (libs.empty() ? "" : ", ") + lib;
-    }
-    std::fprintf(stderr, "vkshade: window-system libraries mapped: %s\n",
-                 libs.empty() ? "none" : libs.c_str());
+    const int frames = o.end - o.first;
+    char line[512];
+    std::snprintf(line, sizeof(line),
+                  "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f | GPU ms "
+                  "median %s | latency ms median %.2f | %.1f frames/s",
+                  frames, engine::to_string(scene.shading), scene.width, scene.height,
+                  options.format == ImageFormat::kNone ? "no images" : options.out_dir.c_str(),
+                  log.frame_ms_quantile(0.5), log.frame_ms_quantile(0.95), gpu_text,
+                  log.latency_ms_median(), o.wall_s > 0.0 ? frames / o.wall_s : 0.0);
+    return line;
 }
 
-/// The frames part of capture.json and the summary.
-struct Timings {
-    nlohmann::json per_frame = nlohmann::json::array();
-    std::vector<double> cpu;
-    std::vector<double> gpu;
-};
-
-/// Frames [first, end) of this run, after `earlier` (the records of a run --resume continues).
-Timings collect_timings(const std::vector<FrameRecord>& frames, int first, int end,
-                        const nlohmann::json& earlier, ImageFormat format) {
-    Timings t;
-    t.per_frame = earlier;
-    for (auto i = static_cast<size_t>(first); i < static_cast<size_t>(end); ++i) {
-        const FrameRecord& f = frames[i];
-        t.cpu.push_back(f.timing.cpu_ms);
-        nlohmann::json j = {{"frame", i},
-                            {"file", frame_file_name(static_cast<int>(i), format)},
-                            {"t", f.t},
-                            {"cpu_ms", f.timing.cpu_ms}};
-        j["gpu_ms"] = f.timing.gpu_ms ? nlohmann::json(*f.timing.gpu_ms) : nlohmann::json();
-        if (f.timing.gpu_ms) {
-            t.gpu.push_back(*f.timing.gpu_ms);
-        }
-        t.per_frame.push_back(std::move(j));
-    }
-    return t;
+/// The error that stopped a capture, with where it got and how to continue.
+engine::Error stopped_error(const engine::Error& failure, const Options& options, int end) {
+    engine::Error error = failure;
+    error.message += " (after " + std::to_string(end) + " of " + std::to_string(options.frames) +
+                     " frames; " + options.out_dir.string() +
+                     "/capture.json is marked partial, --resume continues it)";
+    return error;
 }
 
-/// How far render_frames got: frames [first, end) were handed to the encoders; `error` is the
-/// Vulkan failure that ended it early (a lost device, memory), if one did.
-struct RenderOutcome {
-    int end = 0;
-    std::optional<engine::Error> error;
-};
-
-/// Renders frames from `first` on and feeds the encoders; frame k+1 renders while frame k is
-/// encoded. Stops submitting when a stop signal arrives or an image could not be written (a full
-/// disk), after the frames in flight. A Vulkan error stops it at once: the frames in flight are
-/// dropped (a lost device's images cannot be trusted), the ones before them are kept.
-RenderOutcome render_frames(const Options& options, engine::OffscreenRenderer& renderer,
-                            EncoderPool& encoders, std::vector<FrameRecord>& frames, int first) {
-    const bool progress = !options.quiet && ::isatty(STDERR_FILENO) != 0;
-    RenderOutcome outcome{first, std::nullopt};
-    std::deque<std::pair<int, uint32_t>> in_flight;  // (frame, slot)
-    auto collect = [&]() -> engine::Result<void> {
-        const auto [frame, slot] = in_flight.front();
-        in_flight.pop_front();
-        auto timing = renderer.wait(slot);
-        if (!timing) {
-            return std::unexpected(timing.error());
-        }
-        frames[static_cast<size_t>(frame)].timing = *timing;
-        engine::ImageRgba8 image = encoders.take_image();
-        if (auto read = renderer.read_rgba8_into(slot, image); !read) {
-            return read;
-        }
-        encoders.push(options.out_dir / frame_file_name(frame, options.format), std::move(image));
-        outcome.end = frame + 1;
-        if (progress) {
-            std::fprintf(stderr, "\rvkshade: frame %d/%d", frame + 1, options.frames);
-        }
-        return {};
-    };
-    for (int frame = first; frame < options.frames; ++frame) {
-        if (stop_signal() != 0 || encoders.failed()) {
-            break;
-        }
-        if (in_flight.size() == renderer.frames_in_flight()) {
-            if (auto c = collect(); !c) {
-                outcome.error = c.error();
-                return outcome;
-            }
-        }
-        // A fixed timestep: frame k is at t = k / fps on every run, so images are reproducible.
-        const double t = double(frame) / options.scene.fps;
-        frames[static_cast<size_t>(frame)].t = t;
-        auto slot = renderer.submit(options.scene, t);
-        if (!slot) {
-            outcome.error = slot.error();
-            return outcome;
-        }
-        in_flight.emplace_back(frame, *slot);
+/// Finishes the encoders and the log; an I/O failure (a full disk) becomes the capture's failure
+/// unless a Vulkan one came first, and the frames done end before the first frame not written.
+void finish_writing(std::optional<EncoderPool>& encoders, FrameLog& log, LoopOutcome& loop) {
+    engine::Result<void> written = encoders ? encoders->finish() : engine::Result<void>{};
+    if (auto flushed = log.flush(); written && !flushed) {
+        written = flushed;
     }
-    while (!in_flight.empty()) {
-        if (auto c = collect(); !c) {
-            outcome.error = c.error();
-            return outcome;
-        }
+    if (!written && !loop.error) {
+        loop.error = written.error();
     }
-    if (progress) {
-        std::fputc('\n', stderr);
+    if (encoders && encoders->first_failed_frame()) {
+        loop.end = std::min(loop.end, *encoders->first_failed_frame());
     }
-    return outcome;
-}
-
-engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::json& doc) {
-    const std::string text = doc.dump(2) + "\n";
-    return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
-}
-
-/// capture.json's account of how far the capture got: frames [0, end) are on disk; `failure` is
-/// the error that ended it early, if one did.
-void mark_progress(nlohmann::json& doc, const Options& options, int first, int end,
-                   const engine::Error* failure = nullptr) {
-    doc["partial"] = end < options.frames;
-    doc["frames_completed"] = end;
-    doc["frames_requested"] = options.frames;
-    if (first > 0) {
-        doc["resumed_from"] = first;
-    }
-    if (const int signal_number = stop_signal(); signal_number != 0 && end < options.frames) {
-        doc["stopped_by"] = stop_signal_name(signal_number);
-    }
-    if (failure != nullptr) {
-        doc["stopped_by"] = failure->message;
-    }
-}
-
-/// Written before the first frame, so a capture killed outright still leaves its scene beside
-/// its frames, marked partial, for --resume.
-engine::Result<void> write_partial_capture_json(const Options& options,
-                                                const engine::Context& context,
-                                                const ResumePoint& resume) {
-    const char* format = options.format == ImageFormat::kPng ? "png" : "ppm";
-    nlohmann::json doc = {{"vkshade_version", "0.1.0"},
-                          {"scene", scene_to_json(options.scene)},
-                          {"device", device_json(context.device_info())},
-                          {"summary", {{"format", format}}},
-                          {"frames", resume.earlier_frames}};
-    mark_progress(doc, options, resume.first_frame, resume.first_frame);
-    doc["partial"] = true;
-    return write_json_atomic(options.out_dir / "capture.json", doc);
-}
-
-/// <out>/capture.json: every parameter, the device, what the engine created, the timings of
-/// frames [first, end) rendered by this run.
-engine::Result<void> write_capture_json(const Options& options, const engine::Context& context,
-                                        const nlohmann::json& created, const Timings& timings,
-                                        double wall_s, const EncoderPool& encoders, int first,
-                                        int end, const engine::Error* failure) {
-    const double fps = double(end - first) / wall_s;
-    nlohmann::json summary = {{"frames", end - first},
-                              {"wall_s", wall_s},
-                              {"frames_per_s", fps},
-                              {"format", options.format == ImageFormat::kPng ? "png" : "ppm"},
-                              {"encoder_threads", encoders.threads()},
-                              {"encode_busy_s", encoders.busy_s()},
-                              {"cpu_ms_median", quantile(timings.cpu, 0.5)},
-                              {"cpu_ms_p95", quantile(timings.cpu, 0.95)}};
-    if (!timings.gpu.empty()) {
-        summary["gpu_ms_median"] = quantile(timings.gpu, 0.5);
-        summary["gpu_ms_p95"] = quantile(timings.gpu, 0.95);
-    }
-    nlohmann::json doc = {{"vkshade_version", "0.1.0"},
-                          {"scene", scene_to_json(options.scene)},
-                          {"device", device_json(context.device_info())},
-                          {"pipelines", created["pipelines_created"]},
-                          {"engine", created},
-                          {"summary", summary},
-                          {"frames", timings.per_frame}};
-    mark_progress(doc, options, first, end, failure);
-    return write_json_atomic(options.out_dir / "capture.json", doc);
 }
 
 }  // namespace
@@ -313,60 +167,47 @@ std::vector<std::string> mapped_window_system_libraries() {
 }
 
 engine::Result<void> run_capture(const Options& options, const engine::Context& context,
-                                 std::ostream& out) {
+                                 std::ostream& out, const CaptureTuning& tuning) {
     using Clock = std::chrono::steady_clock;
-    const engine::SceneParams& scene = options.scene;
     // --resume is checked first: a capture.json that does not match is bad input, nothing written.
     const auto resume = find_resume_point(options);
     if (!resume) {
         return std::unexpected(resume.error());
     }
-    const int first = resume->first_frame;
-    auto cache = engine::PipelineCache::open(context, engine::PipelineCache::default_folder());
-    if (!cache) {
-        return std::unexpected(cache.error());
+    auto setup = create_renderer(options, context);
+    if (!setup) {
+        return std::unexpected(setup.error());
     }
-    if (!cache->warning().empty()) {
-        std::fprintf(stderr, "vkshade: warning: %s\n", cache->warning().c_str());
-    }
-    const auto format =
-        scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
-    // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
-    auto loader = make_mesh_loader(scene.mesh);
-    if (!loader) {
-        return std::unexpected(loader.error());
-    }
-    auto renderer = engine::OffscreenRenderer::create(context, format, scene.width, scene.height, 2,
-                                                      std::move(*loader), cache->get());
-    if (!renderer) {
-        return std::unexpected(renderer.error());
-    }
-    // Every input has been checked by now (the size against the device, too): only now is
-    // anything written.
+    // Every input has been checked by now: only now is anything written.
     if (auto dir = prepare_out_dir(options.out_dir); !dir) {
         return dir;
     }
-    if (auto marked = write_partial_capture_json(options, context, *resume); !marked) {
-        return marked;
+    auto log = FrameLog::open(options, *resume, resume->name_digits, tuning.log);
+    if (!log) {
+        return std::unexpected(log.error());
     }
-
-    const unsigned threads = capture_encoder_threads();
-    EncoderPool encoders(threads, 2 * size_t{threads}, options.format);
-    std::vector<FrameRecord> frames(static_cast<size_t>(options.frames));
+    if (auto w = write_partial_capture_json(options, context, *resume, log->streaming()); !w) {
+        return w;
+    }
+    const unsigned threads = options.format == ImageFormat::kNone ? 0 : capture_encoder_threads();
+    std::optional<EncoderPool> encoders;
+    if (threads > 0) {
+        encoders.emplace(threads, setup->renderer.frames_in_flight(), options.format,
+                         options.out_dir, resume->name_digits);
+    }
     const auto start = Clock::now();
-    const RenderOutcome rendered = render_frames(options, *renderer, encoders, frames, first);
-    const int end = rendered.end;
-    const engine::Error* failure = rendered.error ? &*rendered.error : nullptr;
+    LoopOutcome loop = render_frames(options, setup->renderer, encoders ? &*encoders : nullptr,
+                                     *log, resume->first_frame, tuning.after_frame);
     // The frames handed over are written even after a Vulkan error: a capture that dies at frame
-    // 9,000 keeps the 9,000 (a disk error, though, is the one to report).
-    if (auto written = encoders.finish(); !written) {
-        return written;
-    }
-    const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    // 9,000 keeps the 9,000.
+    finish_writing(encoders, *log, loop);
+    const CaptureOutcome outcome{resume->first_frame, loop.end,
+                                 std::chrono::duration<double>(Clock::now() - start).count(),
+                                 loop.error ? &*loop.error : nullptr};
     // A cache that cannot be written costs the next run time, not this run its images. After a
     // failure the device has nothing trustworthy to save.
-    const auto saved = failure == nullptr ? cache->save() : engine::Result<void>{};
-    const nlohmann::json created = engine_json(*renderer, *cache);
+    const auto saved = loop.error ? engine::Result<void>{} : setup->cache.save();
+    const nlohmann::json created = engine_json(setup->renderer, setup->cache);
     if (options.verbose) {
         print_verbose(created, threads, options.format);
     }
@@ -374,39 +215,22 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
         std::fprintf(stderr, "vkshade: warning: %s (the pipeline cache was not saved)\n",
                      saved.error().message.c_str());
     }
-
-    const Timings timings =
-        collect_timings(frames, first, end, resume->earlier_frames, options.format);
-    if (auto w = write_capture_json(options, context, created, timings, wall_s, encoders, first,
-                                    end, failure);
-        !w) {
-        return w;
+    const EncodeFigures encode{threads, encoders ? encoders->busy_s() : 0.0};
+    auto recorded = write_capture_json(options, context, created, *log, *resume, encode, outcome);
+    if (loop.error) {
+        return std::unexpected(stopped_error(*loop.error, options, loop.end));
     }
-    if (failure != nullptr) {
-        engine::Error error = *failure;
-        error.message += " (after " + std::to_string(end) + " of " +
-                         std::to_string(options.frames) + " frames; " + options.out_dir.string() +
-                         "/capture.json is marked partial, --resume continues it)";
-        return std::unexpected(std::move(error));
+    if (!recorded) {
+        return recorded;
     }
-    if (end < options.frames) {
+    if (loop.end < options.frames) {
         std::fprintf(stderr,
                      "vkshade: stopped by %s after %d of %d frames; %s/capture.json is marked "
                      "partial (--resume continues it)\n",
-                     stop_signal_name(stop_signal()), end, options.frames, options.out_dir.c_str());
+                     stop_signal_name(stop_signal()), loop.end, options.frames,
+                     options.out_dir.c_str());
     }
-    const double fps = double(end - first) / wall_s;
-    char line[256];
-    std::snprintf(line, sizeof(line),
-                  "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f "
-                  "(GPU median %s) | %.1f frames/s",
-                  end - first, engine::to_string(scene.shading), scene.width, scene.height,
-                  options.out_dir.c_str(), quantile(timings.cpu, 0.5), quantile(timings.cpu, 0.95),
-                  timings.gpu.empty()
-                      ? "n/a"
-                      : (std::to_string(quantile(timings.gpu, 0.5)).substr(0, 5)).c_str(),
-                  fps);
-    out << line << '\n';
+    out << summary_line(options, *log, outcome) << '\n';
     return {};
 }
 

@@ -2,12 +2,13 @@
 // --resume.
 #include "app/capture/capture_resume.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <system_error>
 
-#include "app/capture/frame_encoder.h"
+#include "app/capture/frame_name.h"
 #include "app/scene_io/scene_json.h"
 
 namespace app {
@@ -20,7 +21,23 @@ std::unexpected<engine::Error> invalid(const std::string& message) {
 }
 
 const char* format_name(ImageFormat format) {
-    return format == ImageFormat::kPng ? "png" : "ppm";
+    return format == ImageFormat::kNone ? "none" : format_extension(format);
+}
+
+/// The name padding of the capture being resumed: capture.json's, or 4 (what captures wrote
+/// before it was recorded). Names must not get wider mid-capture, or they would stop sorting.
+engine::Result<int> resumed_digits(const nlohmann::json& doc, const fs::path& json_path,
+                                   int frames) {
+    int digits = kMinFrameDigits;
+    if (doc.contains("frame_name_digits") && doc["frame_name_digits"].is_number_integer()) {
+        digits = std::clamp(doc["frame_name_digits"].get<int>(), kMinFrameDigits, 10);
+    }
+    if (frame_name_digits(frames) > digits) {
+        return invalid("--resume: " + json_path.string() + " names frames with " +
+                       std::to_string(digits) + " digits, too few for --frames " +
+                       std::to_string(frames) + "; start a new capture in another folder");
+    }
+    return digits;
 }
 
 engine::Result<nlohmann::json> read_capture_json(const fs::path& path) {
@@ -51,6 +68,7 @@ void remove_temporaries(const fs::path& dir) {
 
 engine::Result<ResumePoint> find_resume_point(const Options& options) {
     ResumePoint point;
+    point.name_digits = frame_name_digits(options.frames);
     if (!options.resume) {
         return point;
     }
@@ -69,8 +87,18 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
         return invalid("--resume: " + json_path.string() + " was captured as " +
                        summary["format"].dump() + ", not " + format_name(options.format));
     }
-    while (point.first_frame < options.frames &&
-           fs::exists(options.out_dir / frame_file_name(point.first_frame, options.format))) {
+    auto digits = resumed_digits(*doc, json_path, options.frames);
+    if (!digits) {
+        return std::unexpected(digits.error());
+    }
+    point.name_digits = *digits;
+    point.earlier_streamed = doc->contains("frames_file");
+    std::string name;
+    while (options.format != ImageFormat::kNone && point.first_frame < options.frames) {
+        format_frame_name(name, point.first_frame, point.name_digits, options.format);
+        if (!fs::exists(options.out_dir / name)) {
+            break;
+        }
         ++point.first_frame;
     }
     const nlohmann::json& frames = doc->value("frames", nlohmann::json::array());

@@ -20,12 +20,15 @@ namespace app {
 /// Where a capture starts and what an earlier run already recorded.
 struct ResumePoint {
     int first_frame = 0;                                      ///< the first frame to render
-    nlohmann::json earlier_frames = nlohmann::json::array();  ///< per-frame records before it
+    nlohmann::json earlier_frames = nlohmann::json::array();  ///< capture.json's "frames"
+    bool earlier_streamed = false;  ///< the earlier run streamed its records to frames.jsonl
+    int name_digits = 4;            ///< the padding of frame numbers in file names
 };
 
-/// For a plain capture, frame 0. With --resume, reads <out>/capture.json: a missing or unreadable
-/// file, or one whose scene or format differs from `options`, is kInvalidInput naming the file.
-/// Leftover temporary files of an interrupted run are removed.
+/// For a plain capture, frame 0 and the padding options.frames needs (app/capture/frame_name.h).
+/// With --resume, reads <out>/capture.json: a missing or unreadable file, one whose scene or
+/// format differs from `options`, or one whose frame names are too narrow for --frames, is
+/// kInvalidInput naming the file. Leftover temporary files of an interrupted run are removed.
 engine::Result<ResumePoint> find_resume_point(const Options& options);
 
 }  // namespace app

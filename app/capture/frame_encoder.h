@@ -1,19 +1,19 @@
-// app/capture/frame_encoder.h — encoding captured frames (fast PNG or PPM) on worker threads.
+// app/capture/frame_encoder.h — encoding a captured frame (fast PNG or PPM) straight into its file.
 //
-// The capture's encoders: a fixed set of threads fed through a bounded queue, so rendering,
-// read-back and encoding overlap and memory stays flat however long the capture is. Images are
-// recycled: the pool hands back finished images so a steady capture allocates no pixel storage.
-// The PNG setting is chosen for speed: opaque RGB, the "sub" filter on every row and zlib level 1,
-// several times faster than a general-purpose encoder at a size within a few tens of percent.
+// A FrameWriter belongs to one encoder thread and keeps everything an image needs — the zlib
+// stream, one filtered scanline, a 64 KiB output chunk, the path strings — from frame to frame, so
+// a steady capture allocates nothing per frame (no malloc, no mmap/munmap of megabyte buffers, no
+// page faults). The output streams into the file as it is compressed; the PNG's single IDAT
+// chunk gets its length written last (pwrite), so no whole-file buffer is needed either.
+// The PNG setting is chosen for speed: opaque RGB, the "sub" filter on every row and zlib level 1
+// with the RLE strategy, several times faster than a general-purpose encoder at a size within a
+// few tens of percent.
 #pragma once
 
-#include <condition_variable>
+#include <zlib.h>
+
 #include <cstdint>
-#include <deque>
-#include <filesystem>
-#include <mutex>
-#include <optional>
-#include <thread>
+#include <string>
 #include <vector>
 
 #include "app/cli/options.h"
@@ -22,57 +22,50 @@
 
 namespace app {
 
-/// The file name of frame `frame` in `format`: "frame_0007.png".
-std::string frame_file_name(int frame, ImageFormat format);
+/// Tightly packed RGBA8 pixels that someone else owns (a mapped read-back buffer, an image).
+struct PixelsRgba8 {
+    const uint8_t* data = nullptr;
+    uint32_t width = 0;
+    uint32_t height = 0;
+};
+inline PixelsRgba8 pixels_of(const engine::ImageRgba8& image) {
+    return {image.bytes.data(), image.width, image.height};
+}
+
+class FrameWriter {
+  public:
+    explicit FrameWriter(ImageFormat format);
+    ~FrameWriter();
+    FrameWriter(const FrameWriter&) = delete;
+    FrameWriter& operator=(const FrameWriter&) = delete;
+
+    /// Encodes `image` into `path` through "<path>.tmp-<pid>" and a rename, so a reader never
+    /// sees a half-written frame. Errors name the file ("DIR/frame_0003.png: File too large").
+    engine::Result<void> write_file(const PixelsRgba8& image, const std::string& path);
+
+    /// The same bytes in memory, appended to `out` (tests, the bench's encode-only figure).
+    bool encode(const PixelsRgba8& image, std::vector<uint8_t>& out);
+
+  private:
+    template <typename Sink>
+    bool encode_png(const PixelsRgba8& image, Sink& sink);
+    template <typename Sink>
+    bool encode_ppm(const PixelsRgba8& image, Sink& sink);
+    template <typename Sink>
+    bool deflate_chunk(int flush, Sink& sink, uint32_t& crc, uint64_t& total);
+    void filter_row(const PixelsRgba8& image, uint32_t y);
+
+    ImageFormat format_;
+    z_stream z_{};
+    bool z_ready_ = false;
+    std::vector<uint8_t> row_;    // one filtered PNG scanline
+    std::vector<uint8_t> chunk_;  // compressed output / PPM rows on their way to the file
+    std::string temp_path_;
+};
 
 /// Encodes an opaque RGBA8 image (alpha is dropped) as PNG with the fast setting above.
 std::vector<uint8_t> encode_png_fast(const engine::ImageRgba8& image);
 /// Binary PPM (P6), RGB.
 std::vector<uint8_t> encode_ppm(const engine::ImageRgba8& image);
-/// The encoding `format` names.
-std::vector<uint8_t> encode_frame(const engine::ImageRgba8& image, ImageFormat format);
-
-/// Worker threads that encode and write images; push() blocks while the queue is full.
-class EncoderPool {
-  public:
-    EncoderPool(unsigned threads, size_t max_queued, ImageFormat format);
-    ~EncoderPool();
-    EncoderPool(const EncoderPool&) = delete;
-    EncoderPool& operator=(const EncoderPool&) = delete;
-
-    /// An image to fill for the next push(): a recycled one when available (no allocation).
-    engine::ImageRgba8 take_image();
-    /// Queues `image` for encoding to `path` (atomically written); its storage is recycled after.
-    void push(std::filesystem::path path, engine::ImageRgba8 image);
-
-    /// Waits for every queued image and stops the threads; returns the first error.
-    engine::Result<void> finish();
-
-    /// Whether an image could not be written (a full disk): the capture stops submitting frames.
-    bool failed() const;
-
-    /// Seconds the workers spent encoding and writing, summed over threads.
-    double busy_s() const;
-    unsigned threads() const { return static_cast<unsigned>(workers_.size()); }
-
-  private:
-    struct Job {
-        std::filesystem::path path;
-        engine::ImageRgba8 image;
-    };
-    void work();
-
-    ImageFormat format_;
-    size_t max_queued_;
-    mutable std::mutex mutex_;
-    std::condition_variable ready_;
-    std::condition_variable space_;
-    std::deque<Job> queue_;
-    std::vector<engine::ImageRgba8> spare_;
-    bool done_ = false;
-    double busy_s_ = 0.0;
-    std::optional<engine::Error> error_;
-    std::vector<std::thread> workers_;
-};
 
 }  // namespace app

@@ -89,8 +89,10 @@ Result<void> set_format(const std::string& flag, const std::string& text, Option
         o.format = ImageFormat::kPng;
     } else if (name == "ppm") {
         o.format = ImageFormat::kPpm;
+    } else if (name == "none") {
+        o.format = ImageFormat::kNone;
     } else {
-        return invalid(flag + ": unknown format '" + text + "' (expected png or ppm)");
+        return invalid(flag + ": unknown format '" + text + "' (expected png, ppm or none)");
     }
     return {};
 }
@@ -227,7 +229,10 @@ FlagGroup output_flags() {
           std::to_string(d.scene.width) + "x" + std::to_string(d.scene.height), set_size},
          scene_flag("--clear-color", "R,G,B", "background colour", &SceneParams::clear_color),
          scene_flag("--fps", "F", "capture time step: frame k is at t = k / F", &SceneParams::fps),
-         {"--format", "png|ppm", "image format of captured frames", "png", set_format},
+         {"--format", "png|ppm|none",
+          "image format of captured frames; none renders without reading back or writing images "
+          "(only capture.json: timing and dry runs)",
+          "png", set_format},
          {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
           set_vsync},
          {"--gpu", "N", "use device N of --list-gpus", "the best device", set_gpu}}};

@@ -24,8 +24,8 @@ enum class Mode {
     kHelp,      ///< --help: print Options::help_text, exit 0
 };
 
-/// How capture writes its frames (`--format`).
-enum class ImageFormat { kPng, kPpm };
+/// How capture writes its frames (`--format`); kNone renders but writes no images.
+enum class ImageFormat { kPng, kPpm, kNone };
 
 struct Options {
     Mode mode = Mode::kViewer;
@@ -36,7 +36,7 @@ struct Options {
     bool validation = false;                   ///< --validation
     bool quiet = false;                        ///< --quiet: no progress line
     bool verbose = false;                      ///< --verbose: list what the engine created
-    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm
+    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm|none
     bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
     std::string help_text;                     ///< filled for kHelp
     bool resume = false;               ///< --resume: continue the partial capture in out_dir

@@ -32,6 +32,8 @@ class Buffer {
     Buffer() = default;
 
     VkBuffer get() const { return buffer_.get(); }
+    /// Whether this holds a buffer (a default-constructed or moved-from one does not).
+    explicit operator bool() const { return static_cast<bool>(buffer_); }
     VkDeviceSize size() const { return size_; }
     /// The mapped pointer (kUpload, kReadback), or nullptr.
     void* mapped() const { return mapped_; }

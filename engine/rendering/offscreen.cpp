@@ -15,6 +15,9 @@ double now_ms() {
     return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
 }
 
+// Before the render pass, after it, after the read-back copy.
+constexpr uint32_t kTimestamps = 3;
+
 // Bounded, so a lost device ends with an error instead of a hang.
 constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
 
@@ -23,12 +26,14 @@ constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
 Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, ColorFormat format,
                                                     uint32_t width, uint32_t height,
                                                     uint32_t frames_in_flight, MeshLoader loader,
-                                                    VkPipelineCache cache) {
+                                                    VkPipelineCache cache, ReadBack read_back) {
     // The images and read-back buffers a size needs, against the heaps they come from: a size
     // that cannot fit is bad input, refused before anything is allocated or written.
     const VkDeviceSize pixels = VkDeviceSize{width} * height;
     const VkDeviceSize image_bytes = pixels * (bytes_per_pixel(format) + 4);  // colour + depth
-    const VkDeviceSize readback_bytes = pixels * bytes_per_pixel(format) * frames_in_flight;
+    const VkDeviceSize slot_bytes =
+        read_back == ReadBack::kCopy ? pixels * bytes_per_pixel(format) : 0;
+    const VkDeviceSize readback_bytes = slot_bytes * frames_in_flight;
     const std::string size_flag = "--size " + std::to_string(width) + "x" + std::to_string(height);
     const Context::Heap local = context.largest_heap_with(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     const Context::Heap host = context.largest_heap_with(VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
@@ -53,6 +58,7 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
     };
     OffscreenRenderer r;
     r.context_ = &context;
+    r.read_back_ = read_back;
     auto target = RenderTarget::create(context, format, width, height);
     if (!target) {
         return with_size(target.error());
@@ -64,47 +70,55 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
         return std::unexpected(scene.error());
     }
     r.scene_ = std::move(*scene);
-
-    VkDevice device = context.device();
     for (uint32_t i = 0; i < frames_in_flight; ++i) {
-        Slot slot;
-        VkCommandBufferAllocateInfo alloc{};
-        alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-        alloc.commandPool = context.command_pool();
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &slot.cmd); res != VK_SUCCESS) {
-            return vk_fail("vkAllocateCommandBuffers", res);
+        if (auto slot = r.create_slot(slot_bytes); !slot) {
+            return with_size(slot.error());
         }
-        r.slots_.push_back(std::move(slot));  // owned from here: freed by the destructor
-        Slot& s = r.slots_.back();
-        VkFenceCreateInfo fence_info{};
-        fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-        VkFence fence = VK_NULL_HANDLE;
-        if (VkResult res = vkCreateFence(device, &fence_info, nullptr, &fence); res != VK_SUCCESS) {
-            return vk_fail("vkCreateFence", res);
+    }
+    return r;
+}
+
+Result<void> OffscreenRenderer::create_slot(VkDeviceSize readback_bytes) {
+    VkDevice device = context_->device();
+    Slot slot;
+    VkCommandBufferAllocateInfo alloc{};
+    alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+    alloc.commandPool = context_->command_pool();
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &slot.cmd); res != VK_SUCCESS) {
+        return vk_fail("vkAllocateCommandBuffers", res);
+    }
+    slots_.push_back(std::move(slot));  // owned from here: freed by the destructor
+    Slot& s = slots_.back();
+    VkFenceCreateInfo fence_info{};
+    fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+    VkFence fence = VK_NULL_HANDLE;
+    if (VkResult res = vkCreateFence(device, &fence_info, nullptr, &fence); res != VK_SUCCESS) {
+        return vk_fail("vkCreateFence", res);
+    }
+    s.fence = FenceHandle(device, fence);
+    if (context_->device_info().timestamp_period_ns > 0.0f) {
+        VkQueryPoolCreateInfo query_info{};
+        query_info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+        query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        query_info.queryCount = kTimestamps;
+        VkQueryPool pool = VK_NULL_HANDLE;
+        if (VkResult res = vkCreateQueryPool(device, &query_info, nullptr, &pool);
+            res != VK_SUCCESS) {
+            return vk_fail("vkCreateQueryPool", res);
         }
-        s.fence = FenceHandle(device, fence);
-        if (context.device_info().timestamp_period_ns > 0.0f) {
-            VkQueryPoolCreateInfo query_info{};
-            query_info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
-            query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-            query_info.queryCount = 2;
-            VkQueryPool pool = VK_NULL_HANDLE;
-            if (VkResult res = vkCreateQueryPool(device, &query_info, nullptr, &pool);
-                res != VK_SUCCESS) {
-                return vk_fail("vkCreateQueryPool", res);
-            }
-            s.queries = QueryPoolHandle(device, pool);
-        }
-        auto readback = Buffer::create(context, r.target_.image_bytes(),
-                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::kReadback);
+        s.queries = QueryPoolHandle(device, pool);
+    }
+    if (readback_bytes > 0) {
+        auto readback = Buffer::create(*context_, readback_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       MemoryUse::kReadback);
         if (!readback) {
-            return with_size(readback.error());
+            return std::unexpected(readback.error());
         }
         s.readback = std::move(*readback);
     }
-    return r;
+    return {};
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -135,7 +149,6 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     if (auto prepared = scene_.prepare(params, t); !prepared) {
         return std::unexpected(prepared.error());
     }
-    s.submit_start_ms = now_ms();
     RecordedPass pass = scene_.pass_for(target_.framebuffer(), target_.extent(), params, t);
     if (content == FrameContent::kClearOnly) {
         pass.object_pipeline = VK_NULL_HANDLE;
@@ -156,6 +169,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd;
+    s.submitted_ms = now_ms();
     if (VkResult res = vkQueueSubmit(context_->queue(), 1, &submit, fence); res != VK_SUCCESS) {
         return vk_fail("vkQueueSubmit (frame)", res);
     }
@@ -178,14 +192,22 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& 
     if (VkResult res = vkBeginCommandBuffer(cmd, &begin); res != VK_SUCCESS) {
         return vk_fail("vkBeginCommandBuffer", res);
     }
-    if (s.queries) {
-        vkCmdResetQueryPool(cmd, s.queries.get(), 0, 2);
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, s.queries.get(), 0);
+    // GPU time brackets the render pass alone (clear, draws, store); the read-back copy has its
+    // own pair, so a frame's "GPU ms" means the same with and without read-back.
+    const VkQueryPool queries = s.queries.get();
+    if (queries != VK_NULL_HANDLE) {
+        vkCmdResetQueryPool(cmd, queries, 0, kTimestamps);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
     }
     scene_.record_pass(cmd, index, pass);
-    target_.record_copy_to(cmd, s.readback);
-    if (s.queries) {
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, s.queries.get(), 1);
+    if (queries != VK_NULL_HANDLE) {
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
+    }
+    if (s.readback) {
+        target_.record_copy_to(cmd, s.readback);
+        if (queries != VK_NULL_HANDLE) {
+            vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 2);
+        }
     }
     if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
         return vk_fail("vkEndCommandBuffer", res);
@@ -211,45 +233,74 @@ Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
         return vk_fail("vkWaitForFences (frame)", res);
     }
     FrameTiming timing;
-    timing.cpu_ms = now_ms() - s.submit_start_ms;
-    if (s.queries) {
-        std::array<uint64_t, 2> stamps{};
-        const VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, 2,
-                                                 sizeof(stamps), stamps.data(), sizeof(uint64_t),
-                                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-        // Timestamps are optional (a frame without them has no GPU time); a lost device or
-        // exhausted memory is not.
-        if (q != VK_SUCCESS && q != VK_NOT_READY) {
-            return vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
-        }
-        if (q == VK_SUCCESS && stamps[1] >= stamps[0]) {
-            timing.gpu_ms = double(stamps[1] - stamps[0]) *
-                            double(context_->device_info().timestamp_period_ns) * 1e-6;
-        }
+    timing.latency_ms = now_ms() - s.submitted_ms;
+    if (auto stamps = read_timestamps(s, timing); !stamps) {
+        return std::unexpected(stamps.error());
     }
     return timing;
 }
 
+Result<void> OffscreenRenderer::read_timestamps(const Slot& s, FrameTiming& timing) const {
+    if (!s.queries) {
+        return {};
+    }
+    const uint32_t count = s.readback ? 3 : 2;
+    std::array<uint64_t, kTimestamps> stamps{};
+    const VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, count,
+                                             sizeof(stamps), stamps.data(), sizeof(uint64_t),
+                                             VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+    // Timestamps are optional (a frame without them has no GPU time); a lost device or
+    // exhausted memory is not.
+    if (q != VK_SUCCESS && q != VK_NOT_READY) {
+        return vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
+    }
+    const double period_ms = double(context_->device_info().timestamp_period_ns) * 1e-6;
+    if (q == VK_SUCCESS && stamps[1] >= stamps[0]) {
+        timing.gpu_ms = double(stamps[1] - stamps[0]) * period_ms;
+    }
+    if (q == VK_SUCCESS && count == 3 && stamps[2] >= stamps[1]) {
+        timing.copy_ms = double(stamps[2] - stamps[1]) * period_ms;
+    }
+    return {};
+}
+
 Result<ImageRgba8> OffscreenRenderer::read_rgba8(uint32_t slot) const {
+    if (read_back_ == ReadBack::kNone) {
+        return fail(Error::Kind::kVulkan, "read_rgba8 on a renderer without read-back");
+    }
     return target_.read_rgba8(slots_[slot].readback);
 }
 
-Result<void> OffscreenRenderer::read_rgba8_into(uint32_t slot, ImageRgba8& image) const {
+Result<std::span<const uint8_t>> OffscreenRenderer::mapped_rgba8(uint32_t slot) const {
+    if (read_back_ == ReadBack::kNone) {
+        return fail(Error::Kind::kVulkan, "mapped_rgba8 on a renderer without read-back");
+    }
     if (target_.format() == ColorFormat::kRgba32f) {
-        return fail(Error::Kind::kVulkan, "read_rgba8_into needs an 8-bit render target");
+        return fail(Error::Kind::kVulkan, "mapped_rgba8 needs an 8-bit render target");
     }
     const Buffer& buffer = slots_[slot].readback;
     if (auto r = buffer.invalidate(); !r) {
-        return r;
+        return std::unexpected(r.error());
+    }
+    return std::span<const uint8_t>(static_cast<const uint8_t*>(buffer.mapped()),
+                                    static_cast<size_t>(target_.image_bytes()));
+}
+
+Result<void> OffscreenRenderer::read_rgba8_into(uint32_t slot, ImageRgba8& image) const {
+    auto mapped = mapped_rgba8(slot);
+    if (!mapped) {
+        return std::unexpected(mapped.error());
     }
     image.width = target_.extent().width;
     image.height = target_.extent().height;
-    image.bytes.resize(target_.image_bytes());  // no allocation once the image has this size
-    std::memcpy(image.bytes.data(), buffer.mapped(), image.bytes.size());
+    image.bytes.assign(mapped->begin(), mapped->end());  // no allocation once it has this size
     return {};
 }
 
 Result<ImageRgba32f> OffscreenRenderer::read_rgba32f(uint32_t slot) const {
+    if (read_back_ == ReadBack::kNone) {
+        return fail(Error::Kind::kVulkan, "read_rgba32f on a renderer without read-back");
+    }
     return target_.read_rgba32f(slots_[slot].readback);
 }
 

@@ -11,6 +11,7 @@
 #include <vulkan/vulkan.h>
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "engine/core/buffer.h"
@@ -23,10 +24,17 @@
 
 namespace engine {
 
+/// What one frame cost. Not the frame interval: with frames in flight, frames overlap, so the
+/// interval between frames is the caller's to measure (the capture does).
 struct FrameTiming {
-    double cpu_ms = 0.0;           ///< host time from recording to the fence, read-back included
-    std::optional<double> gpu_ms;  ///< timestamp queries; nullopt without timestamp support
+    double latency_ms = 0.0;        ///< host time from vkQueueSubmit until wait() saw the fence
+    std::optional<double> gpu_ms;   ///< timestamps around the render pass (clear and draws) only
+    std::optional<double> copy_ms;  ///< timestamps around the read-back copy; nullopt: no copy
 };
+
+/// Whether frames are copied into host-visible buffers for read_*: a render-only capture
+/// (`--format none`) needs no pixels and records no copy.
+enum class ReadBack { kCopy, kNone };
 
 /// What a submitted frame draws: the scene, or only the clear (the bench's floor).
 enum class FrameContent { kScene, kClearOnly };
@@ -43,7 +51,8 @@ class OffscreenRenderer {
     static Result<OffscreenRenderer> create(const Context& context, ColorFormat format,
                                             uint32_t width, uint32_t height,
                                             uint32_t frames_in_flight = 2, MeshLoader loader = {},
-                                            VkPipelineCache cache = VK_NULL_HANDLE);
+                                            VkPipelineCache cache = VK_NULL_HANDLE,
+                                            ReadBack read_back = ReadBack::kCopy);
     OffscreenRenderer() = default;
     OffscreenRenderer(OffscreenRenderer&&) noexcept = default;
     OffscreenRenderer& operator=(OffscreenRenderer&&) noexcept = default;
@@ -63,6 +72,12 @@ class OffscreenRenderer {
     Result<ImageRgba32f> read_rgba32f(uint32_t slot) const;
     /// read_rgba8 into `image`, reusing its storage: a capture loop allocates nothing per frame.
     Result<void> read_rgba8_into(uint32_t slot, ImageRgba8& image) const;
+    /// The frame in `slot` as tightly packed RGBA8 bytes in its mapped read-back buffer, made
+    /// visible to the host: no copy. Valid until the slot is submitted again (the capture's
+    /// encoders read it in place and release the slot when done).
+    Result<std::span<const uint8_t>> mapped_rgba8(uint32_t slot) const;
+    /// The slot the next submit() renders into.
+    uint32_t next_slot() const { return next_slot_; }
 
     /// submit + wait + read, for tests and one-off frames.
     Result<ImageRgba32f> render_rgba32f(const SceneParams& params, double t = 0.0);
@@ -78,18 +93,21 @@ class OffscreenRenderer {
         VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool in the destructor
         FenceHandle fence;
         QueryPoolHandle queries;
-        Buffer readback;
+        Buffer readback;       // empty with ReadBack::kNone
         bool pending = false;  // submitted, not yet waited for
-        double submit_start_ms = 0.0;
+        double submitted_ms = 0.0;
         std::optional<RecordedPass> recorded;  // what cmd holds, once recorded
     };
     Result<void> record_slot(uint32_t index, const RecordedPass& pass);
+    Result<void> create_slot(VkDeviceSize readback_bytes);
+    Result<void> read_timestamps(const Slot& slot, FrameTiming& timing) const;
 
     const Context* context_ = nullptr;
     RenderTarget target_;
     SceneRenderer scene_;
     std::vector<Slot> slots_;
     uint32_t next_slot_ = 0;
+    ReadBack read_back_ = ReadBack::kCopy;
     OffscreenCounters counters_;
 };
 

@@ -157,8 +157,13 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
 }
 
 Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
-    if (auto valid = validate(params); !valid) {
-        return valid;
+    // Validated once per distinct value, not every frame: validation builds its messages as
+    // strings, and a steady capture must not allocate per frame.
+    if (!validated_ || !(*validated_ == params)) {
+        if (auto valid = validate(params); !valid) {
+            return valid;
+        }
+        validated_ = params;
     }
     if (!object_params_ || !(*object_params_ == params.mesh)) {
         Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)

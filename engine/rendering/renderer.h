@@ -125,6 +125,7 @@ class SceneRenderer {
     DescriptorPoolHandle descriptor_pool_;
     std::vector<Buffer> uniforms_;
     std::vector<VkDescriptorSet> descriptor_sets_;  // freed with the pool
+    std::optional<SceneParams> validated_;          // the last value validate() accepted
     std::optional<MeshParams> object_params_;
     std::optional<GpuMesh> object_;
     std::optional<GpuMesh> lamp_;

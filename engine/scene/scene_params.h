@@ -29,6 +29,8 @@ struct Material {
     double diffuse = 1.0;     ///< kd, >= 0
     double specular = 0.5;    ///< ks, >= 0
     double shininess = 32.0;  ///< >= 0; 0 is a flat lobe
+
+    bool operator==(const Material&) const = default;
 };
 
 struct MeshParams {
@@ -55,6 +57,8 @@ struct Transform {
     double rotate_deg = 0.0;
     glm::dvec3 rotate_axis{0.0, 1.0, 0.0};
     glm::dvec3 scale{1.0, 1.0, 1.0};
+
+    bool operator==(const Transform&) const = default;
 };
 
 struct Light {
@@ -64,6 +68,8 @@ struct Light {
     double speed = 1.0;      ///< multiplies t in the motion formula
     bool draw_lamp = true;   ///< the unlit lamp cube at the light position
     double lamp_size = 0.2;  ///< side of the lamp cube
+
+    bool operator==(const Light&) const = default;
 };
 
 struct Camera {
@@ -73,6 +79,8 @@ struct Camera {
     double fov_deg = 45.0;  ///< vertical field of view, in (0, 180)
     double near_plane = 0.1;
     double far_plane = 100.0;
+
+    bool operator==(const Camera&) const = default;
 };
 
 struct SceneParams {
@@ -88,6 +96,9 @@ struct SceneParams {
     uint32_t height = 600;
     bool srgb = false;  ///< gamma-correct output instead of writing linear values to UNORM
     double fps = 60.0;  ///< capture time step: t = frame / fps
+
+    /// Equal values render equal frames (the renderer validates a value once, not every frame).
+    bool operator==(const SceneParams&) const = default;
 };
 
 /// Checks every value before it can reach the GPU: NaN, infinities, negative strengths or

@@ -104,7 +104,7 @@ TEST(Bench, RefusesBadFlagsWithCode2AndWritesNothing) {
 TEST(CaptureVerbose, ListsOnlyWhatTheSceneNeedsAndNoWindowSystem) {
     const fs::path out = vkshade_test::fresh_dir("verbose");
     const RunResult r =
-        run_vkshade({"--frames", "3", "--size", "160x120", "--verbose", "--out", out.string()});
+        run_vkshade({"--frames", "8", "--size", "160x120", "--verbose", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("created pipeline phong[ambient+diffuse+specular, ccw]"),
               std::string::npos)
@@ -112,9 +112,14 @@ TEST(CaptureVerbose, ListsOnlyWhatTheSceneNeedsAndNoWindowSystem) {
     EXPECT_EQ(r.err.find("gouraud"), std::string::npos) << "a Phong capture builds no Gouraud";
     EXPECT_EQ(r.err.find("created pipeline lamp"), std::string::npos) << "the lamp is out of view";
     EXPECT_NE(r.err.find("window-system libraries mapped: none"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("recorded 2 command buffers for 3 frames"), std::string::npos) << r.err;
     const auto doc = nlohmann::json::parse(read_file(out / "capture.json"));
-    EXPECT_EQ(doc["engine"]["command_buffers_recorded"], 2);
+    // Each frame slot records its command buffer once and submits it again for later frames.
+    const auto slots = doc["engine"]["frames_in_flight"].get<unsigned>();
+    ASSERT_LT(slots, 8u);
+    EXPECT_EQ(doc["engine"]["command_buffers_recorded"], slots);
+    EXPECT_NE(r.err.find("recorded " + std::to_string(slots) + " command buffers for 8 frames"),
+              std::string::npos)
+        << r.err;
     EXPECT_EQ(doc["engine"]["lamp_draws_recorded"], 0);
 }
 

@@ -64,7 +64,8 @@ TEST(Capture, ThreeFramesWriteThreePngsAndCaptureJsonWithoutADisplay) {
     EXPECT_FALSE(doc["device"]["name"].get<std::string>().empty());
     ASSERT_EQ(doc["frames"].size(), 3u);
     for (const auto& f : doc["frames"]) {
-        EXPECT_GT(f["cpu_ms"].get<double>(), 0.0);
+        EXPECT_GT(f["frame_ms"].get<double>(), 0.0);
+        EXPECT_GT(f["latency_ms"].get<double>(), 0.0);
         ASSERT_TRUE(f["gpu_ms"].is_number()) << "lavapipe has timestamps";
         EXPECT_GT(f["gpu_ms"].get<double>(), 0.0);
     }

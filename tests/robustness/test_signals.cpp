@@ -40,8 +40,12 @@ std::string frame(int k) {
     return vkshade_test::frame_name(k);
 }
 
-// Small frames keep each one cheap; a capture this long never ends before the signal.
+// Small frames keep each one cheap; a capture this long never ends before the signal. Its frame
+// names have 5 digits (frame_00002.png).
 const std::vector<std::string> kLongCapture = {"--frames", "100000", "--size", "64x48", "--quiet"};
+std::string long_frame(int k) {
+    return vkshade_test::frame_name(k, 100000);
+}
 
 /// Starts a long capture into `out`, sends `signal_number` once frame 2 is on disk, and checks
 /// what a user expects after it: the exit code, a partial capture.json that counts exactly the
@@ -52,7 +56,7 @@ void expect_clean_stop(int signal_number, int expected_exit, const char* name) {
     args.insert(args.end(), {"--out", out.string()});
     vkshade_test::Child child(VKSHADE_BINARY, args, log_dir("run"));
     ASSERT_TRUE(child.started());
-    ASSERT_TRUE(vkshade_test::wait_for_file(out / frame(2), seconds(120))) << child.err();
+    ASSERT_TRUE(vkshade_test::wait_for_file(out / long_frame(2), seconds(120))) << child.err();
     child.send(signal_number);
     EXPECT_EQ(child.wait(seconds(120)), expected_exit) << child.err();
     EXPECT_NE(child.err().find(std::string("stopped by ") + name), std::string::npos)
@@ -65,11 +69,12 @@ void expect_clean_stop(int signal_number, int expected_exit, const char* name) {
     const int completed = doc["frames_completed"].get<int>();
     EXPECT_GE(completed, 3);
     EXPECT_LT(completed, 100000);
-    EXPECT_EQ(doc["frames"].size(), size_t(completed));
+    // 100,000 frames stream their records to frames.jsonl (README "What a capture writes").
+    EXPECT_EQ(vkshade_test::frame_records(out).size(), size_t(completed));
     for (int k = 0; k < completed; ++k) {
-        EXPECT_TRUE(is_complete_png(out / frame(k))) << frame(k);
+        EXPECT_TRUE(is_complete_png(out / long_frame(k))) << long_frame(k);
     }
-    EXPECT_FALSE(fs::exists(out / frame(completed))) << "a frame past frames_completed";
+    EXPECT_FALSE(fs::exists(out / long_frame(completed))) << "a frame past frames_completed";
     EXPECT_TRUE(leftover_temporaries(out).empty());
 }
 

@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/capture/capture.h"
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_dir.h"
@@ -329,15 +330,22 @@ int expect_refused(const std::vector<std::string>& args, const std::string& faul
     return r.exit_code;
 }
 
+/// A PNG capture's frame slots, each with a read-back buffer: one per encoder thread, plus one.
+unsigned capture_slots() {
+    return app::capture_encoder_threads() + 1;
+}
+
 TEST(DeviceMemory, ASizeBeyondTheDeviceHeapIsBadInputAndWritesNothing) {
-    // 16384 x 16384 RGBA8 + depth + 2 read-backs: 4 GiB, against a 1 GiB heap.
+    // 16384 x 16384 RGBA8 + depth + a read-back per slot: over 4 GiB, against a 1 GiB heap.
     const fs::path out = test_dir() / "out";
     fs::remove_all(out);
-    const int code = expect_refused(
-        {"--frames", "1", "--size", "16384x16384", "--out", out.string()}, "",
-        {"vkshade: error: --size 16384x16384: needs 2048.0 MiB of device memory",
-         "2048.0 MiB for 2 read-back buffers", "the device's largest heap has 1024.0 MiB"},
-        "1024");
+    const std::string readback = std::to_string(1024 * capture_slots()) + ".0 MiB for " +
+                                 std::to_string(capture_slots()) + " read-back buffers";
+    const int code =
+        expect_refused({"--frames", "1", "--size", "16384x16384", "--out", out.string()}, "",
+                       {"vkshade: error: --size 16384x16384: needs 2048.0 MiB of device memory",
+                        readback, "the device's largest heap has 1024.0 MiB"},
+                       "1024");
     EXPECT_EQ(code, 2);
     EXPECT_FALSE(fs::exists(out)) << "nothing is written for a size that cannot fit";
 }
@@ -349,7 +357,8 @@ TEST(DeviceMemory, RunningOutOfMemoryForTheRenderTargetNamesTheSize) {
         {"--frames", "1", "--size", "4096x4096", "--out", out.string()},
         "vkAllocateMemory@1=VK_ERROR_OUT_OF_DEVICE_MEMORY",
         {"vkshade: error: vkAllocateMemory (image) failed: VK_ERROR_OUT_OF_DEVICE_MEMORY",
-         "(--size 4096x4096 needs 256.0 MiB for its images and read-back buffers)"});
+         "(--size 4096x4096 needs " + std::to_string(128 + 64 * capture_slots()) +
+             ".0 MiB for its images and read-back buffers)"});
     EXPECT_EQ(code, 1);
     EXPECT_FALSE(fs::exists(out));
 }

@@ -1,6 +1,7 @@
 // tests/support/capture_folder.cpp — reading what a capture left behind.
 #include "tests/support/capture_folder.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -20,10 +21,31 @@ nlohmann::json read_json(const fs::path& path) {
     return nlohmann::json::parse(read_file(path), nullptr, false);
 }
 
-std::string frame_name(int k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+std::string frame_name(int k, long long frames) {
+    // Written out here rather than taken from app/capture: the tests check the rule itself.
+    const int digits =
+        std::max(4, static_cast<int>(std::to_string(std::max(frames - 1, 0LL)).size()));
+    char name[48];
+    std::snprintf(name, sizeof name, "frame_%0*d.png", digits, k);
     return name;
+}
+
+std::vector<nlohmann::json> frame_records(const fs::path& dir) {
+    const nlohmann::json doc = read_json(dir / "capture.json");
+    std::vector<nlohmann::json> records;
+    if (!doc.is_object()) {
+        return records;
+    }
+    if (doc.contains("frames_file") && doc["frames_file"].is_string()) {
+        std::ifstream in(dir / doc["frames_file"].get<std::string>());
+        std::string line;
+        while (std::getline(in, line)) {
+            records.push_back(nlohmann::json::parse(line, nullptr, false));
+        }
+    } else if (doc.contains("frames") && doc["frames"].is_array()) {
+        records.assign(doc["frames"].begin(), doc["frames"].end());
+    }
+    return records;
 }
 
 bool is_complete_png(const fs::path& path) {

@@ -16,8 +16,13 @@ std::string read_file(const std::filesystem::path& path);
 /// The file parsed as JSON; a discarded value (is_discarded()) when missing or not JSON.
 nlohmann::json read_json(const std::filesystem::path& path);
 
-/// "frame_0007.png": the name vkshade gives frame k of a PNG capture.
-std::string frame_name(int k);
+/// "frame_0007.png": the name vkshade gives frame k of a PNG capture of `frames` frames (README
+/// "What a capture writes": k padded to the digits of the last frame number, at least 4).
+std::string frame_name(int k, long long frames = 1);
+
+/// The per-frame records of the capture in `dir`: capture.json's "frames", or, for a capture that
+/// streamed them, the lines of the file its "frames_file" names. Empty when there are none.
+std::vector<nlohmann::json> frame_records(const std::filesystem::path& dir);
 
 /// Whether `path` is a whole PNG: signature first, IEND chunk last.
 bool is_complete_png(const std::filesystem::path& path);

@@ -1,0 +1,163 @@
+// app/capture/capture_record.cpp — capture.json and the --verbose account (capture_record.h).
+#include "app/capture/capture_record.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/capture/capture.h"
+#include "app/capture/frame_name.h"
+#include "app/common/stop_signal.h"
+#include "app/scene_io/scene_json.h"
+#include "engine/core/atomic_file.h"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json device_json(const engine::DeviceInfo& d) {
+    return {{"name", d.name},
+            {"type", engine::to_string(d.type)},
+            {"driver", d.driver_name},
+            {"driver_info", d.driver_info},
+            {"api_version", engine::version_string(d.api_version)},
+            {"driver_version", d.driver_version}};
+}
+
+const char* format_name(ImageFormat format) {
+    return format == ImageFormat::kNone ? "none" : format_extension(format);
+}
+
+engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::json& doc) {
+    // A scene path that is not UTF-8 is written with replacement characters, never thrown on.
+    const std::string text =
+        doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
+}
+
+/// What every capture.json starts with: the scene, the device, how frames are named and where
+/// their records are.
+nlohmann::json document(const Options& options, const engine::Context& context, int name_digits,
+                        bool streaming) {
+    nlohmann::json doc = {{"vkshade_version", "0.1.0"},
+                          {"scene", scene_to_json(options.scene)},
+                          {"device", device_json(context.device_info())},
+                          {"frame_name_digits", name_digits}};
+    if (streaming) {
+        doc["frames_file"] = FrameLog::kStreamName;
+    }
+    return doc;
+}
+
+/// capture.json's account of how far the capture got: frames [0, end) are done.
+void mark_progress(nlohmann::json& doc, const Options& options, int first, int end,
+                   const engine::Error* failure) {
+    doc["partial"] = end < options.frames;
+    doc["frames_completed"] = end;
+    doc["frames_requested"] = options.frames;
+    if (first > 0) {
+        doc["resumed_from"] = first;
+    }
+    if (const int signal_number = stop_signal(); signal_number != 0 && end < options.frames) {
+        doc["stopped_by"] = stop_signal_name(signal_number);
+    }
+    if (failure != nullptr) {
+        doc["stopped_by"] = failure->message;
+    }
+}
+
+}  // namespace
+
+nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
+                           const engine::PipelineCache& cache) {
+    nlohmann::json created = nlohmann::json::array();
+    for (const engine::PipelineKey& key : renderer.scene().pipelines().created()) {
+        created.push_back(engine::describe(key));
+    }
+    nlohmann::json used = nlohmann::json::array();
+    for (const engine::PipelineKey& key : renderer.scene().variants_used()) {
+        used.push_back(engine::describe(key));
+    }
+    const engine::RenderCounters& c = renderer.scene().counters();
+    return {{"pipelines_created", created},
+            {"variants_used", used},
+            {"frames_submitted", renderer.counters().frames_submitted},
+            {"command_buffers_recorded", renderer.counters().command_buffers_recorded},
+            {"object_draws_recorded", c.object_draws},
+            {"lamp_draws_recorded", c.lamp_draws},
+            {"uniform_updates", c.uniform_updates},
+            {"mesh_uploads", c.mesh_uploads},
+            {"triangles", renderer.scene().triangle_count()},
+            {"frames_in_flight", renderer.frames_in_flight()},
+            {"pipeline_cache", cache.load_message()}};
+}
+
+void print_verbose(const nlohmann::json& created, unsigned threads, ImageFormat format) {
+    std::fprintf(stderr, "vkshade: %s\n", created["pipeline_cache"].get<std::string>().c_str());
+    for (const auto& key : created["pipelines_created"]) {
+        std::fprintf(stderr, "vkshade: created pipeline %s\n", key.get<std::string>().c_str());
+    }
+    for (const auto& key : created["variants_used"]) {
+        std::fprintf(stderr, "vkshade: used variant %s\n", key.get<std::string>().c_str());
+    }
+    std::fprintf(stderr,
+                 "vkshade: created %u frame slots (command buffer, fence, timestamps%s) and %u "
+                 "%s encoder threads\n",
+                 created["frames_in_flight"].get<unsigned>(),
+                 format == ImageFormat::kNone ? "" : ", read-back", threads, format_name(format));
+    std::fprintf(stderr,
+                 "vkshade: uploaded %llu mesh(es) (%zu triangles); recorded %llu command buffers "
+                 "for %llu frames (%llu object draws, %llu lamp draws)\n",
+                 created["mesh_uploads"].get<unsigned long long>(),
+                 created["triangles"].get<size_t>(),
+                 created["command_buffers_recorded"].get<unsigned long long>(),
+                 created["frames_submitted"].get<unsigned long long>(),
+                 created["object_draws_recorded"].get<unsigned long long>(),
+                 created["lamp_draws_recorded"].get<unsigned long long>());
+    std::string libs;
+    for (const std::string& lib : mapped_window_system_libraries()) {
+        libs += (libs.empty() ? "" : ", ") + lib;
+    }
+    std::fprintf(stderr, "vkshade: window-system libraries mapped: %s\n",
+                 libs.empty() ? "none" : libs.c_str());
+}
+
+engine::Result<void> write_partial_capture_json(const Options& options,
+                                                const engine::Context& context,
+                                                const ResumePoint& resume, bool streaming) {
+    nlohmann::json doc = document(options, context, resume.name_digits, streaming);
+    doc["summary"] = {{"format", format_name(options.format)}};
+    if (!streaming) {
+        doc["frames"] = resume.earlier_frames;
+    }
+    mark_progress(doc, options, resume.first_frame, resume.first_frame, nullptr);
+    doc["partial"] = true;
+    return write_json_atomic(options.out_dir / "capture.json", doc);
+}
+
+engine::Result<void> write_capture_json(const Options& options, const engine::Context& context,
+                                        const nlohmann::json& engine, const FrameLog& log,
+                                        const ResumePoint& resume, const EncodeFigures& encode,
+                                        const CaptureOutcome& outcome) {
+    const int frames = outcome.end - outcome.first;
+    nlohmann::json summary = log.summary_json();
+    summary.update({{"frames", frames},
+                    {"wall_s", outcome.wall_s},
+                    {"frames_per_s", outcome.wall_s > 0.0 ? frames / outcome.wall_s : 0.0},
+                    {"format", format_name(options.format)},
+                    {"encoder_threads", encode.threads},
+                    {"encode_busy_s", encode.busy_s}});
+    nlohmann::json doc = document(options, context, resume.name_digits, log.streaming());
+    doc["pipelines"] = engine["pipelines_created"];
+    doc["engine"] = engine;
+    doc["summary"] = summary;
+    if (!log.streaming()) {
+        doc["frames"] = log.frames_json();
+    }
+    mark_progress(doc, options, outcome.first, outcome.end, outcome.failure);
+    return write_json_atomic(options.out_dir / "capture.json", doc);
+}
+
+}  // namespace app

@@ -1,0 +1,272 @@
+// app/capture/frame_log.cpp — per-frame records in memory or streamed to frames.jsonl, and the
+// sampled summary statistics (app/capture/frame_log.h).
+#include "app/capture/frame_log.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <utility>
+
+#include "app/capture/frame_name.h"
+#include "app/common/stats.h"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr size_t kStreamBuffer = 64 * 1024;
+constexpr size_t kLineMax = 320;  // one record: five numbers and a file name
+
+uint64_t splitmix64(uint64_t& state) {
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+std::unexpected<engine::Error> io_fail(const std::string& path, int error_number) {
+    return engine::fail(engine::Error::Kind::kIo, path + ": " + std::strerror(error_number));
+}
+
+bool is_earlier(const nlohmann::json& record, int first) {
+    if (!record.is_object() || !record.contains("frame") || !record["frame"].is_number_integer()) {
+        return false;
+    }
+    const auto frame = record["frame"].get<int64_t>();
+    return frame >= 0 && frame < first;
+}
+
+/// Writes the earlier records a resumed streaming capture keeps into `out`, one a line: those of
+/// capture.json and those of the old frames.jsonl, of frames before `first`.
+void copy_earlier_lines(const fs::path& old_stream, const ResumePoint& resume, std::ostream& out) {
+    for (const nlohmann::json& record : resume.earlier_frames) {
+        if (is_earlier(record, resume.first_frame)) {
+            out << record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+        }
+    }
+    if (!resume.earlier_streamed) {
+        return;
+    }
+    std::ifstream in(old_stream);
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto record = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+        if (is_earlier(record, resume.first_frame)) {
+            out << line << '\n';
+        }
+    }
+}
+
+}  // namespace
+
+Reservoir::Reservoir(size_t capacity, uint64_t seed) : capacity_(capacity), state_(seed) {
+    values_.reserve(capacity_);
+}
+
+void Reservoir::add(double value) {
+    ++seen_;
+    if (values_.size() < capacity_) {
+        values_.push_back(value);
+        return;
+    }
+    // Algorithm R: the n-th value replaces a random sample entry with probability capacity / n.
+    const uint64_t slot = splitmix64(state_) % seen_;
+    if (slot < capacity_) {
+        values_[slot] = value;
+    }
+}
+
+double Reservoir::quantile(double p) const {
+    std::vector<double> sorted = values_;
+    std::sort(sorted.begin(), sorted.end());
+    return quantile_of_sorted(sorted, p);
+}
+
+FrameLog::FrameLog(const Options& options, int name_digits, const FrameLogSettings& settings)
+    : format_(options.format),
+      name_digits_(name_digits),
+      settings_(settings),
+      earlier_(nlohmann::json::array()),
+      frame_ms_(settings.sample_size, 1),
+      latency_ms_(settings.sample_size, 2),
+      gpu_ms_(settings.sample_size, 3),
+      copy_ms_(settings.sample_size, 4) {}
+
+FrameLog::FrameLog(FrameLog&& other) noexcept
+    : format_(other.format_),
+      name_digits_(other.name_digits_),
+      settings_(other.settings_),
+      earlier_(std::move(other.earlier_)),
+      records_(std::move(other.records_)),
+      fd_(std::exchange(other.fd_, -1)),
+      stream_path_(std::move(other.stream_path_)),
+      buffer_(std::move(other.buffer_)),
+      buffered_(std::exchange(other.buffered_, 0)),
+      error_(std::move(other.error_)),
+      frame_ms_(std::move(other.frame_ms_)),
+      latency_ms_(std::move(other.latency_ms_)),
+      gpu_ms_(std::move(other.gpu_ms_)),
+      copy_ms_(std::move(other.copy_ms_)) {}
+
+FrameLog::~FrameLog() {
+    if (fd_ >= 0) {
+        (void)flush();
+        ::close(fd_);
+    }
+}
+
+engine::Result<FrameLog> FrameLog::open(const Options& options, const ResumePoint& resume,
+                                        int name_digits, const FrameLogSettings& settings) {
+    FrameLog log(options, name_digits, settings);
+    const long long to_render =
+        std::max(0LL, static_cast<long long>(options.frames) - resume.first_frame);
+    if (options.frames > settings.frames_in_json || resume.earlier_streamed) {
+        if (auto opened = log.open_stream(options.out_dir, resume); !opened) {
+            return std::unexpected(opened.error());
+        }
+        return log;
+    }
+    for (const nlohmann::json& record : resume.earlier_frames) {
+        if (is_earlier(record, resume.first_frame)) {
+            log.earlier_.push_back(record);
+        }
+    }
+    log.records_.reserve(static_cast<size_t>(to_render));  // <= frames_in_json records
+    return log;
+}
+
+engine::Result<void> FrameLog::open_stream(const fs::path& dir, const ResumePoint& resume) {
+    const fs::path path = dir / kStreamName;
+    stream_path_ = path.string();
+    // The kept records go through a temporary and a rename, like every file a capture writes.
+    const std::string temp = stream_path_ + ".tmp-" + std::to_string(::getpid());
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        copy_earlier_lines(path, resume, out);
+        out.flush();
+        if (!out) {
+            std::remove(temp.c_str());
+            return io_fail(stream_path_, errno != 0 ? errno : EIO);
+        }
+    }
+    if (std::rename(temp.c_str(), stream_path_.c_str()) != 0) {
+        const int error_number = errno;
+        std::remove(temp.c_str());
+        return io_fail(stream_path_, error_number);
+    }
+    fd_ = ::open(stream_path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd_ < 0) {
+        return io_fail(stream_path_, errno);
+    }
+    buffer_.resize(kStreamBuffer);
+    return {};
+}
+
+void FrameLog::add(const FrameRecord& record) {
+    frame_ms_.add(record.frame_ms);
+    latency_ms_.add(record.latency_ms);
+    if (record.gpu_ms) {
+        gpu_ms_.add(*record.gpu_ms);
+    }
+    if (record.copy_ms) {
+        copy_ms_.add(*record.copy_ms);
+    }
+    if (streaming()) {
+        append_line(record);
+    } else if (records_.size() < records_.capacity()) {
+        records_.push_back(record);
+    }
+}
+
+void FrameLog::append_line(const FrameRecord& record) {
+    char file[64] = "null";
+    if (format_ != ImageFormat::kNone) {
+        char name[48];
+        std::snprintf(name, sizeof(name), "frame_%0*d.%s", name_digits_, record.frame,
+                      format_extension(format_));
+        std::snprintf(file, sizeof(file), "\"%s\"", name);
+    }
+    char gpu[32] = "null";
+    if (record.gpu_ms) {
+        std::snprintf(gpu, sizeof(gpu), "%.9g", *record.gpu_ms);
+    }
+    if (buffered_ + kLineMax > buffer_.size()) {
+        (void)flush();
+    }
+    const int n =
+        std::snprintf(buffer_.data() + buffered_, kLineMax,
+                      "{\"frame\":%d,\"file\":%s,\"t\":%.17g,\"frame_ms\":%.9g,\"gpu_ms\":%s,"
+                      "\"latency_ms\":%.9g}\n",
+                      record.frame, file, record.t, record.frame_ms, gpu, record.latency_ms);
+    buffered_ += static_cast<size_t>(std::clamp(n, 0, int(kLineMax) - 1));
+}
+
+engine::Result<void> FrameLog::flush() {
+    size_t done = 0;
+    while (fd_ >= 0 && !error_ && done < buffered_) {
+        const ssize_t n = ::write(fd_, buffer_.data() + done, buffered_ - done);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            error_ = io_fail(stream_path_, n < 0 ? errno : EIO).error();
+            break;
+        }
+        done += static_cast<size_t>(n);
+    }
+    buffered_ = 0;
+    if (error_) {
+        return std::unexpected(*error_);
+    }
+    return {};
+}
+
+nlohmann::json FrameLog::frames_json() const {
+    nlohmann::json frames = earlier_;
+    for (const FrameRecord& r : records_) {
+        frames.push_back(
+            {{"frame", r.frame},
+             {"file", format_ == ImageFormat::kNone
+                          ? nlohmann::json()
+                          : nlohmann::json(frame_file_name(r.frame, name_digits_, format_))},
+             {"t", r.t},
+             {"frame_ms", r.frame_ms},
+             {"gpu_ms", r.gpu_ms ? nlohmann::json(*r.gpu_ms) : nlohmann::json()},
+             {"latency_ms", r.latency_ms}});
+    }
+    return frames;
+}
+
+std::optional<double> FrameLog::gpu_ms_median() const {
+    if (gpu_ms_.size() == 0) {
+        return std::nullopt;
+    }
+    return gpu_ms_.quantile(0.5);
+}
+
+nlohmann::json FrameLog::summary_json() const {
+    nlohmann::json s = {{"frame_ms_median", frame_ms_.quantile(0.5)},
+                        {"frame_ms_p95", frame_ms_.quantile(0.95)},
+                        {"latency_ms_median", latency_ms_.quantile(0.5)},
+                        {"latency_ms_p95", latency_ms_.quantile(0.95)},
+                        // Exact up to sample_size frames; a uniform sample of them beyond.
+                        {"statistics_frames", frame_ms_.size()}};
+    if (gpu_ms_.size() > 0) {
+        s["gpu_ms_median"] = gpu_ms_.quantile(0.5);
+        s["gpu_ms_p95"] = gpu_ms_.quantile(0.95);
+    }
+    if (copy_ms_.size() > 0) {
+        s["copy_ms_median"] = copy_ms_.quantile(0.5);
+    }
+    return s;
+}
+
+}  // namespace app
