@@ -2,9 +2,10 @@
 // targets.
 //
 // Bad flags are refused before anything is created or written (exit 2, one line naming the flag).
-// Measurements are in app/bench_measure.*, the table and Markdown in app/bench_table.*; this file
-// decides what to measure (full or --quick), runs it in an order that keeps the peak-memory
-// measurement first (a fresh process), and writes the JSON.
+// In-process measurements are in app/bench/bench_measure.*, captures as child processes (what a
+// user's process pays: wall time, peak RSS, page faults) in app/bench/bench_process.*, the table
+// and Markdown in app/bench/bench_table.*; this file decides what to measure (full or --quick),
+// runs it and writes the JSON.
 #include <unistd.h>
 
 #include <cstdio>
@@ -108,12 +109,19 @@ struct Plan {
     int rounds = 3;     ///< the round with the lowest median is reported
     Resolution terms_size;
     std::pair<std::string, int> terms_mesh;
-    Resolution memory_size;
-    int memory_short = 100;
+    // Captures as child processes (app/bench/bench_process.h).
+    Resolution memory_size{800, 600};
+    int memory_short = 600;
     int memory_long = 10000;
     int overlap_frames = 120;
     Resolution overlap_size{800, 600};
     int overlap_repeats = 3;
+    int tunables_frames = 120;
+    int tunables_repeats = 3;
+    Resolution render_only_size{800, 600};
+    int render_only_long = 600;
+    int render_only_short = 60;
+    int render_only_repeats = 3;
     int startup_repeats = 3;
 };
 
@@ -128,10 +136,17 @@ Plan make_plan(bool quick) {
         p.terms_size = {320, 240};
         p.terms_mesh = {"sphere 1k", 1000};
         p.memory_size = {64, 48};
-        p.memory_long = 300;
+        p.memory_short = 20;
+        p.memory_long = 200;
         p.overlap_frames = 8;
         p.overlap_size = {160, 120};
         p.overlap_repeats = 1;
+        p.tunables_frames = 8;
+        p.tunables_repeats = 1;
+        p.render_only_size = {160, 120};
+        p.render_only_long = 40;
+        p.render_only_short = 10;
+        p.render_only_repeats = 1;
         p.startup_repeats = 1;
         return p;
     }
@@ -143,7 +158,6 @@ Plan make_plan(bool quick) {
                 {"sphere 1M", 1000000}};
     p.terms_size = {1920, 1080};
     p.terms_mesh = {"sphere 16k", 16000};
-    p.memory_size = {320, 240};
     return p;
 }
 
@@ -186,9 +200,10 @@ engine::Result<void> run_grid(const engine::Context& context, const Plan& plan,
                               VkPipelineCache cache, BenchResults& results) {
     MeshBank bank;
     for (const Resolution& size : plan.sizes) {
-        auto renderer =
-            engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm, size.width,
-                                              size.height, 2, bank.loader(), cache);
+        // Render-only, as `--format none` renders: no read-back copy in the frame time.
+        auto renderer = engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm,
+                                                          size.width, size.height, 2, bank.loader(),
+                                                          cache, engine::ReadBack::kNone);
         if (!renderer) {
             return std::unexpected(renderer.error());
         }
@@ -212,7 +227,7 @@ engine::Result<void> run_grid(const engine::Context& context, const Plan& plan,
                 }
                 results.grid.push_back({shading, size, mesh.first,
                                         renderer->scene().triangle_count(), *stats,
-                                        floor->cpu_median});
+                                        floor->frame_median});
             }
             if (::isatty(STDERR_FILENO) != 0) {
                 std::fprintf(stderr, "\rvkshade bench: %ux%u %-12s", size.width, size.height,
@@ -231,9 +246,9 @@ engine::Result<void> run_terms(const engine::Context& context, const Plan& plan,
                                VkPipelineCache cache, BenchResults& results) {
     MeshBank bank;
     const Resolution size = plan.terms_size;
-    auto renderer =
-        engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm, size.width,
-                                          size.height, 2, bank.loader(), cache);
+    auto renderer = engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm,
+                                                      size.width, size.height, 2, bank.loader(),
+                                                      cache, engine::ReadBack::kNone);
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
@@ -262,15 +277,59 @@ engine::Result<void> run_terms(const engine::Context& context, const Plan& plan,
     return {};
 }
 
-engine::Result<void> run_all(const engine::Context& context, const Plan& plan,
-                             BenchResults& results) {
-    // First, while the process is fresh: a peak-RSS measurement after other work means little.
-    auto memory = measure_memory(context, plan.memory_size.width, plan.memory_size.height,
-                                 plan.memory_short, plan.memory_long);
+/// The default scene at `size`, once, for the encode-only figure.
+engine::Result<engine::ImageRgba8> default_frame(const engine::Context& context, Resolution size) {
+    auto renderer = engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm,
+                                                      size.width, size.height, 1);
+    if (!renderer) {
+        return std::unexpected(renderer.error());
+    }
+    engine::SceneParams scene;
+    scene.width = size.width;
+    scene.height = size.height;
+    return renderer->render_rgba8(scene);
+}
+
+/// What a user's process pays: captures as child processes, in `scratch`.
+engine::Result<void> run_processes(const engine::ImageRgba8& frame, const Plan& p,
+                                   const fs::path& scratch, BenchResults& results) {
+    // First, so the long capture's page cache and the machine are as fresh as they get.
+    auto memory = measure_capture_memory(p.memory_size.width, p.memory_size.height, p.memory_short,
+                                         p.memory_long, scratch);
     if (!memory) {
         return std::unexpected(memory.error());
     }
     results.memory = *memory;
+    for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kPpm}) {
+        auto o = measure_overlap(frame, format, p.overlap_frames, p.overlap_repeats, scratch);
+        if (!o) {
+            return std::unexpected(o.error());
+        }
+        results.overlap.push_back(*o);
+    }
+    auto tunables = measure_tunables(p.tunables_frames, p.overlap_size.width, p.overlap_size.height,
+                                     p.tunables_repeats, scratch);
+    if (!tunables) {
+        return std::unexpected(tunables.error());
+    }
+    results.tunables = *tunables;
+    auto render =
+        measure_render_only(p.render_only_size.width, p.render_only_size.height, p.render_only_long,
+                            p.render_only_short, p.render_only_repeats, scratch);
+    if (!render) {
+        return std::unexpected(render.error());
+    }
+    results.render_only = *render;
+    auto startup = measure_startup(scratch, p.startup_repeats);
+    if (!startup) {
+        return std::unexpected(startup.error());
+    }
+    results.startup = *startup;
+    return {};
+}
+
+engine::Result<void> run_all(const engine::Context& context, const Plan& plan,
+                             BenchResults& results) {
     auto cache = engine::PipelineCache::open(context, engine::PipelineCache::default_folder());
     if (!cache) {
         return std::unexpected(cache.error());
@@ -282,25 +341,17 @@ engine::Result<void> run_all(const engine::Context& context, const Plan& plan,
         return t;
     }
     (void)cache->save();  // a cache that cannot be written only costs the next run time
+    results.fits = fit_costs(results.grid);
+    auto frame = default_frame(context, plan.overlap_size);
+    if (!frame) {
+        return std::unexpected(frame.error());
+    }
     const fs::path scratch =
         fs::temp_directory_path() / ("vkshade-bench-" + std::to_string(::getpid()));
-    for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kPpm}) {
-        auto o = measure_overlap(context, format, plan.overlap_frames, plan.overlap_size.width,
-                                 plan.overlap_size.height, plan.overlap_repeats, scratch);
-        if (!o) {
-            fs::remove_all(scratch);
-            return std::unexpected(o.error());
-        }
-        results.overlap.push_back(*o);
-    }
-    auto startup = measure_startup(scratch, plan.startup_repeats);
-    fs::remove_all(scratch);
-    if (!startup) {
-        return std::unexpected(startup.error());
-    }
-    results.startup = *startup;
-    results.fits = fit_costs(results.grid);
-    return {};
+    auto done = run_processes(*frame, plan, scratch, results);
+    std::error_code ec;
+    fs::remove_all(scratch, ec);
+    return done;
 }
 
 engine::Result<void> write_text(const fs::path& path, const std::string& text) {

@@ -69,28 +69,28 @@ std::string size_text(const Resolution& r) {
 }
 
 const char* format_name(ImageFormat f) {
-    return f == ImageFormat::kPng ? "png" : "ppm";
+    return f == ImageFormat::kPng ? "png" : f == ImageFormat::kPpm ? "ppm" : "none";
 }
 
 nlohmann::json stats_json(const FrameStats& s) {
-    return {{"cpu_ms_median", s.cpu_median},
-            {"cpu_ms_p95", s.cpu_p95},
+    return {{"frame_ms_median", s.frame_median},
+            {"frame_ms_p95", s.frame_p95},
             {"gpu_ms_median", s.gpu_median},
             {"gpu_ms_p95", s.gpu_p95},
             {"frames", s.frames}};
 }
 
-nlohmann::json memory_json(const MemoryResult& m) {
+nlohmann::json memory_json(const CaptureMemoryResult& m) {
     return {{"width", m.width},
             {"height", m.height},
             {"short_run_frames", m.short_run},
             {"long_run_frames", m.long_run},
-            {"peak_rss_mib_short", m.hwm_short_mib},
-            {"peak_rss_mib_long", m.hwm_long_mib},
-            {"command_buffers_recorded_short", m.records_short},
-            {"command_buffers_recorded_long", m.records_long},
-            {"pipelines_short", m.pipelines_short},
-            {"pipelines_long", m.pipelines_long}};
+            {"peak_rss_mib_short", m.rss_short_mib},
+            {"peak_rss_mib_long", m.rss_long_mib},
+            {"minor_faults_per_frame_long", m.faults_per_frame_long},
+            {"command_buffers_recorded", m.command_buffers_recorded},
+            {"frames_in_flight", m.frames_in_flight},
+            {"pipelines", m.pipelines}};
 }
 
 nlohmann::json overlap_json(const OverlapResult& o) {
@@ -100,9 +100,68 @@ nlohmann::json overlap_json(const OverlapResult& o) {
             {"height", o.height},
             {"encoder_threads", o.threads},
             {"capture_s", o.capture_s},
+            {"capture_process_s", o.process_s},
             {"render_only_s", o.render_only_s},
             {"encode_only_s", o.encode_only_s},
             {"capture_over_slower", o.ratio()}};
+}
+
+nlohmann::json tunables_json(const TunablesResult& t) {
+    return {{"frames", t.frames},
+            {"width", t.width},
+            {"height", t.height},
+            {"repeats", t.repeats},
+            {"plain_s", t.plain_s},
+            {"tuned_s", t.tuned_s},
+            {"plain_over_tuned", t.ratio()},
+            {"plain_minor_faults_per_frame", t.plain_faults_per_frame},
+            {"tuned_minor_faults_per_frame", t.tuned_faults_per_frame}};
+}
+
+nlohmann::json render_only_json(const RenderOnlyResult& r) {
+    return {{"width", r.width},         {"height", r.height},   {"long_run", r.long_run},
+            {"short_run", r.short_run}, {"repeats", r.repeats}, {"ms_per_frame", r.ms_per_frame}};
+}
+
+/// The child-process figures as sentences, one a line (the text table and bench.md share them).
+std::string process_sentences(const BenchResults& r, const char* bullet = "") {
+    const CaptureMemoryResult& m = r.memory;
+    const TunablesResult& t = r.tunables;
+    const RenderOnlyResult& ro = r.render_only;
+    std::string out;
+    for (const OverlapResult& o : r.overlap) {
+        if (bullet[0] != '\0') {
+            break;  // Markdown has them as a table
+        }
+        out += line(
+            "capture %s %d frames %ux%u, %u encoder threads: capture %.3f s (process %.3f s), "
+            "render only %.3f s, encode only %.3f s, capture / slower = %.2f\n",
+            format_name(o.format), o.frames, o.width, o.height, o.threads, o.capture_s, o.process_s,
+            o.render_only_s, o.encode_only_s, o.ratio());
+    }
+    out += line(
+        "%speak RSS of a %ux%u PNG capture (child process, ru_maxrss): %.1f MiB for %d frames, "
+        "%.1f MiB for %d; %.2f minor faults per frame in between; %llu command buffers recorded "
+        "for %llu frame slots, %zu pipeline(s)\n",
+        bullet, m.width, m.height, m.rss_short_mib, m.short_run, m.rss_long_mib, m.long_run,
+        m.faults_per_frame_long, static_cast<unsigned long long>(m.command_buffers_recorded),
+        static_cast<unsigned long long>(m.frames_in_flight), m.pipelines);
+    out += line(
+        "%sglibc tunables (%d-frame %ux%u PNG capture, median of %d alternating pairs): %.3f s "
+        "plain, %.3f s with GLIBC_TUNABLES keeping memory, plain / tuned = %.2f; minor faults per "
+        "frame (start-up included) %.1f and %.1f\n",
+        bullet, t.frames, t.width, t.height, t.repeats, t.plain_s, t.tuned_s, t.ratio(),
+        t.plain_faults_per_frame, t.tuned_faults_per_frame);
+    out += line(
+        "%srender-only frame (%ux%u, (--frames %d --format none − --frames %d) / %d, median of "
+        "%d): %.3f ms\n",
+        bullet, ro.width, ro.height, ro.long_run, ro.short_run, ro.long_run - ro.short_run,
+        ro.repeats, ro.ms_per_frame);
+    out += line(
+        "%sstart-up to the first image on disk (vkshade --frames 1, 800x600, median of %d): "
+        "cold cache %.3f s, warm cache %.3f s\n",
+        bullet, r.startup.runs, r.startup.cold_s, r.startup.warm_s);
+    return out;
 }
 
 }  // namespace
@@ -127,7 +186,7 @@ std::vector<CostFit> fit_costs(const std::vector<GridRow>& grid) {
                 continue;
             }
             const std::array<double, 3> x{1.0, row.size.megapixels(), double(row.triangles) * 1e-6};
-            const double y = row.stats.cpu_median - row.floor_ms;
+            const double y = row.stats.frame_median - row.floor_ms;
             points.push_back({x, y});
             // Relative least squares: the rows span 0.1 ms to 500 ms, and an unweighted fit
             // would only fit the largest (and, on a shared machine, noisiest) ones.
@@ -158,17 +217,18 @@ std::string format_table(const BenchResults& r) {
                       std::to_string(r.machine["cpu_threads"].get<unsigned>()) + " threads)" +
                       (r.quick ? " --quick" : "") + "\n";
     out +=
-        "mode     size        mesh          triangles  cpu med   p95  gpu med   p95  above floor\n";
+        "mode     size        mesh          triangles  frame med  p95  gpu med   p95  above "
+        "floor\n";
     for (const GridRow& g : r.grid) {
         out += line("%-8s %-11s %-12s %10zu %8.2f %5.2f %8.2f %5.2f %12.2f\n",
                     engine::to_string(g.shading), size_text(g.size).c_str(), g.mesh.c_str(),
-                    g.triangles, g.stats.cpu_median, g.stats.cpu_p95, g.stats.gpu_median,
-                    g.stats.gpu_p95, g.stats.cpu_median - g.floor_ms);
+                    g.triangles, g.stats.frame_median, g.stats.frame_p95, g.stats.gpu_median,
+                    g.stats.gpu_p95, g.stats.frame_median - g.floor_ms);
     }
     out += "floor (clear only):\n";
     for (const FloorRow& f : r.floors) {
-        out += line("  %-11s cpu med %.2f p95 %.2f gpu med %.2f p95 %.2f ms\n",
-                    size_text(f.size).c_str(), f.stats.cpu_median, f.stats.cpu_p95,
+        out += line("  %-11s frame med %.2f p95 %.2f gpu med %.2f p95 %.2f ms\n",
+                    size_text(f.size).c_str(), f.stats.frame_median, f.stats.frame_p95,
                     f.stats.gpu_median, f.stats.gpu_p95);
     }
     for (const CostFit& c : r.fits) {
@@ -180,27 +240,11 @@ std::string format_table(const BenchResults& r) {
     }
     out += "terms (" + size_text(r.terms_size) + ", " + r.terms_mesh + "):\n";
     for (const TermsRow& t : r.terms) {
-        out +=
-            line("  %-8s %-13s %-36s cpu med %.2f gpu med %.2f ms\n", engine::to_string(t.shading),
-                 t.label.c_str(), t.variant.c_str(), t.stats.cpu_median, t.stats.gpu_median);
+        out += line("  %-8s %-13s %-36s frame med %.2f gpu med %.2f ms\n",
+                    engine::to_string(t.shading), t.label.c_str(), t.variant.c_str(),
+                    t.stats.frame_median, t.stats.gpu_median);
     }
-    const MemoryResult& m = r.memory;
-    out += line(
-        "peak RSS (%ux%u): %.2f MiB after %d frames, %.2f MiB after %d; command buffers "
-        "recorded %llu -> %llu, pipelines %zu -> %zu\n",
-        m.width, m.height, m.hwm_short_mib, m.short_run, m.hwm_long_mib, m.long_run,
-        static_cast<unsigned long long>(m.records_short),
-        static_cast<unsigned long long>(m.records_long), m.pipelines_short, m.pipelines_long);
-    for (const OverlapResult& o : r.overlap) {
-        out += line(
-            "capture %s %d frames %ux%u, %u encoder threads: capture %.3f s, render only "
-            "%.3f s, encode only %.3f s, capture / slower = %.2f\n",
-            format_name(o.format), o.frames, o.width, o.height, o.threads, o.capture_s,
-            o.render_only_s, o.encode_only_s, o.ratio());
-    }
-    out +=
-        line("start-up to first image (800x600, %d runs): cold cache %.3f s, warm cache %.3f s\n",
-             r.startup.runs, r.startup.cold_s, r.startup.warm_s);
+    out += process_sentences(r);
     return out;
 }
 
@@ -216,7 +260,7 @@ nlohmann::json to_json(const BenchResults& r) {
                   {"mesh", g.mesh},
                   {"triangles", g.triangles},
                   {"floor_ms", g.floor_ms},
-                  {"above_floor_ms", g.stats.cpu_median - g.floor_ms}});
+                  {"above_floor_ms", g.stats.frame_median - g.floor_ms}});
         grid.push_back(j);
     }
     for (const FloorRow& f : r.floors) {
@@ -252,6 +296,8 @@ nlohmann::json to_json(const BenchResults& r) {
               {"rows", terms}}},
             {"memory", memory_json(r.memory)},
             {"overlap", overlap},
+            {"tunables", tunables_json(r.tunables)},
+            {"render_only", render_only_json(r.render_only)},
             {"startup",
              {{"runs", r.startup.runs},
               {"cold_cache_s", r.startup.cold_s},
@@ -265,25 +311,25 @@ std::string to_markdown(const BenchResults& r) {
         std::to_string(r.machine["cpu_threads"].get<unsigned>()) + " threads), " +
         r.machine["device"].get<std::string>() + ", " + r.machine["driver"].get<std::string>() +
         ", LP_NUM_THREADS=" + r.machine["lp_num_threads"].get<std::string>() +
-        ". Milliseconds per frame: CPU = interval between frame completions in a "
-        "two-frames-in-flight loop without image writing, GPU = timestamp queries; "
-        "medians and 95th percentiles; \"above floor\" subtracts the clear-only "
-        "frame of the same size.\n\n";
+        ". Milliseconds per frame: frame = interval between frame completions in a "
+        "two-frames-in-flight loop without read-back or image writing (what `--format none` "
+        "renders), GPU = timestamp queries around the render pass; medians and 95th "
+        "percentiles; \"above floor\" subtracts the clear-only frame of the same size.\n\n";
     md +=
-        "| mode | size | mesh | triangles | CPU median | CPU p95 | GPU median | GPU p95 | above "
-        "floor |\n|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+        "| mode | size | mesh | triangles | frame median | frame p95 | GPU median | GPU p95 | "
+        "above floor |\n|---|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (const GridRow& g : r.grid) {
         md += line("| %s | %s | %s | %zu | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
                    engine::to_string(g.shading), size_text(g.size).c_str(), g.mesh.c_str(),
-                   g.triangles, g.stats.cpu_median, g.stats.cpu_p95, g.stats.gpu_median,
-                   g.stats.gpu_p95, g.stats.cpu_median - g.floor_ms);
+                   g.triangles, g.stats.frame_median, g.stats.frame_p95, g.stats.gpu_median,
+                   g.stats.gpu_p95, g.stats.frame_median - g.floor_ms);
     }
     md +=
-        "\n| floor (clear only) | CPU median | CPU p95 | GPU median | GPU p95 |\n"
+        "\n| floor (clear only) | frame median | frame p95 | GPU median | GPU p95 |\n"
         "|---|---:|---:|---:|---:|\n";
     for (const FloorRow& f : r.floors) {
         md += line("| %s | %.2f | %.2f | %.2f | %.2f |\n", size_text(f.size).c_str(),
-                   f.stats.cpu_median, f.stats.cpu_p95, f.stats.gpu_median, f.stats.gpu_p95);
+                   f.stats.frame_median, f.stats.frame_p95, f.stats.gpu_median, f.stats.gpu_p95);
     }
     md +=
         "\n| fit (ms above floor) | per megapixel | per million triangles | intercept | rms "
@@ -294,31 +340,21 @@ std::string to_markdown(const BenchResults& r) {
     }
     md += "\nTerms left out (" + size_text(r.terms_size) + ", " + r.terms_mesh +
           "): the specialization-constant variant each frame used.\n\n"
-          "| mode | terms | variant | CPU median | GPU median |\n|---|---|---|---:|---:|\n";
+          "| mode | terms | variant | frame median | GPU median |\n|---|---|---|---:|---:|\n";
     for (const TermsRow& t : r.terms) {
         md += line("| %s | %s | `%s` | %.2f | %.2f |\n", engine::to_string(t.shading),
-                   t.label.c_str(), t.variant.c_str(), t.stats.cpu_median, t.stats.gpu_median);
+                   t.label.c_str(), t.variant.c_str(), t.stats.frame_median, t.stats.gpu_median);
     }
-    const MemoryResult& m = r.memory;
-    md += line(
-        "\nPeak RSS (VmHWM), default scene at %ux%u with read-back into one image: %.2f MiB "
-        "after %d frames, %.2f MiB after %d frames; command buffers recorded %llu and "
-        "%llu, pipelines %zu and %zu.\n\n",
-        m.width, m.height, m.hwm_short_mib, m.short_run, m.hwm_long_mib, m.long_run,
-        static_cast<unsigned long long>(m.records_short),
-        static_cast<unsigned long long>(m.records_long), m.pipelines_short, m.pipelines_long);
     md +=
-        "| capture | frames | size | encoder threads | capture s | render only s | encode only "
-        "s | capture / slower |\n|---|---:|---|---:|---:|---:|---:|---:|\n";
+        "\n| capture (child process) | frames | size | encoder threads | capture s | process s "
+        "| render only s | encode only s | capture / slower |\n"
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
     for (const OverlapResult& o : r.overlap) {
-        md += line("| %s | %d | %ux%u | %u | %.3f | %.3f | %.3f | %.2f |\n", format_name(o.format),
-                   o.frames, o.width, o.height, o.threads, o.capture_s, o.render_only_s,
-                   o.encode_only_s, o.ratio());
+        md += line("| %s | %d | %ux%u | %u | %.3f | %.3f | %.3f | %.3f | %.2f |\n",
+                   format_name(o.format), o.frames, o.width, o.height, o.threads, o.capture_s,
+                   o.process_s, o.render_only_s, o.encode_only_s, o.ratio());
     }
-    md += line(
-        "\nStart-up to the first image on disk (`vkshade --frames 1`, 800x600, median of "
-        "%d): cold pipeline cache %.3f s, warm %.3f s.\n",
-        r.startup.runs, r.startup.cold_s, r.startup.warm_s);
+    md += "\n" + process_sentences(r, "- ");
     return md;
 }
 

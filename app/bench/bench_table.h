@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/bench/bench_measure.h"
+#include "app/bench/bench_process.h"
 #include "engine/core/context.h"
 #include "engine/scene/scene_params.h"
 
@@ -60,8 +61,10 @@ struct BenchResults {
     Resolution terms_size;
     std::string terms_mesh;
     std::vector<TermsRow> terms;
-    MemoryResult memory;
+    CaptureMemoryResult memory;
     std::vector<OverlapResult> overlap;
+    TunablesResult tunables;
+    RenderOnlyResult render_only;
     StartupResult startup;
 };
 

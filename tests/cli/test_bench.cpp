@@ -65,9 +65,9 @@ TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
     std::set<std::string> modes;
     for (const auto& row : doc["grid"]) {
         modes.insert(row["mode"].get<std::string>());
-        EXPECT_GT(row["cpu_ms_median"].get<double>(), 0.0);
+        EXPECT_GT(row["frame_ms_median"].get<double>(), 0.0);
         EXPECT_GT(row["gpu_ms_median"].get<double>(), 0.0) << "lavapipe has timestamps";
-        EXPECT_GE(row["cpu_ms_p95"].get<double>(), row["cpu_ms_median"].get<double>());
+        EXPECT_GE(row["frame_ms_p95"].get<double>(), row["frame_ms_median"].get<double>());
     }
     EXPECT_EQ(modes, (std::set<std::string>{"phong", "gouraud"}));
     ASSERT_EQ(doc["fit"].size(), 2u);
@@ -76,13 +76,26 @@ TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
     ASSERT_EQ(terms.size(), 6u);
     EXPECT_EQ(terms[1]["variant"], "phong[ambient+diffuse, ccw]");
     EXPECT_EQ(terms[2]["variant"], "phong[ambient, ccw]");
-    // Steady state: no command buffer re-recorded and no pipeline created after the first frames.
+    // The captures ran as child processes: their peak RSS comes from the kernel, and after the
+    // long one the engine had recorded one command buffer per frame slot and built one pipeline.
     const auto& memory = doc["memory"];
-    EXPECT_EQ(memory["command_buffers_recorded_short"], memory["command_buffers_recorded_long"]);
-    EXPECT_EQ(memory["pipelines_short"], memory["pipelines_long"]);
-    EXPECT_EQ(doc["overlap"].size(), 2u);
+    EXPECT_GT(memory["peak_rss_mib_short"].get<double>(), 1.0);
+    EXPECT_GT(memory["peak_rss_mib_long"].get<double>(), 1.0);
+    EXPECT_EQ(memory["command_buffers_recorded"], memory["frames_in_flight"]);
+    EXPECT_EQ(memory["pipelines"], 1);
+    ASSERT_EQ(doc["overlap"].size(), 2u);
+    for (const auto& o : doc["overlap"]) {
+        EXPECT_GT(o["capture_s"].get<double>(), 0.0);
+        EXPECT_GE(o["capture_process_s"].get<double>(), o["capture_s"].get<double>())
+            << "the process's life contains the capture's own clock";
+        EXPECT_GT(o["render_only_s"].get<double>(), 0.0);
+    }
+    EXPECT_GT(doc["tunables"]["plain_s"].get<double>(), 0.0);
+    EXPECT_GT(doc["tunables"]["tuned_s"].get<double>(), 0.0);
+    EXPECT_TRUE(doc["render_only"]["ms_per_frame"].is_number());
     EXPECT_GT(doc["startup"]["cold_cache_s"].get<double>(), 0.0);
     EXPECT_NE(r.out.find("fit phong"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("glibc tunables"), std::string::npos) << r.out;
     EXPECT_NE(read_file(out / "bench.md").find("| phong | 160x120 | cube |"), std::string::npos);
 }
 
