@@ -16,6 +16,8 @@ packages=(
   libtinyobjloader-dev libgtest-dev libbenchmark-dev
   # zlib for the capture's fast PNG encoder
   zlib1g-dev
+  # meshoptimizer: heavy meshes are drawn in vertex-cache order (engine/scene/mesh_order.*)
+  libmeshoptimizer-dev
   # testing the viewer in a real X window, and the report's plots
   xvfb xdotool x11-apps x11-utils imagemagick python3-matplotlib python3-numpy
   # a small window manager for the viewer tests: minimise/restore and the close request need one

@@ -43,6 +43,7 @@ target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json v
 
 add_executable(vkshade_unit_tests
   unit/test_mesh_normals.cpp
+  unit/test_mesh_order.cpp
   unit/test_normal_matrix.cpp
   unit/test_reference_renderer.cpp
   unit/test_params.cpp

@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cstring>
 
+#include "engine/scene/mesh_order.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
@@ -142,18 +143,26 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
     if (mesh.vertices.empty() || mesh.indices.empty()) {
         return fail(Error::Kind::kInvalidInput, "the mesh has no triangles");
     }
-    auto vertices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.vertices)),
+    // The same triangles in vertex-cache order, with 16-bit indices where they fit
+    // (engine/scene/mesh_order.h): a heavy sphere shades each vertex ~1.5 times instead of ~2.
+    const GpuMeshData data = order_for_gpu(mesh);
+    auto vertices = Buffer::create_with_data(context, std::as_bytes(std::span(data.vertices)),
                                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     if (!vertices) {
         return std::unexpected(vertices.error());
     }
-    auto indices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.indices)),
-                                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    const bool short_indices = !data.indices16.empty();
+    auto indices =
+        Buffer::create_with_data(context,
+                                 short_indices ? std::as_bytes(std::span(data.indices16))
+                                               : std::as_bytes(std::span(data.indices32)),
+                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (!indices) {
         return std::unexpected(indices.error());
     }
     return GpuMesh{std::move(*vertices), std::move(*indices),
-                   static_cast<uint32_t>(mesh.indices.size())};
+                   static_cast<uint32_t>(data.index_count()),
+                   short_indices ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
 }
 
 Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
@@ -228,7 +237,8 @@ bool RecordedPass::operator==(const RecordedPass& o) const {
     return framebuffer == o.framebuffer && width == o.width && height == o.height &&
            clear == o.clear && object_pipeline == o.object_pipeline &&
            object_vertices == o.object_vertices && object_indices == o.object_indices &&
-           object_index_count == o.object_index_count && lamp_pipeline == o.lamp_pipeline &&
+           object_index_count == o.object_index_count && object_index_type == o.object_index_type &&
+           lamp_pipeline == o.lamp_pipeline &&
            std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
            std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
 }
@@ -246,6 +256,7 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     pass.object_vertices = object_->vertices.get();
     pass.object_indices = object_->indices.get();
     pass.object_index_count = object_->index_count;
+    pass.object_index_type = object_->index_type;
     pass.object = draw_constants(setup.model, setup.normal_matrix, setup.eye, params.object_color);
     pass.lamp_pipeline = lamp_pipeline_;
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
@@ -312,7 +323,7 @@ void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.object_pipeline);
         vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.object), &pass.object);
         vkCmdBindVertexBuffers(cmd, 0, 1, &pass.object_vertices, &zero);
-        vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, pass.object_index_type);
         vkCmdDrawIndexed(cmd, pass.object_index_count, 1, 0, 0, 0);
         ++counters_.object_draws;
     }
@@ -322,7 +333,7 @@ void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
         vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.lamp), &pass.lamp);
         VkBuffer lamp_vb = lamp_->vertices.get();
         vkCmdBindVertexBuffers(cmd, 0, 1, &lamp_vb, &zero);
-        vkCmdBindIndexBuffer(cmd, lamp_->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(cmd, lamp_->indices.get(), 0, lamp_->index_type);
         vkCmdDrawIndexed(cmd, lamp_->index_count, 1, 0, 0, 0);
         ++counters_.lamp_draws;
     }

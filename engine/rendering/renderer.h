@@ -49,6 +49,7 @@ struct RecordedPass {
     VkBuffer object_vertices = VK_NULL_HANDLE;
     VkBuffer object_indices = VK_NULL_HANDLE;
     uint32_t object_index_count = 0;
+    VkIndexType object_index_type = VK_INDEX_TYPE_UINT32;
     DrawConstants object{};
     VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
     DrawConstants lamp{};
@@ -113,6 +114,7 @@ class SceneRenderer {
         Buffer vertices;
         Buffer indices;
         uint32_t index_count = 0;
+        VkIndexType index_type = VK_INDEX_TYPE_UINT32;
     };
     static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
     void note_variant(const PipelineKey& key);
