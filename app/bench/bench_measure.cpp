@@ -115,9 +115,9 @@ engine::Result<double> encode_only_s(const engine::ImageRgba8& frame, ImageForma
                                      int frames, const fs::path& dir) {
     fs::create_directories(dir);
     const unsigned threads = capture_encoder_threads();
-    // The capture's arrangement: threads + 1 slots, each frame encoded where it lies (here the
-    // one image stands in for every slot's read-back buffer).
-    const uint32_t slots = threads + 1;
+    // The capture's arrangement: its frame slots, each frame encoded where it lies (here the one
+    // image stands in for every slot's read-back buffer).
+    const uint32_t slots = capture_frame_slots();
     EncoderPool pool(threads, slots, format, dir, frame_name_digits(frames));
     const auto start = Clock::now();
     for (int i = 0; i < frames; ++i) {

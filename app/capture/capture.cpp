@@ -62,7 +62,7 @@ engine::Result<void> prepare_out_dir(const fs::path& dir) {
 /// checked, the size against the device too) before anything is written.
 struct Renderer {
     engine::PipelineCache cache;
-    engine::OffscreenRenderer renderer;
+    std::optional<engine::OffscreenRenderer> renderer;  // released before capture.json is built
 };
 engine::Result<Renderer> create_renderer(const Options& options, const engine::Context& context) {
     const engine::SceneParams& scene = options.scene;
@@ -82,9 +82,7 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     }
     const auto read_back =
         options.format == ImageFormat::kNone ? engine::ReadBack::kNone : engine::ReadBack::kCopy;
-    // Frames are encoded where they were read back: one more slot than encoder threads lets every
-    // thread encode while the next frame renders.
-    const uint32_t slots = options.format == ImageFormat::kNone ? 2 : capture_encoder_threads() + 1;
+    const uint32_t slots = options.format == ImageFormat::kNone ? 2 : capture_frame_slots();
     auto renderer =
         engine::OffscreenRenderer::create(context, format, scene.width, scene.height, slots,
                                           std::move(*loader), cache->get(), read_back);
@@ -123,6 +121,46 @@ engine::Error stopped_error(const engine::Error& failure, const Options& options
     return error;
 }
 
+/// After the frames: saves the pipeline cache (not after a failure: the device has nothing
+/// trustworthy to save; a cache that cannot be written costs the next run time, not this run its
+/// images), takes the engine's account and releases the renderer, so its frame slots are gone
+/// before capture.json is built (the capture's peak memory is its frame loop).
+nlohmann::json finish_engine(const Options& options, Renderer& setup, bool failed,
+                             unsigned threads) {
+    const auto saved = failed ? engine::Result<void>{} : setup.cache.save();
+    const nlohmann::json created = engine_json(*setup.renderer, setup.cache);
+    setup.renderer.reset();
+    if (options.verbose) {
+        print_verbose(created, threads, options.format);
+    }
+    if (!saved) {
+        std::fprintf(stderr, "vkshade: warning: %s (the pipeline cache was not saved)\n",
+                     saved.error().message.c_str());
+    }
+    return created;
+}
+
+/// What the capture returns and prints once capture.json is written (or failed to be).
+engine::Result<void> report_end(const Options& options, const FrameLog& log,
+                                const CaptureOutcome& outcome, const engine::Result<void>& recorded,
+                                std::ostream& out) {
+    if (outcome.failure != nullptr) {
+        return std::unexpected(stopped_error(*outcome.failure, options, outcome.end));
+    }
+    if (!recorded) {
+        return recorded;
+    }
+    if (outcome.end < options.frames) {
+        std::fprintf(stderr,
+                     "vkshade: stopped by %s after %d of %d frames; %s/capture.json is marked "
+                     "partial (--resume continues it)\n",
+                     stop_signal_name(stop_signal()), outcome.end, options.frames,
+                     options.out_dir.c_str());
+    }
+    out << summary_line(options, log, outcome) << '\n';
+    return {};
+}
+
 /// Finishes the encoders and the log; an I/O failure (a full disk) becomes the capture's failure
 /// unless a Vulkan one came first, and the frames done end before the first frame not written.
 void finish_writing(std::optional<EncoderPool>& encoders, FrameLog& log, LoopOutcome& loop) {
@@ -142,6 +180,14 @@ void finish_writing(std::optional<EncoderPool>& encoders, FrameLog& log, LoopOut
 
 unsigned capture_encoder_threads() {
     return std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+}
+
+uint32_t capture_frame_slots() {
+    // Frames are encoded where they were read back. With a core to spare for rendering, one more
+    // slot than encoder threads lets every thread encode while the next frame renders; without
+    // one (2 cores, 2 encoders) the extra slot only costs a frame of memory.
+    const unsigned threads = capture_encoder_threads();
+    return std::thread::hardware_concurrency() > threads ? threads + 1 : threads;
 }
 
 std::vector<std::string> mapped_window_system_libraries() {
@@ -192,11 +238,11 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     const unsigned threads = options.format == ImageFormat::kNone ? 0 : capture_encoder_threads();
     std::optional<EncoderPool> encoders;
     if (threads > 0) {
-        encoders.emplace(threads, setup->renderer.frames_in_flight(), options.format,
+        encoders.emplace(threads, setup->renderer->frames_in_flight(), options.format,
                          options.out_dir, resume->name_digits);
     }
     const auto start = Clock::now();
-    LoopOutcome loop = render_frames(options, setup->renderer, encoders ? &*encoders : nullptr,
+    LoopOutcome loop = render_frames(options, *setup->renderer, encoders ? &*encoders : nullptr,
                                      *log, resume->first_frame, tuning.after_frame);
     // The frames handed over are written even after a Vulkan error: a capture that dies at frame
     // 9,000 keeps the 9,000.
@@ -204,34 +250,12 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     const CaptureOutcome outcome{resume->first_frame, loop.end,
                                  std::chrono::duration<double>(Clock::now() - start).count(),
                                  loop.error ? &*loop.error : nullptr};
-    // A cache that cannot be written costs the next run time, not this run its images. After a
-    // failure the device has nothing trustworthy to save.
-    const auto saved = loop.error ? engine::Result<void>{} : setup->cache.save();
-    const nlohmann::json created = engine_json(setup->renderer, setup->cache);
-    if (options.verbose) {
-        print_verbose(created, threads, options.format);
-    }
-    if (!saved) {
-        std::fprintf(stderr, "vkshade: warning: %s (the pipeline cache was not saved)\n",
-                     saved.error().message.c_str());
-    }
     const EncodeFigures encode{threads, encoders ? encoders->busy_s() : 0.0};
-    auto recorded = write_capture_json(options, context, created, *log, *resume, encode, outcome);
-    if (loop.error) {
-        return std::unexpected(stopped_error(*loop.error, options, loop.end));
-    }
-    if (!recorded) {
-        return recorded;
-    }
-    if (loop.end < options.frames) {
-        std::fprintf(stderr,
-                     "vkshade: stopped by %s after %d of %d frames; %s/capture.json is marked "
-                     "partial (--resume continues it)\n",
-                     stop_signal_name(stop_signal()), loop.end, options.frames,
-                     options.out_dir.c_str());
-    }
-    out << summary_line(options, *log, outcome) << '\n';
-    return {};
+    encoders.reset();
+    const nlohmann::json created = finish_engine(options, *setup, loop.error.has_value(), threads);
+    const auto recorded =
+        write_capture_json(options, context, created, *log, *resume, encode, outcome);
+    return report_end(options, *log, outcome, recorded, out);
 }
 
 }  // namespace app

@@ -46,4 +46,8 @@ std::vector<std::string> mapped_window_system_libraries();
 /// The number of encoder threads a capture uses on this machine.
 unsigned capture_encoder_threads();
 
+/// The number of frame slots (each with a read-back buffer the encoders read in place) an image
+/// capture uses on this machine: the encoder threads, plus one when a core is left for rendering.
+uint32_t capture_frame_slots();
+
 }  // namespace app

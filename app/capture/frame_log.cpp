@@ -125,9 +125,13 @@ FrameLog::~FrameLog() {
 
 engine::Result<FrameLog> FrameLog::open(const Options& options, const ResumePoint& resume,
                                         int name_digits, const FrameLogSettings& settings) {
-    FrameLog log(options, name_digits, settings);
     const long long to_render =
         std::max(0LL, static_cast<long long>(options.frames) - resume.first_frame);
+    // The samples hold at most the frames this run renders.
+    FrameLogSettings sized = settings;
+    sized.sample_size = static_cast<size_t>(
+        std::min<long long>(to_render, static_cast<long long>(settings.sample_size)));
+    FrameLog log(options, name_digits, sized);
     if (options.frames > settings.frames_in_json || resume.earlier_streamed) {
         if (auto opened = log.open_stream(options.out_dir, resume); !opened) {
             return std::unexpected(opened.error());

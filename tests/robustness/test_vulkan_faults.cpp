@@ -330,9 +330,9 @@ int expect_refused(const std::vector<std::string>& args, const std::string& faul
     return r.exit_code;
 }
 
-/// A PNG capture's frame slots, each with a read-back buffer: one per encoder thread, plus one.
+/// A PNG capture's frame slots, each with a read-back buffer.
 unsigned capture_slots() {
-    return app::capture_encoder_threads() + 1;
+    return app::capture_frame_slots();
 }
 
 TEST(DeviceMemory, ASizeBeyondTheDeviceHeapIsBadInputAndWritesNothing) {
