@@ -6,6 +6,8 @@ vkshade's render-only frame is (wall time of `--frames 600 --format none` minus 
 The peer's is the median it prints for `gl_phong_peer --no-swap` (600 frames after 60 warm-up
 frames, drawing into its window's back buffer with glFinish, no swap). Runs alternate (vkshade,
 peer, vkshade, peer, ...) so both see the same load; the figure to quote is the ratio of medians.
+Both also get a CPU time per frame (user + system of the process, by the same 600 − 60
+subtraction), which other processes on a shared machine disturb far less than wall time.
 
   /usr/bin/python3 app/bench/render_vs_peer.py --rounds 7
   /usr/bin/python3 app/bench/render_vs_peer.py --variant "lp1=build/vkshade LP_NUM_THREADS=1"
@@ -19,6 +21,7 @@ measured this way).
 import argparse
 import os
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -33,25 +36,32 @@ def uptime():
 
 
 def timed(cmd, env):
+    """Wall and CPU (user + system) seconds of one run, and its stdout."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    r = subprocess.run(cmd, env=env, check=True, capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, r.stdout
 
 
 def vkshade_frame_ms(binary, size, env, out):
+    """(wall, CPU) ms per frame: the 600-frame run minus the 60-frame run, over 540."""
     base = [binary, "--format", "none", "--quiet", "--size", size, "--out", out]
-    long_s = timed(base + ["--frames", "600"], env)
-    short_s = timed(base + ["--frames", "60"], env)
-    return (long_s - short_s) / 540.0 * 1000.0
+    long_wall, long_cpu, _ = timed(base + ["--frames", "600"], env)
+    short_wall, short_cpu, _ = timed(base + ["--frames", "60"], env)
+    return ((long_wall - short_wall) / 540.0 * 1000.0, (long_cpu - short_cpu) / 540.0 * 1000.0)
 
 
 def peer_frame_ms(peer, size, env):
-    r = subprocess.run([peer, "--no-swap", "--size", size], env=env, check=True,
-                       capture_output=True, text=True)
-    m = re.search(r"median ([0-9.]+)", r.stdout)
+    """(its printed median, CPU ms per frame by the same subtraction as vkshade's)."""
+    _, long_cpu, text = timed([peer, "--no-swap", "--size", size, "--frames", "600"], env)
+    _, short_cpu, _ = timed([peer, "--no-swap", "--size", size, "--frames", "60"], env)
+    m = re.search(r"median ([0-9.]+)", text)
     if not m:
-        sys.exit(f"render_vs_peer: unexpected peer output: {r.stdout!r} {r.stderr!r}")
-    return float(m.group(1))
+        sys.exit(f"render_vs_peer: unexpected peer output: {text!r}")
+    return float(m.group(1)), (long_cpu - short_cpu) / 540.0 * 1000.0
 
 
 def start_xvfb():
@@ -106,14 +116,18 @@ def main():
             xvfb.wait()
     print(f"load average before {load_before}, after {uptime()}; {args.rounds} rounds, "
           f"{args.size}, env {' '.join(args.env) or '-'}")
-    peer = statistics.median(results["peer"]) if results["peer"] else None
+    peer = statistics.median(v[0] for v in results["peer"]) if results["peer"] else None
+    peer_cpu = statistics.median(v[1] for v in results["peer"]) if results["peer"] else None
     for name, values in results.items():
         if not values:
             continue
-        med = statistics.median(values)
-        ratio = f", {med / peer:.2f}x the peer" if peer and name != "peer" else ""
-        runs = " ".join(f"{v:.3f}" for v in values)
-        print(f"{name:>12}: median {med:.3f} ms per frame{ratio}  (runs: {runs})")
+        wall = statistics.median(v[0] for v in values)
+        cpu = statistics.median(v[1] for v in values)
+        ratio = f" = {wall / peer:.2f}x the peer" if peer and name != "peer" else ""
+        cpu_ratio = f" = {cpu / peer_cpu:.2f}x the peer's" if peer_cpu and name != "peer" else ""
+        runs = " ".join(f"{v[0]:.3f}" for v in values)
+        print(f"{name:>12}: {wall:.3f} ms per frame{ratio}; CPU {cpu:.3f} ms per frame"
+              f"{cpu_ratio}  (runs: {runs})")
 
 
 if __name__ == "__main__":
