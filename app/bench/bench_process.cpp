@@ -167,8 +167,9 @@ engine::Result<CaptureMemoryResult> measure_capture_memory(uint32_t width, uint3
     if (!l) {
         return std::unexpected(l.error());
     }
-    m.rss_short_mib = s->peak_rss_mib;
-    m.rss_long_mib = l->peak_rss_mib;
+    // The children's own VmHWM (capture.json): their ru_maxrss would include the bench's size.
+    m.rss_short_mib = s->capture["summary"].value("peak_rss_mib", 0.0);
+    m.rss_long_mib = l->capture["summary"].value("peak_rss_mib", 0.0);
     m.faults_per_frame_long = (l->minor_faults - s->minor_faults) / double(long_run - short_run);
     const nlohmann::json& engine = l->capture["engine"];
     m.command_buffers_recorded = engine.value("command_buffers_recorded", uint64_t{0});

@@ -22,7 +22,7 @@ namespace app {
 /// One finished `vkshade ARGS` child.
 struct ProcessRun {
     double wall_s = 0.0;        ///< spawn to exit
-    double peak_rss_mib = 0.0;  ///< ru_maxrss
+    double peak_rss_mib = 0.0;  ///< ru_maxrss: includes the parent's size at fork (see below)
     double minor_faults = 0.0;  ///< ru_minflt
     double cpu_s = 0.0;         ///< user + system
     nlohmann::json capture;     ///< its capture.json (empty when it wrote none)
@@ -77,9 +77,10 @@ struct TunablesResult {
 engine::Result<TunablesResult> measure_tunables(int frames, uint32_t width, uint32_t height,
                                                 int repeats, const std::filesystem::path& scratch);
 
-/// Peak RSS (ru_maxrss) of a PNG capture of `short_run` and of `long_run` frames, each its own
-/// process, and the engine's counters after the long one (nothing created after the first
-/// frames).
+/// Peak RSS of a PNG capture of `short_run` and of `long_run` frames, each its own process (as
+/// capture.json's summary records it: the child's VmHWM; Linux counts a forked child's pre-exec
+/// copy of its parent in ru_maxrss), and the engine's counters after the long one (nothing
+/// created after the first frames).
 struct CaptureMemoryResult {
     uint32_t width = 0;
     uint32_t height = 0;

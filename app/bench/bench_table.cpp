@@ -140,7 +140,7 @@ std::string process_sentences(const BenchResults& r, const char* bullet = "") {
             o.render_only_s, o.encode_only_s, o.ratio());
     }
     out += line(
-        "%speak RSS of a %ux%u PNG capture (child process, ru_maxrss): %.1f MiB for %d frames, "
+        "%speak RSS of a %ux%u PNG capture (child process, its VmHWM): %.1f MiB for %d frames, "
         "%.1f MiB for %d; %.2f minor faults per frame in between; %llu command buffers recorded "
         "for %llu frame slots, %zu pipeline(s)\n",
         bullet, m.width, m.height, m.rss_short_mib, m.short_run, m.rss_long_mib, m.long_run,

@@ -2,6 +2,7 @@
 #include "app/capture/capture_record.h"
 
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,20 @@ nlohmann::json device_json(const engine::DeviceInfo& d) {
 
 const char* format_name(ImageFormat format) {
     return format == ImageFormat::kNone ? "none" : format_extension(format);
+}
+
+/// This process's peak resident memory (VmHWM) in MiB, 0 where /proc is unavailable. Read here,
+/// not from a parent's wait4: Linux counts the pre-exec image of a forked child in its ru_maxrss,
+/// so a large parent (the bench) would see its own size.
+double peak_rss_mib() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+        if (line.starts_with("VmHWM:")) {
+            return std::stod(line.substr(6)) / 1024.0;  // the kernel reports kB
+        }
+    }
+    return 0.0;
 }
 
 engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::json& doc) {
@@ -148,7 +163,8 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
                     {"frames_per_s", outcome.wall_s > 0.0 ? frames / outcome.wall_s : 0.0},
                     {"format", format_name(options.format)},
                     {"encoder_threads", encode.threads},
-                    {"encode_busy_s", encode.busy_s}});
+                    {"encode_busy_s", encode.busy_s},
+                    {"peak_rss_mib", peak_rss_mib()}});
     nlohmann::json doc = document(options, context, resume.name_digits, log.streaming());
     doc["pipelines"] = engine["pipelines_created"];
     doc["engine"] = engine;

@@ -83,7 +83,7 @@ TEST(CaptureTimings, NameTheFrameIntervalGpuTimeAndLatencySeparately) {
     // The intervals tile the render loop, which the capture's wall clock contains.
     EXPECT_LE(interval_sum_ms, doc["summary"]["wall_s"].get<double>() * 1000.0 + 0.001);
     for (const char* key : {"frame_ms_median", "frame_ms_p95", "gpu_ms_median", "latency_ms_median",
-                            "copy_ms_median"}) {
+                            "copy_ms_median", "peak_rss_mib"}) {
         EXPECT_TRUE(doc["summary"].contains(key)) << key;
     }
 }
@@ -182,6 +182,10 @@ TEST(FrameCount, MemoryDoesNotDependOnTheNumberOfFramesAskedFor) {
     const nlohmann::json doc = read_json(vkshade_test::test_dir() / "huge" / "capture.json");
     EXPECT_EQ(doc["stopped_by"], "SIGINT");
     EXPECT_EQ(doc["frame_name_digits"], 10);
+    // The capture's own account of its peak (VmHWM) agrees.
+    const nlohmann::json small_doc = read_json(vkshade_test::test_dir() / "small" / "capture.json");
+    EXPECT_LE(doc["summary"]["peak_rss_mib"].get<double>(),
+              small_doc["summary"]["peak_rss_mib"].get<double>() + 8.0);
 }
 
 }  // namespace
