@@ -1,7 +1,11 @@
 // app/capture/capture_record.cpp — capture.json and the --verbose account (capture_record.h).
 #include "app/capture/capture_record.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -10,7 +14,6 @@
 #include "app/capture/frame_name.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/scene_json.h"
-#include "engine/core/atomic_file.h"
 
 namespace app {
 
@@ -45,11 +48,35 @@ double peak_rss_mib() {
     return 0.0;
 }
 
-engine::Result<void> write_json_atomic(const fs::path& path, const nlohmann::json& doc) {
-    // A scene path that is not UTF-8 is written with replacement characters, never thrown on.
-    const std::string text =
-        doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-    return engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
+/// Writes `doc` to `path` through a temporary and a rename, with `log`'s per-frame records as its
+/// "frames" array when `log` is given: they stream from the log into the file, one a line, so a
+/// 10,000-frame capture's last act does not build them as a DOM (and raise its peak memory).
+engine::Result<void> write_with_frames(const fs::path& path, const nlohmann::json& doc,
+                                       const FrameLog* log) {
+    std::string text = doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+    if (log != nullptr) {
+        text.resize(text.size() - 2);  // "\n}": the frames array goes before the brace
+    }
+    const std::string temp = path.string() + ".tmp-" + std::to_string(::getpid());
+    std::FILE* file = std::fopen(temp.c_str(), "wb");
+    if (file == nullptr) {
+        return engine::fail(engine::Error::Kind::kIo, path.string() + ": " + std::strerror(errno));
+    }
+    errno = 0;
+    bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+    if (log != nullptr) {
+        ok = ok && std::fputs(",\n  \"frames\": [", file) >= 0 && log->write_frames_json(file) &&
+             std::fputs("]\n}", file) >= 0;
+    }
+    ok = ok && std::fputs("\n", file) >= 0 && std::fflush(file) == 0;
+    const int error_number = errno != 0 ? errno : EIO;
+    ok = (std::fclose(file) == 0) && ok;  // fclose reports delayed write errors (a full disk)
+    if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
+        const int why = ok ? errno : error_number;
+        std::remove(temp.c_str());
+        return engine::fail(engine::Error::Kind::kIo, path.string() + ": " + std::strerror(why));
+    }
+    return {};
 }
 
 /// What every capture.json starts with: the scene, the device, how frames are named and where
@@ -149,7 +176,7 @@ engine::Result<void> write_partial_capture_json(const Options& options,
     }
     mark_progress(doc, options, resume.first_frame, resume.first_frame, nullptr);
     doc["partial"] = true;
-    return write_json_atomic(options.out_dir / "capture.json", doc);
+    return write_with_frames(options.out_dir / "capture.json", doc, nullptr);
 }
 
 engine::Result<void> write_capture_json(const Options& options, const engine::Context& context,
@@ -169,11 +196,9 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
     doc["pipelines"] = engine["pipelines_created"];
     doc["engine"] = engine;
     doc["summary"] = summary;
-    if (!log.streaming()) {
-        doc["frames"] = log.frames_json();
-    }
     mark_progress(doc, options, outcome.first, outcome.end, outcome.failure);
-    return write_json_atomic(options.out_dir / "capture.json", doc);
+    return write_with_frames(options.out_dir / "capture.json", doc,
+                             log.streaming() ? nullptr : &log);
 }
 
 }  // namespace app

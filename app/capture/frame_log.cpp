@@ -74,18 +74,18 @@ Reservoir::Reservoir(size_t capacity, uint64_t seed) : capacity_(capacity), stat
 void Reservoir::add(double value) {
     ++seen_;
     if (values_.size() < capacity_) {
-        values_.push_back(value);
+        values_.push_back(static_cast<float>(value));
         return;
     }
     // Algorithm R: the n-th value replaces a random sample entry with probability capacity / n.
     const uint64_t slot = splitmix64(state_) % seen_;
     if (slot < capacity_) {
-        values_[slot] = value;
+        values_[slot] = static_cast<float>(value);
     }
 }
 
 double Reservoir::quantile(double p) const {
-    std::vector<double> sorted = values_;
+    std::vector<double> sorted(values_.begin(), values_.end());
     std::sort(sorted.begin(), sorted.end());
     return quantile_of_sorted(sorted, p);
 }
@@ -186,11 +186,14 @@ void FrameLog::add(const FrameRecord& record) {
     if (streaming()) {
         append_line(record);
     } else if (records_.size() < records_.capacity()) {
-        records_.push_back(record);
+        records_.push_back({record.t, record.frame, static_cast<float>(record.frame_ms),
+                            static_cast<float>(record.latency_ms),
+                            record.gpu_ms ? static_cast<float>(*record.gpu_ms) : std::nanf("")});
     }
 }
 
-void FrameLog::append_line(const FrameRecord& record) {
+size_t FrameLog::format_record(const FrameRecord& record, int digits, char* out,
+                               size_t size) const {
     char file[64] = "null";
     if (format_ != ImageFormat::kNone) {
         char name[48];
@@ -200,17 +203,22 @@ void FrameLog::append_line(const FrameRecord& record) {
     }
     char gpu[32] = "null";
     if (record.gpu_ms) {
-        std::snprintf(gpu, sizeof(gpu), "%.9g", *record.gpu_ms);
+        std::snprintf(gpu, sizeof(gpu), "%.*g", digits, *record.gpu_ms);
     }
+    const int n = std::snprintf(out, size,
+                                "{\"frame\":%d,\"file\":%s,\"t\":%.17g,\"frame_ms\":%.*g,"
+                                "\"gpu_ms\":%s,\"latency_ms\":%.*g}",
+                                record.frame, file, record.t, digits, record.frame_ms, gpu, digits,
+                                record.latency_ms);
+    return static_cast<size_t>(std::clamp(n, 0, static_cast<int>(size) - 1));
+}
+
+void FrameLog::append_line(const FrameRecord& record) {
     if (buffered_ + kLineMax > buffer_.size()) {
         (void)flush();
     }
-    const int n =
-        std::snprintf(buffer_.data() + buffered_, kLineMax,
-                      "{\"frame\":%d,\"file\":%s,\"t\":%.17g,\"frame_ms\":%.9g,\"gpu_ms\":%s,"
-                      "\"latency_ms\":%.9g}\n",
-                      record.frame, file, record.t, record.frame_ms, gpu, record.latency_ms);
-    buffered_ += static_cast<size_t>(std::clamp(n, 0, int(kLineMax) - 1));
+    buffered_ += format_record(record, 9, buffer_.data() + buffered_, kLineMax - 1);
+    buffer_[buffered_++] = '\n';
 }
 
 engine::Result<void> FrameLog::flush() {
@@ -233,20 +241,32 @@ engine::Result<void> FrameLog::flush() {
     return {};
 }
 
-nlohmann::json FrameLog::frames_json() const {
-    nlohmann::json frames = earlier_;
-    for (const FrameRecord& r : records_) {
-        frames.push_back(
-            {{"frame", r.frame},
-             {"file", format_ == ImageFormat::kNone
-                          ? nlohmann::json()
-                          : nlohmann::json(frame_file_name(r.frame, name_digits_, format_))},
-             {"t", r.t},
-             {"frame_ms", r.frame_ms},
-             {"gpu_ms", r.gpu_ms ? nlohmann::json(*r.gpu_ms) : nlohmann::json()},
-             {"latency_ms", r.latency_ms}});
+bool FrameLog::write_frames_json(std::FILE* out) const {
+    // One record a line, written as it is formatted: 10,000 records never become a DOM.
+    bool first = true;
+    bool ok = true;
+    auto separator = [&] {
+        ok = ok && std::fputs(first ? "\n    " : ",\n    ", out) >= 0;
+        first = false;
+    };
+    for (const nlohmann::json& record : earlier_) {
+        separator();
+        const std::string text =
+            record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        ok = ok && std::fputs(text.c_str(), out) >= 0;
     }
-    return frames;
+    char line[kLineMax];
+    for (const Kept& k : records_) {
+        separator();
+        FrameRecord r{k.frame, k.t, k.frame_ms, k.latency_ms, std::nullopt, std::nullopt};
+        if (!std::isnan(k.gpu_ms)) {
+            r.gpu_ms = k.gpu_ms;
+        }
+        // Kept as float: 7 significant digits are what it holds.
+        const size_t n = format_record(r, 7, line, sizeof(line));
+        ok = ok && std::fwrite(line, 1, n, out) == n;
+    }
+    return ok && std::fputs(first ? "" : "\n  ", out) >= 0;
 }
 
 std::optional<double> FrameLog::gpu_ms_median() const {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -55,7 +56,7 @@ class Reservoir {
     size_t capacity_;
     uint64_t seen_ = 0;
     uint64_t state_;
-    std::vector<double> values_;
+    std::vector<float> values_;  // float: 10,000 of them per figure are 40 KB, not 80
 };
 
 class FrameLog {
@@ -79,8 +80,9 @@ class FrameLog {
     bool streaming() const { return fd_ >= 0; }
     /// "frames.jsonl" when streaming.
     static constexpr const char* kStreamName = "frames.jsonl";
-    /// capture.json's "frames": the earlier records and this run's (not when streaming).
-    nlohmann::json frames_json() const;
+    /// Writes the elements of capture.json's "frames" (the earlier records and this run's, not
+    /// when streaming), one a line, straight into `out`: no DOM of 10,000 records at the end.
+    bool write_frames_json(std::FILE* out) const;
     /// capture.json's "summary" figures of this run: medians and p95 of each timing.
     nlohmann::json summary_json() const;
     /// This run's frame-interval, GPU and latency medians and the frame-interval p95.
@@ -92,13 +94,24 @@ class FrameLog {
     FrameLog(const Options& options, int name_digits, const FrameLogSettings& settings);
     engine::Result<void> open_stream(const std::filesystem::path& dir, const ResumePoint& resume);
     void append_line(const FrameRecord& record);
+    /// One record as a JSON object, into `out` (at most `size` bytes with its NUL), the
+    /// milliseconds with `digits` significant digits; its length.
+    size_t format_record(const FrameRecord& record, int digits, char* out, size_t size) const;
 
     ImageFormat format_;
     int name_digits_;
     FrameLogSettings settings_;
-    nlohmann::json earlier_;            // in-JSON mode: the resumed capture's records
-    std::vector<FrameRecord> records_;  // in-JSON mode: this run's, reserved
-    int fd_ = -1;                       // streaming: frames.jsonl, opened for appending
+    nlohmann::json earlier_;  // in-JSON mode: the resumed capture's records
+    /// A record as kept for capture.json: 24 bytes, not FrameRecord's 64 (10,000 are 240 KB).
+    struct Kept {
+        double t = 0.0;
+        int32_t frame = 0;
+        float frame_ms = 0.0f;
+        float latency_ms = 0.0f;
+        float gpu_ms = 0.0f;  // NaN: no GPU time
+    };
+    std::vector<Kept> records_;  // in-JSON mode: this run's, reserved
+    int fd_ = -1;                // streaming: frames.jsonl, opened for appending
     std::string stream_path_;
     std::vector<char> buffer_;  // streaming: lines waiting for write()
     size_t buffered_ = 0;
