@@ -154,8 +154,14 @@ engine::Result<CaptureMemoryResult> measure_capture_memory(uint32_t width, uint3
     CaptureMemoryResult m{width, height, short_run, long_run};
     const std::string size = size_text(width, height);
     const fs::path out = scratch / "memory";
+    // Warmed twice: Mesa writes its shader cache from a thread of its own, so only the run after
+    // the first is sure to find it. A cold cache compiles the pipeline with LLVM, which raises the
+    // peak by ~4 MiB (94.0 against 89.9 MiB at 800x600; the OpenGL peer: 97.2 against 90.3).
     auto warm =
         run_child_capture(capture_args(2, size, ImageFormat::kPng, out), bench_env(scratch), out);
+    warm = warm ? run_child_capture(capture_args(2, size, ImageFormat::kPng, out),
+                                    bench_env(scratch), out)
+                : warm;
     auto s = warm ? run_child_capture(capture_args(short_run, size, ImageFormat::kPng, out),
                                       bench_env(scratch), out)
                   : warm;
