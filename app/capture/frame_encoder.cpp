@@ -176,17 +176,31 @@ bool FrameWriter::encode_ppm(const PixelsRgba8& image, Sink& sink) {
     if (!sink.write(reinterpret_cast<const uint8_t*>(header), static_cast<size_t>(n))) {
         return false;
     }
-    const size_t pixels = size_t{image.width} * image.height;
+    // Row by row into the chunk (a row of RGB is 3·width bytes), written out when the next row
+    // would not fit: a tight loop per row and a write() per 64 KiB.
+    const size_t row_bytes = size_t{image.width} * 3;
+    if (chunk_.size() < row_bytes) {
+        chunk_.resize(row_bytes);  // rows wider than 21,845 pixels: once, on the first frame
+    }
     size_t fill = 0;
-    for (size_t i = 0; i < pixels; ++i) {
-        std::memcpy(chunk_.data() + fill, image.data + i * 4, 3);
-        fill += 3;
-        if (fill + 3 > chunk_.size() || i + 1 == pixels) {
+    for (uint32_t y = 0; y < image.height; ++y) {
+        if (fill + row_bytes > chunk_.size()) {
             if (!sink.write(chunk_.data(), fill)) {
                 return false;
             }
             fill = 0;
         }
+        const uint8_t* src = image.data + size_t{y} * image.width * 4;
+        uint8_t* dst = chunk_.data() + fill;
+        for (uint32_t x = 0; x < image.width; ++x) {
+            dst[3 * x] = src[4 * x];
+            dst[3 * x + 1] = src[4 * x + 1];
+            dst[3 * x + 2] = src[4 * x + 2];
+        }
+        fill += row_bytes;
+    }
+    if (fill > 0 && !sink.write(chunk_.data(), fill)) {
+        return false;
     }
     return true;
 }
