@@ -40,6 +40,12 @@ void EncoderPool::wait_until_released(uint32_t slot) {
     released_.wait(lock, [&] { return slot >= held_.size() || held_[slot] == 0; });
 }
 
+void EncoderPool::release(uint32_t slot) {
+    std::lock_guard lock(mutex_);
+    held_[slot] = 0;
+    released_.notify_all();
+}
+
 engine::Result<void> EncoderPool::finish() {
     {
         std::lock_guard lock(mutex_);
@@ -93,12 +99,14 @@ void EncoderPool::work() {
         const auto start = Clock::now();
         format_frame_name(name, job.frame, name_digits_, format_);
         path.assign(dir_).append(name);  // reuses the strings' storage
-        engine::Result<void> written = writer.write_file(job.pixels, path);
+        // The slot goes back as soon as the writer no longer reads it (before a PPM's write).
+        Release release{this, job.slot};
+        engine::Result<void> written =
+            writer.write_file(job.pixels, path, {&Release::call, &release});
+        release.call(&release);  // after an early error too (a second release changes nothing)
         const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
         std::lock_guard lock(mutex_);
         busy_s_ += seconds;
-        held_[job.slot] = 0;
-        released_.notify_all();
         if (!written) {
             if (!error_) {
                 error_ = written.error();

@@ -2,11 +2,11 @@
 //
 // A fixed set of threads, each with its own FrameWriter, encodes frames straight from the
 // renderer's mapped read-back buffers: a frame slot is held from the moment its frame is handed
-// over until its file is written, and the capture waits for a slot to be released before it
-// submits a new frame into it. No pixel is copied on the host and no image storage exists besides
-// the slots, so memory is flat and small however long the capture is (one read-back buffer per
-// frame slot; the capture uses encoder threads + 1 slots, so every thread can encode while the
-// next frame renders).
+// over until the writer no longer reads it (a PNG compressed, a PPM converted), and the capture
+// waits for a slot to be released before it submits a new frame into it. No pixel is copied on the
+// host and no image storage exists besides the slots, so memory is flat and small however long the
+// capture is (one read-back buffer per frame slot; the capture uses encoder threads + 1 slots, so
+// every thread can encode while the next frame renders).
 #pragma once
 
 #include <condition_variable>
@@ -59,6 +59,16 @@ class EncoderPool {
         PixelsRgba8 pixels;
     };
     void work();
+    void release(uint32_t slot);
+    /// What a writer calls back through SourceDone when it no longer reads a slot.
+    struct Release {
+        EncoderPool* pool;
+        uint32_t slot;
+        static void call(void* self) {
+            auto* r = static_cast<Release*>(self);
+            r->pool->release(r->slot);
+        }
+    };
 
     ImageFormat format_;
     std::string dir_;  // with a trailing '/'

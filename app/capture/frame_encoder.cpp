@@ -89,8 +89,9 @@ std::array<uint8_t, kHeaderBytes> png_header(uint32_t width, uint32_t height) {
 
 }  // namespace
 
-FrameWriter::FrameWriter(ImageFormat format) : format_(format), chunk_(kChunkBytes) {
+FrameWriter::FrameWriter(ImageFormat format) : format_(format) {
     if (format_ == ImageFormat::kPng) {
+        chunk_.resize(kChunkBytes);
         z_ready_ = deflateInit2(&z_, 1, Z_DEFLATED, 15, 8, Z_RLE) == Z_OK;
     }
 }
@@ -141,7 +142,7 @@ bool FrameWriter::deflate_chunk(int flush, Sink& sink, uint32_t& crc, uint64_t& 
 }
 
 template <typename Sink>
-bool FrameWriter::encode_png(const PixelsRgba8& image, Sink& sink) {
+bool FrameWriter::encode_png(const PixelsRgba8& image, Sink& sink, const SourceDone& done) {
     if (!z_ready_ || deflateReset(&z_) != Z_OK) {
         return false;
     }
@@ -160,6 +161,7 @@ bool FrameWriter::encode_png(const PixelsRgba8& image, Sink& sink) {
             return false;
         }
     }
+    done();  // every row is compressed: the source is no longer read
     std::array<uint8_t, 16> tail{0,   0,   0,   0,   0,    0,    0,    0,
                                  'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
     put_u32(tail.data(), crc);
@@ -169,48 +171,37 @@ bool FrameWriter::encode_png(const PixelsRgba8& image, Sink& sink) {
 }
 
 template <typename Sink>
-bool FrameWriter::encode_ppm(const PixelsRgba8& image, Sink& sink) {
+bool FrameWriter::encode_ppm(const PixelsRgba8& image, Sink& sink, const SourceDone& done) {
+    // The whole frame is converted into the writer's own buffer first, so the source (a frame
+    // slot the renderer waits for) is released before any I/O: a PPM's time is its write, which
+    // can block for milliseconds while the kernel writes dirty pages back.
     char header[48];
     const int n =
         std::snprintf(header, sizeof(header), "P6\n%u %u\n255\n", image.width, image.height);
-    if (!sink.write(reinterpret_cast<const uint8_t*>(header), static_cast<size_t>(n))) {
-        return false;
-    }
-    // Row by row into the chunk (a row of RGB is 3·width bytes), written out when the next row
-    // would not fit: a tight loop per row and a write() per 64 KiB.
+    const size_t header_bytes = static_cast<size_t>(n);
     const size_t row_bytes = size_t{image.width} * 3;
-    if (chunk_.size() < row_bytes) {
-        chunk_.resize(row_bytes);  // rows wider than 21,845 pixels: once, on the first frame
-    }
-    size_t fill = 0;
+    ppm_.resize(header_bytes + row_bytes * image.height);  // no allocation after the first frame
+    std::memcpy(ppm_.data(), header, header_bytes);
     for (uint32_t y = 0; y < image.height; ++y) {
-        if (fill + row_bytes > chunk_.size()) {
-            if (!sink.write(chunk_.data(), fill)) {
-                return false;
-            }
-            fill = 0;
-        }
         const uint8_t* src = image.data + size_t{y} * image.width * 4;
-        uint8_t* dst = chunk_.data() + fill;
+        uint8_t* dst = ppm_.data() + header_bytes + row_bytes * y;
         for (uint32_t x = 0; x < image.width; ++x) {
             dst[3 * x] = src[4 * x];
             dst[3 * x + 1] = src[4 * x + 1];
             dst[3 * x + 2] = src[4 * x + 2];
         }
-        fill += row_bytes;
     }
-    if (fill > 0 && !sink.write(chunk_.data(), fill)) {
-        return false;
-    }
-    return true;
+    done();
+    return sink.write(ppm_.data(), ppm_.size());
 }
 
 bool FrameWriter::encode(const PixelsRgba8& image, std::vector<uint8_t>& out) {
     MemorySink sink(out);
-    return format_ == ImageFormat::kPng ? encode_png(image, sink) : encode_ppm(image, sink);
+    return format_ == ImageFormat::kPng ? encode_png(image, sink, {}) : encode_ppm(image, sink, {});
 }
 
-engine::Result<void> FrameWriter::write_file(const PixelsRgba8& image, const std::string& path) {
+engine::Result<void> FrameWriter::write_file(const PixelsRgba8& image, const std::string& path,
+                                             const SourceDone& done) {
     // Same folder as the target, so the rename never crosses a file system and stays atomic; the
     // pid keeps two processes writing the same file from sharing a temporary.
     char suffix[32];
@@ -221,8 +212,8 @@ engine::Result<void> FrameWriter::write_file(const PixelsRgba8& image, const std
         return engine::fail(engine::Error::Kind::kIo, path + ": " + std::strerror(errno));
     }
     FileSink sink(fd);
-    const bool encoded =
-        format_ == ImageFormat::kPng ? encode_png(image, sink) : encode_ppm(image, sink);
+    const bool encoded = format_ == ImageFormat::kPng ? encode_png(image, sink, done)
+                                                      : encode_ppm(image, sink, done);
     int error_number = sink.error();
     // close reports write errors that were delayed (a full disk on some file systems).
     if (::close(fd) != 0 && error_number == 0) {

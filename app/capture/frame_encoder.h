@@ -1,10 +1,11 @@
 // app/capture/frame_encoder.h — encoding a captured frame (fast PNG or PPM) straight into its file.
 //
 // A FrameWriter belongs to one encoder thread and keeps everything an image needs — the zlib
-// stream, one filtered scanline, a 64 KiB output chunk, the path strings — from frame to frame, so
-// a steady capture allocates nothing per frame (no malloc, no mmap/munmap of megabyte buffers, no
-// page faults). The output streams into the file as it is compressed; the PNG's single IDAT
-// chunk gets its length written last (pwrite), so no whole-file buffer is needed either.
+// stream, one filtered scanline, a 64 KiB output chunk (PNG) or the whole file (PPM), the path
+// strings — from frame to frame, so a steady capture allocates nothing per frame (no malloc, no
+// mmap/munmap of megabyte buffers, no page faults). A PNG streams into its file as it is
+// compressed (its single IDAT chunk gets its length written last, with pwrite); a PPM, which
+// costs little but its write, is converted first so its source is released before the I/O.
 // The PNG setting is chosen for speed: opaque RGB, the "sub" filter on every row and zlib level 1
 // with the RLE strategy, several times faster than a general-purpose encoder at a size within a
 // few tens of percent.
@@ -32,6 +33,18 @@ inline PixelsRgba8 pixels_of(const engine::ImageRgba8& image) {
     return {image.bytes.data(), image.width, image.height};
 }
 
+/// Called once the source pixels are no longer needed, before the file is finished (the
+/// encoder pool releases the frame slot then). Empty: nothing to call.
+struct SourceDone {
+    void (*call)(void*) = nullptr;
+    void* context = nullptr;
+    void operator()() const {
+        if (call != nullptr) {
+            call(context);
+        }
+    }
+};
+
 class FrameWriter {
   public:
     explicit FrameWriter(ImageFormat format);
@@ -40,17 +53,20 @@ class FrameWriter {
     FrameWriter& operator=(const FrameWriter&) = delete;
 
     /// Encodes `image` into `path` through "<path>.tmp-<pid>" and a rename, so a reader never
-    /// sees a half-written frame. Errors name the file ("DIR/frame_0003.png: File too large").
-    engine::Result<void> write_file(const PixelsRgba8& image, const std::string& path);
+    /// sees a half-written frame; `done` runs as soon as `image` is no longer read (a PNG once
+    /// compressed, a PPM once converted, before its write). Errors name the file
+    /// ("DIR/frame_0003.png: File too large").
+    engine::Result<void> write_file(const PixelsRgba8& image, const std::string& path,
+                                    const SourceDone& done = {});
 
     /// The same bytes in memory, appended to `out` (tests, the bench's encode-only figure).
     bool encode(const PixelsRgba8& image, std::vector<uint8_t>& out);
 
   private:
     template <typename Sink>
-    bool encode_png(const PixelsRgba8& image, Sink& sink);
+    bool encode_png(const PixelsRgba8& image, Sink& sink, const SourceDone& done);
     template <typename Sink>
-    bool encode_ppm(const PixelsRgba8& image, Sink& sink);
+    bool encode_ppm(const PixelsRgba8& image, Sink& sink, const SourceDone& done);
     template <typename Sink>
     bool deflate_chunk(int flush, Sink& sink, uint32_t& crc, uint64_t& total);
     void filter_row(const PixelsRgba8& image, uint32_t y);
@@ -59,7 +75,8 @@ class FrameWriter {
     z_stream z_{};
     bool z_ready_ = false;
     std::vector<uint8_t> row_;    // one filtered PNG scanline
-    std::vector<uint8_t> chunk_;  // compressed output / PPM rows on their way to the file
+    std::vector<uint8_t> chunk_;  // PNG: compressed output on its way to the file
+    std::vector<uint8_t> ppm_;    // PPM: the whole file, so the source is released before I/O
     std::string temp_path_;
 };
 
