@@ -100,10 +100,10 @@ void EncoderPool::work() {
         format_frame_name(name, job.frame, name_digits_, format_);
         path.assign(dir_).append(name);  // reuses the strings' storage
         // The slot goes back as soon as the writer no longer reads it (before a PPM's write).
-        Release release{this, job.slot};
+        Release release{this, job.slot, false};
         engine::Result<void> written =
             writer.write_file(job.pixels, path, {&Release::call, &release});
-        release.call(&release);  // after an early error too (a second release changes nothing)
+        Release::call(&release);  // if the writer failed before it let go of the slot
         const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
         std::lock_guard lock(mutex_);
         busy_s_ += seconds;

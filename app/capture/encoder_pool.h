@@ -60,13 +60,19 @@ class EncoderPool {
     };
     void work();
     void release(uint32_t slot);
-    /// What a writer calls back through SourceDone when it no longer reads a slot.
+    /// What a writer calls back through SourceDone when it no longer reads a slot. It releases
+    /// the slot once: by then the capture may have handed the slot's next frame over, whose hold
+    /// a second release would end too early.
     struct Release {
         EncoderPool* pool;
         uint32_t slot;
+        bool released = false;
         static void call(void* self) {
             auto* r = static_cast<Release*>(self);
-            r->pool->release(r->slot);
+            if (!r->released) {
+                r->released = true;
+                r->pool->release(r->slot);
+            }
         }
     };
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "app/capture/encoder_pool.h"
 #include "app/capture/frame_encoder.h"
 #include "app/capture/frame_log.h"
 #include "app/capture/frame_name.h"
@@ -130,6 +131,50 @@ TEST(FrameWriter, AFailedOpenNamesTheFile) {
     const auto r = writer.write_file(app::pixels_of(image), "/nonexistent-dir/frame_0000.png");
     ASSERT_FALSE(r.has_value());
     EXPECT_EQ(r.error().message, "/nonexistent-dir/frame_0000.png: No such file or directory");
+}
+
+/// A 64x48 image that differs for every frame number.
+engine::ImageRgba8 frame_image(int frame) {
+    engine::ImageRgba8 image{64, 48, std::vector<uint8_t>(64 * 48 * 4, 255)};
+    for (size_t i = 0; i < image.bytes.size(); i += 4) {
+        image.bytes[i] = static_cast<uint8_t>(frame);
+        image.bytes[i + 1] = static_cast<uint8_t>(i * 7 + static_cast<size_t>(frame));
+        image.bytes[i + 2] = static_cast<uint8_t>(frame >> 8);
+    }
+    return image;
+}
+
+// The capture's protocol: wait for a slot's release, refill it, hand it over. A slot released
+// while a frame still reads it (or twice, ending the next frame's hold) shows as a file holding
+// another frame's pixels, or as a frame written twice and another never.
+TEST(EncoderPool, NeverHandsASlotBackWhileAFrameStillReadsIt) {
+    for (app::ImageFormat format : {app::ImageFormat::kPng, app::ImageFormat::kPpm}) {
+        const fs::path dir =
+            vkshade_test::fresh_dir(format == app::ImageFormat::kPng ? "png" : "ppm");
+        fs::create_directories(dir);
+        constexpr int kFrames = 300;
+        std::array<engine::ImageRgba8, 2> slots;
+        {
+            app::EncoderPool pool(2, 2, format, dir, 4);
+            for (int frame = 0; frame < kFrames; ++frame) {
+                const auto slot = static_cast<uint32_t>(frame % 2);
+                pool.wait_until_released(slot);
+                slots[slot] = frame_image(frame);
+                pool.push(frame, slot, app::pixels_of(slots[slot]));
+            }
+            ASSERT_TRUE(pool.finish().has_value());
+        }
+        for (int frame = 0; frame < kFrames; ++frame) {
+            const engine::ImageRgba8 expected = frame_image(frame);
+            const std::vector<uint8_t> bytes = format == app::ImageFormat::kPng
+                                                   ? app::encode_png_fast(expected)
+                                                   : app::encode_ppm(expected);
+            const std::string file =
+                vkshade_test::read_file(dir / app::frame_file_name(frame, 4, format));
+            ASSERT_EQ(std::vector<uint8_t>(file.begin(), file.end()), bytes) << "frame " << frame;
+        }
+        EXPECT_TRUE(vkshade_test::leftover_temporaries(dir).empty());
+    }
 }
 
 TEST(FrameNames, PadToTheLastFrameNumberAndAtLeastFourDigits) {
