@@ -34,14 +34,16 @@ configure_file(fault_layer/VkLayer_vkshade_fault.json.in
   "${VKSHADE_FAULT_LAYER_HOME}/vulkan/implicit_layer.d/VkLayer_vkshade_fault.json" @ONLY)
 
 # What the tests that run the binary share: starting it as a user's shell does
-# (tests/child_process.*) and reading what it left in --out (tests/capture_folder.*).
+# (tests/support/child_process.*, over app/common/child_process.*) and reading what it left in
+# --out (tests/support/capture_folder.*).
 add_library(vkshade_test_support STATIC support/child_process.cpp support/capture_folder.cpp)
 target_include_directories(vkshade_test_support PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json vkshade_common
                                             PRIVATE vkshade_warnings)
 
 add_executable(vkshade_unit_tests
   unit/test_mesh_normals.cpp
+  unit/test_mesh_order.cpp
   unit/test_normal_matrix.cpp
   unit/test_reference_renderer.cpp
   unit/test_params.cpp
@@ -94,6 +96,23 @@ target_compile_definitions(vkshade_bench_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_test_output")
 add_dependencies(vkshade_bench_tests vkshade)
 gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
+# The headless capture's resources and files: no allocation or page faults per frame, flat memory
+# over long captures, streamed records, frame names, --format none, exit codes (tests/capture/).
+# allocation_counter.cpp replaces operator new/delete for this executable only.
+add_executable(vkshade_capture_tests
+  capture/allocation_counter.cpp
+  capture/test_capture_resources.cpp
+  capture/test_capture_files.cpp
+  capture/test_frame_encoder.cpp)
+target_link_libraries(vkshade_capture_tests PRIVATE vkshade_test_support vkshade_app
+                                                    GTest::gtest_main vkshade_warnings)
+target_compile_definitions(vkshade_capture_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/capture_test_output")
+add_dependencies(vkshade_capture_tests vkshade)
+gtest_discover_tests(vkshade_capture_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.

@@ -1,7 +1,9 @@
 // app/capture/shard.cpp — a shard's frames, record name and record object (app/capture/shard.h).
 #include "app/capture/shard.h"
 
-#include "app/capture/frame_encoder.h"
+#include <charconv>
+
+#include "app/capture/frame_name.h"
 
 namespace app {
 namespace {
@@ -27,6 +29,15 @@ std::filesystem::path capture_record_path(const Options& options) {
            (options.shard ? shard_record_name(*options.shard) : std::string("capture.json"));
 }
 
+std::filesystem::path capture_stream_path(const Options& options) {
+    if (!options.shard) {
+        return options.out_dir / "frames.jsonl";
+    }
+    std::string name = shard_record_name(*options.shard);  // "shard-2-of-4.json"
+    name.replace(name.size() - 5, 5, ".frames.jsonl");
+    return options.out_dir / name;
+}
+
 nlohmann::json shard_json(const Shard& shard, int frames) {
     const Block block = shard_block(shard, frames);
     return {{"index", shard.index},
@@ -40,16 +51,21 @@ bool capture_owns_file(const Options& options, std::string_view name) {
     if (!options.shard) {
         return true;
     }
-    if (name == capture_record_path(options).filename().string()) {
+    if (name == capture_record_path(options).filename().string() ||
+        name == capture_stream_path(options).filename().string()) {
         return true;
     }
-    const Block block = capture_frames(options);
-    for (int frame = block.begin; frame < block.end; ++frame) {
-        if (name == frame_file_name(frame, options.format)) {
-            return true;
-        }
+    // "frame_<k>.<ext>" with k in the block, however many digits the names are padded to.
+    const std::string suffix = std::string(".") + format_extension(options.format);
+    if (!name.starts_with("frame_") || !name.ends_with(suffix)) {
+        return false;
     }
-    return false;
+    const std::string_view digits = name.substr(6, name.size() - 6 - suffix.size());
+    int frame = -1;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), frame);
+    const Block block = capture_frames(options);
+    return ec == std::errc{} && end == digits.data() + digits.size() && frame >= block.begin &&
+           frame < block.end;
 }
 
 }  // namespace app

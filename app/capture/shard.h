@@ -32,6 +32,11 @@ std::optional<Shard> parse_shard_record_name(std::string_view name);
 /// Where the capture writes its record: <out>/capture.json, or <out>/shard-I-of-N.json.
 std::filesystem::path capture_record_path(const Options& options);
 
+/// Where a long capture streams its per-frame records (app/capture/frame_log.h):
+/// <out>/frames.jsonl, or <out>/shard-I-of-N.frames.jsonl, so shards sharing a folder never share
+/// the file.
+std::filesystem::path capture_stream_path(const Options& options);
+
 /// The "shard" object of a shard record: {"index", "count", "first_frame", "end_frame",
 /// "frames"} (end_frame is one past the last; frames is the whole capture's --frames).
 nlohmann::json shard_json(const Shard& shard, int frames);

@@ -105,8 +105,10 @@ Result<void> set_format(const std::string& flag, const std::string& text, Option
         o.format = ImageFormat::kPng;
     } else if (name == "ppm") {
         o.format = ImageFormat::kPpm;
+    } else if (name == "none") {
+        o.format = ImageFormat::kNone;
     } else {
-        return invalid(flag + ": unknown format '" + text + "' (expected png or ppm)");
+        return invalid(flag + ": unknown format '" + text + "' (expected png, ppm or none)");
     }
     return {};
 }
@@ -258,7 +260,10 @@ FlagGroup output_flags() {
          scene_flag("--fps", "F",
                     "capture time step: frame k is at t = k / F; F >= " + num(L::kMinFps), P::kFps,
                     &SceneParams::fps),
-         {"--format", "png|ppm", "image format of captured frames", "png", set_format},
+         {"--format", "png|ppm|none",
+          "image format of captured frames; none renders without reading back or writing images "
+          "(only capture.json: timing and dry runs)",
+          "png", set_format},
          {"--shard", "I/N",
           "render block I (from 0) of N of the --frames; I, N may be auto (Slurm, Kubernetes, "
           "GNU parallel)",

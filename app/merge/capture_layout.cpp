@@ -10,7 +10,8 @@
 #include <optional>
 #include <sstream>
 
-#include "app/capture/frame_encoder.h"
+#include "app/capture/frame_log.h"
+#include "app/capture/frame_name.h"
 #include "app/common/stats.h"
 
 namespace app {
@@ -75,6 +76,25 @@ engine::Result<json> parse_file(const fs::path& path) {
     return doc;
 }
 
+/// The per-frame records of a JSON Lines file, one object a line.
+engine::Result<json> read_frame_lines(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return invalid("merge: cannot read " + path.string() + " (" + std::strerror(errno) + ")");
+    }
+    json frames = json::array();
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        json record = json::parse(line, nullptr, /*allow_exceptions=*/false);
+        if (record.is_discarded() || !record.is_object()) {
+            return invalid("merge: " + path.string() + ":" + std::to_string(number) +
+                           ": not a frame record");
+        }
+        frames.push_back(std::move(record));
+    }
+    return frames;
+}
+
 std::vector<double> frame_values(const std::vector<ShardRecord>& shards, const char* key) {
     std::vector<double> values;
     for (const ShardRecord& s : shards) {
@@ -102,7 +122,8 @@ json summary_over(const std::vector<ShardRecord>& shards) {
         encode_busy += summary_number(s, "encode_busy_s");
         rendered += summary_number(s, "frames");
     }
-    const std::vector<double> cpu = frame_values(shards, "cpu_ms");
+    const std::vector<double> frame_ms = frame_values(shards, "frame_ms");
+    const std::vector<double> latency = frame_values(shards, "latency_ms");
     const std::vector<double> gpu = frame_values(shards, "gpu_ms");
     json summary = {{"frames", shards.front().frames},
                     {"format", shards.front().doc["summary"]["format"]},
@@ -111,8 +132,11 @@ json summary_over(const std::vector<ShardRecord>& shards) {
                     {"wall_s_max", wall_max},
                     {"frames_per_s_per_shard", wall_sum > 0.0 ? rendered / wall_sum : 0.0},
                     {"encode_busy_s", encode_busy},
-                    {"cpu_ms_median", quantile(cpu, 0.5)},
-                    {"cpu_ms_p95", quantile(cpu, 0.95)}};
+                    {"frame_ms_median", quantile(frame_ms, 0.5)},
+                    {"frame_ms_p95", quantile(frame_ms, 0.95)},
+                    {"latency_ms_median", quantile(latency, 0.5)},
+                    {"latency_ms_p95", quantile(latency, 0.95)},
+                    {"statistics_frames", frame_ms.size()}};
     if (!gpu.empty()) {
         summary["gpu_ms_median"] = quantile(gpu, 0.5);
         summary["gpu_ms_p95"] = quantile(gpu, 0.95);
@@ -133,8 +157,8 @@ json shard_entry(const ShardRecord& s) {
 
 }  // namespace
 
-std::string capture_frame_file(int frame, int /*frames*/, ImageFormat format) {
-    return frame_file_name(frame, format);
+std::string capture_frame_file(int frame, int frames, ImageFormat format) {
+    return frame_file_name(frame, frame_name_digits(frames), format);
 }
 
 std::string capture_record_file() {
@@ -161,6 +185,15 @@ engine::Result<ShardRecord> read_shard_record(const fs::path& dir, const fs::pat
     r.frames_completed = *completed;
     if (doc->contains("stopped_by") && (*doc)["stopped_by"].is_string()) {
         r.stopped_by = (*doc)["stopped_by"].get<std::string>();
+    }
+    if (doc->contains("frames_file") && (*doc)["frames_file"].is_string()) {
+        // A long shard streamed its per-frame records beside its record (app/capture/frame_log.h).
+        auto streamed = read_frame_lines(dir / (*doc)["frames_file"].get<std::string>());
+        if (!streamed) {
+            return std::unexpected(streamed.error());
+        }
+        (*doc)["frames"] = std::move(*streamed);
+        doc->erase("frames_file");
     }
     if (!doc->contains("frames") || !(*doc)["frames"].is_array()) {
         (*doc)["frames"] = json::array();
@@ -198,6 +231,7 @@ json merged_capture_json(const std::vector<ShardRecord>& shards) {
     json doc = {{"vkshade_version", first.doc["vkshade_version"]},
                 {"scene", record_scene(first)},
                 {"device", first.doc.value("device", json::object())},
+                {"frame_name_digits", frame_name_digits(first.frames)},
                 {"pipelines", first.doc.value("pipelines", json::array())},
                 {"engine", first.doc.value("engine", json::object())},
                 {"summary", summary_over(shards)},

@@ -17,6 +17,7 @@
 #include <system_error>
 #include <vector>
 
+#include "app/capture/frame_log.h"
 #include "app/cli/commands.h"
 #include "app/common/command.h"
 #include "app/common/json_text.h"
@@ -162,6 +163,26 @@ Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move)
     return moved;
 }
 
+/// A single run of more than FrameLogSettings::frames_in_json frames keeps its per-frame records
+/// in frames.jsonl, not in capture.json; so does the merge of one.
+Result<void> stream_long_frames(nlohmann::json& merged, const fs::path& out) {
+    nlohmann::json& frames = merged["frames"];
+    if (static_cast<long long>(frames.size()) <= FrameLogSettings{}.frames_in_json) {
+        return {};
+    }
+    std::string text;
+    for (const nlohmann::json& f : frames) {
+        text += json_text(f) + "\n";
+    }
+    const fs::path path = out / "frames.jsonl";
+    if (auto w = engine::write_file_atomic(path, {text.begin(), text.end()}); !w) {
+        return std::unexpected(w.error());
+    }
+    merged.erase("frames");
+    merged["frames_file"] = path.filename().string();
+    return {};
+}
+
 Result<std::string> run_merge(const MergeOptions& o) {
     auto plan = plan_merge(o.dirs);
     if (!plan) {
@@ -179,7 +200,11 @@ Result<std::string> run_merge(const MergeOptions& o) {
     if (!moved) {
         return std::unexpected(moved.error());
     }
-    const std::string text = json_text(merged_capture_json(plan->shards), 2) + "\n";
+    nlohmann::json merged = merged_capture_json(plan->shards);
+    if (auto streamed = stream_long_frames(merged, o.out); !streamed) {
+        return std::unexpected(streamed.error());
+    }
+    const std::string text = json_text(merged, 2) + "\n";
     const fs::path record = o.out / capture_record_file();
     if (auto w = engine::write_file_atomic(record, {text.begin(), text.end()}); !w) {
         return std::unexpected(w.error());

@@ -50,6 +50,7 @@ struct RecordedPass {
     VkBuffer object_vertices = VK_NULL_HANDLE;
     VkBuffer object_indices = VK_NULL_HANDLE;
     uint32_t object_index_count = 0;
+    VkIndexType object_index_type = VK_INDEX_TYPE_UINT32;
     DrawConstants object{};
     VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
     DrawConstants lamp{};
@@ -103,6 +104,7 @@ class SceneRenderer {
         Buffer vertices;
         Buffer indices;
         uint32_t index_count = 0;
+        VkIndexType index_type = VK_INDEX_TYPE_UINT32;
     };
     static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
     void note_variant(const PipelineKey& key);
@@ -115,6 +117,7 @@ class SceneRenderer {
     DescriptorPoolHandle descriptor_pool_;
     std::vector<Buffer> uniforms_;
     std::vector<VkDescriptorSet> descriptor_sets_;  // freed with the pool
+    std::optional<SceneParams> validated_;          // the last value validate() accepted
     std::optional<MeshParams> object_params_;
     std::optional<GpuMesh> object_;
     std::optional<GpuMesh> lamp_;

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tests/support/child_process.h"
@@ -52,17 +52,44 @@ bool is_vulkan_driver_or_layer(const std::string& name) {
     return starts_with_any(name, {"libvulkan_", "libVkLayer_"});
 }
 
+/// The first whitespace-delimited word of `text` at or after `from`.
+std::string word_at(const std::string& text, std::size_t from) {
+    const std::size_t begin = text.find_first_not_of(" \t", from);
+    if (begin == std::string::npos) {
+        return {};
+    }
+    const std::size_t end = text.find_first_of(" \t", begin);
+    return text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
 /// Library base name -> base name of what needed or dlopened it, from an LD_DEBUG=files log.
+/// A line reads "file=<path> [<ns>];  needed by <parent> [<ns>]" or "... dynamically loaded by
+/// <parent> ...". (Parsed by hand: GCC 12's <regex> warns -Wmaybe-uninitialized under ASan.)
 std::map<std::string, std::string> loaded_by(const fs::path& log_dir) {
     std::map<std::string, std::string> parents;
-    const std::regex line(R"(file=(\S+) \[\d+\];\s+(needed by|dynamically loaded by) (\S+))");
     for (const auto& entry : fs::directory_iterator(log_dir)) {
         std::ifstream in(entry.path());
         std::string text;
-        std::smatch m;
         while (std::getline(in, text)) {
-            if (std::regex_search(text, m, line)) {
-                parents.emplace(base_name(m[1].str()), base_name(m[3].str()));
+            const std::size_t file = text.find("file=");
+            if (file == std::string::npos) {
+                continue;
+            }
+            std::size_t by = std::string::npos;
+            for (const std::string_view marker : {"needed by ", "dynamically loaded by "}) {
+                const std::size_t at = text.find(marker, file);
+                if (at != std::string::npos) {
+                    by = at + marker.size();
+                    break;
+                }
+            }
+            if (by == std::string::npos) {
+                continue;
+            }
+            const std::string child = word_at(text, file + 5);
+            const std::string parent = word_at(text, by);
+            if (!child.empty() && !parent.empty()) {
+                parents.emplace(base_name(child), base_name(parent));
             }
         }
     }

@@ -52,8 +52,9 @@ inline nlohmann::json comparable(nlohmann::json doc) {
         doc.erase(key);
     }
     for (nlohmann::json& f : doc["frames"]) {
-        f.erase("cpu_ms");
-        f.erase("gpu_ms");
+        for (const char* timing : {"frame_ms", "latency_ms", "gpu_ms"}) {
+            f.erase(timing);
+        }
     }
     return doc;
 }

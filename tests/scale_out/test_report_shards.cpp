@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -81,7 +80,20 @@ std::string csv_without_timings(const std::string& csv) {
 /// report.md with every number masked: the same text, tables and findings around the numbers
 /// (the numbers themselves are compared through report.json and report.csv).
 std::string md_skeleton(const std::string& md) {
-    const std::string masked = std::regex_replace(md, std::regex("[0-9][0-9.e+-]*"), "#");
+    // Each run of [0-9][0-9.e+-]* becomes "#" (by hand: GCC 12's <regex> warns under ASan).
+    std::string masked;
+    for (std::size_t i = 0; i < md.size();) {
+        if (md[i] >= '0' && md[i] <= '9') {
+            masked += '#';
+            ++i;
+            while (i < md.size() && ((md[i] >= '0' && md[i] <= '9') || md[i] == '.' ||
+                                     md[i] == 'e' || md[i] == '+' || md[i] == '-')) {
+                ++i;
+            }
+        } else {
+            masked += md[i++];
+        }
+    }
     // The paragraph before "Scene:" quotes the command line, which differs by design.
     return masked.substr(masked.find("\nScene:"));
 }

@@ -56,7 +56,7 @@ TEST(Shard, WritesOnlyItsBlockUnderGlobalNumbersAndItsOwnRecord) {
         EXPECT_EQ(f["frame"], 2 + i);
         EXPECT_EQ(f["file"], frame_name(2 + i));
         EXPECT_EQ(f["t"], double(2 + i) / 60.0);
-        EXPECT_TRUE(f["cpu_ms"].is_number());
+        EXPECT_TRUE(f["frame_ms"].is_number());
     }
 }
 
