@@ -34,20 +34,25 @@ configure_file(fault_layer/VkLayer_vkshade_fault.json.in
   "${VKSHADE_FAULT_LAYER_HOME}/vulkan/implicit_layer.d/VkLayer_vkshade_fault.json" @ONLY)
 
 # What the tests that run the binary share: starting it as a user's shell does
-# (tests/child_process.*) and reading what it left in --out (tests/capture_folder.*).
+# (tests/support/child_process.*, over app/common/child_process.*) and reading what it left in
+# --out (tests/support/capture_folder.*).
 add_library(vkshade_test_support STATIC support/child_process.cpp support/capture_folder.cpp)
 target_include_directories(vkshade_test_support PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json vkshade_common
                                             PRIVATE vkshade_warnings)
 
 add_executable(vkshade_unit_tests
   unit/test_mesh_normals.cpp
+  unit/test_mesh_order.cpp
   unit/test_normal_matrix.cpp
   unit/test_reference_renderer.cpp
   unit/test_params.cpp
   unit/test_options.cpp
   unit/test_scene_file.cpp
-  unit/test_stats.cpp)
+  unit/test_shard.cpp
+  unit/test_stats.cpp
+  unit/test_json_text.cpp
+  unit/test_lighting_numbers.cpp)
 target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                  vkshade_warnings)
 gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
@@ -58,7 +63,12 @@ add_executable(vkshade_gpu_tests
   gpu/test_reference_match.cpp
   gpu/test_seed_observations.cpp
   gpu/test_leave_out.cpp
-  gpu/test_pipeline_cache.cpp)
+  gpu/test_pipeline_cache.cpp
+  gpu/test_float_extremes.cpp
+  gpu/test_validation_canaries.cpp
+  gpu/test_capture_validation.cpp
+  gpu/test_transformed_reference.cpp
+  gpu/test_lighting_numbers.cpp)
 target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_gpu_tests PRIVATE
@@ -67,7 +77,7 @@ gtest_discover_tests(vkshade_gpu_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
-add_executable(vkshade_cli_tests cli/test_cli.cpp)
+add_executable(vkshade_cli_tests cli/test_cli.cpp cli/test_headless_libraries.cpp)
 target_link_libraries(vkshade_cli_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                 vkshade_warnings)
 target_compile_definitions(vkshade_cli_tests PRIVATE
@@ -86,6 +96,23 @@ target_compile_definitions(vkshade_bench_tests PRIVATE
   VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_test_output")
 add_dependencies(vkshade_bench_tests vkshade)
 gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
+# The headless capture's resources and files: no allocation or page faults per frame, flat memory
+# over long captures, streamed records, frame names, --format none, exit codes (tests/capture/).
+# allocation_counter.cpp replaces operator new/delete for this executable only.
+add_executable(vkshade_capture_tests
+  capture/allocation_counter.cpp
+  capture/test_capture_resources.cpp
+  capture/test_capture_files.cpp
+  capture/test_frame_encoder.cpp)
+target_link_libraries(vkshade_capture_tests PRIVATE vkshade_test_support vkshade_app
+                                                    GTest::gtest_main vkshade_warnings)
+target_compile_definitions(vkshade_capture_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/capture_test_output")
+add_dependencies(vkshade_capture_tests vkshade)
+gtest_discover_tests(vkshade_capture_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.
@@ -125,6 +152,26 @@ target_compile_definitions(vkshade_view_tests PRIVATE
 gtest_discover_tests(vkshade_view_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
+# `vkshade compare` (tests/compare/): PNG decoding of every format, the shared metric and its pass
+# rule, the heat map's legend, and the command against CPU-reference renderings.
+find_package(ZLIB REQUIRED)
+add_executable(vkshade_compare_tests
+  support/png_writer.cpp
+  compare/test_png_read.cpp
+  compare/test_compare_metric.cpp
+  compare/test_compare_options.cpp
+  compare/test_compare_cli.cpp
+  compare/test_compare_input.cpp)
+target_link_libraries(vkshade_compare_tests PRIVATE vkshade_test_support vkshade_app ZLIB::ZLIB
+                                                    GTest::gtest_main vkshade_warnings)
+target_compile_definitions(vkshade_compare_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/compare_test_output"
+  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
+add_dependencies(vkshade_compare_tests vkshade VkLayer_vkshade_fault)
+gtest_discover_tests(vkshade_compare_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
 add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_controls.cpp
                                     viewer/test_viewer_faults.cpp)
@@ -145,6 +192,7 @@ gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
 add_executable(vkshade_robustness_tests
   robustness/test_robustness.cpp
   robustness/test_signals.cpp
+  robustness/test_stop_phases.cpp
   robustness/test_vulkan_faults.cpp)
 target_link_libraries(vkshade_robustness_tests PRIVATE vkshade_test_support vkshade_app GTest::gtest_main
                                                        nlohmann_json::nlohmann_json vkshade_warnings)
@@ -156,8 +204,44 @@ add_dependencies(vkshade_robustness_tests vkshade VkLayer_vkshade_fault)
 gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
+# Scale-out (issue 15, tests/scale_out/): --shard and vkshade merge through the binary: shards equal
+# a single run byte for byte, a failed shard is rerun with --resume, and every kind of bad input to
+# merge is one line, exit 2, nothing written; `vkshade report --shard/--merge` equals one report.
+# (The real schedulers are the "scheduler" tests below.)
+add_executable(vkshade_scale_out_tests
+  scale_out/test_shards.cpp
+  scale_out/test_merge_input.cpp
+  scale_out/test_report_shards.cpp)
+target_link_libraries(vkshade_scale_out_tests PRIVATE vkshade_test_support GTest::gtest_main
+                                                      nlohmann_json::nlohmann_json vkshade_warnings)
+target_compile_definitions(vkshade_scale_out_tests PRIVATE
+  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
+  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/scale_out_test_output"
+  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
+add_dependencies(vkshade_scale_out_tests vkshade VkLayer_vkshade_fault)
+gtest_discover_tests(vkshade_scale_out_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+
+# The real schedulers (issue 15), label "scheduler" (ctest -L scheduler): GNU parallel runs 4 shards
+# into one shared folder (tests/scale_out/gnu_parallel_test.sh); a real single-node Slurm, whose
+# munged, slurmctld and slurmd tests/scale_out/slurm_test.sh starts with a throw-away slurm.conf
+# and stops after, runs `sbatch --wait --array=0-3` of the README's sbatch script. Each merged
+# capture must equal a single run byte for byte. About 1 s and 12 s on the 2-core machine. The
+# Slurm test needs root (CI runs as root) and fails, never skips, when a daemon does not come up.
+set(VKSHADE_SCHEDULER_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/scheduler_test_output")
+add_test(NAME scheduler_gnu_parallel
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/gnu_parallel_test.sh"
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/gnu_parallel")
+add_test(NAME scheduler_slurm
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/slurm_test.sh"
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/slurm")
+set_tests_properties(scheduler_gnu_parallel scheduler_slurm PROPERTIES
+  LABELS scheduler ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 180)
+
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
-# between commands (a missing barrier) is a message, and any message fails the test. Under the asan
+# between commands (a missing barrier) is a message, and any message fails the test. They include
+# whole headless captures (gpu/test_capture_validation.cpp) and a canary with a deliberate hazard
+# that must be reported in this run (gpu/test_validation_canaries.cpp). Under the asan
 # preset this entry does not check leaks: with synchronization validation the layer (which the
 # loader dlcloses, so LeakSanitizer cannot name it) keeps ~750 KB at exit; the same tests' leak
 # check is the plain entries'.
@@ -179,3 +263,15 @@ add_test(NAME view_tests_sync_validation COMMAND vkshade_view_tests)
 set_tests_properties(view_tests_sync_validation PROPERTIES
   ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
   TIMEOUT 600)
+
+# Compile-time promises (issue 13.7): a VkResult returned through a function pointer cannot be
+# dropped (engine::VkFunction), and no Vulkan function pointer in engine/ or app/ bypasses it.
+get_target_property(VKSHADE_VULKAN_INCLUDES Vulkan::Headers INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME compile_check_vk_function_result_is_nodiscard
+  COMMAND ${CMAKE_COMMAND} "-DCXX=${CMAKE_CXX_COMPILER}"
+          "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/dropped_vk_function_result.cpp"
+          "-DINCLUDES=${PROJECT_SOURCE_DIR};${VKSHADE_VULKAN_INCLUDES}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/nodiscard_check.cmake")
+add_test(NAME compile_check_no_raw_vulkan_function_pointers
+  COMMAND ${CMAKE_COMMAND} "-DROOT=${PROJECT_SOURCE_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/no_raw_function_pointers.cmake")

@@ -2,12 +2,15 @@
 // --resume.
 #include "app/capture/capture_resume.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <system_error>
 
-#include "app/capture/frame_encoder.h"
+#include "app/capture/frame_name.h"
+#include "app/capture/shard.h"
+#include "app/common/json_text.h"
 #include "app/scene_io/scene_json.h"
 
 namespace app {
@@ -20,7 +23,23 @@ std::unexpected<engine::Error> invalid(const std::string& message) {
 }
 
 const char* format_name(ImageFormat format) {
-    return format == ImageFormat::kPng ? "png" : "ppm";
+    return format == ImageFormat::kNone ? "none" : format_extension(format);
+}
+
+/// The name padding of the capture being resumed: capture.json's, or 4 (what captures wrote
+/// before it was recorded). Names must not get wider mid-capture, or they would stop sorting.
+engine::Result<int> resumed_digits(const nlohmann::json& doc, const fs::path& json_path,
+                                   int frames) {
+    int digits = kMinFrameDigits;
+    if (doc.contains("frame_name_digits") && doc["frame_name_digits"].is_number_integer()) {
+        digits = std::clamp(doc["frame_name_digits"].get<int>(), kMinFrameDigits, 10);
+    }
+    if (frame_name_digits(frames) > digits) {
+        return invalid("--resume: " + json_path.string() + " names frames with " +
+                       std::to_string(digits) + " digits, too few for --frames " +
+                       std::to_string(frames) + "; start a new capture in another folder");
+    }
+    return digits;
 }
 
 engine::Result<nlohmann::json> read_capture_json(const fs::path& path) {
@@ -37,11 +56,14 @@ engine::Result<nlohmann::json> read_capture_json(const fs::path& path) {
     return doc;
 }
 
-/// Removes "<name>.tmp-<pid>" files a killed run left behind: never complete, never needed.
-void remove_temporaries(const fs::path& dir) {
+/// Removes "<name>.tmp-<pid>" files a killed run left behind: never complete, never needed. Only
+/// this capture's own: a shard leaves the other shards' in a shared folder alone.
+void remove_temporaries(const Options& options) {
     std::error_code ec;
-    for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
-        if (entry.path().filename().string().find(".tmp-") != std::string::npos) {
+    for (const fs::directory_entry& entry : fs::directory_iterator(options.out_dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const size_t tmp = name.find(".tmp-");
+        if (tmp != std::string::npos && capture_owns_file(options, name.substr(0, tmp))) {
             fs::remove(entry.path(), ec);
         }
     }
@@ -50,11 +72,19 @@ void remove_temporaries(const fs::path& dir) {
 }  // namespace
 
 engine::Result<ResumePoint> find_resume_point(const Options& options) {
+    const Block block = capture_frames(options);  // [0, frames), or a --shard's frames
     ResumePoint point;
+    point.first_frame = block.begin;
+    point.name_digits = frame_name_digits(options.frames);
     if (!options.resume) {
         return point;
     }
-    const fs::path json_path = options.out_dir / "capture.json";
+    const fs::path json_path = capture_record_path(options);
+    // A scheduler reruns a failed task with the same command line, --resume included, and the
+    // first try may have died before it wrote anything: a shard with no record starts afresh.
+    if (std::error_code ec; options.shard && !fs::exists(json_path, ec)) {
+        return point;
+    }
     auto doc = read_capture_json(json_path);
     if (!doc) {
         return std::unexpected(doc.error());
@@ -67,21 +97,31 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
     if (summary.is_object() && summary.contains("format") &&
         summary["format"] != format_name(options.format)) {
         return invalid("--resume: " + json_path.string() + " was captured as " +
-                       summary["format"].dump() + ", not " + format_name(options.format));
+                       json_text(summary["format"]) + ", not " + format_name(options.format));
     }
-    while (point.first_frame < options.frames &&
-           fs::exists(options.out_dir / frame_file_name(point.first_frame, options.format))) {
+    auto digits = resumed_digits(*doc, json_path, options.frames);
+    if (!digits) {
+        return std::unexpected(digits.error());
+    }
+    point.name_digits = *digits;
+    point.earlier_streamed = doc->contains("frames_file");
+    std::string name;
+    while (options.format != ImageFormat::kNone && point.first_frame < block.end) {
+        format_frame_name(name, point.first_frame, point.name_digits, options.format);
+        if (!fs::exists(options.out_dir / name)) {
+            break;
+        }
         ++point.first_frame;
     }
     const nlohmann::json& frames = doc->value("frames", nlohmann::json::array());
     for (const nlohmann::json& f : frames.is_array() ? frames : nlohmann::json::array()) {
         const nlohmann::json* index = f.is_object() && f.contains("frame") ? &f["frame"] : nullptr;
         if (index != nullptr && index->is_number_integer() &&
-            index->get<int64_t>() < point.first_frame && index->get<int64_t>() >= 0) {
+            index->get<int64_t>() < point.first_frame && index->get<int64_t>() >= block.begin) {
             point.earlier_frames.push_back(f);
         }
     }
-    remove_temporaries(options.out_dir);
+    remove_temporaries(options);
     return point;
 }
 

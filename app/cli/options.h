@@ -1,8 +1,8 @@
 // app/cli/options.h — the command line: what vkshade was asked to do, and with which SceneParams.
 //
 // Parsing never exits or prints: it returns Options or an Error of kind kInvalidInput whose message
-// is the one line the user sees ("--shininess: must be finite and >= 0, got -1"). `--help` text is
-// returned as a value so main decides where it goes.
+// is the one line the user sees ("--shininess: must be a finite number >= 0, got -1"). `--help`
+// text is returned as a value so main decides where it goes.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "app/cli/input_names.h"
+#include "app/cli/shard_option.h"
 #include "engine/core/error.h"
 #include "engine/scene/scene_params.h"
 
@@ -24,8 +26,8 @@ enum class Mode {
     kHelp,      ///< --help: print Options::help_text, exit 0
 };
 
-/// How capture writes its frames (`--format`).
-enum class ImageFormat { kPng, kPpm };
+/// How capture writes its frames (`--format`); kNone renders but writes no images.
+enum class ImageFormat { kPng, kPpm, kNone };
 
 struct Options {
     Mode mode = Mode::kViewer;
@@ -36,13 +38,20 @@ struct Options {
     bool validation = false;                   ///< --validation
     bool quiet = false;                        ///< --quiet: no progress line
     bool verbose = false;                      ///< --verbose: list what the engine created
-    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm
+    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm|none
     bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
     std::string help_text;                     ///< filled for kHelp
     bool resume = false;               ///< --resume: continue the partial capture in out_dir
                                        ///< (app/capture/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it
     std::filesystem::path save_scene;  ///< --save-scene: where main writes the effective scene
+    bool size_given = false;           ///< --size was on the command line (`vkshade compare`
+                                       ///< renders at its image's size otherwise)
+    std::optional<Shard> shard;        ///< --shard I/N: render only block I of the frames
+                                       ///< (app/capture/shard.h)
+    /// Which parameters the --scene file set (and no flag overrode), so that an error about one
+    /// names the file's key rather than a flag the user did not type (app/cli/input_names.h).
+    InputSources sources;
     /// --quit-after N: the viewer draws N frames back to back, prints a summary and quits (0: off)
     int quit_after = 0;
 };

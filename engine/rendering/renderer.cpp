@@ -1,28 +1,16 @@
-// engine/rendering/renderer.cpp — frame set-up in double, uniform and push-constant data, draw
-// recording.
+// engine/rendering/renderer.cpp — what a scene needs (meshes, pipelines) and draw recording; the
+// constants it draws with come from engine/rendering/draw_constants.h.
 #include "engine/rendering/renderer.h"
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
 #include <cassert>
 #include <cstring>
 
 #include "engine/core/pipeline_layout.h"
+#include "engine/scene/mesh_order.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
-
-FrameSetup frame_setup(const SceneParams& params, double t) {
-    FrameSetup s;
-    s.model = model_matrix(params.transform);
-    s.normal_matrix = normal_matrix(s.model);
-    s.view = camera_relative_view(params.camera);
-    s.proj = projection(params.camera, double(params.width) / double(params.height));
-    s.eye = params.camera.eye;
-    s.light_pos = light_position_at(params.light, t);
-    return s;
-}
 
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
     if (!params.light.draw_lamp) {
@@ -51,34 +39,6 @@ bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
     }
     return true;
 }
-
-namespace {
-
-DrawConstants draw_constants(const glm::dmat4& model, const glm::dmat3& normal,
-                             const glm::dvec3& eye, const glm::dvec3& color) {
-    // Camera-relative in double first: only the small difference is rounded to float.
-    const glm::dmat4 relative = glm::translate(glm::dmat4(1.0), -eye) * model;
-    DrawConstants dc{};
-    dc.model = glm::mat4(relative);
-    for (int i = 0; i < 3; ++i) {
-        dc.normal_matrix[i] = glm::vec4(glm::vec3(normal[i]), 0.0f);
-    }
-    dc.color = glm::vec4(glm::vec3(color), 1.0f);
-    return dc;
-}
-
-FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
-    FrameUniforms u{};
-    u.view_proj = glm::mat4(s.proj * s.view);
-    u.light_pos = glm::vec4(glm::vec3(s.light_pos - s.eye), 1.0f);
-    u.light_color = glm::vec4(glm::vec3(params.light.color), 1.0f);
-    u.material = glm::vec4(glm::dvec4(params.material.ambient, params.material.diffuse,
-                                      params.material.specular, params.material.shininess));
-    u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    return u;
-}
-
-}  // namespace
 
 Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass render_pass,
                                             uint32_t frames_in_flight, MeshLoader loader,
@@ -135,29 +95,45 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
     if (mesh.vertices.empty() || mesh.indices.empty()) {
         return fail(Error::Kind::kInvalidInput, "the mesh has no triangles");
     }
-    auto vertices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.vertices)),
+    // The same triangles in vertex-cache order, with 16-bit indices where they fit
+    // (engine/scene/mesh_order.h): a heavy sphere shades each vertex ~1.5 times instead of ~2.
+    const GpuMeshData data = order_for_gpu(mesh);
+    auto vertices = Buffer::create_with_data(context, std::as_bytes(std::span(data.vertices)),
                                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     if (!vertices) {
         return std::unexpected(vertices.error());
     }
-    auto indices = Buffer::create_with_data(context, std::as_bytes(std::span(mesh.indices)),
-                                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    const bool short_indices = !data.indices16.empty();
+    auto indices =
+        Buffer::create_with_data(context,
+                                 short_indices ? std::as_bytes(std::span(data.indices16))
+                                               : std::as_bytes(std::span(data.indices32)),
+                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (!indices) {
         return std::unexpected(indices.error());
     }
     return GpuMesh{std::move(*vertices), std::move(*indices),
-                   static_cast<uint32_t>(mesh.indices.size())};
+                   static_cast<uint32_t>(data.index_count()),
+                   short_indices ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
 }
 
 Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
-    if (auto valid = validate(params); !valid) {
-        return valid;
+    // Validated once per distinct value, not every frame: validation builds its messages as
+    // strings, and a steady capture must not allocate per frame.
+    if (!validated_ || !(*validated_ == params)) {
+        if (auto valid = validate(params); !valid) {
+            return valid;
+        }
+        validated_ = params;
     }
     if (!object_params_ || !(*object_params_ == params.mesh)) {
         Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
                                                                           : make_mesh(params.mesh);
         if (!mesh) {
             return std::unexpected(mesh.error());
+        }
+        if (auto in_range = check_mesh_range(*mesh); !in_range) {
+            return in_range;
         }
         auto gpu = upload(*context_, *mesh);
         if (!gpu) {
@@ -216,7 +192,8 @@ bool RecordedPass::operator==(const RecordedPass& o) const {
     return framebuffer == o.framebuffer && x == o.x && y == o.y && width == o.width &&
            height == o.height && clear == o.clear && object_pipeline == o.object_pipeline &&
            object_vertices == o.object_vertices && object_indices == o.object_indices &&
-           object_index_count == o.object_index_count && lamp_pipeline == o.lamp_pipeline &&
+           object_index_count == o.object_index_count && object_index_type == o.object_index_type &&
+           lamp_pipeline == o.lamp_pipeline &&
            std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
            std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
 }
@@ -234,15 +211,11 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     pass.object_vertices = object_->vertices.get();
     pass.object_indices = object_->indices.get();
     pass.object_index_count = object_->index_count;
-    pass.object = draw_constants(setup.model, setup.normal_matrix, setup.eye, params.object_color);
+    pass.object_index_type = object_->index_type;
+    pass.object = object_constants(params, setup);
     pass.lamp_pipeline = lamp_pipeline_;
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
-        // Only the size: lamp.vert adds the light position from the frame uniforms, so a moving
-        // light does not change what is recorded.
-        DrawConstants lamp{};
-        lamp.model = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(params.light.lamp_size)));
-        lamp.color = glm::vec4(glm::vec3(params.light.color), 1.0f);
-        pass.lamp = lamp;
+        pass.lamp = lamp_constants(params);
     }
     return pass;
 }
@@ -304,7 +277,7 @@ void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.object_pipeline);
         vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.object), &pass.object);
         vkCmdBindVertexBuffers(cmd, 0, 1, &pass.object_vertices, &zero);
-        vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, pass.object_index_type);
         vkCmdDrawIndexed(cmd, pass.object_index_count, 1, 0, 0, 0);
         ++counters_.object_draws;
     }
@@ -314,7 +287,7 @@ void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
         vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.lamp), &pass.lamp);
         VkBuffer lamp_vb = lamp_->vertices.get();
         vkCmdBindVertexBuffers(cmd, 0, 1, &lamp_vb, &zero);
-        vkCmdBindIndexBuffer(cmd, lamp_->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(cmd, lamp_->indices.get(), 0, lamp_->index_type);
         vkCmdDrawIndexed(cmd, lamp_->index_count, 1, 0, 0, 0);
         ++counters_.lamp_draws;
     }

@@ -18,6 +18,7 @@
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
+#include "engine/rendering/draw_constants.h"
 #include "engine/rendering/pipelines.h"
 #include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
@@ -51,23 +52,13 @@ struct RecordedPass {
     VkBuffer object_vertices = VK_NULL_HANDLE;
     VkBuffer object_indices = VK_NULL_HANDLE;
     uint32_t object_index_count = 0;
+    VkIndexType object_index_type = VK_INDEX_TYPE_UINT32;
     DrawConstants object{};
     VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
     DrawConstants lamp{};
 
     bool operator==(const RecordedPass& other) const;
 };
-
-/// The per-frame values both the GPU path and the CPU reference derive from SceneParams.
-struct FrameSetup {
-    glm::dmat4 model;          ///< world space
-    glm::dmat3 normal_matrix;  ///< cofactor·sign(det) of the model's 3×3
-    glm::dmat4 view;           ///< camera-relative (no translation)
-    glm::dmat4 proj;
-    glm::dvec3 eye;        ///< world space
-    glm::dvec3 light_pos;  ///< world space, at time t
-};
-FrameSetup frame_setup(const SceneParams& params, double t);
 
 /// Whether any part of the lamp cube can be inside the view frustum (a conservative test).
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
@@ -117,6 +108,7 @@ class SceneRenderer {
         Buffer vertices;
         Buffer indices;
         uint32_t index_count = 0;
+        VkIndexType index_type = VK_INDEX_TYPE_UINT32;
     };
     static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
     void note_variant(const PipelineKey& key);
@@ -129,6 +121,7 @@ class SceneRenderer {
     DescriptorPoolHandle descriptor_pool_;
     std::vector<Buffer> uniforms_;
     std::vector<VkDescriptorSet> descriptor_sets_;  // freed with the pool
+    std::optional<SceneParams> validated_;          // the last value validate() accepted
     std::optional<MeshParams> object_params_;
     std::optional<GpuMesh> object_;
     std::optional<GpuMesh> lamp_;

@@ -64,7 +64,8 @@ TEST(Capture, ThreeFramesWriteThreePngsAndCaptureJsonWithoutADisplay) {
     EXPECT_FALSE(doc["device"]["name"].get<std::string>().empty());
     ASSERT_EQ(doc["frames"].size(), 3u);
     for (const auto& f : doc["frames"]) {
-        EXPECT_GT(f["cpu_ms"].get<double>(), 0.0);
+        EXPECT_GT(f["frame_ms"].get<double>(), 0.0);
+        EXPECT_GT(f["latency_ms"].get<double>(), 0.0);
         ASSERT_TRUE(f["gpu_ms"].is_number()) << "lavapipe has timestamps";
         EXPECT_GT(f["gpu_ms"].get<double>(), 0.0);
     }
@@ -181,7 +182,12 @@ TEST(Cli, HelpDocumentsFlagsWithDefaults) {
                              "--out", "--srgb", "--gpu", "--list-gpus", "--validation"}) {
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
     }
-    EXPECT_NE(r.out.find("32"), std::string::npos) << "the default shininess is shown";
+    // The default is shown on the flag's own line ("--shininess N=32"), not just somewhere: "32"
+    // alone is also in "--sphere-rings N=32" and "2^32".
+    const size_t at = r.out.find("--shininess");
+    ASSERT_NE(at, std::string::npos);
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_NE(line.find("N=32 "), std::string::npos) << line;
 }
 
 }  // namespace
