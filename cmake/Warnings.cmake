@@ -18,9 +18,8 @@ if(VKSHADE_SANITIZE)
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_compile_definitions(vkshade_warnings INTERFACE _GLIBCXX_ASSERTIONS)
   target_link_options(vkshade_warnings INTERFACE -fsanitize=address,undefined)
-  # The conventional switch for checks a fuzzer cannot get past (engine/image/png_read.cpp skips
-  # the chunk CRCs, so mutated PNGs reach the decoder).
-  target_compile_definitions(vkshade_warnings INTERFACE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+  # No FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION here: the sanitizer build runs the same suite as
+  # the default one, and the PNG chunk checks it would switch off are under test there.
 endif()
 
 # Fuzz build (the `fuzz` preset, clang only): coverage instrumentation for libFuzzer plus ASan and
