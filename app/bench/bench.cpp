@@ -196,20 +196,33 @@ class MeshBank {
         std::make_shared<std::map<std::string, engine::Mesh>>();
 };
 
+/// The default scene at `size`.
+engine::SceneParams default_scene_at(const Resolution& size) {
+    engine::SceneParams scene;
+    scene.width = size.width;
+    scene.height = size.height;
+    return scene;
+}
+
+/// A renderer that renders only, as `--format none` does: no read-back copy in the frame time.
+engine::Result<engine::OffscreenRenderer> render_only_renderer(const engine::Context& context,
+                                                               const Resolution& size,
+                                                               MeshBank& bank,
+                                                               VkPipelineCache cache) {
+    return engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm, size.width,
+                                             size.height, 2, bank.loader(), cache,
+                                             engine::ReadBack::kNone);
+}
+
 engine::Result<void> run_grid(const engine::Context& context, const Plan& plan,
                               VkPipelineCache cache, BenchResults& results) {
     MeshBank bank;
     for (const Resolution& size : plan.sizes) {
-        // Render-only, as `--format none` renders: no read-back copy in the frame time.
-        auto renderer = engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm,
-                                                          size.width, size.height, 2, bank.loader(),
-                                                          cache, engine::ReadBack::kNone);
+        auto renderer = render_only_renderer(context, size, bank, cache);
         if (!renderer) {
             return std::unexpected(renderer.error());
         }
-        engine::SceneParams scene;
-        scene.width = size.width;
-        scene.height = size.height;
+        engine::SceneParams scene = default_scene_at(size);
         auto floor = time_frames(*renderer, scene, engine::FrameContent::kClearOnly, plan.warmup,
                                  plan.measured, plan.rounds);
         if (!floor) {
@@ -246,15 +259,11 @@ engine::Result<void> run_terms(const engine::Context& context, const Plan& plan,
                                VkPipelineCache cache, BenchResults& results) {
     MeshBank bank;
     const Resolution size = plan.terms_size;
-    auto renderer = engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm,
-                                                      size.width, size.height, 2, bank.loader(),
-                                                      cache, engine::ReadBack::kNone);
+    auto renderer = render_only_renderer(context, size, bank, cache);
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
-    engine::SceneParams scene;
-    scene.width = size.width;
-    scene.height = size.height;
+    engine::SceneParams scene = default_scene_at(size);
     scene.mesh = bank.params(plan.terms_mesh);
     const std::vector<std::tuple<std::string, double, double>> variants{
         {"all terms", 1.0, 0.5}, {"no specular", 1.0, 0.0}, {"ambient only", 0.0, 0.0}};
@@ -284,9 +293,7 @@ engine::Result<engine::ImageRgba8> default_frame(const engine::Context& context,
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
-    engine::SceneParams scene;
-    scene.width = size.width;
-    scene.height = size.height;
+    engine::SceneParams scene = default_scene_at(size);
     return renderer->render_rgba8(scene);
 }
 

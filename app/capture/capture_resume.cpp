@@ -18,10 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, message);
-}
-
 const char* format_name(ImageFormat format) {
     return format == ImageFormat::kNone ? "none" : format_extension(format);
 }
@@ -35,9 +31,10 @@ engine::Result<int> resumed_digits(const nlohmann::json& doc, const fs::path& js
         digits = std::clamp(doc["frame_name_digits"].get<int>(), kMinFrameDigits, 10);
     }
     if (frame_name_digits(frames) > digits) {
-        return invalid("--resume: " + json_path.string() + " names frames with " +
-                       std::to_string(digits) + " digits, too few for --frames " +
-                       std::to_string(frames) + "; start a new capture in another folder");
+        return engine::invalid_input("--resume: " + json_path.string() + " names frames with " +
+                                     std::to_string(digits) + " digits, too few for --frames " +
+                                     std::to_string(frames) +
+                                     "; start a new capture in another folder");
     }
     return digits;
 }
@@ -45,13 +42,14 @@ engine::Result<int> resumed_digits(const nlohmann::json& doc, const fs::path& js
 engine::Result<nlohmann::json> read_capture_json(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        return invalid("--resume: " + path.string() + " not found: there is no capture to resume");
+        return engine::invalid_input("--resume: " + path.string() +
+                                     " not found: there is no capture to resume");
     }
     std::ostringstream text;
     text << in.rdbuf();
     nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
     if (!doc.is_object() || !doc.contains("scene")) {
-        return invalid("--resume: " + path.string() + " is not a capture.json");
+        return engine::invalid_input("--resume: " + path.string() + " is not a capture.json");
     }
     return doc;
 }
@@ -90,14 +88,16 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
         return std::unexpected(doc.error());
     }
     if ((*doc)["scene"] != scene_to_json(options.scene)) {
-        return invalid("--resume: " + json_path.string() +
-                       " was captured with other scene parameters; resume with the same flags");
+        return engine::invalid_input(
+            "--resume: " + json_path.string() +
+            " was captured with other scene parameters; resume with the same flags");
     }
     const nlohmann::json& summary = doc->value("summary", nlohmann::json::object());
     if (summary.is_object() && summary.contains("format") &&
         summary["format"] != format_name(options.format)) {
-        return invalid("--resume: " + json_path.string() + " was captured as " +
-                       json_text(summary["format"]) + ", not " + format_name(options.format));
+        return engine::invalid_input("--resume: " + json_path.string() + " was captured as " +
+                                     json_text(summary["format"]) + ", not " +
+                                     format_name(options.format));
     }
     auto digits = resumed_digits(*doc, json_path, options.frames);
     if (!digits) {

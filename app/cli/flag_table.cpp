@@ -29,10 +29,6 @@ constexpr long long kIntMin = std::numeric_limits<int>::min();
 constexpr long long kIntMax = std::numeric_limits<int>::max();
 constexpr long long kUint32Max = std::numeric_limits<uint32_t>::max();
 
-std::unexpected<Error> invalid(const std::string& message) {
-    return engine::fail(Error::Kind::kInvalidInput, message);
-}
-
 /// Runs `use` on the parsed value, or passes the parse error on (std::expected::and_then is C++23
 /// library support that GCC 12 lacks).
 template <typename T, typename Use>
@@ -98,7 +94,7 @@ Result<void> set_gpu(const std::string& flag, const std::string& text, Options& 
 
 Result<void> set_out(const std::string& flag, const std::string& text, Options& o) {
     if (text.empty()) {
-        return invalid(flag + ": the output folder must not be empty");
+        return engine::invalid_input(flag + ": the output folder must not be empty");
     }
     o.out_dir = text;
     return {};
@@ -113,7 +109,8 @@ Result<void> set_format(const std::string& flag, const std::string& text, Option
     } else if (name == "none") {
         o.format = ImageFormat::kNone;
     } else {
-        return invalid(flag + ": unknown format '" + text + "' (expected png, ppm or none)");
+        return engine::invalid_input(flag + ": unknown format '" + text +
+                                     "' (expected png, ppm or none)");
     }
     return {};
 }
@@ -125,7 +122,7 @@ Result<void> set_vsync(const std::string& flag, const std::string& text, Options
     } else if (name == "off") {
         o.vsync = false;
     } else {
-        return invalid(flag + ": expected on or off, got '" + text + "'");
+        return engine::invalid_input(flag + ": expected on or off, got '" + text + "'");
     }
     return {};
 }
@@ -137,7 +134,8 @@ Result<void> set_shading(const std::string& flag, const std::string& text, Optio
     } else if (name == "gouraud") {
         o.scene.shading = engine::Shading::kGouraud;
     } else {
-        return invalid(flag + ": unknown shading '" + text + "' (expected phong or gouraud)");
+        return engine::invalid_input(flag + ": unknown shading '" + text +
+                                     "' (expected phong or gouraud)");
     }
     return {};
 }
@@ -160,16 +158,17 @@ Result<void> set_mesh(const std::string& flag, const std::string& text, Options&
         // The path is stored in capture.json and --save-scene files, which are UTF-8: a path that
         // is not could only be written altered, and the replay would open another file.
         if (!is_utf8(text)) {
-            return invalid(flag + ": the path '" + utf8_or_escaped(text) +
-                           "' is not valid UTF-8, so capture.json could not record it; rename "
-                           "the file");
+            return engine::invalid_input(
+                flag + ": the path '" + utf8_or_escaped(text) +
+                "' is not valid UTF-8, so capture.json could not record it; rename "
+                "the file");
         }
         o.scene.mesh.kind = MeshKind::kObj;
         o.scene.mesh.obj_path = text;
         return {};
     }
-    return invalid(flag + ": unknown mesh '" + text +
-                   "' (expected cube, sphere, torus, plane, teapot or a .obj file)");
+    return engine::invalid_input(flag + ": unknown mesh '" + text +
+                                 "' (expected cube, sphere, torus, plane, teapot or a .obj file)");
 }
 
 Result<void> set_normals(const std::string& flag, const std::string& text, Options& o) {
@@ -181,7 +180,8 @@ Result<void> set_normals(const std::string& flag, const std::string& text, Optio
             return {};
         }
     }
-    return invalid(flag + ": unknown normals '" + text + "' (expected file, smooth or flat)");
+    return engine::invalid_input(flag + ": unknown normals '" + text +
+                                 "' (expected file, smooth or flat)");
 }
 
 Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o) {
@@ -194,7 +194,7 @@ Result<void> set_torus_radii(const std::string& flag, const std::string& text, O
 Result<void> set_rotate(const std::string& flag, const std::string& text, Options& o) {
     const size_t colon = text.find(':');
     if (colon == std::string::npos) {
-        return invalid(flag + ": expected DEG:X,Y,Z, got '" + text + "'");
+        return engine::invalid_input(flag + ": expected DEG:X,Y,Z, got '" + text + "'");
     }
     const auto angle = parse_number<double>(flag, std::string_view(text).substr(0, colon));
     if (!angle) {
@@ -222,7 +222,7 @@ Result<void> set_size(const std::string& flag, const std::string& text, Options&
     const std::string lowered = lower(text);
     const auto parts = split(lowered, 'x');
     if (parts.size() != 2) {
-        return invalid(flag + ": expected WxH (e.g. 800x600), got '" + text + "'");
+        return engine::invalid_input(flag + ": expected WxH (e.g. 800x600), got '" + text + "'");
     }
     // Zero passes here so engine::validate reports the size rule in one place.
     const auto width = parse_integer(flag, parts[0], 0, kUint32Max);
@@ -453,7 +453,8 @@ Result<void> check_shard_option(const Options& options) {
         return {};
     }
     if (options.mode != Mode::kCapture) {
-        return invalid("--shard: needs --frames N (it renders a block of a capture's frames)");
+        return engine::invalid_input(
+            "--shard: needs --frames N (it renders a block of a capture's frames)");
     }
     return check_shard_fits(*options.shard, options.frames,
                             "--frames " + std::to_string(options.frames));

@@ -27,10 +27,6 @@ namespace {
 using engine::Error;
 using engine::Result;
 
-std::unexpected<Error> invalid(const std::string& message) {
-    return engine::fail(Error::Kind::kInvalidInput, message);
-}
-
 // CLI11's messages can span lines and are phrased for developers; the user gets one line.
 std::unexpected<Error> from_cli_error(const CLI::ParseError& e) {
     std::string message = e.what();
@@ -39,7 +35,7 @@ std::unexpected<Error> from_cli_error(const CLI::ParseError& e) {
     if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr && colon != std::string::npos) {
         message = message.substr(0, colon) + ": missing value";  // CLI11: "1 required K missing"
     }
-    return invalid(message + " (see --help)");
+    return engine::invalid_input(message + " (see --help)");
 }
 
 // Extras are allowed through CLI11 and reported here, after the values: in "--ambient --diffuse 1"
@@ -52,7 +48,7 @@ Result<void> refuse_extras(const std::vector<std::string>& extras) {
     }
     const std::string& first = *it;
     const char* what = first.starts_with("-") ? "unknown option '" : "unexpected argument '";
-    return invalid(what + first + "' (see --help)");
+    return engine::invalid_input(what + first + "' (see --help)");
 }
 
 struct Pending {
@@ -162,7 +158,7 @@ Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCom
         return std::unexpected(for_command_line(valid.error(), options.sources));
     }
     if (options.resume && options.mode != Mode::kCapture) {
-        return invalid("--resume: needs --frames N (it continues a capture)");
+        return engine::invalid_input("--resume: needs --frames N (it continues a capture)");
     }
     if (auto shard = check_shard_option(options); !shard) {
         return std::unexpected(shard.error());

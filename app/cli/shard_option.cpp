@@ -17,10 +17,6 @@ using engine::Result;
 
 constexpr long long kIntMax = std::numeric_limits<int>::max();
 
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, message);
-}
-
 /// An index read from the environment, and the words that say where it came from.
 struct EnvIndex {
     int index = 0;
@@ -37,7 +33,7 @@ Result<std::optional<long long>> env_integer(const EnvLookup& env, const char* n
     }
     auto parsed = parse_integer(name, value, min, kIntMax);
     if (!parsed) {
-        return invalid(prefix + parsed.error().message);
+        return engine::invalid_input(prefix + parsed.error().message);
     }
     return std::optional<long long>{*parsed};
 }
@@ -49,7 +45,8 @@ Result<EnvIndex> slurm_index(const EnvLookup& env, long long id, const std::stri
         return std::unexpected(min.error());
     }
     if (!*min) {
-        return invalid(prefix + "SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_MIN is not");
+        return engine::invalid_input(prefix +
+                                     "SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_MIN is not");
     }
     auto step = env_integer(env, "SLURM_ARRAY_TASK_STEP", 1, prefix);
     if (!step) {
@@ -58,13 +55,14 @@ Result<EnvIndex> slurm_index(const EnvLookup& env, long long id, const std::stri
     const long long offset = id - **min;
     const long long stride = step->value_or(1);
     if (offset < 0) {
-        return invalid(prefix + "SLURM_ARRAY_TASK_ID " + std::to_string(id) +
-                       " is below SLURM_ARRAY_TASK_MIN " + std::to_string(**min));
+        return engine::invalid_input(prefix + "SLURM_ARRAY_TASK_ID " + std::to_string(id) +
+                                     " is below SLURM_ARRAY_TASK_MIN " + std::to_string(**min));
     }
     if (offset % stride != 0) {
-        return invalid(prefix + "SLURM_ARRAY_TASK_ID " + std::to_string(id) +
-                       " is not SLURM_ARRAY_TASK_MIN plus a multiple of SLURM_ARRAY_TASK_STEP " +
-                       std::to_string(stride));
+        return engine::invalid_input(
+            prefix + "SLURM_ARRAY_TASK_ID " + std::to_string(id) +
+            " is not SLURM_ARRAY_TASK_MIN plus a multiple of SLURM_ARRAY_TASK_STEP " +
+            std::to_string(stride));
     }
     return EnvIndex{static_cast<int>(offset / stride), "SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN",
                     true};
@@ -93,9 +91,10 @@ Result<EnvIndex> index_from_env(const EnvLookup& env, const std::string& prefix)
     if (*seq) {
         return EnvIndex{static_cast<int>(**seq - 1), "PARALLEL_SEQ - 1", false};
     }
-    return invalid(prefix +
-                   "I is auto but none of SLURM_ARRAY_TASK_ID (Slurm), JOB_COMPLETION_INDEX "
-                   "(Kubernetes) or PARALLEL_SEQ (GNU parallel) is set");
+    return engine::invalid_input(
+        prefix +
+        "I is auto but none of SLURM_ARRAY_TASK_ID (Slurm), JOB_COMPLETION_INDEX "
+        "(Kubernetes) or PARALLEL_SEQ (GNU parallel) is set");
 }
 
 Result<int> count_from_env(const EnvLookup& env, const std::string& prefix) {
@@ -104,9 +103,10 @@ Result<int> count_from_env(const EnvLookup& env, const std::string& prefix) {
         return std::unexpected(count.error());
     }
     if (!*count) {
-        return invalid(prefix +
-                       "N is auto but SLURM_ARRAY_TASK_COUNT is not set (N may be auto only in a "
-                       "Slurm job array)");
+        return engine::invalid_input(
+            prefix +
+            "N is auto but SLURM_ARRAY_TASK_COUNT is not set (N may be auto only in a "
+            "Slurm job array)");
     }
     return static_cast<int>(**count);
 }
@@ -173,8 +173,8 @@ Result<Shard> parse_shard(const std::string& flag, std::string_view text, const 
     const std::string prefix = flag + " " + std::string(text) + ": ";
     const auto parts = split(text, '/');
     if (parts.size() != 2) {
-        return invalid(flag + ": expected I/N (e.g. 0/4 or auto/auto), got '" + std::string(text) +
-                       "'");
+        return engine::invalid_input(flag + ": expected I/N (e.g. 0/4 or auto/auto), got '" +
+                                     std::string(text) + "'");
     }
     Shard shard;
     if (is_auto(parts[1])) {
@@ -196,7 +196,7 @@ Result<Shard> parse_shard(const std::string& flag, std::string_view text, const 
             return std::unexpected(index.error());
         }
         if (*index >= shard.count) {
-            return invalid(prefix + "I must be below N (shards count from 0)");
+            return engine::invalid_input(prefix + "I must be below N (shards count from 0)");
         }
         shard.index = static_cast<int>(*index);
         return shard;
@@ -212,13 +212,15 @@ Result<Shard> parse_shard(const std::string& flag, std::string_view text, const 
             return std::unexpected(slurm_count.error());
         }
         if (*slurm_count && **slurm_count != shard.count) {
-            return invalid(prefix + "SLURM_ARRAY_TASK_COUNT is " + std::to_string(**slurm_count) +
-                           ", not N = " + std::to_string(shard.count));
+            return engine::invalid_input(prefix + "SLURM_ARRAY_TASK_COUNT is " +
+                                         std::to_string(**slurm_count) +
+                                         ", not N = " + std::to_string(shard.count));
         }
     }
     if (from_env->index >= shard.count) {
-        return invalid(prefix + from_env->source + " = " + std::to_string(from_env->index) +
-                       " is not below N = " + std::to_string(shard.count));
+        return engine::invalid_input(prefix + from_env->source + " = " +
+                                     std::to_string(from_env->index) +
+                                     " is not below N = " + std::to_string(shard.count));
     }
     shard.index = from_env->index;
     return shard;
@@ -226,9 +228,10 @@ Result<Shard> parse_shard(const std::string& flag, std::string_view text, const 
 
 Result<void> check_shard_fits(const Shard& shard, int total, const std::string& what) {
     if (shard.count > total) {
-        return invalid("--shard " + to_string(shard) + ": " + std::to_string(shard.count) +
-                       " shards of " + what + " would leave some with nothing to do; use at most " +
-                       std::to_string(total) + " shards");
+        return engine::invalid_input("--shard " + to_string(shard) + ": " +
+                                     std::to_string(shard.count) + " shards of " + what +
+                                     " would leave some with nothing to do; use at most " +
+                                     std::to_string(total) + " shards");
     }
     return {};
 }

@@ -3,6 +3,7 @@
 # figure is computed with, JSON text that never throws (nlohmann-json), and starting child
 # processes (the bench's captures, the tests' runs).
 add_library(vkshade_common STATIC
-  text.cpp command.cpp stop_signal.cpp stats.cpp json_text.cpp child_process.cpp)
+  text.cpp command.cpp stop_signal.cpp stats.cpp json_text.cpp child_process.cpp
+  record_folders.cpp)
 target_link_libraries(vkshade_common PUBLIC vkshade_core nlohmann_json::nlohmann_json
                                      PRIVATE vkshade_warnings)

@@ -6,13 +6,7 @@
 #include <cstdio>
 
 namespace app {
-namespace {
-
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, message);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string one_line(std::string_view text) {
     std::string out;
@@ -68,8 +62,8 @@ engine::Result<long long> parse_integer(const std::string& flag, std::string_vie
                                         long long min, long long max) {
     const auto value = parse_number<long long>(flag, text);
     if (value && (*value < min || *value > max)) {
-        return invalid(flag + ": must be an integer in " + std::to_string(min) + ".." +
-                       std::to_string(max) + ", got " + std::string(text));
+        return engine::invalid_input(flag + ": must be an integer in " + std::to_string(min) +
+                                     ".." + std::to_string(max) + ", got " + std::string(text));
     }
     return value;
 }
@@ -78,14 +72,15 @@ engine::Result<std::vector<double>> parse_list(const std::string& flag, std::str
                                                size_t count, std::string_view form) {
     const auto parts = split(text, ',');
     if (parts.size() != count) {
-        return invalid(flag + ": expected " + std::string(form) + ", got '" + std::string(text) +
-                       "'");
+        return engine::invalid_input(flag + ": expected " + std::string(form) + ", got '" +
+                                     std::string(text) + "'");
     }
     std::vector<double> values;
     for (const std::string_view part : parts) {
         const auto value = parse_number<double>(flag, part);
         if (!value) {  // name the whole list too: "'' is not a number" alone hides where
-            return invalid(value.error().message + " (in '" + std::string(text) + "')");
+            return engine::invalid_input(value.error().message + " (in '" + std::string(text) +
+                                         "')");
         }
         values.push_back(*value);
     }

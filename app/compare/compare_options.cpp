@@ -13,10 +13,6 @@ namespace {
 
 using engine::Result;
 
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, message);
-}
-
 /// A setter for a number in [min, max] (max may be infinite), stored through `target`.
 Setter number_in(double* target, double min, double max, bool min_allowed) {
     return [=](const std::string& flag, const std::string& text, Options&) -> Result<void> {
@@ -28,7 +24,7 @@ Setter number_in(double* target, double min, double max, bool min_allowed) {
         if (!above_min || *value > max) {
             const std::string range = std::string(min_allowed ? ">= " : "> ") + show(min) +
                                       (std::isfinite(max) ? " and <= " + show(max) : std::string());
-            return invalid(flag + ": must be " + range + ", got " + text);
+            return engine::invalid_input(flag + ": must be " + range + ", got " + text);
         }
         *target = *value;
         return {};
@@ -41,7 +37,7 @@ std::vector<FlagGroup> compare_flags(CompareOptions& o) {
     Setter set_out = [&o](const std::string& flag, const std::string& text,
                           Options&) -> Result<void> {
         if (text.empty()) {
-            return invalid(flag + ": the output folder must not be empty");
+            return engine::invalid_input(flag + ": the output folder must not be empty");
         }
         o.out_dir = text;
         return {};
@@ -108,7 +104,7 @@ Result<CompareOptions> parse_compare_options(int argc, const char* const* argv) 
     }
     o->base = std::move(*base);
     if (o->base.mode != Mode::kHelp && o->image.empty()) {
-        return invalid("IMAGE: the file name is empty (see vkshade compare --help)");
+        return engine::invalid_input("IMAGE: the file name is empty (see vkshade compare --help)");
     }
     return std::move(*o);
 }

@@ -20,10 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, message);
-}
-
 std::optional<int> int_field(const json& object, const char* key) {
     if (!object.is_object() || !object.contains(key) || !object[key].is_number_integer()) {
         return std::nullopt;
@@ -65,13 +61,15 @@ bool read_format(const json& doc, ShardRecord& r) {
 engine::Result<json> parse_file(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        return invalid("merge: cannot read " + path.string() + " (" + std::strerror(errno) + ")");
+        return engine::invalid_input("merge: cannot read " + path.string() + " (" +
+                                     std::strerror(errno) + ")");
     }
     std::ostringstream text;
     text << in.rdbuf();
     json doc = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
     if (doc.is_discarded() || !doc.is_object()) {
-        return invalid("merge: " + path.string() + " is not a shard record (not a JSON object)");
+        return engine::invalid_input("merge: " + path.string() +
+                                     " is not a shard record (not a JSON object)");
     }
     return doc;
 }
@@ -80,15 +78,16 @@ engine::Result<json> parse_file(const fs::path& path) {
 engine::Result<json> read_frame_lines(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        return invalid("merge: cannot read " + path.string() + " (" + std::strerror(errno) + ")");
+        return engine::invalid_input("merge: cannot read " + path.string() + " (" +
+                                     std::strerror(errno) + ")");
     }
     json frames = json::array();
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         json record = json::parse(line, nullptr, /*allow_exceptions=*/false);
         if (record.is_discarded() || !record.is_object()) {
-            return invalid("merge: " + path.string() + ":" + std::to_string(number) +
-                           ": not a frame record");
+            return engine::invalid_input("merge: " + path.string() + ":" + std::to_string(number) +
+                                         ": not a frame record");
         }
         frames.push_back(std::move(record));
     }
@@ -177,9 +176,10 @@ engine::Result<ShardRecord> read_shard_record(const fs::path& dir, const fs::pat
     if (!doc->contains("shard") || !read_shard_fields((*doc)["shard"], r) ||
         !doc->contains("scene") || !(*doc)["scene"].is_object() || !read_format(*doc, r) ||
         !completed || !doc->contains("partial") || !(*doc)["partial"].is_boolean()) {
-        return invalid("merge: " + path.string() +
-                       " is not a shard record (it lacks the shard, scene, summary format, "
-                       "partial or frames_completed field)");
+        return engine::invalid_input(
+            "merge: " + path.string() +
+            " is not a shard record (it lacks the shard, scene, summary format, "
+            "partial or frames_completed field)");
     }
     r.partial = (*doc)["partial"].get<bool>();
     r.frames_completed = *completed;

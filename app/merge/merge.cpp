@@ -31,10 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using engine::Result;
 
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, "merge: " + message);
-}
-
 std::unexpected<engine::Error> io_error(const std::string& message) {
     return engine::fail(engine::Error::Kind::kIo, "merge: " + message);
 }
@@ -71,10 +67,10 @@ Result<MergeOptions> parse_merge_options(int argc, const char* const* argv) {
         o.help_text = cli.help();
         return o;
     } catch (const CLI::ParseError& e) {
-        return invalid(one_line(e.what()) + " (see vkshade merge --help)");
+        return merge_invalid(one_line(e.what()) + " (see vkshade merge --help)");
     }
     if (o.out.empty()) {
-        return invalid("--out: the output folder must not be empty");
+        return merge_invalid("--out: the output folder must not be empty");
     }
     return o;
 }
@@ -90,12 +86,12 @@ Result<void> check_out(const fs::path& out, const MergePlan& plan) {
     std::error_code ec;
     const fs::file_status status = fs::status(out, ec);
     if (fs::exists(status) && !fs::is_directory(status)) {
-        return invalid("--out " + out.string() + " is not a folder");
+        return merge_invalid("--out " + out.string() + " is not a folder");
     }
     const bool is_shard_folder = std::ranges::any_of(
         plan.shards, [&](const ShardRecord& s) { return same_folder(s.dir, out); });
     if (!is_shard_folder && fs::exists(out / capture_record_file(), ec)) {
-        return invalid("--out " + out.string() + " already holds a capture (" +
+        return merge_invalid("--out " + out.string() + " already holds a capture (" +
                        capture_record_file() +
                        "); merge into a new folder or into the folder the shards shared");
     }
@@ -105,7 +101,7 @@ Result<void> check_out(const fs::path& out, const MergePlan& plan) {
         existing = existing.parent_path();
     }
     if (::access(existing.c_str(), W_OK) != 0) {
-        return invalid("--out " + out.string() + ": " + existing.string() + " is not writable");
+        return merge_invalid("--out " + out.string() + ": " + existing.string() + " is not writable");
     }
     return {};
 }

@@ -9,16 +9,18 @@
 
 #include "app/capture/shard.h"
 #include "app/common/json_text.h"
+#include "app/common/record_folders.h"
 
 namespace app {
+
+std::unexpected<engine::Error> merge_invalid(const std::string& message) {
+    return engine::invalid_input("merge: " + message);
+}
+
 namespace {
 
 namespace fs = std::filesystem;
 using engine::Result;
-
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, "merge: " + message);
-}
 
 /// "frames 3..5", "frame 3": the frames of `block`, as messages name them.
 std::string frame_span(const Block& block) {
@@ -40,59 +42,38 @@ std::string listing(const std::vector<std::string>& items, size_t shown = 5) {
     return out;
 }
 
-/// The shard records in `dir`, by name.
-Result<std::vector<fs::path>> records_in(const fs::path& dir) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(dir, ec);
-    if (!fs::exists(status)) {
-        return invalid(dir.string() + ": no such folder");
-    }
-    if (!fs::is_directory(status)) {
-        return invalid(dir.string() + " is not a folder");
-    }
-    std::vector<fs::path> records;
-    fs::directory_iterator it(dir, ec);
-    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
-        if (parse_shard_record_name(it->path().filename().string())) {
-            records.push_back(it->path());
-        }
-    }
-    if (ec) {
-        return invalid("cannot read the folder " + dir.string() + " (" + ec.message() + ")");
-    }
-    if (records.empty()) {
-        return invalid(dir.string() +
-                       " holds no shard record (shard-I-of-N.json): is it the --out of a "
-                       "vkshade --shard run?");
-    }
-    std::ranges::sort(records);
-    return records;
+/// What a capture shard's record is called, and how merge words its errors.
+RecordKind capture_shard_records() {
+    return {"merge: ",
+            [](const std::string& name) { return parse_shard_record_name(name).has_value(); },
+            " holds no shard record (shard-I-of-N.json): is it the --out of a vkshade --shard run?",
+            "no shard folders given (see vkshade merge --help)"};
 }
 
 /// Whether `r` is a shard of the capture `ref` is a shard of.
 Result<void> check_same_capture(const ShardRecord& ref, const ShardRecord& r) {
     const std::string p = r.path.string(), q = ref.path.string();
     if (parse_shard_record_name(r.path.filename().string()) != r.shard) {
-        return invalid(p + " says it is shard " + to_string(r.shard) +
+        return merge_invalid(p + " says it is shard " + to_string(r.shard) +
                        ", not the one its name says");
     }
     if (r.shard.count != ref.shard.count) {
-        return invalid(p + " is one of " + std::to_string(r.shard.count) + " shards, but " + q +
+        return merge_invalid(p + " is one of " + std::to_string(r.shard.count) + " shards, but " + q +
                        " one of " + std::to_string(ref.shard.count) +
                        ": they are not shards of one capture");
     }
     if (r.frames != ref.frames) {
-        return invalid(p + " is a shard of --frames " + std::to_string(r.frames) + ", but " + q +
+        return merge_invalid(p + " is a shard of --frames " + std::to_string(r.frames) + ", but " + q +
                        " of --frames " + std::to_string(ref.frames));
     }
     if (record_scene(r) != record_scene(ref)) {
-        return invalid(p + " was rendered from another scene than " + q);
+        return merge_invalid(p + " was rendered from another scene than " + q);
     }
     if (r.format != ref.format) {
-        return invalid(p + " and " + q + " wrote their frames in different formats");
+        return merge_invalid(p + " and " + q + " wrote their frames in different formats");
     }
     if (record_version(r) != record_version(ref)) {
-        return invalid(p + " was written by vkshade " + record_version(r) + ", " + q + " by " +
+        return merge_invalid(p + " was written by vkshade " + record_version(r) + ", " + q + " by " +
                        record_version(ref));
     }
     return {};
@@ -103,12 +84,12 @@ Result<void> check_block(const ShardRecord& r) {
     const std::string p = r.path.string();
     const Block expected = shard_block(r.shard, r.frames);
     if (r.block != expected) {
-        return invalid(p + " covers " + frame_span(r.block) + ", but shard " + to_string(r.shard) +
+        return merge_invalid(p + " covers " + frame_span(r.block) + ", but shard " + to_string(r.shard) +
                        " of " + std::to_string(r.frames) + " frames is " + frame_span(expected));
     }
     if (r.partial || r.frames_completed < r.block.end) {
         const int done = std::max(0, r.frames_completed - r.block.begin);
-        return invalid(p + " is half-written: its task did not finish (the record counts " +
+        return merge_invalid(p + " is half-written: its task did not finish (the record counts " +
                        std::to_string(done) + " of its " + std::to_string(r.block.size()) +
                        " frames" + (r.stopped_by.empty() ? "" : "; stopped by " + r.stopped_by) +
                        "); rerun that task, --resume continues it");
@@ -119,7 +100,7 @@ Result<void> check_block(const ShardRecord& r) {
             f.is_object() && f.contains("frame") && f["frame"].is_number_integer();
         const int64_t k = numbered ? f["frame"].get<int64_t>() : -1;
         if (k < r.block.begin || k >= r.block.end || !seen.insert(k).second) {
-            return invalid(p + " lists a frame record outside its " + frame_span(r.block) +
+            return merge_invalid(p + " lists a frame record outside its " + frame_span(r.block) +
                            " or twice: " + json_text(f));
         }
     }
@@ -133,7 +114,7 @@ Result<std::vector<ShardRecord>> by_index(std::vector<ShardRecord> all) {
     for (ShardRecord& r : all) {
         auto& slot = slots[static_cast<size_t>(r.shard.index)];
         if (slot) {
-            return invalid("shard " + to_string(r.shard) + " is in both " + slot->path.string() +
+            return merge_invalid("shard " + to_string(r.shard) + " is in both " + slot->path.string() +
                            " and " + r.path.string() +
                            " (overlapping shards: " + frame_span(r.block) + " twice)");
         }
@@ -147,7 +128,7 @@ Result<std::vector<ShardRecord>> by_index(std::vector<ShardRecord> all) {
         }
     }
     if (!missing.empty()) {
-        return invalid(std::string(missing.size() == 1 ? "shard " : "shards ") +
+        return merge_invalid(std::string(missing.size() == 1 ? "shard " : "shards ") +
                        listing(missing, 8) + " of " + std::to_string(count) +
                        " missing: no folder given holds its record");
     }
@@ -172,7 +153,7 @@ Result<void> check_frame_files(const MergePlan& plan) {
         }
     }
     if (count > 0) {
-        return invalid(std::to_string(count) + (count == 1 ? " frame is" : " frames are") +
+        return merge_invalid(std::to_string(count) + (count == 1 ? " frame is" : " frames are") +
                        " missing: " + listing(missing));
     }
     return {};
@@ -185,28 +166,11 @@ fs::path frame_source(const MergePlan& plan, const ShardRecord& shard, int frame
 }
 
 Result<MergePlan> plan_merge(const std::vector<fs::path>& dirs) {
-    std::vector<ShardRecord> all;
-    std::set<fs::path> seen;  // a folder given twice is read once
-    for (const fs::path& dir : dirs) {
-        std::error_code ec;
-        if (!seen.insert(fs::weakly_canonical(dir, ec)).second) {
-            continue;
-        }
-        auto records = records_in(dir);
-        if (!records) {
-            return std::unexpected(records.error());
-        }
-        for (const fs::path& path : *records) {
-            auto record = read_shard_record(dir, path);
-            if (!record) {
-                return std::unexpected(record.error());
-            }
-            all.push_back(std::move(*record));
-        }
+    auto read = read_record_folders<ShardRecord>(dirs, capture_shard_records(), read_shard_record);
+    if (!read) {
+        return std::unexpected(read.error());
     }
-    if (all.empty()) {
-        return invalid("no shard folders given (see vkshade merge --help)");
-    }
+    std::vector<ShardRecord> all = std::move(*read);
     for (const ShardRecord& r : all) {
         if (auto same = check_same_capture(all.front(), r); !same) {
             return std::unexpected(same.error());

@@ -9,12 +9,16 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "app/merge/capture_layout.h"
 #include "engine/core/error.h"
 
 namespace app {
+
+/// A kInvalidInput error worded for merge: "merge: <message>".
+std::unexpected<engine::Error> merge_invalid(const std::string& message);
 
 struct MergePlan {
     std::vector<ShardRecord> shards;  ///< one per index 0..N-1, in index order

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "app/common/json_text.h"
+#include "app/common/record_folders.h"
 #include "app/report/report_shard_json.h"
 #include "engine/core/atomic_file.h"
 
@@ -25,7 +26,7 @@ using nlohmann::json;
 constexpr std::string_view kPrefix = "report-shard-";
 
 std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, "report --merge: " + message);
+    return engine::invalid_input("report --merge: " + message);
 }
 
 /// A shard record and where it was found.
@@ -35,33 +36,14 @@ struct Found {
     ReportShard shard;
 };
 
-/// The report shard records in `dir`, by name.
-Result<std::vector<fs::path>> records_in(const fs::path& dir) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(dir, ec);
-    if (!fs::exists(status)) {
-        return invalid(dir.string() + ": no such folder");
-    }
-    if (!fs::is_directory(status)) {
-        return invalid(dir.string() + " is not a folder");
-    }
-    std::vector<fs::path> records;
-    fs::directory_iterator it(dir, ec);
-    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
-        if (parse_shard_file_name(kPrefix, it->path().filename().string())) {
-            records.push_back(it->path());
-        }
-    }
-    if (ec) {
-        return invalid("cannot read the folder " + dir.string() + " (" + ec.message() + ")");
-    }
-    if (records.empty()) {
-        return invalid(dir.string() +
-                       " holds no report shard record (report-shard-I-of-N.json): is it the "
-                       "--out of a vkshade report --shard run?");
-    }
-    std::ranges::sort(records);
-    return records;
+/// What a report shard's record is called, and how report --merge words its errors.
+RecordKind report_shard_records() {
+    return {
+        "report --merge: ",
+        [](const std::string& name) { return parse_shard_file_name(kPrefix, name).has_value(); },
+        " holds no report shard record (report-shard-I-of-N.json): is it the --out of a "
+        "vkshade report --shard run?",
+        "no shard folders given"};
 }
 
 Result<Found> read_record(const fs::path& dir, const fs::path& path) {
@@ -215,28 +197,11 @@ Result<void> write_report_shard(const ReportShard& s, const fs::path& dir) {
 
 Result<MergedReport> read_report_shards(const std::vector<fs::path>& dirs,
                                         const std::string& command) {
-    std::vector<Found> all;
-    std::set<fs::path> seen;  // a folder given twice is read once
-    for (const fs::path& dir : dirs) {
-        std::error_code ec;
-        if (!seen.insert(fs::weakly_canonical(dir, ec)).second) {
-            continue;
-        }
-        auto records = records_in(dir);
-        if (!records) {
-            return std::unexpected(records.error());
-        }
-        for (const fs::path& path : *records) {
-            auto record = read_record(dir, path);
-            if (!record) {
-                return std::unexpected(record.error());
-            }
-            all.push_back(std::move(*record));
-        }
+    auto read = read_record_folders<Found>(dirs, report_shard_records(), read_record);
+    if (!read) {
+        return std::unexpected(read.error());
     }
-    if (all.empty()) {
-        return invalid("no shard folders given");
-    }
+    std::vector<Found> all = std::move(*read);
     for (const Found& r : all) {
         if (auto checked = check_record(all.front(), r); !checked) {
             return std::unexpected(checked.error());

@@ -13,10 +13,6 @@
 namespace app {
 namespace {
 
-std::unexpected<engine::Error> invalid(const std::string& message) {
-    return engine::fail(engine::Error::Kind::kInvalidInput, message);
-}
-
 /// "a named pipe (FIFO)", "a folder": what a path that is not a regular file is, for the message.
 const char* file_kind(mode_t mode) {
     if (S_ISDIR(mode)) {
@@ -53,12 +49,13 @@ engine::Result<std::string> read_input_file(const std::filesystem::path& path, s
                                             const std::string& what) {
     const std::string name = path.string();
     const auto not_regular = [&](mode_t mode) {
-        return invalid(name + ": " + file_kind(mode) +
-                       ", not a regular file; cannot read it as the " + what);
+        return engine::invalid_input(name + ": " + file_kind(mode) +
+                                     ", not a regular file; cannot read it as the " + what);
     };
     struct stat before {};
     if (::stat(path.c_str(), &before) != 0) {
-        return invalid(name + ": cannot open the " + what + " (" + std::strerror(errno) + ")");
+        return engine::invalid_input(name + ": cannot open the " + what + " (" +
+                                     std::strerror(errno) + ")");
     }
     if (!S_ISREG(before.st_mode)) {
         return not_regular(before.st_mode);  // refused before open(): a FIFO would block in it
@@ -67,15 +64,16 @@ engine::Result<std::string> read_input_file(const std::filesystem::path& path, s
     // instead of waiting for a writer; the fstat below then refuses it.
     Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
     if (file.fd < 0) {
-        return invalid(name + ": cannot open the " + what + " (" + std::strerror(errno) + ")");
+        return engine::invalid_input(name + ": cannot open the " + what + " (" +
+                                     std::strerror(errno) + ")");
     }
     struct stat opened {};
     if (::fstat(file.fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
         return not_regular(opened.st_mode);
     }
     const auto too_large = [&](const std::string& size) {
-        return invalid(name + ": the " + what + " is too large (" + size + " bytes; the limit is " +
-                       std::to_string(max_bytes) + ")");
+        return engine::invalid_input(name + ": the " + what + " is too large (" + size +
+                                     " bytes; the limit is " + std::to_string(max_bytes) + ")");
     };
     if (static_cast<uintmax_t>(opened.st_size) > max_bytes) {
         return too_large(std::to_string(opened.st_size));
@@ -93,7 +91,8 @@ engine::Result<std::string> read_input_file(const std::filesystem::path& path, s
             continue;
         }
         if (n < 0) {
-            return invalid(name + ": cannot read the " + what + " (" + std::strerror(errno) + ")");
+            return engine::invalid_input(name + ": cannot read the " + what + " (" +
+                                         std::strerror(errno) + ")");
         }
         if (n == 0) {
             break;

@@ -18,10 +18,6 @@ namespace {
 using engine::Error;
 using engine::Result;
 
-std::unexpected<Error> invalid(const std::string& message) {
-    return engine::fail(Error::Kind::kInvalidInput, message);
-}
-
 // A line is split into words before it is checked: 1 MiB bounds that to a few MiB.
 constexpr size_t kMaxLineBytes = size_t{1} << 20;
 // tinyobjloader ear-clips polygons in time quadratic in their corners (measured: 1000 corners
@@ -69,8 +65,9 @@ Result<void> for_each_line(std::string_view text, const std::string& name, Fn fn
         const size_t next = text.substr(end).starts_with("\r\n") ? end + 2 : end + 1;
         ++line_number;
         if (end - start > kMaxLineBytes) {
-            return invalid(name + ":" + std::to_string(line_number) + ": the line is longer than " +
-                           std::to_string(kMaxLineBytes) + " bytes");
+            return engine::invalid_input(name + ":" + std::to_string(line_number) +
+                                         ": the line is longer than " +
+                                         std::to_string(kMaxLineBytes) + " bytes");
         }
         const std::string_view line = text.substr(start, end - start);
         if (auto control = first_control_byte(line)) {
@@ -81,7 +78,8 @@ Result<void> for_each_line(std::string_view text, const std::string& name, Fn fn
             std::snprintf(what, sizeof what, ": a control byte (0x%02X) at column %zu; ",
                           static_cast<unsigned>(static_cast<unsigned char>(line[*control])),
                           *control + 1);
-            return invalid(name + ":" + std::to_string(line_number) + what + "an OBJ file is text");
+            return engine::invalid_input(name + ":" + std::to_string(line_number) + what +
+                                         "an OBJ file is text");
         }
         const std::vector<std::string_view> words = split_words(line);
         start = next;
@@ -189,7 +187,7 @@ class LineChecker {
     }
 
     std::unexpected<Error> error(const std::string& what) const {
-        return invalid(name_ + ":" + std::to_string(line_) + ": " + what);
+        return engine::invalid_input(name_ + ":" + std::to_string(line_) + ": " + what);
     }
 
     Result<void> numbers(const std::vector<std::string_view>& words, size_t min, size_t max,

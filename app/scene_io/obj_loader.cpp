@@ -30,10 +30,6 @@ using engine::Mesh;
 using engine::MeshParams;
 using engine::Result;
 
-std::unexpected<Error> invalid(const std::string& message) {
-    return engine::fail(Error::Kind::kInvalidInput, message);
-}
-
 // Limits against hostile files, each checked before the memory or time it guards is spent.
 // The file is read whole: 1 GiB is several times the largest scanned models people render.
 constexpr size_t kMaxObjBytes = size_t{1} << 30;
@@ -144,20 +140,20 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
         // tinyobjloader's messages end in a newline and may hold several: the user gets the first
         // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
         const std::string& why = reader.Error();
-        return invalid(name + ": " + why.substr(0, why.find_first_of("\r\n")));
+        return engine::invalid_input(name + ": " + why.substr(0, why.find_first_of("\r\n")));
     }
     std::vector<tinyobj::index_t> corners;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         corners.insert(corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
     }
     if (corners.empty() || corners.size() % 3 != 0) {
-        return invalid(name + ": the OBJ file has no faces ('f' lines)");
+        return engine::invalid_input(name + ": the OBJ file has no faces ('f' lines)");
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     // The line checks above should make this impossible; if tinyobjloader ever reads a line
     // differently, an index out of range is still an error, not a read past the arrays.
     if (!corners_in_range(attrib, corners)) {
-        return invalid(name + ": a face index is out of range");
+        return engine::invalid_input(name + ": a face index is out of range");
     }
     Mesh mesh;
     if (params.normals == engine::NormalsMode::kFile && has_usable_normals(attrib, corners)) {

@@ -30,10 +30,6 @@ using engine::Result;
 using engine::SceneParams;
 using nlohmann::json;
 
-std::unexpected<Error> invalid(const std::string& message) {
-    return engine::fail(Error::Kind::kInvalidInput, message);
-}
-
 /// "a string \"x\"": what the user wrote, for type errors.
 std::string describe(const json& value) {
     std::string shown = json_text(value);
@@ -129,7 +125,7 @@ Result<SceneParams> parse_scene_json(std::string_view text, const std::string& n
                                      std::vector<engine::Param>* params_set) {
     auto doc = parse_bounded_json(text, kept_at_top_level);
     if (!doc) {
-        return invalid(name + ": " + one_line(doc.error().message));
+        return engine::invalid_input(name + ": " + one_line(doc.error().message));
     }
     const bool capture = doc->kept.contains("scene");
     SceneParams params = base;
@@ -138,7 +134,8 @@ Result<SceneParams> parse_scene_json(std::string_view text, const std::string& n
         // The run's other keys (device, timings) describe the capture, not the scene.
         const json& scene = doc->kept["scene"];
         if (!scene.is_object()) {
-            return invalid(name + ": 'scene' must be an object, got " + describe(scene));
+            return engine::invalid_input(name + ": 'scene' must be an object, got " +
+                                         describe(scene));
         }
         reader.object(scene, "");
     } else {
@@ -150,7 +147,7 @@ Result<SceneParams> parse_scene_json(std::string_view text, const std::string& n
     if (reader.error()) {
         // Keys and strings are quoted from the file: a "\n" escape in a key would otherwise split
         // the error line (fuzzer finding 4).
-        return invalid(name + ": " + one_line(*reader.error()));
+        return engine::invalid_input(name + ": " + one_line(*reader.error()));
     }
     if (auto valid = engine::validate(params); !valid) {
         const bool from_file =
@@ -179,7 +176,8 @@ Result<void> write_scene_file(const fs::path& path, const SceneParams& params) {
     if (auto written =
             engine::write_file_atomic(path, std::vector<uint8_t>(text.begin(), text.end()));
         !written) {
-        return invalid("--save-scene " + path.string() + ": " + written.error().message);
+        return engine::invalid_input("--save-scene " + path.string() + ": " +
+                                     written.error().message);
     }
     return {};
 }

@@ -49,6 +49,11 @@ inline std::unexpected<Error> fail(Error::Kind kind, std::string message,
     return std::unexpected(std::move(error));
 }
 
+/// A kInvalidInput error with `message`: bad input (a flag, a file, a value), worded for the user.
+inline std::unexpected<Error> invalid_input(std::string message) {
+    return fail(Error::Kind::kInvalidInput, std::move(message));
+}
+
 /// A kInvalidInput error about `param`: "shininess: must be ...".
 std::unexpected<Error> fail_input(Param param, std::string detail,
                                   std::optional<double> limit = std::nullopt);

@@ -8,16 +8,9 @@
 
 #include "engine/image/image_compare.h"
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wdouble-promotion"
-#pragma GCC diagnostic ignored "-Wcast-align"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #include <stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include "engine/image/stb_warnings_off.h"
+#include "engine/image/stb_warnings_on.h"
 
 namespace engine {
 

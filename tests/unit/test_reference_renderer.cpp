@@ -27,18 +27,11 @@
 #include "engine/scene/mesh.h"
 #include "engine/scene/transform.h"
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wdouble-promotion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include "engine/image/stb_warnings_off.h"
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
 #include <stb_image.h>
-#pragma GCC diagnostic pop
+#include "engine/image/stb_warnings_on.h"
 
 namespace engine {
 namespace {
