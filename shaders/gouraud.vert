@@ -8,9 +8,14 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 
 layout(location = 0) out vec3 out_color;
+layout(location = 1) out vec3 out_back_color;  // lit with the flipped normal (two-sided only)
 
 void main() {
     vec4 p = draw.model * vec4(in_position, 1.0);
-    out_color = phong_lighting(p.xyz, transform_normal(in_normal), draw.color.rgb);
+    vec3 n = transform_normal(in_normal);
+    out_color = phong_lighting(p.xyz, n, draw.color.rgb);
+    // A vertex does not know which side of its triangles will be seen: with two-sided lighting it
+    // lights both, and the fragment stage picks (as fixed-function GL two-sided lighting did).
+    out_back_color = kTwoSided ? phong_lighting(p.xyz, -n, draw.color.rgb) : out_color;
     gl_Position = frame.view_proj * p;
 }

@@ -25,6 +25,8 @@ layout(set = 0, binding = 0, std140) uniform FrameUniforms {
 layout(constant_id = 0) const bool kAmbient = true;
 layout(constant_id = 1) const bool kDiffuse = true;
 layout(constant_id = 2) const bool kSpecular = true;
+// Two-sided lighting: back faces are drawn (no culling) and lit with the flipped normal.
+layout(constant_id = 3) const bool kTwoSided = false;
 
 // Below this length a direction is undefined (the C++ twin uses the same value).
 const float kMinLength = 1e-30;

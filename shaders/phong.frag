@@ -10,5 +10,7 @@ layout(location = 1) in vec3 in_normal;
 layout(location = 0) out vec4 out_color;
 
 void main() {
-    out_color = vec4(phong_lighting(in_position, in_normal, draw.color.rgb), 1.0);
+    // gl_FrontFacing follows the pipeline's front face, so a mirrored transform is handled too.
+    vec3 n = (kTwoSided && !gl_FrontFacing) ? -in_normal : in_normal;
+    out_color = vec4(phong_lighting(in_position, n, draw.color.rgb), 1.0);
 }

@@ -64,6 +64,7 @@ engine::Result<void> prepare_out_dir(const fs::path& dir) {
 struct Renderer {
     engine::PipelineCache cache;
     std::optional<engine::OffscreenRenderer> renderer;  // released before capture.json is built
+    std::optional<ObjNormalsUsed> obj_normals;          // an OBJ model's, for capture.json
 };
 engine::Result<Renderer> create_renderer(const Options& options, const engine::Context& context,
                                          int first_frame) {
@@ -78,7 +79,8 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     const auto format =
         scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
     // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
-    auto loader = make_mesh_loader(scene.mesh, options.verbose ? stderr : nullptr);
+    ObjNormalsUsed obj_normals;
+    auto loader = make_mesh_loader(scene.mesh, options.verbose ? stderr : nullptr, &obj_normals);
     if (!loader) {
         return std::unexpected(loader.error());
     }
@@ -95,7 +97,11 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     if (auto prepared = renderer->prepare(scene, double(first_frame) / scene.fps); !prepared) {
         return std::unexpected(prepared.error());
     }
-    return Renderer{std::move(*cache), std::move(*renderer)};
+    Renderer setup{std::move(*cache), std::move(*renderer), std::nullopt};
+    if (scene.mesh.kind == engine::MeshKind::kObj) {
+        setup.obj_normals = obj_normals;
+    }
+    return setup;
 }
 
 /// The one-line summary: frame interval, GPU time and latency, each under its own name.
@@ -137,7 +143,10 @@ engine::Error stopped_error(const engine::Error& failure, const Options& options
 nlohmann::json finish_engine(const Options& options, Renderer& setup, bool failed,
                              unsigned threads) {
     const auto saved = failed ? engine::Result<void>{} : setup.cache.save();
-    const nlohmann::json created = engine_json(*setup.renderer, setup.cache);
+    nlohmann::json created = engine_json(*setup.renderer, setup.cache);
+    if (setup.obj_normals) {
+        created["obj_normals"] = obj_normals_json(*setup.obj_normals);
+    }
     setup.renderer.reset();
     if (options.verbose) {
         print_verbose(created, threads, options.format);

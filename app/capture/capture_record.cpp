@@ -143,6 +143,14 @@ nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
             {"pipeline_cache", cache.load_message()}};
 }
 
+nlohmann::json obj_normals_json(const ObjNormalsUsed& used) {
+    ObjNormalsUsed words = used;
+    words.corners_with_normals = 0;  // the coverage has its own fields
+    return {{"used", describe(words)},
+            {"corners", used.corners},
+            {"corners_with_file_normals", used.corners_with_normals}};
+}
+
 void print_verbose(const nlohmann::json& created, unsigned threads, ImageFormat format) {
     std::fprintf(stderr, "vkshade: %s\n", created["pipeline_cache"].get<std::string>().c_str());
     for (const auto& key : created["pipelines_created"]) {

@@ -13,6 +13,7 @@
 #include "app/capture/capture_resume.h"
 #include "app/capture/frame_log.h"
 #include "app/cli/options.h"
+#include "app/scene_io/obj_loader.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/pipeline_cache.h"
@@ -32,6 +33,10 @@ struct CaptureOutcome {
 /// What the engine created and did, for capture.json's "engine" and --verbose.
 nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
                            const engine::PipelineCache& cache);
+
+/// An OBJ model's normals as capture.json records them under "engine.obj_normals": "used"
+/// (describe's words without the coverage), "corners" and "corners_with_file_normals".
+nlohmann::json obj_normals_json(const ObjNormalsUsed& used);
 
 /// --verbose: pipelines, variants, frame slots, encoder threads, uploads, draws and the
 /// window-system libraries mapped, on stderr.

@@ -179,6 +179,18 @@ Result<void> set_normals(const std::string& flag, const std::string& text, Optio
     return invalid(flag + ": unknown normals '" + text + "' (expected file, smooth or flat)");
 }
 
+Result<void> set_up(const std::string& flag, const std::string& text, Options& o) {
+    using engine::UpAxis;
+    const std::string name = lower(text);
+    for (const UpAxis up : {UpAxis::kY, UpAxis::kZ}) {
+        if (name == engine::to_string(up)) {
+            o.scene.mesh.up = up;
+            return {};
+        }
+    }
+    return invalid(flag + ": unknown up axis '" + text + "' (expected y or z)");
+}
+
 Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o) {
     return store(parse_list(flag, text, 2, "MAJOR,MINOR"), [&](const std::vector<double>& r) {
         o.scene.mesh.torus_major = r[0];
@@ -310,14 +322,22 @@ FlagGroup mesh_flags() {
                  P::kTeapotSegments, &SceneParams::mesh, &MeshParams::teapot_segments),
              {"--normals",
               "file|smooth|flat",
-              "OBJ normals: the file's (when every corner has one, else smooth), smooth or flat",
+              "OBJ normals: file = the file's normals when every corner has one, else its "
+              "smoothing groups (s) when it has any, else smooth; smooth; flat",
               engine::to_string(d.mesh.normals),
               set_normals,
               {P::kNormals}},
              scene_flag("--crease-angle", "DEG",
                         "OBJ smooth normals: faces meeting above this angle keep a hard edge; 180 "
-                        "smooths all",
-                        P::kCreaseAngle, &SceneParams::mesh, &MeshParams::crease_angle_deg)}};
+                        "smooths all (the plain average)",
+                        P::kCreaseAngle, &SceneParams::mesh, &MeshParams::crease_angle_deg),
+             {"--up",
+              "y|z",
+              "OBJ: the model's up axis; z turns a Z-up model so +Z is up on screen (before the "
+              "fit)",
+              engine::to_string(d.mesh.up),
+              set_up,
+              {P::kUpAxis}}}};
 }
 
 FlagGroup material_flags() {
@@ -398,6 +418,8 @@ const char* switch_of(engine::Param param) {
             return "--srgb";
         case P::kFit:
             return "--no-fit";
+        case P::kTwoSided:
+            return "--two-sided";
         case P::kValidation:
             return "--validation";
         default:
@@ -415,6 +437,9 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
         ->group("Light");
     cli.add_flag("--srgb", o.scene.srgb, "gamma-correct output instead of linear values in UNORM")
         ->group("Output");
+    cli.add_flag("--two-sided", o.scene.two_sided,
+                 "draw back faces too, lit with the flipped normal (default: back faces culled)")
+        ->group("Mesh");
     cli.add_flag_callback(
            "--no-fit", [&o] { o.scene.mesh.fit = false; },
            "keep an OBJ model's own position and size (default: centred, largest side 1)")
@@ -462,6 +487,9 @@ void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene) {
     }
     if (cli.count("--no-fit") > 0) {
         scene.mesh.fit = false;
+    }
+    if (cli.count("--two-sided") > 0) {
+        scene.two_sided = true;
     }
 }
 

@@ -153,9 +153,15 @@ class LineChecker {
             }
             return {};
         }
+        if (key == "s") {
+            return smoothing_group(words);
+        }
         note_ignored(key);
         return {};
     }
+
+    /// How many `s` statements the file holds: none means it says nothing about smoothing.
+    int64_t smoothing_statements() const { return smoothing_statements_; }
 
     /// What was not drawn, by keyword, most frequent first.
     ObjIgnored ignored() const {
@@ -200,6 +206,25 @@ class LineChecker {
             ok = is_float_number(words[i]);
         }
         return ok ? Result<void>{} : error(rule);
+    }
+
+    /// "s off" or "s N" (0 is off as well): tinyobjloader reads any other word as group 0.
+    Result<void> smoothing_group(const std::vector<std::string_view>& words) {
+        ++smoothing_statements_;
+        constexpr const char* kRule =
+            "a smoothing group is 's off' or 's N' with N a whole number from 0 to 2147483647";
+        if (words.size() != 2) {
+            return error(kRule);
+        }
+        if (words[1] == "off") {
+            return {};
+        }
+        int64_t group = 0;
+        const std::string_view w = words[1];
+        const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), group);
+        const bool ok = ec == std::errc{} && end == w.data() + w.size() && group >= 0 &&
+                        group <= std::numeric_limits<int>::max();
+        return ok ? Result<void>{} : error(kRule);
     }
 
     /// One face corner "v", "v/t", "v//n" or "v/t/n"; indices are 1-based, negative ones count
@@ -256,11 +281,13 @@ class LineChecker {
     size_t line_ = 0;
     std::map<std::string, int64_t> ignored_;
     int64_t ignored_other_ = 0;  // statements of keywords beyond kMaxKeywords
+    int64_t smoothing_statements_ = 0;
 };
 
 }  // namespace
 
-Result<void> check_obj_text(std::string_view text, const std::string& name, ObjIgnored* ignored) {
+Result<void> check_obj_text(std::string_view text, const std::string& name, ObjIgnored* ignored,
+                            int64_t* smoothing_statements) {
     Counts totals;
     // An error here (a line too long) is found again, and reported, by the checking pass.
     (void)for_each_line(text, name, [&](size_t, const std::vector<std::string_view>& words) {
@@ -276,6 +303,9 @@ Result<void> check_obj_text(std::string_view text, const std::string& name, ObjI
         });
     if (checked && ignored != nullptr) {
         *ignored = checker.ignored();
+    }
+    if (checked && smoothing_statements != nullptr) {
+        *smoothing_statements = checker.smoothing_statements();
     }
     return checked;
 }

@@ -16,16 +16,18 @@
 
 namespace app {
 
-/// The statements a model holds that vkshade does not draw (o, g, s, usemtl, mtllib, l, p,
+/// The statements a model holds that vkshade does not draw (o, g, usemtl, mtllib, l, p,
 /// free-form geometry, and words that are not OBJ at all): passed over, and counted for --verbose.
 struct ObjIgnored {
     int64_t statements = 0;
     std::vector<std::pair<std::string, int64_t>> by_keyword;  ///< most frequent first, at most 32
 };
 
-/// Checks every line of `text` (`name` is the file, for messages); fills `ignored` when given.
+/// Checks every line of `text` (`name` is the file, for messages); fills `ignored` and the number
+/// of smoothing-group (`s`) statements when given. An `s` statement must be `s off` or `s N`.
 engine::Result<void> check_obj_text(std::string_view text, const std::string& name,
-                                    ObjIgnored* ignored = nullptr);
+                                    ObjIgnored* ignored = nullptr,
+                                    int64_t* smoothing_statements = nullptr);
 
 /// "m.obj: ignored 12 statement(s) that vkshade does not draw: usemtl 10, xyz 2".
 std::string describe_ignored(const std::string& name, const ObjIgnored& ignored);

@@ -51,10 +51,10 @@ bool corners_in_range(const tinyobj::attrib_t& attrib,
     });
 }
 
-/// Whether every corner names a normal and none of those normals is zero.
-bool has_usable_normals(const tinyobj::attrib_t& attrib,
-                        const std::vector<tinyobj::index_t>& corners) {
-    return std::ranges::all_of(corners, [&](const tinyobj::index_t& c) {
+/// How many corners name a normal that is not zero.
+int64_t corners_with_normals(const tinyobj::attrib_t& attrib,
+                             const std::vector<tinyobj::index_t>& corners) {
+    return std::ranges::count_if(corners, [&](const tinyobj::index_t& c) {
         return c.normal_index >= 0 &&
                attrib_vec3(attrib.normals, c.normal_index) != glm::vec3(0.0f);
     });
@@ -84,9 +84,9 @@ Mesh mesh_with_file_normals(const tinyobj::attrib_t& attrib,
     return mesh;
 }
 
-/// Positions only (the vertices the faces use), welded, with computed normals.
-Mesh mesh_with_computed_normals(const tinyobj::attrib_t& attrib,
-                                const std::vector<tinyobj::index_t>& corners, double crease_deg) {
+/// Positions only (the vertices the faces use), welded, without normals yet.
+Mesh welded_positions(const tinyobj::attrib_t& attrib,
+                      const std::vector<tinyobj::index_t>& corners) {
     Mesh mesh;
     std::vector<int64_t> remap(attrib.vertices.size() / 3, -1);
     for (const tinyobj::index_t& c : corners) {
@@ -99,8 +99,37 @@ Mesh mesh_with_computed_normals(const tinyobj::attrib_t& attrib,
     }
     mesh.patch_ids.assign(mesh.triangle_count(), 0);
     engine::weld_vertices(mesh);
-    engine::compute_crease_normals(mesh, crease_deg);  // 180: plain smooth normals
     return mesh;
+}
+
+/// Turns a Z-up model so that its +Z is +Y: a rotation by -90° about X, (x, y, z) -> (x, z, -y),
+/// exact in float, so normals computed before or after it agree.
+void turn_z_up(Mesh& mesh) {
+    for (engine::Vertex& v : mesh.vertices) {
+        v.position = {v.position.x, v.position.z, -v.position.y};
+        v.normal = {v.normal.x, v.normal.z, -v.normal.y};
+    }
+}
+
+/// The normals `params` asks for, given what the file holds.
+ObjNormalsUsed choose_normals(const MeshParams& params, int64_t corners, int64_t with_normals,
+                              int64_t smoothing_statements) {
+    ObjNormalsUsed used;
+    used.corners = corners;
+    used.corners_with_normals = with_normals;
+    used.crease_angle_deg = params.crease_angle_deg;
+    if (params.normals == engine::NormalsMode::kFlat) {
+        used.source = ObjNormalsUsed::Source::kFlat;
+    } else if (params.normals == engine::NormalsMode::kSmooth) {
+        used.source = ObjNormalsUsed::Source::kSmooth;
+    } else if (with_normals == corners) {
+        used.source = ObjNormalsUsed::Source::kFile;
+    } else if (smoothing_statements > 0) {
+        used.source = ObjNormalsUsed::Source::kSmoothingGroups;
+    } else {
+        used.source = ObjNormalsUsed::Source::kSmooth;
+    }
+    return used;
 }
 
 /// Centres the bounding box at the origin and scales its largest side to 1. Uniform scaling
@@ -130,9 +159,33 @@ Result<std::string> read_text(const std::string& path) {
 
 }  // namespace
 
+std::string describe(const ObjNormalsUsed& used) {
+    std::string text;
+    switch (used.source) {
+        case ObjNormalsUsed::Source::kFile:
+            return "file";
+        case ObjNormalsUsed::Source::kSmoothingGroups:
+            text = "smoothing groups";
+            break;
+        case ObjNormalsUsed::Source::kSmooth:
+            text = "smooth with angle " + engine::format_number(used.crease_angle_deg);
+            break;
+        case ObjNormalsUsed::Source::kFlat:
+            text = "flat";
+            break;
+    }
+    if (used.corners_with_normals > 0) {
+        text += " (the file's normals covered " + std::to_string(used.corners_with_normals) +
+                " of " + std::to_string(used.corners) + " corners)";
+    }
+    return text;
+}
+
 Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
-                            const MeshParams& params, ObjIgnored* ignored) {
-    if (auto checked = check_obj_text(text, name, ignored); !checked) {
+                            const MeshParams& params, ObjIgnored* ignored,
+                            ObjNormalsUsed* normals_used) {
+    int64_t smoothing_statements = 0;
+    if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
         return std::unexpected(checked.error());
     }
     tinyobj::ObjReaderConfig config;
@@ -147,8 +200,11 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
         return invalid(name + ": " + why.substr(0, why.find_first_of("\r\n")));
     }
     std::vector<tinyobj::index_t> corners;
+    std::vector<uint32_t> groups;  // one smoothing group per triangle
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         corners.insert(corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
+        groups.insert(groups.end(), shape.mesh.smoothing_group_ids.begin(),
+                      shape.mesh.smoothing_group_ids.end());
     }
     if (corners.empty() || corners.size() % 3 != 0) {
         return invalid(name + ": the OBJ file has no faces ('f' lines)");
@@ -159,12 +215,31 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
     if (!corners_in_range(attrib, corners)) {
         return invalid(name + ": a face index is out of range");
     }
+    const ObjNormalsUsed used =
+        choose_normals(params, static_cast<int64_t>(corners.size()),
+                       corners_with_normals(attrib, corners), smoothing_statements);
     Mesh mesh;
-    if (params.normals == engine::NormalsMode::kFile && has_usable_normals(attrib, corners)) {
+    if (used.source == ObjNormalsUsed::Source::kFile) {
         mesh = mesh_with_file_normals(attrib, corners);
     } else {
-        const bool flat = params.normals == engine::NormalsMode::kFlat;
-        mesh = mesh_with_computed_normals(attrib, corners, flat ? 0.0 : params.crease_angle_deg);
+        mesh = welded_positions(attrib, corners);
+        if (used.source == ObjNormalsUsed::Source::kSmoothingGroups) {
+            // tinyobjloader gives each triangle of a polygon the polygon's group.
+            if (groups.size() != mesh.triangle_count()) {
+                return invalid(name + ": the smoothing groups do not match the faces");
+            }
+            engine::compute_group_normals(mesh, groups);
+        } else {
+            const bool flat = used.source == ObjNormalsUsed::Source::kFlat;
+            // 180: the plain average of compute_smooth_normals.
+            engine::compute_crease_normals(mesh, flat ? 0.0 : params.crease_angle_deg);
+        }
+    }
+    if (params.up == engine::UpAxis::kZ) {
+        turn_z_up(mesh);
+    }
+    if (normals_used != nullptr) {
+        *normals_used = used;
     }
     if (params.fit) {
         fit_to_unit_box(mesh);
@@ -176,25 +251,35 @@ Result<Mesh> load_obj_mesh(const MeshParams& params) {
     return load_obj_model(params, nullptr);
 }
 
-Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored) {
+Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
+                            ObjNormalsUsed* normals_used) {
     auto text = read_text(params.obj_path);
     if (!text) {
         return std::unexpected(text.error());
     }
-    return parse_obj_mesh(*text, params.obj_path, params, ignored);
+    return parse_obj_mesh(*text, params.obj_path, params, ignored, normals_used);
 }
 
-Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose) {
+Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose,
+                                            ObjNormalsUsed* normals_used) {
     auto preloaded = std::make_shared<std::optional<Mesh>>();
     if (mesh.kind == engine::MeshKind::kObj) {
         ObjIgnored ignored;
-        auto loaded = load_obj_model(mesh, &ignored);
+        ObjNormalsUsed used;
+        auto loaded = load_obj_model(mesh, &ignored, &used);
         if (!loaded) {
             return std::unexpected(loaded.error());
         }
         if (verbose != nullptr && ignored.statements > 0) {
             std::fprintf(verbose, "vkshade: %s\n",
                          describe_ignored(mesh.obj_path, ignored).c_str());
+        }
+        if (verbose != nullptr) {
+            std::fprintf(verbose, "vkshade: %s: normals: %s\n", mesh.obj_path.c_str(),
+                         describe(used).c_str());
+        }
+        if (normals_used != nullptr) {
+            *normals_used = used;
         }
         preloaded->emplace(std::move(*loaded));
     }

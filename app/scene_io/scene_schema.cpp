@@ -176,6 +176,8 @@ std::vector<SceneKey> make_keys() {
                &MeshParams::normals),
         number("mesh.crease_angle_deg", Param::kCreaseAngle, m, &MeshParams::crease_angle_deg),
         boolean("mesh.fit", Param::kFit, m, &MeshParams::fit),
+        choice("mesh.up", Param::kUpAxis, std::vector{engine::UpAxis::kY, engine::UpAxis::kZ}, m,
+               &MeshParams::up),
         vec3("transform.translate", Param::kTranslate, &S::transform, &Transform::translate),
         number("transform.rotate_deg", Param::kRotateAngle, &S::transform, &Transform::rotate_deg),
         vec3("transform.rotate_axis", Param::kRotateAxis, &S::transform, &Transform::rotate_axis),
@@ -201,6 +203,7 @@ std::vector<SceneKey> make_keys() {
         unsigned_integer("width", Param::kWidth, &S::width),
         unsigned_integer("height", Param::kHeight, &S::height),
         boolean("srgb", Param::kSrgb, &S::srgb),
+        boolean("two_sided", Param::kTwoSided, &S::two_sided),
         number("fps", Param::kFps, &S::fps),
     };
 }

@@ -238,6 +238,8 @@ void draw_panel(PanelState& s, const FrameStats& stats, const PanelInfo& info, W
     }
     ImGui::Checkbox("sRGB output", &s.draft.srgb);
     rects.note("srgb");
+    ImGui::Checkbox("two-sided lighting", &s.draft.two_sided);
+    rects.note("two_sided");
     if (ImGui::Button("reset to defaults")) {
         s.reset_requested = true;
     }

@@ -33,6 +33,8 @@ const char* param_name(Param param) {
             return "crease angle";
         case Param::kFit:
             return "fit";
+        case Param::kUpAxis:
+            return "up axis";
         case Param::kTranslate:
             return "translation";
         case Param::kRotateAngle:
@@ -85,6 +87,8 @@ const char* param_name(Param param) {
             return "image size";
         case Param::kSrgb:
             return "sRGB";
+        case Param::kTwoSided:
+            return "two-sided lighting";
         case Param::kFps:
             return "fps";
         case Param::kGpu:

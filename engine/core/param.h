@@ -24,6 +24,7 @@ enum class Param {
     kNormals,
     kCreaseAngle,
     kFit,
+    kUpAxis,
     kTranslate,
     kRotateAngle,
     kRotateAxis,
@@ -50,6 +51,7 @@ enum class Param {
     kHeight,
     kImageSize,  ///< width and height together (device limits and memory)
     kSrgb,
+    kTwoSided,
     kFps,
     // The device.
     kGpu,

@@ -71,6 +71,7 @@ PipelineKey key_for(const SceneParams& params) {
         key.terms |= kTermSpecular;
     }
     key.front_ccw = glm::determinant(glm::dmat3(model_matrix(params.transform))) >= 0.0;
+    key.two_sided = params.two_sided;
     return key;
 }
 
@@ -87,7 +88,7 @@ std::string describe(const PipelineKey& key) {
         terms = "unlit";
     }
     return std::string(to_string(key.program)) + "[" + (terms.empty() ? "black" : terms) + ", " +
-           (key.front_ccw ? "ccw" : "cw") + "]";
+           (key.front_ccw ? "ccw" : "cw") + (key.two_sided ? ", two-sided" : "") + "]";
 }
 
 Result<Pipelines> Pipelines::create(const Context& context, VkRenderPass render_pass,
@@ -136,6 +137,7 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
     PipelineKey key = requested;
     if (key.program == Program::kLamp) {
         key.terms = kAllTerms;
+        key.two_sided = false;
     }
     for (size_t i = 0; i < keys_.size(); ++i) {
         if (keys_[i] == key) {
@@ -159,11 +161,13 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
         return std::unexpected(vert ? frag.error() : vert.error());
     }
 
-    // Terms left out are compiled out through the specialization constants of lighting.glsl.
-    const std::array<VkBool32, 3> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
+    // Terms left out are compiled out through the specialization constants of lighting.glsl, and
+    // so is the back-face branch of a one-sided pipeline.
+    const std::array<VkBool32, 4> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
                                         (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
-                                        (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE};
-    std::array<VkSpecializationMapEntry, 3> entries{};
+                                        (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE,
+                                        key.two_sided ? VK_TRUE : VK_FALSE};
+    std::array<VkSpecializationMapEntry, 4> entries{};
     for (uint32_t i = 0; i < entries.size(); ++i) {
         entries[i] = {kSpecAmbient + i, i * uint32_t{sizeof(VkBool32)}, sizeof(VkBool32)};
     }
@@ -188,7 +192,7 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
     desc.bindings = bindings;
     // The lamp reads positions only; an unused attribute would draw a validation warning.
     desc.attributes = std::span(attributes).first(key.program == Program::kLamp ? 1 : 2);
-    desc.cull = VK_CULL_MODE_BACK_BIT;
+    desc.cull = key.two_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
     // Meshes are counter-clockwise seen from outside; the projection's Y flip keeps that CCW in
     // Vulkan's framebuffer coordinates. A mirroring model matrix reverses it.
     desc.front_face = key.front_ccw ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;

@@ -29,13 +29,15 @@ struct PipelineKey {
     Program program = Program::kPhong;
     uint32_t terms = kAllTerms;  ///< ignored (kAllTerms) for the lamp
     bool front_ccw = true;       ///< false for mirrored transforms (det < 0 flips the winding)
+    bool two_sided = false;      ///< back faces drawn, lit with the flipped normal (not the lamp)
     bool operator==(const PipelineKey&) const = default;
 };
 
-/// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, and the
-/// winding of its transform.
+/// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, the
+/// winding of its transform and whether back faces are drawn.
 PipelineKey key_for(const SceneParams& params);
-/// "phong[ambient+diffuse+specular, ccw]", for --verbose and test messages.
+/// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces), for --verbose
+/// and test messages.
 std::string describe(const PipelineKey& key);
 const char* to_string(Program program);
 

@@ -39,6 +39,12 @@ static_assert(offsetof(FrameUniforms, view_pos) == 112);
 static_assert(sizeof(FrameUniforms) == 128);
 
 /// Specialization constant ids of lighting.glsl: a term whose strength is 0 is compiled out.
-enum SpecConstant : uint32_t { kSpecAmbient = 0, kSpecDiffuse = 1, kSpecSpecular = 2 };
+/// kSpecTwoSided: back faces are drawn and lit with the flipped normal.
+enum SpecConstant : uint32_t {
+    kSpecAmbient = 0,
+    kSpecDiffuse = 1,
+    kSpecSpecular = 2,
+    kSpecTwoSided = 3
+};
 
 }  // namespace engine

@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -46,9 +47,23 @@ Adjacency build_adjacency(const Mesh& mesh) {
     return adj;
 }
 
+/// Which faces around a vertex share a corner normal: those within the crease angle of the
+/// corner's own face and, when `groups` is not empty, in the same non-zero smoothing group.
+struct Sharing {
+    double cos_limit = -2.0;
+    const std::vector<uint32_t>* groups = nullptr;  ///< one per triangle; 0 shares with none
+
+    bool shares(const std::vector<glm::dvec3>& normals, uint32_t own, uint32_t other) const {
+        if (groups != nullptr && ((*groups)[own] == 0 || (*groups)[own] != (*groups)[other])) {
+            return other == own;
+        }
+        return glm::dot(normals[other], normals[own]) >= cos_limit;
+    }
+};
+
 /// The normal of vertex v's corner in `face`, given every face's unit normal (zero: degenerate).
 glm::vec3 corner_normal(const Adjacency& adj, const std::vector<glm::dvec3>& normals, uint32_t v,
-                        uint32_t face, double cos_limit) {
+                        uint32_t face, const Sharing& sharing) {
     const glm::dvec3 own = normals[face];
     if (own == glm::dvec3(0.0)) {
         for (uint32_t k = adj.offsets[v]; k < adj.offsets[v + 1]; ++k) {
@@ -62,7 +77,7 @@ glm::vec3 corner_normal(const Adjacency& adj, const std::vector<glm::dvec3>& nor
     double magnitude = 0.0;
     for (uint32_t k = adj.offsets[v]; k < adj.offsets[v + 1]; ++k) {
         const glm::dvec3 n = normals[adj.faces[k]];
-        if (n != glm::dvec3(0.0) && glm::dot(n, own) >= cos_limit) {
+        if (n != glm::dvec3(0.0) && sharing.shares(normals, face, adj.faces[k])) {
             sum += n;
             magnitude += 1.0;
         }
@@ -71,16 +86,11 @@ glm::vec3 corner_normal(const Adjacency& adj, const std::vector<glm::dvec3>& nor
     return len > kCancelRatio * magnitude ? glm::vec3(sum / len) : glm::vec3(own);
 }
 
-}  // namespace
-
-void compute_crease_normals(Mesh& mesh, double crease_angle_deg) {
-    if (crease_angle_deg >= 180.0) {
-        compute_smooth_normals(mesh);
-        return;
-    }
+/// Gives every corner its normal under `sharing` and splits each vertex into one vertex per
+/// distinct corner normal.
+void split_corner_normals(Mesh& mesh, const Sharing& sharing) {
     const std::vector<glm::dvec3> normals = face_normals(mesh);
     const Adjacency adj = build_adjacency(mesh);
-    const double cos_limit = std::cos(crease_angle_deg * std::numbers::pi / 180.0) - kCosSlack;
     std::vector<Vertex> split;
     split.reserve(mesh.vertices.size());
     std::vector<uint32_t> indices(mesh.indices.size());
@@ -88,7 +98,7 @@ void compute_crease_normals(Mesh& mesh, double crease_angle_deg) {
         const size_t first = split.size();  // this vertex's copies are split[first..]
         for (uint32_t k = adj.offsets[v]; k < adj.offsets[v + 1]; ++k) {
             const uint32_t face = adj.faces[k];
-            const glm::vec3 n = corner_normal(adj, normals, v, face, cos_limit);
+            const glm::vec3 n = corner_normal(adj, normals, v, face, sharing);
             size_t copy = first;
             while (copy < split.size() && split[copy].normal != n) {
                 ++copy;
@@ -109,6 +119,25 @@ void compute_crease_normals(Mesh& mesh, double crease_angle_deg) {
     for (uint32_t tri = 0; tri < mesh.patch_ids.size(); ++tri) {
         mesh.patch_ids[tri] = tri;
     }
+}
+
+}  // namespace
+
+void compute_crease_normals(Mesh& mesh, double crease_angle_deg) {
+    if (crease_angle_deg >= 180.0) {
+        compute_smooth_normals(mesh);
+        return;
+    }
+    Sharing sharing;
+    sharing.cos_limit = std::cos(crease_angle_deg * std::numbers::pi / 180.0) - kCosSlack;
+    split_corner_normals(mesh, sharing);
+}
+
+void compute_group_normals(Mesh& mesh, const std::vector<uint32_t>& groups) {
+    assert(groups.size() == mesh.triangle_count() && "one smoothing group per triangle");
+    Sharing sharing;
+    sharing.groups = &groups;
+    split_corner_normals(mesh, sharing);
 }
 
 }  // namespace engine

@@ -1,6 +1,9 @@
 // engine/scene/crease_normals.h — smooth vertex normals that keep hard edges hard (a crease angle).
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "engine/scene/mesh.h"
 
 namespace engine {
@@ -14,5 +17,11 @@ namespace engine {
 /// falls back to the corner's own face normal. Below 180, patch_ids become the triangle index, as
 /// any two triangles may now meet at a normal discontinuity.
 void compute_crease_normals(Mesh& mesh, double crease_angle_deg);
+
+/// As compute_crease_normals, with OBJ smoothing groups instead of an angle: a corner's normal
+/// is the normalised sum of the normals of the faces around its vertex in the same group
+/// (`groups`, one per triangle, whatever the angle between them); a face in group 0 (`s off`)
+/// shares with none and is flat. The mesh must be welded; patch_ids become the triangle index.
+void compute_group_normals(Mesh& mesh, const std::vector<uint32_t>& groups);
 
 }  // namespace engine

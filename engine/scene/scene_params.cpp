@@ -279,4 +279,14 @@ const char* to_string(NormalsMode mode) {
     return "unknown";
 }
 
+const char* to_string(UpAxis up) {
+    switch (up) {
+        case UpAxis::kY:
+            return "y";
+        case UpAxis::kZ:
+            return "z";
+    }
+    return "unknown";
+}
+
 }  // namespace engine

@@ -18,10 +18,15 @@ enum class MeshKind { kCube, kSphere, kTorus, kPlane, kObj, kTeapot };
 
 /// Where an OBJ model's vertex normals come from (`--normals`).
 enum class NormalsMode {
-    kFile,    ///< the file's normals when every face corner has one, else smooth (the default)
-    kSmooth,  ///< averaged face normals around each welded vertex, as for the sphere
+    /// The file's normals when every face corner has one; else its smoothing groups (`s`) when it
+    /// has any; else smooth with the crease angle (the default).
+    kFile,
+    kSmooth,  ///< averaged face normals around each welded vertex, up to the crease angle
     kFlat,    ///< one normal per triangle
 };
+
+/// Which model axis points up in an OBJ file (`--up`): Z-up models are turned so +Z becomes +Y.
+enum class UpAxis { kY, kZ };
 
 /// Light and surface strengths of the lighting model (DESIGN.md).
 struct Material {
@@ -44,9 +49,11 @@ struct MeshParams {
     double torus_minor = 0.15;  ///< tube radius
     int teapot_segments = 8;    ///< quads per side of each of the teapot's 32 Bézier patches, >= 1
     NormalsMode normals = NormalsMode::kFile;  ///< OBJ normals (`--normals`)
-    /// OBJ smooth normals: faces meeting at more than this angle keep a hard edge; 180 smooths all.
-    double crease_angle_deg = 180.0;
-    bool fit = true;  ///< OBJ: centre the model and scale its largest side to 1 (`--no-fit`)
+    /// OBJ smooth normals: faces meeting at more than this angle keep a hard edge; 180 smooths all
+    /// (the pure average the procedural meshes use).
+    double crease_angle_deg = 60.0;
+    UpAxis up = UpAxis::kY;  ///< OBJ: the model's up axis, turned to +Y before the fit (`--up`)
+    bool fit = true;         ///< OBJ: centre the model and scale its largest side to 1 (`--no-fit`)
 
     bool operator==(const MeshParams&) const = default;
 };
@@ -99,6 +106,8 @@ struct SceneParams {
     uint32_t width = 800;
     uint32_t height = 600;
     bool srgb = false;  ///< gamma-correct output instead of writing linear values to UNORM
+    /// Back faces drawn too, lit with the flipped normal (`--two-sided`); default: culled.
+    bool two_sided = false;
     double fps = 60.0;  ///< capture time step: t = frame / fps
 
     /// Equal values render equal frames (the renderer validates a value once, not every frame).
@@ -148,5 +157,6 @@ glm::dvec3 light_position_at(const Light& light, double t);
 const char* to_string(Shading shading);
 const char* to_string(MeshKind kind);
 const char* to_string(NormalsMode mode);
+const char* to_string(UpAxis up);
 
 }  // namespace engine

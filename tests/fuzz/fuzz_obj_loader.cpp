@@ -1,6 +1,7 @@
 // tests/fuzz/fuzz_obj_loader.cpp — libFuzzer harness for OBJ text (app::parse_obj_mesh).
 //
-// The first byte picks the normals mode and fitting, the rest is the file. Any text must give a
+// The first byte picks the normals mode, fitting, the crease angle and the up axis, the rest is
+// the file. Any text must give a
 // mesh whose indices are in range and whose positions and normals are finite, or a one-line error
 // naming the file: no crash, no sanitizer report, no exception escaping, no hang.
 #include <cmath>
@@ -48,7 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         engine::NormalsMode::kFile, engine::NormalsMode::kSmooth, engine::NormalsMode::kFlat};
     params.normals = kModes[data[0] % 3];
     params.fit = (data[0] & 4) == 0;
-    params.crease_angle_deg = (data[0] & 8) != 0 ? 30.0 : 180.0;
+    params.crease_angle_deg = (data[0] & 8) != 0 ? 30.0 : ((data[0] & 32) != 0 ? 60.0 : 180.0);
+    params.up = (data[0] & 16) != 0 ? engine::UpAxis::kZ : engine::UpAxis::kY;
     const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
     const auto mesh = app::parse_obj_mesh(text, "fuzz.obj", params);
     if (mesh && !mesh_is_sound(*mesh)) {

@@ -126,7 +126,9 @@ TEST(ObjLoader, CornersWithoutNormalsMakeTheWholeModelSmooth) {
 }
 
 TEST(ObjLoader, MissingNormalsGiveWeldedSmoothNormalsAndFlatOrCreaseKeepEdgesHard) {
-    const Mesh smooth = parse_ok(kCubeObj);
+    MeshParams plain = obj_params();
+    plain.crease_angle_deg = 180.0;  // the pure average (the default, 60, keeps cube edges hard)
+    const Mesh smooth = parse_ok(kCubeObj, plain);
     EXPECT_EQ(smooth.vertices.size(), 8u);
     for (const engine::Vertex& v : smooth.vertices) {
         // Unweighted triangle normals around a corner: each face counts once or twice, as the

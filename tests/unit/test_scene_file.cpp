@@ -38,6 +38,7 @@ SceneParams every_field_changed() {
     p.mesh.normals = engine::NormalsMode::kFlat;
     p.mesh.crease_angle_deg = 33.5;
     p.mesh.fit = false;
+    p.mesh.up = engine::UpAxis::kZ;
     p.transform = {{0.1, 0.2, 0.3}, 12.5, {1.0, 0.0, 0.0}, {2.0, 3.0, 4.0}};
     p.material = {0.2, 0.7, 0.9, 64.0};
     p.object_color = {0.3, 0.6, 0.9};
@@ -47,6 +48,7 @@ SceneParams every_field_changed() {
     p.width = 321;
     p.height = 123;
     p.srgb = true;
+    p.two_sided = true;
     p.fps = 24.0;
     return p;
 }
@@ -145,18 +147,18 @@ TEST_P(SceneFileWrongType, IsRefusedNamingTheKey) {
 
 INSTANTIATE_TEST_SUITE_P(
     Keys, SceneFileWrongType,
-    ::testing::Values(WrongType{R"({"width": 1.5})", "width"},
-                      WrongType{R"({"height": -3})", "height"},
-                      WrongType{R"({"material": {"ambient": "0.1"}})", "material.ambient"},
-                      WrongType{R"({"light": {"position": [1, 2]}})", "light.position"},
-                      WrongType{R"({"object_color": [1, "a", 2]})", "object_color"},
-                      WrongType{R"({"srgb": 1})", "srgb"},
-                      WrongType{R"({"shading": "flat"})", "shading"},
-                      WrongType{R"({"mesh": {"kind": 3}})", "mesh.kind"},
-                      WrongType{R"({"mesh": {"sphere_rings": 2.5}})", "mesh.sphere_rings"},
-                      WrongType{R"({"mesh": {"normals": "wobbly"}})", "mesh.normals"},
-                      WrongType{R"({"camera": 5})", "camera"},
-                      WrongType{R"({"light": {"moving": null}})", "light.moving"}));
+    ::testing::Values(
+        WrongType{R"({"width": 1.5})", "width"}, WrongType{R"({"height": -3})", "height"},
+        WrongType{R"({"material": {"ambient": "0.1"}})", "material.ambient"},
+        WrongType{R"({"light": {"position": [1, 2]}})", "light.position"},
+        WrongType{R"({"object_color": [1, "a", 2]})", "object_color"},
+        WrongType{R"({"srgb": 1})", "srgb"}, WrongType{R"({"shading": "flat"})", "shading"},
+        WrongType{R"({"mesh": {"kind": 3}})", "mesh.kind"},
+        WrongType{R"({"mesh": {"sphere_rings": 2.5}})", "mesh.sphere_rings"},
+        WrongType{R"({"mesh": {"normals": "wobbly"}})", "mesh.normals"},
+        WrongType{R"({"mesh": {"up": "x"}})", "mesh.up"},
+        WrongType{R"({"two_sided": "yes"})", "two_sided"}, WrongType{R"({"camera": 5})", "camera"},
+        WrongType{R"({"light": {"moving": null}})", "light.moving"}));
 
 TEST(SceneFile, TheTopLevelMustBeAnObject) {
     // Said in words, whatever the top level is.
@@ -279,9 +281,9 @@ TEST(SceneFileOptions, FlagsOverrideTheSceneFileWhateverTheirOrder) {
     const fs::path path = temp_dir() / "scene.json";
     write(path, R"({"material": {"shininess": 8, "ambient": 0.3},
                     "light": {"moving": false, "draw_lamp": true}, "srgb": false,
-                    "mesh": {"fit": true}})");
+                    "mesh": {"fit": true}, "two_sided": false})");
     const auto o = parse_args({"--shininess", "64", "--move-light", "--no-lamp", "--srgb",
-                               "--no-fit", "--scene", path.string()});
+                               "--no-fit", "--two-sided", "--scene", path.string()});
     ASSERT_TRUE(o.has_value()) << o.error().message;
     EXPECT_EQ(o->scene.material.shininess, 64.0) << "the flag wins";
     EXPECT_EQ(o->scene.material.ambient, 0.3) << "the file wins over the default";
@@ -289,15 +291,23 @@ TEST(SceneFileOptions, FlagsOverrideTheSceneFileWhateverTheirOrder) {
     EXPECT_FALSE(o->scene.light.draw_lamp);
     EXPECT_TRUE(o->scene.srgb);
     EXPECT_FALSE(o->scene.mesh.fit);
+    EXPECT_TRUE(o->scene.two_sided);
 }
 
 TEST(SceneFileOptions, MeshFlagsReachTheScene) {
+    const auto defaults = parse_args({"--mesh", "model.obj"});
+    ASSERT_TRUE(defaults.has_value()) << defaults.error().message;
+    EXPECT_EQ(defaults->scene.mesh.crease_angle_deg, 60.0) << "the OBJ default crease angle";
+    EXPECT_EQ(defaults->scene.mesh.up, engine::UpAxis::kY);
+    EXPECT_FALSE(defaults->scene.two_sided) << "one-sided, as the seed's cube needs";
     const auto o = parse_args({"--mesh", "model.obj", "--normals", "flat", "--crease-angle", "40",
-                               "--teapot-segments", "3"});
+                               "--teapot-segments", "3", "--up", "z", "--two-sided"});
     ASSERT_TRUE(o.has_value()) << o.error().message;
     EXPECT_EQ(o->scene.mesh.kind, engine::MeshKind::kObj);
     EXPECT_EQ(o->scene.mesh.normals, engine::NormalsMode::kFlat);
     EXPECT_EQ(o->scene.mesh.crease_angle_deg, 40.0);
+    EXPECT_EQ(o->scene.mesh.up, engine::UpAxis::kZ);
+    EXPECT_TRUE(o->scene.two_sided);
     EXPECT_EQ(o->scene.mesh.teapot_segments, 3);
     const auto teapot = parse_args({"--mesh", "teapot"});
     ASSERT_TRUE(teapot.has_value()) << teapot.error().message;
@@ -309,6 +319,7 @@ TEST(SceneFileOptions, BadMeshFlagValuesAreRefusedNamingTheFlag) {
              {{"--normals", "bumpy"}, "--normals"},
              {{"--crease-angle", "181"}, "--crease-angle"},
              {{"--crease-angle", "-1"}, "--crease-angle"},
+             {{"--up", "x"}, "--up: unknown up axis 'x' (expected y or z)"},
              {{"--teapot-segments", "0"}, "--teapot-segments"}}) {
         const auto o = parse_args(args);
         ASSERT_FALSE(o.has_value()) << args[0];
