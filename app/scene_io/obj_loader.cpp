@@ -11,9 +11,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <istream>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <streambuf>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -33,6 +35,16 @@ using engine::Result;
 std::unexpected<Error> invalid(const std::string& message) {
     return engine::fail(Error::Kind::kInvalidInput, message);
 }
+
+/// A read-only stream buffer over text in memory, so tinyobjloader reads it without a copy.
+class TextBuffer : public std::streambuf {
+  public:
+    explicit TextBuffer(std::string_view text) {
+        // streambuf's get area is char*, but nothing here writes through it (no putback area).
+        char* begin = const_cast<char*>(text.data());
+        setg(begin, begin, begin + text.size());
+    }
+};
 
 // Limits against hostile files, each checked before the memory or time it guards is spent.
 // The file is read whole: 1 GiB is several times the largest scanned models people render.
@@ -66,6 +78,7 @@ Mesh mesh_with_file_normals(const tinyobj::attrib_t& attrib,
     Mesh mesh;
     std::unordered_map<uint64_t, uint32_t> seen;
     seen.reserve(corners.size());
+    mesh.indices.reserve(corners.size());
     for (const tinyobj::index_t& c : corners) {
         const uint64_t key = (uint64_t(uint32_t(c.vertex_index)) << 32) | uint32_t(c.normal_index);
         const auto [it, inserted] = seen.try_emplace(key, uint32_t(mesh.vertices.size()));
@@ -89,6 +102,8 @@ Mesh welded_positions(const tinyobj::attrib_t& attrib,
                       const std::vector<tinyobj::index_t>& corners) {
     Mesh mesh;
     std::vector<int64_t> remap(attrib.vertices.size() / 3, -1);
+    mesh.vertices.reserve(remap.size());
+    mesh.indices.reserve(corners.size());
     for (const tinyobj::index_t& c : corners) {
         int64_t& slot = remap[static_cast<size_t>(c.vertex_index)];
         if (slot < 0) {
@@ -188,28 +203,51 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
     if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
         return std::unexpected(checked.error());
     }
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    // Materials are not used: an empty material text keeps tinyobjloader from opening .mtl files.
-    if (!reader.ParseFromString(std::string(text), "", config)) {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning;
+    std::string why;
+    // Read in place: ObjReader::ParseFromString copies the text into a stringbuf, and the caller's
+    // copy for it was a second one (2 x 30 MB for a 1M-triangle model). Materials are not used:
+    // no MaterialReader keeps tinyobjloader from opening .mtl files.
+    TextBuffer buffer(text);
+    std::istream stream(&buffer);
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &why, &stream, nullptr,
+                          /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
         // tinyobjloader's messages end in a newline and may hold several: the user gets the first
         // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
-        const std::string& why = reader.Error();
         return invalid(name + ": " + why.substr(0, why.find_first_of("\r\n")));
     }
-    std::vector<tinyobj::index_t> corners;
-    std::vector<uint32_t> groups;  // one smoothing group per triangle
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-        corners.insert(corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
-        groups.insert(groups.end(), shape.mesh.smoothing_group_ids.begin(),
-                      shape.mesh.smoothing_group_ids.end());
+    // Most files are one shape: its arrays are used as they are, not copied.
+    if (shapes.size() > 1) {
+        size_t total = 0;
+        for (const tinyobj::shape_t& shape : shapes) {
+            total += shape.mesh.indices.size();
+        }
+        shapes[0].mesh.indices.reserve(total);
+        shapes[0].mesh.smoothing_group_ids.reserve(total / 3);
+        for (size_t s = 1; s < shapes.size(); ++s) {
+            const tinyobj::mesh_t& more = shapes[s].mesh;
+            shapes[0].mesh.indices.insert(shapes[0].mesh.indices.end(), more.indices.begin(),
+                                          more.indices.end());
+            shapes[0].mesh.smoothing_group_ids.insert(shapes[0].mesh.smoothing_group_ids.end(),
+                                                      more.smoothing_group_ids.begin(),
+                                                      more.smoothing_group_ids.end());
+            shapes[s] = {};
+        }
     }
+    static const std::vector<tinyobj::index_t> kNoCorners;
+    const std::vector<tinyobj::index_t>& corners =
+        shapes.empty() ? kNoCorners : shapes[0].mesh.indices;
+    // One smoothing group per triangle: tinyobjloader gives each triangle of a polygon the
+    // polygon's group.
+    const std::vector<uint32_t> no_groups;
+    const std::vector<uint32_t>& groups =
+        shapes.empty() ? no_groups : shapes[0].mesh.smoothing_group_ids;
     if (corners.empty() || corners.size() % 3 != 0) {
         return invalid(name + ": the OBJ file has no faces ('f' lines)");
     }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
     // The line checks above should make this impossible; if tinyobjloader ever reads a line
     // differently, an index out of range is still an error, not a read past the arrays.
     if (!corners_in_range(attrib, corners)) {
@@ -224,7 +262,6 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
     } else {
         mesh = welded_positions(attrib, corners);
         if (used.source == ObjNormalsUsed::Source::kSmoothingGroups) {
-            // tinyobjloader gives each triangle of a polygon the polygon's group.
             if (groups.size() != mesh.triangle_count()) {
                 return invalid(name + ": the smoothing groups do not match the faces");
             }
