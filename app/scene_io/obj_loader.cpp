@@ -196,7 +196,11 @@ std::string describe(const ObjNormalsUsed& used) {
     return text;
 }
 
-Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
+namespace {
+
+/// parse_obj_mesh; `owned`, when given, holds `text` and is released once tinyobjloader has read
+/// it, so a 30 MB file is not kept through the normals.
+Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std::string& name,
                             const MeshParams& params, ObjIgnored* ignored,
                             ObjNormalsUsed* normals_used) {
     int64_t smoothing_statements = 0;
@@ -218,6 +222,9 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
         // tinyobjloader's messages end in a newline and may hold several: the user gets the first
         // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
         return invalid(name + ": " + why.substr(0, why.find_first_of("\r\n")));
+    }
+    if (owned != nullptr) {
+        std::string().swap(*owned);  // `text` is not read again
     }
     // Most files are one shape: its arrays are used as they are, not copied.
     if (shapes.size() > 1) {
@@ -242,9 +249,10 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
         shapes.empty() ? kNoCorners : shapes[0].mesh.indices;
     // One smoothing group per triangle: tinyobjloader gives each triangle of a polygon the
     // polygon's group.
-    const std::vector<uint32_t> no_groups;
-    const std::vector<uint32_t>& groups =
-        shapes.empty() ? no_groups : shapes[0].mesh.smoothing_group_ids;
+    std::vector<uint32_t> groups;
+    if (!shapes.empty()) {
+        groups = std::move(shapes[0].mesh.smoothing_group_ids);
+    }
     if (corners.empty() || corners.size() % 3 != 0) {
         return invalid(name + ": the OBJ file has no faces ('f' lines)");
     }
@@ -256,11 +264,13 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
     const ObjNormalsUsed used =
         choose_normals(params, static_cast<int64_t>(corners.size()),
                        corners_with_normals(attrib, corners), smoothing_statements);
-    Mesh mesh;
-    if (used.source == ObjNormalsUsed::Source::kFile) {
-        mesh = mesh_with_file_normals(attrib, corners);
-    } else {
-        mesh = welded_positions(attrib, corners);
+    Mesh mesh = used.source == ObjNormalsUsed::Source::kFile
+                    ? mesh_with_file_normals(attrib, corners)
+                    : welded_positions(attrib, corners);
+    // tinyobjloader's arrays (36 MB of corners for 1M triangles) are not needed for the normals.
+    shapes = {};
+    attrib = {};
+    if (used.source != ObjNormalsUsed::Source::kFile) {
         if (used.source == ObjNormalsUsed::Source::kSmoothingGroups) {
             if (groups.size() != mesh.triangle_count()) {
                 return invalid(name + ": the smoothing groups do not match the faces");
@@ -284,6 +294,14 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
     return mesh;
 }
 
+}  // namespace
+
+Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
+                            const MeshParams& params, ObjIgnored* ignored,
+                            ObjNormalsUsed* normals_used) {
+    return parse_obj_text(text, nullptr, name, params, ignored, normals_used);
+}
+
 Result<Mesh> load_obj_mesh(const MeshParams& params) {
     return load_obj_model(params, nullptr);
 }
@@ -294,7 +312,7 @@ Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
     if (!text) {
         return std::unexpected(text.error());
     }
-    return parse_obj_mesh(*text, params.obj_path, params, ignored, normals_used);
+    return parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used);
 }
 
 Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose,
