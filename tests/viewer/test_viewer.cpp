@@ -296,4 +296,16 @@ TEST_F(ViewerSession, SaveSceneWritesTheDrawnSceneAndLoadSceneReadsItBackOrShows
     expect_clean_exit("Escape");
 }
 
+TEST_F(ViewerSession, TheTwoSidedCheckboxReachesTheDrawnScene) {
+    ASSERT_NO_FATAL_FAILURE(start_viewer());
+    click("two_sided");
+    const fs::path scene = dir_ / "shots" / "scene.json";
+    click("scene_save");
+    ASSERT_TRUE(wait_until([&] { return fs::exists(scene); }, 10000ms))
+        << read_file(dir_ / "viewer.err");
+    EXPECT_EQ(nlohmann::json::parse(read_file(scene))["two_sided"], true);
+    EXPECT_TRUE(coral(centre())) << "the closed cube looks the same from outside";
+    expect_clean_exit("Escape");
+}
+
 }  // namespace
