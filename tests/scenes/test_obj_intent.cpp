@@ -5,11 +5,14 @@
 
 #include <glm/geometric.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "app/scene_io/obj_loader.h"
+#include "engine/scene/mesh.h"
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
 #include "tests/support/gpu_fixture.h"
@@ -149,6 +152,56 @@ TEST(ObjIntent, UpZTurnsTheModelSoItsZAxisIsUp) {
     EXPECT_EQ(mesh.vertices[2].position, glm::vec3(0, 2, 0)) << "+Z becomes +Y";
     // The face's normal was -Y in the file (x × z): it turns with the model, to +Z.
     EXPECT_EQ(mesh.vertices[0].normal, glm::vec3(0, 0, 1));
+}
+
+/// A cone of `sides` triangles meeting at the tip (vertex 1, at +Y), without a base: `smoothing`
+/// goes before the faces.
+std::string cone_obj(int sides, const std::string& smoothing = "") {
+    std::string text = "v 0 1 0\n";
+    for (int i = 0; i < sides; ++i) {
+        const double a = 2.0 * 3.14159265358979323846 * i / sides;
+        text += "v " + std::to_string(0.5 * std::cos(a)) + " 0 " +
+                std::to_string(0.5 * std::sin(a)) + "\n";
+    }
+    text += smoothing;
+    for (int i = 0; i < sides; ++i) {
+        text += "f 1 " + std::to_string((i + 1) % sides + 2) + " " + std::to_string(i + 2) + "\n";
+    }
+    return text;
+}
+
+TEST(ObjIntent, ATipSharedByManyFacesGetsTheCreaseNormalsOfTheDirectTest) {
+    // 100 faces at the tip: above the direct test's 64, so the tip's corners come from classes of
+    // faces; each must be the normalised sum of the face normals within 60° of its own.
+    const Mesh mesh = parse_ok(cone_obj(100), obj_params());
+    const std::vector<glm::dvec3> faces = engine::face_normals(mesh);
+    for (size_t tri = 0; tri < mesh.triangle_count(); ++tri) {
+        glm::dvec3 sum(0.0);
+        for (const glm::dvec3& other : faces) {
+            if (glm::dot(other, faces[tri]) >= std::cos(60.0 * 3.14159265358979323846 / 180.0)) {
+                sum += other;
+            }
+        }
+        const glm::vec3 tip = mesh.vertices[mesh.indices[3 * tri]].normal;
+        EXPECT_NEAR(glm::distance(glm::dvec3(tip), glm::normalize(sum)), 0.0, 1e-6) << tri;
+    }
+}
+
+TEST(ObjIntent, AVertexSharedByAHundredThousandFacesCostsNoQuadraticTime) {
+    // The crease test compares the faces around a vertex pairwise: at 1e5 faces that was 1e10
+    // comparisons. Classes of equal normals, and the plain average beyond 4096 distinct normals,
+    // keep it to a sort (timed loosely: ASan and a loaded machine).
+    const auto start = std::chrono::steady_clock::now();
+    const Mesh cone = parse_ok(cone_obj(100000), obj_params());
+    const Mesh grouped = parse_ok(cone_obj(100000, "s 1\n"), obj_params());
+    const Mesh flat = parse_ok(cone_obj(100000, "s off\n"), obj_params());
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              120.0);
+    for (const Mesh* mesh : {&cone, &grouped}) {
+        const glm::vec3 tip = mesh->vertices[mesh->indices[0]].normal;
+        EXPECT_NEAR(tip.y, 1.0f, 1e-5f) << "the plain average of the cone's faces is +Y";
+    }
+    EXPECT_LT(flat.vertices[flat.indices[0]].normal.y, 0.9f) << "s off: the face's own normal";
 }
 
 // --- rendered ---
