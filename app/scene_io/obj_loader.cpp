@@ -11,9 +11,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <istream>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <streambuf>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -29,6 +31,16 @@ using engine::Error;
 using engine::Mesh;
 using engine::MeshParams;
 using engine::Result;
+
+/// A read-only stream buffer over text in memory, so tinyobjloader reads it without a copy.
+class TextBuffer : public std::streambuf {
+  public:
+    explicit TextBuffer(std::string_view text) {
+        // streambuf's get area is char*, but nothing here writes through it (no putback area).
+        char* begin = const_cast<char*>(text.data());
+        setg(begin, begin, begin + text.size());
+    }
+};
 
 // Limits against hostile files, each checked before the memory or time it guards is spent.
 // The file is read whole: 1 GiB is several times the largest scanned models people render.
@@ -47,10 +59,10 @@ bool corners_in_range(const tinyobj::attrib_t& attrib,
     });
 }
 
-/// Whether every corner names a normal and none of those normals is zero.
-bool has_usable_normals(const tinyobj::attrib_t& attrib,
-                        const std::vector<tinyobj::index_t>& corners) {
-    return std::ranges::all_of(corners, [&](const tinyobj::index_t& c) {
+/// How many corners name a normal that is not zero.
+int64_t corners_with_normals(const tinyobj::attrib_t& attrib,
+                             const std::vector<tinyobj::index_t>& corners) {
+    return std::ranges::count_if(corners, [&](const tinyobj::index_t& c) {
         return c.normal_index >= 0 &&
                attrib_vec3(attrib.normals, c.normal_index) != glm::vec3(0.0f);
     });
@@ -62,6 +74,7 @@ Mesh mesh_with_file_normals(const tinyobj::attrib_t& attrib,
     Mesh mesh;
     std::unordered_map<uint64_t, uint32_t> seen;
     seen.reserve(corners.size());
+    mesh.indices.reserve(corners.size());
     for (const tinyobj::index_t& c : corners) {
         const uint64_t key = (uint64_t(uint32_t(c.vertex_index)) << 32) | uint32_t(c.normal_index);
         const auto [it, inserted] = seen.try_emplace(key, uint32_t(mesh.vertices.size()));
@@ -80,11 +93,13 @@ Mesh mesh_with_file_normals(const tinyobj::attrib_t& attrib,
     return mesh;
 }
 
-/// Positions only (the vertices the faces use), welded, with computed normals.
-Mesh mesh_with_computed_normals(const tinyobj::attrib_t& attrib,
-                                const std::vector<tinyobj::index_t>& corners, double crease_deg) {
+/// Positions only (the vertices the faces use), welded, without normals yet.
+Mesh welded_positions(const tinyobj::attrib_t& attrib,
+                      const std::vector<tinyobj::index_t>& corners) {
     Mesh mesh;
     std::vector<int64_t> remap(attrib.vertices.size() / 3, -1);
+    mesh.vertices.reserve(remap.size());
+    mesh.indices.reserve(corners.size());
     for (const tinyobj::index_t& c : corners) {
         int64_t& slot = remap[static_cast<size_t>(c.vertex_index)];
         if (slot < 0) {
@@ -95,8 +110,37 @@ Mesh mesh_with_computed_normals(const tinyobj::attrib_t& attrib,
     }
     mesh.patch_ids.assign(mesh.triangle_count(), 0);
     engine::weld_vertices(mesh);
-    engine::compute_crease_normals(mesh, crease_deg);  // 180: plain smooth normals
     return mesh;
+}
+
+/// Turns a Z-up model so that its +Z is +Y: a rotation by -90° about X, (x, y, z) -> (x, z, -y),
+/// exact in float, so normals computed before or after it agree.
+void turn_z_up(Mesh& mesh) {
+    for (engine::Vertex& v : mesh.vertices) {
+        v.position = {v.position.x, v.position.z, -v.position.y};
+        v.normal = {v.normal.x, v.normal.z, -v.normal.y};
+    }
+}
+
+/// The normals `params` asks for, given what the file holds.
+ObjNormalsUsed choose_normals(const MeshParams& params, int64_t corners, int64_t with_normals,
+                              int64_t smoothing_statements) {
+    ObjNormalsUsed used;
+    used.corners = corners;
+    used.corners_with_normals = with_normals;
+    used.crease_angle_deg = params.crease_angle_deg;
+    if (params.normals == engine::NormalsMode::kFlat) {
+        used.source = ObjNormalsUsed::Source::kFlat;
+    } else if (params.normals == engine::NormalsMode::kSmooth) {
+        used.source = ObjNormalsUsed::Source::kSmooth;
+    } else if (with_normals == corners) {
+        used.source = ObjNormalsUsed::Source::kFile;
+    } else if (smoothing_statements > 0) {
+        used.source = ObjNormalsUsed::Source::kSmoothingGroups;
+    } else {
+        used.source = ObjNormalsUsed::Source::kSmooth;
+    }
+    return used;
 }
 
 /// Centres the bounding box at the origin and scales its largest side to 1. Uniform scaling
@@ -126,41 +170,120 @@ Result<std::string> read_text(const std::string& path) {
 
 }  // namespace
 
-Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
-                            const MeshParams& params, ObjIgnored* ignored) {
-    if (auto checked = check_obj_text(text, name, ignored); !checked) {
+std::string describe(const ObjNormalsUsed& used) {
+    std::string text;
+    switch (used.source) {
+        case ObjNormalsUsed::Source::kFile:
+            return "file";
+        case ObjNormalsUsed::Source::kSmoothingGroups:
+            text = "smoothing groups";
+            break;
+        case ObjNormalsUsed::Source::kSmooth:
+            text = "smooth with angle " + engine::format_number(used.crease_angle_deg);
+            break;
+        case ObjNormalsUsed::Source::kFlat:
+            text = "flat";
+            break;
+    }
+    if (used.corners_with_normals > 0) {
+        text += " (the file's normals covered " + std::to_string(used.corners_with_normals) +
+                " of " + std::to_string(used.corners) + " corners)";
+    }
+    return text;
+}
+
+namespace {
+
+/// parse_obj_mesh; `owned`, when given, holds `text` and is released once tinyobjloader has read
+/// it, so a 30 MB file is not kept through the normals.
+Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std::string& name,
+                            const MeshParams& params, ObjIgnored* ignored,
+                            ObjNormalsUsed* normals_used) {
+    int64_t smoothing_statements = 0;
+    if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
         return std::unexpected(checked.error());
     }
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    // Materials are not used: an empty material text keeps tinyobjloader from opening .mtl files.
-    if (!reader.ParseFromString(std::string(text), "", config)) {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning;
+    std::string why;
+    // Read in place: ObjReader::ParseFromString copies the text into a stringbuf, and the caller's
+    // copy for it was a second one (2 x 30 MB for a 1M-triangle model). Materials are not used:
+    // no MaterialReader keeps tinyobjloader from opening .mtl files.
+    TextBuffer buffer(text);
+    std::istream stream(&buffer);
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &why, &stream, nullptr,
+                          /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
         // tinyobjloader's messages end in a newline and may hold several: the user gets the first
         // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
-        const std::string& why = reader.Error();
         return engine::invalid_input(name + ": " + why.substr(0, why.find_first_of("\r\n")));
     }
-    std::vector<tinyobj::index_t> corners;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-        corners.insert(corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
+    if (owned != nullptr) {
+        std::string().swap(*owned);  // `text` is not read again
+    }
+    // Most files are one shape: its arrays are used as they are, not copied.
+    if (shapes.size() > 1) {
+        size_t total = 0;
+        for (const tinyobj::shape_t& shape : shapes) {
+            total += shape.mesh.indices.size();
+        }
+        shapes[0].mesh.indices.reserve(total);
+        shapes[0].mesh.smoothing_group_ids.reserve(total / 3);
+        for (size_t s = 1; s < shapes.size(); ++s) {
+            const tinyobj::mesh_t& more = shapes[s].mesh;
+            shapes[0].mesh.indices.insert(shapes[0].mesh.indices.end(), more.indices.begin(),
+                                          more.indices.end());
+            shapes[0].mesh.smoothing_group_ids.insert(shapes[0].mesh.smoothing_group_ids.end(),
+                                                      more.smoothing_group_ids.begin(),
+                                                      more.smoothing_group_ids.end());
+            shapes[s] = {};
+        }
+    }
+    static const std::vector<tinyobj::index_t> kNoCorners;
+    const std::vector<tinyobj::index_t>& corners =
+        shapes.empty() ? kNoCorners : shapes[0].mesh.indices;
+    // One smoothing group per triangle: tinyobjloader gives each triangle of a polygon the
+    // polygon's group.
+    std::vector<uint32_t> groups;
+    if (!shapes.empty()) {
+        groups = std::move(shapes[0].mesh.smoothing_group_ids);
     }
     if (corners.empty() || corners.size() % 3 != 0) {
         return engine::invalid_input(name + ": the OBJ file has no faces ('f' lines)");
     }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
     // The line checks above should make this impossible; if tinyobjloader ever reads a line
     // differently, an index out of range is still an error, not a read past the arrays.
     if (!corners_in_range(attrib, corners)) {
         return engine::invalid_input(name + ": a face index is out of range");
     }
-    Mesh mesh;
-    if (params.normals == engine::NormalsMode::kFile && has_usable_normals(attrib, corners)) {
-        mesh = mesh_with_file_normals(attrib, corners);
-    } else {
-        const bool flat = params.normals == engine::NormalsMode::kFlat;
-        mesh = mesh_with_computed_normals(attrib, corners, flat ? 0.0 : params.crease_angle_deg);
+    const ObjNormalsUsed used =
+        choose_normals(params, static_cast<int64_t>(corners.size()),
+                       corners_with_normals(attrib, corners), smoothing_statements);
+    Mesh mesh = used.source == ObjNormalsUsed::Source::kFile
+                    ? mesh_with_file_normals(attrib, corners)
+                    : welded_positions(attrib, corners);
+    // tinyobjloader's arrays (36 MB of corners for 1M triangles) are not needed for the normals.
+    shapes = {};
+    attrib = {};
+    if (used.source != ObjNormalsUsed::Source::kFile) {
+        if (used.source == ObjNormalsUsed::Source::kSmoothingGroups) {
+            if (groups.size() != mesh.triangle_count()) {
+                return engine::invalid_input(name +
+                                             ": the smoothing groups do not match the faces");
+            }
+            engine::compute_group_normals(mesh, groups);
+        } else {
+            const bool flat = used.source == ObjNormalsUsed::Source::kFlat;
+            // 180: the plain average of compute_smooth_normals.
+            engine::compute_crease_normals(mesh, flat ? 0.0 : params.crease_angle_deg);
+        }
+    }
+    if (params.up == engine::UpAxis::kZ) {
+        turn_z_up(mesh);
+    }
+    if (normals_used != nullptr) {
+        *normals_used = used;
     }
     if (params.fit) {
         fit_to_unit_box(mesh);
@@ -168,29 +291,47 @@ Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
     return mesh;
 }
 
+}  // namespace
+
+Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
+                            const MeshParams& params, ObjIgnored* ignored,
+                            ObjNormalsUsed* normals_used) {
+    return parse_obj_text(text, nullptr, name, params, ignored, normals_used);
+}
+
 Result<Mesh> load_obj_mesh(const MeshParams& params) {
     return load_obj_model(params, nullptr);
 }
 
-Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored) {
+Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
+                            ObjNormalsUsed* normals_used) {
     auto text = read_text(params.obj_path);
     if (!text) {
         return std::unexpected(text.error());
     }
-    return parse_obj_mesh(*text, params.obj_path, params, ignored);
+    return parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used);
 }
 
-Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose) {
+Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose,
+                                            ObjNormalsUsed* normals_used) {
     auto preloaded = std::make_shared<std::optional<Mesh>>();
     if (mesh.kind == engine::MeshKind::kObj) {
         ObjIgnored ignored;
-        auto loaded = load_obj_model(mesh, &ignored);
+        ObjNormalsUsed used;
+        auto loaded = load_obj_model(mesh, &ignored, &used);
         if (!loaded) {
             return std::unexpected(loaded.error());
         }
         if (verbose != nullptr && ignored.statements > 0) {
             std::fprintf(verbose, "vkshade: %s\n",
                          describe_ignored(mesh.obj_path, ignored).c_str());
+        }
+        if (verbose != nullptr) {
+            std::fprintf(verbose, "vkshade: %s: normals: %s\n", mesh.obj_path.c_str(),
+                         describe(used).c_str());
+        }
+        if (normals_used != nullptr) {
+            *normals_used = used;
         }
         preloaded->emplace(std::move(*loaded));
     }

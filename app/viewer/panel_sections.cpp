@@ -84,6 +84,8 @@ void view(PanelState& s, WidgetRects& rects) {
     }
     ImGui::Checkbox("sRGB output", &s.draft.srgb);
     rects.note("srgb");
+    ImGui::Checkbox("two-sided lighting", &s.draft.two_sided);
+    rects.note("two_sided");
 }
 
 void material(PanelState& s, WidgetRects& rects) {
