@@ -147,20 +147,35 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             return std::unexpected(waited.error());
         }
     }
-    if (auto prepared = scene_.prepare(params, t); !prepared) {
-        return std::unexpected(prepared.error());
-    }
-    RecordedPass pass = scene_.pass_for(target_.framebuffer(), target_.extent(), params, t);
-    if (content == FrameContent::kClearOnly) {
-        pass.object_pipeline = VK_NULL_HANDLE;
-        pass.lamp_pipeline = VK_NULL_HANDLE;
-    }
-    if (!s.recorded || !(*s.recorded == pass)) {
-        if (auto recorded = record_slot(index, pass); !recorded) {
+    if (frame_pass_ != nullptr) {
+        // The pass writes this frame's uniforms and annotations while it records.
+        auto recorded = record_slot(index, [&](VkCommandBuffer cmd) {
+            return frame_pass_->record(cmd, index, target_, params, t);
+        });
+        if (!recorded) {
             return std::unexpected(recorded.error());
         }
+    } else {
+        if (auto prepared = scene_.prepare(params, t); !prepared) {
+            return std::unexpected(prepared.error());
+        }
+        RecordedPass pass = scene_.pass_for(target_.framebuffer(), target_.extent(), params, t);
+        if (content == FrameContent::kClearOnly) {
+            pass.object_pipeline = VK_NULL_HANDLE;
+            pass.lamp_pipeline = VK_NULL_HANDLE;
+        }
+        if (!s.recorded || !(*s.recorded == pass)) {
+            auto recorded = record_slot(index, [&](VkCommandBuffer cmd) -> Result<void> {
+                scene_.record_pass(cmd, index, pass);
+                return {};
+            });
+            if (!recorded) {
+                return std::unexpected(recorded.error());
+            }
+            s.recorded = pass;
+        }
+        scene_.update_uniforms(index, params, t);
     }
-    scene_.update_uniforms(index, params, t);
     VkCommandBuffer cmd = s.cmd;
     VkFence fence = s.fence.get();
     if (VkResult res = vkResetFences(context_->device(), 1, &fence); res != VK_SUCCESS) {
@@ -180,7 +195,8 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     return index;
 }
 
-Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& pass) {
+template <typename Draw>
+Result<void> OffscreenRenderer::record_slot(uint32_t index, Draw&& draw) {
     Slot& s = slots_[index];
     s.recorded.reset();
     VkCommandBuffer cmd = s.cmd;
@@ -200,7 +216,9 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& 
         vkCmdResetQueryPool(cmd, queries, 0, kTimestamps);
         vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
     }
-    scene_.record_pass(cmd, index, pass);
+    if (auto drawn = draw(cmd); !drawn) {
+        return drawn;  // the slot holds no recording (s.recorded was reset)
+    }
     if (queries != VK_NULL_HANDLE) {
         vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
     }
@@ -213,7 +231,6 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, const RecordedPass& 
     if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
         return vk_fail("vkEndCommandBuffer", res);
     }
-    s.recorded = pass;
     ++counters_.command_buffers_recorded;
     return {};
 }

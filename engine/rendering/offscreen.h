@@ -45,6 +45,23 @@ struct OffscreenCounters {
     uint64_t command_buffers_recorded = 0;  ///< re-records; the rest re-submitted as recorded
 };
 
+/// What a frame slot records in place of the scene's own render pass: engine/view's compare
+/// views draw both shading modes into float images and composite them into the renderer's
+/// target. The renderer keeps the slots (command buffers, fences, timestamps, read-back).
+class FramePass {
+  public:
+    virtual ~FramePass() = default;
+    /// Builds what frames of `params` at t need (OffscreenRenderer::prepare).
+    virtual Result<void> prepare(const SceneParams& params, double t) = 0;
+    /// Records into `cmd` everything that leaves the frame in `target`: the pass's own work
+    /// outside any render pass, then the target's render pass begun and ended here (which leaves
+    /// colour ready for the read-back copy). Slot `slot`'s previous frame has finished.
+    virtual Result<void> record(VkCommandBuffer cmd, uint32_t slot, const RenderTarget& target,
+                                const SceneParams& params, double t) = 0;
+    /// The scene renderer that draws the frames (for counters and pipelines).
+    virtual const SceneRenderer& scene() const = 0;
+};
+
 class OffscreenRenderer {
   public:
     /// `cache` (may be VK_NULL_HANDLE) is used for every pipeline the scene builds.
@@ -61,7 +78,14 @@ class OffscreenRenderer {
     /// Builds what a frame of `params` at t needs (the mesh, its upload, the pipelines) without
     /// rendering it: a caller that does this before writing anything refuses a mesh beyond the
     /// device's memory, or is stopped by a signal while tessellating, with nothing on disk.
-    Result<void> prepare(const SceneParams& params, double t) { return scene_.prepare(params, t); }
+    Result<void> prepare(const SceneParams& params, double t) {
+        return frame_pass_ != nullptr ? frame_pass_->prepare(params, t) : scene_.prepare(params, t);
+    }
+
+    /// From the next submit on, slots record `pass` (not owned; it must outlive this renderer's
+    /// frames, or be reset to nullptr) instead of the scene. A frame pass is re-recorded for
+    /// every frame. The target's format is the pass's output (UNORM: the pass encodes).
+    void set_frame_pass(FramePass* pass) { frame_pass_ = pass; }
 
     /// Records and submits one frame of `params` at time t into the next free slot, waiting for
     /// that slot's previous frame first (which must have been collected with wait()). Returns the
@@ -88,7 +112,9 @@ class OffscreenRenderer {
     Result<ImageRgba32f> render_rgba32f(const SceneParams& params, double t = 0.0);
     Result<ImageRgba8> render_rgba8(const SceneParams& params, double t = 0.0);
 
-    const SceneRenderer& scene() const { return scene_; }
+    const SceneRenderer& scene() const {
+        return frame_pass_ != nullptr ? frame_pass_->scene() : scene_;
+    }
     const RenderTarget& target() const { return target_; }
     uint32_t frames_in_flight() const { return static_cast<uint32_t>(slots_.size()); }
     const OffscreenCounters& counters() const { return counters_; }
@@ -103,13 +129,15 @@ class OffscreenRenderer {
         double submitted_ms = 0.0;
         std::optional<RecordedPass> recorded;  // what cmd holds, once recorded
     };
-    Result<void> record_slot(uint32_t index, const RecordedPass& pass);
+    template <typename Draw>
+    Result<void> record_slot(uint32_t index, Draw&& draw);
     Result<void> create_slot(VkDeviceSize readback_bytes);
     Result<void> read_timestamps(const Slot& slot, FrameTiming& timing) const;
 
     const Context* context_ = nullptr;
     RenderTarget target_;
     SceneRenderer scene_;
+    FramePass* frame_pass_ = nullptr;
     std::vector<Slot> slots_;
     uint32_t next_slot_ = 0;
     ReadBack read_back_ = ReadBack::kCopy;

@@ -9,6 +9,7 @@ add_library(vkshade_view STATIC
   scene_targets.cpp
   composite.cpp
   compare_view.cpp
+  view_pass.cpp
   render_view.cpp)
 target_link_libraries(vkshade_view
   PUBLIC vkshade_rendering
