@@ -105,6 +105,7 @@ add_executable(vkshade_capture_tests
   capture/allocation_counter.cpp
   capture/test_capture_resources.cpp
   capture/test_capture_files.cpp
+  capture/test_capture_video.cpp
   capture/test_frame_encoder.cpp)
 target_link_libraries(vkshade_capture_tests PRIVATE vkshade_test_support vkshade_app
                                                     GTest::gtest_main vkshade_warnings)
@@ -144,7 +145,8 @@ gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
 
 # The compare views the viewer shows (split, difference, sRGB), rendered headless (engine/view/).
-add_executable(vkshade_view_tests support/gpu_fixture.cpp viewer/test_compare_view.cpp)
+add_executable(vkshade_view_tests support/gpu_fixture.cpp viewer/test_compare_view.cpp
+                                  viewer/test_capture_views.cpp)
 target_link_libraries(vkshade_view_tests PRIVATE vkshade_app vkshade_view stb_headers GTest::gtest_main
                                                  vkshade_warnings)
 target_compile_definitions(vkshade_view_tests PRIVATE

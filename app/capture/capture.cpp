@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -27,6 +28,7 @@
 #include "app/scene_io/obj_loader.h"
 #include "engine/core/pipeline_cache.h"
 #include "engine/rendering/offscreen.h"
+#include "engine/view/view_pass.h"
 
 namespace app {
 
@@ -63,8 +65,17 @@ engine::Result<void> prepare_out_dir(const fs::path& dir) {
 /// checked, the size against the device too) before anything is written.
 struct Renderer {
     engine::PipelineCache cache;
+    // --view split|diff: the renderer's frame pass, at a fixed address (the renderer points at
+    // it) and destroyed after the renderer, which waits for its frames.
+    std::unique_ptr<engine::view::ViewPass> view;
     std::optional<engine::OffscreenRenderer> renderer;  // released before capture.json is built
 };
+
+/// Whether the capture's frames go through a compare view (engine/view/). The single view, sRGB
+/// or not, is the plain offscreen renderer: its images and speed are unchanged.
+bool captures_a_view(const Options& options) {
+    return options.view.mode != engine::view::ViewMode::kSingle;
+}
 engine::Result<Renderer> create_renderer(const Options& options, const engine::Context& context,
                                          int first_frame) {
     const engine::SceneParams& scene = options.scene;
@@ -75,27 +86,41 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     if (!cache->warning().empty()) {
         std::fprintf(stderr, "vkshade: warning: %s\n", cache->warning().c_str());
     }
+    // A compare view encodes sRGB in its composite, into UNORM (as the viewer's swapchain image).
+    const bool view = captures_a_view(options);
     const auto format =
-        scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
+        scene.srgb && !view ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
     // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
     auto loader = make_mesh_loader(scene.mesh, options.verbose ? stderr : nullptr);
     if (!loader) {
         return std::unexpected(loader.error());
     }
+    // --video needs the pixels even when no image is written.
+    const bool images = options.format != ImageFormat::kNone;
     const auto read_back =
-        options.format == ImageFormat::kNone ? engine::ReadBack::kNone : engine::ReadBack::kCopy;
-    const uint32_t slots = options.format == ImageFormat::kNone ? 2 : capture_frame_slots();
-    auto renderer =
-        engine::OffscreenRenderer::create(context, format, scene.width, scene.height, slots,
-                                          std::move(*loader), cache->get(), read_back);
+        images || !options.video.empty() ? engine::ReadBack::kCopy : engine::ReadBack::kNone;
+    const uint32_t slots = images ? capture_frame_slots() : 2;
+    auto renderer = engine::OffscreenRenderer::create(
+        context, format, scene.width, scene.height, slots,
+        view ? engine::MeshLoader{} : std::move(*loader), cache->get(), read_back);
     if (!renderer) {
         return std::unexpected(renderer.error());
+    }
+    std::unique_ptr<engine::view::ViewPass> pass;
+    if (view) {
+        auto created = engine::view::ViewPass::create(context, *renderer, options.view, scene.srgb,
+                                                      std::move(*loader), cache->get());
+        if (!created) {
+            return std::unexpected(created.error());
+        }
+        pass = std::make_unique<engine::view::ViewPass>(std::move(*created));
+        renderer->set_frame_pass(pass.get());
     }
     // The mesh is built and uploaded before anything is written.
     if (auto prepared = renderer->prepare(scene, double(first_frame) / scene.fps); !prepared) {
         return std::unexpected(prepared.error());
     }
-    return Renderer{std::move(*cache), std::move(*renderer)};
+    return Renderer{std::move(*cache), std::move(pass), std::move(*renderer)};
 }
 
 /// The one-line summary: frame interval, GPU time and latency, each under its own name.
@@ -107,12 +132,19 @@ std::string summary_line(const Options& options, const FrameLog& log, const Capt
         std::snprintf(gpu_text, sizeof(gpu_text), "%.3f", *gpu);
     }
     const int frames = o.end - o.first;
-    char line[512];
+    // Where the frames went: the folder, the video, or both.
+    std::string to = options.format == ImageFormat::kNone ? "" : options.out_dir.string();
+    if (!options.video.empty()) {
+        to += (to.empty() ? "" : " and ") + options.video.string();
+    }
+    char line[1024];
+    // A compare view shows both shadings: it is named instead of the one --shading.
+    const char* shown = captures_a_view(options) ? engine::view::to_string(options.view.mode)
+                                                 : engine::to_string(scene.shading);
     std::snprintf(line, sizeof(line),
                   "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f | GPU ms "
                   "median %s | latency ms median %.2f | %.1f frames/s",
-                  frames, engine::to_string(scene.shading), scene.width, scene.height,
-                  options.format == ImageFormat::kNone ? "no images" : options.out_dir.c_str(),
+                  frames, shown, scene.width, scene.height, to.empty() ? "no images" : to.c_str(),
                   log.frame_ms_quantile(0.5), log.frame_ms_quantile(0.95), gpu_text,
                   log.latency_ms_median(), o.wall_s > 0.0 ? frames / o.wall_s : 0.0);
     return line;
@@ -139,6 +171,7 @@ nlohmann::json finish_engine(const Options& options, Renderer& setup, bool faile
     const auto saved = failed ? engine::Result<void>{} : setup.cache.save();
     const nlohmann::json created = engine_json(*setup.renderer, setup.cache);
     setup.renderer.reset();
+    setup.view.reset();
     if (options.verbose) {
         print_verbose(created, threads, options.format);
     }
@@ -182,6 +215,19 @@ void finish_writing(std::optional<EncoderPool>& encoders, FrameLog& log, LoopOut
     }
     if (encoders && encoders->first_failed_frame()) {
         loop.end = std::min(loop.end, *encoders->first_failed_frame());
+    }
+}
+
+/// Ends the video after the frames (a stopped capture's video holds the frames done): ffmpeg's
+/// failure becomes the capture's unless a Vulkan one came first. ffmpeg encodes as the frames
+/// arrive, except a gif's palette, made from every frame at the end: the wait grows with them.
+void finish_video(std::optional<VideoWriter>& video, LoopOutcome& loop) {
+    if (!video) {
+        return;
+    }
+    const auto limit = std::chrono::milliseconds(60000 + 100 * int64_t(video->frames_written()));
+    if (auto done = video->finish(limit); !done && !loop.error) {
+        loop.error = done.error();
     }
 }
 
@@ -229,6 +275,14 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!resume) {
         return std::unexpected(resume.error());
     }
+    std::filesystem::path ffmpeg;
+    if (!options.video.empty()) {
+        auto found = VideoWriter::find_ffmpeg(options.video);
+        if (!found) {
+            return std::unexpected(found.error());
+        }
+        ffmpeg = *found;
+    }
     auto setup = create_renderer(options, context, resume->first_frame);
     if (!setup) {
         return std::unexpected(setup.error());
@@ -250,9 +304,20 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
         encoders.emplace(threads, setup->renderer->frames_in_flight(), options.format,
                          options.out_dir, resume->name_digits);
     }
+    std::optional<VideoWriter> video;
+    if (!options.video.empty()) {
+        auto started = VideoWriter::start(ffmpeg, options.video, options.scene.width,
+                                          options.scene.height, options.scene.fps);
+        if (!started) {
+            return std::unexpected(started.error());
+        }
+        video.emplace(std::move(*started));
+    }
     const auto start = Clock::now();
-    LoopOutcome loop = render_frames(options, *setup->renderer, encoders ? &*encoders : nullptr,
-                                     *log, resume->first_frame, tuning.after_frame);
+    LoopOutcome loop =
+        render_frames(options, *setup->renderer, encoders ? &*encoders : nullptr,
+                      video ? &*video : nullptr, *log, resume->first_frame, tuning.after_frame);
+    finish_video(video, loop);
     // The frames handed over are written even after a Vulkan error: a capture that dies at frame
     // 9,000 keeps the 9,000.
     finish_writing(encoders, *log, loop);

@@ -43,10 +43,11 @@ class InFlight {
 class Loop {
   public:
     Loop(const Options& options, engine::OffscreenRenderer& renderer, EncoderPool* encoders,
-         FrameLog& log, const std::function<void(int)>& after_frame)
+         VideoWriter* video, FrameLog& log, const std::function<void(int)>& after_frame)
         : options_(options),
           renderer_(renderer),
           encoders_(encoders),
+          video_(video),
           log_(log),
           after_frame_(after_frame),
           progress_(!options.quiet && ::isatty(STDERR_FILENO) != 0) {}
@@ -62,6 +63,7 @@ class Loop {
     const Options& options_;
     engine::OffscreenRenderer& renderer_;
     EncoderPool* encoders_;
+    VideoWriter* video_;
     FrameLog& log_;
     const std::function<void(int)>& after_frame_;
     const bool progress_;
@@ -79,13 +81,21 @@ engine::Result<void> Loop::collect() {
     if (!timing) {
         return std::unexpected(timing.error());
     }
-    if (encoders_ != nullptr) {
+    if (encoders_ != nullptr || video_ != nullptr) {
         auto pixels = renderer_.mapped_rgba8(f.slot);
         if (!pixels) {
             return std::unexpected(pixels.error());
         }
-        const VkExtent2D size = renderer_.target().extent();
-        encoders_->push(f.frame, f.slot, {pixels->data(), size.width, size.height});
+        // The video first: the encoders release the slot once the image is written.
+        if (video_ != nullptr) {
+            if (auto written = video_->write(*pixels); !written) {
+                return written;
+            }
+        }
+        if (encoders_ != nullptr) {
+            const VkExtent2D size = renderer_.target().extent();
+            encoders_->push(f.frame, f.slot, {pixels->data(), size.width, size.height});
+        }
     }
     const Clock::time_point now = Clock::now();
     const double frame_ms =
@@ -139,9 +149,9 @@ LoopOutcome Loop::run(int first) {
 }  // namespace
 
 LoopOutcome render_frames(const Options& options, engine::OffscreenRenderer& renderer,
-                          EncoderPool* encoders, FrameLog& log, int first,
+                          EncoderPool* encoders, VideoWriter* video, FrameLog& log, int first,
                           const std::function<void(int)>& after_frame) {
-    Loop loop(options, renderer, encoders, log, after_frame);
+    Loop loop(options, renderer, encoders, video, log, after_frame);
     return loop.run(first);
 }
 

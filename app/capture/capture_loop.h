@@ -13,6 +13,7 @@
 
 #include "app/capture/encoder_pool.h"
 #include "app/capture/frame_log.h"
+#include "app/capture/video_writer.h"
 #include "app/cli/options.h"
 #include "engine/core/error.h"
 #include "engine/rendering/offscreen.h"
@@ -31,8 +32,10 @@ struct LoopOutcome {
 /// after the frames in flight. A Vulkan error stops it at once: the frames in flight are dropped
 /// (a lost device's images cannot be trusted), the ones before them are kept. `after_frame`
 /// (may be empty) runs after each frame is handed over, with the number of frames handed over.
+/// `video` (null without --video) gets each frame, in order, before the encoders; a failure to
+/// write one ends the loop like a Vulkan error.
 LoopOutcome render_frames(const Options& options, engine::OffscreenRenderer& renderer,
-                          EncoderPool* encoders, FrameLog& log, int first,
+                          EncoderPool* encoders, VideoWriter* video, FrameLog& log, int first,
                           const std::function<void(int)>& after_frame);
 
 }  // namespace app

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -22,6 +23,15 @@ namespace app {
 namespace fs = std::filesystem;
 
 namespace {
+
+/// A float as the double its shortest text reads as (0.1f is recorded as 0.1).
+double shortest(float value) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof(text), value).ptr;
+    double out = 0.0;
+    std::from_chars(text, end, out);
+    return out;
+}
 
 nlohmann::json device_json(const engine::DeviceInfo& d) {
     return {{"name", d.name},
@@ -87,8 +97,12 @@ nlohmann::json document(const Options& options, const engine::Context& context, 
                         bool streaming) {
     nlohmann::json doc = {{"vkshade_version", "0.1.0"},
                           {"scene", scene_to_json(options.scene)},
+                          {"view", view_json(options.view)},
                           {"device", device_json(context.device_info())},
                           {"frame_name_digits", name_digits}};
+    if (!options.video.empty()) {
+        doc["video"] = options.video.string();  // UTF-8: the flag refuses any other path
+    }
     if (streaming) {
         doc["frames_file"] = capture_stream_path(options).filename().string();
     }
@@ -118,6 +132,12 @@ void mark_progress(nlohmann::json& doc, const Options& options, int first, int e
 }
 
 }  // namespace
+
+nlohmann::json view_json(const engine::view::ViewSettings& view) {
+    return {{"mode", engine::view::to_string(view.mode)},
+            {"split", shortest(view.split)},
+            {"difference_full_scale", shortest(view.diff_scale)}};
+}
 
 nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
                            const engine::PipelineCache& cache) {

@@ -17,6 +17,7 @@
 #include "engine/core/error.h"
 #include "engine/core/pipeline_cache.h"
 #include "engine/rendering/offscreen.h"
+#include "engine/view/view_settings.h"
 
 namespace app {
 
@@ -28,6 +29,10 @@ struct CaptureOutcome {
     double wall_s = 0.0;
     const engine::Error* failure = nullptr;
 };
+
+/// capture.json's "view": mode (single, split, difference), split and difference_full_scale,
+/// named as in the viewer's screenshot JSON. A capture.json without one was a single view.
+nlohmann::json view_json(const engine::view::ViewSettings& view);
 
 /// What the engine created and did, for capture.json's "engine" and --verbose.
 nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,

@@ -8,6 +8,7 @@
 #include <string>
 #include <system_error>
 
+#include "app/capture/capture_record.h"
 #include "app/capture/frame_name.h"
 #include "app/capture/shard.h"
 #include "app/common/json_text.h"
@@ -92,6 +93,19 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
     if ((*doc)["scene"] != scene_to_json(options.scene)) {
         return invalid("--resume: " + json_path.string() +
                        " was captured with other scene parameters; resume with the same flags");
+    }
+    // A record from before views were recorded was a single view.
+    const nlohmann::json single = view_json(engine::view::ViewSettings{});
+    const nlohmann::json& view = doc->contains("view") ? (*doc)["view"] : single;
+    const nlohmann::json mode = view.is_object() ? view.value("mode", nlohmann::json()) : view;
+    // The single view ignores --split and --diff-scale.
+    const bool both_single =
+        mode == "single" && options.view.mode == engine::view::ViewMode::kSingle;
+    if (view != view_json(options.view) && !both_single) {
+        return invalid("--resume: " + json_path.string() + " was captured in the " +
+                       json_text(mode) +
+                       " view or with other view settings; resume with the same --view, --split "
+                       "and --diff-scale");
     }
     const nlohmann::json& summary = doc->value("summary", nlohmann::json::object());
     if (summary.is_object() && summary.contains("format") &&

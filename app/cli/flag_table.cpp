@@ -3,6 +3,8 @@
 #include "app/cli/flag_table.h"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <limits>
 #include <string_view>
 #include <type_traits>
@@ -23,6 +25,13 @@ namespace L = engine::limits;
 /// A bound for --help, as the engine's messages write it ("1e6").
 std::string num(double value) {
     return engine::format_number(value);
+}
+
+/// A float as its shortest text ("0.1", not 0.1f's double "0.10000000149011612").
+std::string show_float(float value) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof(text), value).ptr;
+    return std::string(text, end);
 }
 
 constexpr long long kIntMin = std::numeric_limits<int>::min();
@@ -116,6 +125,56 @@ Result<void> set_format(const std::string& flag, const std::string& text, Option
         return invalid(flag + ": unknown format '" + text + "' (expected png, ppm or none)");
     }
     return {};
+}
+
+Result<void> set_view(const std::string& flag, const std::string& text, Options& o) {
+    using engine::view::ViewMode;
+    const std::string name = lower(text);
+    if (name == "single") {
+        o.view.mode = ViewMode::kSingle;
+    } else if (name == "split") {
+        o.view.mode = ViewMode::kSplit;
+    } else if (name == "diff" || name == "difference") {
+        o.view.mode = ViewMode::kDifference;
+    } else {
+        return invalid(flag + ": unknown view '" + text + "' (expected single, split or diff)");
+    }
+    return {};
+}
+
+Result<void> set_video(const std::string& flag, const std::string& text, Options& o) {
+    const std::string name = lower(text);
+    const bool known = std::ranges::any_of(
+        std::array<std::string_view, 3>{".mp4", ".webm", ".gif"},
+        [&](std::string_view ext) { return name.size() > ext.size() && name.ends_with(ext); });
+    if (!known) {
+        return invalid(flag + ": '" + utf8_or_escaped(text) +
+                       "' must end in .mp4, .webm or .gif (the extension picks the format)");
+    }
+    if (!is_utf8(text)) {
+        return invalid(flag + ": the path '" + utf8_or_escaped(text) +
+                       "' is not valid UTF-8, so capture.json could not record it");
+    }
+    o.video = text;
+    return {};
+}
+
+/// A float in [min, max] (kept a float: ViewSettings holds floats, so every accepted value is
+/// finite as one).
+Setter fraction_in(float engine::view::ViewSettings::*field, double min, double max,
+                   bool min_allowed) {
+    return [=](const std::string& flag, const std::string& text, Options& o) -> Result<void> {
+        const auto value = parse_number<double>(flag, text);
+        if (!value) {
+            return std::unexpected(value.error());
+        }
+        if ((min_allowed ? *value < min : *value <= min) || *value > max) {
+            return invalid(flag + ": must be in " + (min_allowed ? "[" : "(") + num(min) + ", " +
+                           num(max) + "], got " + text);
+        }
+        o.view.*field = static_cast<float>(*value);
+        return {};
+    };
 }
 
 Result<void> set_vsync(const std::string& flag, const std::string& text, Options& o) {
@@ -273,6 +332,23 @@ FlagGroup output_flags() {
           "render block I (from 0) of N of the --frames; I, N may be auto (Slurm, Kubernetes, "
           "GNU parallel)",
           "", set_shard},
+         {"--view", "single|split|diff",
+          "what each frame shows, as the viewer's views: one shading, Phong | Gouraud split at a "
+          "line, or |Phong - Gouraud| as a heat map with its scale",
+          engine::view::to_string(d.view.mode), set_view},
+         {"--split", "F",
+          "split view: Phong left of this fraction of the width, Gouraud right of it, 0..1",
+          show_float(d.view.split),
+          fraction_in(&engine::view::ViewSettings::split, 0.0, 1.0, true)},
+         {"--diff-scale", "D",
+          "diff view: the |Phong - Gouraud| drawn white, in linear colour (0.1 = 25.5/255), in "
+          "[1e-6, 1e6]",
+          show_float(d.view.diff_scale),
+          fraction_in(&engine::view::ViewSettings::diff_scale, 1e-6, 1e6, true)},
+         {"--video", "FILE",
+          "also pipe the frames into ffmpeg (on PATH) at --fps: .mp4 (H.264, yuv420p), .webm "
+          "(VP9) or .gif (its own palette)",
+          "", set_video},
          {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
           set_vsync},
          {"--quit-after", "N",
@@ -457,6 +533,22 @@ Result<void> check_shard_option(const Options& options) {
     }
     return check_shard_fits(*options.shard, options.frames,
                             "--frames " + std::to_string(options.frames));
+}
+
+Result<void> check_video_option(const Options& options) {
+    if (options.video.empty()) {
+        return {};
+    }
+    if (options.mode != Mode::kCapture) {
+        return invalid("--video: needs --frames N (it encodes a capture's frames)");
+    }
+    if (options.shard) {
+        return invalid("--video: not with --shard (a shard has only its block of the frames)");
+    }
+    if (options.resume) {
+        return invalid("--video: not with --resume (ffmpeg cannot append to a video)");
+    }
+    return {};
 }
 
 void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene) {

@@ -51,6 +51,10 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus);
 /// frames.
 engine::Result<void> check_shard_option(const Options& options);
 
+/// Checks --video against the rest of the command line: it needs --frames, and neither --shard
+/// nor --resume.
+engine::Result<void> check_video_option(const Options& options);
+
 /// The scene file replaces the whole scene, so the switches that write into it are applied again
 /// over it: flags win over the file whatever their order on the command line.
 void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene);

@@ -16,6 +16,7 @@
 #include "app/cli/shard_option.h"
 #include "engine/core/error.h"
 #include "engine/scene/scene_params.h"
+#include "engine/view/view_settings.h"
 
 namespace app {
 
@@ -54,6 +55,11 @@ struct Options {
     InputSources sources;
     /// --quit-after N: the viewer draws N frames back to back, prints a summary and quits (0: off)
     int quit_after = 0;
+    /// --view, --split, --diff-scale: what a capture writes and the viewer starts in (the compare
+    /// views of engine/view/); ui_scale stays 1 (a capture has no monitor).
+    engine::view::ViewSettings view;
+    /// --video FILE (.mp4, .webm or .gif): the capture's frames piped into ffmpeg as well
+    std::filesystem::path video;
 };
 
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness

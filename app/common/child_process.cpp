@@ -24,17 +24,20 @@ std::string name_of(const std::string& entry) {
 
 /// In the forked child: only async-signal-safe calls until execve.
 [[noreturn]] void exec_child(const char* binary, char* const* argv, char* const* envp,
-                             const char* out_path, const char* err_path,
+                             const char* out_path, const char* err_path, int in_fd, int err_fd,
                              const std::optional<uint64_t>& file_size_limit) {
-    const int in = open("/dev/null", O_RDONLY);
+    const int in = in_fd >= 0 ? in_fd : open("/dev/null", O_RDONLY);
     const int out = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = err_fd >= 0 ? err_fd : open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (in < 0 || out < 0 || err < 0) {
         _exit(127);
     }
     dup2(in, STDIN_FILENO);
     dup2(out, STDOUT_FILENO);
     dup2(err, STDERR_FILENO);
+    // An ignored signal stays ignored across execve: the parent may ignore SIGPIPE (a --video
+    // capture does), the child gets the default.
+    signal(SIGPIPE, SIG_DFL);
     if (file_size_limit) {
         const rlimit limit{*file_size_limit, *file_size_limit};
         setrlimit(RLIMIT_FSIZE, &limit);
@@ -91,7 +94,7 @@ engine::Result<ChildProcess> ChildProcess::spawn(const SpawnRequest& request) {
     child.pid_ = fork();
     if (child.pid_ == 0) {
         exec_child(binary.c_str(), argv.data(), envp.data(), out_path.c_str(), err_path.c_str(),
-                   request.file_size_limit);
+                   request.stdin_fd, request.stderr_fd, request.file_size_limit);
     }
     if (child.pid_ < 0) {
         return engine::fail(engine::Error::Kind::kIo,

@@ -33,6 +33,10 @@ struct SpawnRequest {
     std::vector<std::string> env;   ///< the whole environment, "NAME=value" (child_environment)
     std::filesystem::path stdout_path = "/dev/null";
     std::filesystem::path stderr_path = "/dev/null";
+    /// A descriptor the child reads as stdin (the read end of a pipe) instead of /dev/null, and
+    /// one it writes its stderr to instead of stderr_path; -1: unused. Either stays open here.
+    int stdin_fd = -1;
+    int stderr_fd = -1;
     /// RLIMIT_FSIZE in bytes: a write past it fails with EFBIG, as on a full disk (SIGXFSZ is
     /// ignored in the child so the write returns the error instead of killing the process).
     std::optional<uint64_t> file_size_limit;

@@ -206,6 +206,10 @@ const json& record_scene(const ShardRecord& record) {
     return record.doc["scene"];
 }
 
+json record_view(const ShardRecord& record) {
+    return record.doc.contains("view") ? record.doc["view"] : json();
+}
+
 std::string record_version(const ShardRecord& record) {
     const json& v = record.doc.contains("vkshade_version") ? record.doc["vkshade_version"] : json();
     return v.is_string() ? v.get<std::string>() : "";
@@ -240,6 +244,9 @@ json merged_capture_json(const std::vector<ShardRecord>& shards) {
                 {"frames_completed", first.frames},
                 {"frames_requested", first.frames},
                 {"shards", std::move(entries)}};
+    if (first.doc.contains("view")) {
+        doc["view"] = first.doc["view"];
+    }
     return doc;
 }
 

@@ -47,6 +47,9 @@ engine::Result<ShardRecord> read_shard_record(const std::filesystem::path& dir,
 
 /// The scene a record was rendered from, for comparing shards.
 const nlohmann::json& record_scene(const ShardRecord& record);
+/// The record's "view" (app/capture/capture_record.h), or null for a record written before
+/// views were recorded.
+nlohmann::json record_view(const ShardRecord& record);
 /// The vkshade version that wrote it.
 std::string record_version(const ShardRecord& record);
 /// The per-frame records (frame number, file, t, timings) it holds.

@@ -88,6 +88,9 @@ Result<void> check_same_capture(const ShardRecord& ref, const ShardRecord& r) {
     if (record_scene(r) != record_scene(ref)) {
         return invalid(p + " was rendered from another scene than " + q);
     }
+    if (record_view(r) != record_view(ref)) {
+        return invalid(p + " and " + q + " show different views (--view, --split, --diff-scale)");
+    }
     if (r.format != ref.format) {
         return invalid(p + " and " + q + " wrote their frames in different formats");
     }

@@ -64,6 +64,7 @@ Viewer::Viewer(const app::Options& options, const engine::Context& context, Wind
     info_.device = context.device_info().name;
     info_.driver = context.device_info().driver_name + " " + context.device_info().driver_info;
     ui_scale_ = window.content_scale();
+    panel_.view = options.view;  // --view, --split, --diff-scale
     panel_.view.ui_scale = ui_scale_;
 }
 

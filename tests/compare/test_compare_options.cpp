@@ -60,8 +60,8 @@ TEST(CompareOptions, TheTablesSceneFlagsAreTakenAndNoOthers) {
     int scene_flags = 0;
     for (const app::FlagGroup& group : app::value_flag_groups()) {
         for (const app::ValueFlag& flag : group.flags) {
-            if (std::string(flag.name) == "--out") {
-                continue;  // compare has its own --out (what it writes)
+            if (std::string(flag.name) == "--out" || std::string(flag.name) == "--diff-scale") {
+                continue;  // compare has its own --out (what it writes) and --diff-scale (levels)
             }
             auto o = parse({"shot.png", flag.name, "1"});
             const bool unknown =

@@ -85,6 +85,35 @@ TEST(ParseOptions, OutputFlagsLandInOptions) {
     EXPECT_TRUE(o.quiet);
 }
 
+TEST(ParseOptions, ViewFlagsLandInOptionsAndDefaultToTheViewersDefaults) {
+    using engine::view::ViewMode;
+    const Options d = parse_ok({});
+    EXPECT_EQ(d.view.mode, ViewMode::kSingle);
+    EXPECT_EQ(d.view.split, engine::view::ViewSettings{}.split);
+    EXPECT_EQ(d.view.diff_scale, engine::view::ViewSettings{}.diff_scale);
+    const Options split = parse_ok({"--view", "split", "--split", "0.25"});
+    EXPECT_EQ(split.view.mode, ViewMode::kSplit);
+    EXPECT_EQ(split.view.split, 0.25f);
+    for (const char* name : {"diff", "difference", "DIFF"}) {
+        const Options diff = parse_ok({"--view", name, "--diff-scale", "0.05"});
+        EXPECT_EQ(diff.view.mode, ViewMode::kDifference) << name;
+        EXPECT_EQ(diff.view.diff_scale, 0.05f);
+    }
+    EXPECT_EQ(parse_ok({"--split", "0"}).view.split, 0.0f);
+    EXPECT_EQ(parse_ok({"--split", "1"}).view.split, 1.0f);
+}
+
+TEST(ParseOptions, RefusesBadViewsSplitsAndDiffScalesNamingTheFlag) {
+    expect_refused({"--view", "both"},
+                   "--view: unknown view 'both' (expected single, split or diff)");
+    expect_refused({"--split", "1.5"}, "--split: must be in [0, 1], got 1.5");
+    expect_refused({"--split", "-0.1"}, "--split: must be in [0, 1]");
+    expect_refused({"--split", "nan"}, "--split");
+    expect_refused({"--diff-scale", "0"}, "--diff-scale: must be in [1e-6, 1e6], got 0");
+    expect_refused({"--diff-scale", "2e6"}, "--diff-scale: must be in [1e-6, 1e6]");
+    expect_refused({"--diff-scale", "inf"}, "--diff-scale");
+}
+
 TEST(ParseOptions, MeshFlagsLandInOptions) {
     const Options o = parse_ok({"--shading", "gouraud", "--mesh", "torus", "--sphere-rings", "8",
                                 "--sphere-segments", "9", "--torus-rings", "10", "--torus-segments",

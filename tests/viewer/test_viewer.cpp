@@ -270,6 +270,45 @@ TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
     expect_clean_exit("Escape");
 }
 
+// `vkshade --frames 1 --view split|diff` writes what F12 saves in the viewer's split and
+// difference views of the same scene: the same pixels, line, labels and scale included.
+TEST_F(ViewerSession, HeadlessSplitAndDiffCapturesEqualTheViewersF12Screenshots) {
+    const std::vector<std::string> scene{"--mesh",  "sphere", "--shininess",  "20",
+                                         "--split", "0.45",   "--diff-scale", "0.08"};
+    std::vector<std::string> args = scene;
+    args.insert(args.end(), {"--view", "split"});  // the viewer starts in the --view too
+    ASSERT_NO_FATAL_FAILURE(start_viewer(args));
+    ASSERT_TRUE(
+        wait_until([&] { return title().find("Phong | Gouraud") != std::string::npos; }, 5000ms));
+    key("F12");
+    ASSERT_TRUE(
+        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0000.json"); }, 10000ms));
+    key("c");  // difference view
+    ASSERT_TRUE(
+        wait_until([&] { return title().find("|Phong - Gouraud|") != std::string::npos; }, 5000ms));
+    key("F12");
+    ASSERT_TRUE(
+        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0001.json"); }, 10000ms));
+    for (const auto& [view, shot] :
+         {std::pair<std::string, std::string>{"split", "screenshot_0000.png"},
+          std::pair<std::string, std::string>{"diff", "screenshot_0001.png"}}) {
+        std::vector<std::string> capture{VKSHADE_BINARY, "--frames", "1",
+                                         "--validation", "--quiet",  "--view",
+                                         view,           "--out",    (dir_ / view).string()};
+        capture.insert(capture.end(), scene.begin(), scene.end());
+        Child run(capture, base_env(), dir_ / (view + ".out"), dir_ / (view + ".err"));
+        ASSERT_TRUE(wait_until([&] { return !run.running(); }, 60000ms));
+        ASSERT_EQ(run.exit_code(), 0) << read_file(dir_ / (view + ".err"));
+        const Image headless = load_png(dir_ / view / "frame_0000.png");
+        const Image viewer = load_png(dir_ / "shots" / shot);
+        ASSERT_EQ(headless.width, viewer.width) << view;
+        ASSERT_EQ(headless.height, viewer.height) << view;
+        ASSERT_EQ(headless.width, 800) << "the view is --size";
+        EXPECT_EQ(max_diff(headless, viewer, 0, headless.width), 0) << view;
+    }
+    expect_clean_exit("Escape");
+}
+
 TEST_F(ViewerSession, SaveSceneWritesTheDrawnSceneAndLoadSceneReadsItBackOrShowsTheError) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     key("g");
