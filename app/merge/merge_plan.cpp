@@ -55,26 +55,30 @@ Result<void> check_same_capture(const ShardRecord& ref, const ShardRecord& r) {
     const std::string p = r.path.string(), q = ref.path.string();
     if (parse_shard_record_name(r.path.filename().string()) != r.shard) {
         return merge_invalid(p + " says it is shard " + to_string(r.shard) +
-                       ", not the one its name says");
+                             ", not the one its name says");
     }
     if (r.shard.count != ref.shard.count) {
-        return merge_invalid(p + " is one of " + std::to_string(r.shard.count) + " shards, but " + q +
-                       " one of " + std::to_string(ref.shard.count) +
-                       ": they are not shards of one capture");
+        return merge_invalid(p + " is one of " + std::to_string(r.shard.count) + " shards, but " +
+                             q + " one of " + std::to_string(ref.shard.count) +
+                             ": they are not shards of one capture");
     }
     if (r.frames != ref.frames) {
-        return merge_invalid(p + " is a shard of --frames " + std::to_string(r.frames) + ", but " + q +
-                       " of --frames " + std::to_string(ref.frames));
+        return merge_invalid(p + " is a shard of --frames " + std::to_string(r.frames) + ", but " +
+                             q + " of --frames " + std::to_string(ref.frames));
     }
     if (record_scene(r) != record_scene(ref)) {
         return merge_invalid(p + " was rendered from another scene than " + q);
+    }
+    if (record_view(r) != record_view(ref)) {
+        return merge_invalid(p + " and " + q +
+                             " show different views (--view, --split, --diff-scale)");
     }
     if (r.format != ref.format) {
         return merge_invalid(p + " and " + q + " wrote their frames in different formats");
     }
     if (record_version(r) != record_version(ref)) {
-        return merge_invalid(p + " was written by vkshade " + record_version(r) + ", " + q + " by " +
-                       record_version(ref));
+        return merge_invalid(p + " was written by vkshade " + record_version(r) + ", " + q +
+                             " by " + record_version(ref));
     }
     return {};
 }
@@ -84,15 +88,17 @@ Result<void> check_block(const ShardRecord& r) {
     const std::string p = r.path.string();
     const Block expected = shard_block(r.shard, r.frames);
     if (r.block != expected) {
-        return merge_invalid(p + " covers " + frame_span(r.block) + ", but shard " + to_string(r.shard) +
-                       " of " + std::to_string(r.frames) + " frames is " + frame_span(expected));
+        return merge_invalid(p + " covers " + frame_span(r.block) + ", but shard " +
+                             to_string(r.shard) + " of " + std::to_string(r.frames) +
+                             " frames is " + frame_span(expected));
     }
     if (r.partial || r.frames_completed < r.block.end) {
         const int done = std::max(0, r.frames_completed - r.block.begin);
         return merge_invalid(p + " is half-written: its task did not finish (the record counts " +
-                       std::to_string(done) + " of its " + std::to_string(r.block.size()) +
-                       " frames" + (r.stopped_by.empty() ? "" : "; stopped by " + r.stopped_by) +
-                       "); rerun that task, --resume continues it");
+                             std::to_string(done) + " of its " + std::to_string(r.block.size()) +
+                             " frames" +
+                             (r.stopped_by.empty() ? "" : "; stopped by " + r.stopped_by) +
+                             "); rerun that task, --resume continues it");
     }
     std::set<int64_t> seen;
     for (const nlohmann::json& f : record_frames(r)) {
@@ -101,7 +107,7 @@ Result<void> check_block(const ShardRecord& r) {
         const int64_t k = numbered ? f["frame"].get<int64_t>() : -1;
         if (k < r.block.begin || k >= r.block.end || !seen.insert(k).second) {
             return merge_invalid(p + " lists a frame record outside its " + frame_span(r.block) +
-                           " or twice: " + json_text(f));
+                                 " or twice: " + json_text(f));
         }
     }
     return {};
@@ -114,9 +120,9 @@ Result<std::vector<ShardRecord>> by_index(std::vector<ShardRecord> all) {
     for (ShardRecord& r : all) {
         auto& slot = slots[static_cast<size_t>(r.shard.index)];
         if (slot) {
-            return merge_invalid("shard " + to_string(r.shard) + " is in both " + slot->path.string() +
-                           " and " + r.path.string() +
-                           " (overlapping shards: " + frame_span(r.block) + " twice)");
+            return merge_invalid("shard " + to_string(r.shard) + " is in both " +
+                                 slot->path.string() + " and " + r.path.string() +
+                                 " (overlapping shards: " + frame_span(r.block) + " twice)");
         }
         slot = std::move(r);
     }
@@ -129,8 +135,8 @@ Result<std::vector<ShardRecord>> by_index(std::vector<ShardRecord> all) {
     }
     if (!missing.empty()) {
         return merge_invalid(std::string(missing.size() == 1 ? "shard " : "shards ") +
-                       listing(missing, 8) + " of " + std::to_string(count) +
-                       " missing: no folder given holds its record");
+                             listing(missing, 8) + " of " + std::to_string(count) +
+                             " missing: no folder given holds its record");
     }
     std::vector<ShardRecord> ordered;
     for (auto& slot : slots) {
@@ -154,7 +160,7 @@ Result<void> check_frame_files(const MergePlan& plan) {
     }
     if (count > 0) {
         return merge_invalid(std::to_string(count) + (count == 1 ? " frame is" : " frames are") +
-                       " missing: " + listing(missing));
+                             " missing: " + listing(missing));
     }
     return {};
 }
