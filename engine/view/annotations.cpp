@@ -11,6 +11,37 @@ namespace engine::view {
 
 namespace {
 
+// 5x7 glyphs and a row for descenders, one row per entry (bit 4 = leftmost column), in the order
+// of kGlyphs: " 0123456789.-+|PGadeghnoru". composite.frag reads them from the uniform block.
+constexpr std::array<uint8_t, kGlyphs.size() * kGlyphHeight> kFontRows{
+    0,  0,  0,  0,  0,  0,  0,  0,   // space
+    14, 17, 19, 21, 25, 17, 14, 0,   // 0
+    4,  12, 4,  4,  4,  4,  14, 0,   // 1
+    14, 17, 1,  2,  4,  8,  31, 0,   // 2
+    31, 2,  4,  2,  1,  17, 14, 0,   // 3
+    2,  6,  10, 18, 31, 2,  2,  0,   // 4
+    31, 16, 30, 1,  1,  17, 14, 0,   // 5
+    6,  8,  16, 30, 17, 17, 14, 0,   // 6
+    31, 1,  2,  4,  8,  8,  8,  0,   // 7
+    14, 17, 17, 14, 17, 17, 14, 0,   // 8
+    14, 17, 17, 15, 1,  2,  12, 0,   // 9
+    0,  0,  0,  0,  0,  12, 12, 0,   // .
+    0,  0,  0,  31, 0,  0,  0,  0,   // -
+    0,  4,  4,  31, 4,  4,  0,  0,   // +
+    4,  4,  4,  4,  4,  4,  4,  0,   // |
+    30, 17, 17, 30, 16, 16, 16, 0,   // P
+    14, 17, 16, 23, 17, 17, 15, 0,   // G
+    0,  0,  14, 1,  15, 17, 15, 0,   // a
+    1,  1,  13, 19, 17, 17, 15, 0,   // d
+    0,  0,  14, 17, 31, 16, 14, 0,   // e
+    0,  0,  15, 17, 17, 15, 1,  14,  // g
+    16, 16, 22, 25, 17, 17, 17, 0,   // h
+    0,  0,  22, 25, 17, 17, 17, 0,   // n
+    0,  0,  14, 17, 17, 17, 14, 0,   // o
+    0,  0,  22, 25, 16, 16, 16, 0,   // r
+    0,  0,  17, 17, 17, 19, 13, 0,   // u
+};
+
 /// Appends labels as glyph indices; a label that does not fit the block is left out.
 class Writer {
   public:
@@ -117,6 +148,9 @@ const char* to_string(ViewMode mode) {
 
 AnnotationBlock annotate(const ViewSettings& settings, uint32_t width, uint32_t height) {
     AnnotationBlock block;
+    for (size_t i = 0; i < kFontRows.size(); ++i) {
+        block.font[i / 4] |= uint32_t{kFontRows[i]} << (8 * (i % 4));
+    }
     const int scale = std::max(1, int(std::lround(2.0f * settings.ui_scale)));
     block.misc[1] = scale;
     block.misc[2] = block.misc[3] = -1;  // no line

@@ -2,8 +2,8 @@
 // "Phong" and "Gouraud" beside it, or the heat map's colour scale with its numbers, laid out in
 // pixels of the view region.
 //
-// The composite shader (shaders/composite.frag) draws them with its built-in 5×8 font, so the
-// viewer and a headless render of the same view show the same pixels with no font file and no
+// The composite shader (shaders/composite.frag) draws them with the 5×8 font this block carries, so
+// the viewer and a headless render of the same view show the same pixels with no font file and no
 // ImGui. Text is stored as glyph indices into that font (kGlyphs below lists its characters in
 // the shader's order).
 #pragma once
@@ -16,7 +16,7 @@
 
 namespace engine::view {
 
-/// The font's characters, in the order of composite.frag's glyph table; any other character is
+/// The font's characters, in the order of annotations.cpp's glyph rows; any other character is
 /// drawn as a space.
 inline constexpr std::string_view kGlyphs = " 0123456789.-+|PGadeghnoru";
 inline constexpr int kGlyphWidth = 5;    ///< pixels of the font, before scaling
@@ -41,8 +41,11 @@ struct AnnotationBlock {
     std::array<int32_t, 4> bar{};                    ///< colour scale rectangle x0, y0, x1, y1
     std::array<int32_t, 4> box{};                    ///< dark backing behind the scale
     std::array<int32_t, 4> misc{};                   ///< label count, glyph scale, line x0, x1
+    /// The font, one byte a glyph row (glyph g's row r is byte 8g + r), low byte first.
+    std::array<uint32_t, kGlyphs.size() * kGlyphHeight / 4> font{};
 };
-static_assert(sizeof(AnnotationBlock) == 16 * kMaxLabels + kMaxTextBytes + 48,
+static_assert(sizeof(AnnotationBlock) ==
+                  16 * kMaxLabels + kMaxTextBytes + 48 + kGlyphs.size() * kGlyphHeight,
               "must match composite.frag's Annotations block");
 
 /// The annotations of `settings` in a view region of `width` × `height` pixels. Every label lies

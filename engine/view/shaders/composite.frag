@@ -14,6 +14,11 @@ layout(set = 0, binding = 2, std140) uniform Annotations {
     ivec4 bar;        // colour scale x0, y0, x1, y1 (empty when x1 <= x0)
     ivec4 box;        // its dark backing
     ivec4 misc;       // label count, glyph scale, line x0, line x1
+    // The 5x7 glyphs and a row for descenders (annotations.cpp's kFontRows): row r of glyph g is
+    // byte g * 8 + r, low byte first, bit 4 = leftmost column. In the uniform block rather than a
+    // constant array: lavapipe copies a dynamically indexed constant array into every fragment
+    // invocation, which made the labelled views 5-9x slower to draw.
+    uvec4 font[13];
 } ann;
 
 layout(push_constant) uniform Composite {
@@ -25,36 +30,6 @@ layout(push_constant) uniform Composite {
 } pc;
 
 layout(location = 0) out vec4 out_color;
-
-// 5x7 glyphs and a row for descenders, one row per entry (bit 4 = leftmost column), in the
-// order of annotations.h's kGlyphs: " 0123456789.-+|PGadeghnoru".
-const uint kFont[26 * 8] = uint[](
-    0, 0, 0, 0, 0, 0, 0, 0,         // space
-    14, 17, 19, 21, 25, 17, 14, 0,  // 0
-    4, 12, 4, 4, 4, 4, 14, 0,       // 1
-    14, 17, 1, 2, 4, 8, 31, 0,      // 2
-    31, 2, 4, 2, 1, 17, 14, 0,      // 3
-    2, 6, 10, 18, 31, 2, 2, 0,      // 4
-    31, 16, 30, 1, 1, 17, 14, 0,    // 5
-    6, 8, 16, 30, 17, 17, 14, 0,    // 6
-    31, 1, 2, 4, 8, 8, 8, 0,        // 7
-    14, 17, 17, 14, 17, 17, 14, 0,  // 8
-    14, 17, 17, 15, 1, 2, 12, 0,    // 9
-    0, 0, 0, 0, 0, 12, 12, 0,       // .
-    0, 0, 0, 31, 0, 0, 0, 0,        // -
-    0, 4, 4, 31, 4, 4, 0, 0,        // +
-    4, 4, 4, 4, 4, 4, 4, 0,         // |
-    30, 17, 17, 30, 16, 16, 16, 0,  // P
-    14, 17, 16, 23, 17, 17, 15, 0,  // G
-    0, 0, 14, 1, 15, 17, 15, 0,     // a
-    1, 1, 13, 19, 17, 17, 15, 0,    // d
-    0, 0, 14, 17, 31, 16, 14, 0,    // e
-    0, 0, 15, 17, 17, 15, 1, 14,    // g
-    16, 16, 22, 25, 17, 17, 17, 0,  // h
-    0, 0, 22, 25, 17, 17, 17, 0,    // n
-    0, 0, 14, 17, 17, 17, 14, 0,    // o
-    0, 0, 22, 25, 16, 16, 16, 0,    // r
-    0, 0, 17, 17, 17, 19, 13, 0);   // u
 
 vec3 encode(vec3 c) {
     c = clamp(c, 0.0, 1.0);
@@ -78,20 +53,28 @@ uint glyph_at(int byte_index) {
     return (word >> (8 * (byte_index % 4))) & 0xffu;
 }
 
+uint font_row(uint glyph, int row) {
+    const int byte_index = int(glyph) * 8 + row;
+    const uint word = ann.font[byte_index / 16][(byte_index / 4) % 4];
+    return (word >> (8 * (byte_index % 4))) & 0xffu;
+}
+
 // Whether a label's glyph covers p.
 bool text_at(ivec2 p) {
     const int scale = ann.misc.y;
     for (int i = 0; i < ann.misc.x; ++i) {
         const ivec4 l = ann.labels[i];
-        const ivec2 q = (p - l.xy) / scale;
-        if (p.x < l.x || p.y < l.y || q.y >= 8 || q.x >= 6 * l.w) {
+        const ivec2 d = p - l.xy;
+        // The bounds first, without a division: most pixels are outside every label.
+        if (d.x < 0 || d.y < 0 || d.y >= 8 * scale || d.x >= 6 * scale * l.w) {
             continue;
         }
+        const ivec2 q = d / scale;
         const int column = q.x % 6;
         if (column == 5) {
             return false;  // the gap between characters
         }
-        const uint row = kFont[glyph_at(l.z + q.x / 6) * 8 + uint(q.y)];
+        const uint row = font_row(glyph_at(l.z + q.x / 6), q.y);
         return ((row >> uint(4 - column)) & 1u) != 0u;
     }
     return false;
