@@ -365,7 +365,7 @@ TEST_F(ViewerSession, TheTwoSidedCheckboxReachesTheDrawnScene) {
     ASSERT_TRUE(wait_until([&] { return fs::exists(scene); }, 10000ms))
         << read_file(dir_ / "viewer.err");
     EXPECT_EQ(nlohmann::json::parse(read_file(scene))["two_sided"], true);
-    EXPECT_TRUE(coral(centre())) << "the closed cube looks the same from outside";
+    EXPECT_TRUE(coral(view_centre())) << "the closed cube looks the same from outside";
     expect_clean_exit("Escape");
 }
 
