@@ -16,6 +16,7 @@
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/obj_render.h"
 #include "tests/support/test_dir.h"
 
 namespace vkshade_test {
@@ -225,45 +226,17 @@ engine::SceneParams obj_scene(const fs::path& path) {
     return params;
 }
 
-/// Renders `params` with the app's OBJ loader, as a capture does.
-engine::ImageRgba32f render_obj(const engine::SceneParams& params) {
-    auto loader = app::make_mesh_loader(params.mesh);
-    EXPECT_TRUE(loader.has_value()) << loader.error().message;
-    if (!loader) {
-        return {};
-    }
-    auto renderer =
-        engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba32f,
-                                          params.width, params.height, 1, std::move(*loader));
-    EXPECT_TRUE(renderer.has_value()) << renderer.error().message;
-    if (!renderer) {
-        return {};
-    }
-    auto image = renderer->render_rgba32f(params);
-    EXPECT_TRUE(image.has_value()) << image.error().message;
-    return image ? std::move(*image) : engine::ImageRgba32f{};
-}
-
-size_t object_pixels(const engine::ImageRgba32f& image, const engine::SceneParams& params) {
-    const glm::vec4 clear(glm::vec3(params.clear_color), 1.0f);
-    size_t n = 0;
-    for (const glm::vec4& p : image.pixels) {
-        n += p != clear;
-    }
-    return n;
-}
-
 TEST_F(GpuTest, ASharedCornerCubeWithoutNormalsRendersLikeFlatNormals) {
     for (const engine::Shading shading : {engine::Shading::kPhong, engine::Shading::kGouraud}) {
         engine::SceneParams params = obj_scene(write_obj("cube.obj", cube_obj()));
         params.shading = shading;
         engine::SceneParams flat = params;
         flat.mesh.normals = NormalsMode::kFlat;
-        expect_images_near(render_obj(params), render_obj(flat), {}, 0.0,
+        expect_images_near(render_with_loader(params), render_with_loader(flat), {}, 0.0,
                            "the default (crease 60) and --normals flat");
         engine::SceneParams blob = params;
         blob.mesh.crease_angle_deg = 180.0;
-        expect_images_differ(render_obj(params), render_obj(blob), 0.05,
+        expect_images_differ(render_with_loader(params), render_with_loader(blob), 0.05,
                              "crease 60 and the pure average");
     }
 }
@@ -276,12 +249,12 @@ TEST_F(GpuTest, TheCubeInOneSmoothingGroupRendersSmooth) {
         smooth.shading = shading;
         smooth.mesh.normals = NormalsMode::kSmooth;
         smooth.mesh.crease_angle_deg = 180.0;
-        const engine::ImageRgba32f image = render_obj(grouped);
-        expect_images_near(image, render_obj(smooth), {}, 0.0,
+        const engine::ImageRgba32f image = render_with_loader(grouped);
+        expect_images_near(image, render_with_loader(smooth), {}, 0.0,
                            "s 1 and --normals smooth --crease-angle 180");
         engine::SceneParams flat = smooth;
         flat.mesh.normals = NormalsMode::kFlat;
-        expect_images_differ(image, render_obj(flat), 0.05, "one smoothing group and flat");
+        expect_images_differ(image, render_with_loader(flat), 0.05, "one smoothing group and flat");
     }
 }
 
@@ -296,16 +269,16 @@ TEST_F(GpuTest, ABackFacingTriangleIsInvisibleByDefaultAndLitWhenTwoSided) {
         engine::SceneParams params = obj_scene(back);
         params.transform = {};
         params.shading = shading;
-        EXPECT_EQ(object_pixels(render_obj(params), params), 0u) << "one-sided: culled";
+        EXPECT_EQ(object_pixels(render_with_loader(params), params), 0u) << "one-sided: culled";
         params.two_sided = true;
-        const engine::ImageRgba32f lit = render_obj(params);
+        const engine::ImageRgba32f lit = render_with_loader(params);
         EXPECT_GT(object_pixels(lit, params), lit.pixels.size() / 25) << "two-sided: drawn";
         const glm::vec4 centre = average(lit, params.width / 2, params.height / 2);
         EXPECT_GT(centre.r, 0.5f) << "lit by the light in front, not only ambient";
         engine::SceneParams facing = obj_scene(front);
         facing.transform = {};
         facing.shading = shading;
-        expect_images_near(lit, render_obj(facing), {}, 1e-5,
+        expect_images_near(lit, render_with_loader(facing), {}, 1e-5,
                            "the back face lit as the counter-clockwise triangle");
     }
 }
@@ -320,13 +293,13 @@ TEST_F(GpuTest, AZUpModelWithUpZRendersLikeTheYUpModel) {
     engine::SceneParams y = obj_scene(y_up);
     engine::SceneParams z = obj_scene(z_up);
     z.mesh.up = engine::UpAxis::kZ;
-    const engine::ImageRgba32f expected = render_obj(y);
+    const engine::ImageRgba32f expected = render_with_loader(y);
     // The wedge covers about 4% of the image; 2% proves it is in view.
     EXPECT_GT(object_pixels(expected, y), expected.pixels.size() / 50) << "in view";
-    expect_images_near(render_obj(z), expected, {}, 1e-5, "--up z and the Y-up file");
+    expect_images_near(render_with_loader(z), expected, {}, 1e-5, "--up z and the Y-up file");
     engine::SceneParams unturned = z;
     unturned.mesh.up = engine::UpAxis::kY;
-    expect_images_differ(render_obj(unturned), expected, 0.05, "the Z-up file not turned");
+    expect_images_differ(render_with_loader(unturned), expected, 0.05, "the Z-up file not turned");
 }
 
 // --- the record ---

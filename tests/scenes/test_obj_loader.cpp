@@ -17,6 +17,7 @@
 #include "engine/scene/crease_normals.h"
 #include "tests/support/child_process.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/obj_render.h"
 #include "tests/support/test_dir.h"
 
 namespace vkshade_test {
@@ -332,34 +333,6 @@ fs::path write_torus_obj(const fs::path& path, int rings, int segments) {
     }
     std::fclose(f);
     return path;
-}
-
-/// Renders `params` with the app's OBJ loader, as a capture does.
-engine::ImageRgba32f render_with_loader(const engine::SceneParams& params) {
-    auto loader = app::make_mesh_loader(params.mesh);
-    EXPECT_TRUE(loader.has_value()) << loader.error().message;
-    if (!loader) {
-        return {};
-    }
-    auto renderer =
-        engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba32f,
-                                          params.width, params.height, 1, std::move(*loader));
-    EXPECT_TRUE(renderer.has_value()) << renderer.error().message;
-    if (!renderer) {
-        return {};
-    }
-    auto image = renderer->render_rgba32f(params);
-    EXPECT_TRUE(image.has_value()) << image.error().message;
-    return image ? std::move(*image) : engine::ImageRgba32f{};
-}
-
-size_t object_pixels(const engine::ImageRgba32f& image, const engine::SceneParams& params) {
-    const glm::vec4 clear(glm::vec3(params.clear_color), 1.0f);
-    size_t n = 0;
-    for (const glm::vec4& p : image.pixels) {
-        n += p != clear;
-    }
-    return n;
 }
 
 TEST_F(GpuTest, AnObjModelRendersLikeTheBuiltInMesh) {
