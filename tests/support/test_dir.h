@@ -8,16 +8,24 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 namespace vkshade_test {
 
-/// "Suite_Name" of the running test; '/' (in parameterised tests' names) becomes '_'.
+/// "Suite_Name" of the running test; '/' (in parameterised tests' names) becomes '_'. The
+/// synchronization-validation entries (VKSHADE_SYNC_VALIDATION=1) run the same tests again, in
+/// parallel with the plain ones: their folders end in "_sync", so neither removes the other's
+/// files (it did: a viewer test's jwm lost its log folder and never started).
 inline std::string test_id() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string id = std::string(info->test_suite_name()) + "_" + info->name();
     std::ranges::replace(id, '/', '_');
+    const char* sync = std::getenv("VKSHADE_SYNC_VALIDATION");
+    if (sync != nullptr && std::string(sync) == "1") {
+        id += "_sync";
+    }
     return id;
 }
 
