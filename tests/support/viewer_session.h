@@ -254,16 +254,29 @@ class ViewerSession : public ::testing::Test {
         if (!wants_window_manager()) {
             return;
         }
-        wm_ = Child({"jwm", "-f", VKSHADE_JWMRC}, env(), dir_ / "jwm.out", dir_ / "jwm.err");
-        ASSERT_GT(wm_.pid(), 0) << "cannot start jwm (Debian package jwm)";
-        // jwm owns the WM_S0 selection once it manages the screen.
-        ASSERT_TRUE(wait_until(
-            [&] {
-                return sh("xprop -root _NET_SUPPORTING_WM_CHECK").find("window id") !=
-                       std::string::npos;
-            },
-            30000ms))  // under ASan on 2 busy cores jwm has taken over 10 s
-            << "jwm did not start: " << read_file(dir_ / "jwm.err");
+        // jwm owns the WM_S0 selection and sets _NET_SUPPORTING_WM_CHECK once it manages the
+        // screen. Now and then (a few runs in ten under ctest -j2 beside the sync-validation
+        // entries) a jwm never gets there and logs nothing: a second jwm is started then, and the
+        // test fails only if that one does not come up either, with both jwms' states.
+        const auto wm_up = [&] {
+            return sh("xprop -root _NET_SUPPORTING_WM_CHECK").find("window id") !=
+                   std::string::npos;
+        };
+        std::string tries;
+        for (int attempt = 1; attempt <= 2; ++attempt) {
+            const fs::path err = dir_ / ("jwm" + std::to_string(attempt) + ".err");
+            wm_ = Child({"jwm", "-f", VKSHADE_JWMRC}, env(), dir_ / "jwm.out", err);
+            ASSERT_GT(wm_.pid(), 0) << "cannot start jwm (Debian package jwm)";
+            if (wait_until(wm_up, 20000ms)) {  // under ASan on 2 busy cores jwm has taken 10 s
+                return;
+            }
+            tries += " [jwm " + std::to_string(attempt) + ": " +
+                     (wm_.running() ? std::string("running")
+                                    : "exited " + std::to_string(wm_.exit_code())) +
+                     ", stderr '" + read_file(err) + "']";
+            wm_ = Child();  // stops it
+        }
+        FAIL() << "jwm did not start on " << display_ << tries;
     }
 
     static std::vector<std::string> base_env() { return environment_without_display(); }
