@@ -92,8 +92,8 @@ Result<void> check_out(const fs::path& out, const MergePlan& plan) {
         plan.shards, [&](const ShardRecord& s) { return same_folder(s.dir, out); });
     if (!is_shard_folder && fs::exists(out / capture_record_file(), ec)) {
         return merge_invalid("--out " + out.string() + " already holds a capture (" +
-                       capture_record_file() +
-                       "); merge into a new folder or into the folder the shards shared");
+                             capture_record_file() +
+                             "); merge into a new folder or into the folder the shards shared");
     }
     fs::path existing = fs::absolute(out, ec);
     while (!fs::exists(existing, ec) && existing.has_parent_path() &&
@@ -101,7 +101,8 @@ Result<void> check_out(const fs::path& out, const MergePlan& plan) {
         existing = existing.parent_path();
     }
     if (::access(existing.c_str(), W_OK) != 0) {
-        return merge_invalid("--out " + out.string() + ": " + existing.string() + " is not writable");
+        return merge_invalid("--out " + out.string() + ": " + existing.string() +
+                             " is not writable");
     }
     return {};
 }
