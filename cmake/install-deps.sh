@@ -14,8 +14,9 @@ packages=(
   # libraries
   libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libstb-dev
   libtinyobjloader-dev libgtest-dev libbenchmark-dev
-  # Xlib's headers: the viewer's X error handler (a window destroyed from outside closes it)
-  libx11-dev
+  # Xlib's headers: the viewer's X error handler (a window destroyed from outside closes it),
+  # and libXext's MIT-SHM for presenting a CPU device's frames without the X socket copy
+  libx11-dev libxext-dev
   # zlib for the capture's fast PNG encoder
   zlib1g-dev
   # meshoptimizer: heavy meshes are drawn in vertex-cache order (engine/scene/mesh_order.*)

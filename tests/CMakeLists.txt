@@ -177,7 +177,7 @@ gtest_discover_tests(vkshade_compare_tests DISCOVERY_MODE PRE_TEST
 
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
 add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_controls.cpp
-                                    viewer/test_viewer_faults.cpp)
+                                    viewer/test_viewer_faults.cpp viewer/test_viewer_present.cpp)
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_viewer_tests PRIVATE nlohmann_json::nlohmann_json stb_headers
                                                    GTest::gtest_main vkshade_warnings)
@@ -258,7 +258,7 @@ set_tests_properties(gpu_tests_sync_validation PROPERTIES
 # context through app/viewer/viewer_main.cpp under --validation, and the view tests' through the
 # GPU fixture). Any message fails the test, as in the plain entries.
 add_test(NAME viewer_tests_sync_validation COMMAND vkshade_viewer_tests
-  "--gtest_filter=ViewerSession.KeysSwitch*:ViewerSession.CompareViews*:ViewerSession.SliderLightResize*:ViewerSession.ThePanelResizes*:ViewerSession.TheMeshList*:ViewerSession.ValidationIsOn*")
+  "--gtest_filter=ViewerSession.KeysSwitch*:ViewerSession.CompareViews*:ViewerSession.SliderLightResize*:ViewerSession.ThePanelResizes*:ViewerSession.TheMeshList*:ViewerSession.ValidationIsOn*:PresentPaths.BothPaths*")
 set_tests_properties(viewer_tests_sync_validation PROPERTIES
   ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
   TIMEOUT 600)

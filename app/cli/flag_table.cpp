@@ -188,6 +188,21 @@ Result<void> set_vsync(const std::string& flag, const std::string& text, Options
     return {};
 }
 
+Result<void> set_present(const std::string& flag, const std::string& text, Options& o) {
+    const std::string name = lower(text);
+    if (name == "auto") {
+        o.present = PresentChoice::kAuto;
+    } else if (name == "swapchain") {
+        o.present = PresentChoice::kSwapchain;
+    } else if (name == "shm") {
+        o.present = PresentChoice::kShm;
+    } else {
+        return engine::invalid_input(flag + ": expected auto, swapchain or shm, got '" + text +
+                                     "'");
+    }
+    return {};
+}
+
 Result<void> set_shading(const std::string& flag, const std::string& text, Options& o) {
     const std::string name = lower(text);
     if (name == "phong") {
@@ -365,6 +380,10 @@ FlagGroup output_flags() {
           "", set_video},
          {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
           set_vsync},
+         {"--present", "auto|swapchain|shm",
+          "viewer: how frames reach the window; auto = X11 MIT-SHM for a CPU device on a server "
+          "without DRI3 with --vsync off (no copy through the X socket), else the swapchain",
+          "auto", set_present},
          {"--quit-after", "N",
           "viewer: draw N frames back to back, print a one-line summary (frame-to-frame ms, "
           "frames/s) and quit",

@@ -27,21 +27,27 @@ enum class Mode {
     kHelp,      ///< --help: print Options::help_text, exit 0
 };
 
+/// How the viewer's frames reach the window (`--present`): kAuto presents through X11 MIT-SHM
+/// where that saves the X socket copy (a CPU device, a server without DRI3, --vsync off), else
+/// through the swapchain (app/viewer/shm_present.h).
+enum class PresentChoice { kAuto, kSwapchain, kShm };
+
 /// How capture writes its frames (`--format`); kNone renders but writes no images.
 enum class ImageFormat { kPng, kPpm, kNone };
 
 struct Options {
     Mode mode = Mode::kViewer;
     engine::SceneParams scene;
-    int frames = 0;                            ///< >= 1 in capture mode
-    std::filesystem::path out_dir = "frames";  ///< --out
-    std::optional<uint32_t> gpu_index;         ///< --gpu N
-    bool validation = false;                   ///< --validation
-    bool quiet = false;                        ///< --quiet: no progress line
-    bool verbose = false;                      ///< --verbose: list what the engine created
-    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm|none
-    bool vsync = true;                         ///< --vsync on|off (viewer: FIFO or not)
-    std::string help_text;                     ///< filled for kHelp
+    int frames = 0;                                ///< >= 1 in capture mode
+    std::filesystem::path out_dir = "frames";      ///< --out
+    std::optional<uint32_t> gpu_index;             ///< --gpu N
+    bool validation = false;                       ///< --validation
+    bool quiet = false;                            ///< --quiet: no progress line
+    bool verbose = false;                          ///< --verbose: list what the engine created
+    ImageFormat format = ImageFormat::kPng;        ///< --format png|ppm|none
+    bool vsync = true;                             ///< --vsync on|off (viewer: FIFO or not)
+    PresentChoice present = PresentChoice::kAuto;  ///< --present auto|swapchain|shm (viewer)
+    std::string help_text;                         ///< filled for kHelp
     bool resume = false;               ///< --resume: continue the partial capture in out_dir
                                        ///< (app/capture/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it

@@ -8,26 +8,6 @@
 
 namespace viewer {
 
-Surface::Surface(Surface&& other) noexcept
-    : instance_(other.instance_), surface_(std::exchange(other.surface_, VK_NULL_HANDLE)) {}
-
-Surface& Surface::operator=(Surface&& other) noexcept {
-    if (this != &other) {
-        if (surface_ != VK_NULL_HANDLE) {
-            vkDestroySurfaceKHR(instance_, surface_, nullptr);
-        }
-        instance_ = other.instance_;
-        surface_ = std::exchange(other.surface_, VK_NULL_HANDLE);
-    }
-    return *this;
-}
-
-Surface::~Surface() {
-    if (surface_ != VK_NULL_HANDLE) {
-        vkDestroySurfaceKHR(instance_, surface_, nullptr);
-    }
-}
-
 engine::RenderPassDesc window_pass_desc(VkFormat color, VkFormat depth,
                                         VkImageLayout final_layout) {
     engine::RenderPassDesc desc;
@@ -45,48 +25,28 @@ engine::RenderPassDesc window_pass_desc(VkFormat color, VkFormat depth,
     return desc;
 }
 
-namespace {
-
-engine::Result<void> create_frame_data(const engine::Context& context, FrameData& f) {
-    auto cmd = engine::allocate_command_buffer(context);
-    if (!cmd) {
-        return std::unexpected(cmd.error());
-    }
-    f.cmd = *cmd;
-    // Waited for only once submitted (FrameData::in_flight).
-    auto fence = engine::create_fence(context.device(), /*signaled=*/false);
-    if (!fence) {
-        return std::unexpected(fence.error());
-    }
-    f.fence = std::move(*fence);
-    auto semaphore = engine::create_semaphore(context.device());
-    if (!semaphore) {
-        return std::unexpected(semaphore.error());
-    }
-    f.image_ready = std::move(*semaphore);
-    auto queries = engine::create_timestamp_queries(context);
-    if (!queries) {
-        return std::unexpected(queries.error());
-    }
-    f.queries = std::move(*queries);
-    return {};
-}
-
-}  // namespace
-
 engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context, Surface surface,
-                                            VkExtent2D extent, bool vsync) {
+                                            VkExtent2D extent, bool vsync, GLFWwindow* shm_window) {
     FrameLoop loop;
     loop.context_ = &context;
     loop.vsync_ = vsync;
+    loop.shm_window_ = shm_window;
+    if (shm_window != nullptr) {
+        // The X server reads the image's memory once the frame's fence has signalled.
+        loop.present_layout_ = VK_IMAGE_LAYOUT_GENERAL;
+    }
     // UNORM: the scene's shaders write values as they are (DESIGN.md's default encoding), as into
     // the capture's RGBA8 UNORM target, and ImGui's colours stay as ImGui means them.
-    auto format = engine::choose_surface_format(
-        context, surface.get(), {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM});
-    if (!format) {
-        return std::unexpected(format.error());
+    if (shm_window != nullptr) {
+        loop.format_ = {ShmPresenter::kFormat, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR};
+    } else {
+        auto format = engine::choose_surface_format(
+            context, surface.get(), {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM});
+        if (!format) {
+            return std::unexpected(format.error());
+        }
+        loop.format_ = *format;
     }
-    loop.format_ = *format;
     loop.surface_ = std::move(surface);
     auto depth = engine::choose_depth_format(context);
     if (!depth) {
@@ -96,9 +56,9 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context, Surf
     // Two variants: left for presentation, or for the panel's copy into the image first.
     for (bool copy_after : {false, true}) {
         auto pass = engine::create_render_pass(
-            context, window_pass_desc(loop.format_.format, loop.depth_format_,
-                                      copy_after ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
-                                                 : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR));
+            context, window_pass_desc(
+                         loop.format_.format, loop.depth_format_,
+                         copy_after ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL : loop.present_layout_));
         if (!pass) {
             return std::unexpected(pass.error());
         }
@@ -129,6 +89,9 @@ FrameLoop::FrameLoop(FrameLoop&& other) noexcept
       render_pass_(std::move(other.render_pass_)),
       copy_render_pass_(std::move(other.copy_render_pass_)),
       swapchain_(std::move(other.swapchain_)),
+      shm_window_(other.shm_window_),
+      shm_(std::move(other.shm_)),
+      present_layout_(other.present_layout_),
       depth_(std::move(other.depth_)),
       framebuffers_(std::move(other.framebuffers_)),
       frames_(std::move(other.frames_)),
@@ -232,17 +195,18 @@ engine::Result<void> FrameLoop::read_gpu_time(FrameData& f) {
 engine::Result<void> FrameLoop::create_window_targets() {
     framebuffers_.clear();
     depth_ = engine::GpuImage{};
-    auto depth = engine::GpuImage::create(*context_, depth_format_, swapchain_.extent(),
+    auto depth = engine::GpuImage::create(*context_, depth_format_, extent(),
                                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                                           VK_IMAGE_ASPECT_DEPTH_BIT);
     if (!depth) {
         return std::unexpected(depth.error());
     }
     depth_ = std::move(*depth);
-    for (uint32_t i = 0; i < swapchain_.image_count(); ++i) {
-        const std::array<VkImageView, 2> views{swapchain_.view(i), depth_.view()};
+    for (uint32_t i = 0; i < image_count(); ++i) {
+        const std::array<VkImageView, 2> views{shm_ ? shm_->view(i) : swapchain_.view(i),
+                                               depth_.view()};
         auto framebuffer = engine::create_framebuffer(context_->device(), render_pass_.get(), views,
-                                                      swapchain_.extent(), "swapchain");
+                                                      extent(), "window image");
         if (!framebuffer) {
             return std::unexpected(framebuffer.error());
         }
@@ -266,6 +230,20 @@ engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
     if (auto idle = wait_idle(); !idle) {
         return std::unexpected(idle.error());
     }
+    if (shm_window_ != nullptr) {
+        framebuffers_.clear();  // they name the old images
+        shm_.reset();
+        auto images = ShmPresenter::create(*context_, shm_window_, extent);
+        if (!images) {
+            return std::unexpected(images.error());
+        }
+        shm_.emplace(std::move(*images));
+        if (auto targets = create_window_targets(); !targets) {
+            return std::unexpected(targets.error());
+        }
+        recreate_pending_ = false;
+        return true;
+    }
     engine::SwapchainConfig config;
     config.extent = extent;
     config.vsync = vsync_;
@@ -288,9 +266,10 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     if (window_extent.width == 0 || window_extent.height == 0) {
         return std::optional<Frame>{};
     }
-    const VkExtent2D current = swapchain_.extent();
-    if (recreate_pending_ || swapchain_.get() == VK_NULL_HANDLE ||
-        current.width != window_extent.width || current.height != window_extent.height) {
+    const VkExtent2D current = extent();
+    const bool none = shm_window_ != nullptr ? !shm_ : swapchain_.get() == VK_NULL_HANDLE;
+    if (recreate_pending_ || none || current.width != window_extent.width ||
+        current.height != window_extent.height) {
         auto made = recreate(window_extent);
         if (!made) {
             return std::unexpected(made.error());
@@ -313,7 +292,11 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     }
     Frame frame;
     frame.slot = slot;
-    auto status = swapchain_.acquire(f.image_ready.get(), frame.image);
+    auto status = shm_ ? engine::Result<engine::SwapchainStatus>(engine::SwapchainStatus::kOk)
+                       : swapchain_.acquire(f.image_ready.get(), frame.image);
+    if (shm_) {
+        frame.image = shm_->acquire();
+    }
     if (!status) {
         return std::unexpected(status.error());
     }
@@ -326,7 +309,7 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     }
     next_slot_ = (next_slot_ + 1) % kFramesInFlight;
     frame.cmd = f.cmd;
-    frame.extent = swapchain_.extent();
+    frame.extent = extent();
     frame.framebuffer = framebuffers_[frame.image].get();
     if (VkResult r = vkResetCommandBuffer(f.cmd, 0); r != VK_SUCCESS) {
         return engine::vk_fail("vkResetCommandBuffer", r);
@@ -364,10 +347,10 @@ void FrameLoop::to_present(const Frame& frame) const {
     b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     b.dstAccessMask = 0;  // presentation waits on the render-finished semaphore
     b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    b.newLayout = present_layout_;
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = swapchain_.image(frame.image);
+    b.image = image(frame.image);
     b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     vkCmdPipelineBarrier(frame.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
                          VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
@@ -378,6 +361,17 @@ engine::Result<void> FrameLoop::end(const Frame& frame) {
     if (f.queries) {
         engine::record_timestamp_end(f.cmd, f.queries.get());
     }
+    if (shm_) {
+        // The X server reads the image as host memory once the fence has signalled: make the
+        // pass's or the copy's writes available to the host.
+        VkMemoryBarrier host{};
+        host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+        host.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+        host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        vkCmdPipelineBarrier(
+            f.cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+            VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0, nullptr);
+    }
     if (VkResult r = vkEndCommandBuffer(f.cmd); r != VK_SUCCESS) {
         return engine::vk_fail("vkEndCommandBuffer", r);
     }
@@ -387,23 +381,32 @@ engine::Result<void> FrameLoop::end(const Frame& frame) {
     if (VkResult r = vkResetFences(context_->device(), 1, &fence); r != VK_SUCCESS) {
         return engine::vk_fail("vkResetFences", r);
     }
+    // A swapchain image is written after acquire signals, and presented after the frame signals;
+    // a shared-memory image is free once present() returned, and read after the fence.
     const VkSemaphore wait = f.image_ready.get();
-    const VkSemaphore signal = swapchain_.render_finished(frame.image);
+    const VkSemaphore signal = shm_ ? VK_NULL_HANDLE : swapchain_.render_finished(frame.image);
     const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     VkSubmitInfo submit{};
     submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-    submit.waitSemaphoreCount = 1;
+    submit.waitSemaphoreCount = shm_ ? 0 : 1;
     submit.pWaitSemaphores = &wait;
     submit.pWaitDstStageMask = &wait_stage;
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &f.cmd;
-    submit.signalSemaphoreCount = 1;
+    submit.signalSemaphoreCount = shm_ ? 0 : 1;
     submit.pSignalSemaphores = &signal;
     if (VkResult r = vkQueueSubmit(context_->queue(), 1, &submit, fence); r != VK_SUCCESS) {
         return engine::vk_fail("vkQueueSubmit", r);
     }
     f.in_flight = true;
     f.timestamps_pending = static_cast<bool>(f.queries);
+    if (shm_) {
+        if (auto shown = shm_->present(frame.image, fence); !shown) {
+            note_error(shown.error());
+            return shown;
+        }
+        return {};
+    }
     auto status = swapchain_.present(frame.image);
     if (!status) {
         return std::unexpected(status.error());
@@ -412,6 +415,10 @@ engine::Result<void> FrameLoop::end(const Frame& frame) {
         recreate_pending_ = true;
     }
     return {};
+}
+
+const char* FrameLoop::present_name() const {
+    return shm_window_ != nullptr ? "mit-shm" : engine::to_string(swapchain_.present_mode());
 }
 
 }  // namespace viewer

@@ -7,7 +7,9 @@
 // begin() waits for the slot's previous frame, acquires an image and hands back a recording
 // command buffer; end() submits and presents. Every wait is bounded (engine/core/commands.h). A
 // swapchain that is OUT_OF_DATE or SUBOPTIMAL, or whose size no longer matches the window, is
-// recreated; a 0×0 window yields no frame until it has a size again.
+// recreated; a 0×0 window yields no frame until it has a size again. Where the viewer presents
+// through MIT-SHM (shm_present.h) the images are ShmPresenter's instead of a swapchain's: no
+// semaphores, the pass leaves them in GENERAL for the X server to read, present() copies them.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -16,6 +18,9 @@
 #include <optional>
 #include <vector>
 
+#include "app/viewer/frame_data.h"
+#include "app/viewer/shm_present.h"
+#include "app/viewer/surface.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/gpu_image.h"
@@ -33,31 +38,6 @@ inline constexpr uint32_t kFramesInFlight = 2;
 /// semaphore's wait stage and earlier copies; after, the copies that read or write the colour.
 engine::RenderPassDesc window_pass_desc(VkFormat color, VkFormat depth, VkImageLayout final_layout);
 
-/// Owns a VkSurfaceKHR (destroyed with the instance's vkDestroySurfaceKHR).
-class Surface {
-  public:
-    Surface() = default;
-    Surface(VkInstance instance, VkSurfaceKHR surface) : instance_(instance), surface_(surface) {}
-    Surface(Surface&& other) noexcept;
-    Surface& operator=(Surface&& other) noexcept;
-    Surface(const Surface&) = delete;
-    ~Surface();
-    VkSurfaceKHR get() const { return surface_; }
-
-  private:
-    VkInstance instance_ = VK_NULL_HANDLE;
-    VkSurfaceKHR surface_ = VK_NULL_HANDLE;
-};
-
-struct FrameData {
-    VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed by ~FrameLoop
-    engine::FenceHandle fence;
-    engine::SemaphoreHandle image_ready;
-    engine::QueryPoolHandle queries;  // start and end timestamps
-    bool in_flight = false;           // submitted, not yet waited for (its fence will signal)
-    bool timestamps_pending = false;  // written by a frame whose times were not read yet
-};
-
 /// A frame being recorded.
 struct Frame {
     uint32_t slot = 0;   ///< index of the FrameData (and of the renderers' uniform buffers)
@@ -69,8 +49,11 @@ struct Frame {
 
 class FrameLoop {
   public:
+    /// `shm_window`: present through MIT-SHM into this window (shm_present_problem() found no
+    /// problem) instead of a swapchain of `surface`.
     static engine::Result<FrameLoop> create(const engine::Context& context, Surface surface,
-                                            VkExtent2D extent, bool vsync);
+                                            VkExtent2D extent, bool vsync,
+                                            GLFWwindow* shm_window = nullptr);
     FrameLoop() = default;
     FrameLoop(FrameLoop&& other) noexcept;
     FrameLoop& operator=(FrameLoop&&) = delete;
@@ -89,7 +72,7 @@ class FrameLoop {
     template <typename Copy>
     void end_pass_and_copy(const Frame& frame, Copy&& copy) const {
         vkCmdEndRenderPass(frame.cmd);
-        copy(frame.cmd, swapchain_.image(frame.image));
+        copy(frame.cmd, image(frame.image));
         to_present(frame);
     }
     /// Ends the command buffer, submits it and presents.
@@ -99,12 +82,21 @@ class FrameLoop {
     VkRenderPass render_pass() const { return render_pass_.get(); }
     /// Whether end_pass_and_copy can be used (the surface lets the swapchain be a copy target).
     bool can_copy_into_image() const {
-        return (swapchain_.usage() & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
+        return shm_ || (swapchain_.usage() & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
     }
     VkFormat color_format() const { return format_.format; }
     VkFormat depth_format() const { return depth_format_; }
     VkImageView depth_view() const { return depth_.view(); }
-    const engine::Swapchain& swapchain() const { return swapchain_; }
+    /// The window images' size, and how many there are (at least, and in all).
+    VkExtent2D extent() const { return shm_ ? shm_->extent() : swapchain_.extent(); }
+    uint32_t min_image_count() const {
+        return shm_ ? ShmPresenter::kImageCount : swapchain_.min_image_count();
+    }
+    uint32_t image_count() const {
+        return shm_ ? ShmPresenter::kImageCount : swapchain_.image_count();
+    }
+    /// How frames reach the window: "mit-shm", or the swapchain's present mode ("mailbox").
+    const char* present_name() const;
     /// GPU time of the last finished frame whose timestamps were read.
     std::optional<double> last_gpu_ms() const { return last_gpu_ms_; }
     /// Every GPU time read since clear_gpu_times(), oldest first.
@@ -122,6 +114,9 @@ class FrameLoop {
     engine::Result<void> create_window_targets();
     engine::Result<void> read_gpu_time(FrameData& f);
     void to_present(const Frame& frame) const;
+    VkImage image(uint32_t index) const {
+        return shm_ ? shm_->image(index) : swapchain_.image(index);
+    }
 
     const engine::Context* context_ = nullptr;
     Surface surface_;
@@ -131,6 +126,9 @@ class FrameLoop {
     engine::RenderPassHandle render_pass_;       // ends in PRESENT_SRC_KHR
     engine::RenderPassHandle copy_render_pass_;  // ends in TRANSFER_DST_OPTIMAL, for a copy
     engine::Swapchain swapchain_;
+    GLFWwindow* shm_window_ = nullptr;  // presenting through MIT-SHM into this window
+    std::optional<ShmPresenter> shm_;   // then the window images are these
+    VkImageLayout present_layout_ = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;  // GENERAL for MIT-SHM
     engine::GpuImage depth_;  // one for all frames: the pass orders their depth writes
     std::vector<engine::FramebufferHandle> framebuffers_;  // one per swapchain image
     std::array<FrameData, kFramesInFlight> frames_;

@@ -29,26 +29,6 @@ double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-engine::Result<Surface> create_surface(const engine::Context& context, const Window& window) {
-    auto surface = window.create_surface(context.instance());
-    if (!surface) {
-        return std::unexpected(surface.error());
-    }
-    Surface owned(context.instance(), *surface);
-    VkBool32 can_present = VK_FALSE;
-    if (VkResult r = vkGetPhysicalDeviceSurfaceSupportKHR(
-            context.physical_device(), context.queue_family(), owned.get(), &can_present);
-        r != VK_SUCCESS) {
-        return engine::vk_fail("vkGetPhysicalDeviceSurfaceSupportKHR", r);
-    }
-    if (can_present != VK_TRUE) {
-        return engine::fail(engine::Error::Kind::kNoDevice,
-                            "device '" + context.device_info().name +
-                                "' cannot present to this window; try another --gpu");
-    }
-    return owned;
-}
-
 }  // namespace
 
 Viewer::Viewer(const app::Options& options, const engine::Context& context, Window& window)
@@ -83,16 +63,18 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
     if (!surface) {
         return std::unexpected(surface.error());
     }
-    auto loop =
-        FrameLoop::create(context, std::move(*surface), window.framebuffer_extent(), options.vsync);
-    if (!loop) {
-        return std::unexpected(loop.error());
+    GLFWwindow* shm = shm_window(options, context, window);
+    if (options.present == app::PresentChoice::kShm && shm == nullptr) {
+        return engine::fail(engine::Error::Kind::kNoDevice,
+                            "--present shm: " + shm_present_problem(context, window.get(), false));
     }
-    v->loop_.emplace(std::move(*loop));
+    if (auto made = v->create_frame_loop(std::move(*surface), shm); !made) {
+        return std::unexpected(made.error());
+    }
     // The command line's scene must draw before the window shows anything (a bad OBJ file is
     // refused here with exit code 2, as in capture mode).
     engine::SceneParams first = options.scene;
-    const VkExtent2D extent = v->loop_->swapchain().extent();
+    const VkExtent2D extent = v->loop_->extent();
     first.width = extent.width;
     first.height = extent.height;
     auto scene = SceneView::create(context, v->loop_->render_pass(), app::load_obj_mesh, first);
@@ -107,9 +89,9 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
     if (*applied) {
         return std::unexpected(**applied);
     }
-    const engine::Swapchain& sc = v->loop_->swapchain();
-    auto overlay = Overlay::create(context, window.get(), v->loop_->render_pass(),
-                                   sc.min_image_count(), sc.image_count(), v->ui_scale_);
+    auto overlay =
+        Overlay::create(context, window.get(), v->loop_->render_pass(), v->loop_->min_image_count(),
+                        v->loop_->image_count(), v->ui_scale_);
     if (!overlay) {
         return std::unexpected(overlay.error());
     }
@@ -174,19 +156,42 @@ engine::Result<void> Viewer::run() {
     return {};
 }
 
+engine::Result<void> Viewer::create_frame_loop(Surface surface, GLFWwindow* shm) {
+    auto loop = FrameLoop::create(context_, std::move(surface), window_.framebuffer_extent(),
+                                  options_.vsync, shm);
+    if (!loop && shm != nullptr && options_.present == app::PresentChoice::kAuto &&
+        loop.error().vk_result == VK_SUCCESS) {
+        // The system or the server refused the segments (shmget, or XShmAttach from another
+        // machine): the swapchain works there. A Vulkan failure is the viewer's error as anywhere.
+        if (options_.verbose) {
+            std::printf("vkshade: presenting through the swapchain: %s\n",
+                        loop.error().message.c_str());
+        }
+        auto again = create_surface(context_, window_);
+        if (!again) {
+            return std::unexpected(again.error());
+        }
+        return create_frame_loop(std::move(*again), nullptr);
+    }
+    if (!loop) {
+        return std::unexpected(loop.error());
+    }
+    loop_.emplace(std::move(*loop));
+    return {};
+}
+
 void Viewer::print_summary() {
     for (double ms : loop_->gpu_times()) {
         log_.gpu_time(ms);
     }
     loop_->clear_gpu_times();
     if (options_.quit_after > 0) {
-        const VkExtent2D e = loop_->swapchain().extent();
+        const VkExtent2D e = loop_->extent();
         char what[160];
         std::snprintf(what, sizeof(what), "%s, %s view %ux%u in a %ux%u window, %s present",
                       engine::to_string(scene_.applied().shading),
                       engine::view::to_string(scene_.view().mode), region_.extent.width,
-                      region_.extent.height, e.width, e.height,
-                      engine::to_string(loop_->swapchain().present_mode()));
+                      region_.extent.height, e.width, e.height, loop_->present_name());
         std::printf("%s\n", log_.summary(what).c_str());
     }
     if (options_.verbose) {
@@ -257,7 +262,7 @@ engine::Result<void> Viewer::apply_draft(VkExtent2D region, double t) {
 void Viewer::update_info(double t, bool live) {
     const engine::SceneParams& drawn = scene_.applied();
     info_.view = region_.extent;
-    info_.present_mode = engine::to_string(loop_->swapchain().present_mode());
+    info_.present_mode = loop_->present_name();
     info_.triangles = scene_.triangle_count();
     info_.camera = drawn.camera;
     const Clock::time_point now = Clock::now();

@@ -69,6 +69,9 @@ class Viewer {
     const char* title() const;
     /// --quit-after's one-line summary and, with --verbose, what the viewer made.
     void print_summary();
+    /// loop_ presenting into the window through MIT-SHM (`shm`) or a swapchain of `surface`;
+    /// with --present auto a failed MIT-SHM set-up falls back to the swapchain.
+    engine::Result<void> create_frame_loop(Surface surface, GLFWwindow* shm);
 
     const app::Options& options_;
     const engine::Context& context_;

@@ -9,6 +9,7 @@
 
 #include "app/cli/viewer_entry.h"
 #include "app/viewer/panel.h"
+#include "app/viewer/shm_present.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/window.h"
 #include "engine/core/context.h"
@@ -44,6 +45,7 @@ int run(const app::Options& options) {
     context_options.gpu_index = options.gpu_index;
     context_options.instance_extensions = viewer::GlfwSession::required_instance_extensions();
     context_options.swapchain = true;
+    context_options.optional_device_extensions = {viewer::kShmDeviceExtension};
     auto context = engine::Context::create(context_options);
     if (!context) {
         return report(context.error());

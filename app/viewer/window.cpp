@@ -46,7 +46,7 @@ int on_x11_error(Display* display, XErrorEvent* error) {
 
 // GLFW 3.3 puts Xlib's default handler back after its own calls (XSetErrorHandler(NULL)), so ours
 // is installed again before each round of event processing; it costs no round trip.
-void install_x11_error_handler() {
+void install_window_error_handler() {
     XErrorHandler previous = XSetErrorHandler(on_x11_error);
     if (previous != on_x11_error) {
         g_x11_default_handler = previous;
@@ -59,6 +59,10 @@ float usable_scale(float scale) {
 }
 
 }  // namespace
+
+void install_x11_error_handler() {
+    install_window_error_handler();
+}
 
 engine::Result<GlfwSession> GlfwSession::create() {
     const char* display = std::getenv("DISPLAY");
@@ -129,7 +133,7 @@ engine::Result<Window> Window::create(int width, int height, const std::string& 
     w.window_ = handle;
     g_x11_window = glfwGetX11Window(handle);
     g_x11_window_gone = false;
-    install_x11_error_handler();
+    install_window_error_handler();
     w.state_ = new State();
     w.title_ = title;
     glfwSetWindowUserPointer(handle, w.state_);
@@ -153,7 +157,7 @@ Window::~Window() {
     if (window_ != nullptr) {
         // On a window already gone the destroy's requests fail: take their errors now, while the
         // handler that knows the window is installed.
-        install_x11_error_handler();
+        install_window_error_handler();
         glfwDestroyWindow(window_);
         if (Display* display = glfwGetX11Display(); display != nullptr) {
             XSync(display, False);
@@ -216,7 +220,7 @@ bool Window::gone() const {
 }
 
 bool Window::gone_after_sync() const {
-    install_x11_error_handler();
+    install_window_error_handler();
     if (Display* display = glfwGetX11Display(); display != nullptr) {
         XSync(display, False);
         // A request about the window, so a window destroyed without any pending error reports it.
@@ -227,7 +231,7 @@ bool Window::gone_after_sync() const {
 }
 
 void Window::process_events(bool block) const {
-    install_x11_error_handler();
+    install_window_error_handler();
     if (block) {
         glfwWaitEvents();
     } else {

@@ -16,6 +16,11 @@ struct GLFWwindow;
 
 namespace viewer {
 
+/// Installs the X error handler that turns errors about the viewer's window (destroyed from
+/// outside) into Window::gone(). GLFW 3.3 puts Xlib's default handler back after its own calls,
+/// so code that makes X requests of its own after GLFW's calls installs it first.
+void install_x11_error_handler();
+
 /// glfwInit on creation, glfwTerminate on destruction. Fails with kNoDevice when there is no
 /// display: the message names the reason and suggests --frames.
 class GlfwSession {

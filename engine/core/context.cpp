@@ -15,6 +15,19 @@ namespace engine {
 
 namespace {
 
+bool device_has_extension(VkPhysicalDevice device, const std::string& name) {
+    uint32_t count = 0;
+    if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr) != VK_SUCCESS) {
+        return false;
+    }
+    std::vector<VkExtensionProperties> all(count);
+    if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, all.data()) != VK_SUCCESS) {
+        return false;
+    }
+    return std::any_of(all.begin(), all.end(),
+                       [&](const VkExtensionProperties& e) { return name == e.extensionName; });
+}
+
 DeviceInfo describe(VkPhysicalDevice device, uint32_t index) {
     VkPhysicalDeviceProperties props{};
     vkGetPhysicalDeviceProperties(device, &props);
@@ -150,6 +163,7 @@ struct Context::State {
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool pool = VK_NULL_HANDLE;
     bool validation = false;
+    std::vector<std::string> device_extensions;  // what vkCreateDevice enabled
 
     ~State() {
         if (device != VK_NULL_HANDLE) {
@@ -216,6 +230,12 @@ Result<Context> Context::create(const ContextOptions& options) {
     if (options.swapchain) {
         extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     }
+    for (const std::string& name : options.optional_device_extensions) {
+        if (device_has_extension(state->physical, name)) {
+            extensions.push_back(name.c_str());
+        }
+    }
+    state->device_extensions.assign(extensions.begin(), extensions.end());
     VkDeviceCreateInfo device_info{};
     device_info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
     device_info.queueCreateInfoCount = 1;
@@ -305,6 +325,11 @@ ValidationCounts Context::validation_counts() const {
 }
 bool Context::validation_enabled() const {
     return state_->validation;
+}
+
+bool Context::device_extension_enabled(std::string_view name) const {
+    return std::find(state_->device_extensions.begin(), state_->device_extensions.end(), name) !=
+           state_->device_extensions.end();
 }
 
 VkDeviceSize Context::heap_bytes_of_type(uint32_t type) const {

@@ -42,6 +42,8 @@ struct ContextOptions {
     std::optional<uint32_t> gpu_index;        ///< default: discrete, then integrated, virtual, CPU
     std::vector<std::string> instance_extensions;  ///< e.g. what GLFW needs for a surface
     bool swapchain = false;                        ///< enable VK_KHR_swapchain on the device
+    /// Device extensions enabled where the chosen device has them (device_extension_enabled()).
+    std::vector<std::string> optional_device_extensions;
     /// Chooses the queue family: default any graphics family; the viewer also asks for present.
     std::function<bool(VkPhysicalDevice, uint32_t family)> queue_filter;
     bool print_messages = true;  ///< print validation messages to stderr
@@ -83,6 +85,9 @@ class Context {
     const VkPhysicalDeviceLimits& limits() const;
     ValidationCounts validation_counts() const;
     bool validation_enabled() const;
+    /// Whether the device was created with `name` (VK_KHR_swapchain or one of
+    /// ContextOptions::optional_device_extensions the device has).
+    bool device_extension_enabled(std::string_view name) const;
 
     /// A memory type index allowed by `type_bits` with all of `required` flags, preferring one that
     /// also has `preferred`; nullopt when none fits.

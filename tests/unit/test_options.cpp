@@ -306,6 +306,14 @@ TEST(ParseOptions, RefusesUnknownMeshAndShading) {
     expect_refused({"--out", ""}, "--out");
 }
 
+TEST(ParseOptions, PresentChoosesHowTheViewerReachesTheWindow) {
+    EXPECT_EQ(parse_ok({}).present, app::PresentChoice::kAuto);
+    EXPECT_EQ(parse_ok({"--present", "shm"}).present, app::PresentChoice::kShm);
+    EXPECT_EQ(parse_ok({"--present", "SWAPCHAIN"}).present, app::PresentChoice::kSwapchain);
+    EXPECT_EQ(parse_ok({"--present", "auto"}).present, app::PresentChoice::kAuto);
+    expect_refused({"--present", "xshm"}, "--present: expected auto, swapchain or shm, got 'xshm'");
+}
+
 TEST(ParseOptions, HelpDocumentsEveryFlag) {
     const Options o = parse_ok({"--help"});
     EXPECT_EQ(o.mode, Mode::kHelp);

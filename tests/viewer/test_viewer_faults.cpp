@@ -23,10 +23,12 @@ struct ViewerCase {
     const char* result = "VK_ERROR_OUT_OF_HOST_MEMORY";
     /// What the error line names, when not the function: ImGui's backend calls Vulkan itself.
     const char* operation = nullptr;
+    /// Run with `--present shm --vsync off` (the MIT-SHM path, app/viewer/shm_present.h).
+    bool shm = false;
 };
 
 void PrintTo(const ViewerCase& c, std::ostream* os) {
-    *os << c.function << "@" << c.call << " -> " << c.result;
+    *os << c.function << "@" << c.call << " -> " << c.result << (c.shm ? " (MIT-SHM)" : "");
 }
 
 constexpr const char* kLost = "VK_ERROR_DEVICE_LOST";
@@ -104,8 +106,12 @@ TEST_P(ViewerCall, EndsWithOneLineNamingItAndNoHang) {
     auto e = env();
     const auto extra = fault_env(fault);
     e.insert(e.end(), extra.begin(), extra.end());
-    viewer_ = Child({VKSHADE_BINARY, "--validation", "--out", (dir_ / "shots").string()}, e,
-                    dir_ / "viewer.out", dir_ / "viewer.err");
+    std::vector<std::string> args{VKSHADE_BINARY, "--validation", "--out",
+                                  (dir_ / "shots").string()};
+    if (c.shm) {
+        args.insert(args.end(), {"--present", "shm", "--vsync", "off"});
+    }
+    viewer_ = Child(args, e, dir_ / "viewer.out", dir_ / "viewer.err");
     ASSERT_GT(viewer_.pid(), 0);
     // Each of these calls comes while the viewer starts or draws its first frames.
     ASSERT_TRUE(wait_until([&] { return !viewer_.running(); }, 30000ms))
@@ -149,6 +155,21 @@ INSTANTIATE_TEST_SUITE_P(
                                  "ImGui_ImplVulkan_RenderDrawData"}),
     [](const ::testing::TestParamInfo<ViewerCase>& param) {
         return std::string(param.param.function) + "_" + std::to_string(param.param.call);
+    });
+
+// The MIT-SHM path makes its window images itself (before the depth image), imports their memory
+// and waits for each frame's fence before the put: a failure there is the viewer's error, never a
+// quiet fall-back to the swapchain (that is only for a server that refuses the segments).
+INSTANTIATE_TEST_SUITE_P(
+    MitShm, ViewerCall,
+    ::testing::Values(
+        ViewerCase{"vkCreateImage", 1, "VK_ERROR_OUT_OF_HOST_MEMORY", nullptr, true},
+        ViewerCase{"vkAllocateMemory", 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY", nullptr, true},
+        ViewerCase{"vkBindImageMemory", 1, "VK_ERROR_OUT_OF_DEVICE_MEMORY", nullptr, true},
+        ViewerCase{"vkCreateImageView", 1, "VK_ERROR_OUT_OF_HOST_MEMORY", nullptr, true},
+        ViewerCase{"vkWaitForFences", 3, kLost, nullptr, true}),
+    [](const ::testing::TestParamInfo<ViewerCase>& param) {
+        return std::string(param.param.function);
     });
 
 TEST_F(ViewerSession, TheSweepCoversEveryCallTheViewerMakes) {

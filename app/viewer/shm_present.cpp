@@ -1,0 +1,351 @@
+// app/viewer/shm_present.cpp — MIT-SHM images imported into Vulkan, XShmPutImage per present.
+#include "app/viewer/shm_present.h"
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XShm.h>
+#include <sys/ipc.h>
+#include <sys/shm.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "app/viewer/window.h"
+#include "engine/core/commands.h"
+#include "engine/core/gpu_image.h"
+
+// GLFW's native X11 access (see window.cpp for why glfw3native.h is not included).
+extern "C" ::Window glfwGetX11Window(GLFWwindow* window);
+extern "C" Display* glfwGetX11Display(void);
+
+namespace viewer {
+
+namespace {
+
+constexpr VkExternalMemoryHandleTypeFlagBits kHostAllocation =
+    VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
+constexpr VkImageUsageFlags kUsage =
+    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+
+Display* display_of(void* d) {
+    return static_cast<Display*>(d);
+}
+
+// The errors of one request, caught instead of ending the process in Xlib's default handler
+// (XShmAttach fails with BadAccess when the server cannot see this machine's memory).
+int g_caught_x11_errors = 0;
+int count_x11_error(Display*, XErrorEvent*) {
+    ++g_caught_x11_errors;
+    return 0;
+}
+
+// Whether the device can import host memory into a linear B8G8R8A8 image it renders into.
+bool device_can_render_into_host_memory(const engine::Context& context) {
+    VkPhysicalDeviceExternalImageFormatInfo external{};
+    external.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_IMAGE_FORMAT_INFO;
+    external.handleType = kHostAllocation;
+    VkPhysicalDeviceImageFormatInfo2 info{};
+    info.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_IMAGE_FORMAT_INFO_2;
+    info.pNext = &external;
+    info.format = ShmPresenter::kFormat;
+    info.type = VK_IMAGE_TYPE_2D;
+    info.tiling = VK_IMAGE_TILING_LINEAR;
+    info.usage = kUsage;
+    VkExternalImageFormatProperties external_props{};
+    external_props.sType = VK_STRUCTURE_TYPE_EXTERNAL_IMAGE_FORMAT_PROPERTIES;
+    VkImageFormatProperties2 props{};
+    props.sType = VK_STRUCTURE_TYPE_IMAGE_FORMAT_PROPERTIES_2;
+    props.pNext = &external_props;
+    if (vkGetPhysicalDeviceImageFormatProperties2(context.physical_device(), &info, &props) !=
+        VK_SUCCESS) {
+        return false;
+    }
+    const VkExternalMemoryProperties& memory = external_props.externalMemoryProperties;
+    return (memory.externalMemoryFeatures & VK_EXTERNAL_MEMORY_FEATURE_IMPORTABLE_BIT) != 0 &&
+           (memory.compatibleHandleTypes & kHostAllocation) != 0;
+}
+
+// Whether the window's pixels are 32-bit little-endian xRGB, the bytes of B8G8R8A8.
+bool window_is_bgrx(Display* display, ::Window window) {
+    XWindowAttributes attributes{};
+    if (XGetWindowAttributes(display, window, &attributes) == 0 || attributes.visual == nullptr) {
+        return false;
+    }
+    const Visual* v = attributes.visual;
+    if (attributes.depth != 24 || v->c_class != TrueColor || v->red_mask != 0xff0000 ||
+        v->green_mask != 0x00ff00 || v->blue_mask != 0x0000ff ||
+        ImageByteOrder(display) != LSBFirst) {
+        return false;
+    }
+    int count = 0;
+    XPixmapFormatValues* formats = XListPixmapFormats(display, &count);
+    bool bgrx = false;
+    for (int i = 0; i < count; ++i) {
+        if (formats[i].depth == 24) {
+            bgrx = formats[i].bits_per_pixel == 32;
+        }
+    }
+    XFree(formats);
+    return bgrx;
+}
+
+}  // namespace
+
+std::string shm_present_problem(const engine::Context& context, GLFWwindow* window,
+                                bool auto_choice) {
+    if (auto_choice && context.device_info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) {
+        return "the device is not a CPU device (its own presentation copies nothing through X)";
+    }
+    Display* display = glfwGetX11Display();
+    if (display == nullptr) {
+        return "the window is not an X11 window";
+    }
+    int opcode = 0, event = 0, error = 0;
+    if (auto_choice && XQueryExtension(display, "DRI3", &opcode, &event, &error) == True) {
+        return "the X server has DRI3 (Mesa's WSI presents through shared memory there)";
+    }
+    int major = 0, minor = 0;
+    Bool pixmaps = False;
+    if (XShmQueryVersion(display, &major, &minor, &pixmaps) != True) {
+        return "the X server has no MIT-SHM extension";
+    }
+    if (!context.device_extension_enabled(kShmDeviceExtension)) {
+        return std::string("the device has no ") + kShmDeviceExtension;
+    }
+    if (!device_can_render_into_host_memory(context)) {
+        return "the device cannot render into imported host memory (linear B8G8R8A8 colour)";
+    }
+    if (!window_is_bgrx(display, glfwGetX11Window(window))) {
+        return "the window's visual is not 24-bit TrueColor xRGB in 32 bits, little-endian";
+    }
+    return "";
+}
+
+engine::Result<ShmPresenter> ShmPresenter::create(const engine::Context& context,
+                                                  GLFWwindow* window, VkExtent2D extent) {
+    ShmPresenter p;
+    p.context_ = &context;
+    Display* display = glfwGetX11Display();
+    p.display_ = display;
+    p.window_ = glfwGetX11Window(window);
+    p.extent_ = extent;
+    const VkDevice device = context.device();
+    auto host_pointer_properties = reinterpret_cast<PFN_vkGetMemoryHostPointerPropertiesEXT>(
+        vkGetDeviceProcAddr(device, "vkGetMemoryHostPointerPropertiesEXT"));
+    if (host_pointer_properties == nullptr) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "vkGetMemoryHostPointerPropertiesEXT is not available");
+    }
+    XWindowAttributes attributes{};
+    XGetWindowAttributes(display, static_cast<::Window>(p.window_), &attributes);
+    p.gc_ = XCreateGC(display, static_cast<::Window>(p.window_), 0, nullptr);
+    VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{};
+    host.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT;
+    VkPhysicalDeviceProperties2 props{};
+    props.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
+    props.pNext = &host;
+    vkGetPhysicalDeviceProperties2(context.physical_device(), &props);
+    const VkDeviceSize align = std::max<VkDeviceSize>(host.minImportedHostPointerAlignment, 1);
+
+    for (Segment& s : p.images_) {
+        VkExternalMemoryImageCreateInfo external{};
+        external.sType = VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_IMAGE_CREATE_INFO;
+        external.handleTypes = kHostAllocation;
+        VkImageCreateInfo info{};
+        info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
+        info.pNext = &external;
+        info.imageType = VK_IMAGE_TYPE_2D;
+        info.format = kFormat;
+        info.extent = {extent.width, extent.height, 1};
+        info.mipLevels = 1;
+        info.arrayLayers = 1;
+        info.samples = VK_SAMPLE_COUNT_1_BIT;
+        info.tiling = VK_IMAGE_TILING_LINEAR;  // the server reads the rows as they lie
+        info.usage = kUsage;
+        info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+        info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        VkImage image = VK_NULL_HANDLE;
+        if (VkResult r = vkCreateImage(device, &info, nullptr, &image); r != VK_SUCCESS) {
+            return engine::vk_fail("vkCreateImage (shared-memory window image)", r);
+        }
+        s.image = engine::ImageHandle(device, image);
+        VkMemoryRequirements needs{};
+        vkGetImageMemoryRequirements(device, image, &needs);
+        const VkDeviceSize bytes = (needs.size + align - 1) / align * align;
+        s.shmid = shmget(IPC_PRIVATE, static_cast<size_t>(bytes), IPC_CREAT | 0600);
+        if (s.shmid < 0) {
+            return engine::fail(engine::Error::Kind::kVulkan,
+                                "shmget of " + std::to_string(bytes) + " bytes failed");
+        }
+        s.address = shmat(s.shmid, nullptr, 0);
+        if (s.address == reinterpret_cast<void*>(-1)) {
+            s.address = nullptr;
+            return engine::fail(engine::Error::Kind::kVulkan, "shmat failed");
+        }
+        VkMemoryHostPointerPropertiesEXT pointer{};
+        pointer.sType = VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT;
+        if (VkResult r = host_pointer_properties(device, kHostAllocation, s.address, &pointer);
+            r != VK_SUCCESS) {
+            return engine::vk_fail("vkGetMemoryHostPointerPropertiesEXT", r);
+        }
+        auto type = context.find_memory_type(needs.memoryTypeBits & pointer.memoryTypeBits,
+                                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
+                                             VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        if (!type) {
+            return engine::fail(engine::Error::Kind::kVulkan,
+                                "no memory type can hold an image in imported host memory");
+        }
+        VkImportMemoryHostPointerInfoEXT import{};
+        import.sType = VK_STRUCTURE_TYPE_IMPORT_MEMORY_HOST_POINTER_INFO_EXT;
+        import.handleType = kHostAllocation;
+        import.pHostPointer = s.address;
+        VkMemoryAllocateInfo allocate{};
+        allocate.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+        allocate.pNext = &import;
+        allocate.allocationSize = bytes;
+        allocate.memoryTypeIndex = *type;
+        VkDeviceMemory memory = VK_NULL_HANDLE;
+        if (VkResult r = vkAllocateMemory(device, &allocate, nullptr, &memory); r != VK_SUCCESS) {
+            return engine::vk_fail("vkAllocateMemory (import of a shared-memory segment)", r);
+        }
+        s.memory = engine::MemoryHandle(device, memory);
+        if (VkResult r = vkBindImageMemory(device, image, memory, 0); r != VK_SUCCESS) {
+            return engine::vk_fail("vkBindImageMemory (shared-memory window image)", r);
+        }
+        VkImageSubresource whole{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0};
+        VkSubresourceLayout layout{};
+        vkGetImageSubresourceLayout(device, image, &whole, &layout);
+        if (layout.offset != 0 || layout.rowPitch % 4 != 0) {
+            return engine::fail(engine::Error::Kind::kVulkan,
+                                "the linear image's rows are not whole pixels from offset 0");
+        }
+        s.row_pixels = static_cast<uint32_t>(layout.rowPitch / 4);
+        auto view = engine::create_image_view(device, image, kFormat, VK_IMAGE_ASPECT_COLOR_BIT,
+                                              "vkCreateImageView (shared-memory window image)");
+        if (!view) {
+            return std::unexpected(view.error());
+        }
+        s.view = std::move(*view);
+
+        auto* info_x = new XShmSegmentInfo{};
+        s.xinfo = info_x;
+        info_x->shmid = s.shmid;
+        info_x->shmaddr = static_cast<char*>(s.address);
+        info_x->readOnly = True;  // the server only reads
+        XImage* ximage = XShmCreateImage(display, attributes.visual, 24, ZPixmap, info_x->shmaddr,
+                                         info_x, s.row_pixels, extent.height);
+        if (ximage == nullptr || ximage->bits_per_pixel != 32 ||
+            ximage->bytes_per_line != static_cast<int>(layout.rowPitch)) {
+            if (ximage != nullptr) {
+                ximage->data = nullptr;  // the segment is ours, not Xlib's to free
+                XDestroyImage(ximage);
+            }
+            return engine::fail(engine::Error::Kind::kVulkan,
+                                "XShmCreateImage made no image matching the Vulkan image's rows");
+        }
+        s.ximage = ximage;
+        XErrorHandler previous = XSetErrorHandler(count_x11_error);
+        g_caught_x11_errors = 0;
+        const Status attached = XShmAttach(display, info_x);
+        XSync(display, False);
+        XSetErrorHandler(previous);
+        if (attached == 0 || g_caught_x11_errors > 0) {
+            return engine::fail(engine::Error::Kind::kVulkan,
+                                "the X server could not attach the shared-memory segment "
+                                "(XShmAttach; a server on another machine cannot)");
+        }
+        s.attached = true;
+        // Removed now, it goes away with the last detach even if this process is killed.
+        shmctl(s.shmid, IPC_RMID, nullptr);
+    }
+    return p;
+}
+
+engine::Result<void> ShmPresenter::present(uint32_t index, VkFence rendered) {
+    if (auto waited = engine::wait_for_fences(context_->device(), {&rendered, 1}); !waited) {
+        return waited;
+    }
+    Display* display = display_of(display_);
+    Segment& s = images_[index];
+    // After GLFW's calls Xlib's default handler may be back: a window destroyed from outside
+    // must end the loop as a close does (window.h), not the process.
+    install_x11_error_handler();
+    XShmPutImage(display, static_cast<::Window>(window_), static_cast<GC>(gc_),
+                 static_cast<XImage*>(s.ximage), 0, 0, 0, 0, extent_.width, extent_.height, False);
+    // Once the server answers, it has copied the image: the next frame may draw into it.
+    XSync(display, False);
+    return {};
+}
+
+void ShmPresenter::release() {
+    Display* display = display_of(display_);
+    for (Segment& s : images_) {
+        if (s.attached && display != nullptr) {
+            XShmDetach(display, static_cast<XShmSegmentInfo*>(s.xinfo));
+            s.attached = false;
+        }
+        if (s.ximage != nullptr) {
+            auto* ximage = static_cast<XImage*>(s.ximage);
+            ximage->data = nullptr;  // shmdt below frees the pixels
+            XDestroyImage(ximage);
+            s.ximage = nullptr;
+        }
+        delete static_cast<XShmSegmentInfo*>(s.xinfo);
+        s.xinfo = nullptr;
+        s.view = engine::ImageViewHandle{};
+        s.image = engine::ImageHandle{};
+        s.memory = engine::MemoryHandle{};  // after the image it is bound to
+        if (s.address != nullptr) {
+            shmdt(s.address);
+            s.address = nullptr;
+        }
+        if (s.shmid >= 0) {
+            shmctl(s.shmid, IPC_RMID, nullptr);  // a segment never attached is removed here
+            s.shmid = -1;
+        }
+    }
+    if (gc_ != nullptr && display != nullptr) {
+        XFreeGC(display, static_cast<GC>(gc_));
+        gc_ = nullptr;
+    }
+    if (display != nullptr) {
+        XSync(display, False);  // the detaches reach the server before the memory goes
+    }
+    display_ = nullptr;
+}
+
+ShmPresenter::ShmPresenter(ShmPresenter&& other) noexcept
+    : context_(std::exchange(other.context_, nullptr)),
+      display_(std::exchange(other.display_, nullptr)),
+      window_(other.window_),
+      gc_(std::exchange(other.gc_, nullptr)),
+      extent_(other.extent_),
+      images_(std::move(other.images_)),
+      next_(other.next_) {
+    for (Segment& s : other.images_) {
+        s = Segment{};
+    }
+}
+
+ShmPresenter& ShmPresenter::operator=(ShmPresenter&& other) noexcept {
+    if (this != &other) {
+        release();
+        context_ = std::exchange(other.context_, nullptr);
+        display_ = std::exchange(other.display_, nullptr);
+        window_ = other.window_;
+        gc_ = std::exchange(other.gc_, nullptr);
+        extent_ = other.extent_;
+        images_ = std::move(other.images_);
+        for (Segment& s : other.images_) {
+            s = Segment{};
+        }
+        next_ = other.next_;
+    }
+    return *this;
+}
+
+ShmPresenter::~ShmPresenter() {
+    release();
+}
+
+}  // namespace viewer

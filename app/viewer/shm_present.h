@@ -1,0 +1,96 @@
+// app/viewer/shm_present.h — presentation through X11 MIT-SHM for a CPU device, where Mesa's
+// Vulkan WSI would send every frame through the X socket.
+//
+// Mesa's WSI (22.3) gives a software device (lavapipe) shared-memory presentation only on an X
+// server with DRI3. Elsewhere (Xvfb, Xvnc, most virtual and remote-desktop servers) each present
+// is a PutImage request carrying the whole window (2.6 MB at 1099×600): the viewer writes it into
+// the socket in a dozen blocking pieces, the server reads it into a freshly mapped buffer, copies
+// it and unmaps it, and on a busy machine every one of those hand-overs waits for a time slice. A
+// plain OpenGL program on llvmpipe uses MIT-SHM on the same server (XShmPutImage). ShmPresenter
+// does the same for the viewer: its images are linear images whose memory is a SysV shared-memory
+// segment imported into Vulkan (VK_EXT_external_memory_host), so lavapipe renders straight into
+// memory the server reads. present() waits for the frame's fence (as Mesa's WSI does for a
+// software device), then XShmPutImage and XSync: once the server has answered, the copy into the
+// window is done and the image may be drawn again.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "engine/core/context.h"
+#include "engine/core/error.h"
+#include "engine/core/handle.h"
+
+struct GLFWwindow;
+
+namespace viewer {
+
+/// The device extension ShmPresenter needs (ContextOptions::optional_device_extensions).
+inline constexpr const char* kShmDeviceExtension = VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME;
+
+/// Why MIT-SHM presentation cannot or should not be used for `window` on this device, or ""
+/// when it can. `auto_choice`: also refuse where it would not help (a GPU, or a server with DRI3,
+/// where Mesa's WSI presents without copying through the socket already).
+std::string shm_present_problem(const engine::Context& context, GLFWwindow* window,
+                                bool auto_choice);
+
+class ShmPresenter {
+  public:
+    static constexpr uint32_t kImageCount = 2;
+    static constexpr VkFormat kFormat = VK_FORMAT_B8G8R8A8_UNORM;  ///< the 24-bit visual's bytes
+
+    /// kImageCount images of `extent` (COLOR_ATTACHMENT and TRANSFER_DST, layout UNDEFINED), each
+    /// in a shared-memory segment attached to the X server. Call only where
+    /// shm_present_problem(..., false) is "".
+    static engine::Result<ShmPresenter> create(const engine::Context& context, GLFWwindow* window,
+                                               VkExtent2D extent);
+
+    ShmPresenter() = default;
+    ShmPresenter(ShmPresenter&& other) noexcept;
+    ShmPresenter& operator=(ShmPresenter&& other) noexcept;
+    ShmPresenter(const ShmPresenter&) = delete;
+    ShmPresenter& operator=(const ShmPresenter&) = delete;
+    ~ShmPresenter();
+
+    VkExtent2D extent() const { return extent_; }
+    uint32_t image_count() const { return kImageCount; }
+    VkImage image(uint32_t i) const { return images_[i].image.get(); }
+    VkImageView view(uint32_t i) const { return images_[i].view.get(); }
+
+    /// The next image to draw into: always free, since present() returns only once the server
+    /// has copied the image it was given.
+    uint32_t acquire() {
+        next_ = (next_ + 1) % kImageCount;
+        return next_;
+    }
+    /// Waits (bounded) for `rendered`, the fence of the submission that drew image `index`, then
+    /// copies the image into the window and waits for the server to have done so.
+    engine::Result<void> present(uint32_t index, VkFence rendered);
+
+  private:
+    struct Segment {
+        engine::ImageHandle image;
+        engine::MemoryHandle memory;
+        engine::ImageViewHandle view;
+        int shmid = -1;
+        void* address = nullptr;  // shmat's mapping, freed by shmdt
+        void* xinfo = nullptr;    // XShmSegmentInfo (on the heap: the XImage points at it)
+        void* ximage = nullptr;   // XImage over the segment, rows of row_pixels
+        bool attached = false;    // XShmAttach succeeded: detach before the memory goes
+        uint32_t row_pixels = 0;  // row pitch in pixels (the driver's, >= extent.width)
+    };
+    void release();
+
+    const engine::Context* context_ = nullptr;
+    void* display_ = nullptr;   // GLFW's Display*
+    unsigned long window_ = 0;  // the X window
+    void* gc_ = nullptr;        // a GC for the window
+    VkExtent2D extent_{0, 0};
+    std::array<Segment, kImageCount> images_;
+    uint32_t next_ = kImageCount - 1;
+};
+
+}  // namespace viewer

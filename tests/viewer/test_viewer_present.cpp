@@ -1,0 +1,100 @@
+// tests/viewer/test_viewer_present.cpp — the two ways the viewer's frames reach the window
+// (`--present`, app/viewer/shm_present.h): a swapchain, and X11 MIT-SHM for a CPU device on a
+// server without DRI3. Xvfb is such a server and lavapipe such a device, so here `auto` with
+// --vsync off must choose MIT-SHM; both paths must show exactly the headless frame, survive a
+// resize and a window destroyed from outside, with validation on and no message.
+#include <cstdio>
+
+#include "tests/support/viewer_frames.h"
+#include "tests/support/viewer_session.h"
+
+namespace {
+
+using namespace vkshade_viewer_test;
+
+/// The MODE of the --quit-after summary "... in a WxH window, MODE present) | ...".
+std::string present_mode_of(const std::string& summary) {
+    const size_t at = summary.find(" window, ");
+    const size_t end = summary.find(" present)", at);
+    if (at == std::string::npos || end == std::string::npos) {
+        return "";
+    }
+    return summary.substr(at + 9, end - at - 9);
+}
+
+class PresentPaths : public ViewerSession {
+  protected:
+    /// The viewer's --quit-after summary's present mode for `flags` (30 frames back to back).
+    std::string quit_after_mode(const std::string& name, const std::vector<std::string>& flags) {
+        std::vector<std::string> args{
+            VKSHADE_BINARY, "--validation", "--quit-after",           "30",
+            "--move-light", "--out",        (dir_ / "shots").string()};
+        args.insert(args.end(), flags.begin(), flags.end());
+        const fs::path out = dir_ / (name + ".out");
+        const fs::path err = dir_ / (name + ".err");
+        Child viewer(args, env(), out, err);
+        EXPECT_TRUE(wait_until([&] { return !viewer.running(); }, 60000ms)) << name;
+        EXPECT_EQ(viewer.exit_code(), 0) << name << ": " << read_file(err);
+        EXPECT_EQ(read_file(err), "") << name << ": no X error, no validation message";
+        return present_mode_of(read_file(out));
+    }
+
+    /// The 3D view equals the headless frame of the same scene at the view's size: every pixel
+    /// within 1 of 255 (the window pass and the capture draw the same pipelines; 1 allows for the
+    /// swapchain's format conversion), the same model pixels.
+    void expect_view_is_the_headless_frame(const std::string& what) {
+        const auto v = view_rect();
+        const std::string size = std::to_string(v[2] - v[0]) + "x" + std::to_string(v[3] - v[1]);
+        const Image view = view_image();
+        const Image frame = headless_frame(dir_ / (what + "_" + size), {"--size", size});
+        ASSERT_EQ(frame.width, view.width) << what;
+        ASSERT_EQ(frame.height, view.height) << what;
+        EXPECT_GT(model_pixels(frame), 1000u) << what << ": the cube is in the frame";
+        EXPECT_EQ(model_pixels(view), model_pixels(frame)) << what << " at " << size;
+        EXPECT_LE(max_diff(view, frame, 0, view.width), 1) << what << " at " << size;
+    }
+};
+
+TEST_F(PresentPaths, AutoChoosesMitShmForLavapipeOnXvfbOnlyWithVsyncOff) {
+    EXPECT_EQ(quit_after_mode("auto_off", {"--vsync", "off"}), "mit-shm");
+    const std::string fifo = quit_after_mode("auto_on", {"--vsync", "on"});
+    EXPECT_NE(fifo, "mit-shm") << "only the swapchain waits for the monitor";
+    EXPECT_FALSE(fifo.empty());
+    const std::string swapchain =
+        quit_after_mode("swapchain", {"--present", "swapchain", "--vsync", "off"});
+    EXPECT_NE(swapchain, "mit-shm");
+    EXPECT_FALSE(swapchain.empty());
+    EXPECT_EQ(quit_after_mode("shm", {"--present", "shm", "--vsync", "on"}), "mit-shm")
+        << "asked for, MIT-SHM is used whatever --vsync says";
+}
+
+TEST_F(PresentPaths, BothPathsShowTheHeadlessFrameBeforeAndAfterAResize) {
+    for (const std::string path : {"shm", "swapchain"}) {
+        SCOPED_TRACE(path);
+        ASSERT_NO_FATAL_FAILURE(start_viewer({"--present", path, "--vsync", "off"}));
+        expect_view_is_the_headless_frame(path);
+        // New images of the new size (ShmPresenter's segments, or a new swapchain).
+        sh("xdotool windowsize " + window_ + " 1000 520");
+        ASSERT_TRUE(wait_until(
+            [&] {
+                const auto v = view_rect();
+                return v[3] - v[1] == 520 && window_image().width == 1000 &&
+                       coral_hue(view_centre());
+            },
+            15000ms));
+        std::this_thread::sleep_for(500ms);  // the last frame of the new size is on screen
+        expect_view_is_the_headless_frame(path + "_resized");
+        expect_clean_exit("Escape");
+    }
+}
+
+TEST_F(PresentPaths, AWindowClosedByAnotherClientWhilePresentingThroughMitShmExitsWith0) {
+    ASSERT_NO_FATAL_FAILURE(start_viewer({"--present", "shm", "--vsync", "off", "--move-light"}));
+    sh("xdotool windowclose " + window_);
+    ASSERT_TRUE(wait_until([&] { return !viewer_.running(); }, 15000ms));
+    const std::string err = read_file(dir_ / "viewer.err");
+    EXPECT_EQ(viewer_.exit_code(), 0) << err;
+    EXPECT_EQ(err, "") << "no X error (the put into the destroyed window), no validation message";
+}
+
+}  // namespace
