@@ -202,7 +202,7 @@ engine::Result<void> FrameLoop::create_window_targets() {
         return std::unexpected(depth.error());
     }
     depth_ = std::move(*depth);
-    for (uint32_t i = 0; i < image_count(); ++i) {
+    for (uint32_t i = 0; i < (shm_ ? shm_->image_count() : swapchain_.image_count()); ++i) {
         const std::array<VkImageView, 2> views{shm_ ? shm_->view(i) : swapchain_.view(i),
                                                depth_.view()};
         auto framebuffer = engine::create_framebuffer(context_->device(), render_pass_.get(), views,

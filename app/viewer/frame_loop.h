@@ -87,14 +87,13 @@ class FrameLoop {
     VkFormat color_format() const { return format_.format; }
     VkFormat depth_format() const { return depth_format_; }
     VkImageView depth_view() const { return depth_.view(); }
-    /// The window images' size, and how many there are (at least, and in all).
+    /// The window images' size, and how many there are (at least, and in all; ImGui's backend
+    /// keeps a vertex buffer per image and wants 2 at least, as many as the frames in flight).
     VkExtent2D extent() const { return shm_ ? shm_->extent() : swapchain_.extent(); }
     uint32_t min_image_count() const {
-        return shm_ ? ShmPresenter::kImageCount : swapchain_.min_image_count();
+        return shm_ ? kFramesInFlight : swapchain_.min_image_count();
     }
-    uint32_t image_count() const {
-        return shm_ ? ShmPresenter::kImageCount : swapchain_.image_count();
-    }
+    uint32_t image_count() const { return shm_ ? kFramesInFlight : swapchain_.image_count(); }
     /// How frames reach the window: "mit-shm", or the swapchain's present mode ("mailbox").
     const char* present_name() const;
     /// GPU time of the last finished frame whose timestamps were read.

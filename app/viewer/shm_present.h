@@ -39,7 +39,9 @@ std::string shm_present_problem(const engine::Context& context, GLFWwindow* wind
 
 class ShmPresenter {
   public:
-    static constexpr uint32_t kImageCount = 2;
+    /// One: present() returns once the server has copied the image, so the next frame can draw
+    /// into it again (a second image would only add its memory to the viewer's).
+    static constexpr uint32_t kImageCount = 1;
     static constexpr VkFormat kFormat = VK_FORMAT_B8G8R8A8_UNORM;  ///< the 24-bit visual's bytes
 
     /// kImageCount images of `extent` (COLOR_ATTACHMENT and TRANSFER_DST, layout UNDEFINED), each
@@ -60,8 +62,8 @@ class ShmPresenter {
     VkImage image(uint32_t i) const { return images_[i].image.get(); }
     VkImageView view(uint32_t i) const { return images_[i].view.get(); }
 
-    /// The next image to draw into: always free, since present() returns only once the server
-    /// has copied the image it was given.
+    /// The image to draw into: always free, since present() returns only once the server has
+    /// copied the image it was given.
     uint32_t acquire() {
         next_ = (next_ + 1) % kImageCount;
         return next_;
