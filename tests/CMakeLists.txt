@@ -42,6 +42,7 @@ target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json v
                                             PRIVATE vkshade_warnings)
 
 add_executable(vkshade_unit_tests
+  unit/test_mesh_generators.cpp
   unit/test_mesh_normals.cpp
   unit/test_mesh_order.cpp
   unit/test_normal_matrix.cpp
