@@ -263,6 +263,20 @@ void weld_within(Mesh& mesh, float epsilon) {
     mesh.vertices = std::move(kept);
 }
 
+/// Joins a grid of vertices into rings × segments quads, the quad (i, j) to (i + 1, j + 1) for each
+/// i < rings, j < segments; `at(i, j)` is the vertex of ring i, segment j, for i <= rings and
+/// j <= segments (it decides which seams and poles are shared). One patch, smooth normals.
+template <typename At>
+void close_grid(Mesh& mesh, uint32_t rings, uint32_t segments, At at, NormalWeighting weighting) {
+    for (uint32_t i = 0; i < rings; ++i) {
+        for (uint32_t j = 0; j < segments; ++j) {
+            add_quad(mesh, at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
+        }
+    }
+    mesh.patch_ids.assign(mesh.triangle_count(), 0);
+    compute_smooth_normals(mesh, weighting);
+}
+
 }  // namespace
 
 Mesh make_cube(float side) {
@@ -304,13 +318,7 @@ Mesh make_sphere(int rings, int segments, float radius, NormalWeighting weightin
         }
         return i == ring_count ? south : 1 + (i - 1) * seg + j % seg;
     };
-    for (uint32_t i = 0; i < ring_count; ++i) {
-        for (uint32_t j = 0; j < seg; ++j) {
-            add_quad(mesh, at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
-        }
-    }
-    mesh.patch_ids.assign(mesh.triangle_count(), 0);
-    compute_smooth_normals(mesh, weighting);
+    close_grid(mesh, ring_count, seg, at, weighting);
     return mesh;
 }
 
@@ -333,13 +341,7 @@ Mesh make_torus(int rings, int segments, float major_radius, float minor_radius,
     }
     // Both seams are welded by wrapping the indices instead of duplicating the vertices.
     auto at = [&](uint32_t i, uint32_t j) { return (i % ring_count) * seg + j % seg; };
-    for (uint32_t i = 0; i < ring_count; ++i) {
-        for (uint32_t j = 0; j < seg; ++j) {
-            add_quad(mesh, at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
-        }
-    }
-    mesh.patch_ids.assign(mesh.triangle_count(), 0);
-    compute_smooth_normals(mesh, weighting);
+    close_grid(mesh, ring_count, seg, at, weighting);
     return mesh;
 }
 
