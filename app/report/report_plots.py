@@ -39,6 +39,12 @@ def target_line(ax):
                 ha="right", va="bottom", fontsize=8, color="0.3")
 
 
+def save(fig, out, name, dpi):
+    """Writes `fig` to out/name and frees it (pyplot keeps every open figure)."""
+    fig.savefig(os.path.join(out, name), dpi=dpi)
+    plt.close(fig)
+
+
 def plot_error_vs_time(doc, out):
     cases, shin = doc["cases"], doc["config"]["shininess"]
     col = colours(shin)
@@ -63,8 +69,7 @@ def plot_error_vs_time(doc, out):
     ax.grid(True, which="both", alpha=0.25)
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "error_vs_gpu_time.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "error_vs_gpu_time.png", 110)
 
 
 def plot_error_vs_rings(doc, out):
@@ -94,8 +99,7 @@ def plot_error_vs_rings(doc, out):
     axes[1].set_title("Largest per-pixel error (0.5 = the whole specular peak)", fontsize=10)
     axes[1].legend(fontsize=7, ncol=2)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "error_vs_rings.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "error_vs_rings.png", 110)
 
 
 def plot_heat_maps(doc, out):
@@ -125,8 +129,7 @@ def plot_heat_maps(doc, out):
                  label="|GPU − truth|, max over RGB (black: < 1e-5)")
     fig.suptitle("Rendered image (top) and per-pixel error against the exact sphere (bottom; grey: "
                  "not compared)", fontsize=10)
-    fig.savefig(os.path.join(out, "heat_maps.png"), dpi=100)
-    plt.close(fig)
+    save(fig, out, "heat_maps.png", 100)
 
 
 def plot_normals(doc, out):
@@ -148,8 +151,7 @@ def plot_normals(doc, out):
     ax.grid(True, which="both", alpha=0.25)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "normals.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "normals.png", 110)
 
 
 def main():
