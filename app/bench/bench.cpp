@@ -368,13 +368,10 @@ engine::Result<void> write_text(const fs::path& path, const std::string& text) {
 }  // namespace
 
 int run_bench_command(int argc, const char* const* argv) {
-    auto options = parse_bench_options(argc, argv);
-    if (!options) {
-        return report_error(options.error());
-    }
-    if (options->help) {
-        std::cout << kUsage;
-        return 0;
+    const auto options = parse_bench_options(argc, argv);
+    if (const auto done = exit_before_running(
+            options, [](const BenchOptions& o) { return o.help ? kUsage : nullptr; })) {
+        return *done;
     }
     engine::ContextOptions context_options;
     context_options.validation = options->validation;

@@ -147,13 +147,11 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
 }  // namespace
 
 int run_compare_command(int argc, const char* const* argv) {
-    auto options = parse_compare_options(argc, argv);
-    if (!options) {
-        return report_error(options.error());
-    }
-    if (options->base.mode == Mode::kHelp) {
-        std::cout << options->base.help_text;
-        return 0;
+    const auto options = parse_compare_options(argc, argv);
+    if (const auto done = exit_before_running(options, [](const CompareOptions& o) {
+            return o.base.mode == Mode::kHelp ? o.base.help_text.c_str() : nullptr;
+        })) {
+        return *done;
     }
     auto matched = compare(*options, command_line(argc, argv));
     if (!matched) {

@@ -214,13 +214,11 @@ Result<std::string> run_merge(const MergeOptions& o) {
 }  // namespace
 
 int run_merge_command(int argc, const char* const* argv) {
-    auto options = parse_merge_options(argc, argv);
-    if (!options) {
-        return report_error(options.error());
-    }
-    if (options->help) {
-        std::fputs(options->help_text.c_str(), stdout);
-        return 0;
+    const auto options = parse_merge_options(argc, argv);
+    if (const auto done = exit_before_running(options, [](const MergeOptions& o) {
+            return o.help ? o.help_text.c_str() : nullptr;
+        })) {
+        return *done;
     }
     auto line = run_merge(*options);
     if (!line) {

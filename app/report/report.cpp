@@ -249,13 +249,10 @@ engine::Result<std::string> write_result(const ReportOptions& options, const Wor
 }  // namespace
 
 int run_report_command(int argc, const char* const* argv) {
-    auto options = parse_report_options(argc, argv);
-    if (!options) {
-        return report_error(options.error());
-    }
-    if (options->help) {
-        std::fputs(kUsage, stdout);
-        return 0;
+    const auto options = parse_report_options(argc, argv);
+    if (const auto done = exit_before_running(
+            options, [](const ReportOptions& o) { return o.help ? kUsage : nullptr; })) {
+        return *done;
     }
     if (!options->merge_dirs.empty()) {
         return run_report_merge(*options, argc, argv);
