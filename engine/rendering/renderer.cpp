@@ -54,18 +54,13 @@ Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass
     }
     r.pipelines_ = std::move(*pipelines);
 
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frames_in_flight};
-    VkDescriptorPoolCreateInfo pool_info{};
-    pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-    pool_info.maxSets = frames_in_flight;
-    pool_info.poolSizeCount = 1;
-    pool_info.pPoolSizes = &size;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    if (VkResult res = vkCreateDescriptorPool(context.device(), &pool_info, nullptr, &pool);
-        res != VK_SUCCESS) {
-        return vk_fail("vkCreateDescriptorPool", res);
+    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frames_in_flight};
+    auto pool = create_descriptor_pool(context.device(), std::span(&size, 1), frames_in_flight, 0,
+                                       "vkCreateDescriptorPool");
+    if (!pool) {
+        return std::unexpected(pool.error());
     }
-    r.descriptor_pool_ = DescriptorPoolHandle(context.device(), pool);
+    r.descriptor_pool_ = std::move(*pool);
 
     for (uint32_t i = 0; i < frames_in_flight; ++i) {
         auto ubo = Buffer::create(context, sizeof(FrameUniforms),
@@ -73,20 +68,15 @@ Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass
         if (!ubo) {
             return std::unexpected(ubo.error());
         }
-        VkDescriptorSetLayout layout = r.pipelines_.set_layout();
-        VkDescriptorSetAllocateInfo alloc{};
-        alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-        alloc.descriptorPool = pool;
-        alloc.descriptorSetCount = 1;
-        alloc.pSetLayouts = &layout;
-        VkDescriptorSet set = VK_NULL_HANDLE;
-        if (VkResult res = vkAllocateDescriptorSets(context.device(), &alloc, &set);
-            res != VK_SUCCESS) {
-            return vk_fail("vkAllocateDescriptorSets", res);
+        auto set =
+            allocate_descriptor_sets(context.device(), r.descriptor_pool_.get(),
+                                     r.pipelines_.set_layout(), 1, "vkAllocateDescriptorSets");
+        if (!set) {
+            return std::unexpected(set.error());
         }
-        write_uniform_buffer(context.device(), set, 0, ubo->get(), sizeof(FrameUniforms));
+        write_uniform_buffer(context.device(), set->front(), 0, ubo->get(), sizeof(FrameUniforms));
         r.uniforms_.push_back(std::move(*ubo));
-        r.descriptor_sets_.push_back(set);
+        r.descriptor_sets_.push_back(set->front());
     }
     return r;
 }
