@@ -110,18 +110,11 @@ struct Plan {
     Resolution terms_size;
     std::pair<std::string, int> terms_mesh;
     // Captures as child processes (app/bench/bench_process.h).
-    Resolution memory_size{800, 600};
-    int memory_short = 600;
-    int memory_long = 10000;
-    int overlap_frames = 120;
-    Resolution overlap_size{800, 600};
-    int overlap_repeats = 3;
-    int tunables_frames = 120;
-    int tunables_repeats = 3;
-    Resolution render_only_size{800, 600};
-    int render_only_long = 600;
-    int render_only_short = 60;
-    int render_only_repeats = 3;
+    CaptureCase memory{.width = 800, .height = 600, .frames = 10000, .short_frames = 600};
+    CaptureCase overlap{.width = 800, .height = 600, .frames = 120, .repeats = 3};
+    CaptureCase tunables{.width = 800, .height = 600, .frames = 120, .repeats = 3};
+    CaptureCase render_only{
+        .width = 800, .height = 600, .frames = 600, .short_frames = 60, .repeats = 3};
     int startup_repeats = 3;
 };
 
@@ -135,18 +128,11 @@ Plan make_plan(bool quick) {
         p.rounds = 1;
         p.terms_size = {320, 240};
         p.terms_mesh = {"sphere 1k", 1000};
-        p.memory_size = {64, 48};
-        p.memory_short = 20;
-        p.memory_long = 200;
-        p.overlap_frames = 8;
-        p.overlap_size = {160, 120};
-        p.overlap_repeats = 1;
-        p.tunables_frames = 8;
-        p.tunables_repeats = 1;
-        p.render_only_size = {160, 120};
-        p.render_only_long = 40;
-        p.render_only_short = 10;
-        p.render_only_repeats = 1;
+        p.memory = {.width = 64, .height = 48, .frames = 200, .short_frames = 20};
+        p.overlap = {.width = 160, .height = 120, .frames = 8, .repeats = 1};
+        p.tunables = {.width = 160, .height = 120, .frames = 8, .repeats = 1};
+        p.render_only = {
+            .width = 160, .height = 120, .frames = 40, .short_frames = 10, .repeats = 1};
         p.startup_repeats = 1;
         return p;
     }
@@ -301,28 +287,24 @@ engine::Result<engine::ImageRgba8> default_frame(const engine::Context& context,
 engine::Result<void> run_processes(const engine::ImageRgba8& frame, const Plan& p,
                                    const fs::path& scratch, BenchResults& results) {
     // First, so the long capture's page cache and the machine are as fresh as they get.
-    auto memory = measure_capture_memory(p.memory_size.width, p.memory_size.height, p.memory_short,
-                                         p.memory_long, scratch);
+    auto memory = measure_capture_memory(p.memory, scratch);
     if (!memory) {
         return std::unexpected(memory.error());
     }
     results.memory = *memory;
     for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kPpm}) {
-        auto o = measure_overlap(frame, format, p.overlap_frames, p.overlap_repeats, scratch);
+        auto o = measure_overlap(frame, format, p.overlap, scratch);
         if (!o) {
             return std::unexpected(o.error());
         }
         results.overlap.push_back(*o);
     }
-    auto tunables = measure_tunables(p.tunables_frames, p.overlap_size.width, p.overlap_size.height,
-                                     p.tunables_repeats, scratch);
+    auto tunables = measure_tunables(p.tunables, scratch);
     if (!tunables) {
         return std::unexpected(tunables.error());
     }
     results.tunables = *tunables;
-    auto render =
-        measure_render_only(p.render_only_size.width, p.render_only_size.height, p.render_only_long,
-                            p.render_only_short, p.render_only_repeats, scratch);
+    auto render = measure_render_only(p.render_only, scratch);
     if (!render) {
         return std::unexpected(render.error());
     }
@@ -349,7 +331,7 @@ engine::Result<void> run_all(const engine::Context& context, const Plan& plan,
     }
     (void)cache->save();  // a cache that cannot be written only costs the next run time
     results.fits = fit_costs(results.grid);
-    auto frame = default_frame(context, plan.overlap_size);
+    auto frame = default_frame(context, {plan.overlap.width, plan.overlap.height});
     if (!frame) {
         return std::unexpected(frame.error());
     }

@@ -89,12 +89,13 @@ engine::Result<ProcessRun> run_child_capture(const std::vector<std::string>& arg
 }
 
 engine::Result<OverlapResult> measure_overlap(const engine::ImageRgba8& frame, ImageFormat format,
-                                              int frames, int repeats, const fs::path& scratch) {
-    OverlapResult o{format, frames, frame.width, frame.height, capture_encoder_threads()};
-    const std::string size = size_text(frame.width, frame.height);
+                                              const CaptureCase& run, const fs::path& scratch) {
+    OverlapResult o{run, format, capture_encoder_threads()};
+    const int frames = run.frames;
+    const std::string size = size_text(run.width, run.height);
     const auto env = bench_env(scratch);
     std::vector<double> render, encode, capture, process;
-    for (int i = 0; i <= repeats; ++i) {  // run 0 warms the caches and is not counted
+    for (int i = 0; i <= run.repeats; ++i) {  // run 0 warms the caches and is not counted
         auto c = run_child_capture(capture_args(frames, size, format, scratch / "capture"), env,
                                    scratch / "capture");
         auto r = run_child_capture(capture_args(frames, size, ImageFormat::kNone, scratch / "none"),
@@ -122,13 +123,13 @@ engine::Result<OverlapResult> measure_overlap(const engine::ImageRgba8& frame, I
     return o;
 }
 
-engine::Result<TunablesResult> measure_tunables(int frames, uint32_t width, uint32_t height,
-                                                int repeats, const fs::path& scratch) {
-    TunablesResult t{frames, width, height, repeats};
-    const auto args =
-        capture_args(frames, size_text(width, height), ImageFormat::kPng, scratch / "tunables");
+engine::Result<TunablesResult> measure_tunables(const CaptureCase& run, const fs::path& scratch) {
+    TunablesResult t{run};
+    const int frames = run.frames;
+    const auto args = capture_args(frames, size_text(run.width, run.height), ImageFormat::kPng,
+                                   scratch / "tunables");
     std::vector<double> plain, tuned, plain_faults, tuned_faults;
-    for (int i = 0; i <= repeats; ++i) {  // alternating; run 0 warms the caches
+    for (int i = 0; i <= run.repeats; ++i) {  // alternating; run 0 warms the caches
         auto p = run_child_capture(args, bench_env(scratch), scratch / "tunables");
         auto q = run_child_capture(args, bench_env(scratch, {kTunables}), scratch / "tunables");
         if (!p || !q) {
@@ -148,11 +149,12 @@ engine::Result<TunablesResult> measure_tunables(int frames, uint32_t width, uint
     return t;
 }
 
-engine::Result<CaptureMemoryResult> measure_capture_memory(uint32_t width, uint32_t height,
-                                                           int short_run, int long_run,
+engine::Result<CaptureMemoryResult> measure_capture_memory(const CaptureCase& run,
                                                            const fs::path& scratch) {
-    CaptureMemoryResult m{width, height, short_run, long_run};
-    const std::string size = size_text(width, height);
+    CaptureMemoryResult m{run};
+    const int short_run = run.short_frames;
+    const int long_run = run.frames;
+    const std::string size = size_text(run.width, run.height);
     const fs::path out = scratch / "memory";
     // Warmed twice: Mesa writes its shader cache from a thread of its own, so only the run after
     // the first is sure to find it. A cold cache compiles the pipeline with LLVM, which raises the
@@ -186,14 +188,15 @@ engine::Result<CaptureMemoryResult> measure_capture_memory(uint32_t width, uint3
     return m;
 }
 
-engine::Result<RenderOnlyResult> measure_render_only(uint32_t width, uint32_t height, int long_run,
-                                                     int short_run, int repeats,
+engine::Result<RenderOnlyResult> measure_render_only(const CaptureCase& run,
                                                      const fs::path& scratch) {
-    RenderOnlyResult r{width, height, long_run, short_run, repeats};
-    const std::string size = size_text(width, height);
+    RenderOnlyResult r{run};
+    const int long_run = run.frames;
+    const int short_run = run.short_frames;
+    const std::string size = size_text(run.width, run.height);
     const fs::path out = scratch / "render_only";
     std::vector<double> per_frame;
-    for (int i = 0; i <= repeats; ++i) {  // run 0 warms the caches
+    for (int i = 0; i <= run.repeats; ++i) {  // run 0 warms the caches
         auto l = run_child_capture(capture_args(long_run, size, ImageFormat::kNone, out),
                                    bench_env(scratch), out);
         auto s = l ? run_child_capture(capture_args(short_run, size, ImageFormat::kNone, out),

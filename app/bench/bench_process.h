@@ -38,15 +38,23 @@ engine::Result<ProcessRun> run_child_capture(const std::vector<std::string>& arg
 std::vector<std::string> capture_args(int frames, const std::string& size, ImageFormat format,
                                       const std::filesystem::path& out);
 
+/// What a measurement captures, each run a child process: the default scene at width × height,
+/// `frames` frames, measured `repeats` times after a run that warms the caches.
+struct CaptureCase {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    int frames = 0;        ///< the long run's, where a shorter one is subtracted from it
+    int short_frames = 0;  ///< that shorter run's; 0 where there is none
+    int repeats = 0;
+};
+
 /// An N-frame capture (a child process) against (a) the same frames rendered alone (a child
 /// with --format none: no read-back, no encoding) and (b) encoding N frames alone with the same
 /// encoder threads (in this process: there is no command for it). Capture and render-only times
 /// are the children's own clocks (capture.json's wall_s: first submission to last file).
 struct OverlapResult {
+    CaptureCase run;
     ImageFormat format = ImageFormat::kPng;
-    int frames = 0;
-    uint32_t width = 0;
-    uint32_t height = 0;
     unsigned threads = 0;
     double render_only_s = 0.0;
     double encode_only_s = 0.0;
@@ -56,7 +64,7 @@ struct OverlapResult {
 };
 /// `frame` is what the encode-only run encodes (the default scene at the capture's size).
 engine::Result<OverlapResult> measure_overlap(const engine::ImageRgba8& frame, ImageFormat format,
-                                              int frames, int repeats,
+                                              const CaptureCase& run,
                                               const std::filesystem::path& scratch);
 
 /// The same PNG capture with glibc's malloc left alone and with it told to keep memory
@@ -64,28 +72,22 @@ engine::Result<OverlapResult> measure_overlap(const engine::ImageRgba8& frame, I
 /// alternating; medians of the process wall time. A capture that allocates per frame pays for
 /// mmap/munmap and page faults without the tunables; one that does not runs the same either way.
 struct TunablesResult {
-    int frames = 0;
-    uint32_t width = 0;
-    uint32_t height = 0;
-    int repeats = 0;
+    CaptureCase run;
     double plain_s = 0.0;
     double tuned_s = 0.0;
     double plain_faults_per_frame = 0.0;
     double tuned_faults_per_frame = 0.0;
     double ratio() const { return tuned_s > 0.0 ? plain_s / tuned_s : 0.0; }  ///< goal <= 1.10
 };
-engine::Result<TunablesResult> measure_tunables(int frames, uint32_t width, uint32_t height,
-                                                int repeats, const std::filesystem::path& scratch);
+engine::Result<TunablesResult> measure_tunables(const CaptureCase& run,
+                                                const std::filesystem::path& scratch);
 
-/// Peak RSS of a PNG capture of `short_run` and of `long_run` frames, each its own process (as
-/// capture.json's summary records it: the child's VmHWM; Linux counts a forked child's pre-exec
+/// Peak RSS of a PNG capture of `run.short_frames` and of `run.frames` frames, each its own process
+/// (as capture.json's summary records it: the child's VmHWM; Linux counts a forked child's pre-exec
 /// copy of its parent in ru_maxrss), and the engine's counters after the long one (nothing
 /// created after the first frames).
 struct CaptureMemoryResult {
-    uint32_t width = 0;
-    uint32_t height = 0;
-    int short_run = 0;
-    int long_run = 0;
+    CaptureCase run;  ///< repeats: not used (one run each)
     double rss_short_mib = 0.0;
     double rss_long_mib = 0.0;
     double faults_per_frame_long = 0.0;  ///< (long − short faults) / (long − short frames)
@@ -93,23 +95,17 @@ struct CaptureMemoryResult {
     uint64_t frames_in_flight = 0;
     size_t pipelines = 0;
 };
-engine::Result<CaptureMemoryResult> measure_capture_memory(uint32_t width, uint32_t height,
-                                                           int short_run, int long_run,
+engine::Result<CaptureMemoryResult> measure_capture_memory(const CaptureCase& run,
                                                            const std::filesystem::path& scratch);
 
-/// The render-only frame: (wall time of `--frames long --format none` − that of `--frames
-/// short`) / (long − short), medians over `repeats` alternating pairs. Start-up and the first
-/// frames cancel out.
+/// The render-only frame: (wall time of `--frames run.frames --format none` − that of `--frames
+/// run.short_frames`) / their difference, medians over `run.repeats` alternating pairs. Start-up
+/// and the first frames cancel out.
 struct RenderOnlyResult {
-    uint32_t width = 0;
-    uint32_t height = 0;
-    int long_run = 0;
-    int short_run = 0;
-    int repeats = 0;
+    CaptureCase run;
     double ms_per_frame = 0.0;
 };
-engine::Result<RenderOnlyResult> measure_render_only(uint32_t width, uint32_t height, int long_run,
-                                                     int short_run, int repeats,
+engine::Result<RenderOnlyResult> measure_render_only(const CaptureCase& run,
                                                      const std::filesystem::path& scratch);
 
 /// Seconds from starting `vkshade --frames 1` (800×600) to its exit, the image on disk, with the

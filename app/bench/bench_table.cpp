@@ -81,10 +81,10 @@ nlohmann::json stats_json(const FrameStats& s) {
 }
 
 nlohmann::json memory_json(const CaptureMemoryResult& m) {
-    return {{"width", m.width},
-            {"height", m.height},
-            {"short_run_frames", m.short_run},
-            {"long_run_frames", m.long_run},
+    return {{"width", m.run.width},
+            {"height", m.run.height},
+            {"short_run_frames", m.run.short_frames},
+            {"long_run_frames", m.run.frames},
             {"peak_rss_mib_short", m.rss_short_mib},
             {"peak_rss_mib_long", m.rss_long_mib},
             {"minor_faults_per_frame_long", m.faults_per_frame_long},
@@ -95,9 +95,9 @@ nlohmann::json memory_json(const CaptureMemoryResult& m) {
 
 nlohmann::json overlap_json(const OverlapResult& o) {
     return {{"format", format_name(o.format)},
-            {"frames", o.frames},
-            {"width", o.width},
-            {"height", o.height},
+            {"frames", o.run.frames},
+            {"width", o.run.width},
+            {"height", o.run.height},
             {"encoder_threads", o.threads},
             {"capture_s", o.capture_s},
             {"capture_process_s", o.process_s},
@@ -107,10 +107,10 @@ nlohmann::json overlap_json(const OverlapResult& o) {
 }
 
 nlohmann::json tunables_json(const TunablesResult& t) {
-    return {{"frames", t.frames},
-            {"width", t.width},
-            {"height", t.height},
-            {"repeats", t.repeats},
+    return {{"frames", t.run.frames},
+            {"width", t.run.width},
+            {"height", t.run.height},
+            {"repeats", t.run.repeats},
             {"plain_s", t.plain_s},
             {"tuned_s", t.tuned_s},
             {"plain_over_tuned", t.ratio()},
@@ -119,8 +119,9 @@ nlohmann::json tunables_json(const TunablesResult& t) {
 }
 
 nlohmann::json render_only_json(const RenderOnlyResult& r) {
-    return {{"width", r.width},         {"height", r.height},   {"long_run", r.long_run},
-            {"short_run", r.short_run}, {"repeats", r.repeats}, {"ms_per_frame", r.ms_per_frame}};
+    return {{"width", r.run.width},     {"height", r.run.height},
+            {"long_run", r.run.frames}, {"short_run", r.run.short_frames},
+            {"repeats", r.run.repeats}, {"ms_per_frame", r.ms_per_frame}};
 }
 
 /// The child-process figures as sentences, one a line (the text table and bench.md share them).
@@ -136,27 +137,28 @@ std::string process_sentences(const BenchResults& r, const char* bullet = "") {
         out += line(
             "capture %s %d frames %ux%u, %u encoder threads: capture %.3f s (process %.3f s), "
             "render only %.3f s, encode only %.3f s, capture / slower = %.2f\n",
-            format_name(o.format), o.frames, o.width, o.height, o.threads, o.capture_s, o.process_s,
-            o.render_only_s, o.encode_only_s, o.ratio());
+            format_name(o.format), o.run.frames, o.run.width, o.run.height, o.threads, o.capture_s,
+            o.process_s, o.render_only_s, o.encode_only_s, o.ratio());
     }
     out += line(
         "%speak RSS of a %ux%u PNG capture (child process, its VmHWM): %.1f MiB for %d frames, "
         "%.1f MiB for %d; %.2f minor faults per frame in between; %llu command buffers recorded "
         "for %llu frame slots, %zu pipeline(s)\n",
-        bullet, m.width, m.height, m.rss_short_mib, m.short_run, m.rss_long_mib, m.long_run,
-        m.faults_per_frame_long, static_cast<unsigned long long>(m.command_buffers_recorded),
+        bullet, m.run.width, m.run.height, m.rss_short_mib, m.run.short_frames, m.rss_long_mib,
+        m.run.frames, m.faults_per_frame_long,
+        static_cast<unsigned long long>(m.command_buffers_recorded),
         static_cast<unsigned long long>(m.frames_in_flight), m.pipelines);
     out += line(
         "%sglibc tunables (%d-frame %ux%u PNG capture, median of %d alternating pairs): %.3f s "
         "plain, %.3f s with GLIBC_TUNABLES keeping memory, plain / tuned = %.2f; minor faults per "
         "frame (start-up included) %.1f and %.1f\n",
-        bullet, t.frames, t.width, t.height, t.repeats, t.plain_s, t.tuned_s, t.ratio(),
-        t.plain_faults_per_frame, t.tuned_faults_per_frame);
+        bullet, t.run.frames, t.run.width, t.run.height, t.run.repeats, t.plain_s, t.tuned_s,
+        t.ratio(), t.plain_faults_per_frame, t.tuned_faults_per_frame);
     out += line(
         "%srender-only frame (%ux%u, (--frames %d --format none − --frames %d) / %d, median of "
         "%d): %.3f ms\n",
-        bullet, ro.width, ro.height, ro.long_run, ro.short_run, ro.long_run - ro.short_run,
-        ro.repeats, ro.ms_per_frame);
+        bullet, ro.run.width, ro.run.height, ro.run.frames, ro.run.short_frames,
+        ro.run.frames - ro.run.short_frames, ro.run.repeats, ro.ms_per_frame);
     out += line(
         "%sstart-up to the first image on disk (vkshade --frames 1, 800x600, median of %d): "
         "cold cache %.3f s, warm cache %.3f s\n",
@@ -351,8 +353,8 @@ std::string to_markdown(const BenchResults& r) {
         "|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
     for (const OverlapResult& o : r.overlap) {
         md += line("| %s | %d | %ux%u | %u | %.3f | %.3f | %.3f | %.3f | %.2f |\n",
-                   format_name(o.format), o.frames, o.width, o.height, o.threads, o.capture_s,
-                   o.process_s, o.render_only_s, o.encode_only_s, o.ratio());
+                   format_name(o.format), o.run.frames, o.run.width, o.run.height, o.threads,
+                   o.capture_s, o.process_s, o.render_only_s, o.encode_only_s, o.ratio());
     }
     md += "\n" + process_sentences(r, "- ");
     return md;
