@@ -376,12 +376,7 @@ int run_bench_command(int argc, const char* const* argv) {
             return report_error(w.error());
         }
     }
-    if (options->validation && context->validation_counts().total() > 0) {
-        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
-                     context->validation_counts().total());
-        return 1;
-    }
-    return 0;
+    return validation_exit_code(options->validation, context->validation_counts());
 }
 
 }  // namespace app

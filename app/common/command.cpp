@@ -16,6 +16,15 @@ int report_error(const engine::Error& error) {
     return exit_code(error);
 }
 
+int validation_exit_code(bool validation, const engine::ValidationCounts& counts) {
+    if (!validation || counts.total() == 0) {
+        return 0;
+    }
+    std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
+                 counts.total());
+    return 1;
+}
+
 std::string command_line(int argc, const char* const* argv) {
     std::string text = "vkshade";
     for (int i = 0; i < argc; ++i) {

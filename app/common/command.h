@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/core/context.h"
 #include "engine/core/error.h"
 
 namespace app {
@@ -32,6 +33,10 @@ std::optional<int> exit_before_running(const engine::Result<Options>& options, H
     }
     return std::nullopt;
 }
+
+/// A command's last check under --validation: 1, with an error line, when the layer reported any
+/// message; 0 when it reported none or `validation` is off.
+int validation_exit_code(bool validation, const engine::ValidationCounts& counts);
 
 /// "vkshade ARG ARG...": the command as typed, for the records a command writes. argv[0] is the
 /// subcommand's name ("report"), not the program.

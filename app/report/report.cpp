@@ -296,10 +296,9 @@ int run_report_command(int argc, const char* const* argv) {
     if (!line) {
         return report_error(line.error());
     }
-    if (options->validation && context->validation_counts().total() > 0) {
-        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
-                     context->validation_counts().total());
-        return 1;
+    if (const int code = validation_exit_code(options->validation, context->validation_counts());
+        code != 0) {
+        return code;
     }
     std::printf("%s\n", line->c_str());
     return checks_exit_code(*data, options->out_dir);

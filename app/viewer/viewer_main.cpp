@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "app/cli/viewer_entry.h"
+#include "app/common/command.h"
 #include "app/viewer/panel.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/window.h"
@@ -62,12 +63,7 @@ int run(const app::Options& options) {
             return report(done.error());
         }
     }  // every Vulkan object of the viewer is destroyed here, before the count below
-    if (options.validation && context->validation_counts().total() > 0) {
-        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
-                     context->validation_counts().total());
-        return 1;
-    }
-    return 0;
+    return app::validation_exit_code(options.validation, context->validation_counts());
 }
 
 }  // namespace
