@@ -41,190 +41,159 @@ target_include_directories(vkshade_test_support PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json vkshade_common
                                             PRIVATE vkshade_warnings)
 
-add_executable(vkshade_unit_tests
-  unit/test_mesh_generators.cpp
-  unit/test_mesh_normals.cpp
-  unit/test_mesh_order.cpp
-  unit/test_normal_matrix.cpp
-  unit/test_reference_renderer.cpp
-  unit/test_params.cpp
-  unit/test_options.cpp
-  unit/test_scene_file.cpp
-  unit/test_shard.cpp
-  unit/test_stats.cpp
-  unit/test_json_text.cpp
-  unit/test_lighting_numbers.cpp)
-target_link_libraries(vkshade_unit_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
-                                                 vkshade_warnings)
-gtest_discover_tests(vkshade_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+# One test executable: its SOURCES, the LIBS it links besides GoogleTest's main, its ctest
+# TIMEOUT, and its compile definitions: with BINARY the vkshade executable's path (VKSHADE_BINARY;
+# built first), the DEFINES given, with OUTPUT its folder in the build tree
+# (VKSHADE_TEST_OUTPUT_DIR), with FAULT_LAYER the fault layer's home (VKSHADE_FAULT_LAYER_HOME;
+# built first). Its tests run on lavapipe (VKSHADE_GPU_ENV_PROPERTY) unless NO_GPU.
+function(vkshade_test_executable name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "BINARY;FAULT_LAYER;NO_GPU" "OUTPUT;TIMEOUT"
+                        "SOURCES;LIBS;DEFINES")
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vkshade_warnings)
+  set(defines)
+  if(T_BINARY)
+    list(APPEND defines VKSHADE_BINARY="$<TARGET_FILE:vkshade>")
+    add_dependencies(${name} vkshade)
+  endif()
+  list(APPEND defines ${T_DEFINES})
+  if(T_OUTPUT)
+    list(APPEND defines VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${T_OUTPUT}")
+  endif()
+  if(T_FAULT_LAYER)
+    list(APPEND defines VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
+    add_dependencies(${name} VkLayer_vkshade_fault)
+  endif()
+  if(defines)
+    target_compile_definitions(${name} PRIVATE ${defines})
+  endif()
+  if(T_NO_GPU)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT ${T_TIMEOUT})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+      PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT ${T_TIMEOUT})
+  endif()
+endfunction()
 
-add_executable(vkshade_gpu_tests
-  support/gpu_fixture.cpp
-  gpu/test_render_default.cpp
-  gpu/test_reference_match.cpp
-  gpu/test_seed_observations.cpp
-  gpu/test_leave_out.cpp
-  gpu/test_pipeline_cache.cpp
-  gpu/test_float_extremes.cpp
-  gpu/test_validation_canaries.cpp
-  gpu/test_capture_validation.cpp
-  gpu/test_transformed_reference.cpp
-  gpu/test_lighting_numbers.cpp)
-target_link_libraries(vkshade_gpu_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
-                                                vkshade_warnings)
-target_compile_definitions(vkshade_gpu_tests PRIVATE
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/gpu_test_output")
-gtest_discover_tests(vkshade_gpu_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
+  SOURCES
+    unit/test_mesh_generators.cpp
+    unit/test_mesh_normals.cpp
+    unit/test_mesh_order.cpp
+    unit/test_normal_matrix.cpp
+    unit/test_reference_renderer.cpp
+    unit/test_params.cpp
+    unit/test_options.cpp
+    unit/test_scene_file.cpp
+    unit/test_shard.cpp
+    unit/test_stats.cpp
+    unit/test_json_text.cpp
+    unit/test_lighting_numbers.cpp
+  LIBS vkshade_app stb_headers)
+
+vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
+  SOURCES
+    support/gpu_fixture.cpp
+    gpu/test_render_default.cpp
+    gpu/test_reference_match.cpp
+    gpu/test_seed_observations.cpp
+    gpu/test_leave_out.cpp
+    gpu/test_pipeline_cache.cpp
+    gpu/test_float_extremes.cpp
+    gpu/test_validation_canaries.cpp
+    gpu/test_capture_validation.cpp
+    gpu/test_transformed_reference.cpp
+    gpu/test_lighting_numbers.cpp
+  LIBS vkshade_app stb_headers)
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
-add_executable(vkshade_cli_tests cli/test_cli.cpp cli/test_headless_libraries.cpp)
-target_link_libraries(vkshade_cli_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
-                                                vkshade_warnings)
-target_compile_definitions(vkshade_cli_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_test_output")
-add_dependencies(vkshade_cli_tests vkshade)
-gtest_discover_tests(vkshade_cli_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_cli_tests BINARY OUTPUT cli_test_output TIMEOUT 300
+  SOURCES cli/test_cli.cpp cli/test_headless_libraries.cpp
+  LIBS vkshade_test_support vkshade_app stb_headers)
 
 # Performance features as a user runs them: vkshade bench, --format, --verbose (tests/cli/test_bench.cpp).
-add_executable(vkshade_bench_tests cli/test_bench.cpp)
-target_link_libraries(vkshade_bench_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
-                                                  vkshade_warnings)
-target_compile_definitions(vkshade_bench_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_test_output")
-add_dependencies(vkshade_bench_tests vkshade)
-gtest_discover_tests(vkshade_bench_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_bench_tests BINARY OUTPUT bench_test_output TIMEOUT 300
+  SOURCES cli/test_bench.cpp
+  LIBS vkshade_test_support vkshade_app stb_headers)
 
 # The headless capture's resources and files: no allocation or page faults per frame, flat memory
 # over long captures, streamed records, frame names, --format none, exit codes (tests/capture/).
 # allocation_counter.cpp replaces operator new/delete for this executable only.
-add_executable(vkshade_capture_tests
-  capture/allocation_counter.cpp
-  capture/test_capture_resources.cpp
-  capture/test_capture_files.cpp
-  capture/test_capture_video.cpp
-  capture/test_frame_encoder.cpp)
-target_link_libraries(vkshade_capture_tests PRIVATE vkshade_test_support vkshade_app
-                                                    GTest::gtest_main vkshade_warnings)
-target_compile_definitions(vkshade_capture_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/capture_test_output")
-add_dependencies(vkshade_capture_tests vkshade)
-gtest_discover_tests(vkshade_capture_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_capture_tests BINARY OUTPUT capture_test_output TIMEOUT 300
+  SOURCES
+    capture/allocation_counter.cpp
+    capture/test_capture_resources.cpp
+    capture/test_capture_files.cpp
+    capture/test_capture_video.cpp
+    capture/test_frame_encoder.cpp
+  LIBS vkshade_test_support vkshade_app)
 
 # Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.
-add_executable(vkshade_accuracy_tests
-  support/gpu_fixture.cpp
-  accuracy/test_report.cpp
-  accuracy/test_extreme_cases.cpp)
-target_link_libraries(vkshade_accuracy_tests PRIVATE vkshade_app stb_headers GTest::gtest_main
-                                                     nlohmann_json::nlohmann_json vkshade_warnings)
-target_compile_definitions(vkshade_accuracy_tests PRIVATE
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/accuracy_test_output")
-gtest_discover_tests(vkshade_accuracy_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_accuracy_tests OUTPUT accuracy_test_output TIMEOUT 300
+  SOURCES support/gpu_fixture.cpp accuracy/test_report.cpp accuracy/test_extreme_cases.cpp
+  LIBS vkshade_app stb_headers nlohmann_json::nlohmann_json)
 
 # Scenes and meshes: OBJ loading, the sample scenes in scenes/ (rendered and replayed through the
 # binary), the teapot.
-add_executable(vkshade_scene_tests
-  support/gpu_fixture.cpp
-  scenes/test_obj_loader.cpp
-  scenes/test_obj_intent.cpp
-  scenes/test_sample_scenes.cpp)
-target_link_libraries(vkshade_scene_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
-                                                  nlohmann_json::nlohmann_json vkshade_warnings)
-target_compile_definitions(vkshade_scene_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene_test_output")
-add_dependencies(vkshade_scene_tests vkshade)
-gtest_discover_tests(vkshade_scene_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_scene_tests BINARY OUTPUT scene_test_output TIMEOUT 300
+  SOURCES
+    support/gpu_fixture.cpp
+    scenes/test_obj_loader.cpp
+    scenes/test_obj_intent.cpp
+    scenes/test_sample_scenes.cpp
+  LIBS vkshade_test_support vkshade_app stb_headers nlohmann_json::nlohmann_json
+  DEFINES VKSHADE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 # The compare views the viewer shows (split, difference, sRGB), rendered headless (engine/view/).
-add_executable(vkshade_view_tests support/gpu_fixture.cpp viewer/test_compare_view.cpp
-                                  viewer/test_capture_views.cpp)
-target_link_libraries(vkshade_view_tests PRIVATE vkshade_app vkshade_view stb_headers GTest::gtest_main
-                                                 vkshade_warnings)
-target_compile_definitions(vkshade_view_tests PRIVATE
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/view_test_output")
-gtest_discover_tests(vkshade_view_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_view_tests OUTPUT view_test_output TIMEOUT 300
+  SOURCES support/gpu_fixture.cpp viewer/test_compare_view.cpp viewer/test_capture_views.cpp
+  LIBS vkshade_app vkshade_view stb_headers)
 
 # `vkshade compare` (tests/compare/): PNG decoding of every format, the shared metric and its pass
 # rule, the heat map's legend, and the command against CPU-reference renderings.
 find_package(ZLIB REQUIRED)
-add_executable(vkshade_compare_tests
-  support/png_writer.cpp
-  compare/test_png_read.cpp
-  compare/test_compare_metric.cpp
-  compare/test_compare_options.cpp
-  compare/test_compare_cli.cpp
-  compare/test_compare_input.cpp)
-target_link_libraries(vkshade_compare_tests PRIVATE vkshade_test_support vkshade_app ZLIB::ZLIB
-                                                    GTest::gtest_main vkshade_warnings)
-target_compile_definitions(vkshade_compare_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/compare_test_output"
-  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
-add_dependencies(vkshade_compare_tests vkshade VkLayer_vkshade_fault)
-gtest_discover_tests(vkshade_compare_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_compare_tests BINARY FAULT_LAYER OUTPUT compare_test_output
+                        TIMEOUT 300
+  SOURCES
+    support/png_writer.cpp
+    compare/test_png_read.cpp
+    compare/test_compare_metric.cpp
+    compare/test_compare_options.cpp
+    compare/test_compare_cli.cpp
+    compare/test_compare_input.cpp
+  LIBS vkshade_test_support vkshade_app ZLIB::ZLIB)
 
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
-add_executable(vkshade_viewer_tests viewer/test_viewer.cpp viewer/test_viewer_controls.cpp
-                                    viewer/test_viewer_faults.cpp)
+vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_test_output
+                        TIMEOUT 120
+  SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
+  LIBS nlohmann_json::nlohmann_json stb_headers
+  DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc")
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkshade_viewer_tests PRIVATE nlohmann_json::nlohmann_json stb_headers
-                                                   GTest::gtest_main vkshade_warnings)
-target_compile_definitions(vkshade_viewer_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"
-  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output")
-add_dependencies(vkshade_viewer_tests vkshade vkshade_viewer VkLayer_vkshade_fault)
-gtest_discover_tests(vkshade_viewer_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 120)
+add_dependencies(vkshade_viewer_tests vkshade_viewer)
 
 # Robustness (issue 7): hostile input, Ctrl-C / SIGTERM, --resume and a full disk, through the
 # library and the binary (tests/robustness/test_robustness.cpp, tests/robustness/test_signals.cpp).
-add_executable(vkshade_robustness_tests
-  robustness/test_robustness.cpp
-  robustness/test_signals.cpp
-  robustness/test_stop_phases.cpp
-  robustness/test_vulkan_faults.cpp)
-target_link_libraries(vkshade_robustness_tests PRIVATE vkshade_test_support vkshade_app GTest::gtest_main
-                                                       nlohmann_json::nlohmann_json vkshade_warnings)
-target_compile_definitions(vkshade_robustness_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/robustness_test_output"
-  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
-add_dependencies(vkshade_robustness_tests vkshade VkLayer_vkshade_fault)
-gtest_discover_tests(vkshade_robustness_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_robustness_tests BINARY FAULT_LAYER OUTPUT robustness_test_output
+                        TIMEOUT 300
+  SOURCES
+    robustness/test_robustness.cpp
+    robustness/test_signals.cpp
+    robustness/test_stop_phases.cpp
+    robustness/test_vulkan_faults.cpp
+  LIBS vkshade_test_support vkshade_app nlohmann_json::nlohmann_json)
 
 # Scale-out (issue 15, tests/scale_out/): --shard and vkshade merge through the binary: shards equal
 # a single run byte for byte, a failed shard is rerun with --resume, and every kind of bad input to
 # merge is one line, exit 2, nothing written; `vkshade report --shard/--merge` equals one report.
 # (The real schedulers are the "scheduler" tests below.)
-add_executable(vkshade_scale_out_tests
-  scale_out/test_shards.cpp
-  scale_out/test_merge_input.cpp
-  scale_out/test_report_shards.cpp)
-target_link_libraries(vkshade_scale_out_tests PRIVATE vkshade_test_support GTest::gtest_main
-                                                      nlohmann_json::nlohmann_json vkshade_warnings)
-target_compile_definitions(vkshade_scale_out_tests PRIVATE
-  VKSHADE_BINARY="$<TARGET_FILE:vkshade>"
-  VKSHADE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/scale_out_test_output"
-  VKSHADE_FAULT_LAYER_HOME="${VKSHADE_FAULT_LAYER_HOME}")
-add_dependencies(vkshade_scale_out_tests vkshade VkLayer_vkshade_fault)
-gtest_discover_tests(vkshade_scale_out_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT 300)
+vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_out_test_output
+                        TIMEOUT 300
+  SOURCES
+    scale_out/test_shards.cpp
+    scale_out/test_merge_input.cpp
+    scale_out/test_report_shards.cpp
+  LIBS vkshade_test_support nlohmann_json::nlohmann_json)
 
 # The real schedulers (issue 15), label "scheduler" (ctest -L scheduler): GNU parallel runs 4 shards
 # into one shared folder (tests/scale_out/gnu_parallel_test.sh); a real single-node Slurm, whose
