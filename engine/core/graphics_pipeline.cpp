@@ -20,7 +20,11 @@ Result<ShaderModuleHandle> create_shader_module(VkDevice device, std::span<const
     return ShaderModuleHandle(device, module);
 }
 
-Result<PipelineHandle> create_graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
+namespace {
+
+// The parts of a pipeline that come from its description; they point into `desc` only.
+
+std::array<VkPipelineShaderStageCreateInfo, 2> shader_stages(const GraphicsPipelineDesc& desc) {
     std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
     stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -30,13 +34,45 @@ Result<PipelineHandle> create_graphics_pipeline(VkDevice device, const GraphicsP
     stages[1] = stages[0];
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = desc.fragment;
+    return stages;
+}
 
+VkPipelineVertexInputStateCreateInfo vertex_input_state(const GraphicsPipelineDesc& desc) {
     VkPipelineVertexInputStateCreateInfo vertex_input{};
     vertex_input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
     vertex_input.vertexBindingDescriptionCount = static_cast<uint32_t>(desc.bindings.size());
     vertex_input.pVertexBindingDescriptions = desc.bindings.data();
     vertex_input.vertexAttributeDescriptionCount = static_cast<uint32_t>(desc.attributes.size());
     vertex_input.pVertexAttributeDescriptions = desc.attributes.data();
+    return vertex_input;
+}
+
+VkPipelineRasterizationStateCreateInfo rasterization_state(const GraphicsPipelineDesc& desc) {
+    VkPipelineRasterizationStateCreateInfo raster{};
+    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = desc.cull;
+    raster.frontFace = desc.front_face;
+    raster.lineWidth = 1.0f;
+    return raster;
+}
+
+VkPipelineDepthStencilStateCreateInfo depth_state(const GraphicsPipelineDesc& desc) {
+    VkPipelineDepthStencilStateCreateInfo depth{};
+    depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+    depth.depthTestEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
+    depth.depthWriteEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    return depth;
+}
+
+}  // namespace
+
+Result<PipelineHandle> create_graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
+    const std::array<VkPipelineShaderStageCreateInfo, 2> stages = shader_stages(desc);
+    const VkPipelineVertexInputStateCreateInfo vertex_input = vertex_input_state(desc);
+    const VkPipelineRasterizationStateCreateInfo raster = rasterization_state(desc);
+    const VkPipelineDepthStencilStateCreateInfo depth = depth_state(desc);
 
     VkPipelineInputAssemblyStateCreateInfo assembly{};
     assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
@@ -54,22 +90,9 @@ Result<PipelineHandle> create_graphics_pipeline(VkDevice device, const GraphicsP
     dynamic.dynamicStateCount = static_cast<uint32_t>(dynamic_states.size());
     dynamic.pDynamicStates = dynamic_states.data();
 
-    VkPipelineRasterizationStateCreateInfo raster{};
-    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = desc.cull;
-    raster.frontFace = desc.front_face;
-    raster.lineWidth = 1.0f;
-
     VkPipelineMultisampleStateCreateInfo multisample{};
     multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-
-    VkPipelineDepthStencilStateCreateInfo depth{};
-    depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
-    depth.depthTestEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
-    depth.depthWriteEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
     VkPipelineColorBlendAttachmentState blend_attachment{};
     blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
