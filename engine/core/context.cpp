@@ -134,6 +134,46 @@ Result<Choice> choose_device(VkInstance instance, const ContextOptions& options)
     return *best;
 }
 
+/// The messenger that counts (and prints) the validation layer's messages into `counter`.
+Result<VkDebugUtilsMessengerEXT> create_messenger(VkInstance instance, MessageCounter* counter) {
+    VkDebugUtilsMessengerCreateInfoEXT info = messenger_info(counter);
+    const auto create = VkFunction<PFN_vkCreateDebugUtilsMessengerEXT>::load(
+        instance, "vkCreateDebugUtilsMessengerEXT");
+    if (!create) {
+        return fail(Error::Kind::kVulkan, "vkCreateDebugUtilsMessengerEXT is not available");
+    }
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    if (VkResult r = create(instance, &info, nullptr, &messenger); r != VK_SUCCESS) {
+        return vk_fail("vkCreateDebugUtilsMessengerEXT", r);
+    }
+    return messenger;
+}
+
+/// The device with one queue of `family`, and VK_KHR_swapchain when `swapchain`.
+Result<VkDevice> create_device(VkPhysicalDevice physical, uint32_t family, bool swapchain) {
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queue_info{};
+    queue_info.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
+    queue_info.queueFamilyIndex = family;
+    queue_info.queueCount = 1;
+    queue_info.pQueuePriorities = &priority;
+    std::vector<const char*> extensions;
+    if (swapchain) {
+        extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    }
+    VkDeviceCreateInfo device_info{};
+    device_info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
+    device_info.queueCreateInfoCount = 1;
+    device_info.pQueueCreateInfos = &queue_info;
+    device_info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    device_info.ppEnabledExtensionNames = extensions.data();
+    VkDevice device = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateDevice(physical, &device_info, nullptr, &device); r != VK_SUCCESS) {
+        return vk_fail("vkCreateDevice", r);
+    }
+    return device;
+}
+
 }  // namespace
 
 struct Context::State {
@@ -185,16 +225,11 @@ Result<Context> Context::create(const ContextOptions& options) {
     }
     state->instance = *instance;
     if (options.validation) {
-        VkDebugUtilsMessengerCreateInfoEXT info = messenger_info(state->counter.get());
-        const auto create = VkFunction<PFN_vkCreateDebugUtilsMessengerEXT>::load(
-            state->instance, "vkCreateDebugUtilsMessengerEXT");
-        if (!create) {
-            return fail(Error::Kind::kVulkan, "vkCreateDebugUtilsMessengerEXT is not available");
+        auto messenger = create_messenger(state->instance, state->counter.get());
+        if (!messenger) {
+            return std::unexpected(messenger.error());
         }
-        if (VkResult r = create(state->instance, &info, nullptr, &state->messenger);
-            r != VK_SUCCESS) {
-            return vk_fail("vkCreateDebugUtilsMessengerEXT", r);
-        }
+        state->messenger = *messenger;
     }
     auto choice = choose_device(state->instance, options);
     if (!choice) {
@@ -206,26 +241,11 @@ Result<Context> Context::create(const ContextOptions& options) {
     vkGetPhysicalDeviceProperties(state->physical, &state->properties);
     vkGetPhysicalDeviceMemoryProperties(state->physical, &state->memory);
 
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queue_info{};
-    queue_info.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
-    queue_info.queueFamilyIndex = state->family;
-    queue_info.queueCount = 1;
-    queue_info.pQueuePriorities = &priority;
-    std::vector<const char*> extensions;
-    if (options.swapchain) {
-        extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    auto device = create_device(state->physical, state->family, options.swapchain);
+    if (!device) {
+        return std::unexpected(device.error());
     }
-    VkDeviceCreateInfo device_info{};
-    device_info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
-    device_info.queueCreateInfoCount = 1;
-    device_info.pQueueCreateInfos = &queue_info;
-    device_info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-    device_info.ppEnabledExtensionNames = extensions.data();
-    if (VkResult r = vkCreateDevice(state->physical, &device_info, nullptr, &state->device);
-        r != VK_SUCCESS) {
-        return vk_fail("vkCreateDevice", r);
-    }
+    state->device = *device;
     vkGetDeviceQueue(state->device, state->family, 0, &state->queue);
 
     // Timestamps are only meaningful where the queue family reports valid bits.
