@@ -24,6 +24,25 @@ uint32_t bytes_per_pixel(ColorFormat format) {
     return format == ColorFormat::kRgba32f ? 16 : 4;
 }
 
+namespace {
+
+/// The offscreen pass: colour left for the copy into the read-back buffer, depth discarded.
+RenderPassDesc offscreen_pass(ColorFormat format, VkFormat depth_format) {
+    RenderPassDesc pass_desc;
+    pass_desc.name = "offscreen";
+    pass_desc.color_format = vk_format(format);
+    pass_desc.depth_format = depth_format;
+    pass_desc.color_final_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    // The previous frame's copy into the read-back buffer read the colour image; this frame's
+    // copy reads it after the pass.
+    pass_desc.before = {
+        VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0};
+    pass_desc.after = {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT};
+    return pass_desc;
+}
+
+}  // namespace
+
 Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat format,
                                           uint32_t width, uint32_t height) {
     const uint32_t limit = context.limits().maxImageDimension2D;
@@ -57,17 +76,7 @@ Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat fo
         return std::unexpected(depth.error());
     }
     target.depth_ = std::move(*depth);
-    RenderPassDesc pass_desc;
-    pass_desc.name = "offscreen";
-    pass_desc.color_format = vk_format(format);
-    pass_desc.depth_format = *depth_format;
-    pass_desc.color_final_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    // The previous frame's copy into the read-back buffer read the colour image; this frame's
-    // copy reads it after the pass.
-    pass_desc.before = {
-        VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0};
-    pass_desc.after = {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT};
-    auto pass = create_render_pass(context, pass_desc);
+    auto pass = create_render_pass(context, offscreen_pass(format, *depth_format));
     if (!pass) {
         return std::unexpected(pass.error());
     }
