@@ -101,9 +101,12 @@ void add_shininess_cases(std::vector<ExtremeCase>& out) {
             out.push_back(std::move(c));
         }
     }
-    // A huge exponent amplifies float's ~6e-8 in v.r by s near the peak (d(x^s)/dx = s): these
-    // look at the highlight itself, zoomed so its lobe spans tens of pixels, and require it on
-    // screen (min_peak). Tolerances are 2 to 4 times the error measured on lavapipe.
+}
+
+// A huge exponent amplifies float's ~6e-8 in v.r by s near the peak (d(x^s)/dx = s): these look
+// at the highlight itself, zoomed so its lobe spans tens of pixels, and require it on screen
+// (min_peak). Tolerances are 2 to 4 times the error measured on lavapipe.
+void add_sharp_highlight_cases(std::vector<ExtremeCase>& out) {
     struct Sharp {
         const char* name;
         double value;
@@ -342,6 +345,7 @@ void add_camera_and_output_cases(std::vector<ExtremeCase>& out, uint32_t max_sid
 std::vector<ExtremeCase> extreme_cases(uint32_t max_image_side) {
     std::vector<ExtremeCase> out;
     add_shininess_cases(out);
+    add_sharp_highlight_cases(out);
     add_light_and_eye_cases(out);
     add_mesh_cases(out);
     add_transform_cases(out);
