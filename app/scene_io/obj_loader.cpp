@@ -194,17 +194,9 @@ std::string describe(const ObjNormalsUsed& used) {
 
 namespace {
 
-/// parse_obj_mesh; `owned`, when given, holds `text` and is released once tinyobjloader has read
-/// it, so a 30 MB file is not kept through the normals.
-Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std::string& name,
-                            const MeshParams& params, ObjIgnored* ignored,
-                            ObjNormalsUsed* normals_used) {
-    int64_t smoothing_statements = 0;
-    if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
-        return std::unexpected(checked.error());
-    }
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
+/// tinyobjloader's reading of `text` into `attrib` and `shapes`, triangulated.
+Result<void> read_obj(std::string_view text, const std::string& name, tinyobj::attrib_t& attrib,
+                      std::vector<tinyobj::shape_t>& shapes) {
     std::vector<tinyobj::material_t> materials;
     std::string warning;
     std::string why;
@@ -219,27 +211,71 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
         // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
         return engine::invalid_input(name + ": " + why.substr(0, why.find_first_of("\r\n")));
     }
+    return {};
+}
+
+/// Puts every shape's faces into the first: most files are one shape, whose arrays are then used
+/// as they are, not copied.
+void merge_shapes(std::vector<tinyobj::shape_t>& shapes) {
+    if (shapes.size() <= 1) {
+        return;
+    }
+    size_t total = 0;
+    for (const tinyobj::shape_t& shape : shapes) {
+        total += shape.mesh.indices.size();
+    }
+    shapes[0].mesh.indices.reserve(total);
+    shapes[0].mesh.smoothing_group_ids.reserve(total / 3);
+    for (size_t s = 1; s < shapes.size(); ++s) {
+        const tinyobj::mesh_t& more = shapes[s].mesh;
+        shapes[0].mesh.indices.insert(shapes[0].mesh.indices.end(), more.indices.begin(),
+                                      more.indices.end());
+        shapes[0].mesh.smoothing_group_ids.insert(shapes[0].mesh.smoothing_group_ids.end(),
+                                                  more.smoothing_group_ids.begin(),
+                                                  more.smoothing_group_ids.end());
+        shapes[s] = {};
+    }
+}
+
+/// The vertex normals `source` asks for, unless they came with the file (`groups`: one
+/// smoothing group per triangle).
+Result<void> compute_normals(Mesh& mesh, ObjNormalsUsed::Source source,
+                             const std::vector<uint32_t>& groups, const MeshParams& params,
+                             const std::string& name) {
+    if (source == ObjNormalsUsed::Source::kFile) {
+        return {};
+    }
+    if (source == ObjNormalsUsed::Source::kSmoothingGroups) {
+        if (groups.size() != mesh.triangle_count()) {
+            return engine::invalid_input(name + ": the smoothing groups do not match the faces");
+        }
+        engine::compute_group_normals(mesh, groups);
+    } else {
+        const bool flat = source == ObjNormalsUsed::Source::kFlat;
+        // 180: the plain average of compute_smooth_normals.
+        engine::compute_crease_normals(mesh, flat ? 0.0 : params.crease_angle_deg);
+    }
+    return {};
+}
+
+/// parse_obj_mesh; `owned`, when given, holds `text` and is released once tinyobjloader has read
+/// it, so a 30 MB file is not kept through the normals.
+Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std::string& name,
+                            const MeshParams& params, ObjIgnored* ignored,
+                            ObjNormalsUsed* normals_used) {
+    int64_t smoothing_statements = 0;
+    if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
+        return std::unexpected(checked.error());
+    }
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    if (auto read = read_obj(text, name, attrib, shapes); !read) {
+        return std::unexpected(read.error());
+    }
     if (owned != nullptr) {
         std::string().swap(*owned);  // `text` is not read again
     }
-    // Most files are one shape: its arrays are used as they are, not copied.
-    if (shapes.size() > 1) {
-        size_t total = 0;
-        for (const tinyobj::shape_t& shape : shapes) {
-            total += shape.mesh.indices.size();
-        }
-        shapes[0].mesh.indices.reserve(total);
-        shapes[0].mesh.smoothing_group_ids.reserve(total / 3);
-        for (size_t s = 1; s < shapes.size(); ++s) {
-            const tinyobj::mesh_t& more = shapes[s].mesh;
-            shapes[0].mesh.indices.insert(shapes[0].mesh.indices.end(), more.indices.begin(),
-                                          more.indices.end());
-            shapes[0].mesh.smoothing_group_ids.insert(shapes[0].mesh.smoothing_group_ids.end(),
-                                                      more.smoothing_group_ids.begin(),
-                                                      more.smoothing_group_ids.end());
-            shapes[s] = {};
-        }
-    }
+    merge_shapes(shapes);
     static const std::vector<tinyobj::index_t> kNoCorners;
     const std::vector<tinyobj::index_t>& corners =
         shapes.empty() ? kNoCorners : shapes[0].mesh.indices;
@@ -266,18 +302,8 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
     // tinyobjloader's arrays (36 MB of corners for 1M triangles) are not needed for the normals.
     shapes = {};
     attrib = {};
-    if (used.source != ObjNormalsUsed::Source::kFile) {
-        if (used.source == ObjNormalsUsed::Source::kSmoothingGroups) {
-            if (groups.size() != mesh.triangle_count()) {
-                return engine::invalid_input(name +
-                                             ": the smoothing groups do not match the faces");
-            }
-            engine::compute_group_normals(mesh, groups);
-        } else {
-            const bool flat = used.source == ObjNormalsUsed::Source::kFlat;
-            // 180: the plain average of compute_smooth_normals.
-            engine::compute_crease_normals(mesh, flat ? 0.0 : params.crease_angle_deg);
-        }
+    if (auto normals = compute_normals(mesh, used.source, groups, params, name); !normals) {
+        return std::unexpected(normals.error());
     }
     if (params.up == engine::UpAxis::kZ) {
         turn_z_up(mesh);
