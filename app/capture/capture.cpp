@@ -240,6 +240,14 @@ void finish_video(std::optional<VideoWriter>& video, LoopOutcome& loop) {
     }
 }
 
+/// ffmpeg for --video, looked for before anything is written; an empty path without --video.
+engine::Result<std::filesystem::path> ffmpeg_for(const Options& options) {
+    if (options.video.empty()) {
+        return std::filesystem::path();
+    }
+    return VideoWriter::find_ffmpeg(options.video);
+}
+
 }  // namespace
 
 unsigned capture_encoder_threads() {
@@ -284,13 +292,9 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!resume) {
         return std::unexpected(resume.error());
     }
-    std::filesystem::path ffmpeg;
-    if (!options.video.empty()) {
-        auto found = VideoWriter::find_ffmpeg(options.video);
-        if (!found) {
-            return std::unexpected(found.error());
-        }
-        ffmpeg = *found;
+    const auto ffmpeg = ffmpeg_for(options);
+    if (!ffmpeg) {
+        return std::unexpected(ffmpeg.error());
     }
     auto setup = create_renderer(options, context, resume->first_frame);
     if (!setup) {
@@ -315,7 +319,7 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     }
     std::optional<VideoWriter> video;
     if (!options.video.empty()) {
-        auto started = VideoWriter::start(ffmpeg, options.video, options.scene.width,
+        auto started = VideoWriter::start(*ffmpeg, options.video, options.scene.width,
                                           options.scene.height, options.scene.fps);
         if (!started) {
             return std::unexpected(started.error());

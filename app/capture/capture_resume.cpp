@@ -68,6 +68,39 @@ void remove_temporaries(const Options& options) {
     }
 }
 
+/// Whether the capture.json at `json_path` (read into `doc`) was made with the same scene, view
+/// and format as `options` ask for: --resume only continues the same capture. (Not const: a
+/// record without "scene" reads as null there, as operator[] makes it.)
+engine::Result<void> check_same_capture(nlohmann::json& doc, const fs::path& json_path,
+                                        const Options& options) {
+    if (doc["scene"] != scene_to_json(options.scene)) {
+        return engine::invalid_input(
+            "--resume: " + json_path.string() +
+            " was captured with other scene parameters; resume with the same flags");
+    }
+    // A record from before views were recorded was a single view.
+    const nlohmann::json single = view_json(engine::view::ViewSettings{});
+    const nlohmann::json& view = doc.contains("view") ? doc["view"] : single;
+    const nlohmann::json mode = view.is_object() ? view.value("mode", nlohmann::json()) : view;
+    // The single view ignores --split and --diff-scale.
+    const bool both_single =
+        mode == "single" && options.view.mode == engine::view::ViewMode::kSingle;
+    if (view != view_json(options.view) && !both_single) {
+        return engine::invalid_input(
+            "--resume: " + json_path.string() + " was captured in the " + json_text(mode) +
+            " view or with other view settings; resume with the same --view, --split "
+            "and --diff-scale");
+    }
+    const nlohmann::json& summary = doc.value("summary", nlohmann::json::object());
+    if (summary.is_object() && summary.contains("format") &&
+        summary["format"] != format_name(options.format)) {
+        return engine::invalid_input("--resume: " + json_path.string() + " was captured as " +
+                                     json_text(summary["format"]) + ", not " +
+                                     format_name(options.format));
+    }
+    return {};
+}
+
 }  // namespace
 
 engine::Result<ResumePoint> find_resume_point(const Options& options) {
@@ -88,30 +121,8 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
     if (!doc) {
         return std::unexpected(doc.error());
     }
-    if ((*doc)["scene"] != scene_to_json(options.scene)) {
-        return engine::invalid_input(
-            "--resume: " + json_path.string() +
-            " was captured with other scene parameters; resume with the same flags");
-    }
-    // A record from before views were recorded was a single view.
-    const nlohmann::json single = view_json(engine::view::ViewSettings{});
-    const nlohmann::json& view = doc->contains("view") ? (*doc)["view"] : single;
-    const nlohmann::json mode = view.is_object() ? view.value("mode", nlohmann::json()) : view;
-    // The single view ignores --split and --diff-scale.
-    const bool both_single =
-        mode == "single" && options.view.mode == engine::view::ViewMode::kSingle;
-    if (view != view_json(options.view) && !both_single) {
-        return engine::invalid_input(
-            "--resume: " + json_path.string() + " was captured in the " + json_text(mode) +
-            " view or with other view settings; resume with the same --view, --split "
-            "and --diff-scale");
-    }
-    const nlohmann::json& summary = doc->value("summary", nlohmann::json::object());
-    if (summary.is_object() && summary.contains("format") &&
-        summary["format"] != format_name(options.format)) {
-        return engine::invalid_input("--resume: " + json_path.string() + " was captured as " +
-                                     json_text(summary["format"]) + ", not " +
-                                     format_name(options.format));
+    if (auto same = check_same_capture(*doc, json_path, options); !same) {
+        return std::unexpected(same.error());
     }
     auto digits = resumed_digits(*doc, json_path, options.frames);
     if (!digits) {
