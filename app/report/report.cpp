@@ -249,13 +249,10 @@ engine::Result<std::string> write_result(const ReportOptions& options, const Wor
 }  // namespace
 
 int run_report_command(int argc, const char* const* argv) {
-    auto options = parse_report_options(argc, argv);
-    if (!options) {
-        return report_error(options.error());
-    }
-    if (options->help) {
-        std::fputs(kUsage, stdout);
-        return 0;
+    const auto options = parse_report_options(argc, argv);
+    if (const auto done = exit_before_running(
+            options, [](const ReportOptions& o) { return o.help ? kUsage : nullptr; })) {
+        return *done;
     }
     if (!options->merge_dirs.empty()) {
         return run_report_merge(*options, argc, argv);
@@ -299,10 +296,9 @@ int run_report_command(int argc, const char* const* argv) {
     if (!line) {
         return report_error(line.error());
     }
-    if (options->validation && context->validation_counts().total() > 0) {
-        std::fprintf(stderr, "vkshade: error: the validation layer reported %u messages\n",
-                     context->validation_counts().total());
-        return 1;
+    if (const int code = validation_exit_code(options->validation, context->validation_counts());
+        code != 0) {
+        return code;
     }
     std::printf("%s\n", line->c_str());
     return checks_exit_code(*data, options->out_dir);

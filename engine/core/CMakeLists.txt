@@ -5,6 +5,7 @@ add_library(vkshade_core STATIC
   param.cpp
   atomic_file.cpp
   context.cpp
+  device.cpp
   memory.cpp
   instance.cpp
   buffer.cpp

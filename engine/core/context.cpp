@@ -8,25 +8,13 @@
 #include <cstdio>
 #include <cstring>
 
+#include "engine/core/device.h"
 #include "engine/core/instance.h"
 #include "engine/core/vk_function.h"
 
 namespace engine {
 
 namespace {
-
-bool device_has_extension(VkPhysicalDevice device, const std::string& name) {
-    uint32_t count = 0;
-    if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr) != VK_SUCCESS) {
-        return false;
-    }
-    std::vector<VkExtensionProperties> all(count);
-    if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, all.data()) != VK_SUCCESS) {
-        return false;
-    }
-    return std::any_of(all.begin(), all.end(),
-                       [&](const VkExtensionProperties& e) { return name == e.extensionName; });
-}
 
 DeviceInfo describe(VkPhysicalDevice device, uint32_t index) {
     VkPhysicalDeviceProperties props{};
@@ -147,6 +135,23 @@ Result<Choice> choose_device(VkInstance instance, const ContextOptions& options)
     return *best;
 }
 
+/// The messenger that counts (and prints) the validation layer's messages into `counter`.
+Result<VkDebugUtilsMessengerEXT> create_messenger(VkInstance instance, MessageCounter* counter) {
+    VkDebugUtilsMessengerCreateInfoEXT info = messenger_info(counter);
+    const auto create = VkFunction<PFN_vkCreateDebugUtilsMessengerEXT>::load(
+        instance, "vkCreateDebugUtilsMessengerEXT");
+    if (!create) {
+        return fail(Error::Kind::kVulkan, "vkCreateDebugUtilsMessengerEXT is not available");
+    }
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    if (VkResult r = create(instance, &info, nullptr, &messenger); r != VK_SUCCESS) {
+        return vk_fail("vkCreateDebugUtilsMessengerEXT", r);
+    }
+    return messenger;
+}
+
+/// The device with one queue of `family`, and VK_KHR_swapchain when `swapchain`.
+
 }  // namespace
 
 struct Context::State {
@@ -199,16 +204,11 @@ Result<Context> Context::create(const ContextOptions& options) {
     }
     state->instance = *instance;
     if (options.validation) {
-        VkDebugUtilsMessengerCreateInfoEXT info = messenger_info(state->counter.get());
-        const auto create = VkFunction<PFN_vkCreateDebugUtilsMessengerEXT>::load(
-            state->instance, "vkCreateDebugUtilsMessengerEXT");
-        if (!create) {
-            return fail(Error::Kind::kVulkan, "vkCreateDebugUtilsMessengerEXT is not available");
+        auto messenger = create_messenger(state->instance, state->counter.get());
+        if (!messenger) {
+            return std::unexpected(messenger.error());
         }
-        if (VkResult r = create(state->instance, &info, nullptr, &state->messenger);
-            r != VK_SUCCESS) {
-            return vk_fail("vkCreateDebugUtilsMessengerEXT", r);
-        }
+        state->messenger = *messenger;
     }
     auto choice = choose_device(state->instance, options);
     if (!choice) {
@@ -220,32 +220,13 @@ Result<Context> Context::create(const ContextOptions& options) {
     vkGetPhysicalDeviceProperties(state->physical, &state->properties);
     vkGetPhysicalDeviceMemoryProperties(state->physical, &state->memory);
 
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queue_info{};
-    queue_info.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
-    queue_info.queueFamilyIndex = state->family;
-    queue_info.queueCount = 1;
-    queue_info.pQueuePriorities = &priority;
-    std::vector<const char*> extensions;
-    if (options.swapchain) {
-        extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    state->device_extensions = device_extensions_to_enable(state->physical, options.swapchain,
+                                                           options.optional_device_extensions);
+    auto device = create_device(state->physical, state->family, state->device_extensions);
+    if (!device) {
+        return std::unexpected(device.error());
     }
-    for (const std::string& name : options.optional_device_extensions) {
-        if (device_has_extension(state->physical, name)) {
-            extensions.push_back(name.c_str());
-        }
-    }
-    state->device_extensions.assign(extensions.begin(), extensions.end());
-    VkDeviceCreateInfo device_info{};
-    device_info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
-    device_info.queueCreateInfoCount = 1;
-    device_info.pQueueCreateInfos = &queue_info;
-    device_info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-    device_info.ppEnabledExtensionNames = extensions.data();
-    if (VkResult r = vkCreateDevice(state->physical, &device_info, nullptr, &state->device);
-        r != VK_SUCCESS) {
-        return vk_fail("vkCreateDevice", r);
-    }
+    state->device = *device;
     vkGetDeviceQueue(state->device, state->family, 0, &state->queue);
 
     // Timestamps are only meaningful where the queue family reports valid bits.
