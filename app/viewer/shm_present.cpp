@@ -13,6 +13,7 @@
 #include "app/viewer/window.h"
 #include "engine/core/commands.h"
 #include "engine/core/gpu_image.h"
+#include "engine/core/vk_function.h"
 
 // GLFW's native X11 access (see window.cpp for why glfw3native.h is not included).
 extern "C" ::Window glfwGetX11Window(GLFWwindow* window);
@@ -129,136 +130,149 @@ engine::Result<ShmPresenter> ShmPresenter::create(const engine::Context& context
     p.display_ = display;
     p.window_ = glfwGetX11Window(window);
     p.extent_ = extent;
-    const VkDevice device = context.device();
-    auto host_pointer_properties = reinterpret_cast<PFN_vkGetMemoryHostPointerPropertiesEXT>(
-        vkGetDeviceProcAddr(device, "vkGetMemoryHostPointerPropertiesEXT"));
-    if (host_pointer_properties == nullptr) {
+    p.gc_ = XCreateGC(display, static_cast<::Window>(p.window_), 0, nullptr);
+    for (Segment& s : p.images_) {
+        if (auto made = p.create_image(s); !made) {
+            return std::unexpected(made.error());
+        }
+        if (auto attached = p.attach(s); !attached) {
+            return std::unexpected(attached.error());
+        }
+    }
+    return p;
+}
+
+engine::Result<void> ShmPresenter::create_image(Segment& s) const {
+    const VkDevice device = context_->device();
+    const auto host_pointer_properties =
+        engine::VkFunction<PFN_vkGetMemoryHostPointerPropertiesEXT>::load_device(
+            device, "vkGetMemoryHostPointerPropertiesEXT");
+    if (!host_pointer_properties) {
         return engine::fail(engine::Error::Kind::kVulkan,
                             "vkGetMemoryHostPointerPropertiesEXT is not available");
     }
-    XWindowAttributes attributes{};
-    XGetWindowAttributes(display, static_cast<::Window>(p.window_), &attributes);
-    p.gc_ = XCreateGC(display, static_cast<::Window>(p.window_), 0, nullptr);
+    VkExternalMemoryImageCreateInfo external{};
+    external.sType = VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_IMAGE_CREATE_INFO;
+    external.handleTypes = kHostAllocation;
+    // Linear: the server reads the rows as they lie.
+    VkImageCreateInfo info =
+        engine::image_2d_info(kFormat, extent_, kUsage, VK_IMAGE_TILING_LINEAR);
+    info.pNext = &external;
+    VkImage image = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateImage(device, &info, nullptr, &image); r != VK_SUCCESS) {
+        return engine::vk_fail("vkCreateImage (shared-memory window image)", r);
+    }
+    s.image = engine::ImageHandle(device, image);
+    VkMemoryRequirements needs{};
+    vkGetImageMemoryRequirements(device, image, &needs);
+    if (auto segment = map_segment(s, needs.size); !segment) {
+        return segment;
+    }
+    VkMemoryHostPointerPropertiesEXT pointer{};
+    pointer.sType = VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT;
+    if (VkResult r = host_pointer_properties(device, kHostAllocation, s.address, &pointer);
+        r != VK_SUCCESS) {
+        return engine::vk_fail("vkGetMemoryHostPointerPropertiesEXT", r);
+    }
+    auto type = context_->find_memory_type(needs.memoryTypeBits & pointer.memoryTypeBits,
+                                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
+                                           VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!type) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "no memory type can hold an image in imported host memory");
+    }
+    VkImportMemoryHostPointerInfoEXT import{};
+    import.sType = VK_STRUCTURE_TYPE_IMPORT_MEMORY_HOST_POINTER_INFO_EXT;
+    import.handleType = kHostAllocation;
+    import.pHostPointer = s.address;
+    VkMemoryAllocateInfo allocate{};
+    allocate.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+    allocate.pNext = &import;
+    allocate.allocationSize = s.bytes;
+    allocate.memoryTypeIndex = *type;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    if (VkResult r = vkAllocateMemory(device, &allocate, nullptr, &memory); r != VK_SUCCESS) {
+        return engine::vk_fail("vkAllocateMemory (import of a shared-memory segment)", r);
+    }
+    s.memory = engine::MemoryHandle(device, memory);
+    if (VkResult r = vkBindImageMemory(device, image, memory, 0); r != VK_SUCCESS) {
+        return engine::vk_fail("vkBindImageMemory (shared-memory window image)", r);
+    }
+    auto view = engine::create_image_view(device, image, kFormat, VK_IMAGE_ASPECT_COLOR_BIT,
+                                          "vkCreateImageView (shared-memory window image)");
+    if (!view) {
+        return std::unexpected(view.error());
+    }
+    s.view = std::move(*view);
+    return {};
+}
+
+engine::Result<void> ShmPresenter::map_segment(Segment& s, VkDeviceSize needed) const {
     VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{};
     host.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT;
     VkPhysicalDeviceProperties2 props{};
     props.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
     props.pNext = &host;
-    vkGetPhysicalDeviceProperties2(context.physical_device(), &props);
+    vkGetPhysicalDeviceProperties2(context_->physical_device(), &props);
+    // An imported pointer and size must both be multiples of the alignment (shmat's mapping is
+    // page-aligned, and so is the alignment on every implementation seen).
     const VkDeviceSize align = std::max<VkDeviceSize>(host.minImportedHostPointerAlignment, 1);
-
-    for (Segment& s : p.images_) {
-        VkExternalMemoryImageCreateInfo external{};
-        external.sType = VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_IMAGE_CREATE_INFO;
-        external.handleTypes = kHostAllocation;
-        VkImageCreateInfo info{};
-        info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
-        info.pNext = &external;
-        info.imageType = VK_IMAGE_TYPE_2D;
-        info.format = kFormat;
-        info.extent = {extent.width, extent.height, 1};
-        info.mipLevels = 1;
-        info.arrayLayers = 1;
-        info.samples = VK_SAMPLE_COUNT_1_BIT;
-        info.tiling = VK_IMAGE_TILING_LINEAR;  // the server reads the rows as they lie
-        info.usage = kUsage;
-        info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-        info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        VkImage image = VK_NULL_HANDLE;
-        if (VkResult r = vkCreateImage(device, &info, nullptr, &image); r != VK_SUCCESS) {
-            return engine::vk_fail("vkCreateImage (shared-memory window image)", r);
-        }
-        s.image = engine::ImageHandle(device, image);
-        VkMemoryRequirements needs{};
-        vkGetImageMemoryRequirements(device, image, &needs);
-        const VkDeviceSize bytes = (needs.size + align - 1) / align * align;
-        s.shmid = shmget(IPC_PRIVATE, static_cast<size_t>(bytes), IPC_CREAT | 0600);
-        if (s.shmid < 0) {
-            return engine::fail(engine::Error::Kind::kVulkan,
-                                "shmget of " + std::to_string(bytes) + " bytes failed");
-        }
-        s.address = shmat(s.shmid, nullptr, 0);
-        if (s.address == reinterpret_cast<void*>(-1)) {
-            s.address = nullptr;
-            return engine::fail(engine::Error::Kind::kVulkan, "shmat failed");
-        }
-        VkMemoryHostPointerPropertiesEXT pointer{};
-        pointer.sType = VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT;
-        if (VkResult r = host_pointer_properties(device, kHostAllocation, s.address, &pointer);
-            r != VK_SUCCESS) {
-            return engine::vk_fail("vkGetMemoryHostPointerPropertiesEXT", r);
-        }
-        auto type = context.find_memory_type(needs.memoryTypeBits & pointer.memoryTypeBits,
-                                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
-                                             VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-        if (!type) {
-            return engine::fail(engine::Error::Kind::kVulkan,
-                                "no memory type can hold an image in imported host memory");
-        }
-        VkImportMemoryHostPointerInfoEXT import{};
-        import.sType = VK_STRUCTURE_TYPE_IMPORT_MEMORY_HOST_POINTER_INFO_EXT;
-        import.handleType = kHostAllocation;
-        import.pHostPointer = s.address;
-        VkMemoryAllocateInfo allocate{};
-        allocate.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-        allocate.pNext = &import;
-        allocate.allocationSize = bytes;
-        allocate.memoryTypeIndex = *type;
-        VkDeviceMemory memory = VK_NULL_HANDLE;
-        if (VkResult r = vkAllocateMemory(device, &allocate, nullptr, &memory); r != VK_SUCCESS) {
-            return engine::vk_fail("vkAllocateMemory (import of a shared-memory segment)", r);
-        }
-        s.memory = engine::MemoryHandle(device, memory);
-        if (VkResult r = vkBindImageMemory(device, image, memory, 0); r != VK_SUCCESS) {
-            return engine::vk_fail("vkBindImageMemory (shared-memory window image)", r);
-        }
-        VkImageSubresource whole{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0};
-        VkSubresourceLayout layout{};
-        vkGetImageSubresourceLayout(device, image, &whole, &layout);
-        if (layout.offset != 0 || layout.rowPitch % 4 != 0) {
-            return engine::fail(engine::Error::Kind::kVulkan,
-                                "the linear image's rows are not whole pixels from offset 0");
-        }
-        s.row_pixels = static_cast<uint32_t>(layout.rowPitch / 4);
-        auto view = engine::create_image_view(device, image, kFormat, VK_IMAGE_ASPECT_COLOR_BIT,
-                                              "vkCreateImageView (shared-memory window image)");
-        if (!view) {
-            return std::unexpected(view.error());
-        }
-        s.view = std::move(*view);
-
-        auto* info_x = new XShmSegmentInfo{};
-        s.xinfo = info_x;
-        info_x->shmid = s.shmid;
-        info_x->shmaddr = static_cast<char*>(s.address);
-        info_x->readOnly = True;  // the server only reads
-        XImage* ximage = XShmCreateImage(display, attributes.visual, 24, ZPixmap, info_x->shmaddr,
-                                         info_x, s.row_pixels, extent.height);
-        if (ximage == nullptr || ximage->bits_per_pixel != 32 ||
-            ximage->bytes_per_line != static_cast<int>(layout.rowPitch)) {
-            if (ximage != nullptr) {
-                ximage->data = nullptr;  // the segment is ours, not Xlib's to free
-                XDestroyImage(ximage);
-            }
-            return engine::fail(engine::Error::Kind::kVulkan,
-                                "XShmCreateImage made no image matching the Vulkan image's rows");
-        }
-        s.ximage = ximage;
-        XErrorHandler previous = XSetErrorHandler(count_x11_error);
-        g_caught_x11_errors = 0;
-        const Status attached = XShmAttach(display, info_x);
-        XSync(display, False);
-        XSetErrorHandler(previous);
-        if (attached == 0 || g_caught_x11_errors > 0) {
-            return engine::fail(engine::Error::Kind::kVulkan,
-                                "the X server could not attach the shared-memory segment "
-                                "(XShmAttach; a server on another machine cannot)");
-        }
-        s.attached = true;
-        // Removed now, it goes away with the last detach even if this process is killed.
-        shmctl(s.shmid, IPC_RMID, nullptr);
+    s.bytes = (needed + align - 1) / align * align;
+    s.shmid = shmget(IPC_PRIVATE, static_cast<size_t>(s.bytes), IPC_CREAT | 0600);
+    if (s.shmid < 0) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "shmget of " + std::to_string(s.bytes) + " bytes failed");
     }
-    return p;
+    s.address = shmat(s.shmid, nullptr, 0);
+    if (s.address == reinterpret_cast<void*>(-1)) {
+        s.address = nullptr;
+        return engine::fail(engine::Error::Kind::kVulkan, "shmat failed");
+    }
+    return {};
+}
+
+engine::Result<void> ShmPresenter::attach(Segment& s) const {
+    Display* display = display_of(display_);
+    VkImageSubresource whole{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0};
+    VkSubresourceLayout layout{};
+    vkGetImageSubresourceLayout(context_->device(), s.image.get(), &whole, &layout);
+    if (layout.offset != 0 || layout.rowPitch % 4 != 0) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "the linear image's rows are not whole pixels from offset 0");
+    }
+    s.row_pixels = static_cast<uint32_t>(layout.rowPitch / 4);
+    XWindowAttributes attributes{};
+    XGetWindowAttributes(display, static_cast<::Window>(window_), &attributes);
+    auto* info = new XShmSegmentInfo{};
+    s.xinfo = info;
+    info->shmid = s.shmid;
+    info->shmaddr = static_cast<char*>(s.address);
+    info->readOnly = True;  // the server only reads
+    // As wide as a row of the Vulkan image, so its bytes_per_line is the image's row pitch.
+    XImage* ximage = XShmCreateImage(display, attributes.visual, 24, ZPixmap, info->shmaddr, info,
+                                     s.row_pixels, extent_.height);
+    if (ximage != nullptr) {
+        s.ximage = ximage;  // release() destroys it
+    }
+    if (ximage == nullptr || ximage->bits_per_pixel != 32 ||
+        ximage->bytes_per_line != static_cast<int>(layout.rowPitch)) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "XShmCreateImage made no image matching the Vulkan image's rows");
+    }
+    XErrorHandler previous = XSetErrorHandler(count_x11_error);
+    g_caught_x11_errors = 0;
+    const Status attached = XShmAttach(display, info);
+    XSync(display, False);
+    XSetErrorHandler(previous);
+    if (attached == 0 || g_caught_x11_errors > 0) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "the X server could not attach the shared-memory segment "
+                            "(XShmAttach; a server on another machine cannot)");
+    }
+    s.attached = true;
+    // Marked for removal now, the segment goes with the last detach even if this process dies.
+    shmctl(s.shmid, IPC_RMID, nullptr);
+    return {};
 }
 
 engine::Result<void> ShmPresenter::present(uint32_t index, VkFence rendered) {

@@ -83,7 +83,11 @@ class ShmPresenter {
         void* ximage = nullptr;   // XImage over the segment, rows of row_pixels
         bool attached = false;    // XShmAttach succeeded: detach before the memory goes
         uint32_t row_pixels = 0;  // row pitch in pixels (the driver's, >= extent.width)
+        VkDeviceSize bytes = 0;   // the segment's size
     };
+    engine::Result<void> create_image(Segment& s) const;  // image, segment, import, view
+    engine::Result<void> map_segment(Segment& s, VkDeviceSize needed) const;
+    engine::Result<void> attach(Segment& s) const;  // the XImage over it, XShmAttach
     void release();
 
     const engine::Context* context_ = nullptr;

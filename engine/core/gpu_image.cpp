@@ -8,13 +8,8 @@
 
 namespace engine {
 
-Result<GpuImage> GpuImage::create(const Context& context, VkFormat format, VkExtent2D extent,
-                                  VkImageUsageFlags usage, VkImageAspectFlags aspect) {
-    VkDevice device = context.device();
-    GpuImage out;
-    out.format_ = format;
-    out.extent_ = extent;
-
+VkImageCreateInfo image_2d_info(VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+                                VkImageTiling tiling) {
     VkImageCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
     info.imageType = VK_IMAGE_TYPE_2D;
@@ -23,10 +18,21 @@ Result<GpuImage> GpuImage::create(const Context& context, VkFormat format, VkExt
     info.mipLevels = 1;
     info.arrayLayers = 1;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.tiling = tiling;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    return info;
+}
+
+Result<GpuImage> GpuImage::create(const Context& context, VkFormat format, VkExtent2D extent,
+                                  VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+    VkDevice device = context.device();
+    GpuImage out;
+    out.format_ = format;
+    out.extent_ = extent;
+
+    const VkImageCreateInfo info = image_2d_info(format, extent, usage, VK_IMAGE_TILING_OPTIMAL);
     VkImage image = VK_NULL_HANDLE;
     if (VkResult r = vkCreateImage(device, &info, nullptr, &image); r != VK_SUCCESS) {
         return vk_fail("vkCreateImage", r);

@@ -31,6 +31,11 @@ class GpuImage {
     VkExtent2D extent_{0, 0};
 };
 
+/// What every image of vkshade is: 2D, one mip, one layer, one sample, exclusive, created in
+/// UNDEFINED layout (GpuImage's, the viewer's shared-memory window images).
+VkImageCreateInfo image_2d_info(VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+                                VkImageTiling tiling);
+
 /// A 2D view of one mip and layer of `image` (the GpuImage's own, a swapchain image). `call` names
 /// it in errors: "vkCreateImageView (swapchain) failed: ...".
 Result<ImageViewHandle> create_image_view(VkDevice device, VkImage image, VkFormat format,

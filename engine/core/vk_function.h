@@ -27,6 +27,11 @@ class VkFunction<R(VKAPI_PTR*)(Args...)> {
         return VkFunction(reinterpret_cast<Pointer>(vkGetInstanceProcAddr(instance, name)));
     }
 
+    /// vkGetDeviceProcAddr(device, name): null when the device lacks it (an extension not
+    /// enabled).
+    static VkFunction load_device(VkDevice device, const char* name) {
+        return VkFunction(reinterpret_cast<Pointer>(vkGetDeviceProcAddr(device, name)));
+    }
     explicit operator bool() const { return pointer_ != nullptr; }
 
     /// Calls the function; its VkResult, when it returns one, must be used.
