@@ -89,6 +89,14 @@ const char* param_name(Param param) {
             return "sRGB";
         case Param::kTwoSided:
             return "two-sided lighting";
+        case Param::kMaterials:
+            return "OBJ materials";
+        case Param::kMtlSceneColor:
+            return "object colour over the OBJ materials";
+        case Param::kMtlSceneSpecular:
+            return "specular over the OBJ materials";
+        case Param::kMtlSceneShininess:
+            return "shininess over the OBJ materials";
         case Param::kFps:
             return "fps";
         case Param::kGpu:

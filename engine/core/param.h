@@ -52,6 +52,10 @@ enum class Param {
     kImageSize,  ///< width and height together (device limits and memory)
     kSrgb,
     kTwoSided,
+    kMaterials,          ///< an OBJ's MTL materials drawn or not (`--materials`)
+    kMtlSceneColor,      ///< the object colour replaces every material's Kd
+    kMtlSceneSpecular,   ///< the specular strength replaces every material's Ks
+    kMtlSceneShininess,  ///< the shininess replaces every material's Ns
     kFps,
     // The device.
     kGpu,

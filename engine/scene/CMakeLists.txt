@@ -7,6 +7,7 @@ add_library(vkshade_scene STATIC
   transform.cpp
   mesh.cpp
   mesh_order.cpp
+  mesh_parts.cpp
   teapot.cpp
   crease_normals.cpp
   lighting.cpp)

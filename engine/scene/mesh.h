@@ -8,6 +8,8 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -22,12 +24,35 @@ struct Vertex {
 };
 static_assert(sizeof(Vertex) == 24, "Vertex must stay tightly packed for the vertex input state");
 
+/// What a model's file says a group of faces is drawn with (an OBJ's `usemtl` material, from its
+/// MTL library); a value not given is the scene's.
+struct PartMaterial {
+    std::string name;
+    std::optional<glm::dvec3> color;  ///< Kd
+    std::optional<double> specular;   ///< from Ks (app/scene_io/mtl_file.h)
+    std::optional<double> shininess;  ///< Ns
+
+    bool operator==(const PartMaterial&) const = default;
+};
+
+/// A contiguous range of a mesh's triangles drawn with one material (one draw).
+struct MeshPart {
+    uint32_t first_triangle = 0;
+    uint32_t triangle_count = 0;
+    bool has_material = false;  ///< false: faces without a (known) material, the scene's values
+    PartMaterial material;
+};
+
 struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;  ///< three per triangle
     /// One id per triangle: triangles with different ids may meet at a normal discontinuity
     /// (the cube's faces). The image comparison masks a band where ids differ.
     std::vector<uint32_t> patch_ids;
+    /// Empty (one part, the scene's material) for every mesh but an OBJ model with `usemtl`
+    /// groups: then its triangles are grouped by material (engine/scene/mesh_parts.h), one part
+    /// each, in order, covering every triangle.
+    std::vector<MeshPart> parts;
 
     size_t triangle_count() const { return indices.size() / 3; }
 };

@@ -6,14 +6,33 @@
 #include <limits>
 
 namespace engine {
+namespace {
+
+/// mesh.parts, or one part over the whole mesh.
+std::vector<MeshPart> parts_or_whole(const Mesh& mesh) {
+    if (!mesh.parts.empty()) {
+        return mesh.parts;
+    }
+    MeshPart whole;
+    whole.triangle_count = static_cast<uint32_t>(mesh.triangle_count());
+    return {whole};
+}
+
+}  // namespace
 
 GpuMeshData order_for_gpu(const Mesh& mesh) {
     GpuMeshData out;
     std::vector<uint32_t> indices = mesh.indices;
     std::vector<Vertex> vertices = mesh.vertices;
     if (mesh.triangle_count() >= kKeepOrderBelow) {
-        meshopt_optimizeVertexCache(indices.data(), mesh.indices.data(), indices.size(),
-                                    mesh.vertices.size());
+        // Per part: a part is one draw, so its triangles stay in its range (a mesh without parts
+        // is one range, ordered as before parts existed).
+        for (const MeshPart& part : parts_or_whole(mesh)) {
+            const size_t first = 3 * size_t{part.first_triangle};
+            const size_t count = 3 * size_t{part.triangle_count};
+            meshopt_optimizeVertexCache(indices.data() + first, mesh.indices.data() + first, count,
+                                        mesh.vertices.size());
+        }
         // Renumbers the vertices in first-use order and drops unused ones: fetches become
         // sequential and the index range compact.
         const size_t used =

@@ -289,4 +289,14 @@ const char* to_string(UpAxis up) {
     return "unknown";
 }
 
+const char* to_string(MaterialsMode mode) {
+    switch (mode) {
+        case MaterialsMode::kFile:
+            return "file";
+        case MaterialsMode::kNone:
+            return "none";
+    }
+    return "unknown";
+}
+
 }  // namespace engine

@@ -28,6 +28,25 @@ enum class NormalsMode {
 /// Which model axis points up in an OBJ file (`--up`): Z-up models are turned so +Z becomes +Y.
 enum class UpAxis { kY, kZ };
 
+/// Whether an OBJ model's MTL materials are drawn (`--materials`).
+enum class MaterialsMode {
+    kFile,  ///< each `usemtl` group in its material's Kd, Ks and Ns where the material gives them
+    kNone,  ///< the whole model in the scene's object colour and material
+};
+
+/// How an OBJ model's materials are drawn (scene keys "mtl.*"; engine/scene/mesh_parts.h).
+struct MtlUse {
+    MaterialsMode mode = MaterialsMode::kFile;
+    /// The scene's value replaces that value of every material: an explicit --object-color,
+    /// --specular or --shininess sets these (a flag the user typed wins over the file); a scene
+    /// file says so with the keys themselves, as `--save-scene` writes them.
+    bool scene_color = false;
+    bool scene_specular = false;
+    bool scene_shininess = false;
+
+    bool operator==(const MtlUse&) const = default;
+};
+
 /// Light and surface strengths of the lighting model (DESIGN.md).
 struct Material {
     double ambient = 0.1;     ///< ka, >= 0
@@ -108,6 +127,7 @@ struct SceneParams {
     bool srgb = false;  ///< gamma-correct output instead of writing linear values to UNORM
     /// Back faces drawn too, lit with the flipped normal (`--two-sided`); default: culled.
     bool two_sided = false;
+    MtlUse mtl;         ///< an OBJ model's MTL materials (`--materials`)
     double fps = 60.0;  ///< capture time step: t = frame / fps
 
     /// Equal values render equal frames (the renderer validates a value once, not every frame).
@@ -158,5 +178,6 @@ const char* to_string(Shading shading);
 const char* to_string(MeshKind kind);
 const char* to_string(NormalsMode mode);
 const char* to_string(UpAxis up);
+const char* to_string(MaterialsMode mode);
 
 }  // namespace engine
