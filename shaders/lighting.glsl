@@ -8,8 +8,9 @@
 // Per draw: 128 bytes, the guaranteed minimum of maxPushConstantsSize.
 layout(push_constant, std430) uniform DrawConstants {
     mat4 model;            // model space -> camera-relative world space
-    vec4 normal_matrix[3]; // columns of cofactor(model3x3)·sign(det), w unused
-    vec4 color;            // object colour (rgb); the lamp's is the light colour
+    vec4 normal_matrix[3]; // columns of cofactor(model3x3)·sign(det); [0].w: the draw's shininess
+    vec4 color;            // object colour (rgb) and specular strength (a) of the draw (a part of
+                           // an OBJ model is drawn in its material's); the lamp's is the light's
 } draw;
 
 // Per frame: camera, light and material.
@@ -17,7 +18,8 @@ layout(set = 0, binding = 0, std140) uniform FrameUniforms {
     mat4 view_proj;   // camera-relative world -> clip (the view has no translation)
     vec4 light_pos;   // camera-relative
     vec4 light_color;
-    vec4 material;    // ambient, diffuse, specular, shininess
+    vec4 material;    // ambient, diffuse (and the scene's specular, shininess: the draws carry
+                      // their own, in draw.color.a and draw.normal_matrix[0].w)
     vec4 view_pos;    // camera-relative eye, (0,0,0) unless a test moves it
 } frame;
 
@@ -73,8 +75,8 @@ vec3 phong_lighting(vec3 p, vec3 n_in, vec3 object_color) {
 
     float ka = frame.material.x;
     float kd = frame.material.y;
-    float ks = frame.material.z;
-    float shininess = frame.material.w;
+    float ks = draw.color.a;
+    float shininess = draw.normal_matrix[0].w;
     vec3 light = frame.light_color.rgb;
 
     float n_dot_l = dot(n, l);

@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "engine/scene/lighting.h"
+#include "engine/scene/mesh_parts.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
@@ -199,13 +200,19 @@ struct ShadingContext {
     glm::dmat4 model;
     glm::dmat3 normal_matrix;
     glm::dvec3 eye;
-    glm::dvec3 light_pos;                   ///< camera-relative
-    std::vector<glm::dvec3> vertex_colors;  ///< Gouraud only: the lighting model per mesh vertex
+    glm::dvec3 light_pos;  ///< camera-relative
+    /// The draws, as the GPU makes them (engine/scene/mesh_parts.h), and each triangle's draw.
+    std::vector<DrawnPart> parts;
+    std::vector<uint32_t> part_of_triangle;
+    /// Gouraud only: the lighting model per part and mesh vertex (a vertex two parts share is lit
+    /// once in each, as each draw lights it).
+    std::vector<std::vector<glm::dvec3>> vertex_colors;
 
-    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& model_normal) const {
+    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& model_normal,
+                        const Surface& surface) const {
         return shade(LightingInputs{position, normal_matrix * model_normal, light_pos,
-                                    glm::dvec3(0.0), params.light.color, params.object_color,
-                                    params.material});
+                                    glm::dvec3(0.0), params.light.color, surface.color,
+                                    surface.material});
     }
     glm::dvec3 vertex_position(uint32_t index) const {
         return glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[index].position), 1.0)) - eye;
@@ -223,21 +230,24 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
     const uint32_t i1 = ctx.mesh.indices[3 * t + 1];
     const uint32_t i2 = ctx.mesh.indices[3 * t + 2];
     const double w0 = 1.0 - hit.u - hit.v;
+    const uint32_t part = ctx.part_of_triangle[t];
     if (ctx.params.shading == Shading::kGouraud) {
-        return w0 * ctx.vertex_colors[i0] + hit.u * ctx.vertex_colors[i1] +
-               hit.v * ctx.vertex_colors[i2];
+        const std::vector<glm::dvec3>& colors = ctx.vertex_colors[part];
+        return w0 * colors[i0] + hit.u * colors[i1] + hit.v * colors[i2];
     }
     const auto normal = [&](uint32_t i) { return glm::dvec3(ctx.mesh.vertices[i].normal); };
     const glm::dvec3 n = w0 * normal(i0) + hit.u * normal(i1) + hit.v * normal(i2);
     const glm::dvec3 p = w0 * hit.triangle->a + hit.u * hit.triangle->b + hit.v * hit.triangle->c;
-    return ctx.shade_at(p, n);
+    return ctx.shade_at(p, n, ctx.parts[part].surface);
 }
 
-// Gouraud's per-vertex colours: each vertex lit with its own transformed normal and position.
-std::vector<glm::dvec3> gouraud_vertex_colors(const ShadingContext& ctx) {
+// Gouraud's per-vertex colours: each vertex lit with its own transformed normal and position, in
+// the surface of `part`.
+std::vector<glm::dvec3> gouraud_vertex_colors(const ShadingContext& ctx, const Surface& surface) {
     std::vector<glm::dvec3> colors(ctx.mesh.vertices.size());
     for (uint32_t i = 0; i < colors.size(); ++i) {
-        colors[i] = ctx.shade_at(ctx.vertex_position(i), glm::dvec3(ctx.mesh.vertices[i].normal));
+        colors[i] =
+            ctx.shade_at(ctx.vertex_position(i), glm::dvec3(ctx.mesh.vertices[i].normal), surface);
     }
     return colors;
 }
@@ -309,9 +319,24 @@ ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, dou
         rasterize(cam, tri, hits);
     }
 
-    ShadingContext ctx{params, mesh, model, normal_matrix(model), eye, light_world - eye, {}};
+    ShadingContext ctx{params,
+                       mesh,
+                       model,
+                       normal_matrix(model),
+                       eye,
+                       light_world - eye,
+                       drawn_parts(params, mesh),
+                       {},
+                       {}};
+    ctx.part_of_triangle.resize(mesh.triangle_count());
+    for (uint32_t p = 0; p < ctx.parts.size(); ++p) {
+        const DrawnPart& part = ctx.parts[p];
+        std::fill_n(ctx.part_of_triangle.begin() + part.first_triangle, part.triangle_count, p);
+    }
     if (params.shading == Shading::kGouraud) {
-        ctx.vertex_colors = gouraud_vertex_colors(ctx);
+        for (const DrawnPart& part : ctx.parts) {
+            ctx.vertex_colors.push_back(gouraud_vertex_colors(ctx, part.surface));
+        }
     }
     ReferenceImage image;
     image.color = ImageRgba32f{width, height, std::vector<glm::vec4>(hits.size())};

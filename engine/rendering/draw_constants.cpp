@@ -79,9 +79,15 @@ DrawConstants object_constants(const SceneParams& params, const FrameSetup& setu
     for (int i = 0; i < 3; ++i) {
         dc.normal_matrix[i] = glm::vec4(normal[i], 0.0f);
     }
-    dc.color = glm::vec4(glm::vec3(params.object_color), 1.0f);
+    apply_surface(dc, surface_for(params, nullptr));
     assert(is_finite(dc) && "validate() bounds the inputs so that the draw constants are finite");
     return dc;
+}
+
+void apply_surface(DrawConstants& constants, const Surface& surface) {
+    constants.color =
+        glm::vec4(glm::vec3(surface.color), static_cast<float>(surface.material.specular));
+    constants.normal_matrix[0].w = to_gpu_exponent(surface.material.shininess);
 }
 
 DrawConstants lamp_constants(const SceneParams& params) {

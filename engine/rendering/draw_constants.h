@@ -16,6 +16,7 @@
 #include "engine/core/error.h"
 #include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
+#include "engine/scene/mesh_parts.h"
 #include "engine/scene/scene_params.h"
 
 namespace engine {
@@ -32,8 +33,14 @@ struct FrameSetup {
 FrameSetup frame_setup(const SceneParams& params, double t);
 
 /// The object's push constants: model relative to the camera (subtracted in double), the normal
-/// matrix rescaled into float's range (to_gpu_normal_matrix), the object colour.
+/// matrix rescaled into float's range (to_gpu_normal_matrix), the scene's surface
+/// (apply_surface; a material part's draw replaces it with its own).
 DrawConstants object_constants(const SceneParams& params, const FrameSetup& setup);
+
+/// Puts a draw's surface into its push constants: the colour in color.rgb, the specular strength
+/// in color.a, the shininess (to_gpu_exponent) in normal_matrix[0].w (the slots the 128 bytes
+/// had free; shaders/lighting.glsl reads them there).
+void apply_surface(DrawConstants& constants, const Surface& surface);
 
 /// The lamp's push constants: only its size and colour (lamp.vert adds the light position from the
 /// frame uniforms, so a moving light does not change what is recorded).

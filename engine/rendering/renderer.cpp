@@ -8,6 +8,7 @@
 
 #include "engine/core/pipeline_layout.h"
 #include "engine/scene/mesh_order.h"
+#include "engine/scene/mesh_parts.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
@@ -120,11 +121,13 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
 Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     // Validated once per distinct value, not every frame: validation builds its messages as
     // strings, and a steady capture must not allocate per frame.
+    bool draws_stale = false;  // the object's draws follow the params and the mesh's parts
     if (!validated_ || !(*validated_ == params)) {
         if (auto valid = validate(params); !valid) {
             return valid;
         }
         validated_ = params;
+        draws_stale = true;
     }
     if (!object_params_ || !(*object_params_ == params.mesh)) {
         Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
@@ -150,9 +153,17 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         object_ = std::move(*gpu);
         object_params_ = params.mesh;
         object_triangles_ = mesh->triangle_count();
+        object_parts_ = std::move(mesh->parts);
         ++counters_.mesh_uploads;
+        draws_stale = true;
     }
-    const PipelineKey object_key = key_for(params);
+    if (draws_stale) {
+        update_object_draws(params);
+    }
+    PipelineKey object_key = key_for(params);
+    if (draws_specular_) {
+        object_key.terms |= kTermSpecular;  // a material's Ks where the scene's specular is 0
+    }
     auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());
@@ -178,6 +189,19 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     return {};
 }
 
+void SceneRenderer::update_object_draws(const SceneParams& params) {
+    const std::vector<DrawnPart> parts = drawn_parts(params, object_parts_, object_triangles_);
+    object_draws_.clear();
+    for (const DrawnPart& part : parts) {
+        DrawConstants surface{};
+        apply_surface(surface, part.surface);
+        object_draws_.push_back(ObjectDraw{3 * part.first_triangle, 3 * part.triangle_count,
+                                           surface.color, surface.normal_matrix[0].w});
+    }
+    draws_specular_ = any_specular(parts);
+    ++object_draws_version_;
+}
+
 void SceneRenderer::note_variant(const PipelineKey& key) {
     for (const PipelineKey& used : variants_used_) {
         if (used == key) {
@@ -193,7 +217,8 @@ bool RecordedPass::operator==(const RecordedPass& o) const {
            height == o.height && clear == o.clear && object_pipeline == o.object_pipeline &&
            object_vertices == o.object_vertices && object_indices == o.object_indices &&
            object_index_count == o.object_index_count && object_index_type == o.object_index_type &&
-           lamp_pipeline == o.lamp_pipeline &&
+           object_draws == o.object_draws && object_draw_count == o.object_draw_count &&
+           object_draws_version == o.object_draws_version && lamp_pipeline == o.lamp_pipeline &&
            std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
            std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
 }
@@ -213,6 +238,9 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     pass.object_index_count = object_->index_count;
     pass.object_index_type = object_->index_type;
     pass.object = object_constants(params, setup);
+    pass.object_draws = object_draws_.data();
+    pass.object_draw_count = static_cast<uint32_t>(object_draws_.size());
+    pass.object_draws_version = object_draws_version_;
     pass.lamp_pipeline = lamp_pipeline_;
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
         pass.lamp = lamp_constants(params);
@@ -275,11 +303,19 @@ void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
 
     if (pass.object_pipeline != VK_NULL_HANDLE) {  // null: a clear-only frame
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.object_pipeline);
-        vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(pass.object), &pass.object);
         vkCmdBindVertexBuffers(cmd, 0, 1, &pass.object_vertices, &zero);
         vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, pass.object_index_type);
-        vkCmdDrawIndexed(cmd, pass.object_index_count, 1, 0, 0, 0);
-        ++counters_.object_draws;
+        // One draw per material part (one for a mesh without materials): the same transform, the
+        // part's colour and strengths in the free .w / .a slots of the 128 bytes.
+        for (uint32_t i = 0; i < pass.object_draw_count; ++i) {
+            const ObjectDraw& draw = pass.object_draws[i];
+            DrawConstants constants = pass.object;
+            constants.color = draw.color;
+            constants.normal_matrix[0].w = draw.shininess;
+            vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(constants), &constants);
+            vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, 0, 0);
+            ++counters_.object_draws;
+        }
     }
 
     if (pass.lamp_pipeline != VK_NULL_HANDLE) {

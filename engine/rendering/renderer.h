@@ -38,6 +38,15 @@ struct RenderCounters {
     uint64_t uniform_updates = 0;  ///< per-frame uniform writes (one per frame rendered)
 };
 
+/// One draw of the object: an index range and the part's colour (rgb, specular strength in a) and
+/// shininess, as they go into the push constants (apply_surface).
+struct ObjectDraw {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    glm::vec4 color{0.0f};
+    float shininess = 0.0f;
+};
+
 /// Everything a recorded render pass holds besides the per-frame uniforms. Two frames with equal
 /// RecordedPass values record the same commands, so a command buffer recorded for the first can be
 /// submitted again for the second: only the uniform buffer (camera, light, material) is rewritten.
@@ -53,7 +62,12 @@ struct RecordedPass {
     VkBuffer object_indices = VK_NULL_HANDLE;
     uint32_t object_index_count = 0;
     VkIndexType object_index_type = VK_INDEX_TYPE_UINT32;
-    DrawConstants object{};
+    DrawConstants object{};  ///< the object's transform; each draw sets its colour and strengths
+    /// The object's draws, one per material part: the renderer's array, valid until its next
+    /// prepare(); `object_draws_version` changes whenever their contents do.
+    const ObjectDraw* object_draws = nullptr;
+    uint32_t object_draw_count = 0;
+    uint64_t object_draws_version = 0;
     VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
     DrawConstants lamp{};
 
@@ -102,6 +116,8 @@ class SceneRenderer {
     /// The distinct pipeline keys prepare() chose for a frame so far, in first-use order.
     const std::vector<PipelineKey>& variants_used() const { return variants_used_; }
     size_t triangle_count() const { return object_triangles_; }
+    /// The material parts of the mesh drawn (empty for a mesh without materials).
+    const std::vector<MeshPart>& mesh_parts() const { return object_parts_; }
 
   private:
     struct GpuMesh {
@@ -112,6 +128,9 @@ class SceneRenderer {
     };
     static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
     void note_variant(const PipelineKey& key);
+    /// The object's draws for `params` and the mesh's parts (on a change only: no per-frame
+    /// allocation).
+    void update_object_draws(const SceneParams& params);
     void record_draw_commands(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass);
 
     const Context* context_ = nullptr;
@@ -126,6 +145,10 @@ class SceneRenderer {
     std::optional<GpuMesh> object_;
     std::optional<GpuMesh> lamp_;
     size_t object_triangles_ = 0;
+    std::vector<MeshPart> object_parts_;
+    std::vector<ObjectDraw> object_draws_;
+    uint64_t object_draws_version_ = 0;
+    bool draws_specular_ = false;  // some draw has a specular strength above 0
     // Resolved by prepare() for record().
     VkPipeline object_pipeline_ = VK_NULL_HANDLE;
     VkPipeline lamp_pipeline_ = VK_NULL_HANDLE;

@@ -14,9 +14,11 @@ namespace engine {
 
 /// layout(push_constant, std430) uniform DrawConstants — per draw.
 struct DrawConstants {
-    glm::mat4 model;             ///< model space -> camera-relative world
-    glm::vec4 normal_matrix[3];  ///< columns of the normal matrix (mat3 columns are 16 bytes apart)
-    glm::vec4 color;             ///< object colour; the lamp's is the light colour
+    glm::mat4 model;  ///< model space -> camera-relative world
+    /// Columns of the normal matrix (mat3 columns are 16 bytes apart); [0].w: the draw's shininess.
+    glm::vec4 normal_matrix[3];
+    /// The draw's object colour (rgb) and specular strength (a); the lamp's is the light colour.
+    glm::vec4 color;
 };
 static_assert(offsetof(DrawConstants, model) == 0);
 static_assert(offsetof(DrawConstants, normal_matrix) == 64);
@@ -28,7 +30,8 @@ struct FrameUniforms {
     glm::mat4 view_proj;  ///< camera-relative world -> clip
     glm::vec4 light_pos;  ///< camera-relative
     glm::vec4 light_color;
-    glm::vec4 material;  ///< ambient, diffuse, specular, shininess
+    glm::vec4
+        material;  ///< ambient, diffuse, specular, shininess (the draws carry their own ks, s)
     glm::vec4 view_pos;  ///< camera-relative eye (the origin)
 };
 static_assert(offsetof(FrameUniforms, view_proj) == 0);
