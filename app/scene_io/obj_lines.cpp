@@ -154,6 +154,9 @@ class LineChecker {
         if (key == "s") {
             return smoothing_group(words);
         }
+        if (key == "usemtl" || key == "mtllib") {
+            return {};  // drawn: the materials (app/scene_io/mtl_file.h)
+        }
         note_ignored(key);
         return {};
     }

@@ -16,7 +16,7 @@
 
 namespace app {
 
-/// The statements a model holds that vkshade does not draw (o, g, usemtl, mtllib, l, p,
+/// The statements a model holds that vkshade does not draw (o, g, l, p,
 /// free-form geometry, and words that are not OBJ at all): passed over, and counted for --verbose.
 struct ObjIgnored {
     int64_t statements = 0;

@@ -21,8 +21,10 @@
 #include <vector>
 
 #include "app/scene_io/input_file.h"
+#include "app/scene_io/mtl_file.h"
 #include "app/scene_io/obj_lines.h"
 #include "engine/scene/crease_normals.h"
+#include "engine/scene/mesh_parts.h"
 
 namespace app {
 namespace {
@@ -45,6 +47,59 @@ class TextBuffer : public std::streambuf {
 // Limits against hostile files, each checked before the memory or time it guards is spent.
 // The file is read whole: 1 GiB is several times the largest scanned models people render.
 constexpr size_t kMaxObjBytes = size_t{1} << 30;
+// MTL files hold a few lines per material: 64 MiB is far beyond any real library.
+constexpr size_t kMaxMtlBytes = size_t{1} << 26;
+
+/// tinyobjloader's hook for `mtllib`: reads the library through an MtlSource and checks it with
+/// parse_mtl (tinyobjloader's own MTL reader reads a bad number as 0). tinyobjloader assigns each
+/// face the index of its `usemtl` name in `matMap` (-1 before any usemtl or for an unknown name);
+/// the materials themselves are kept here, in the same order.
+class MtlReader : public tinyobj::MaterialReader {
+  public:
+    MtlReader(const MtlSource& source, ObjMaterialsUsed& used) : source_(source), used_(used) {}
+
+    bool operator()(const std::string& mtllib, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* names, std::string* /*warn*/,
+                    std::string* /*err*/) override {
+        if (error_) {
+            return false;  // the first bad library stops the load; later ones are not read
+        }
+        auto text = source_(mtllib);
+        if (!text) {
+            // Not an error: the model is still drawn, in the object colour (one warning line).
+            used_.warnings.push_back(text.error().message +
+                                     "; the faces that use its materials are drawn in the "
+                                     "object colour");
+            return false;
+        }
+        auto library = parse_mtl(text->text, text->name);
+        if (!library) {
+            error_ = library.error();
+            return false;
+        }
+        used_.libraries.push_back(text->name);
+        used_.texture_statements += library->texture_statements;
+        for (const MtlMaterial& m : library->materials) {
+            if (names->contains(m.name)) {
+                continue;  // defined by an earlier library: the first definition is drawn
+            }
+            (*names)[m.name] = static_cast<int>(materials_.size());
+            materials_.push_back(engine::PartMaterial{m.name, m.diffuse, m.specular, m.shininess});
+            materials->emplace_back();  // tinyobjloader's list only keeps the indices aligned
+        }
+        return true;
+    }
+
+    const std::optional<Error>& error() const { return error_; }
+    const std::vector<engine::PartMaterial>& materials() const { return materials_; }
+
+  private:
+    const MtlSource& source_;
+    ObjMaterialsUsed& used_;
+    std::vector<engine::PartMaterial> materials_;
+    std::optional<Error> error_;
+};
+
 glm::vec3 attrib_vec3(const std::vector<tinyobj::real_t>& values, int index) {
     const auto i = 3 * static_cast<size_t>(index);
     return {values[i], values[i + 1], values[i + 2]};
@@ -198,7 +253,8 @@ namespace {
 /// it, so a 30 MB file is not kept through the normals.
 Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std::string& name,
                             const MeshParams& params, ObjIgnored* ignored,
-                            ObjNormalsUsed* normals_used) {
+                            ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used,
+                            const MtlSource& mtl) {
     int64_t smoothing_statements = 0;
     if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
         return std::unexpected(checked.error());
@@ -209,15 +265,21 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
     std::string warning;
     std::string why;
     // Read in place: ObjReader::ParseFromString copies the text into a stringbuf, and the caller's
-    // copy for it was a second one (2 x 30 MB for a 1M-triangle model). Materials are not used:
-    // no MaterialReader keeps tinyobjloader from opening .mtl files.
+    // copy for it was a second one (2 x 30 MB for a 1M-triangle model). MTL libraries are read
+    // only through `mtl` (without one, tinyobjloader opens no file: the fuzzer stays in memory).
     TextBuffer buffer(text);
     std::istream stream(&buffer);
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &why, &stream, nullptr,
+    ObjMaterialsUsed materials_read;
+    MtlReader reader(mtl, materials_read);
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &why, &stream,
+                          mtl ? &reader : nullptr,
                           /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
         // tinyobjloader's messages end in a newline and may hold several: the user gets the first
         // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
         return engine::invalid_input(name + ": " + why.substr(0, why.find_first_of("\r\n")));
+    }
+    if (reader.error()) {
+        return std::unexpected(*reader.error());
     }
     if (owned != nullptr) {
         std::string().swap(*owned);  // `text` is not read again
@@ -237,6 +299,8 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
             shapes[0].mesh.smoothing_group_ids.insert(shapes[0].mesh.smoothing_group_ids.end(),
                                                       more.smoothing_group_ids.begin(),
                                                       more.smoothing_group_ids.end());
+            shapes[0].mesh.material_ids.insert(shapes[0].mesh.material_ids.end(),
+                                               more.material_ids.begin(), more.material_ids.end());
             shapes[s] = {};
         }
     }
@@ -246,8 +310,12 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
     // One smoothing group per triangle: tinyobjloader gives each triangle of a polygon the
     // polygon's group.
     std::vector<uint32_t> groups;
+    std::vector<int> material_ids;  // one per triangle, as the smoothing groups
     if (!shapes.empty()) {
         groups = std::move(shapes[0].mesh.smoothing_group_ids);
+        if (!reader.materials().empty()) {
+            material_ids = std::move(shapes[0].mesh.material_ids);
+        }
     }
     if (corners.empty() || corners.size() % 3 != 0) {
         return engine::invalid_input(name + ": the OBJ file has no faces ('f' lines)");
@@ -288,6 +356,16 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
     if (params.fit) {
         fit_to_unit_box(mesh);
     }
+    // Last, so the normals and the fit are those of the file's order: one part per material.
+    if (!reader.materials().empty()) {
+        if (material_ids.size() != mesh.triangle_count()) {
+            return engine::invalid_input(name + ": the materials do not match the faces");
+        }
+        engine::group_triangles_by_material(mesh, material_ids, reader.materials());
+    }
+    if (materials_used != nullptr) {
+        *materials_used = std::move(materials_read);
+    }
     return mesh;
 }
 
@@ -295,8 +373,35 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
 
 Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
                             const MeshParams& params, ObjIgnored* ignored,
-                            ObjNormalsUsed* normals_used) {
-    return parse_obj_text(text, nullptr, name, params, ignored, normals_used);
+                            ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used,
+                            const MtlSource& mtl) {
+    return parse_obj_text(text, nullptr, name, params, ignored, normals_used, materials_used, mtl);
+}
+
+MtlSource mtl_files_beside(const std::string& obj_path) {
+    const std::filesystem::path folder = std::filesystem::path(obj_path).parent_path();
+    return [folder](const std::string& mtllib) -> Result<MtlText> {
+        // An absolute name stays absolute: operator/ replaces the folder with it.
+        const std::filesystem::path path = folder / mtllib;
+        auto text = read_input_file(path, kMaxMtlBytes, "MTL file");
+        if (!text) {
+            return std::unexpected(text.error());
+        }
+        return MtlText{path.string(), std::move(*text)};
+    };
+}
+
+std::vector<std::string> material_messages(const ObjMaterialsUsed& used) {
+    std::vector<std::string> lines;
+    for (const std::string& warning : used.warnings) {
+        lines.push_back("vkshade: warning: " + warning);
+    }
+    if (used.texture_statements > 0) {
+        lines.push_back("vkshade: note: " + std::to_string(used.texture_statements) +
+                        " texture statement(s) (map_Kd, bump, ...) in the MTL files are not "
+                        "drawn: vkshade draws the materials' colours (Kd, Ks, Ns)");
+    }
+    return lines;
 }
 
 Result<Mesh> load_obj_mesh(const MeshParams& params) {
@@ -304,23 +409,48 @@ Result<Mesh> load_obj_mesh(const MeshParams& params) {
 }
 
 Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
-                            ObjNormalsUsed* normals_used) {
+                            ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used) {
     auto text = read_text(params.obj_path);
     if (!text) {
         return std::unexpected(text.error());
     }
-    return parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used);
+    ObjMaterialsUsed own;
+    auto mesh = parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used,
+                               materials_used != nullptr ? materials_used : &own,
+                               mtl_files_beside(params.obj_path));
+    if (mesh && materials_used == nullptr) {
+        for (const std::string& line : material_messages(own)) {
+            std::fprintf(stderr, "%s\n", line.c_str());
+        }
+    }
+    return mesh;
 }
 
 Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose,
-                                            ObjNormalsUsed* normals_used) {
+                                            ObjNormalsUsed* normals_used,
+                                            ObjMaterialsUsed* materials_used) {
     auto preloaded = std::make_shared<std::optional<Mesh>>();
     if (mesh.kind == engine::MeshKind::kObj) {
         ObjIgnored ignored;
         ObjNormalsUsed used;
-        auto loaded = load_obj_model(mesh, &ignored, &used);
+        ObjMaterialsUsed materials;
+        auto loaded = load_obj_model(mesh, &ignored, &used, &materials);
         if (!loaded) {
             return std::unexpected(loaded.error());
+        }
+        for (const std::string& line : material_messages(materials)) {
+            std::fprintf(stderr, "%s\n", line.c_str());
+        }
+        if (verbose != nullptr) {
+            for (const std::string& library : materials.libraries) {
+                std::fprintf(verbose, "vkshade: %s: materials from %s\n", mesh.obj_path.c_str(),
+                             library.c_str());
+            }
+        }
+        if (materials_used != nullptr) {
+            materials.parts = loaded->parts;
+            materials.triangles = loaded->triangle_count();
+            *materials_used = std::move(materials);
         }
         if (verbose != nullptr && ignored.statements > 0) {
             std::fprintf(verbose, "vkshade: %s\n",

@@ -229,17 +229,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadObj{kTri + "f 1 2 3\x7f\n", 4, "(0x7F)"}, BadObj{kTri + "f 1 2\v3\n", 4, "(0x0B)"}));
 
 TEST(ObjLoader, StatementsThatAreNotDrawnAreCountedByKeyword) {
-    const std::string text = "mtllib m.mtl\no thing\n" + kTri +
-                             "usemtl red\nf 1 2 3\nusemtl blue\nfoo 1 2\nusemtl red\n";
+    // usemtl and mtllib are drawn (the materials, tests/scenes/test_obj_materials.cpp).
+    const std::string text =
+        "mtllib m.mtl\no thing\n" + kTri + "g a\nf 1 2 3\ng b\nfoo 1 2\nusemtl red\ng a\n";
     app::ObjIgnored ignored;
     const auto mesh = app::parse_obj_mesh(text, "m.obj", obj_params(), &ignored);
     ASSERT_TRUE(mesh.has_value()) << mesh.error().message;
-    EXPECT_EQ(ignored.statements, 6);
+    EXPECT_EQ(ignored.statements, 5);
     ASSERT_FALSE(ignored.by_keyword.empty());
-    EXPECT_EQ(ignored.by_keyword[0], (std::pair<std::string, int64_t>{"usemtl", 3}));
+    EXPECT_EQ(ignored.by_keyword[0], (std::pair<std::string, int64_t>{"g", 3}));
     EXPECT_EQ(app::describe_ignored("m.obj", ignored),
-              "m.obj: ignored 6 statement(s) that vkshade does not draw: usemtl 3, foo 1, mtllib "
-              "1, o 1");
+              "m.obj: ignored 5 statement(s) that vkshade does not draw: g 3, foo 1, o 1");
 }
 
 TEST(ObjLoader, AModelKeptAtItsOwnSizeBeyondTheFloatSafeRangeIsRefused) {

@@ -1,0 +1,187 @@
+// app/scene_io/mtl_file.cpp — MTL parsing and checking (app/scene_io/mtl_file.h).
+#include "app/scene_io/mtl_file.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+namespace app {
+namespace {
+
+using engine::Result;
+
+// A line is split into words before it is checked: 1 MiB bounds that to a few MiB.
+constexpr size_t kMaxLineBytes = size_t{1} << 20;
+// More materials than any model has; bounds the memory a hostile file can ask for.
+constexpr size_t kMaxMaterials = size_t{1} << 16;
+
+std::vector<std::string_view> split_words(std::string_view line) {
+    std::vector<std::string_view> words;
+    size_t at = 0;
+    while (at < line.size()) {
+        const size_t start = line.find_first_not_of(" \t", at);
+        if (start == std::string_view::npos) {
+            break;
+        }
+        const size_t end = std::min(line.find_first_of(" \t", start), line.size());
+        words.push_back(line.substr(start, end - start));
+        at = end;
+    }
+    return words;
+}
+
+bool is_texture_statement(std::string_view keyword) {
+    return keyword.starts_with("map_") || keyword == "bump" || keyword == "disp" ||
+           keyword == "decal" || keyword == "refl" || keyword == "norm";
+}
+
+/// One line's context for messages and number parsing.
+struct Line {
+    const std::string& file;
+    size_t number;
+    std::string_view keyword;
+
+    engine::Error error(const std::string& what) const {
+        return engine::invalid_input(file + ":" + std::to_string(number) + ": " +
+                                     std::string(keyword) + ": " + what)
+            .error();
+    }
+
+    /// A finite number >= 0 and <= `most`.
+    Result<double> number_at(std::string_view text, double most) const {
+        std::string_view digits = text;
+        if (digits.size() > 1 && digits[0] == '+') {
+            digits.remove_prefix(1);
+        }
+        double value = 0.0;
+        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        const std::string got = ", got '" + std::string(text.substr(0, 40)) + "'";
+        if (ec != std::errc{} || end != digits.data() + digits.size() || !std::isfinite(value)) {
+            return std::unexpected(error("must be a finite number" + got));
+        }
+        if (value < 0.0 || value > most) {
+            char range[64];
+            std::snprintf(range, sizeof range, "must be in [0, %g]", most);
+            return std::unexpected(error(range + got));
+        }
+        return value;
+    }
+
+    /// "K r [g b]": one value is grey (g = b = r); each component in [0, 1].
+    Result<std::optional<glm::dvec3>> color(const std::vector<std::string_view>& words) const {
+        if (words.size() > 1 && (words[1] == "spectral" || words[1] == "xyz")) {
+            return std::optional<glm::dvec3>();  // other colour spaces: passed over
+        }
+        if (words.size() != 2 && words.size() != 4) {
+            return std::unexpected(
+                error("expects 1 or 3 numbers (r [g b]), got " + std::to_string(words.size() - 1)));
+        }
+        glm::dvec3 c(0.0);
+        for (int i = 0; i < 3; ++i) {
+            const size_t at = words.size() == 2 ? 1 : size_t(i) + 1;
+            auto value = number_at(words[at], 1.0);
+            if (!value) {
+                return std::unexpected(value.error());
+            }
+            c[i] = *value;
+        }
+        return std::optional<glm::dvec3>(c);
+    }
+};
+
+}  // namespace
+
+Result<MtlLibrary> parse_mtl(std::string_view text, const std::string& name) {
+    MtlLibrary library;
+    // The block being read: an index into library.materials (not a pointer: they move as the
+    // vector grows), or `repeated` for a name seen before (read and checked, not kept).
+    constexpr size_t kNone = SIZE_MAX;
+    constexpr size_t kRepeated = SIZE_MAX - 1;
+    size_t current_index = kNone;
+    MtlMaterial repeated;
+    size_t line_number = 0;
+    size_t start = 0;
+    while (start < text.size()) {
+        const size_t end = std::min(text.find_first_of("\r\n", start), text.size());
+        const size_t next = text.substr(end).starts_with("\r\n") ? end + 2 : end + 1;
+        ++line_number;
+        const std::string_view line = text.substr(start, end - start);
+        start = next;
+        const std::string at = name + ":" + std::to_string(line_number) + ": ";
+        if (line.size() > kMaxLineBytes) {
+            return engine::invalid_input(at + "the line is longer than " +
+                                         std::to_string(kMaxLineBytes) + " bytes");
+        }
+        if (std::ranges::any_of(line, [](char c) {
+                const auto u = static_cast<unsigned char>(c);
+                return (u < 0x20 && u != '\t') || u == 0x7F;
+            })) {
+            return engine::invalid_input(at + "a control byte; an MTL file is text");
+        }
+        const std::vector<std::string_view> words = split_words(line);
+        if (words.empty() || words[0].starts_with('#')) {
+            continue;
+        }
+        const Line here{name, line_number, words[0]};
+        if (words[0] == "newmtl") {
+            if (words.size() < 2) {
+                return std::unexpected(here.error("needs a material name"));
+            }
+            const std::string material(words[1]);
+            const bool seen = std::ranges::any_of(
+                library.materials, [&](const MtlMaterial& m) { return m.name == material; });
+            if (seen) {
+                repeated = MtlMaterial{material, {}, {}, {}};
+                current_index = kRepeated;
+                continue;
+            }
+            if (library.materials.size() >= kMaxMaterials) {
+                return std::unexpected(
+                    here.error("more than " + std::to_string(kMaxMaterials) + " materials"));
+            }
+            current_index = library.materials.size();
+            library.materials.push_back(MtlMaterial{material, {}, {}, {}});
+            continue;
+        }
+        if (is_texture_statement(words[0])) {
+            ++library.texture_statements;
+            continue;
+        }
+        const bool read = words[0] == "Kd" || words[0] == "Ks" || words[0] == "Ns";
+        if (!read) {
+            continue;  // Ka, Ke, Ni, d, Tr, illum, Pr, ...: no place in the lighting model
+        }
+        if (current_index == kNone) {
+            return std::unexpected(here.error("comes before any newmtl"));
+        }
+        MtlMaterial* current =
+            current_index == kRepeated ? &repeated : &library.materials[current_index];
+        if (words[0] == "Ns") {
+            if (words.size() != 2) {
+                return std::unexpected(
+                    here.error("expects 1 number, got " + std::to_string(words.size() - 1)));
+            }
+            auto value = here.number_at(words[1], 1e30);
+            if (!value) {
+                return std::unexpected(value.error());
+            }
+            current->shininess = *value;
+            continue;
+        }
+        auto color = here.color(words);
+        if (!color) {
+            return std::unexpected(color.error());
+        }
+        if (words[0] == "Kd") {
+            current->diffuse = *color;
+        } else if (color->has_value()) {
+            const glm::dvec3 ks = **color;
+            current->specular = (ks.x + ks.y + ks.z) / 3.0;
+        }
+    }
+    return library;
+}
+
+}  // namespace app
