@@ -70,6 +70,7 @@ struct Renderer {
     std::unique_ptr<engine::view::ViewPass> view;
     std::optional<engine::OffscreenRenderer> renderer;  // released before capture.json is built
     std::optional<ObjNormalsUsed> obj_normals;          // an OBJ model's, for capture.json
+    std::optional<ObjMaterialsUsed> obj_materials;      // an OBJ model's, for capture.json
 };
 
 /// Whether the capture's frames go through a compare view (engine/view/). The single view, sRGB
@@ -93,7 +94,9 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
         scene.srgb && !view ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
     // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
     ObjNormalsUsed obj_normals;
-    auto loader = make_mesh_loader(scene.mesh, options.verbose ? stderr : nullptr, &obj_normals);
+    ObjMaterialsUsed obj_materials;
+    auto loader = make_mesh_loader(scene.mesh, options.verbose ? stderr : nullptr, &obj_normals,
+                                   &obj_materials);
     if (!loader) {
         return std::unexpected(loader.error());
     }
@@ -122,9 +125,11 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     if (auto prepared = renderer->prepare(scene, double(first_frame) / scene.fps); !prepared) {
         return std::unexpected(prepared.error());
     }
-    Renderer setup{std::move(*cache), std::move(pass), std::move(*renderer), std::nullopt};
+    Renderer setup{std::move(*cache), std::move(pass), std::move(*renderer), std::nullopt,
+                   std::nullopt};
     if (scene.mesh.kind == engine::MeshKind::kObj) {
         setup.obj_normals = obj_normals;
+        setup.obj_materials = std::move(obj_materials);
     }
     return setup;
 }
@@ -178,6 +183,9 @@ nlohmann::json finish_engine(const Options& options, Renderer& setup, bool faile
     nlohmann::json created = engine_json(*setup.renderer, setup.cache);
     if (setup.obj_normals) {
         created["obj_normals"] = obj_normals_json(*setup.obj_normals);
+    }
+    if (setup.obj_materials) {
+        created["obj_materials"] = obj_materials_json(*setup.obj_materials, options.scene);
     }
     setup.renderer.reset();
     setup.view.reset();

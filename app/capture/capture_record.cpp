@@ -17,6 +17,7 @@
 #include "app/common/json_text.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/scene_json.h"
+#include "engine/scene/mesh_parts.h"
 
 namespace app {
 
@@ -169,6 +170,23 @@ nlohmann::json obj_normals_json(const ObjNormalsUsed& used) {
     return {{"used", describe(words)},
             {"corners", used.corners},
             {"corners_with_file_normals", used.corners_with_normals}};
+}
+
+nlohmann::json obj_materials_json(const ObjMaterialsUsed& used, const engine::SceneParams& scene) {
+    nlohmann::json parts = nlohmann::json::array();
+    for (const engine::DrawnPart& part : engine::drawn_parts(scene, used.parts, used.triangles)) {
+        const glm::dvec3& c = part.surface.color;
+        parts.push_back({{"name", part.name},
+                         {"triangles", part.triangle_count},
+                         {"color", {c.r, c.g, c.b}},
+                         {"specular", part.surface.material.specular},
+                         {"shininess", part.surface.material.shininess}});
+    }
+    return {{"materials", engine::to_string(scene.mtl.mode)},
+            {"libraries", used.libraries},
+            {"warnings", used.warnings},
+            {"texture_statements", used.texture_statements},
+            {"parts", std::move(parts)}};
 }
 
 void print_verbose(const nlohmann::json& created, unsigned threads, ImageFormat format) {

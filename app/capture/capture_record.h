@@ -43,6 +43,12 @@ nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
 /// (describe's words without the coverage), "corners" and "corners_with_file_normals".
 nlohmann::json obj_normals_json(const ObjNormalsUsed& used);
 
+/// An OBJ model's materials as capture.json records them under "engine.obj_materials":
+/// "materials" (file or none), the "libraries" read, their "warnings", the "texture_statements"
+/// passed over, and the "parts" drawn: each with its "name" ("" for the scene's own), "triangles"
+/// and the "color", "specular" and "shininess" it was drawn with (after --object-color & co.).
+nlohmann::json obj_materials_json(const ObjMaterialsUsed& used, const engine::SceneParams& scene);
+
 /// --verbose: pipelines, variants, frame slots, encoder threads, uploads, draws and the
 /// window-system libraries mapped, on stderr.
 void print_verbose(const nlohmann::json& engine, unsigned encoder_threads, ImageFormat format);

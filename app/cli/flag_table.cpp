@@ -257,6 +257,19 @@ Result<void> set_up(const std::string& flag, const std::string& text, Options& o
     return engine::invalid_input(flag + ": unknown up axis '" + text + "' (expected y or z)");
 }
 
+Result<void> set_materials(const std::string& flag, const std::string& text, Options& o) {
+    using engine::MaterialsMode;
+    const std::string name = lower(text);
+    for (const MaterialsMode mode : {MaterialsMode::kFile, MaterialsMode::kNone}) {
+        if (name == engine::to_string(mode)) {
+            o.scene.mtl.mode = mode;
+            return {};
+        }
+    }
+    return engine::invalid_input(flag + ": unknown materials '" + text +
+                                 "' (expected file or none)");
+}
+
 Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o) {
     return store(parse_list(flag, text, 2, "MAJOR,MINOR"), [&](const std::vector<double>& r) {
         o.scene.mesh.torus_major = r[0];
@@ -424,7 +437,15 @@ FlagGroup mesh_flags() {
               "fit)",
               engine::to_string(d.mesh.up),
               set_up,
-              {P::kUpAxis}}}};
+              {P::kUpAxis}},
+             {"--materials",
+              "file|none",
+              "OBJ: file = each usemtl group in its MTL colour (Kd; Ks, Ns where given), unless "
+              "--object-color, --specular or --shininess is given (a flag wins over the file); "
+              "none = the whole model in --object-color",
+              engine::to_string(d.mtl.mode),
+              set_materials,
+              {P::kMaterials}}}};
 }
 
 FlagGroup material_flags() {

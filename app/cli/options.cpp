@@ -106,6 +106,17 @@ void add_flags(CLI::App& cli, const std::vector<FlagGroup>& groups, const SceneC
     cli.footer(command->footer);
 }
 
+/// An explicit --object-color, --specular or --shininess wins over an OBJ's MTL values: the flag
+/// that sets the parameter marks it as the scene's (engine/scene/mesh_parts.h).
+void prefer_over_materials(const std::vector<engine::Param>& params, engine::MtlUse& mtl) {
+    const auto sets = [&](engine::Param param) {
+        return std::ranges::find(params, param) != params.end();
+    };
+    mtl.scene_color = mtl.scene_color || sets(engine::Param::kObjectColor);
+    mtl.scene_specular = mtl.scene_specular || sets(engine::Param::kSpecular);
+    mtl.scene_shininess = mtl.scene_shininess || sets(engine::Param::kShininess);
+}
+
 /// parse_options (command == nullptr) or parse_scene_command, before the error message is made
 /// one line.
 Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCommand* command) {
@@ -141,6 +152,7 @@ Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCom
         if (auto applied = p.flag->apply(p.flag->name, p.text, options); !applied) {
             return std::unexpected(applied.error());
         }
+        prefer_over_materials(p.flag->params, options.scene.mtl);
         // From here on the flag, not the file, is what an error about these parameters names.
         std::erase_if(options.sources.from_scene_file, [&](engine::Param param) {
             return std::ranges::find(p.flag->params, param) != p.flag->params.end();

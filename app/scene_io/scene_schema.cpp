@@ -204,6 +204,16 @@ std::vector<SceneKey> make_keys() {
         unsigned_integer("height", Param::kHeight, &S::height),
         boolean("srgb", Param::kSrgb, &S::srgb),
         boolean("two_sided", Param::kTwoSided, &S::two_sided),
+        // An OBJ model's MTL materials: drawn or not, and which scene values replace every
+        // material's (what --object-color, --specular and --shininess on the command line set).
+        choice("mtl.materials", Param::kMaterials,
+               std::vector{engine::MaterialsMode::kFile, engine::MaterialsMode::kNone}, &S::mtl,
+               &engine::MtlUse::mode),
+        boolean("mtl.scene_color", Param::kMtlSceneColor, &S::mtl, &engine::MtlUse::scene_color),
+        boolean("mtl.scene_specular", Param::kMtlSceneSpecular, &S::mtl,
+                &engine::MtlUse::scene_specular),
+        boolean("mtl.scene_shininess", Param::kMtlSceneShininess, &S::mtl,
+                &engine::MtlUse::scene_shininess),
         number("fps", Param::kFps, &S::fps),
     };
 }

@@ -49,6 +49,7 @@ SceneParams every_field_changed() {
     p.height = 123;
     p.srgb = true;
     p.two_sided = true;
+    p.mtl = {engine::MaterialsMode::kNone, true, true, true};
     p.fps = 24.0;
     return p;
 }
