@@ -61,7 +61,7 @@ void draw_sections(PanelState& s, const FramePlot& stats, const PanelInfo& info,
                    WidgetRects& rects) {
     sections::view(s, rects);
     if (ImGui::CollapsingHeader("material", ImGuiTreeNodeFlags_DefaultOpen)) {
-        sections::material(s, rects);
+        sections::material(s, info, rects);
     }
     if (ImGui::CollapsingHeader("light", ImGuiTreeNodeFlags_DefaultOpen)) {
         sections::light(s, info, rects);

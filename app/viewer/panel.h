@@ -13,11 +13,13 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/widget_rects.h"
+#include "engine/scene/mesh.h"
 #include "engine/scene/scene_params.h"
 #include "engine/view/view_settings.h"
 
@@ -34,6 +36,7 @@ struct PanelInfo {
     std::string driver;
     VkExtent2D view{0, 0};  ///< the 3D view's size in pixels
     size_t triangles = 0;
+    const std::vector<engine::MeshPart>* mesh_parts = nullptr;  ///< an OBJ's materials, or null
     std::string pipeline;  ///< e.g. "phong[ambient+diffuse+specular, ccw]"
     const char* present_mode = "";
     glm::dvec3 light_now{0.0};  ///< where the (moving) light is this frame

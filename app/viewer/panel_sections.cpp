@@ -16,10 +16,12 @@ bool slider(const char* label, double& value, double lo, double hi, const char* 
 }
 
 /// A colour with three value fields and a picker; `rects` checks that "1.000" fits each field.
-void color_edit(const char* label, const char* name, glm::dvec3& color, WidgetRects& rects) {
+/// Returns whether it was edited.
+bool color_edit(const char* label, const char* name, glm::dvec3& color, WidgetRects& rects) {
     float c[3] = {float(color.r), float(color.g), float(color.b)};
     const float width = ImGui::CalcItemWidth();
-    if (ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float)) {
+    const bool edited = ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float);
+    if (edited) {
         color = glm::dvec3(double(c[0]), double(c[1]), double(c[2]));
     }
     // ColorEdit3's own split of its width: the swatch, then three fields.
@@ -33,6 +35,33 @@ void color_edit(const char* label, const char* name, glm::dvec3& color, WidgetRe
         rects.note_rect(std::string(name) + "_swatch",
                         {right - int(square), int(min.y), right, int(min.y + square)});
     }
+    return edited;
+}
+
+/// An OBJ model's materials, read-only: a swatch, the name and the triangles of each; and the
+/// checkbox of --materials (on: the file's; turning it on gives the file's values back to what
+/// the panel's colour, specular and shininess had taken over).
+void mesh_materials(PanelState& s, const std::vector<engine::MeshPart>& parts, WidgetRects& rects) {
+    engine::MtlUse& mtl = s.draft.mtl;
+    bool file = mtl.mode == engine::MaterialsMode::kFile;
+    if (ImGui::Checkbox("OBJ materials (Kd, Ks, Ns)", &file)) {
+        mtl = {};
+        mtl.mode = file ? engine::MaterialsMode::kFile : engine::MaterialsMode::kNone;
+    }
+    rects.note("materials");
+    ImGui::BeginDisabled(!file);
+    for (const engine::MeshPart& part : parts) {
+        const glm::dvec3 c =
+            part.has_material && part.material.color ? *part.material.color : s.draft.object_color;
+        ImGui::ColorButton(part.material.name.c_str(),
+                           ImVec4(float(c.r), float(c.g), float(c.b), 1.0f),
+                           ImGuiColorEditFlags_NoTooltip);
+        ImGui::SameLine();
+        ImGui::Text("%s (%u triangles)",
+                    part.has_material ? part.material.name.c_str() : "(no material)",
+                    part.triangle_count);
+    }
+    ImGui::EndDisabled();
 }
 
 bool drag3(const char* label, glm::dvec3& v, float speed) {
@@ -88,23 +117,30 @@ void view(PanelState& s, WidgetRects& rects) {
     rects.note("two_sided");
 }
 
-void material(PanelState& s, WidgetRects& rects) {
+void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     engine::Material& m = s.draft.material;
+    // Edited here, a value wins over an OBJ's materials, as the flag does on the command line.
+    engine::MtlUse& mtl = s.draft.mtl;
     slider("ambient", m.ambient, 0.0, 1.0, "%.3f");
     rects.note("ambient");
     slider("diffuse", m.diffuse, 0.0, 1.0, "%.3f");
     rects.note("diffuse");
-    slider("specular", m.specular, 0.0, 1.0, "%.3f");
+    mtl.scene_specular = slider("specular", m.specular, 0.0, 1.0, "%.3f") || mtl.scene_specular;
     rects.note("specular");
     // Logarithmic: 1..1024 spans three decades evenly. Ctrl+click types any value; validation
     // refuses what the flag would refuse.
-    slider("shininess", m.shininess, 1.0, 1024.0, "%.1f",
-           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
+    mtl.scene_shininess = slider("shininess", m.shininess, 1.0, 1024.0, "%.1f",
+                                 ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat) ||
+                          mtl.scene_shininess;
     rects.note("shininess");
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("Ctrl+click to type a value");
     }
-    color_edit("object", "object_color", s.draft.object_color, rects);
+    mtl.scene_color =
+        color_edit("object", "object_color", s.draft.object_color, rects) || mtl.scene_color;
+    if (info.mesh_parts != nullptr && !info.mesh_parts->empty()) {
+        mesh_materials(s, *info.mesh_parts, rects);
+    }
 }
 
 void light(PanelState& s, const PanelInfo& info, WidgetRects& rects) {

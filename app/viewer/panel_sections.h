@@ -7,7 +7,7 @@
 namespace viewer::sections {
 
 void view(PanelState& s, WidgetRects& rects);
-void material(PanelState& s, WidgetRects& rects);
+void material(PanelState& s, const PanelInfo& info, WidgetRects& rects);
 void light(PanelState& s, const PanelInfo& info, WidgetRects& rects);
 void camera(PanelState& s, const PanelInfo& info, WidgetRects& rects);
 void mesh(PanelState& s, WidgetRects& rects);

@@ -99,6 +99,10 @@ void SceneView::record_in_pass(const Frame& frame, VkRect2D region, double t) {
     single_.record_draws(frame.cmd, frame.slot, region, applied_, t);
 }
 
+const std::vector<engine::MeshPart>& SceneView::mesh_parts() const {
+    return compare_ ? compare_->scene().mesh_parts() : single_.mesh_parts();
+}
+
 size_t SceneView::triangle_count() const {
     return compare_ ? compare_->scene().triangle_count() : single_.triangle_count();
 }

@@ -57,6 +57,8 @@ class SceneView {
     const engine::view::ViewSettings& view() const { return view_; }
     bool comparing() const { return compare_.has_value(); }
     size_t triangle_count() const;
+    /// The material parts of the mesh drawn (an OBJ's usemtl groups; empty without).
+    const std::vector<engine::MeshPart>& mesh_parts() const;
     /// What draws now, e.g. "phong[ambient+diffuse+specular, ccw]" (made when it changes, not
     /// every frame).
     const std::string& describe() const { return description_; }

@@ -259,6 +259,7 @@ void Viewer::update_info(double t, bool live) {
     info_.view = region_.extent;
     info_.present_mode = engine::to_string(loop_->swapchain().present_mode());
     info_.triangles = scene_.triangle_count();
+    info_.mesh_parts = &scene_.mesh_parts();
     info_.camera = drawn.camera;
     const Clock::time_point now = Clock::now();
     if (live || now - live_shown_ >= kLiveRefresh) {
