@@ -134,6 +134,7 @@ add_executable(vkshade_scene_tests
   support/gpu_fixture.cpp
   scenes/test_obj_loader.cpp
   scenes/test_obj_intent.cpp
+  scenes/test_obj_materials.cpp
   scenes/test_sample_scenes.cpp)
 target_link_libraries(vkshade_scene_tests PRIVATE vkshade_test_support vkshade_app stb_headers GTest::gtest_main
                                                   nlohmann_json::nlohmann_json vkshade_warnings)
