@@ -440,9 +440,9 @@ FlagGroup mesh_flags() {
               {P::kUpAxis}},
              {"--materials",
               "file|none",
-              "OBJ: file = each usemtl group in its MTL colour (Kd; Ks, Ns where given), unless "
-              "--object-color, --specular or --shininess is given (a flag wins over the file); "
-              "none = the whole model in --object-color",
+              "OBJ: file = each usemtl group in its MTL colour (Kd; Ks, Ns where given) unless an "
+              "explicit object colour, specular or shininess flag replaces it (the flag wins); "
+              "none = the whole model in the object colour",
               engine::to_string(d.mtl.mode),
               set_materials,
               {P::kMaterials}}}};

@@ -36,6 +36,17 @@ bool from_scene_file(const InputSources& sources, Param param) {
 }  // namespace
 
 std::string flag_of(Param param) {
+    // Whether a value replaces the OBJ materials' is set by that value's own flag (options.cpp).
+    switch (param) {
+        case Param::kMtlSceneColor:
+            return flag_of(Param::kObjectColor);
+        case Param::kMtlSceneSpecular:
+            return flag_of(Param::kSpecular);
+        case Param::kMtlSceneShininess:
+            return flag_of(Param::kShininess);
+        default:
+            break;
+    }
     static const std::vector<FlagGroup> groups = value_flag_groups();
     if (const ValueFlag* flag = value_flag_of(groups, param)) {
         return flag->name;
