@@ -140,6 +140,7 @@ vkshade_test_executable(vkshade_scene_tests BINARY OUTPUT scene_test_output TIME
     support/gpu_fixture.cpp
     scenes/test_obj_loader.cpp
     scenes/test_obj_intent.cpp
+    scenes/test_obj_materials.cpp
     scenes/test_sample_scenes.cpp
   LIBS vkshade_test_support vkshade_app stb_headers nlohmann_json::nlohmann_json
   DEFINES VKSHADE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

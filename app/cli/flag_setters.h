@@ -53,6 +53,7 @@ engine::Result<void> set_shading(const std::string& flag, const std::string& tex
 engine::Result<void> set_mesh(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_normals(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_up(const std::string& flag, const std::string& text, Options& o);
+engine::Result<void> set_materials(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_rotate(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_scale(const std::string& flag, const std::string& text, Options& o);

@@ -167,7 +167,15 @@ FlagGroup mesh_flags() {
               "fit)",
               engine::to_string(d.mesh.up),
               set_up,
-              {P::kUpAxis}}}};
+              {P::kUpAxis}},
+             {"--materials",
+              "file|none",
+              "OBJ: file = each usemtl group in its MTL colour (Kd; Ks, Ns where given) unless an "
+              "explicit object colour, specular or shininess flag replaces it (the flag wins); "
+              "none = the whole model in the object colour",
+              engine::to_string(d.mtl.mode),
+              set_materials,
+              {P::kMaterials}}}};
 }
 
 FlagGroup material_flags() {

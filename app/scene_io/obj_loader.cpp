@@ -21,8 +21,10 @@
 #include <vector>
 
 #include "app/scene_io/input_file.h"
+#include "app/scene_io/mtl_reader.h"
 #include "app/scene_io/obj_lines.h"
 #include "engine/scene/crease_normals.h"
+#include "engine/scene/mesh_parts.h"
 
 namespace app {
 namespace {
@@ -45,6 +47,7 @@ class TextBuffer : public std::streambuf {
 // Limits against hostile files, each checked before the memory or time it guards is spent.
 // The file is read whole: 1 GiB is several times the largest scanned models people render.
 constexpr size_t kMaxObjBytes = size_t{1} << 30;
+
 glm::vec3 attrib_vec3(const std::vector<tinyobj::real_t>& values, int index) {
     const auto i = 3 * static_cast<size_t>(index);
     return {values[i], values[i + 1], values[i + 2]};
@@ -194,22 +197,26 @@ std::string describe(const ObjNormalsUsed& used) {
 
 namespace {
 
-/// tinyobjloader's reading of `text` into `attrib` and `shapes`, triangulated.
+/// tinyobjloader's reading of `text` into `attrib` and `shapes`, triangulated; `mtllib`
+/// statements go to `reader` (nullptr: no MTL library is read).
 Result<void> read_obj(std::string_view text, const std::string& name, tinyobj::attrib_t& attrib,
-                      std::vector<tinyobj::shape_t>& shapes) {
+                      std::vector<tinyobj::shape_t>& shapes, MtlReader* reader) {
     std::vector<tinyobj::material_t> materials;
     std::string warning;
     std::string why;
     // Read in place: ObjReader::ParseFromString copies the text into a stringbuf, and the caller's
-    // copy for it was a second one (2 x 30 MB for a 1M-triangle model). Materials are not used:
-    // no MaterialReader keeps tinyobjloader from opening .mtl files.
+    // copy for it was a second one (2 x 30 MB for a 1M-triangle model). MTL libraries are read
+    // only through `reader` (without one, tinyobjloader opens no file: the fuzzer stays in memory).
     TextBuffer buffer(text);
     std::istream stream(&buffer);
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &why, &stream, nullptr,
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &why, &stream, reader,
                           /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
         // tinyobjloader's messages end in a newline and may hold several: the user gets the first
         // line (a fuzzer finding: "l" statements reach tinyobjloader unchecked).
         return engine::invalid_input(name + ": " + why.substr(0, why.find_first_of("\r\n")));
+    }
+    if (reader != nullptr && reader->error()) {
+        return std::unexpected(*reader->error());
     }
     return {};
 }
@@ -233,6 +240,8 @@ void merge_shapes(std::vector<tinyobj::shape_t>& shapes) {
         shapes[0].mesh.smoothing_group_ids.insert(shapes[0].mesh.smoothing_group_ids.end(),
                                                   more.smoothing_group_ids.begin(),
                                                   more.smoothing_group_ids.end());
+        shapes[0].mesh.material_ids.insert(shapes[0].mesh.material_ids.end(),
+                                           more.material_ids.begin(), more.material_ids.end());
         shapes[s] = {};
     }
 }
@@ -258,18 +267,35 @@ Result<void> compute_normals(Mesh& mesh, ObjNormalsUsed::Source source,
     return {};
 }
 
+/// One mesh part per material of `reader` (last, so the normals and the fit are those of the
+/// file's order); `material_ids` holds one per triangle.
+Result<void> apply_materials(Mesh& mesh, const std::vector<int>& material_ids,
+                             const MtlReader& reader, const std::string& name) {
+    if (reader.materials().empty()) {
+        return {};
+    }
+    if (material_ids.size() != mesh.triangle_count()) {
+        return engine::invalid_input(name + ": the materials do not match the faces");
+    }
+    engine::group_triangles_by_material(mesh, material_ids, reader.materials());
+    return {};
+}
+
 /// parse_obj_mesh; `owned`, when given, holds `text` and is released once tinyobjloader has read
 /// it, so a 30 MB file is not kept through the normals.
 Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std::string& name,
                             const MeshParams& params, ObjIgnored* ignored,
-                            ObjNormalsUsed* normals_used) {
+                            ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used,
+                            const MtlSource& mtl) {
     int64_t smoothing_statements = 0;
     if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
         return std::unexpected(checked.error());
     }
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
-    if (auto read = read_obj(text, name, attrib, shapes); !read) {
+    ObjMaterialsUsed materials_read;
+    MtlReader reader(mtl, materials_read);
+    if (auto read = read_obj(text, name, attrib, shapes, mtl ? &reader : nullptr); !read) {
         return std::unexpected(read.error());
     }
     if (owned != nullptr) {
@@ -282,8 +308,10 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
     // One smoothing group per triangle: tinyobjloader gives each triangle of a polygon the
     // polygon's group.
     std::vector<uint32_t> groups;
+    std::vector<int> material_ids;  // one per triangle, as the smoothing groups
     if (!shapes.empty()) {
         groups = std::move(shapes[0].mesh.smoothing_group_ids);
+        material_ids = std::move(shapes[0].mesh.material_ids);
     }
     if (corners.empty() || corners.size() % 3 != 0) {
         return engine::invalid_input(name + ": the OBJ file has no faces ('f' lines)");
@@ -314,6 +342,12 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
     if (params.fit) {
         fit_to_unit_box(mesh);
     }
+    if (auto parts = apply_materials(mesh, material_ids, reader, name); !parts) {
+        return std::unexpected(parts.error());
+    }
+    if (materials_used != nullptr) {
+        *materials_used = std::move(materials_read);
+    }
     return mesh;
 }
 
@@ -321,8 +355,9 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
 
 Result<Mesh> parse_obj_mesh(std::string_view text, const std::string& name,
                             const MeshParams& params, ObjIgnored* ignored,
-                            ObjNormalsUsed* normals_used) {
-    return parse_obj_text(text, nullptr, name, params, ignored, normals_used);
+                            ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used,
+                            const MtlSource& mtl) {
+    return parse_obj_text(text, nullptr, name, params, ignored, normals_used, materials_used, mtl);
 }
 
 Result<Mesh> load_obj_mesh(const MeshParams& params) {
@@ -330,23 +365,48 @@ Result<Mesh> load_obj_mesh(const MeshParams& params) {
 }
 
 Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
-                            ObjNormalsUsed* normals_used) {
+                            ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used) {
     auto text = read_text(params.obj_path);
     if (!text) {
         return std::unexpected(text.error());
     }
-    return parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used);
+    ObjMaterialsUsed own;
+    auto mesh = parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used,
+                               materials_used != nullptr ? materials_used : &own,
+                               mtl_files_beside(params.obj_path));
+    if (mesh && materials_used == nullptr) {
+        for (const std::string& line : material_messages(own)) {
+            std::fprintf(stderr, "%s\n", line.c_str());
+        }
+    }
+    return mesh;
 }
 
 Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose,
-                                            ObjNormalsUsed* normals_used) {
+                                            ObjNormalsUsed* normals_used,
+                                            ObjMaterialsUsed* materials_used) {
     auto preloaded = std::make_shared<std::optional<Mesh>>();
     if (mesh.kind == engine::MeshKind::kObj) {
         ObjIgnored ignored;
         ObjNormalsUsed used;
-        auto loaded = load_obj_model(mesh, &ignored, &used);
+        ObjMaterialsUsed materials;
+        auto loaded = load_obj_model(mesh, &ignored, &used, &materials);
         if (!loaded) {
             return std::unexpected(loaded.error());
+        }
+        for (const std::string& line : material_messages(materials)) {
+            std::fprintf(stderr, "%s\n", line.c_str());
+        }
+        if (verbose != nullptr) {
+            for (const std::string& library : materials.libraries) {
+                std::fprintf(verbose, "vkshade: %s: materials from %s\n", mesh.obj_path.c_str(),
+                             library.c_str());
+            }
+        }
+        if (materials_used != nullptr) {
+            materials.parts = loaded->parts;
+            materials.triangles = loaded->triangle_count();
+            *materials_used = std::move(materials);
         }
         if (verbose != nullptr && ignored.statements > 0) {
             std::fprintf(verbose, "vkshade: %s\n",
