@@ -7,30 +7,15 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "app/scene_io/obj_lines.h"
+
 namespace app {
 namespace {
 
 using engine::Result;
 
-// A line is split into words before it is checked: 1 MiB bounds that to a few MiB.
-constexpr size_t kMaxLineBytes = size_t{1} << 20;
 // More materials than any model has; bounds the memory a hostile file can ask for.
 constexpr size_t kMaxMaterials = size_t{1} << 16;
-
-std::vector<std::string_view> split_words(std::string_view line) {
-    std::vector<std::string_view> words;
-    size_t at = 0;
-    while (at < line.size()) {
-        const size_t start = line.find_first_not_of(" \t", at);
-        if (start == std::string_view::npos) {
-            break;
-        }
-        const size_t end = std::min(line.find_first_of(" \t", start), line.size());
-        words.push_back(line.substr(start, end - start));
-        at = end;
-    }
-    return words;
-}
 
 bool is_texture_statement(std::string_view keyword) {
     return keyword.starts_with("map_") || keyword == "bump" || keyword == "disp" ||

@@ -50,7 +50,7 @@ bool MtlReader::operator()(const std::string& mtllib, std::vector<tinyobj::mater
 
 MtlSource mtl_files_beside(const std::string& obj_path) {
     const std::filesystem::path folder = std::filesystem::path(obj_path).parent_path();
-    return [folder](const std::string& mtllib) -> Result<MtlText> {
+    return [folder](const std::string& mtllib) -> engine::Result<MtlText> {
         // An absolute name stays absolute: operator/ replaces the folder with it.
         const std::filesystem::path path = folder / mtllib;
         auto text = read_input_file(path, kMaxMtlBytes, "MTL file");

@@ -18,28 +18,11 @@ namespace {
 using engine::Error;
 using engine::Result;
 
-// A line is split into words before it is checked: 1 MiB bounds that to a few MiB.
-constexpr size_t kMaxLineBytes = size_t{1} << 20;
 // tinyobjloader ear-clips polygons in time quadratic in their corners (measured: 1000 corners
 // 0.015 s, 4000 corners 0.35 s, 16000 corners 4.5 s).
 constexpr size_t kMaxFaceCorners = 1024;
 // The engine's indices are uint32 and each triangle costs ~100 bytes on the way to the GPU.
 constexpr int64_t kMaxTriangles = int64_t{1} << 26;
-
-std::vector<std::string_view> split_words(std::string_view line) {
-    std::vector<std::string_view> words;
-    size_t at = 0;
-    while (at < line.size()) {
-        const size_t start = line.find_first_not_of(" \t\r", at);
-        if (start == std::string_view::npos) {
-            break;
-        }
-        const size_t end = std::min(line.find_first_of(" \t\r", start), line.size());
-        words.push_back(line.substr(start, end - start));
-        at = end;
-    }
-    return words;
-}
 
 /// The position of the first byte below 0x20 other than a tab (lines end at "\r" and "\n"
 /// before this sees them), or of a DEL (0x7F); nullopt for a clean line.
@@ -286,6 +269,21 @@ class LineChecker {
 };
 
 }  // namespace
+
+std::vector<std::string_view> split_words(std::string_view line) {
+    std::vector<std::string_view> words;
+    size_t at = 0;
+    while (at < line.size()) {
+        const size_t start = line.find_first_not_of(" \t\r", at);
+        if (start == std::string_view::npos) {
+            break;
+        }
+        const size_t end = std::min(line.find_first_of(" \t\r", start), line.size());
+        words.push_back(line.substr(start, end - start));
+        at = end;
+    }
+    return words;
+}
 
 Result<void> check_obj_text(std::string_view text, const std::string& name, ObjIgnored* ignored,
                             int64_t* smoothing_statements) {

@@ -29,6 +29,13 @@ engine::Result<void> check_obj_text(std::string_view text, const std::string& na
                                     ObjIgnored* ignored = nullptr,
                                     int64_t* smoothing_statements = nullptr);
 
+/// The words of one line of an OBJ or MTL file: split at spaces, tabs and carriage returns.
+std::vector<std::string_view> split_words(std::string_view line);
+
+/// The longest line either loader reads: lines are split into words before they are checked, so
+/// 1 MiB bounds that to a few MiB.
+inline constexpr size_t kMaxLineBytes = size_t{1} << 20;
+
 /// "m.obj: ignored 12 statement(s) that vkshade does not draw: usemtl 10, xyz 2".
 std::string describe_ignored(const std::string& name, const ObjIgnored& ignored);
 
