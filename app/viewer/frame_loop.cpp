@@ -262,21 +262,26 @@ engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
     return true;
 }
 
-engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) {
+engine::Result<bool> FrameLoop::images_fit(VkExtent2D window_extent) {
     if (window_extent.width == 0 || window_extent.height == 0) {
-        return std::optional<Frame>{};
+        return false;
     }
     const VkExtent2D current = extent();
     const bool none = shm_window_ != nullptr ? !shm_ : swapchain_.get() == VK_NULL_HANDLE;
     if (recreate_pending_ || none || current.width != window_extent.width ||
         current.height != window_extent.height) {
-        auto made = recreate(window_extent);
-        if (!made) {
-            return std::unexpected(made.error());
-        }
-        if (!*made) {
-            return std::optional<Frame>{};
-        }
+        return recreate(window_extent);
+    }
+    return true;
+}
+
+engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) {
+    auto ready = images_fit(window_extent);
+    if (!ready) {
+        return std::unexpected(ready.error());
+    }
+    if (!*ready) {
+        return std::optional<Frame>{};
     }
     const uint32_t slot = next_slot_;
     FrameData& f = frames_[slot];

@@ -110,6 +110,9 @@ class FrameLoop {
 
   private:
     engine::Result<bool> recreate(VkExtent2D extent);
+    /// Window images of `window_extent` exist (made anew where the size changed or the swapchain
+    /// asked for it); false when there is nothing to draw into now (0×0, minimised).
+    engine::Result<bool> images_fit(VkExtent2D window_extent);
     engine::Result<void> create_window_targets();
     engine::Result<void> read_gpu_time(FrameData& f);
     void to_present(const Frame& frame) const;

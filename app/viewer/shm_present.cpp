@@ -144,13 +144,6 @@ engine::Result<ShmPresenter> ShmPresenter::create(const engine::Context& context
 
 engine::Result<void> ShmPresenter::create_image(Segment& s) const {
     const VkDevice device = context_->device();
-    const auto host_pointer_properties =
-        engine::VkFunction<PFN_vkGetMemoryHostPointerPropertiesEXT>::load_device(
-            device, "vkGetMemoryHostPointerPropertiesEXT");
-    if (!host_pointer_properties) {
-        return engine::fail(engine::Error::Kind::kVulkan,
-                            "vkGetMemoryHostPointerPropertiesEXT is not available");
-    }
     VkExternalMemoryImageCreateInfo external{};
     external.sType = VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_IMAGE_CREATE_INFO;
     external.handleTypes = kHostAllocation;
@@ -167,6 +160,31 @@ engine::Result<void> ShmPresenter::create_image(Segment& s) const {
     vkGetImageMemoryRequirements(device, image, &needs);
     if (auto segment = map_segment(s, needs.size); !segment) {
         return segment;
+    }
+    if (auto imported = import_segment(s, needs); !imported) {
+        return imported;
+    }
+    if (VkResult r = vkBindImageMemory(device, image, s.memory.get(), 0); r != VK_SUCCESS) {
+        return engine::vk_fail("vkBindImageMemory (shared-memory window image)", r);
+    }
+    auto view = engine::create_image_view(device, image, kFormat, VK_IMAGE_ASPECT_COLOR_BIT,
+                                          "vkCreateImageView (shared-memory window image)");
+    if (!view) {
+        return std::unexpected(view.error());
+    }
+    s.view = std::move(*view);
+    return {};
+}
+
+engine::Result<void> ShmPresenter::import_segment(Segment& s,
+                                                  const VkMemoryRequirements& needs) const {
+    const VkDevice device = context_->device();
+    const auto host_pointer_properties =
+        engine::VkFunction<PFN_vkGetMemoryHostPointerPropertiesEXT>::load_device(
+            device, "vkGetMemoryHostPointerPropertiesEXT");
+    if (!host_pointer_properties) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "vkGetMemoryHostPointerPropertiesEXT is not available");
     }
     VkMemoryHostPointerPropertiesEXT pointer{};
     pointer.sType = VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT;
@@ -195,15 +213,6 @@ engine::Result<void> ShmPresenter::create_image(Segment& s) const {
         return engine::vk_fail("vkAllocateMemory (import of a shared-memory segment)", r);
     }
     s.memory = engine::MemoryHandle(device, memory);
-    if (VkResult r = vkBindImageMemory(device, image, memory, 0); r != VK_SUCCESS) {
-        return engine::vk_fail("vkBindImageMemory (shared-memory window image)", r);
-    }
-    auto view = engine::create_image_view(device, image, kFormat, VK_IMAGE_ASPECT_COLOR_BIT,
-                                          "vkCreateImageView (shared-memory window image)");
-    if (!view) {
-        return std::unexpected(view.error());
-    }
-    s.view = std::move(*view);
     return {};
 }
 

@@ -87,6 +87,7 @@ class ShmPresenter {
     };
     engine::Result<void> create_image(Segment& s) const;  // image, segment, import, view
     engine::Result<void> map_segment(Segment& s, VkDeviceSize needed) const;
+    engine::Result<void> import_segment(Segment& s, const VkMemoryRequirements& needs) const;
     engine::Result<void> attach(Segment& s) const;  // the XImage over it, XShmAttach
     void release();
 
