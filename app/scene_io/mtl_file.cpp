@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <utility>
 
 #include "app/scene_io/obj_lines.h"
 
@@ -76,16 +77,113 @@ struct Line {
     }
 };
 
+/// Checks that one line is text an MTL reader can take: not too long, no control bytes.
+Result<void> check_line(std::string_view line, const std::string& at) {
+    if (line.size() > kMaxLineBytes) {
+        return engine::invalid_input(at + "the line is longer than " +
+                                     std::to_string(kMaxLineBytes) + " bytes");
+    }
+    if (std::ranges::any_of(line, [](char c) {
+            const auto u = static_cast<unsigned char>(c);
+            return (u < 0x20 && u != '\t') || u == 0x7F;
+        })) {
+        return engine::invalid_input(at + "a control byte; an MTL file is text");
+    }
+    return {};
+}
+
+/// The library being read and the `newmtl` block its statements go to.
+class MtlStatements {
+  public:
+    /// One statement (a line's words, not empty, not a comment).
+    Result<void> statement(const Line& here, const std::vector<std::string_view>& words) {
+        if (words[0] == "newmtl") {
+            return newmtl(here, words);
+        }
+        if (is_texture_statement(words[0])) {
+            ++library_.texture_statements;
+            return {};
+        }
+        const bool read = words[0] == "Kd" || words[0] == "Ks" || words[0] == "Ns";
+        if (!read) {
+            return {};  // Ka, Ke, Ni, d, Tr, illum, Pr, ...: no place in the lighting model
+        }
+        if (current_index_ == kNone) {
+            return std::unexpected(here.error("comes before any newmtl"));
+        }
+        MtlMaterial& current =
+            current_index_ == kRepeated ? repeated_ : library_.materials[current_index_];
+        return words[0] == "Ns" ? shininess(here, words, current) : color(here, words, current);
+    }
+
+    MtlLibrary take() { return std::move(library_); }
+
+  private:
+    // The block being read: an index into library_.materials (not a pointer: they move as the
+    // vector grows), or `kRepeated` for a name seen before (read and checked, not kept).
+    static constexpr size_t kNone = SIZE_MAX;
+    static constexpr size_t kRepeated = SIZE_MAX - 1;
+
+    Result<void> newmtl(const Line& here, const std::vector<std::string_view>& words) {
+        if (words.size() < 2) {
+            return std::unexpected(here.error("needs a material name"));
+        }
+        const std::string material(words[1]);
+        const bool seen = std::ranges::any_of(
+            library_.materials, [&](const MtlMaterial& m) { return m.name == material; });
+        if (seen) {
+            repeated_ = MtlMaterial{material, {}, {}, {}};
+            current_index_ = kRepeated;
+            return {};
+        }
+        if (library_.materials.size() >= kMaxMaterials) {
+            return std::unexpected(
+                here.error("more than " + std::to_string(kMaxMaterials) + " materials"));
+        }
+        current_index_ = library_.materials.size();
+        library_.materials.push_back(MtlMaterial{material, {}, {}, {}});
+        return {};
+    }
+
+    static Result<void> shininess(const Line& here, const std::vector<std::string_view>& words,
+                                  MtlMaterial& current) {
+        if (words.size() != 2) {
+            return std::unexpected(
+                here.error("expects 1 number, got " + std::to_string(words.size() - 1)));
+        }
+        auto value = here.number_at(words[1], 1e30);
+        if (!value) {
+            return std::unexpected(value.error());
+        }
+        current.shininess = *value;
+        return {};
+    }
+
+    /// Kd or Ks.
+    static Result<void> color(const Line& here, const std::vector<std::string_view>& words,
+                              MtlMaterial& current) {
+        auto value = here.color(words);
+        if (!value) {
+            return std::unexpected(value.error());
+        }
+        if (words[0] == "Kd") {
+            current.diffuse = *value;
+        } else if (value->has_value()) {
+            const glm::dvec3 ks = **value;
+            current.specular = (ks.x + ks.y + ks.z) / 3.0;
+        }
+        return {};
+    }
+
+    MtlLibrary library_;
+    size_t current_index_ = kNone;
+    MtlMaterial repeated_;
+};
+
 }  // namespace
 
 Result<MtlLibrary> parse_mtl(std::string_view text, const std::string& name) {
-    MtlLibrary library;
-    // The block being read: an index into library.materials (not a pointer: they move as the
-    // vector grows), or `repeated` for a name seen before (read and checked, not kept).
-    constexpr size_t kNone = SIZE_MAX;
-    constexpr size_t kRepeated = SIZE_MAX - 1;
-    size_t current_index = kNone;
-    MtlMaterial repeated;
+    MtlStatements reader;
     size_t line_number = 0;
     size_t start = 0;
     while (start < text.size()) {
@@ -94,79 +192,19 @@ Result<MtlLibrary> parse_mtl(std::string_view text, const std::string& name) {
         ++line_number;
         const std::string_view line = text.substr(start, end - start);
         start = next;
-        const std::string at = name + ":" + std::to_string(line_number) + ": ";
-        if (line.size() > kMaxLineBytes) {
-            return engine::invalid_input(at + "the line is longer than " +
-                                         std::to_string(kMaxLineBytes) + " bytes");
-        }
-        if (std::ranges::any_of(line, [](char c) {
-                const auto u = static_cast<unsigned char>(c);
-                return (u < 0x20 && u != '\t') || u == 0x7F;
-            })) {
-            return engine::invalid_input(at + "a control byte; an MTL file is text");
+        if (auto checked = check_line(line, name + ":" + std::to_string(line_number) + ": ");
+            !checked) {
+            return std::unexpected(checked.error());
         }
         const std::vector<std::string_view> words = split_words(line);
         if (words.empty() || words[0].starts_with('#')) {
             continue;
         }
-        const Line here{name, line_number, words[0]};
-        if (words[0] == "newmtl") {
-            if (words.size() < 2) {
-                return std::unexpected(here.error("needs a material name"));
-            }
-            const std::string material(words[1]);
-            const bool seen = std::ranges::any_of(
-                library.materials, [&](const MtlMaterial& m) { return m.name == material; });
-            if (seen) {
-                repeated = MtlMaterial{material, {}, {}, {}};
-                current_index = kRepeated;
-                continue;
-            }
-            if (library.materials.size() >= kMaxMaterials) {
-                return std::unexpected(
-                    here.error("more than " + std::to_string(kMaxMaterials) + " materials"));
-            }
-            current_index = library.materials.size();
-            library.materials.push_back(MtlMaterial{material, {}, {}, {}});
-            continue;
-        }
-        if (is_texture_statement(words[0])) {
-            ++library.texture_statements;
-            continue;
-        }
-        const bool read = words[0] == "Kd" || words[0] == "Ks" || words[0] == "Ns";
-        if (!read) {
-            continue;  // Ka, Ke, Ni, d, Tr, illum, Pr, ...: no place in the lighting model
-        }
-        if (current_index == kNone) {
-            return std::unexpected(here.error("comes before any newmtl"));
-        }
-        MtlMaterial* current =
-            current_index == kRepeated ? &repeated : &library.materials[current_index];
-        if (words[0] == "Ns") {
-            if (words.size() != 2) {
-                return std::unexpected(
-                    here.error("expects 1 number, got " + std::to_string(words.size() - 1)));
-            }
-            auto value = here.number_at(words[1], 1e30);
-            if (!value) {
-                return std::unexpected(value.error());
-            }
-            current->shininess = *value;
-            continue;
-        }
-        auto color = here.color(words);
-        if (!color) {
-            return std::unexpected(color.error());
-        }
-        if (words[0] == "Kd") {
-            current->diffuse = *color;
-        } else if (color->has_value()) {
-            const glm::dvec3 ks = **color;
-            current->specular = (ks.x + ks.y + ks.z) / 3.0;
+        if (auto read = reader.statement(Line{name, line_number, words[0]}, words); !read) {
+            return std::unexpected(read.error());
         }
     }
-    return library;
+    return reader.take();
 }
 
 }  // namespace app
