@@ -281,6 +281,44 @@ Result<void> apply_materials(Mesh& mesh, const std::vector<int>& material_ids,
     return {};
 }
 
+/// The mesh of the merged shape in tinyobjloader's arrays, with its normals (`used` says which);
+/// `material_ids` gets one per triangle. The arrays are released once the mesh is made.
+Result<Mesh> mesh_with_normals(tinyobj::attrib_t& attrib, std::vector<tinyobj::shape_t>& shapes,
+                               const MeshParams& params, int64_t smoothing_statements,
+                               const std::string& name, ObjNormalsUsed& used,
+                               std::vector<int>& material_ids) {
+    static const std::vector<tinyobj::index_t> kNoCorners;
+    const std::vector<tinyobj::index_t>& corners =
+        shapes.empty() ? kNoCorners : shapes[0].mesh.indices;
+    // One smoothing group per triangle: tinyobjloader gives each triangle of a polygon the
+    // polygon's group.
+    std::vector<uint32_t> groups;
+    if (!shapes.empty()) {
+        groups = std::move(shapes[0].mesh.smoothing_group_ids);
+        material_ids = std::move(shapes[0].mesh.material_ids);  // one per triangle, as the groups
+    }
+    if (corners.empty() || corners.size() % 3 != 0) {
+        return engine::invalid_input(name + ": the OBJ file has no faces ('f' lines)");
+    }
+    // The line checks above should make this impossible; if tinyobjloader ever reads a line
+    // differently, an index out of range is still an error, not a read past the arrays.
+    if (!corners_in_range(attrib, corners)) {
+        return engine::invalid_input(name + ": a face index is out of range");
+    }
+    used = choose_normals(params, static_cast<int64_t>(corners.size()),
+                          corners_with_normals(attrib, corners), smoothing_statements);
+    Mesh mesh = used.source == ObjNormalsUsed::Source::kFile
+                    ? mesh_with_file_normals(attrib, corners)
+                    : welded_positions(attrib, corners);
+    // tinyobjloader's arrays (36 MB of corners for 1M triangles) are not needed for the normals.
+    shapes = {};
+    attrib = {};
+    if (auto normals = compute_normals(mesh, used.source, groups, params, name); !normals) {
+        return std::unexpected(normals.error());
+    }
+    return mesh;
+}
+
 /// parse_obj_mesh; `owned`, when given, holds `text` and is released once tinyobjloader has read
 /// it, so a 30 MB file is not kept through the normals.
 Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std::string& name,
@@ -302,47 +340,23 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
         std::string().swap(*owned);  // `text` is not read again
     }
     merge_shapes(shapes);
-    static const std::vector<tinyobj::index_t> kNoCorners;
-    const std::vector<tinyobj::index_t>& corners =
-        shapes.empty() ? kNoCorners : shapes[0].mesh.indices;
-    // One smoothing group per triangle: tinyobjloader gives each triangle of a polygon the
-    // polygon's group.
-    std::vector<uint32_t> groups;
-    std::vector<int> material_ids;  // one per triangle, as the smoothing groups
-    if (!shapes.empty()) {
-        groups = std::move(shapes[0].mesh.smoothing_group_ids);
-        material_ids = std::move(shapes[0].mesh.material_ids);
-    }
-    if (corners.empty() || corners.size() % 3 != 0) {
-        return engine::invalid_input(name + ": the OBJ file has no faces ('f' lines)");
-    }
-    // The line checks above should make this impossible; if tinyobjloader ever reads a line
-    // differently, an index out of range is still an error, not a read past the arrays.
-    if (!corners_in_range(attrib, corners)) {
-        return engine::invalid_input(name + ": a face index is out of range");
-    }
-    const ObjNormalsUsed used =
-        choose_normals(params, static_cast<int64_t>(corners.size()),
-                       corners_with_normals(attrib, corners), smoothing_statements);
-    Mesh mesh = used.source == ObjNormalsUsed::Source::kFile
-                    ? mesh_with_file_normals(attrib, corners)
-                    : welded_positions(attrib, corners);
-    // tinyobjloader's arrays (36 MB of corners for 1M triangles) are not needed for the normals.
-    shapes = {};
-    attrib = {};
-    if (auto normals = compute_normals(mesh, used.source, groups, params, name); !normals) {
-        return std::unexpected(normals.error());
+    ObjNormalsUsed used;
+    std::vector<int> material_ids;
+    Result<Mesh> mesh =
+        mesh_with_normals(attrib, shapes, params, smoothing_statements, name, used, material_ids);
+    if (!mesh) {
+        return mesh;
     }
     if (params.up == engine::UpAxis::kZ) {
-        turn_z_up(mesh);
+        turn_z_up(*mesh);
     }
     if (normals_used != nullptr) {
         *normals_used = used;
     }
     if (params.fit) {
-        fit_to_unit_box(mesh);
+        fit_to_unit_box(*mesh);
     }
-    if (auto parts = apply_materials(mesh, material_ids, reader, name); !parts) {
+    if (auto parts = apply_materials(*mesh, material_ids, reader, name); !parts) {
         return std::unexpected(parts.error());
     }
     if (materials_used != nullptr) {
