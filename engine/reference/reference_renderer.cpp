@@ -273,37 +273,23 @@ std::vector<uint8_t> patch_boundary_mask(const std::vector<int32_t>& patch, uint
     return mask;
 }
 
-}  // namespace
-
-double ReferenceImage::masked_fraction() const {
-    if (mask.empty()) {
-        return 0.0;
-    }
-    const auto masked = std::count_if(mask.begin(), mask.end(), [](uint8_t m) { return m != 0; });
-    return static_cast<double>(masked) / static_cast<double>(mask.size());
+RayCamera ray_camera(const SceneParams& params) {
+    const glm::dmat4 view_proj = projection(params.camera, static_cast<double>(params.width) /
+                                                               static_cast<double>(params.height)) *
+                                 camera_relative_view(params.camera);
+    return RayCamera{.view_proj = view_proj,
+                     .inverse_view_proj = glm::inverse(view_proj),
+                     .width = params.width,
+                     .height = params.height,
+                     .near_plane = params.camera.near_plane,
+                     .far_plane = params.camera.far_plane};
 }
 
-ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t) {
-    assert(params.width > 0 && params.height > 0 && "render_reference: empty image");
-    assert(mesh.patch_ids.size() == mesh.triangle_count() &&
-           "render_reference: the mesh needs one patch id per triangle");
-    const uint32_t width = params.width, height = params.height;
+// The object first, then the lamp, as the GPU draws them; the lamp is an axis-aligned cube.
+std::vector<SceneTriangle> scene_triangles(const SceneParams& params, const Mesh& mesh,
+                                           const glm::dmat4& model, const glm::dvec3& light_world) {
     const glm::dvec3 eye = params.camera.eye;
-    const glm::dmat4 model = model_matrix(params.transform);
     const bool mirrored = glm::determinant(glm::dmat3(model)) < 0.0;
-    const glm::dvec3 light_world = light_position_at(params.light, t);
-
-    const glm::dmat4 view_proj =
-        projection(params.camera, static_cast<double>(width) / static_cast<double>(height)) *
-        camera_relative_view(params.camera);
-    const RayCamera cam{.view_proj = view_proj,
-                        .inverse_view_proj = glm::inverse(view_proj),
-                        .width = width,
-                        .height = height,
-                        .near_plane = params.camera.near_plane,
-                        .far_plane = params.camera.far_plane};
-
-    // The object first, then the lamp, as the GPU draws them; the lamp is an axis-aligned cube.
     std::vector<SceneTriangle> triangles;
     add_mesh_triangles(mesh, model, eye, mirrored, false, triangles);
     if (params.light.draw_lamp) {
@@ -314,11 +300,12 @@ ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, dou
                        glm::dvec4(0, 0, params.light.lamp_size, 0), glm::dvec4(light_world, 1.0));
         add_mesh_triangles(lamp, lamp_model, eye, false, true, triangles);
     }
-    std::vector<PixelHit> hits(size_t{width} * height);
-    for (const SceneTriangle& tri : triangles) {
-        rasterize(cam, tri, hits);
-    }
+    return triangles;
+}
 
+ShadingContext shading_context(const SceneParams& params, const Mesh& mesh, const glm::dmat4& model,
+                               const glm::dvec3& light_world) {
+    const glm::dvec3 eye = params.camera.eye;
     ShadingContext ctx{params,
                        mesh,
                        model,
@@ -338,22 +325,53 @@ ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, dou
             ctx.vertex_colors.push_back(gouraud_vertex_colors(ctx, part.surface));
         }
     }
+    return ctx;
+}
+
+// Each pixel's colour (the clear colour where nothing was hit) and patch id, then the mask.
+ReferenceImage shade_pixels(const ShadingContext& ctx, const std::vector<PixelHit>& hits) {
+    const uint32_t width = ctx.params.width, height = ctx.params.height;
     ReferenceImage image;
     image.color = ImageRgba32f{width, height, std::vector<glm::vec4>(hits.size())};
     image.patch.assign(hits.size(), kBackgroundPatch);
     for (size_t i = 0; i < hits.size(); ++i) {
-        glm::dvec3 color = params.clear_color;
+        glm::dvec3 color = ctx.params.clear_color;
         if (hits[i].triangle != nullptr) {
             color = shade_hit(ctx, hits[i]);
             image.patch[i] =
                 hits[i].triangle->lamp
                     ? kLampPatch
-                    : static_cast<int32_t>(mesh.patch_ids[hits[i].triangle->mesh_triangle]);
+                    : static_cast<int32_t>(ctx.mesh.patch_ids[hits[i].triangle->mesh_triangle]);
         }
         image.color.pixels[i] = glm::vec4(glm::dvec4(color, 1.0));
     }
     image.mask = patch_boundary_mask(image.patch, width, height);
     return image;
+}
+
+}  // namespace
+
+double ReferenceImage::masked_fraction() const {
+    if (mask.empty()) {
+        return 0.0;
+    }
+    const auto masked = std::count_if(mask.begin(), mask.end(), [](uint8_t m) { return m != 0; });
+    return static_cast<double>(masked) / static_cast<double>(mask.size());
+}
+
+ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t) {
+    assert(params.width > 0 && params.height > 0 && "render_reference: empty image");
+    assert(mesh.patch_ids.size() == mesh.triangle_count() &&
+           "render_reference: the mesh needs one patch id per triangle");
+    const glm::dmat4 model = model_matrix(params.transform);
+    const glm::dvec3 light_world = light_position_at(params.light, t);
+    const RayCamera cam = ray_camera(params);
+    const std::vector<SceneTriangle> triangles = scene_triangles(params, mesh, model, light_world);
+    std::vector<PixelHit> hits(size_t{params.width} * params.height);
+    for (const SceneTriangle& tri : triangles) {
+        rasterize(cam, tri, hits);
+    }
+    return shade_pixels(shading_context(params, mesh, model, light_world), hits);
 }
 
 }  // namespace engine
