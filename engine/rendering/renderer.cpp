@@ -108,6 +108,55 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
                    short_indices ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
 }
 
+Result<void> SceneRenderer::upload_object(const SceneParams& params) {
+    Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
+                                                                      : make_mesh(params.mesh);
+    if (!mesh) {
+        return std::unexpected(mesh.error());
+    }
+    if (auto in_range = check_mesh_range(*mesh); !in_range) {
+        return in_range;
+    }
+    auto gpu = upload(*context_, *mesh);
+    if (!gpu) {
+        Error e = gpu.error();
+        if (is_out_of_memory(e)) {  // name what was too big: the tessellation or the model
+            e.message += " (the mesh: " + std::to_string(mesh->triangle_count()) + " triangles, " +
+                         mebibytes(mesh->vertices.size() * sizeof(mesh->vertices[0]) +
+                                   mesh->indices.size() * sizeof(mesh->indices[0])) +
+                         ")";
+        }
+        return std::unexpected(std::move(e));
+    }
+    object_ = std::move(*gpu);
+    object_params_ = params.mesh;
+    object_triangles_ = mesh->triangle_count();
+    object_parts_ = std::move(mesh->parts);
+    ++counters_.mesh_uploads;
+    return {};
+}
+
+Result<void> SceneRenderer::prepare_lamp(const SceneParams& params, double t) {
+    lamp_pipeline_ = VK_NULL_HANDLE;
+    if (!lamp_in_view(params, frame_setup(params, t))) {
+        return {};
+    }
+    if (!lamp_) {
+        auto gpu = upload(*context_, make_cube(1.0f));
+        if (!gpu) {
+            return std::unexpected(gpu.error());
+        }
+        lamp_ = std::move(*gpu);
+    }
+    auto lamp_pipeline = pipelines_.get(PipelineKey{Program::kLamp, kAllTerms, true});
+    if (!lamp_pipeline) {
+        return std::unexpected(lamp_pipeline.error());
+    }
+    lamp_pipeline_ = *lamp_pipeline;
+    note_variant(PipelineKey{Program::kLamp, kAllTerms, true});
+    return {};
+}
+
 Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     // Validated once per distinct value, not every frame: validation builds its messages as
     // strings, and a steady capture must not allocate per frame.
@@ -120,31 +169,9 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         draws_stale = true;
     }
     if (!object_params_ || !(*object_params_ == params.mesh)) {
-        Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
-                                                                          : make_mesh(params.mesh);
-        if (!mesh) {
-            return std::unexpected(mesh.error());
+        if (auto uploaded = upload_object(params); !uploaded) {
+            return uploaded;
         }
-        if (auto in_range = check_mesh_range(*mesh); !in_range) {
-            return in_range;
-        }
-        auto gpu = upload(*context_, *mesh);
-        if (!gpu) {
-            Error e = gpu.error();
-            if (is_out_of_memory(e)) {  // name what was too big: the tessellation or the model
-                e.message += " (the mesh: " + std::to_string(mesh->triangle_count()) +
-                             " triangles, " +
-                             mebibytes(mesh->vertices.size() * sizeof(mesh->vertices[0]) +
-                                       mesh->indices.size() * sizeof(mesh->indices[0])) +
-                             ")";
-            }
-            return std::unexpected(std::move(e));
-        }
-        object_ = std::move(*gpu);
-        object_params_ = params.mesh;
-        object_triangles_ = mesh->triangle_count();
-        object_parts_ = std::move(mesh->parts);
-        ++counters_.mesh_uploads;
         draws_stale = true;
     }
     if (draws_stale) {
@@ -160,23 +187,7 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     }
     object_pipeline_ = *object_pipeline;
     note_variant(object_key);
-    lamp_pipeline_ = VK_NULL_HANDLE;
-    if (lamp_in_view(params, frame_setup(params, t))) {
-        if (!lamp_) {
-            auto gpu = upload(*context_, make_cube(1.0f));
-            if (!gpu) {
-                return std::unexpected(gpu.error());
-            }
-            lamp_ = std::move(*gpu);
-        }
-        auto lamp_pipeline = pipelines_.get(PipelineKey{Program::kLamp, kAllTerms, true});
-        if (!lamp_pipeline) {
-            return std::unexpected(lamp_pipeline.error());
-        }
-        lamp_pipeline_ = *lamp_pipeline;
-        note_variant(PipelineKey{Program::kLamp, kAllTerms, true});
-    }
-    return {};
+    return prepare_lamp(params, t);
 }
 
 void SceneRenderer::update_object_draws(const SceneParams& params) {

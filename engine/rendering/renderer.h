@@ -128,6 +128,10 @@ class SceneRenderer {
     };
     static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
     void note_variant(const PipelineKey& key);
+    /// prepare()'s mesh step: makes (or loads) the object's mesh for `params.mesh` and uploads it.
+    Result<void> upload_object(const SceneParams& params);
+    /// prepare()'s lamp step: the lamp's pipeline (and its cube, once) when the lamp is in view.
+    Result<void> prepare_lamp(const SceneParams& params, double t);
     /// The object's draws for `params` and the mesh's parts (on a change only: no per-frame
     /// allocation).
     void update_object_draws(const SceneParams& params);
