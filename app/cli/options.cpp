@@ -117,6 +117,31 @@ void prefer_over_materials(const std::vector<engine::Param>& params, engine::Mtl
     mtl.scene_shininess = mtl.scene_shininess || sets(engine::Param::kShininess);
 }
 
+/// defaults → scene file → flags (DESIGN.md): the file is read before any value flag is applied.
+Result<void> apply_scene_file_and_flags(const CLI::App& cli, const std::vector<Pending>& pending,
+                                        Options& options) {
+    if (!options.scene_file.empty()) {
+        auto loaded = read_scene_file(options.scene_file, {}, &options.sources.from_scene_file);
+        if (!loaded) {
+            return std::unexpected(loaded.error());
+        }
+        reapply_scene_switches(cli, *loaded);
+        options.scene = std::move(*loaded);
+        options.sources.scene_file = options.scene_file;
+    }
+    for (const Pending& p : pending) {
+        if (auto applied = p.flag->apply(p.flag->name, p.text, options); !applied) {
+            return std::unexpected(applied.error());
+        }
+        prefer_over_materials(p.flag->params, options.scene.mtl);
+        // From here on the flag, not the file, is what an error about these parameters names.
+        std::erase_if(options.sources.from_scene_file, [&](engine::Param param) {
+            return std::ranges::find(p.flag->params, param) != p.flag->params.end();
+        });
+    }
+    return {};
+}
+
 /// parse_options (command == nullptr) or parse_scene_command, before the error message is made
 /// one line.
 Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCommand* command) {
@@ -138,25 +163,8 @@ Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCom
     } catch (const CLI::ParseError& e) {
         return from_cli_error(e);
     }
-    // defaults → scene file → flags (DESIGN.md): the file is read before any value flag is applied.
-    if (!options.scene_file.empty()) {
-        auto loaded = read_scene_file(options.scene_file, {}, &options.sources.from_scene_file);
-        if (!loaded) {
-            return std::unexpected(loaded.error());
-        }
-        reapply_scene_switches(cli, *loaded);
-        options.scene = std::move(*loaded);
-        options.sources.scene_file = options.scene_file;
-    }
-    for (const Pending& p : pending) {
-        if (auto applied = p.flag->apply(p.flag->name, p.text, options); !applied) {
-            return std::unexpected(applied.error());
-        }
-        prefer_over_materials(p.flag->params, options.scene.mtl);
-        // From here on the flag, not the file, is what an error about these parameters names.
-        std::erase_if(options.sources.from_scene_file, [&](engine::Param param) {
-            return std::ranges::find(p.flag->params, param) != p.flag->params.end();
-        });
+    if (auto applied = apply_scene_file_and_flags(cli, pending, options); !applied) {
+        return std::unexpected(applied.error());
     }
     if (auto extras = refuse_extras(cli.remaining()); !extras) {
         return std::unexpected(extras.error());
