@@ -11,6 +11,138 @@ namespace {
 
 using namespace vkshade_viewer_test;
 
+// The steps below take what they need of the session as arguments: its members are protected, so
+// a free function reaches them only through the test body (lambdas where they are read again).
+
+/// The xdotool command that drags the slider `r` (a widget rectangle; the window's client area at
+/// `wx`, `wy`) from inside it to past its left end. ImGui samples the cursor once per frame: each
+/// step waits for the viewer to draw. The rectangle spans the slider's frame and its label; the
+/// frame starts at the left.
+std::string drag_past_left_end(int wx, int wy, const std::array<int, 4>& r) {
+    const int y = wy + (r[1] + r[3]) / 2;
+    const auto at = [&](int dx) {
+        return std::to_string(wx + r[0] + dx) + " " + std::to_string(y);
+    };
+    return "xdotool mousemove " + at(100) + " sleep 0.3 mousedown 1 sleep 0.3 mousemove " + at(40) +
+           " sleep 0.3 mousemove " + at(-30) + " sleep 0.3 mouseup 1";
+}
+
+/// The share of one core the viewer's CPU time (from `cpu_seconds`) grows by over `span`.
+template <class CpuSeconds>
+double cpu_share_over(const CpuSeconds& cpu_seconds, std::chrono::milliseconds span) {
+    const double cpu0 = cpu_seconds();
+    const auto t0 = Clock::now();
+    std::this_thread::sleep_for(span);
+    return (cpu_seconds() - cpu0) / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Waits (5 s) for `geometry` to report a client area of `width`x`height`.
+template <class GetGeometry>
+bool wait_for_size(const GetGeometry& geometry, int width, int height) {
+    return wait_until(
+        [&] {
+            const auto gg = geometry();
+            return gg.width == width && gg.height == height;
+        },
+        5000ms);
+}
+
+/// A burst of resizes, as a user dragging the corner: it ends at 700x500.
+template <class Shell>
+void resize_burst(const Shell& sh, const std::string& window) {
+    for (int i = 0; i < 6; ++i) {
+        sh("xdotool windowsize " + window + " " + std::to_string(500 + 40 * i) + " " +
+           std::to_string(400 + 20 * i));
+    }
+}
+
+/// Waits (5 s) for xwininfo to report `state` ("IsUnMapped", "IsViewable") for the window.
+template <class Shell>
+bool wait_for_map_state(const Shell& sh, const std::string& window, const std::string& state) {
+    return wait_until([&] { return sh("xwininfo -id " + window).find(state) != std::string::npos; },
+                      5000ms);
+}
+
+/// Idle: no input, no animation — the viewer sleeps in glfwWaitEvents.
+template <class CpuSeconds>
+void expect_idle_costs_no_cpu(const CpuSeconds& cpu_seconds) {
+    const double idle = cpu_share_over(cpu_seconds, 3000ms);
+    ::testing::Test::RecordProperty("idle_cpu_percent", std::to_string(idle * 100.0));
+    std::printf("idle viewer CPU: %.2f %% of one core\n", idle * 100.0);
+    EXPECT_LT(idle, 0.03) << "idle CPU use must be near zero";
+}
+
+/// Minimises the window: once the window manager has unmapped it, the viewer draws nothing.
+template <class Shell, class CpuSeconds>
+void expect_minimised_draws_nothing(const Shell& sh, const CpuSeconds& cpu_seconds,
+                                    const std::string& window) {
+    sh("xdotool windowminimize " + window);
+    ASSERT_TRUE(wait_for_map_state(sh, window, "IsUnMapped"))
+        << "the window manager did not minimise the window";
+    const double cpu1 = cpu_seconds();
+    std::this_thread::sleep_for(1000ms);
+    EXPECT_LT(cpu_seconds() - cpu1, 0.05) << "a minimised viewer must not draw";
+}
+
+/// Most of the panel's rectangle is not the clear colour (26, 26, 26): the ImGui panel is drawn.
+void expect_panel_drawn(const Image& window, const std::array<int, 4>& panel) {
+    int panel_pixels = 0, covered = 0;
+    for (int y = panel[1]; y < panel[3]; y += 4) {
+        for (int x = panel[0]; x < panel[2]; x += 4, ++panel_pixels) {
+            covered += !near(window.at(x, y), 26, 26, 26, 2);
+        }
+    }
+    EXPECT_GT(covered, panel_pixels / 2) << "the ImGui panel is not on screen";
+}
+
+/// The viewer's image is the capture's image for the same parameters: the single view draws
+/// straight into the 8-bit UNORM swapchain image, as --frames into its RGBA8 UNORM target.
+void expect_capture_equals_view(const fs::path& dir, const std::vector<std::string>& env,
+                                const Image& phong, const Image& shot) {
+    Child capture({VKSHADE_BINARY, "--frames", "1", "--quiet", "--out", (dir / "capture").string()},
+                  env, dir / "capture.out", dir / "capture.err");
+    ASSERT_TRUE(wait_until([&] { return !capture.running(); }, 30000ms));
+    ASSERT_EQ(capture.exit_code(), 0) << read_file(dir / "capture.err");
+    const Image headless = load_png(dir / "capture" / "frame_0000.png");
+    ASSERT_EQ(headless.width, shot.width);
+    EXPECT_LE(max_diff(headless, phong, 0, phong.width), 1);
+}
+
+/// White label pixels in the band [h, bottom) within 100 pixels of the split line at `mid`
+/// (the line itself left out).
+int label_pixels(const Image& split, int mid, int h) {
+    int label = 0;
+    for (int yy = h; yy < split.height; ++yy) {
+        for (int xx = mid - 100; xx < mid + 100; ++xx) {
+            label += near(split.at(xx, yy), 255, 255, 255, 0) && std::abs(xx - mid) > 2;
+        }
+    }
+    return label;
+}
+
+/// Pixels of the difference view's middle half whose red is above 100 (red or brighter).
+int hot_pixels(const Image& diff) {
+    int hot = 0;
+    for (int yy = diff.height / 4; yy < 3 * diff.height / 4; ++yy) {
+        for (int xx = 0; xx < diff.width; ++xx) {
+            hot += diff.at(xx, yy).r > 100;
+        }
+    }
+    return hot;
+}
+
+/// The colour scale (`bar`, in the window as the view `v`): black at its left end, white at its
+/// right end, inside the view.
+void expect_scale_bar(const Image& diff, const std::array<int, 4>& bar,
+                      const std::array<int, 4>& v) {
+    ASSERT_GT(bar[2], bar[0]);
+    EXPECT_GE(bar[0], v[0]);
+    EXPECT_LE(bar[2], v[2]);
+    const int bar_y = (bar[1] + bar[3]) / 2 - v[1];
+    EXPECT_TRUE(near(diff.at(bar[0] - v[0] + 1, bar_y), 0, 0, 0, 12));
+    EXPECT_TRUE(near(diff.at(bar[2] - v[0] - 2, bar_y), 255, 255, 255, 12));
+}
+
 TEST(ViewerWithoutDisplay, ExitsWithCode1AndOneLineSuggestingFrames) {
     const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "no_display";
     fs::create_directories(dir);
@@ -41,15 +173,7 @@ TEST_F(ViewerSession, KeysSwitchShadingAndF12SavesTheViewWithoutThePanel) {
     EXPECT_EQ(view[3] - view[1], 600);
     EXPECT_GE(view[0], widget("panel")[2]);
     const Image window = window_image();
-    // The panel is drawn: most of its rectangle is not the clear colour (26, 26, 26).
-    const auto panel = widget("panel");
-    int panel_pixels = 0, covered = 0;
-    for (int y = panel[1]; y < panel[3]; y += 4) {
-        for (int x = panel[0]; x < panel[2]; x += 4, ++panel_pixels) {
-            covered += !near(window.at(x, y), 26, 26, 26, 2);
-        }
-    }
-    EXPECT_GT(covered, panel_pixels / 2) << "the ImGui panel is not on screen";
+    expect_panel_drawn(window, widget("panel"));
     const Image phong = view_image();
     ASSERT_EQ(phong.width, 800);
     // Away from the cube: the clear colour.
@@ -82,38 +206,23 @@ TEST_F(ViewerSession, KeysSwitchShadingAndF12SavesTheViewWithoutThePanel) {
     EXPECT_EQ(doc["scene"]["shading"], "phong");
     EXPECT_EQ(doc["view"], "single");
     EXPECT_EQ(doc["scene"]["width"], phong.width);
-
-    // The viewer's image is the capture's image for the same parameters: the single view draws
-    // straight into the 8-bit UNORM swapchain image, as --frames into its RGBA8 UNORM target.
-    Child capture(
-        {VKSHADE_BINARY, "--frames", "1", "--quiet", "--out", (dir_ / "capture").string()},
-        base_env(), dir_ / "capture.out", dir_ / "capture.err");
-    ASSERT_TRUE(wait_until([&] { return !capture.running(); }, 30000ms));
-    ASSERT_EQ(capture.exit_code(), 0) << read_file(dir_ / "capture.err");
-    const Image headless = load_png(dir_ / "capture" / "frame_0000.png");
-    ASSERT_EQ(headless.width, shot.width);
-    EXPECT_LE(max_diff(headless, phong, 0, phong.width), 1);
+    ASSERT_NO_FATAL_FAILURE(expect_capture_equals_view(dir_, base_env(), phong, shot));
 
     expect_clean_exit("Escape");
 }
 
 TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
+    const auto shell = [&](const std::string& command) { return sh(command); };
+    const auto window_geometry = [&] { return geometry(); };
+    const auto viewer_cpu = [&] { return cpu_seconds(); };
     const Image before = window_image();
     const int x0 = panel_right();
     const Rgb lit = view_centre();
 
     // Drag the diffuse slider's handle past its left end: diffuse 0 leaves ambient + specular.
     const auto g = geometry();
-    const auto diffuse = widget("diffuse");
-    const int y = g.y + (diffuse[1] + diffuse[3]) / 2;
-    // ImGui samples the cursor once per frame: each step waits for the viewer to draw.
-    // The rectangle spans the slider's frame and its label; the frame starts at the left.
-    const std::string at_right = std::to_string(g.x + diffuse[0] + 100) + " " + std::to_string(y);
-    const std::string past_left = std::to_string(g.x + diffuse[0] - 30) + " " + std::to_string(y);
-    sh("xdotool mousemove " + at_right + " sleep 0.3 mousedown 1 sleep 0.3 mousemove " +
-       std::to_string(g.x + diffuse[0] + 40) + " " + std::to_string(y) + " sleep 0.3 mousemove " +
-       past_left + " sleep 0.3 mouseup 1");
+    sh(drag_past_left_end(g.x, g.y, widget("diffuse")));
     const Image dark = wait_for_change(before, x0);
     const Rgb unlit = view_centre();
     EXPECT_LT(unlit.r, lit.r - 80) << "diffuse 0 must darken the face";
@@ -139,54 +248,24 @@ TEST_F(ViewerSession, SliderLightResizeAndMinimiseWorkAndIdleCostsNoCpu) {
     key("space");
     std::this_thread::sleep_for(500ms);
 
-    // Idle: no input, no animation — the viewer sleeps in glfwWaitEvents.
-    const double cpu0 = cpu_seconds();
-    const auto t0 = Clock::now();
-    std::this_thread::sleep_for(3000ms);
-    const double idle =
-        (cpu_seconds() - cpu0) / std::chrono::duration<double>(Clock::now() - t0).count();
-    RecordProperty("idle_cpu_percent", std::to_string(idle * 100.0));
-    std::printf("idle viewer CPU: %.2f %% of one core\n", idle * 100.0);
-    EXPECT_LT(idle, 0.03) << "idle CPU use must be near zero";
+    expect_idle_costs_no_cpu(viewer_cpu);
 
     // Resize: the swapchain follows, the cube stays at the centre of the view beside the panel
     // (lit from where Space stopped the light, so not the default's bright face).
     sh("xdotool windowsize " + window_ + " 640 480");
-    ASSERT_TRUE(wait_until(
-        [&] {
-            const auto gg = geometry();
-            return gg.width == 640 && gg.height == 480;
-        },
-        5000ms));
+    ASSERT_TRUE(wait_for_size(window_geometry, 640, 480));
     EXPECT_TRUE(wait_until([&] { return coral_hue(view_centre()); }, 10000ms));
-    for (int i = 0; i < 6; ++i) {  // a burst of resizes, as a user dragging the corner
-        sh("xdotool windowsize " + window_ + " " + std::to_string(500 + 40 * i) + " " +
-           std::to_string(400 + 20 * i));
-    }
-    ASSERT_TRUE(wait_until(
-        [&] {
-            const auto gg = geometry();
-            return gg.width == 700 && gg.height == 500;
-        },
-        5000ms));
+    resize_burst(shell, window_);
+    ASSERT_TRUE(wait_for_size(window_geometry, 700, 500));
     EXPECT_TRUE(wait_until(
         [&] { return view_rect()[2] == 700 && view_rect()[3] == 500 && coral_hue(view_centre()); },
         10000ms));
 
     // Minimise and restore.
-    sh("xdotool windowminimize " + window_);
-    ASSERT_TRUE(wait_until(
-        [&] { return sh("xwininfo -id " + window_).find("IsUnMapped") != std::string::npos; },
-        5000ms))
-        << "the window manager did not minimise the window";
-    const double cpu1 = cpu_seconds();
-    std::this_thread::sleep_for(1000ms);
-    EXPECT_LT(cpu_seconds() - cpu1, 0.05) << "a minimised viewer must not draw";
+    ASSERT_NO_FATAL_FAILURE(expect_minimised_draws_nothing(shell, viewer_cpu, window_));
     EXPECT_TRUE(viewer_.running());
     activate();
-    ASSERT_TRUE(wait_until(
-        [&] { return sh("xwininfo -id " + window_).find("IsViewable") != std::string::npos; },
-        5000ms));
+    ASSERT_TRUE(wait_for_map_state(shell, window_, "IsViewable"));
     // Restored: the window is its size again and the lit cube is drawn at the view's centre.
     EXPECT_TRUE(wait_until([&] { return window_image().width == 700 && coral_hue(view_centre()); },
                            10000ms))
@@ -224,13 +303,7 @@ TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
               1);
     // The line and the labels are drawn: bright pixels on the line, text near the bottom.
     EXPECT_GT(split.at(mid, split.height / 2).r, 200);
-    int label = 0;
-    for (int yy = h; yy < split.height; ++yy) {
-        for (int xx = mid - 100; xx < mid + 100; ++xx) {
-            label += near(split.at(xx, yy), 255, 255, 255, 0) && std::abs(xx - mid) > 2;
-        }
-    }
-    EXPECT_GT(label, 50) << "the Phong / Gouraud labels";
+    EXPECT_GT(label_pixels(split, mid, h), 50) << "the Phong / Gouraud labels";
     key("F12");
     ASSERT_TRUE(
         wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0000.json"); }, 10000ms));
@@ -244,22 +317,8 @@ TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
     const Image diff = view_image();
     // Equal pixels are black; where the highlight differs the heat map is red or brighter.
     EXPECT_TRUE(near(diff.at(diff.width - 10, 10), 0, 0, 0, 0));
-    int hot = 0;
-    for (int yy = diff.height / 4; yy < 3 * diff.height / 4; ++yy) {
-        for (int xx = 0; xx < diff.width; ++xx) {
-            hot += diff.at(xx, yy).r > 100;
-        }
-    }
-    EXPECT_GT(hot, 200) << "the difference of Phong and Gouraud must show on the cube";
-    // The colour scale: black at its left end, white at its right end, inside the view.
-    const auto bar = widget("scale_bar");
-    const auto v = view_rect();
-    ASSERT_GT(bar[2], bar[0]);
-    EXPECT_GE(bar[0], v[0]);
-    EXPECT_LE(bar[2], v[2]);
-    const int bar_y = (bar[1] + bar[3]) / 2 - v[1];
-    EXPECT_TRUE(near(diff.at(bar[0] - v[0] + 1, bar_y), 0, 0, 0, 12));
-    EXPECT_TRUE(near(diff.at(bar[2] - v[0] - 2, bar_y), 255, 255, 255, 12));
+    EXPECT_GT(hot_pixels(diff), 200) << "the difference of Phong and Gouraud must show on the cube";
+    ASSERT_NO_FATAL_FAILURE(expect_scale_bar(diff, widget("scale_bar"), view_rect()));
     key("F12");
     ASSERT_TRUE(
         wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0001.json"); }, 10000ms));
