@@ -13,9 +13,10 @@ layout(location = 1) out vec3 out_back_color;  // lit with the flipped normal (t
 void main() {
     vec4 p = draw.model * vec4(in_position, 1.0);
     vec3 n = transform_normal(in_normal);
-    out_color = phong_lighting(p.xyz, n, draw.color.rgb);
+    Lighting lighting = draw_lighting();
+    out_color = phong_lighting(lighting, p.xyz, n);
     // A vertex does not know which side of its triangles will be seen: with two-sided lighting it
     // lights both, and the fragment stage picks (as fixed-function GL two-sided lighting did).
-    out_back_color = kTwoSided ? phong_lighting(p.xyz, -n, draw.color.rgb) : out_color;
+    out_back_color = kTwoSided ? phong_lighting(lighting, p.xyz, -n) : out_color;
     gl_Position = frame.view_proj * p;
 }

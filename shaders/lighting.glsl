@@ -64,34 +64,63 @@ float specular_power(float x, float shininess) {
     return exp2(shininess * log2(min(x, 1.0)));
 }
 
+// What the lighting model needs besides the point and its normal: the same for every point of a
+// draw. Read from the blocks once per vertex (draw_lighting); the Phong fragment stage receives it
+// as flat varyings (pack_lighting / unpack_lighting) instead of reading the blocks per pixel:
+// lavapipe (Mesa 22.3) loads each push-constant and uniform-block component in a fragment shader
+// with an 8-lane gather and a bounds check per lane, which was a third of the Phong fragment
+// shader's time (app/docs/bench.md); a flat input costs one broadcast per 4x4 block. The values are
+// passed on bit for bit, so the images do not change.
+struct Lighting {
+    vec3 light_pos;  // camera-relative
+    vec3 view_pos;   // camera-relative eye
+    vec3 light_color;
+    vec3 object_color;
+    float ka;
+    float kd;
+    float ks;
+    float shininess;
+};
+
+Lighting draw_lighting() {
+    return Lighting(frame.light_pos.xyz, frame.view_pos.xyz, frame.light_color.rgb, draw.color.rgb,
+                    frame.material.x, frame.material.y, draw.color.a, draw.normal_matrix[0].w);
+}
+
+// Lighting as four vec4s, for flat varyings at four consecutive locations.
+const int kLightingVaryings = 4;
+
+vec4[kLightingVaryings] pack_lighting(Lighting s) {
+    return vec4[kLightingVaryings](vec4(s.light_pos, s.ka), vec4(s.view_pos, s.kd),
+                                   vec4(s.light_color, s.ks), vec4(s.object_color, s.shininess));
+}
+
+Lighting unpack_lighting(vec4 v[kLightingVaryings]) {
+    return Lighting(v[0].xyz, v[1].xyz, v[2].xyz, v[3].xyz, v[0].w, v[1].w, v[2].w, v[3].w);
+}
+
 // (ambient + diffuse + specular) · objectColor at camera-relative point p with normal n_in.
-vec3 phong_lighting(vec3 p, vec3 n_in, vec3 object_color) {
-    vec3 to_eye = frame.view_pos.xyz - p;
+vec3 phong_lighting(Lighting s, vec3 p, vec3 n_in) {
+    vec3 to_eye = s.view_pos - p;
     // Fallbacks: a zero normal faces the eye; an eye or light on the surface looks or shines
     // along the normal.
     vec3 n = safe_normalize(n_in, safe_normalize(to_eye, vec3(0.0, 0.0, 1.0)));
-    vec3 v = direction_between(p, frame.view_pos.xyz, n);
-    vec3 l = direction_between(p, frame.light_pos.xyz, n);
-
-    float ka = frame.material.x;
-    float kd = frame.material.y;
-    float ks = draw.color.a;
-    float shininess = draw.normal_matrix[0].w;
-    vec3 light = frame.light_color.rgb;
+    vec3 v = direction_between(p, s.view_pos, n);
+    vec3 l = direction_between(p, s.light_pos, n);
 
     float n_dot_l = dot(n, l);
     vec3 result = vec3(0.0);
     if (kAmbient) {
-        result += ka * light;
+        result += s.ka * s.light_color;
     }
     if (kDiffuse) {
-        result += kd * max(n_dot_l, 0.0) * light;
+        result += s.kd * max(n_dot_l, 0.0) * s.light_color;
     }
     if (kSpecular && n_dot_l > 0.0) {
         vec3 r = reflect(-l, n);
-        result += ks * specular_power(dot(v, r), shininess) * light;
+        result += s.ks * specular_power(dot(v, r), s.shininess) * s.light_color;
     }
-    return result * object_color;
+    return result * s.object_color;
 }
 
 vec3 transform_normal(vec3 n) {

@@ -6,11 +6,12 @@
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
+layout(location = 2) flat in vec4 in_lighting[kLightingVaryings];
 
 layout(location = 0) out vec4 out_color;
 
 void main() {
     // gl_FrontFacing follows the pipeline's front face, so a mirrored transform is handled too.
     vec3 n = (kTwoSided && !gl_FrontFacing) ? -in_normal : in_normal;
-    out_color = vec4(phong_lighting(in_position, n, draw.color.rgb), 1.0);
+    out_color = vec4(phong_lighting(unpack_lighting(in_lighting), in_position, n), 1.0);
 }
