@@ -65,12 +65,14 @@ float specular_power(float x, float shininess) {
 }
 
 // What the lighting model needs besides the point and its normal: the same for every point of a
-// draw. Read from the blocks once per vertex (draw_lighting); the Phong fragment stage receives it
-// as flat varyings (pack_lighting / unpack_lighting) instead of reading the blocks per pixel:
-// lavapipe (Mesa 22.3) loads each push-constant and uniform-block component in a fragment shader
-// with an 8-lane gather and a bounds check per lane, which was a third of the Phong fragment
-// shader's time (app/docs/bench.md); a flat input costs one broadcast per 4x4 block. The values are
-// passed on bit for bit, so the images do not change.
+// draw, read from the blocks (draw_lighting). In the phong_flat variant (VKSHADE_FLAT_LIGHTING)
+// the vertex stage reads them and the fragment stage receives them as flat varyings (pack_lighting
+// / unpack_lighting): lavapipe (Mesa 22.3) loads each push-constant and uniform-block component in
+// a fragment shader with an 8-lane gather and a bounds check per lane, a fifth of the cube's Phong
+// frame; a flat input is one broadcast per 4x4 block, but it costs setup per triangle, which a
+// heavy mesh pays more for than it saves (app/docs/bench.md), even when declared and unused: hence
+// a variant compiled with the macro, not a specialization constant. The values are passed on bit
+// for bit: both variants give the same image.
 struct Lighting {
     vec3 light_pos;  // camera-relative
     vec3 view_pos;   // camera-relative eye

@@ -1,6 +1,7 @@
 #version 450
-// Phong shading, vertex stage: pass the camera-relative position and the transformed normal on,
-// and the draw's lighting inputs as flat varyings; the fragment stage lights every pixel.
+// Phong shading, vertex stage: pass the camera-relative position and the transformed normal on
+// (and in the phong_flat variant the draw's lighting inputs, flat); the fragment stage lights
+// every pixel.
 #extension GL_GOOGLE_include_directive : require
 #include "lighting.glsl"
 
@@ -9,12 +10,16 @@ layout(location = 1) in vec3 in_normal;
 
 layout(location = 0) out vec3 out_position;
 layout(location = 1) out vec3 out_normal;
+#ifdef VKSHADE_FLAT_LIGHTING
 layout(location = 2) flat out vec4 out_lighting[kLightingVaryings];
+#endif
 
 void main() {
     vec4 p = draw.model * vec4(in_position, 1.0);
     out_position = p.xyz;
     out_normal = transform_normal(in_normal);
+#ifdef VKSHADE_FLAT_LIGHTING
     out_lighting = pack_lighting(draw_lighting());
+#endif
     gl_Position = frame.view_proj * p;
 }

@@ -115,6 +115,10 @@ class OffscreenRenderer {
     const SceneRenderer& scene() const {
         return frame_pass_ != nullptr ? frame_pass_->scene() : scene_;
     }
+    /// The scene renderer's flat-lighting limit (SceneRenderer::set_flat_lighting_max_triangles).
+    void set_flat_lighting_max_triangles(size_t triangles) {
+        scene_.set_flat_lighting_max_triangles(triangles);
+    }
     const RenderTarget& target() const { return target_; }
     uint32_t frames_in_flight() const { return static_cast<uint32_t>(slots_.size()); }
     const OffscreenCounters& counters() const { return counters_; }

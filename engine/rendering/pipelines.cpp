@@ -22,6 +22,8 @@
 #include "shaders/lamp.vert.h"
 #include "shaders/phong.frag.h"
 #include "shaders/phong.vert.h"
+#include "shaders/phong_flat.frag.h"
+#include "shaders/phong_flat.vert.h"
 
 namespace engine {
 
@@ -32,9 +34,12 @@ struct ProgramCode {
     std::span<const uint32_t> frag;
 };
 
-ProgramCode code_for(Program program) {
-    switch (program) {
+ProgramCode code_for(const PipelineKey& key) {
+    switch (key.program) {
         case Program::kPhong:
+            if (key.flat_lighting) {
+                return {kPhongFlatVert, kPhongFlatFrag};
+            }
             return {kPhongVert, kPhongFrag};
         case Program::kGouraud:
             return {kGouraudVert, kGouraudFrag};
@@ -89,7 +94,8 @@ std::string describe(const PipelineKey& key) {
         terms = "unlit";
     }
     return std::string(to_string(key.program)) + "[" + (terms.empty() ? "black" : terms) + ", " +
-           (key.front_ccw ? "ccw" : "cw") + (key.two_sided ? ", two-sided" : "") + "]";
+           (key.front_ccw ? "ccw" : "cw") + (key.two_sided ? ", two-sided" : "") +
+           (key.flat_lighting ? ", flat inputs" : "") + "]";
 }
 
 Result<Pipelines> Pipelines::create(const Context& context, VkRenderPass render_pass,
@@ -125,6 +131,9 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
         key.terms = kAllTerms;
         key.two_sided = false;
     }
+    if (key.program != Program::kPhong) {
+        key.flat_lighting = false;  // Gouraud lights per vertex; the lamp is unlit
+    }
     for (size_t i = 0; i < keys_.size(); ++i) {
         if (keys_[i] == key) {
             return pipelines_[i].get();
@@ -140,7 +149,7 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
 }
 
 Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
-    const ProgramCode code = code_for(key.program);
+    const ProgramCode code = code_for(key);
     auto vert = create_shader_module(device_, code.vert, to_string(key.program));
     auto frag = create_shader_module(device_, code.frag, to_string(key.program));
     if (!vert || !frag) {

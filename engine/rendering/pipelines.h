@@ -9,6 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,14 +31,28 @@ struct PipelineKey {
     uint32_t terms = kAllTerms;  ///< ignored (kAllTerms) for the lamp
     bool front_ccw = true;       ///< false for mirrored transforms (det < 0 flips the winding)
     bool two_sided = false;      ///< back faces drawn, lit with the flipped normal (not the lamp)
+    /// Phong only: the phong_flat shaders, whose fragment stage gets the lighting inputs as flat
+    /// varyings (lighting.glsl). The same image either way; SceneRenderer picks it by triangle
+    /// count (flat_lighting_pays).
+    bool flat_lighting = false;
     bool operator==(const PipelineKey&) const = default;
 };
 
 /// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, the
 /// winding of its transform and whether back faces are drawn.
 PipelineKey key_for(const SceneParams& params);
-/// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces), for --verbose
-/// and test messages.
+/// Whether a Phong mesh of `triangles` triangles is drawn faster with flat lighting inputs: on
+/// lavapipe they save ~46 ns per 4x4 block of fragments and cost ~30 ns of setup per triangle, so
+/// they pay for a mesh of a few thousand triangles (the cube: 0.66 -> 0.53 ms a frame at 800x600)
+/// and cost a heavy one (a 260k-triangle sphere: 17.9 -> 25.8 ms). The crossover measured at
+/// 800x600 was near 16k triangles for a sphere covering 66k pixels; the limit sits below it.
+inline constexpr size_t kFlatLightingMaxTriangles = 8192;
+inline bool flat_lighting_pays(size_t triangles, size_t max_triangles = kFlatLightingMaxTriangles) {
+    return triangles <= max_triangles;
+}
+
+/// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces, ", flat
+/// inputs]" with flat lighting inputs), for --verbose and test messages.
 std::string describe(const PipelineKey& key);
 const char* to_string(Program program);
 

@@ -181,6 +181,8 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     if (draws_specular_) {
         object_key.terms |= kTermSpecular;  // a material's Ks where the scene's specular is 0
     }
+    object_key.flat_lighting = object_key.program == Program::kPhong &&
+                               flat_lighting_pays(object_triangles_, flat_lighting_max_);
     auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());

@@ -116,6 +116,10 @@ class SceneRenderer {
     /// The distinct pipeline keys prepare() chose for a frame so far, in first-use order.
     const std::vector<PipelineKey>& variants_used() const { return variants_used_; }
     size_t triangle_count() const { return object_triangles_; }
+    /// Phong meshes of at most this many triangles get the flat-lighting pipeline
+    /// (flat_lighting_pays); tests set 0 or SIZE_MAX to render both ways. Takes effect at the next
+    /// prepare().
+    void set_flat_lighting_max_triangles(size_t triangles) { flat_lighting_max_ = triangles; }
     /// The material parts of the mesh drawn (empty for a mesh without materials).
     const std::vector<MeshPart>& mesh_parts() const { return object_parts_; }
 
@@ -153,6 +157,7 @@ class SceneRenderer {
     std::vector<ObjectDraw> object_draws_;
     uint64_t object_draws_version_ = 0;
     bool draws_specular_ = false;  // some draw has a specular strength above 0
+    size_t flat_lighting_max_ = kFlatLightingMaxTriangles;
     // Resolved by prepare() for record().
     VkPipeline object_pipeline_ = VK_NULL_HANDLE;
     VkPipeline lamp_pipeline_ = VK_NULL_HANDLE;

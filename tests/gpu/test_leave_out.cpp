@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <deque>
 #include <string>
 #include <vector>
@@ -110,6 +112,97 @@ INSTANTIATE_TEST_SUITE_P(
         TermCase{0.1, 1.0, 0.0, engine::kTermAmbient | engine::kTermDiffuse, "NoSpecular"},
         TermCase{0.1, 0.0, 0.0, engine::kTermAmbient, "AmbientOnly"},
         TermCase{0.0, 1.0, 0.5, engine::kTermDiffuse | engine::kTermSpecular, "NoAmbient"}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// --- the Phong variant with flat lighting inputs (pipelines.h, lighting.glsl) ---
+
+TEST_F(LeaveOut, APhongMeshOfFewTrianglesGetsTheFlatLightingVariant) {
+    engine::OffscreenRenderer r = make_renderer();
+    render_frames(r, small_scene(), 2);  // the cube: 12 triangles
+    ASSERT_EQ(r.scene().variants_used().size(), 1u);
+    EXPECT_TRUE(r.scene().variants_used()[0].flat_lighting)
+        << engine::describe(r.scene().variants_used()[0]);
+    EXPECT_EQ(engine::describe(r.scene().variants_used()[0]),
+              "phong[ambient+diffuse+specular, ccw, flat inputs]");
+}
+
+TEST_F(LeaveOut, AHeavyPhongMeshAndGouraudReadTheBlocks) {
+    engine::SceneParams params = small_scene();
+    params.mesh.kind = engine::MeshKind::kSphere;
+    params.mesh.sphere_rings = 96;  // 2 * 96 * 95 = 18,240 triangles > kFlatLightingMaxTriangles
+    params.mesh.sphere_segments = 96;
+    engine::OffscreenRenderer r = make_renderer();
+    render_frames(r, params, 2);
+    ASSERT_GT(r.scene().triangle_count(), engine::kFlatLightingMaxTriangles);
+    params.shading = engine::Shading::kGouraud;
+    params.mesh = engine::MeshParams{};  // the cube, which Phong would draw flat
+    render_frames(r, params, 2);
+    for (const engine::PipelineKey& key : r.scene().pipelines().created()) {
+        EXPECT_FALSE(key.flat_lighting) << engine::describe(key);
+    }
+    EXPECT_EQ(r.scene().pipelines().created().size(), 2u);
+}
+
+struct FlatCase {
+    const char* name;
+    void (*change)(engine::SceneParams&);
+};
+
+class FlatLighting : public GpuTest, public ::testing::WithParamInterface<FlatCase> {};
+
+// The flat variant passes the blocks' values on bit for bit: the same scene drawn both ways gives
+// the same float image, to the last bit.
+TEST_P(FlatLighting, DrawsTheSameImageAsTheBlocks) {
+    engine::SceneParams params = small_scene();
+    params.light.position = {0.6, 0.5, 1.2};  // the lamp in view too
+    GetParam().change(params);
+    auto make = [&](size_t flat_max) {
+        auto r = engine::OffscreenRenderer::create(
+            GpuTest::context(), engine::ColorFormat::kRgba32f, params.width, params.height, 1);
+        EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
+        r->set_flat_lighting_max_triangles(flat_max);
+        return std::move(*r);
+    };
+    engine::OffscreenRenderer flat = make(SIZE_MAX);
+    engine::OffscreenRenderer blocks = make(0);
+    for (const double t : {0.0, 0.7}) {
+        auto a = flat.render_rgba32f(params, t);
+        auto b = blocks.render_rgba32f(params, t);
+        ASSERT_TRUE(a.has_value() && b.has_value());
+        ASSERT_EQ(a->pixels.size(), b->pixels.size());
+        EXPECT_EQ(
+            std::memcmp(a->pixels.data(), b->pixels.data(), a->pixels.size() * sizeof(glm::vec4)),
+            0)
+            << GetParam().name << " at t = " << t;
+    }
+    EXPECT_TRUE(flat.scene().variants_used()[0].flat_lighting);
+    EXPECT_FALSE(blocks.scene().variants_used()[0].flat_lighting);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, FlatLighting,
+    ::testing::Values(
+        FlatCase{"DefaultCube", [](engine::SceneParams&) {}},
+        FlatCase{"MovingLight", [](engine::SceneParams& p) { p.light.moving = true; }},
+        FlatCase{"TwoSidedSphere",
+                 [](engine::SceneParams& p) {
+                     p.mesh.kind = engine::MeshKind::kSphere;
+                     p.two_sided = true;
+                     p.camera.eye = {0.0, 0.0, 0.3};  // inside: the back faces are lit
+                 }},
+        FlatCase{"MirroredTorusHdrLight",
+                 [](engine::SceneParams& p) {
+                     p.mesh.kind = engine::MeshKind::kTorus;
+                     p.transform.scale = {-1.0, 1.0, 1.0};
+                     p.light.color = {4.0, 3.0, 2.0};
+                     p.material.shininess = 0.0;
+                 }},
+        FlatCase{"EyeMovedNoAmbient",
+                 [](engine::SceneParams& p) {
+                     p.camera.eye = {1.0, 0.5, 2.5};
+                     p.material.ambient = 0.0;
+                     p.object_color = {0.2, 0.7, 0.9};
+                 }}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST_F(LeaveOut, LampOutOfViewIsNeitherDrawnNorBuilt) {

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -253,6 +255,26 @@ TEST_F(GpuTest, KsAndNsChangeTheHighlight) {
         expect_images_near(render_with_loader(scene_specular), reference, {}, 1e-6,
                            "--specular and --shininess over the file's Ks and Ns");
     }
+}
+
+TEST_F(GpuTest, EachMaterialReachesTheFlatLightingVariantBitForBit) {
+    // Per-draw colour, Ks and Ns go through the flat varyings of the Phong variant for small
+    // meshes (pipelines.h): the same image as the variant that reads the push constants per pixel.
+    write_file("flat.mtl",
+               "newmtl dull\nKd 0.8 0.3 0.1\nKs 0 0 0\n"
+               "newmtl shiny\nKd 0.1 0.4 0.8\nKs 1 1 1\nNs 4\n");
+    SceneParams params =
+        quads_scene(write_file("flat.obj", two_quads_obj("flat.mtl", "dull", "shiny")));
+    params.light.position = {0.0, 0.0, 2.0};
+    const engine::ImageRgba32f flat = render_with_loader(params, SIZE_MAX);
+    const engine::ImageRgba32f blocks = render_with_loader(params, 0);
+    ASSERT_EQ(flat.pixels.size(), blocks.pixels.size());
+    ASSERT_FALSE(flat.pixels.empty());
+    EXPECT_EQ(std::memcmp(flat.pixels.data(), blocks.pixels.data(),
+                          flat.pixels.size() * sizeof(glm::vec4)),
+              0);
+    EXPECT_GT(left_of(flat).r, left_of(flat).b) << "the dull quad is orange";
+    EXPECT_GT(right_of(flat).b, right_of(flat).r) << "the shiny quad is blue";
 }
 
 // --- the command line and the record ---

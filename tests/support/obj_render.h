@@ -11,14 +11,16 @@
 
 #include "app/scene_io/obj_loader.h"
 #include "engine/rendering/offscreen.h"
+#include "engine/rendering/pipelines.h"
 #include "engine/scene/scene_params.h"
 #include "tests/support/gpu_fixture.h"
 
 namespace vkshade_test {
 
 /// Renders `params` to RGBA32F with the app's mesh loader; an empty image (and a test failure)
-/// when loading or rendering fails.
-inline engine::ImageRgba32f render_with_loader(const engine::SceneParams& params) {
+/// when loading or rendering fails. `flat_max`: the scene renderer's flat-lighting limit.
+inline engine::ImageRgba32f render_with_loader(
+    const engine::SceneParams& params, size_t flat_max = engine::kFlatLightingMaxTriangles) {
     auto loader = app::make_mesh_loader(params.mesh);
     EXPECT_TRUE(loader.has_value()) << loader.error().message;
     if (!loader) {
@@ -31,6 +33,7 @@ inline engine::ImageRgba32f render_with_loader(const engine::SceneParams& params
     if (!renderer) {
         return {};
     }
+    renderer->set_flat_lighting_max_triangles(flat_max);
     auto image = renderer->render_rgba32f(params);
     EXPECT_TRUE(image.has_value()) << image.error().message;
     return image ? std::move(*image) : engine::ImageRgba32f{};
