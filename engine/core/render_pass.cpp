@@ -61,7 +61,7 @@ Result<RenderPassHandle> create_render_pass(const Context& context, const Render
     std::array<VkAttachmentDescription, 2> attachments = {
         attachment(desc.color_format, desc.color_load, VK_ATTACHMENT_STORE_OP_STORE,
                    desc.color_final_layout),
-        attachment(desc.depth_format, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE,
+        attachment(desc.depth_format, desc.depth_load, VK_ATTACHMENT_STORE_OP_DONT_CARE,
                    VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL)};
 
     const VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};

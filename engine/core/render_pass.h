@@ -27,6 +27,9 @@ struct RenderPassDesc {
     VkFormat color_format = VK_FORMAT_UNDEFINED;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;  ///< UNDEFINED: no depth attachment
     VkAttachmentLoadOp color_load = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    /// CLEAR, or DONT_CARE for a twin pass whose frames draw without a depth test (it stays
+    /// compatible with the CLEAR pass: load operations do not enter compatibility).
+    VkAttachmentLoadOp depth_load = VK_ATTACHMENT_LOAD_OP_CLEAR;
     VkImageLayout color_final_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     /// Who used the colour before the pass (a read-back copy, a composite's sampling, the
     /// presentation engine through the acquire semaphore's wait stage). The layout transition
@@ -37,7 +40,8 @@ struct RenderPassDesc {
     AttachmentUse after;
 };
 
-/// Builds `desc`: the colour is stored; depth, when present, is cleared on load and not stored.
+/// Builds `desc`: the colour is stored; depth, when present, is loaded as desc.depth_load says
+/// and not stored.
 Result<RenderPassHandle> create_render_pass(const Context& context, const RenderPassDesc& desc);
 
 /// A framebuffer of `pass` over `attachments` (colour, then depth when the pass has one).

@@ -71,6 +71,7 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
         return std::unexpected(scene.error());
     }
     r.scene_ = std::move(*scene);
+    r.scene_.set_depth_free_pass(r.target_.depth_free_pass());
     for (uint32_t i = 0; i < frames_in_flight; ++i) {
         if (auto slot = r.create_slot(slot_bytes); !slot) {
             return with_size(slot.error());

@@ -119,6 +119,10 @@ class OffscreenRenderer {
     void set_flat_lighting_max_triangles(size_t triangles) {
         scene_.set_flat_lighting_max_triangles(triangles);
     }
+    /// true: every frame tests depth, also where the object alone needs none (tests compare both).
+    void set_always_depth(bool always) {
+        scene_.set_depth_free_pass(target_.depth_free_pass(), always);
+    }
     const RenderTarget& target() const { return target_; }
     uint32_t frames_in_flight() const { return static_cast<uint32_t>(slots_.size()); }
     const OffscreenCounters& counters() const { return counters_; }

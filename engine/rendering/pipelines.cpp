@@ -95,7 +95,7 @@ std::string describe(const PipelineKey& key) {
     }
     return std::string(to_string(key.program)) + "[" + (terms.empty() ? "black" : terms) + ", " +
            (key.front_ccw ? "ccw" : "cw") + (key.two_sided ? ", two-sided" : "") +
-           (key.flat_lighting ? ", flat inputs" : "") + "]";
+           (key.flat_lighting ? ", flat inputs" : "") + (key.depth_test ? "" : ", no depth") + "]";
 }
 
 Result<Pipelines> Pipelines::create(const Context& context, VkRenderPass render_pass,
@@ -130,6 +130,7 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
     if (key.program == Program::kLamp) {
         key.terms = kAllTerms;
         key.two_sided = false;
+        key.depth_test = true;
     }
     if (key.program != Program::kPhong) {
         key.flat_lighting = false;  // Gouraud lights per vertex; the lamp is unlit
@@ -191,7 +192,7 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
     // Meshes are counter-clockwise seen from outside; the projection's Y flip keeps that CCW in
     // Vulkan's framebuffer coordinates. A mirroring model matrix reverses it.
     desc.front_face = key.front_ccw ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
-    desc.depth_test = true;
+    desc.depth_test = key.depth_test;
     desc.layout = layout_.get();
     desc.render_pass = render_pass_;
     desc.cache = cache_;

@@ -35,6 +35,9 @@ struct PipelineKey {
     /// varyings (lighting.glsl). The same image either way; SceneRenderer picks it by triangle
     /// count (flat_lighting_pays).
     bool flat_lighting = false;
+    /// false: drawn without a depth test, for a frame whose object covers each pixel at most once
+    /// and has no lamp beside it (SceneRenderer, single_coverage). Always true for the lamp.
+    bool depth_test = true;
     bool operator==(const PipelineKey&) const = default;
 };
 
@@ -52,7 +55,8 @@ inline bool flat_lighting_pays(size_t triangles, size_t max_triangles = kFlatLig
 }
 
 /// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces, ", flat
-/// inputs]" with flat lighting inputs), for --verbose and test messages.
+/// inputs" with flat lighting inputs, ", no depth" without the depth test), for --verbose and test
+/// messages.
 std::string describe(const PipelineKey& key);
 const char* to_string(Program program);
 

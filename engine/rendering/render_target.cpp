@@ -81,6 +81,14 @@ Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat fo
         return std::unexpected(pass.error());
     }
     target.render_pass_ = std::move(*pass);
+    RenderPassDesc depth_free = offscreen_pass(format, *depth_format);
+    depth_free.name = "offscreen, depth-free";
+    depth_free.depth_load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    auto free_pass = create_render_pass(context, depth_free);
+    if (!free_pass) {
+        return std::unexpected(free_pass.error());
+    }
+    target.depth_free_pass_ = std::move(*free_pass);
 
     const std::array<VkImageView, 2> views{target.color_.view(), target.depth_.view()};
     VkFramebufferCreateInfo fb{};

@@ -37,6 +37,9 @@ class RenderTarget {
     RenderTarget() = default;
 
     VkRenderPass render_pass() const { return render_pass_.get(); }
+    /// The same pass with the depth attachment neither cleared nor stored, for frames drawn
+    /// without a depth test (SceneRenderer::set_depth_free_pass); compatible with render_pass().
+    VkRenderPass depth_free_pass() const { return depth_free_pass_.get(); }
     VkFramebuffer framebuffer() const { return framebuffer_.get(); }
     VkExtent2D extent() const { return color_.extent(); }
     ColorFormat format() const { return format_; }
@@ -55,6 +58,7 @@ class RenderTarget {
     GpuImage color_;
     GpuImage depth_;
     RenderPassHandle render_pass_;
+    RenderPassHandle depth_free_pass_;
     FramebufferHandle framebuffer_;
 };
 

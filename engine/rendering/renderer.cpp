@@ -2,6 +2,7 @@
 // constants it draws with come from engine/rendering/draw_constants.h.
 #include "engine/rendering/renderer.h"
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cstring>
@@ -39,6 +40,24 @@ bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
         }
     }
     return true;
+}
+
+bool single_coverage(const SceneParams& params) {
+    // A convex polyhedron seen from outside shows each pixel one front face (the rasteriser's
+    // fill rule splits shared edges); from inside, none. Clipping keeps it convex. Affine maps
+    // keep it convex too, but float rounding of a badly scaled or distant one could dent it.
+    const MeshKind kind = params.mesh.kind;
+    if (params.two_sided ||
+        (kind != MeshKind::kCube && kind != MeshKind::kSphere && kind != MeshKind::kPlane)) {
+        return false;
+    }
+    const glm::dvec3 s = glm::abs(params.transform.scale);
+    const double smallest = std::min({s.x, s.y, s.z});
+    const double largest = std::max({s.x, s.y, s.z});
+    if (!(smallest > 0.0) || largest > 1e3 * smallest) {
+        return false;
+    }
+    return glm::length(params.camera.eye - params.transform.translate) <= 1e3 * largest;
 }
 
 Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass render_pass,
@@ -183,11 +202,16 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     }
     object_key.flat_lighting = object_key.program == Program::kPhong &&
                                flat_lighting_pays(object_triangles_, flat_lighting_max_);
+    // The lamp (prepare_lamp) and the object can overlap: with the lamp drawn, depth is tested.
+    object_key.depth_test = depth_free_pass_ == VK_NULL_HANDLE || always_depth_ ||
+                            lamp_in_view(params, frame_setup(params, t)) ||
+                            !single_coverage(params);
     auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());
     }
     object_pipeline_ = *object_pipeline;
+    object_depth_ = object_key.depth_test;
     note_variant(object_key);
     return prepare_lamp(params, t);
 }
@@ -222,7 +246,7 @@ bool RecordedPass::operator==(const RecordedPass& o) const {
            object_index_count == o.object_index_count && object_index_type == o.object_index_type &&
            object_draws == o.object_draws && object_draw_count == o.object_draw_count &&
            object_draws_version == o.object_draws_version && lamp_pipeline == o.lamp_pipeline &&
-           std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
+           depth == o.depth && std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
            std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
 }
 
@@ -248,6 +272,7 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
         pass.lamp = lamp_constants(params);
     }
+    pass.depth = object_depth_;
     return pass;
 }
 
@@ -270,7 +295,7 @@ void SceneRenderer::record_pass(VkCommandBuffer cmd, uint32_t slot, const Record
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    begin.renderPass = render_pass_;
+    begin.renderPass = pass.depth ? render_pass_ : depth_free_pass_;
     begin.framebuffer = pass.framebuffer;
     begin.renderArea = {{0, 0}, {pass.width, pass.height}};
     begin.clearValueCount = static_cast<uint32_t>(clears.size());

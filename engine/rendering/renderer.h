@@ -70,12 +70,21 @@ struct RecordedPass {
     uint64_t object_draws_version = 0;
     VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
     DrawConstants lamp{};
+    /// false: the object is drawn without a depth test, in the depth-free twin of the pass.
+    bool depth = true;
 
     bool operator==(const RecordedPass& other) const;
 };
 
 /// Whether any part of the lamp cube can be inside the view frustum (a conservative test).
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
+
+/// Whether the object of `params` covers every pixel at most once with front faces, so that it can
+/// be drawn without a depth test to the same image: a convex procedural mesh (cube, sphere, plane)
+/// drawn one-sided (back faces culled), under a transform that keeps it convex in float (each
+/// scale within 1e3 of the others and nonzero, the object within 1e3 of its size from the eye).
+/// Only for the object alone: a lamp in view needs the depth test.
+bool single_coverage(const SceneParams& params);
 
 class SceneRenderer {
   public:
@@ -120,6 +129,15 @@ class SceneRenderer {
     /// (flat_lighting_pays); tests set 0 or SIZE_MAX to render both ways. Takes effect at the next
     /// prepare().
     void set_flat_lighting_max_triangles(size_t triangles) { flat_lighting_max_ = triangles; }
+    /// A pass compatible with the one given to create() whose depth attachment is neither cleared
+    /// nor stored (RenderTarget::depth_free_pass). With it, record_pass() draws a frame whose
+    /// object is single_coverage() and has no lamp in view without a depth test, and saves the
+    /// depth clear; without it (the viewer, the compare views) every frame tests depth.
+    /// `always_depth`: tests render both ways. Takes effect at the next prepare().
+    void set_depth_free_pass(VkRenderPass pass, bool always_depth = false) {
+        depth_free_pass_ = pass;
+        always_depth_ = always_depth;
+    }
     /// The material parts of the mesh drawn (empty for a mesh without materials).
     const std::vector<MeshPart>& mesh_parts() const { return object_parts_; }
 
@@ -158,6 +176,9 @@ class SceneRenderer {
     uint64_t object_draws_version_ = 0;
     bool draws_specular_ = false;  // some draw has a specular strength above 0
     size_t flat_lighting_max_ = kFlatLightingMaxTriangles;
+    VkRenderPass depth_free_pass_ = VK_NULL_HANDLE;
+    bool always_depth_ = false;
+    bool object_depth_ = true;  // resolved by prepare(): the object's pipeline tests depth
     // Resolved by prepare() for record().
     VkPipeline object_pipeline_ = VK_NULL_HANDLE;
     VkPipeline lamp_pipeline_ = VK_NULL_HANDLE;

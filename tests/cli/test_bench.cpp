@@ -111,7 +111,7 @@ TEST(CaptureVerbose, ListsOnlyWhatTheSceneNeedsAndNoWindowSystem) {
     const RunResult r =
         run_vkshade({"--frames", "8", "--size", "160x120", "--verbose", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.err.find("created pipeline phong[ambient+diffuse+specular, ccw, flat inputs]"),
+    EXPECT_NE(r.err.find("created pipeline phong[ambient+diffuse+specular, ccw, flat inputs, no depth]"),
               std::string::npos)
         << r.err;
     EXPECT_EQ(r.err.find("gouraud"), std::string::npos) << "a Phong capture builds no Gouraud";

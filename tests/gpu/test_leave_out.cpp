@@ -123,7 +123,7 @@ TEST_F(LeaveOut, APhongMeshOfFewTrianglesGetsTheFlatLightingVariant) {
     EXPECT_TRUE(r.scene().variants_used()[0].flat_lighting)
         << engine::describe(r.scene().variants_used()[0]);
     EXPECT_EQ(engine::describe(r.scene().variants_used()[0]),
-              "phong[ambient+diffuse+specular, ccw, flat inputs]");
+              "phong[ambient+diffuse+specular, ccw, flat inputs, no depth]");
 }
 
 TEST_F(LeaveOut, AHeavyPhongMeshAndGouraudReadTheBlocks) {
@@ -204,6 +204,127 @@ INSTANTIATE_TEST_SUITE_P(
                      p.object_color = {0.2, 0.7, 0.9};
                  }}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// --- drawing without a depth test where the object alone covers each pixel once ---
+
+TEST_F(LeaveOut, TheCubeAloneIsDrawnWithoutDepth) {
+    engine::OffscreenRenderer r = make_renderer();
+    render_frames(r, small_scene(), 2);  // the lamp is out of view
+    ASSERT_EQ(r.scene().variants_used().size(), 1u);
+    EXPECT_FALSE(r.scene().variants_used()[0].depth_test);
+    engine::SceneParams params = small_scene();
+    ASSERT_TRUE(r.prepare(params, 0.0).has_value());
+    EXPECT_FALSE(r.scene().pass_for(VK_NULL_HANDLE, {64, 48}, params, 0.0).depth);
+}
+
+struct DepthCase {
+    const char* name;
+    void (*change)(engine::SceneParams&);
+};
+
+class DepthNeeded : public GpuTest, public ::testing::WithParamInterface<DepthCase> {};
+
+TEST_P(DepthNeeded, KeepsTheDepthTest) {
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    GetParam().change(params);
+    render_frames(r, params, 2);
+    ASSERT_FALSE(r.scene().variants_used().empty());
+    for (const engine::PipelineKey& key : r.scene().variants_used()) {
+        EXPECT_TRUE(key.depth_test) << engine::describe(key);
+    }
+    EXPECT_TRUE(r.scene().pass_for(VK_NULL_HANDLE, {64, 48}, params, 1.0 / params.fps).depth);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, DepthNeeded,
+    ::testing::Values(
+        DepthCase{"LampInView",
+                  [](engine::SceneParams& p) {
+                      p.light.position = {0.5, 0.5, 1.0};
+                  }},
+        DepthCase{"Torus", [](engine::SceneParams& p) { p.mesh.kind = engine::MeshKind::kTorus; }},
+        DepthCase{"Teapot",
+                  [](engine::SceneParams& p) { p.mesh.kind = engine::MeshKind::kTeapot; }},
+        DepthCase{"TwoSided", [](engine::SceneParams& p) { p.two_sided = true; }},
+        DepthCase{"FlattenedBeyondAThousand",
+                  [](engine::SceneParams& p) {
+                      p.transform.scale = {1.0, 1.0, 1e-4};
+                  }},
+        DepthCase{"FarFromTheEye",
+                  [](engine::SceneParams& p) {
+                      p.transform.translate = {0.0, 0.0, -5000.0};
+                      p.camera.far_plane = 1e4;
+                  }}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+class DepthFree : public GpuTest, public ::testing::WithParamInterface<DepthCase> {};
+
+// Without the depth test the object must draw exactly what it draws with it.
+TEST_P(DepthFree, DrawsTheSameImageAsWithDepth) {
+    engine::SceneParams params = small_scene();
+    params.width = 96;
+    params.height = 72;
+    params.light.draw_lamp = false;
+    GetParam().change(params);
+    auto make = [&](bool always_depth) {
+        auto r = engine::OffscreenRenderer::create(
+            GpuTest::context(), engine::ColorFormat::kRgba32f, params.width, params.height, 1);
+        EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
+        r->set_always_depth(always_depth);
+        return std::move(*r);
+    };
+    engine::OffscreenRenderer free = make(false);
+    engine::OffscreenRenderer tested = make(true);
+    for (const double t : {0.0, 1.3}) {
+        auto a = free.render_rgba32f(params, t);
+        auto b = tested.render_rgba32f(params, t);
+        ASSERT_TRUE(a.has_value() && b.has_value());
+        EXPECT_EQ(
+            std::memcmp(a->pixels.data(), b->pixels.data(), a->pixels.size() * sizeof(glm::vec4)),
+            0)
+            << GetParam().name << " at t = " << t;
+    }
+    EXPECT_FALSE(free.scene().variants_used()[0].depth_test) << GetParam().name;
+    EXPECT_TRUE(tested.scene().variants_used()[0].depth_test);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, DepthFree,
+                         ::testing::Values(DepthCase{"Cube", [](engine::SceneParams&) {}},
+                                           DepthCase{"TurnedCubeMovingLight",
+                                                     [](engine::SceneParams& p) {
+                                                         p.transform.rotate_deg = 37.0;
+                                                         p.transform.rotate_axis = {1.0, 1.0, 0.2};
+                                                         p.light.moving = true;
+                                                     }},
+                                           DepthCase{"StretchedMirroredSphere",
+                                                     [](engine::SceneParams& p) {
+                                                         p.mesh.kind = engine::MeshKind::kSphere;
+                                                         p.transform.scale = {-1.5, 0.7, 1.0};
+                                                         p.transform.rotate_deg = 20.0;
+                                                     }},
+                                           DepthCase{"SphereCutByTheNearPlane",
+                                                     [](engine::SceneParams& p) {
+                                                         p.mesh.kind = engine::MeshKind::kSphere;
+                                                         p.camera.eye = {0.0, 0.2, 0.62};
+                                                         p.camera.near_plane = 0.3;
+                                                     }},
+                                           DepthCase{"EyeInsideTheSphere",
+                                                     [](engine::SceneParams& p) {
+                                                         p.mesh.kind = engine::MeshKind::kSphere;
+                                                         p.camera.eye = {0.0, 0.0, 0.2};
+                                                     }},
+                                           DepthCase{"PlaneFromAbove",
+                                                     [](engine::SceneParams& p) {
+                                                         p.mesh.kind = engine::MeshKind::kPlane;
+                                                         p.camera.eye = {0.3, 2.0, 1.5};
+                                                     }},
+                                           DepthCase{"WideAngleCubeEdgeOn",
+                                                     [](engine::SceneParams& p) {
+                                                         p.camera.eye = {2.0, 0.0, 2.0};
+                                                         p.camera.fov_deg = 120.0;
+                                                     }}),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST_F(LeaveOut, LampOutOfViewIsNeitherDrawnNorBuilt) {
     engine::OffscreenRenderer r = make_renderer();
