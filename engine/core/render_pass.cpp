@@ -8,7 +8,8 @@ namespace engine {
 namespace {
 
 VkAttachmentDescription attachment(VkFormat format, VkAttachmentLoadOp load,
-                                   VkAttachmentStoreOp store, VkImageLayout final_layout) {
+                                   VkAttachmentStoreOp store, VkImageLayout final_layout,
+                                   VkImageLayout initial_layout = VK_IMAGE_LAYOUT_UNDEFINED) {
     VkAttachmentDescription a{};
     a.format = format;
     a.samples = VK_SAMPLE_COUNT_1_BIT;
@@ -16,7 +17,7 @@ VkAttachmentDescription attachment(VkFormat format, VkAttachmentLoadOp load,
     a.storeOp = store;
     a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    a.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // every pass overwrites (or clears) it all
+    a.initialLayout = initial_layout;  // UNDEFINED: the pass clears or overwrites it all
     a.finalLayout = final_layout;
     return a;
 }
@@ -31,6 +32,12 @@ VkSubpassDependency dependency_before(const RenderPassDesc& desc, bool depth) {
     d.srcAccessMask = desc.before.access;
     d.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     d.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    if (desc.color_load == VK_ATTACHMENT_LOAD_OP_LOAD || desc.color_load_dependency) {
+        // The kept colour: the previous pass's writes come before this pass's load.
+        d.srcStageMask |= VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+        d.srcAccessMask |= VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        d.dstAccessMask |= VK_ACCESS_COLOR_ATTACHMENT_READ_BIT;
+    }
     if (depth) {
         d.srcStageMask |= VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
         d.srcAccessMask |= VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
@@ -60,7 +67,7 @@ Result<RenderPassHandle> create_render_pass(const Context& context, const Render
     const bool depth = desc.depth_format != VK_FORMAT_UNDEFINED;
     std::array<VkAttachmentDescription, 2> attachments = {
         attachment(desc.color_format, desc.color_load, VK_ATTACHMENT_STORE_OP_STORE,
-                   desc.color_final_layout),
+                   desc.color_final_layout, desc.color_initial_layout),
         attachment(desc.depth_format, desc.depth_load, VK_ATTACHMENT_STORE_OP_DONT_CARE,
                    VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL)};
 

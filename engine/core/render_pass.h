@@ -31,6 +31,13 @@ struct RenderPassDesc {
     /// compatible with the CLEAR pass: load operations do not enter compatibility).
     VkAttachmentLoadOp depth_load = VK_ATTACHMENT_LOAD_OP_CLEAR;
     VkImageLayout color_final_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    /// With color_load LOAD: the layout the previous pass left the colour in (its contents are
+    /// kept, and its writes come before this pass's reads); otherwise UNDEFINED.
+    VkImageLayout color_initial_layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    /// The dependency a colour-loading pass needs (the previous colour writes before this pass's
+    /// reads), also on a pass that clears: passes that differ in their dependencies are not
+    /// compatible, and a colour-kept twin must be compatible with the clearing pass.
+    bool color_load_dependency = false;
     /// Who used the colour before the pass (a read-back copy, a composite's sampling, the
     /// presentation engine through the acquire semaphore's wait stage). The layout transition
     /// from UNDEFINED waits for it. With depth, the previous frame's depth writes are waited too.

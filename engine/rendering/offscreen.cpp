@@ -71,7 +71,7 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
         return std::unexpected(scene.error());
     }
     r.scene_ = std::move(*scene);
-    r.scene_.set_depth_free_pass(r.target_.depth_free_pass());
+    r.scene_.set_depth_free_pass(r.target_.depth_free_pass(), r.target_.kept_colour_pass());
     for (uint32_t i = 0; i < frames_in_flight; ++i) {
         if (auto slot = r.create_slot(slot_bytes); !slot) {
             return with_size(slot.error());
@@ -148,6 +148,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             return std::unexpected(waited.error());
         }
     }
+    std::optional<std::pair<RecordedPass, SceneParams>> coverage;  // when it may be kept
     if (frame_pass_ != nullptr) {
         // The pass writes this frame's uniforms and annotations while it records.
         auto recorded = record_slot(index, [&](VkCommandBuffer cmd) {
@@ -164,6 +165,13 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
         if (content == FrameContent::kClearOnly) {
             pass.object_pipeline = VK_NULL_HANDLE;
             pass.lamp_pipeline = VK_NULL_HANDLE;
+        } else if (!pass.depth && pass.lamp_pipeline == VK_NULL_HANDLE) {
+            // One object that covers each pixel once, alone: where the previous frame drew the
+            // same pixels, the colour image already holds this frame's background, and the
+            // object's draw writes every pixel it covered.
+            pass.keep_colour =
+                coverage_ && coverage_->first.same_coverage(pass) && coverage_->second == params;
+            coverage.emplace(pass, params);
         }
         if (!s.recorded || !(*s.recorded == pass)) {
             auto recorded = record_slot(index, [&](VkCommandBuffer cmd) -> Result<void> {
@@ -191,6 +199,10 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
         return vk_fail("vkQueueSubmit (frame)", res);
     }
     s.pending = true;
+    if (s.recorded && s.recorded->keep_colour) {
+        ++counters_.colour_kept_frames;
+    }
+    coverage_ = std::move(coverage);  // after a failed submission the next frame clears
     ++counters_.frames_submitted;
     next_slot_ = (next_slot_ + 1) % static_cast<uint32_t>(slots_.size());
     return index;

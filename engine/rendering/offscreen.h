@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "engine/core/buffer.h"
@@ -43,6 +44,7 @@ enum class FrameContent { kScene, kClearOnly };
 struct OffscreenCounters {
     uint64_t frames_submitted = 0;
     uint64_t command_buffers_recorded = 0;  ///< re-records; the rest re-submitted as recorded
+    uint64_t colour_kept_frames = 0;        ///< frames that kept the colour image, not cleared
 };
 
 /// What a frame slot records in place of the scene's own render pass: engine/view's compare
@@ -121,7 +123,7 @@ class OffscreenRenderer {
     }
     /// true: every frame tests depth, also where the object alone needs none (tests compare both).
     void set_always_depth(bool always) {
-        scene_.set_depth_free_pass(target_.depth_free_pass(), always);
+        scene_.set_depth_free_pass(target_.depth_free_pass(), target_.kept_colour_pass(), always);
     }
     const RenderTarget& target() const { return target_; }
     uint32_t frames_in_flight() const { return static_cast<uint32_t>(slots_.size()); }
@@ -146,6 +148,11 @@ class OffscreenRenderer {
     RenderTarget target_;
     SceneRenderer scene_;
     FramePass* frame_pass_ = nullptr;
+    /// The last frame submitted, where it was a depth-free scene frame without the lamp: its pass
+    /// and parameters. A next frame with the same parameters (t may differ: it moves the light
+    /// only) and coverage keeps the colour image (no clear): the background outside the object is
+    /// already there, and the object covers the same pixels.
+    std::optional<std::pair<RecordedPass, SceneParams>> coverage_;
     std::vector<Slot> slots_;
     uint32_t next_slot_ = 0;
     ReadBack read_back_ = ReadBack::kCopy;

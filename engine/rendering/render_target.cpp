@@ -38,6 +38,7 @@ RenderPassDesc offscreen_pass(ColorFormat format, VkFormat depth_format) {
     pass_desc.before = {
         VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0};
     pass_desc.after = {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT};
+    pass_desc.color_load_dependency = true;  // the same as its colour-kept twin's
     return pass_desc;
 }
 
@@ -89,6 +90,15 @@ Result<RenderTarget> RenderTarget::create(const Context& context, ColorFormat fo
         return std::unexpected(free_pass.error());
     }
     target.depth_free_pass_ = std::move(*free_pass);
+    RenderPassDesc kept = depth_free;
+    kept.name = "offscreen, depth-free, colour kept";
+    kept.color_load = VK_ATTACHMENT_LOAD_OP_LOAD;
+    kept.color_initial_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;  // offscreen_pass's final
+    auto kept_pass = create_render_pass(context, kept);
+    if (!kept_pass) {
+        return std::unexpected(kept_pass.error());
+    }
+    target.kept_colour_pass_ = std::move(*kept_pass);
 
     const std::array<VkImageView, 2> views{target.color_.view(), target.depth_.view()};
     VkFramebufferCreateInfo fb{};

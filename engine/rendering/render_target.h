@@ -40,6 +40,9 @@ class RenderTarget {
     /// The same pass with the depth attachment neither cleared nor stored, for frames drawn
     /// without a depth test (SceneRenderer::set_depth_free_pass); compatible with render_pass().
     VkRenderPass depth_free_pass() const { return depth_free_pass_.get(); }
+    /// depth_free_pass() that keeps the colour image as the previous frame left it (no clear), for
+    /// a frame whose object covers exactly the pixels the previous frame's did.
+    VkRenderPass kept_colour_pass() const { return kept_colour_pass_.get(); }
     VkFramebuffer framebuffer() const { return framebuffer_.get(); }
     VkExtent2D extent() const { return color_.extent(); }
     ColorFormat format() const { return format_; }
@@ -59,6 +62,7 @@ class RenderTarget {
     GpuImage depth_;
     RenderPassHandle render_pass_;
     RenderPassHandle depth_free_pass_;
+    RenderPassHandle kept_colour_pass_;
     FramebufferHandle framebuffer_;
 };
 

@@ -246,8 +246,18 @@ bool RecordedPass::operator==(const RecordedPass& o) const {
            object_index_count == o.object_index_count && object_index_type == o.object_index_type &&
            object_draws == o.object_draws && object_draw_count == o.object_draw_count &&
            object_draws_version == o.object_draws_version && lamp_pipeline == o.lamp_pipeline &&
-           depth == o.depth && std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
+           depth == o.depth && keep_colour == o.keep_colour &&
+           std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
            std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
+}
+
+bool RecordedPass::same_coverage(const RecordedPass& o) const {
+    return framebuffer == o.framebuffer && x == o.x && y == o.y && width == o.width &&
+           height == o.height && clear == o.clear && object_vertices == o.object_vertices &&
+           object_indices == o.object_indices && object_index_count == o.object_index_count &&
+           object_index_type == o.object_index_type && object_draw_count == o.object_draw_count &&
+           object_draws_version == o.object_draws_version &&
+           std::memcmp(&object.model, &o.object.model, sizeof(object.model)) == 0;
 }
 
 RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D extent,
@@ -295,7 +305,9 @@ void SceneRenderer::record_pass(VkCommandBuffer cmd, uint32_t slot, const Record
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    begin.renderPass = pass.depth ? render_pass_ : depth_free_pass_;
+    begin.renderPass = pass.depth         ? render_pass_
+                       : pass.keep_colour ? kept_colour_pass_
+                                          : depth_free_pass_;
     begin.framebuffer = pass.framebuffer;
     begin.renderArea = {{0, 0}, {pass.width, pass.height}};
     begin.clearValueCount = static_cast<uint32_t>(clears.size());

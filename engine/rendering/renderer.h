@@ -72,8 +72,15 @@ struct RecordedPass {
     DrawConstants lamp{};
     /// false: the object is drawn without a depth test, in the depth-free twin of the pass.
     bool depth = true;
+    /// With depth false: the colour image is kept as the previous frame left it, not cleared (the
+    /// caller knows that frame covered the same pixels; OffscreenRenderer::submit).
+    bool keep_colour = false;
 
     bool operator==(const RecordedPass& other) const;
+    /// Whether the two passes draw the object over exactly the same pixels on the same background,
+    /// given the same scene parameters (which the caller compares): the same target region, clear
+    /// colour, mesh, draws and model matrix.
+    bool same_coverage(const RecordedPass& other) const;
 };
 
 /// Whether any part of the lamp cube can be inside the view frustum (a conservative test).
@@ -134,8 +141,10 @@ class SceneRenderer {
     /// object is single_coverage() and has no lamp in view without a depth test, and saves the
     /// depth clear; without it (the viewer, the compare views) every frame tests depth.
     /// `always_depth`: tests render both ways. Takes effect at the next prepare().
-    void set_depth_free_pass(VkRenderPass pass, bool always_depth = false) {
+    /// `kept_pass`: the same with the colour loaded instead of cleared (RecordedPass::keep_colour).
+    void set_depth_free_pass(VkRenderPass pass, VkRenderPass kept_pass, bool always_depth = false) {
         depth_free_pass_ = pass;
+        kept_colour_pass_ = kept_pass;
         always_depth_ = always_depth;
     }
     /// The material parts of the mesh drawn (empty for a mesh without materials).
@@ -177,6 +186,7 @@ class SceneRenderer {
     bool draws_specular_ = false;  // some draw has a specular strength above 0
     size_t flat_lighting_max_ = kFlatLightingMaxTriangles;
     VkRenderPass depth_free_pass_ = VK_NULL_HANDLE;
+    VkRenderPass kept_colour_pass_ = VK_NULL_HANDLE;
     bool always_depth_ = false;
     bool object_depth_ = true;  // resolved by prepare(): the object's pipeline tests depth
     // Resolved by prepare() for record().

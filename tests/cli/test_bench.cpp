@@ -69,11 +69,12 @@ TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
     EXPECT_EQ(terms[1]["variant"], "phong[ambient+diffuse, ccw]");
     EXPECT_EQ(terms[2]["variant"], "phong[ambient, ccw]");
     // The captures ran as child processes: their peak RSS comes from the kernel, and after the
-    // long one the engine had recorded one command buffer per frame slot and built one pipeline.
+    // long one the engine had recorded one command buffer per frame slot (and slot 0 once more: its
+    // first frame clears, the later ones keep the colour) and built one pipeline.
     const auto& memory = doc["memory"];
     EXPECT_GT(memory["peak_rss_mib_short"].get<double>(), 1.0);
     EXPECT_GT(memory["peak_rss_mib_long"].get<double>(), 1.0);
-    EXPECT_EQ(memory["command_buffers_recorded"], memory["frames_in_flight"]);
+    EXPECT_EQ(memory["command_buffers_recorded"], memory["frames_in_flight"].get<int>() + 1);
     EXPECT_EQ(memory["pipelines"], 1);
     ASSERT_EQ(doc["overlap"].size(), 2u);
     for (const auto& o : doc["overlap"]) {
@@ -111,18 +112,20 @@ TEST(CaptureVerbose, ListsOnlyWhatTheSceneNeedsAndNoWindowSystem) {
     const RunResult r =
         run_vkshade({"--frames", "8", "--size", "160x120", "--verbose", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.err.find("created pipeline phong[ambient+diffuse+specular, ccw, flat inputs, no depth]"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("created pipeline phong[ambient+diffuse+specular, ccw, flat inputs, no depth]"),
+        std::string::npos)
         << r.err;
     EXPECT_EQ(r.err.find("gouraud"), std::string::npos) << "a Phong capture builds no Gouraud";
     EXPECT_EQ(r.err.find("created pipeline lamp"), std::string::npos) << "the lamp is out of view";
     EXPECT_NE(r.err.find("window-system libraries mapped: none"), std::string::npos) << r.err;
     const auto doc = nlohmann::json::parse(read_file(out / "capture.json"));
-    // Each frame slot records its command buffer once and submits it again for later frames.
+    // Each frame slot records its command buffer once and submits it again for later frames; slot
+    // 0 records twice, for the first frame (which clears) and the later ones (colour kept).
     const auto slots = doc["engine"]["frames_in_flight"].get<unsigned>();
-    ASSERT_LT(slots, 8u);
-    EXPECT_EQ(doc["engine"]["command_buffers_recorded"], slots);
-    EXPECT_NE(r.err.find("recorded " + std::to_string(slots) + " command buffers for 8 frames"),
+    ASSERT_LT(slots, 7u);
+    EXPECT_EQ(doc["engine"]["command_buffers_recorded"], slots + 1);
+    EXPECT_NE(r.err.find("recorded " + std::to_string(slots + 1) + " command buffers for 8 frames"),
               std::string::npos)
         << r.err;
     EXPECT_EQ(doc["engine"]["lamp_draws_recorded"], 0);

@@ -215,6 +215,8 @@ TEST_F(LeaveOut, TheCubeAloneIsDrawnWithoutDepth) {
     engine::SceneParams params = small_scene();
     ASSERT_TRUE(r.prepare(params, 0.0).has_value());
     EXPECT_FALSE(r.scene().pass_for(VK_NULL_HANDLE, {64, 48}, params, 0.0).depth);
+    render_frames(r, params, 4);
+    EXPECT_EQ(r.counters().colour_kept_frames, 5u) << "every frame after the first keeps";
 }
 
 struct DepthCase {
@@ -326,6 +328,50 @@ INSTANTIATE_TEST_SUITE_P(Scenes, DepthFree,
                                                      }}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
+// A depth-free frame that draws the same pixels as the frame before keeps the colour image
+// instead of clearing it. Frame by frame it must equal a frame rendered from scratch, also across
+// changes that move the object's pixels (the camera, the clear colour, the lamp coming into view
+// and leaving, a resize of the scene's aspect) or change only its colours.
+TEST_F(LeaveOut, AKeptColourFrameIsTheFrameRenderedFromScratch) {
+    engine::SceneParams params = small_scene();
+    params.light.moving = true;  // the lamp's orbit passes through the view
+    params.light.speed = 7.0;
+    std::vector<engine::SceneParams> sequence;
+    for (int k = 0; k < 14; ++k) {
+        engine::SceneParams p = params;
+        if (k >= 5 && k < 8) {
+            p.camera.eye = {0.4, 0.3, 2.8};  // the cube's pixels move
+        }
+        if (k == 9) {
+            p.clear_color = {0.3, 0.2, 0.1};
+        }
+        if (k >= 11) {
+            p.object_color = {0.2, 0.9, 0.3};  // colours only
+        }
+        sequence.push_back(p);
+    }
+    engine::OffscreenRenderer kept = make_renderer(1);
+    bool some_lamp = false;
+    for (size_t k = 0; k < sequence.size(); ++k) {
+        const double t = double(k) / params.fps;
+        auto image = kept.render_rgba8(sequence[k], t);
+        ASSERT_TRUE(image.has_value()) << image.error().message;
+        const engine::RecordedPass pass =
+            kept.scene().pass_for(VK_NULL_HANDLE, {64, 48}, sequence[k], t);
+        some_lamp = some_lamp || pass.lamp_pipeline != VK_NULL_HANDLE;
+        engine::OffscreenRenderer fresh = make_renderer(1);
+        auto expected = fresh.render_rgba8(sequence[k], t);
+        ASSERT_TRUE(expected.has_value());
+        SCOPED_TRACE("frame " + std::to_string(k));
+        expect_images_equal(*image, *expected);
+    }
+    EXPECT_TRUE(some_lamp) << "the lamp never came into view: the test lost its point";
+    // Kept: frames 1-4 (before the camera moves), 6-7, 8 is the camera back (cleared), 10 (after
+    // the clear colour's frame 9 and its return at 10: cleared), 12-13; the lamp's frames clear.
+    EXPECT_GE(kept.counters().colour_kept_frames, 5u);
+    EXPECT_LT(kept.counters().colour_kept_frames, sequence.size() - 4);
+}
+
 TEST_F(LeaveOut, LampOutOfViewIsNeitherDrawnNorBuilt) {
     engine::OffscreenRenderer r = make_renderer();
     engine::SceneParams params = small_scene();
@@ -359,7 +405,9 @@ TEST_F(LeaveOut, SteadyFramesReuseTheRecordedCommandBuffers) {
     engine::OffscreenRenderer r = make_renderer();
     render_frames(r, small_scene(), 20);
     EXPECT_EQ(r.counters().frames_submitted, 20u);
-    EXPECT_EQ(r.counters().command_buffers_recorded, 2u) << "one recording per frame slot";
+    // One recording per frame slot, and slot 0 once more: its first frame clears the colour, the
+    // later ones keep it (the same pixels are drawn; OffscreenRenderer::submit).
+    EXPECT_EQ(r.counters().command_buffers_recorded, 3u) << "one recording per frame slot + 1";
     EXPECT_EQ(r.scene().counters().uniform_updates, 20u) << "the uniforms are written per frame";
     EXPECT_EQ(r.scene().counters().mesh_uploads, 1u);
     EXPECT_EQ(r.scene().pipelines().created().size(), 1u);
@@ -371,7 +419,7 @@ TEST_F(LeaveOut, AMovingLightChangesOnlyTheUniforms) {
     params.light.moving = true;
     params.light.draw_lamp = false;  // the lamp entering or leaving the view would re-record
     render_frames(r, params, 12);
-    EXPECT_EQ(r.counters().command_buffers_recorded, 2u);
+    EXPECT_EQ(r.counters().command_buffers_recorded, 3u);  // each slot, and slot 0's kept colour
     EXPECT_EQ(r.scene().counters().uniform_updates, 12u);
 }
 
@@ -381,7 +429,9 @@ TEST_F(LeaveOut, AChangedParameterReRecordsEachSlotOnce) {
     render_frames(r, params, 4);
     params.object_color = {0.2, 0.9, 0.3};  // a push constant: part of the recorded commands
     render_frames(r, params, 4);
-    EXPECT_EQ(r.counters().command_buffers_recorded, 4u);
+    // 3 for the first frames (each slot, and slot 0 again once the colour is kept), and as many
+    // after the change: a changed scene clears its first frame again.
+    EXPECT_EQ(r.counters().command_buffers_recorded, 6u);
 }
 
 TEST_F(LeaveOut, AReusedCommandBufferRendersWhatAFreshRecordingRenders) {
