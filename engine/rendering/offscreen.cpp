@@ -148,7 +148,11 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             return std::unexpected(waited.error());
         }
     }
-    std::optional<std::pair<RecordedPass, SceneParams>> coverage;  // when it may be kept
+    // This frame as the next one's coverage_: kept when it may keep the colour, the parameters
+    // copied only when they changed (a steady capture allocates nothing per frame).
+    bool coverage_eligible = false;
+    bool same_params = false;
+    RecordedPass coverage_pass;
     if (frame_pass_ != nullptr) {
         // The pass writes this frame's uniforms and annotations while it records.
         auto recorded = record_slot(index, [&](VkCommandBuffer cmd) {
@@ -169,9 +173,10 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             // One object that covers each pixel once, alone: where the previous frame drew the
             // same pixels, the colour image already holds this frame's background, and the
             // object's draw writes every pixel it covered.
-            pass.keep_colour =
-                coverage_ && coverage_->first.same_coverage(pass) && coverage_->second == params;
-            coverage.emplace(pass, params);
+            same_params = coverage_ && coverage_->second == params;
+            pass.keep_colour = same_params && coverage_->first.same_coverage(pass);
+            coverage_eligible = true;
+            coverage_pass = pass;
         }
         if (!s.recorded || !(*s.recorded == pass)) {
             auto recorded = record_slot(index, [&](VkCommandBuffer cmd) -> Result<void> {
@@ -196,13 +201,20 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     submit.pCommandBuffers = &cmd;
     s.submitted_ms = now_ms();
     if (VkResult res = vkQueueSubmit(context_->queue(), 1, &submit, fence); res != VK_SUCCESS) {
+        coverage_.reset();  // what the colour image holds is unknown: the next frame clears
         return vk_fail("vkQueueSubmit (frame)", res);
     }
     s.pending = true;
     if (s.recorded && s.recorded->keep_colour) {
         ++counters_.colour_kept_frames;
     }
-    coverage_ = std::move(coverage);  // after a failed submission the next frame clears
+    if (!coverage_eligible) {
+        coverage_.reset();
+    } else if (same_params) {
+        coverage_->first = coverage_pass;
+    } else {
+        coverage_.emplace(coverage_pass, params);
+    }
     ++counters_.frames_submitted;
     next_slot_ = (next_slot_ + 1) % static_cast<uint32_t>(slots_.size());
     return index;
