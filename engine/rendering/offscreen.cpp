@@ -148,11 +148,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             return std::unexpected(waited.error());
         }
     }
-    // This frame as the next one's coverage_: kept when it may keep the colour, the parameters
-    // copied only when they changed (a steady capture allocates nothing per frame).
-    bool coverage_eligible = false;
-    bool same_params = false;
-    RecordedPass coverage_pass;
+    std::optional<std::pair<RecordedPass, uint64_t>> coverage;  // this frame's, when eligible
     if (frame_pass_ != nullptr) {
         // The pass writes this frame's uniforms and annotations while it records.
         auto recorded = record_slot(index, [&](VkCommandBuffer cmd) {
@@ -173,10 +169,10 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             // One object that covers each pixel once, alone: where the previous frame drew the
             // same pixels, the colour image already holds this frame's background, and the
             // object's draw writes every pixel it covered.
-            same_params = coverage_ && coverage_->second == params;
-            pass.keep_colour = same_params && coverage_->first.same_coverage(pass);
-            coverage_eligible = true;
-            coverage_pass = pass;
+            const uint64_t version = scene_.params_version();
+            pass.keep_colour =
+                coverage_ && coverage_->second == version && coverage_->first.same_coverage(pass);
+            coverage.emplace(pass, version);
         }
         if (!s.recorded || !(*s.recorded == pass)) {
             auto recorded = record_slot(index, [&](VkCommandBuffer cmd) -> Result<void> {
@@ -208,13 +204,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     if (s.recorded && s.recorded->keep_colour) {
         ++counters_.colour_kept_frames;
     }
-    if (!coverage_eligible) {
-        coverage_.reset();
-    } else if (same_params) {
-        coverage_->first = coverage_pass;
-    } else {
-        coverage_.emplace(coverage_pass, params);
-    }
+    coverage_ = coverage;
     ++counters_.frames_submitted;
     next_slot_ = (next_slot_ + 1) % static_cast<uint32_t>(slots_.size());
     return index;

@@ -149,10 +149,10 @@ class OffscreenRenderer {
     SceneRenderer scene_;
     FramePass* frame_pass_ = nullptr;
     /// The last frame submitted, where it was a depth-free scene frame without the lamp: its pass
-    /// and parameters. A next frame with the same parameters (t may differ: it moves the light
-    /// only) and coverage keeps the colour image (no clear): the background outside the object is
-    /// already there, and the object covers the same pixels.
-    std::optional<std::pair<RecordedPass, SceneParams>> coverage_;
+    /// and the scene's params_version. A next frame with the same parameters (t may differ: it
+    /// moves the light only) and coverage keeps the colour image (no clear): the background
+    /// outside the object is already there, and the object covers the same pixels.
+    std::optional<std::pair<RecordedPass, uint64_t>> coverage_;
     std::vector<Slot> slots_;
     uint32_t next_slot_ = 0;
     ReadBack read_back_ = ReadBack::kCopy;

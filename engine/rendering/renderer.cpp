@@ -155,9 +155,9 @@ Result<void> SceneRenderer::upload_object(const SceneParams& params) {
     return {};
 }
 
-Result<void> SceneRenderer::prepare_lamp(const SceneParams& params, double t) {
+Result<void> SceneRenderer::prepare_lamp(bool in_view) {
     lamp_pipeline_ = VK_NULL_HANDLE;
-    if (!lamp_in_view(params, frame_setup(params, t))) {
+    if (!in_view) {
         return {};
     }
     if (!lamp_) {
@@ -185,6 +185,8 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
             return valid;
         }
         validated_ = params;
+        single_coverage_ = single_coverage(params);
+        ++params_version_;
         draws_stale = true;
     }
     if (!object_params_ || !(*object_params_ == params.mesh)) {
@@ -202,10 +204,10 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     }
     object_key.flat_lighting = object_key.program == Program::kPhong &&
                                flat_lighting_pays(object_triangles_, flat_lighting_max_);
-    // The lamp (prepare_lamp) and the object can overlap: with the lamp drawn, depth is tested.
-    object_key.depth_test = depth_free_pass_ == VK_NULL_HANDLE || always_depth_ ||
-                            lamp_in_view(params, frame_setup(params, t)) ||
-                            !single_coverage(params);
+    // The lamp and the object can overlap: with the lamp drawn, depth is tested.
+    const bool lamp = lamp_in_view(params, frame_setup(params, t));
+    object_key.depth_test =
+        depth_free_pass_ == VK_NULL_HANDLE || always_depth_ || lamp || !single_coverage_;
     auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());
@@ -213,7 +215,7 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     object_pipeline_ = *object_pipeline;
     object_depth_ = object_key.depth_test;
     note_variant(object_key);
-    return prepare_lamp(params, t);
+    return prepare_lamp(lamp);
 }
 
 void SceneRenderer::update_object_draws(const SceneParams& params) {

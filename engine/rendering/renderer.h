@@ -78,8 +78,8 @@ struct RecordedPass {
 
     bool operator==(const RecordedPass& other) const;
     /// Whether the two passes draw the object over exactly the same pixels on the same background,
-    /// given the same scene parameters (which the caller compares): the same target region, clear
-    /// colour, mesh, draws and model matrix.
+    /// given the same scene parameters (which the caller compares, by params_version): the same
+    /// target region, clear colour, mesh, draws and model matrix.
     bool same_coverage(const RecordedPass& other) const;
 };
 
@@ -132,6 +132,8 @@ class SceneRenderer {
     /// The distinct pipeline keys prepare() chose for a frame so far, in first-use order.
     const std::vector<PipelineKey>& variants_used() const { return variants_used_; }
     size_t triangle_count() const { return object_triangles_; }
+    /// Changes whenever prepare() is given parameters unequal to the last ones (t aside).
+    uint64_t params_version() const { return params_version_; }
     /// Phong meshes of at most this many triangles get the flat-lighting pipeline
     /// (flat_lighting_pays); tests set 0 or SIZE_MAX to render both ways. Takes effect at the next
     /// prepare().
@@ -162,7 +164,7 @@ class SceneRenderer {
     /// prepare()'s mesh step: makes (or loads) the object's mesh for `params.mesh` and uploads it.
     Result<void> upload_object(const SceneParams& params);
     /// prepare()'s lamp step: the lamp's pipeline (and its cube, once) when the lamp is in view.
-    Result<void> prepare_lamp(const SceneParams& params, double t);
+    Result<void> prepare_lamp(bool in_view);
     /// The object's draws for `params` and the mesh's parts (on a change only: no per-frame
     /// allocation).
     void update_object_draws(const SceneParams& params);
@@ -188,6 +190,8 @@ class SceneRenderer {
     VkRenderPass depth_free_pass_ = VK_NULL_HANDLE;
     VkRenderPass kept_colour_pass_ = VK_NULL_HANDLE;
     bool always_depth_ = false;
+    bool single_coverage_ = false;  // single_coverage(*validated_)
+    uint64_t params_version_ = 0;
     bool object_depth_ = true;  // resolved by prepare(): the object's pipeline tests depth
     // Resolved by prepare() for record().
     VkPipeline object_pipeline_ = VK_NULL_HANDLE;

@@ -143,12 +143,45 @@ TEST_F(LeaveOut, AHeavyPhongMeshAndGouraudReadTheBlocks) {
     EXPECT_EQ(r.scene().pipelines().created().size(), 2u);
 }
 
-struct FlatCase {
+/// A named change to small_scene(), for the parametrised tests below.
+struct SceneCase {
     const char* name;
     void (*change)(engine::SceneParams&);
 };
 
-class FlatLighting : public GpuTest, public ::testing::WithParamInterface<FlatCase> {};
+/// Renders `params` at t = 0 and 1.3 to float images with two renderers, `set_up_a` and
+/// `set_up_b` applied to each after creation, and expects the same bits.
+void expect_same_bits(const engine::SceneParams& params,
+                      void (*set_up_a)(engine::OffscreenRenderer&),
+                      void (*set_up_b)(engine::OffscreenRenderer&), const char* name,
+                      engine::OffscreenRenderer* a_out = nullptr,
+                      engine::OffscreenRenderer* b_out = nullptr) {
+    auto make = [&](void (*set_up)(engine::OffscreenRenderer&)) {
+        auto r = engine::OffscreenRenderer::create(
+            GpuTest::context(), engine::ColorFormat::kRgba32f, params.width, params.height, 1);
+        EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
+        set_up(*r);
+        return std::move(*r);
+    };
+    engine::OffscreenRenderer a = make(set_up_a);
+    engine::OffscreenRenderer b = make(set_up_b);
+    for (const double t : {0.0, 1.3}) {
+        auto image_a = a.render_rgba32f(params, t);
+        auto image_b = b.render_rgba32f(params, t);
+        ASSERT_TRUE(image_a.has_value() && image_b.has_value());
+        ASSERT_EQ(image_a->pixels.size(), image_b->pixels.size());
+        EXPECT_EQ(std::memcmp(image_a->pixels.data(), image_b->pixels.data(),
+                              image_a->pixels.size() * sizeof(glm::vec4)),
+                  0)
+            << name << " at t = " << t;
+    }
+    if (a_out != nullptr && b_out != nullptr) {
+        *a_out = std::move(a);
+        *b_out = std::move(b);
+    }
+}
+
+class FlatLighting : public GpuTest, public ::testing::WithParamInterface<SceneCase> {};
 
 // The flat variant passes the blocks' values on bit for bit: the same scene drawn both ways gives
 // the same float image, to the last bit.
@@ -156,25 +189,12 @@ TEST_P(FlatLighting, DrawsTheSameImageAsTheBlocks) {
     engine::SceneParams params = small_scene();
     params.light.position = {0.6, 0.5, 1.2};  // the lamp in view too
     GetParam().change(params);
-    auto make = [&](size_t flat_max) {
-        auto r = engine::OffscreenRenderer::create(
-            GpuTest::context(), engine::ColorFormat::kRgba32f, params.width, params.height, 1);
-        EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
-        r->set_flat_lighting_max_triangles(flat_max);
-        return std::move(*r);
-    };
-    engine::OffscreenRenderer flat = make(SIZE_MAX);
-    engine::OffscreenRenderer blocks = make(0);
-    for (const double t : {0.0, 0.7}) {
-        auto a = flat.render_rgba32f(params, t);
-        auto b = blocks.render_rgba32f(params, t);
-        ASSERT_TRUE(a.has_value() && b.has_value());
-        ASSERT_EQ(a->pixels.size(), b->pixels.size());
-        EXPECT_EQ(
-            std::memcmp(a->pixels.data(), b->pixels.data(), a->pixels.size() * sizeof(glm::vec4)),
-            0)
-            << GetParam().name << " at t = " << t;
-    }
+    engine::OffscreenRenderer flat;
+    engine::OffscreenRenderer blocks;
+    expect_same_bits(
+        params, [](engine::OffscreenRenderer& r) { r.set_flat_lighting_max_triangles(SIZE_MAX); },
+        [](engine::OffscreenRenderer& r) { r.set_flat_lighting_max_triangles(0); }, GetParam().name,
+        &flat, &blocks);
     EXPECT_TRUE(flat.scene().variants_used()[0].flat_lighting);
     EXPECT_FALSE(blocks.scene().variants_used()[0].flat_lighting);
 }
@@ -182,27 +202,27 @@ TEST_P(FlatLighting, DrawsTheSameImageAsTheBlocks) {
 INSTANTIATE_TEST_SUITE_P(
     Scenes, FlatLighting,
     ::testing::Values(
-        FlatCase{"DefaultCube", [](engine::SceneParams&) {}},
-        FlatCase{"MovingLight", [](engine::SceneParams& p) { p.light.moving = true; }},
-        FlatCase{"TwoSidedSphere",
-                 [](engine::SceneParams& p) {
-                     p.mesh.kind = engine::MeshKind::kSphere;
-                     p.two_sided = true;
-                     p.camera.eye = {0.0, 0.0, 0.3};  // inside: the back faces are lit
-                 }},
-        FlatCase{"MirroredTorusHdrLight",
-                 [](engine::SceneParams& p) {
-                     p.mesh.kind = engine::MeshKind::kTorus;
-                     p.transform.scale = {-1.0, 1.0, 1.0};
-                     p.light.color = {4.0, 3.0, 2.0};
-                     p.material.shininess = 0.0;
-                 }},
-        FlatCase{"EyeMovedNoAmbient",
-                 [](engine::SceneParams& p) {
-                     p.camera.eye = {1.0, 0.5, 2.5};
-                     p.material.ambient = 0.0;
-                     p.object_color = {0.2, 0.7, 0.9};
-                 }}),
+        SceneCase{"DefaultCube", [](engine::SceneParams&) {}},
+        SceneCase{"MovingLight", [](engine::SceneParams& p) { p.light.moving = true; }},
+        SceneCase{"TwoSidedSphere",
+                  [](engine::SceneParams& p) {
+                      p.mesh.kind = engine::MeshKind::kSphere;
+                      p.two_sided = true;
+                      p.camera.eye = {0.0, 0.0, 0.3};  // inside: the back faces are lit
+                  }},
+        SceneCase{"MirroredTorusHdrLight",
+                  [](engine::SceneParams& p) {
+                      p.mesh.kind = engine::MeshKind::kTorus;
+                      p.transform.scale = {-1.0, 1.0, 1.0};
+                      p.light.color = {4.0, 3.0, 2.0};
+                      p.material.shininess = 0.0;
+                  }},
+        SceneCase{"EyeMovedNoAmbient",
+                  [](engine::SceneParams& p) {
+                      p.camera.eye = {1.0, 0.5, 2.5};
+                      p.material.ambient = 0.0;
+                      p.object_color = {0.2, 0.7, 0.9};
+                  }}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // --- drawing without a depth test where the object alone covers each pixel once ---
@@ -219,12 +239,7 @@ TEST_F(LeaveOut, TheCubeAloneIsDrawnWithoutDepth) {
     EXPECT_EQ(r.counters().colour_kept_frames, 5u) << "every frame after the first keeps";
 }
 
-struct DepthCase {
-    const char* name;
-    void (*change)(engine::SceneParams&);
-};
-
-class DepthNeeded : public GpuTest, public ::testing::WithParamInterface<DepthCase> {};
+class DepthNeeded : public GpuTest, public ::testing::WithParamInterface<SceneCase> {};
 
 TEST_P(DepthNeeded, KeepsTheDepthTest) {
     engine::OffscreenRenderer r = make_renderer();
@@ -241,26 +256,26 @@ TEST_P(DepthNeeded, KeepsTheDepthTest) {
 INSTANTIATE_TEST_SUITE_P(
     Scenes, DepthNeeded,
     ::testing::Values(
-        DepthCase{"LampInView",
+        SceneCase{"LampInView",
                   [](engine::SceneParams& p) {
                       p.light.position = {0.5, 0.5, 1.0};
                   }},
-        DepthCase{"Torus", [](engine::SceneParams& p) { p.mesh.kind = engine::MeshKind::kTorus; }},
-        DepthCase{"Teapot",
+        SceneCase{"Torus", [](engine::SceneParams& p) { p.mesh.kind = engine::MeshKind::kTorus; }},
+        SceneCase{"Teapot",
                   [](engine::SceneParams& p) { p.mesh.kind = engine::MeshKind::kTeapot; }},
-        DepthCase{"TwoSided", [](engine::SceneParams& p) { p.two_sided = true; }},
-        DepthCase{"FlattenedBeyondAThousand",
+        SceneCase{"TwoSided", [](engine::SceneParams& p) { p.two_sided = true; }},
+        SceneCase{"FlattenedBeyondAThousand",
                   [](engine::SceneParams& p) {
                       p.transform.scale = {1.0, 1.0, 1e-4};
                   }},
-        DepthCase{"FarFromTheEye",
+        SceneCase{"FarFromTheEye",
                   [](engine::SceneParams& p) {
                       p.transform.translate = {0.0, 0.0, -5000.0};
                       p.camera.far_plane = 1e4;
                   }}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
-class DepthFree : public GpuTest, public ::testing::WithParamInterface<DepthCase> {};
+class DepthFree : public GpuTest, public ::testing::WithParamInterface<SceneCase> {};
 
 // Without the depth test the object must draw exactly what it draws with it.
 TEST_P(DepthFree, DrawsTheSameImageAsWithDepth) {
@@ -269,59 +284,47 @@ TEST_P(DepthFree, DrawsTheSameImageAsWithDepth) {
     params.height = 72;
     params.light.draw_lamp = false;
     GetParam().change(params);
-    auto make = [&](bool always_depth) {
-        auto r = engine::OffscreenRenderer::create(
-            GpuTest::context(), engine::ColorFormat::kRgba32f, params.width, params.height, 1);
-        EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
-        r->set_always_depth(always_depth);
-        return std::move(*r);
-    };
-    engine::OffscreenRenderer free = make(false);
-    engine::OffscreenRenderer tested = make(true);
-    for (const double t : {0.0, 1.3}) {
-        auto a = free.render_rgba32f(params, t);
-        auto b = tested.render_rgba32f(params, t);
-        ASSERT_TRUE(a.has_value() && b.has_value());
-        EXPECT_EQ(
-            std::memcmp(a->pixels.data(), b->pixels.data(), a->pixels.size() * sizeof(glm::vec4)),
-            0)
-            << GetParam().name << " at t = " << t;
-    }
+    engine::OffscreenRenderer free;
+    engine::OffscreenRenderer tested;
+    expect_same_bits(
+        params, [](engine::OffscreenRenderer& r) { r.set_always_depth(false); },
+        [](engine::OffscreenRenderer& r) { r.set_always_depth(true); }, GetParam().name, &free,
+        &tested);
     EXPECT_FALSE(free.scene().variants_used()[0].depth_test) << GetParam().name;
     EXPECT_TRUE(tested.scene().variants_used()[0].depth_test);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, DepthFree,
-                         ::testing::Values(DepthCase{"Cube", [](engine::SceneParams&) {}},
-                                           DepthCase{"TurnedCubeMovingLight",
+                         ::testing::Values(SceneCase{"Cube", [](engine::SceneParams&) {}},
+                                           SceneCase{"TurnedCubeMovingLight",
                                                      [](engine::SceneParams& p) {
                                                          p.transform.rotate_deg = 37.0;
                                                          p.transform.rotate_axis = {1.0, 1.0, 0.2};
                                                          p.light.moving = true;
                                                      }},
-                                           DepthCase{"StretchedMirroredSphere",
+                                           SceneCase{"StretchedMirroredSphere",
                                                      [](engine::SceneParams& p) {
                                                          p.mesh.kind = engine::MeshKind::kSphere;
                                                          p.transform.scale = {-1.5, 0.7, 1.0};
                                                          p.transform.rotate_deg = 20.0;
                                                      }},
-                                           DepthCase{"SphereCutByTheNearPlane",
+                                           SceneCase{"SphereCutByTheNearPlane",
                                                      [](engine::SceneParams& p) {
                                                          p.mesh.kind = engine::MeshKind::kSphere;
                                                          p.camera.eye = {0.0, 0.2, 0.62};
                                                          p.camera.near_plane = 0.3;
                                                      }},
-                                           DepthCase{"EyeInsideTheSphere",
+                                           SceneCase{"EyeInsideTheSphere",
                                                      [](engine::SceneParams& p) {
                                                          p.mesh.kind = engine::MeshKind::kSphere;
                                                          p.camera.eye = {0.0, 0.0, 0.2};
                                                      }},
-                                           DepthCase{"PlaneFromAbove",
+                                           SceneCase{"PlaneFromAbove",
                                                      [](engine::SceneParams& p) {
                                                          p.mesh.kind = engine::MeshKind::kPlane;
                                                          p.camera.eye = {0.3, 2.0, 1.5};
                                                      }},
-                                           DepthCase{"WideAngleCubeEdgeOn",
+                                           SceneCase{"WideAngleCubeEdgeOn",
                                                      [](engine::SceneParams& p) {
                                                          p.camera.eye = {2.0, 0.0, 2.0};
                                                          p.camera.fov_deg = 120.0;
