@@ -129,7 +129,10 @@ LoopOutcome Loop::run(int first) {
         }
         // A fixed timestep: frame k is at t = k / fps on every run, so images are reproducible.
         const double t = double(frame) / options_.scene.fps;
-        auto slot = renderer_.submit(options_.scene, t);
+        // GPU time from a sample of the frames, the same ones in a sharded or resumed capture.
+        const engine::GpuTime gpu = frame % options_.gpu_time_every == 0 ? engine::GpuTime::kMeasure
+                                                                         : engine::GpuTime::kSkip;
+        auto slot = renderer_.submit(options_.scene, t, engine::FrameContent::kScene, gpu);
         if (!slot) {
             return {end_, slot.error()};
         }

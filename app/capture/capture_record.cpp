@@ -198,7 +198,7 @@ void print_verbose(const nlohmann::json& created, unsigned threads, ImageFormat 
         std::fprintf(stderr, "vkshade: used variant %s\n", key.get<std::string>().c_str());
     }
     std::fprintf(stderr,
-                 "vkshade: created %u frame slots (command buffer, fence, timestamps%s) and %u "
+                 "vkshade: created %u frame slots (command buffers, fence, timestamps%s) and %u "
                  "%s encoder threads\n",
                  created["frames_in_flight"].get<unsigned>(),
                  format == ImageFormat::kNone ? "" : ", read-back", threads, format_name(format));
@@ -242,6 +242,7 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
                     {"wall_s", outcome.wall_s},
                     {"frames_per_s", outcome.wall_s > 0.0 ? frames / outcome.wall_s : 0.0},
                     {"format", format_name(options.format)},
+                    {"gpu_time_every", options.gpu_time_every},
                     {"encoder_threads", encode.threads},
                     {"encode_busy_s", encode.busy_s},
                     {"peak_rss_mib", peak_rss_mib()}});

@@ -37,6 +37,11 @@ Result<void> set_quit_after(const std::string& flag, const std::string& text, Op
                  [&](long long n) { o.quit_after = static_cast<int>(n); });
 }
 
+Result<void> set_gpu_time_every(const std::string& flag, const std::string& text, Options& o) {
+    return store(parse_integer(flag, text, 1, kIntMax),
+                 [&](long long n) { o.gpu_time_every = static_cast<int>(n); });
+}
+
 Result<void> set_shard(const std::string& flag, const std::string& text, Options& o) {
     return store(parse_shard(flag, text, process_environment()),
                  [&](const Shard& shard) { o.shard = shard; });

@@ -37,6 +37,8 @@ engine::Result<void> store(const engine::Result<T>& parsed, Use use) {
 
 engine::Result<void> set_frames(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_quit_after(const std::string& flag, const std::string& text, Options& o);
+engine::Result<void> set_gpu_time_every(const std::string& flag, const std::string& text,
+                                        Options& o);
 engine::Result<void> set_shard(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_gpu(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_out(const std::string& flag, const std::string& text, Options& o);

@@ -15,6 +15,7 @@ add_library(vkshade_core STATIC
   graphics_pipeline.cpp
   pipeline_layout.cpp
   commands.cpp
+  timestamps.cpp
   swapchain.cpp)
 target_include_directories(vkshade_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(vkshade_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS

@@ -82,17 +82,18 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
 
 Result<void> OffscreenRenderer::create_slot(VkDeviceSize readback_bytes) {
     VkDevice device = context_->device();
-    Slot slot;
-    VkCommandBufferAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-    alloc.commandPool = context_->command_pool();
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &slot.cmd); res != VK_SUCCESS) {
-        return vk_fail("vkAllocateCommandBuffers", res);
-    }
-    slots_.push_back(std::move(slot));  // owned from here: freed by the destructor
+    slots_.emplace_back();  // owned from here: its command buffers are freed by the destructor
     Slot& s = slots_.back();
+    for (Recording& r : s.recordings) {
+        VkCommandBufferAllocateInfo alloc{};
+        alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+        alloc.commandPool = context_->command_pool();
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &r.cmd); res != VK_SUCCESS) {
+            return vk_fail("vkAllocateCommandBuffers", res);
+        }
+    }
     VkFenceCreateInfo fence_info{};
     fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
     VkFence fence = VK_NULL_HANDLE;
@@ -100,18 +101,11 @@ Result<void> OffscreenRenderer::create_slot(VkDeviceSize readback_bytes) {
         return vk_fail("vkCreateFence", res);
     }
     s.fence = FenceHandle(device, fence);
-    if (context_->device_info().timestamp_period_ns > 0.0f) {
-        VkQueryPoolCreateInfo query_info{};
-        query_info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
-        query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        query_info.queryCount = kTimestamps;
-        VkQueryPool pool = VK_NULL_HANDLE;
-        if (VkResult res = vkCreateQueryPool(device, &query_info, nullptr, &pool);
-            res != VK_SUCCESS) {
-            return vk_fail("vkCreateQueryPool", res);
-        }
-        s.queries = QueryPoolHandle(device, pool);
+    auto queries = TimestampQueries::create(*context_, kTimestamps);
+    if (!queries) {
+        return std::unexpected(queries.error());
     }
+    s.queries = std::move(*queries);
     if (readback_bytes > 0) {
         auto readback = Buffer::create(*context_, readback_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                        MemoryUse::kReadback);
@@ -133,14 +127,16 @@ OffscreenRenderer::~OffscreenRenderer() {
     // from the wait in finite time; its result changes nothing here, in teardown.
     (void)vkQueueWaitIdle(context_->queue());
     for (Slot& s : slots_) {
-        if (s.cmd != VK_NULL_HANDLE) {
-            vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &s.cmd);
+        for (Recording& r : s.recordings) {
+            if (r.cmd != VK_NULL_HANDLE) {
+                vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &r.cmd);
+            }
         }
     }
 }
 
 Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
-                                           FrameContent content) {
+                                           FrameContent content, GpuTime gpu) {
     const uint32_t index = next_slot_;
     Slot& s = slots_[index];
     if (s.pending) {
@@ -148,10 +144,12 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             return std::unexpected(waited.error());
         }
     }
+    const bool timed = gpu == GpuTime::kMeasure && static_cast<bool>(s.queries);
+    Recording& rec = s.recordings[timed ? 1 : 0];
     std::optional<std::pair<RecordedPass, uint64_t>> coverage;  // this frame's, when eligible
     if (frame_pass_ != nullptr) {
         // The pass writes this frame's uniforms and annotations while it records.
-        auto recorded = record_slot(index, [&](VkCommandBuffer cmd) {
+        auto recorded = record_slot(index, timed, [&](VkCommandBuffer cmd) {
             return frame_pass_->record(cmd, index, target_, params, t);
         });
         if (!recorded) {
@@ -174,19 +172,19 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
                 coverage_ && coverage_->second == version && coverage_->first.same_coverage(pass);
             coverage.emplace(pass, version);
         }
-        if (!s.recorded || !(*s.recorded == pass)) {
-            auto recorded = record_slot(index, [&](VkCommandBuffer cmd) -> Result<void> {
+        if (!rec.recorded || !(*rec.recorded == pass)) {
+            auto recorded = record_slot(index, timed, [&](VkCommandBuffer cmd) -> Result<void> {
                 scene_.record_pass(cmd, index, pass);
                 return {};
             });
             if (!recorded) {
                 return std::unexpected(recorded.error());
             }
-            s.recorded = pass;
+            rec.recorded = pass;
         }
         scene_.update_uniforms(index, params, t);
     }
-    VkCommandBuffer cmd = s.cmd;
+    VkCommandBuffer cmd = rec.cmd;
     VkFence fence = s.fence.get();
     if (VkResult res = vkResetFences(context_->device(), 1, &fence); res != VK_SUCCESS) {
         return vk_fail("vkResetFences (frame)", res);
@@ -201,7 +199,8 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
         return vk_fail("vkQueueSubmit (frame)", res);
     }
     s.pending = true;
-    if (s.recorded && s.recorded->keep_colour) {
+    s.timed = timed;
+    if (rec.recorded && rec.recorded->keep_colour) {
         ++counters_.colour_kept_frames;
     }
     coverage_ = coverage;
@@ -211,10 +210,11 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
 }
 
 template <typename Draw>
-Result<void> OffscreenRenderer::record_slot(uint32_t index, Draw&& draw) {
+Result<void> OffscreenRenderer::record_slot(uint32_t index, bool timed, Draw&& draw) {
     Slot& s = slots_[index];
-    s.recorded.reset();
-    VkCommandBuffer cmd = s.cmd;
+    Recording& rec = s.recordings[timed ? 1 : 0];
+    rec.recorded.reset();
+    VkCommandBuffer cmd = rec.cmd;
     if (VkResult res = vkResetCommandBuffer(cmd, 0); res != VK_SUCCESS) {
         return vk_fail("vkResetCommandBuffer", res);
     }
@@ -226,22 +226,25 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, Draw&& draw) {
     }
     // GPU time brackets the render pass alone (clear, draws, store); the read-back copy has its
     // own pair, so a frame's "GPU ms" means the same with and without read-back.
-    const VkQueryPool queries = s.queries.get();
-    if (queries != VK_NULL_HANDLE) {
-        vkCmdResetQueryPool(cmd, queries, 0, kTimestamps);
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
+    const TimestampQueries* queries = timed ? &s.queries : nullptr;
+    if (queries != nullptr) {
+        queries->record_reset(cmd);
+        queries->record_write(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0);
     }
     if (auto drawn = draw(cmd); !drawn) {
-        return drawn;  // the slot holds no recording (s.recorded was reset)
+        return drawn;  // the slot holds no recording (rec.recorded was reset)
     }
-    if (queries != VK_NULL_HANDLE) {
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
+    if (queries != nullptr) {
+        queries->record_write(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 1);
     }
     if (s.readback) {
         target_.record_copy_to(cmd, s.readback);
-        if (queries != VK_NULL_HANDLE) {
-            vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 2);
+        if (queries != nullptr) {
+            queries->record_write(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 2);
         }
+    }
+    if (queries != nullptr) {
+        queries->record_copy(cmd, s.readback ? 3 : 2);
     }
     if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
         return vk_fail("vkEndCommandBuffer", res);
@@ -274,25 +277,24 @@ Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
 }
 
 Result<void> OffscreenRenderer::read_timestamps(const Slot& s, FrameTiming& timing) const {
-    if (!s.queries) {
+    if (!s.timed) {
         return {};
     }
-    const uint32_t count = s.readback ? 3 : 2;
-    std::array<uint64_t, kTimestamps> stamps{};
-    const VkResult q = vkGetQueryPoolResults(context_->device(), s.queries.get(), 0, count,
-                                             sizeof(stamps), stamps.data(), sizeof(uint64_t),
-                                             VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-    // Timestamps are optional (a frame without them has no GPU time); a lost device or
-    // exhausted memory is not.
-    if (q != VK_SUCCESS && q != VK_NOT_READY) {
-        return vk_fail("vkGetQueryPoolResults (frame timestamps)", q);
+    auto gpu = s.queries.ms_between(0, 1);
+    if (!gpu) {
+        return std::unexpected(gpu.error());
     }
-    const double period_ms = double(context_->device_info().timestamp_period_ns) * 1e-6;
-    if (q == VK_SUCCESS && stamps[1] >= stamps[0]) {
-        timing.gpu_ms = double(stamps[1] - stamps[0]) * period_ms;
+    if (*gpu) {
+        timing.gpu_ms = **gpu;
     }
-    if (q == VK_SUCCESS && count == 3 && stamps[2] >= stamps[1]) {
-        timing.copy_ms = double(stamps[2] - stamps[1]) * period_ms;
+    if (s.readback) {
+        auto copy = s.queries.ms_between(1, 2);
+        if (!copy) {
+            return std::unexpected(copy.error());
+        }
+        if (*copy) {
+            timing.copy_ms = **copy;
+        }
     }
     return {};
 }

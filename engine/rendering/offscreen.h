@@ -10,6 +10,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <optional>
 #include <span>
 #include <utility>
@@ -19,6 +20,7 @@
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
+#include "engine/core/timestamps.h"
 #include "engine/image/image.h"
 #include "engine/rendering/render_target.h"
 #include "engine/rendering/renderer.h"
@@ -39,6 +41,11 @@ enum class ReadBack { kCopy, kNone };
 
 /// What a submitted frame draws: the scene, or only the clear (the bench's floor).
 enum class FrameContent { kScene, kClearOnly };
+
+/// Whether a submitted frame writes timestamps (FrameTiming::gpu_ms). They are not free on every
+/// device: on lavapipe (Mesa 22.3) a frame's timestamp queries add ~0.15 ms to a 0.6 ms frame
+/// (app/docs/bench.md), so a long capture times a sample of its frames (--gpu-time-every).
+enum class GpuTime { kMeasure, kSkip };
 
 /// What the offscreen renderer did, for tests and --verbose.
 struct OffscreenCounters {
@@ -93,7 +100,8 @@ class OffscreenRenderer {
     /// that slot's previous frame first (which must have been collected with wait()). Returns the
     /// slot.
     Result<uint32_t> submit(const SceneParams& params, double t,
-                            FrameContent content = FrameContent::kScene);
+                            FrameContent content = FrameContent::kScene,
+                            GpuTime gpu = GpuTime::kMeasure);
 
     /// Waits for the frame in `slot` and returns its timing; its pixels are then readable with
     /// read_rgba8 / read_rgba32f until the slot is submitted again.
@@ -130,17 +138,24 @@ class OffscreenRenderer {
     const OffscreenCounters& counters() const { return counters_; }
 
   private:
-    struct Slot {
+    /// A command buffer and the pass it holds, once recorded.
+    struct Recording {
         VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool in the destructor
+        std::optional<RecordedPass> recorded;
+    };
+    struct Slot {
+        /// [0] without timestamps, [1] with: a capture that times every Nth frame alternates
+        /// between two recordings instead of re-recording one.
+        std::array<Recording, 2> recordings;
         FenceHandle fence;
-        QueryPoolHandle queries;
-        Buffer readback;       // empty with ReadBack::kNone
-        bool pending = false;  // submitted, not yet waited for
+        TimestampQueries queries;  // empty where the queue has no timestamps
+        Buffer readback;           // empty with ReadBack::kNone
+        bool pending = false;      // submitted, not yet waited for
+        bool timed = false;        // the pending frame writes timestamps
         double submitted_ms = 0.0;
-        std::optional<RecordedPass> recorded;  // what cmd holds, once recorded
     };
     template <typename Draw>
-    Result<void> record_slot(uint32_t index, Draw&& draw);
+    Result<void> record_slot(uint32_t index, bool timed, Draw&& draw);
     Result<void> create_slot(VkDeviceSize readback_bytes);
     Result<void> read_timestamps(const Slot& slot, FrameTiming& timing) const;
 

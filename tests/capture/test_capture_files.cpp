@@ -43,12 +43,13 @@ std::vector<std::string> files_in(const fs::path& dir) {
 
 TEST(FormatNone, RendersAndTimesFramesButWritesOnlyCaptureJson) {
     const fs::path out = vkshade_test::fresh_dir("none");
-    const RunOutput r = run_vkshade({"--frames", "5", "--size", "160x120", "--format", "none",
-                                     "--validation", "--verbose", "--out", out.string()});
+    const RunOutput r =
+        run_vkshade({"--frames", "5", "--size", "160x120", "--format", "none", "--gpu-time-every",
+                     "1", "--validation", "--verbose", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(files_in(out), std::vector<std::string>{"capture.json"});
     EXPECT_NE(r.out.find("5 frames (phong, 160x120) -> no images"), std::string::npos) << r.out;
-    EXPECT_NE(r.err.find("frame slots (command buffer, fence, timestamps) and 0 none encoder"),
+    EXPECT_NE(r.err.find("frame slots (command buffers, fence, timestamps) and 0 none encoder"),
               std::string::npos)
         << "no read-back buffers: " << r.err;
     const nlohmann::json doc = read_json(out / "capture.json");
@@ -65,8 +66,8 @@ TEST(FormatNone, RendersAndTimesFramesButWritesOnlyCaptureJson) {
 // time between frames handed over), the GPU time of the render pass, the submit-to-fence latency.
 TEST(CaptureTimings, NameTheFrameIntervalGpuTimeAndLatencySeparately) {
     const fs::path out = vkshade_test::fresh_dir("timings");
-    const RunOutput r = run_vkshade(
-        {"--frames", "12", "--size", "160x120", "--validation", "--quiet", "--out", out.string()});
+    const RunOutput r = run_vkshade({"--frames", "12", "--size", "160x120", "--gpu-time-every", "1",
+                                     "--validation", "--quiet", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     for (const char* part : {"| frame ms median ", ", p95 ", "| GPU ms median ",
                              "| latency ms median ", " frames/s"}) {

@@ -165,8 +165,12 @@ TEST(LongCapture, StreamsItsRecordsAndKeepsMemoryFlat) {
     EXPECT_EQ(records[7]["file"], "frame_0007.png");
     // The engine's counters: nothing was created or re-recorded after the first frames.
     const auto& engine = doc["engine"];
-    // One per slot, and slot 0 once more (the first frame clears, the later ones keep the colour).
-    EXPECT_EQ(engine["command_buffers_recorded"], engine["frames_in_flight"].get<int>() + 1);
+    // Each slot's timed and untimed recordings once, and slot 0's timed one again (the first frame
+    // clears, the later ones keep the colour).
+    EXPECT_EQ(engine["command_buffers_recorded"],
+              vkshade_test::expected_recordings(uint64_t(frames),
+                                                engine["frames_in_flight"].get<uint64_t>(),
+                                                uint64_t(app::Options{}.gpu_time_every)));
     EXPECT_EQ(engine["pipelines_created"].size(), 1u);
     EXPECT_EQ(engine["mesh_uploads"], 1);
     EXPECT_EQ(engine["frames_submitted"], frames);

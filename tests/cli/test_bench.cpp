@@ -69,12 +69,16 @@ TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
     EXPECT_EQ(terms[1]["variant"], "phong[ambient+diffuse, ccw]");
     EXPECT_EQ(terms[2]["variant"], "phong[ambient, ccw]");
     // The captures ran as child processes: their peak RSS comes from the kernel, and after the
-    // long one the engine had recorded one command buffer per frame slot (and slot 0 once more: its
-    // first frame clears, the later ones keep the colour) and built one pipeline.
+    // long one the engine had recorded each frame slot's timed and untimed command buffers once
+    // (and slot 0's timed one again: its first frame clears, the later ones keep the colour) and
+    // built one pipeline.
     const auto& memory = doc["memory"];
     EXPECT_GT(memory["peak_rss_mib_short"].get<double>(), 1.0);
     EXPECT_GT(memory["peak_rss_mib_long"].get<double>(), 1.0);
-    EXPECT_EQ(memory["command_buffers_recorded"], memory["frames_in_flight"].get<int>() + 1);
+    EXPECT_EQ(memory["command_buffers_recorded"],
+              vkshade_test::expected_recordings(memory["long_run_frames"].get<uint64_t>(),
+                                                memory["frames_in_flight"].get<uint64_t>(),
+                                                8));  // the default --gpu-time-every
     EXPECT_EQ(memory["pipelines"], 1);
     ASSERT_EQ(doc["overlap"].size(), 2u);
     for (const auto& o : doc["overlap"]) {

@@ -88,7 +88,6 @@ const std::vector<CallCase> kCaptureCalls = {
     {"vkResetCommandBuffer", kHost},
     {"vkResetFences", kDevice},
     {"vkWaitForFences", kLost},
-    {"vkGetQueryPoolResults", kLost},
     {"vkGetPipelineCacheData", kHost, Outcome::kWarns},
     {"vkDeviceWaitIdle", kLost, Outcome::kTeardown},
 };

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <utility>
 
 namespace vkshade_test {
 
@@ -63,6 +65,17 @@ std::vector<std::string> leftover_temporaries(const fs::path& dir) {
         }
     }
     return found;
+}
+
+uint64_t expected_recordings(uint64_t frames, uint64_t slots, uint64_t every) {
+    std::set<std::pair<uint64_t, bool>> used;  // (slot, timed)
+    uint64_t slot0_timed_uses = 0;
+    for (uint64_t k = 0; k < frames; ++k) {
+        const bool timed = k % every == 0;
+        used.emplace(k % slots, timed);
+        slot0_timed_uses += k % slots == 0 && timed ? 1 : 0;
+    }
+    return used.size() + (slot0_timed_uses > 1 ? 1 : 0);
 }
 
 }  // namespace vkshade_test

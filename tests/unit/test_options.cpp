@@ -85,6 +85,14 @@ TEST(ParseOptions, OutputFlagsLandInOptions) {
     EXPECT_TRUE(o.quiet);
 }
 
+TEST(ParseOptions, GpuTimeEveryDefaultsTo8AndRefusesCountsBelow1) {
+    EXPECT_EQ(parse_ok({"--frames", "5"}).gpu_time_every, 8);
+    EXPECT_EQ(parse_ok({"--frames", "5", "--gpu-time-every", "1"}).gpu_time_every, 1);
+    for (const char* bad : {"0", "-2", "abc", "1.5", ""}) {
+        expect_refused({"--frames", "5", "--gpu-time-every", bad}, "--gpu-time-every");
+    }
+}
+
 TEST(ParseOptions, ViewFlagsLandInOptionsAndDefaultToTheViewersDefaults) {
     using engine::view::ViewMode;
     const Options d = parse_ok({});
