@@ -43,7 +43,7 @@ enum class ReadBack { kCopy, kNone };
 enum class FrameContent { kScene, kClearOnly };
 
 /// Whether a submitted frame writes timestamps (FrameTiming::gpu_ms). They are not free on every
-/// device: on lavapipe (Mesa 22.3) a frame's timestamp queries add ~0.15 ms to a 0.6 ms frame
+/// device: on lavapipe (Mesa 22.3) timestamp queries in every frame add ~0.1 ms to a 0.37 ms frame
 /// (app/docs/bench.md), so a long capture times a sample of its frames (--gpu-time-every).
 enum class GpuTime { kMeasure, kSkip };
 
