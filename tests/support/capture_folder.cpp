@@ -73,7 +73,9 @@ uint64_t expected_recordings(uint64_t frames, uint64_t slots, uint64_t every) {
     for (uint64_t k = 0; k < frames; ++k) {
         const bool timed = k % every == 0;
         used.emplace(k % slots, timed);
-        slot0_timed_uses += k % slots == 0 && timed ? 1 : 0;
+        if (k % slots == 0 && timed) {
+            ++slot0_timed_uses;
+        }
     }
     return used.size() + (slot0_timed_uses > 1 ? 1 : 0);
 }
