@@ -39,6 +39,10 @@ class Buffer {
     void* mapped() const { return mapped_; }
     /// Makes device writes visible to the host for non-coherent read-back memory.
     Result<void> invalidate() const;
+    /// Records the barrier that makes the transfer writes recorded before it (a copy into this
+    /// buffer) available to the host once the submission's fence has signalled: the fence wait
+    /// alone does not.
+    void record_transfer_to_host(VkCommandBuffer cmd) const;
 
   private:
     VkDevice device_ = VK_NULL_HANDLE;

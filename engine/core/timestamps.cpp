@@ -46,21 +46,11 @@ void TimestampQueries::record_write(VkCommandBuffer cmd, VkPipelineStageFlagBits
 }
 
 void TimestampQueries::record_copy(VkCommandBuffer cmd, uint32_t written) const {
-    // WAIT: each result is complete when copied. The copy is a transfer; its writes reach the host
-    // through this barrier and the fence.
+    // WAIT: each result is complete when copied. The copy is a transfer, whose writes reach the
+    // host through the buffer's barrier and the fence.
     vkCmdCopyQueryPoolResults(cmd, pool_.get(), 0, written, results_.get(), 0, sizeof(uint64_t),
                               VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-    VkBufferMemoryBarrier barrier{};
-    barrier.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.buffer = results_.get();
-    barrier.offset = 0;
-    barrier.size = VK_WHOLE_SIZE;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
-                         nullptr, 1, &barrier, 0, nullptr);
+    results_.record_transfer_to_host(cmd);
 }
 
 Result<std::optional<double>> TimestampQueries::ms_between(uint32_t from, uint32_t to) const {

@@ -132,18 +132,7 @@ void RenderTarget::record_copy_to(VkCommandBuffer cmd, const Buffer& buffer) con
     region.imageExtent = {extent().width, extent().height, 1};
     vkCmdCopyImageToBuffer(cmd, color_.image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.get(),
                            1, &region);
-    // The fence wait alone does not make device writes visible to the host: this barrier does.
-    VkBufferMemoryBarrier barrier{};
-    barrier.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.buffer = buffer.get();
-    barrier.offset = 0;
-    barrier.size = VK_WHOLE_SIZE;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
-                         nullptr, 1, &barrier, 0, nullptr);
+    buffer.record_transfer_to_host(cmd);
 }
 
 Result<ImageRgba32f> RenderTarget::read_rgba32f(const Buffer& buffer) const {
