@@ -24,7 +24,7 @@ engine::Result<void> create_frame_data(const engine::Context& context, FrameData
         return std::unexpected(semaphore.error());
     }
     f.image_ready = std::move(*semaphore);
-    auto queries = engine::TimestampQueries::create(context, 2);
+    auto queries = engine::create_timestamp_queries(context);
     if (!queries) {
         return std::unexpected(queries.error());
     }

@@ -7,7 +7,6 @@
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
-#include "engine/core/timestamps.h"
 
 namespace viewer {
 
@@ -15,9 +14,9 @@ struct FrameData {
     VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed by ~FrameLoop
     engine::FenceHandle fence;
     engine::SemaphoreHandle image_ready;
-    engine::TimestampQueries queries;  // start and end timestamps, copied by the frame itself
-    bool in_flight = false;            // submitted, not yet waited for (its fence will signal)
-    bool timestamps_pending = false;   // written by a frame whose times were not read yet
+    engine::QueryPoolHandle queries;  // start and end timestamps
+    bool in_flight = false;           // submitted, not yet waited for (its fence will signal)
+    bool timestamps_pending = false;  // written by a frame whose times were not read yet
 };
 
 /// Allocates `f`'s command buffer and creates its fence (unsignalled), semaphore and queries.

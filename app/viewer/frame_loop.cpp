@@ -179,7 +179,7 @@ engine::Result<void> FrameLoop::read_gpu_time(FrameData& f) {
     if (!f.queries || !f.timestamps_pending) {
         return {};
     }
-    auto ms = f.queries.ms_between(0, 1);
+    auto ms = engine::read_timestamps_ms(*context_, f.queries.get());
     if (!ms) {
         note_error(ms.error());
         return std::unexpected(ms.error());
@@ -326,8 +326,7 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
         return engine::vk_fail("vkBeginCommandBuffer", r);
     }
     if (f.queries) {
-        f.queries.record_reset(f.cmd);
-        f.queries.record_write(f.cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0);
+        engine::record_timestamp_start(f.cmd, f.queries.get());
     }
     return std::optional<Frame>(frame);
 }
@@ -365,8 +364,7 @@ void FrameLoop::to_present(const Frame& frame) const {
 engine::Result<void> FrameLoop::end(const Frame& frame) {
     FrameData& f = frames_[frame.slot];
     if (f.queries) {
-        f.queries.record_write(f.cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 1);
-        f.queries.record_copy(f.cmd, 2);
+        engine::record_timestamp_end(f.cmd, f.queries.get());
     }
     if (shm_) {
         // The X server reads the image as host memory once the fence has signalled: make the

@@ -1,5 +1,5 @@
 // engine/core/commands.h — what a frame in flight owns besides its images: a command buffer, a
-// fence, semaphores, and the bounded waits on them (timestamp queries: engine/core/timestamps.h).
+// fence, semaphores and a pair of timestamp queries, and the bounded waits on them.
 //
 // The offscreen renderer (engine/rendering/offscreen.cpp) and the viewer's frame loop
 // (app/viewer/frame_loop.cpp) both keep one of each per frame slot; they are created and waited
@@ -10,6 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "engine/core/context.h"
@@ -31,9 +32,22 @@ Result<FenceHandle> create_fence(VkDevice device, bool signaled);
 
 Result<SemaphoreHandle> create_semaphore(VkDevice device);
 
+/// A pool of two timestamp queries (start, end), or an empty handle when the queue has no
+/// timestamps (DeviceInfo::timestamp_period_ns == 0).
+Result<QueryPoolHandle> create_timestamp_queries(const Context& context);
+
 /// Waits at most kGpuTimeoutNs for all of `fences`. A timeout is an error that says so; `call`
 /// names the wait in other errors ("vkWaitForFences (frame) failed: VK_ERROR_DEVICE_LOST").
 Result<void> wait_for_fences(VkDevice device, std::span<const VkFence> fences,
                              const char* call = "vkWaitForFences");
+
+/// The milliseconds between the two timestamps of `queries`, once the frame that wrote them has
+/// finished; nullopt when they are not available (VK_NOT_READY). Other results are errors.
+Result<std::optional<double>> read_timestamps_ms(const Context& context, VkQueryPool queries);
+
+/// Records the reset of both queries and the start timestamp (at the top of the command buffer).
+void record_timestamp_start(VkCommandBuffer cmd, VkQueryPool queries);
+/// Records the end timestamp (at the bottom of the command buffer).
+void record_timestamp_end(VkCommandBuffer cmd, VkQueryPool queries);
 
 }  // namespace engine

@@ -74,6 +74,7 @@ const std::vector<ViewerCase> kViewerCalls = {
     {"vkWaitForFences", 1, kLost},
     {"vkResetFences"},
     {"vkResetCommandBuffer"},
+    {"vkGetQueryPoolResults", 1, kLost},
     {"vkAcquireNextImageKHR", 1, kLost},
     {"vkQueuePresentKHR", 1, kLost},
 };
