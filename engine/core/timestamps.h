@@ -1,12 +1,13 @@
 // engine/core/timestamps.h — a frame's timestamp queries, copied to the host by the frame itself.
 //
 // The command buffer that writes the timestamps also copies them into a small host-visible buffer
-// (vkCmdCopyQueryPoolResults), which the host reads once the frame's fence has signalled. vkshade
-// never calls vkGetQueryPoolResults: lavapipe (Mesa 22.3, lvp_query.c) begins it with
-// vkDeviceWaitIdle, so reading one frame's times waited for the next frame in flight as well and
-// took the overlap of frames away (0.13 ms of the default scene's 0.69 ms render-only frame,
-// app/docs/bench.md). Used by the offscreen renderer (engine/rendering/offscreen.cpp) and the
-// viewer's frame loop (app/viewer/frame_loop.cpp), one per frame slot.
+// (vkCmdCopyQueryPoolResults), which the host reads once the frame's fence has signalled, instead
+// of calling vkGetQueryPoolResults: lavapipe (Mesa 22.3, lvp_query.c) begins that with
+// vkDeviceWaitIdle, so reading one frame's times waited for the next frame in flight as well.
+// Used by the offscreen renderer (engine/rendering/offscreen.cpp), one per frame slot. The
+// viewer's frame loop keeps vkGetQueryPoolResults (engine/core/commands.h): its MIT-SHM frames do
+// not overlap, so the wait costs nothing there, and this copy measured 0.25 ms a frame slower in
+// it (app/docs/bench.md, "The viewer on this machine").
 #pragma once
 
 #include <vulkan/vulkan.h>
