@@ -39,14 +39,14 @@ Result<SemaphoreHandle> create_semaphore(VkDevice device) {
     return SemaphoreHandle(device, semaphore);
 }
 
-Result<QueryPoolHandle> create_timestamp_queries(const Context& context) {
+Result<QueryPoolHandle> create_timestamp_queries(const Context& context, uint32_t count) {
     if (context.device_info().timestamp_period_ns <= 0.0f) {
         return QueryPoolHandle{};
     }
     VkQueryPoolCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = 2;
+    info.queryCount = count;
     VkQueryPool pool = VK_NULL_HANDLE;
     if (VkResult r = vkCreateQueryPool(context.device(), &info, nullptr, &pool); r != VK_SUCCESS) {
         return vk_fail("vkCreateQueryPool", r);

@@ -32,9 +32,9 @@ Result<FenceHandle> create_fence(VkDevice device, bool signaled);
 
 Result<SemaphoreHandle> create_semaphore(VkDevice device);
 
-/// A pool of two timestamp queries (start, end), or an empty handle when the queue has no
-/// timestamps (DeviceInfo::timestamp_period_ns == 0).
-Result<QueryPoolHandle> create_timestamp_queries(const Context& context);
+/// A pool of `count` timestamp queries (the viewer's two: start, end), or an empty handle when the
+/// queue has no timestamps (DeviceInfo::timestamp_period_ns == 0).
+Result<QueryPoolHandle> create_timestamp_queries(const Context& context, uint32_t count = 2);
 
 /// Waits at most kGpuTimeoutNs for all of `fences`. A timeout is an error that says so; `call`
 /// names the wait in other errors ("vkWaitForFences (frame) failed: VK_ERROR_DEVICE_LOST").

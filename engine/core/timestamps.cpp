@@ -4,6 +4,8 @@
 #include <cstring>
 #include <utility>
 
+#include "engine/core/commands.h"
+
 namespace engine {
 
 Result<TimestampQueries> TimestampQueries::create(const Context& context, uint32_t count) {
@@ -11,18 +13,14 @@ Result<TimestampQueries> TimestampQueries::create(const Context& context, uint32
         return fail(Error::Kind::kVulkan, "TimestampQueries::create: count must be 1 to 4");
     }
     TimestampQueries q;
-    if (context.device_info().timestamp_period_ns <= 0.0f) {
+    auto pool = create_timestamp_queries(context, count);
+    if (!pool) {
+        return std::unexpected(pool.error());
+    }
+    if (!*pool) {
         return q;  // no timestamps on this queue: frames have no GPU time
     }
-    VkQueryPoolCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
-    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = count;
-    VkQueryPool pool = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateQueryPool(context.device(), &info, nullptr, &pool); r != VK_SUCCESS) {
-        return vk_fail("vkCreateQueryPool", r);
-    }
-    q.pool_ = QueryPoolHandle(context.device(), pool);
+    q.pool_ = std::move(*pool);
     auto results = Buffer::create(context, VkDeviceSize{count} * sizeof(uint64_t),
                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::kReadback);
     if (!results) {

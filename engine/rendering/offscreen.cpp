@@ -1,10 +1,11 @@
 // engine/rendering/offscreen.cpp — frame slots, submission, fences, timestamps and read-back.
 #include "engine/rendering/offscreen.h"
 
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
+
+#include "engine/core/commands.h"
 
 namespace engine {
 
@@ -81,26 +82,20 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
 }
 
 Result<void> OffscreenRenderer::create_slot(VkDeviceSize readback_bytes) {
-    VkDevice device = context_->device();
     slots_.emplace_back();  // owned from here: its command buffers are freed by the destructor
     Slot& s = slots_.back();
     for (Recording& r : s.recordings) {
-        VkCommandBufferAllocateInfo alloc{};
-        alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-        alloc.commandPool = context_->command_pool();
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        if (VkResult res = vkAllocateCommandBuffers(device, &alloc, &r.cmd); res != VK_SUCCESS) {
-            return vk_fail("vkAllocateCommandBuffers", res);
+        auto cmd = allocate_command_buffer(*context_);
+        if (!cmd) {
+            return std::unexpected(cmd.error());
         }
+        r.cmd = *cmd;
     }
-    VkFenceCreateInfo fence_info{};
-    fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-    VkFence fence = VK_NULL_HANDLE;
-    if (VkResult res = vkCreateFence(device, &fence_info, nullptr, &fence); res != VK_SUCCESS) {
-        return vk_fail("vkCreateFence", res);
+    auto fence = create_fence(context_->device(), /*signaled=*/false);
+    if (!fence) {
+        return std::unexpected(fence.error());
     }
-    s.fence = FenceHandle(device, fence);
+    s.fence = std::move(*fence);
     auto queries = TimestampQueries::create(*context_, kTimestamps);
     if (!queries) {
         return std::unexpected(queries.error());
