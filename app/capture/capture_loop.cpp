@@ -129,9 +129,12 @@ LoopOutcome Loop::run(int first) {
         }
         // A fixed timestep: frame k is at t = k / fps on every run, so images are reproducible.
         const double t = double(frame) / options_.scene.fps;
-        // GPU time from a sample of the frames, the same ones in a sharded or resumed capture.
-        const engine::GpuTime gpu = frame % options_.gpu_time_every == 0 ? engine::GpuTime::kMeasure
-                                                                         : engine::GpuTime::kSkip;
+        // GPU time from this run's first N frames (so that a short capture's median is not its
+        // first, cold frame's) and then from frames 0, N, 2N, ...
+        const int every = options_.gpu_time_every;
+        const engine::GpuTime gpu = frame - first < every || frame % every == 0
+                                        ? engine::GpuTime::kMeasure
+                                        : engine::GpuTime::kSkip;
         auto slot = renderer_.submit(options_.scene, t, engine::FrameContent::kScene, gpu);
         if (!slot) {
             return {end_, slot.error()};

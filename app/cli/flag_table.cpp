@@ -86,8 +86,8 @@ FlagGroup output_flags() {
           "GNU parallel)",
           "", set_shard},
          {"--gpu-time-every", "N",
-          "GPU ms (timestamps around the render pass) in frames 0, N, 2N, ... only: timestamps "
-          "cost lavapipe ~0.1 ms a frame; 1 times every frame",
+          "GPU ms (timestamps around the render pass) in the first N frames and frames 0, N, "
+          "2N, ... only: timestamps cost lavapipe ~0.1 ms a frame; 1 times every frame",
           std::to_string(d.gpu_time_every), set_gpu_time_every},
          {"--view", "single|split|diff",
           "what each frame shows, as the viewer's views: one shading, Phong | Gouraud split at a "

@@ -61,8 +61,9 @@ struct Options {
     InputSources sources;
     /// --quit-after N: the viewer draws N frames back to back, prints a summary and quits (0: off)
     int quit_after = 0;
-    /// --gpu-time-every N: a capture writes timestamps (GPU ms) in frames 0, N, 2N, ... only;
-    /// timestamps cost lavapipe ~0.1 ms a frame (engine/rendering/offscreen.h, GpuTime)
+    /// --gpu-time-every N: a capture writes timestamps (GPU ms) in its first N frames and in
+    /// frames 0, N, 2N, ... only; timestamps cost lavapipe ~0.1 ms a frame (GpuTime,
+    /// engine/rendering/offscreen.h)
     int gpu_time_every = 8;
     /// --view, --split, --diff-scale: what a capture writes and the viewer starts in (the compare
     /// views of engine/view/); ui_scale stays 1 (a capture has no monitor).

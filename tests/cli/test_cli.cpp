@@ -67,28 +67,29 @@ TEST(Capture, ThreeFramesWriteThreePngsAndCaptureJsonWithoutADisplay) {
         EXPECT_GT(f["frame_ms"].get<double>(), 0.0);
         EXPECT_GT(f["latency_ms"].get<double>(), 0.0);
     }
-    // GPU time from frames 0, 8, 16, ... by default (--gpu-time-every 8).
-    ASSERT_TRUE(doc["frames"][0]["gpu_ms"].is_number()) << "lavapipe has timestamps";
-    EXPECT_GT(doc["frames"][0]["gpu_ms"].get<double>(), 0.0);
-    EXPECT_TRUE(doc["frames"][1]["gpu_ms"].is_null());
-    EXPECT_TRUE(doc["frames"][2]["gpu_ms"].is_null());
+    // GPU time from the first 8 frames and frames 0, 8, 16, ... by default (--gpu-time-every 8).
+    for (const auto& f : doc["frames"]) {
+        ASSERT_TRUE(f["gpu_ms"].is_number()) << "lavapipe has timestamps";
+        EXPECT_GT(f["gpu_ms"].get<double>(), 0.0);
+    }
     EXPECT_EQ(doc["summary"]["gpu_time_every"], 8);
     EXPECT_GT(doc["summary"]["frames_per_s"].get<double>(), 0.0);
 }
 
-// --gpu-time-every N times frames 0, N, 2N, ... and only those, with or without read-back.
-TEST(Capture, GpuTimeEveryNTimesFrames0NAnd2NOnly) {
+// --gpu-time-every N times the first N frames and frames 0, N, 2N, ... and only those, with or
+// without read-back.
+TEST(Capture, GpuTimeEveryNTimesTheFirstNFramesAndEveryNthOnly) {
     for (const char* format : {"png", "none"}) {
         const fs::path dir = fresh_dir(std::string("gpu_every_") + format);
         const RunResult r =
-            run_vkshade({"--frames", "7", "--size", "64x48", "--gpu-time-every", "3", "--format",
+            run_vkshade({"--frames", "11", "--size", "64x48", "--gpu-time-every", "3", "--format",
                          format, "--validation", "--quiet", "--out", dir.string()});
         ASSERT_EQ(r.exit_code, 0) << r.err;
         const auto doc = nlohmann::json::parse(read_file(dir / "capture.json"));
-        ASSERT_EQ(doc["frames"].size(), 7u);
-        for (size_t k = 0; k < 7; ++k) {
+        ASSERT_EQ(doc["frames"].size(), 11u);
+        for (size_t k = 0; k < 11; ++k) {
             const auto& f = doc["frames"][k];
-            if (k % 3 == 0) {
+            if (k < 3 || k % 3 == 0) {
                 ASSERT_TRUE(f["gpu_ms"].is_number()) << format << " frame " << k;
                 EXPECT_GT(f["gpu_ms"].get<double>(), 0.0) << format << " frame " << k;
             } else {

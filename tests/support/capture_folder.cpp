@@ -71,7 +71,7 @@ uint64_t expected_recordings(uint64_t frames, uint64_t slots, uint64_t every) {
     std::set<std::pair<uint64_t, bool>> used;  // (slot, timed)
     uint64_t slot0_timed_uses = 0;
     for (uint64_t k = 0; k < frames; ++k) {
-        const bool timed = k % every == 0;
+        const bool timed = k < every || k % every == 0;
         used.emplace(k % slots, timed);
         if (k % slots == 0 && timed) {
             ++slot0_timed_uses;

@@ -32,10 +32,10 @@ bool is_complete_png(const std::filesystem::path& path);
 std::vector<std::string> leftover_temporaries(const std::filesystem::path& dir);
 
 /// The command buffers a capture of `frames` frames records with `slots` frames in flight and
-/// --gpu-time-every `every`: each slot records once for the frames it times and once for those it
-/// does not (engine/rendering/offscreen.h, GpuTime), each recording only on its first use, except
-/// that frame 0 clears where the later frames keep the colour, so slot 0's timed recording is made
-/// again when a later frame uses it.
+/// --gpu-time-every `every` (frames [0, every) and multiples of `every` timed): each slot records
+/// once for the frames it times and once for those it does not (engine/rendering/offscreen.h,
+/// GpuTime), each recording only on its first use, except that frame 0 clears where the later
+/// frames keep the colour, so slot 0's timed recording is made again when a later frame uses it.
 uint64_t expected_recordings(uint64_t frames, uint64_t slots, uint64_t every);
 
 }  // namespace vkshade_test
