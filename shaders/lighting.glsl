@@ -1,7 +1,7 @@
 // shaders/lighting.glsl — the one definition of the lighting model and the interface blocks.
 //
 // Included by the Phong, Gouraud and lamp shaders so they cannot drift apart. Its C++ twins are
-// engine/lighting.cpp (the model) and engine/shader_interface.h (the blocks, with static_asserts).
+// engine/scene/lighting.cpp (the model) and engine/rendering/shader_interface.h (the blocks, with static_asserts).
 // All positions are relative to the camera (the eye is at the origin), computed in double on the
 // CPU, so a scene far from the world origin shades like the same scene at the origin.
 

@@ -167,7 +167,6 @@ struct Context::State {
     uint32_t family = 0;
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool pool = VK_NULL_HANDLE;
-    bool validation = false;
     std::vector<std::string> device_extensions;  // what vkCreateDevice enabled
 
     ~State() {
@@ -197,7 +196,6 @@ Result<Context> Context::create(const ContextOptions& options) {
     auto state = std::make_unique<State>();
     state->counter->print = options.print_messages;
     state->counter->observer = options.on_message;
-    state->validation = options.validation;
     auto instance = create_instance(options, state->counter.get());
     if (!instance) {
         return std::unexpected(instance.error());
@@ -303,9 +301,6 @@ const VkPhysicalDeviceLimits& Context::limits() const {
 }
 ValidationCounts Context::validation_counts() const {
     return state_->counter->counts;
-}
-bool Context::validation_enabled() const {
-    return state_->validation;
 }
 
 bool Context::device_extension_enabled(std::string_view name) const {

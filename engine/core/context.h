@@ -84,7 +84,6 @@ class Context {
     const DeviceInfo& device_info() const;
     const VkPhysicalDeviceLimits& limits() const;
     ValidationCounts validation_counts() const;
-    bool validation_enabled() const;
     /// Whether the device was created with `name` (VK_KHR_swapchain or one of
     /// ContextOptions::optional_device_extensions the device has).
     bool device_extension_enabled(std::string_view name) const;

@@ -4,7 +4,7 @@
 // Every vkshade pipeline draws filled triangle lists at one sample, with viewport and scissor set
 // per command buffer and no blending; they differ in their shaders, vertex input, culling and
 // depth test. The Phong, Gouraud and lamp pipelines (engine/rendering/pipelines.cpp) and the
-// viewer's composite (app/viewer/composite.cpp) are built here.
+// split and difference views' composite (engine/view/composite.cpp) are built here.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -50,7 +50,6 @@ class PipelineCache {
     const std::string& warning() const { return warning_; }
     /// The file this cache reads and writes; empty without a folder.
     const std::filesystem::path& path() const { return path_; }
-    size_t loaded_bytes() const { return loaded_bytes_; }
 
     /// Writes the cache's data to path() through a temporary file and a rename, unless it is what
     /// was loaded. The error names the file; callers may treat it as a warning.

@@ -3,11 +3,10 @@
 // The command buffer that writes the timestamps also copies them into a small host-visible buffer
 // (vkCmdCopyQueryPoolResults), which the host reads once the frame's fence has signalled, instead
 // of calling vkGetQueryPoolResults: lavapipe (Mesa 22.3, lvp_query.c) begins that with
-// vkDeviceWaitIdle, so reading one frame's times waited for the next frame in flight as well.
+// vkDeviceWaitIdle, so reading one frame's times would wait for the next frame in flight as well.
 // Used by the offscreen renderer (engine/rendering/offscreen.cpp), one per frame slot. The
-// viewer's frame loop keeps vkGetQueryPoolResults (engine/core/commands.h): its MIT-SHM frames do
-// not overlap, so the wait costs nothing there, and this copy measured 0.25 ms a frame slower in
-// it (app/docs/bench.md, "The viewer on this machine").
+// viewer's frame loop, whose frames do not overlap, keeps vkGetQueryPoolResults
+// (engine/core/commands.h); app/docs/bench.md has the measurements behind both choices.
 #pragma once
 
 #include <vulkan/vulkan.h>

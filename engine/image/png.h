@@ -1,5 +1,5 @@
 // engine/image/png.h — PNG encoding (stb_image_write; write_png writes through
-// engine/atomic_file.h) and decoding (stb_image, after a check of the file's chunks).
+// engine/core/atomic_file.h) and decoding (stb_image, after a check of the file's chunks).
 #pragma once
 
 #include <cstdint>

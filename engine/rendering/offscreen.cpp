@@ -316,17 +316,6 @@ Result<std::span<const uint8_t>> OffscreenRenderer::mapped_rgba8(uint32_t slot) 
                                     static_cast<size_t>(target_.image_bytes()));
 }
 
-Result<void> OffscreenRenderer::read_rgba8_into(uint32_t slot, ImageRgba8& image) const {
-    auto mapped = mapped_rgba8(slot);
-    if (!mapped) {
-        return std::unexpected(mapped.error());
-    }
-    image.width = target_.extent().width;
-    image.height = target_.extent().height;
-    image.bytes.assign(mapped->begin(), mapped->end());  // no allocation once it has this size
-    return {};
-}
-
 Result<ImageRgba32f> OffscreenRenderer::read_rgba32f(uint32_t slot) const {
     if (read_back_ == ReadBack::kNone) {
         return fail(Error::Kind::kVulkan, "read_rgba32f on a renderer without read-back");

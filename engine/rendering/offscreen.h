@@ -42,9 +42,8 @@ enum class ReadBack { kCopy, kNone };
 /// What a submitted frame draws: the scene, or only the clear (the bench's floor).
 enum class FrameContent { kScene, kClearOnly };
 
-/// Whether a submitted frame writes timestamps (FrameTiming::gpu_ms). They are not free on every
-/// device: on lavapipe (Mesa 22.3) timestamp queries in every frame add ~0.1 ms to a 0.37 ms frame
-/// (app/docs/bench.md), so a long capture times a sample of its frames (--gpu-time-every).
+/// Whether a submitted frame writes timestamps (FrameTiming::gpu_ms). Timestamps are not free on
+/// every device, so a long capture times a sample of its frames (--gpu-time-every).
 enum class GpuTime { kMeasure, kSkip };
 
 /// What the offscreen renderer did, for tests and --verbose.
@@ -109,8 +108,6 @@ class OffscreenRenderer {
 
     Result<ImageRgba8> read_rgba8(uint32_t slot) const;
     Result<ImageRgba32f> read_rgba32f(uint32_t slot) const;
-    /// read_rgba8 into `image`, reusing its storage: a capture loop allocates nothing per frame.
-    Result<void> read_rgba8_into(uint32_t slot, ImageRgba8& image) const;
     /// The frame in `slot` as tightly packed RGBA8 bytes in its mapped read-back buffer, made
     /// visible to the host: no copy. Valid until the slot is submitted again (the capture's
     /// encoders read it in place and release the slot when done).

@@ -44,11 +44,10 @@ struct PipelineKey {
 /// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, the
 /// winding of its transform and whether back faces are drawn.
 PipelineKey key_for(const SceneParams& params);
-/// Whether a Phong mesh of `triangles` triangles is drawn faster with flat lighting inputs: on
-/// lavapipe they save ~46 ns per 4x4 block of fragments and cost ~30 ns of setup per triangle, so
-/// they pay for a mesh of a few thousand triangles (the cube: 0.66 -> 0.53 ms a frame at 800x600)
-/// and cost a heavy one (a 260k-triangle sphere: 17.9 -> 25.8 ms). The crossover measured at
-/// 800x600 was near 16k triangles for a sphere covering 66k pixels; the limit sits below it.
+/// Whether a Phong mesh of `triangles` triangles is drawn with flat lighting inputs (the
+/// phong_flat variant): they trade per-fragment loads for per-triangle setup, so they pay only
+/// for light meshes. The limit's measurements are in app/docs/bench.md (the flat-lighting
+/// variant).
 inline constexpr size_t kFlatLightingMaxTriangles = 8192;
 inline bool flat_lighting_pays(size_t triangles, size_t max_triangles = kFlatLightingMaxTriangles) {
     return triangles <= max_triangles;
