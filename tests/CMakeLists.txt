@@ -45,10 +45,15 @@ target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json v
 # TIMEOUT, and its compile definitions: with BINARY the vkshade executable's path (VKSHADE_BINARY;
 # built first), the DEFINES given, with OUTPUT its folder in the build tree
 # (VKSHADE_TEST_OUTPUT_DIR), with FAULT_LAYER the fault layer's home (VKSHADE_FAULT_LAYER_HOME;
-# built first). Its tests run on lavapipe (VKSHADE_GPU_ENV_PROPERTY) unless NO_GPU.
+# built first). Its tests run on lavapipe (VKSHADE_GPU_ENV_PROPERTY) unless NO_GPU. They get the
+# ctest LABEL given (unit, gpu, cli or viewer; `ctest -L gpu`), except the tests named in SLOW,
+# which get the label "slow" instead: the `fast` test preset leaves out viewer, scheduler and slow.
 function(vkshade_test_executable name)
-  cmake_parse_arguments(PARSE_ARGV 1 T "BINARY;FAULT_LAYER;NO_GPU" "OUTPUT;TIMEOUT"
-                        "SOURCES;LIBS;DEFINES")
+  cmake_parse_arguments(PARSE_ARGV 1 T "BINARY;FAULT_LAYER;NO_GPU" "OUTPUT;TIMEOUT;LABEL"
+                        "SOURCES;LIBS;DEFINES;SLOW")
+  if(NOT T_LABEL)
+    message(FATAL_ERROR "vkshade_test_executable(${name}): LABEL is required")
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vkshade_warnings)
   set(defines)
@@ -67,15 +72,24 @@ function(vkshade_test_executable name)
   if(defines)
     target_compile_definitions(${name} PRIVATE ${defines})
   endif()
-  if(T_NO_GPU)
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT ${T_TIMEOUT})
+  set(properties TIMEOUT ${T_TIMEOUT})
+  if(NOT T_NO_GPU)
+    list(APPEND properties ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}")
+  endif()
+  # Discovered in two calls, so that each test gets one label: gtest's filter picks the slow ones.
+  list(JOIN T_SLOW ":" slow_filter)
+  if(slow_filter)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_FILTER "${slow_filter}"
+      PROPERTIES LABELS slow ${properties})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_FILTER "-${slow_filter}"
+      PROPERTIES LABELS ${T_LABEL} ${properties})
   else()
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-      PROPERTIES ENVIRONMENT "${VKSHADE_GPU_ENV_PROPERTY}" TIMEOUT ${T_TIMEOUT})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${T_LABEL} ${properties})
   endif()
 endfunction()
 
 vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
+  LABEL unit
   SOURCES
     unit/test_mesh_generators.cpp
     unit/test_mesh_normals.cpp
@@ -92,6 +106,8 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
   LIBS vkshade_app stb_headers)
 
 vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
+  LABEL gpu
+  SLOW FloatExtremes.EveryParameterAtItsLargestAndSmallestAcceptedValueRendersFinite
   SOURCES
     support/gpu_fixture.cpp
     gpu/test_render_default.cpp
@@ -108,11 +124,14 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
 vkshade_test_executable(vkshade_cli_tests BINARY OUTPUT cli_test_output TIMEOUT 300
+  LABEL cli
   SOURCES cli/test_cli.cpp cli/test_headless_libraries.cpp
   LIBS vkshade_test_support vkshade_app stb_headers)
 
 # Performance features as a user runs them: vkshade bench, --format, --verbose (tests/cli/test_bench.cpp).
 vkshade_test_executable(vkshade_bench_tests BINARY OUTPUT bench_test_output TIMEOUT 300
+  LABEL cli
+  SLOW Bench.QuickRunWritesEveryModeSizeMeshFloorAndFit
   SOURCES cli/test_bench.cpp
   LIBS vkshade_test_support vkshade_app stb_headers)
 
@@ -120,6 +139,10 @@ vkshade_test_executable(vkshade_bench_tests BINARY OUTPUT bench_test_output TIME
 # over long captures, streamed records, frame names, --format none, exit codes (tests/capture/).
 # allocation_counter.cpp replaces operator new/delete for this executable only.
 vkshade_test_executable(vkshade_capture_tests BINARY OUTPUT capture_test_output TIMEOUT 300
+  LABEL cli
+  SLOW FrameNames.PastFrame9999KeepSortingInFrameOrder
+       LongCapture.StreamsItsRecordsAndKeepsMemoryFlat
+       SteadyCapture.AllocatesNothingAndFaultsFewPagesPerFrameOver200Frames
   SOURCES
     capture/allocation_counter.cpp
     capture/test_capture_resources.cpp
@@ -130,12 +153,15 @@ vkshade_test_executable(vkshade_capture_tests BINARY OUTPUT capture_test_output 
 
 # Accuracy: the report's sweep against theory, its files, and the stiff/extreme-case suite.
 vkshade_test_executable(vkshade_accuracy_tests OUTPUT accuracy_test_output TIMEOUT 300
+  LABEL gpu
   SOURCES support/gpu_fixture.cpp accuracy/test_report.cpp accuracy/test_extreme_cases.cpp
   LIBS vkshade_app stb_headers nlohmann_json::nlohmann_json)
 
 # Scenes and meshes: OBJ loading, the sample scenes in scenes/ (rendered and replayed through the
 # binary), the teapot.
 vkshade_test_executable(vkshade_scene_tests BINARY OUTPUT scene_test_output TIMEOUT 300
+  LABEL cli
+  SLOW GpuTest.AMillionTriangleObjLoadsAndRenders
   SOURCES
     support/gpu_fixture.cpp
     scenes/test_obj_loader.cpp
@@ -147,6 +173,7 @@ vkshade_test_executable(vkshade_scene_tests BINARY OUTPUT scene_test_output TIME
 
 # The compare views the viewer shows (split, difference, sRGB), rendered headless (engine/view/).
 vkshade_test_executable(vkshade_view_tests OUTPUT view_test_output TIMEOUT 300
+  LABEL gpu
   SOURCES support/gpu_fixture.cpp viewer/test_compare_view.cpp viewer/test_capture_views.cpp
   LIBS vkshade_app vkshade_view stb_headers)
 
@@ -155,6 +182,8 @@ vkshade_test_executable(vkshade_view_tests OUTPUT view_test_output TIMEOUT 300
 find_package(ZLIB REQUIRED)
 vkshade_test_executable(vkshade_compare_tests BINARY FAULT_LAYER OUTPUT compare_test_output
                         TIMEOUT 300
+  LABEL cli
+  SLOW CompareMismatch.AShiftedImageIsCaughtFromSixPixelsOrFromTwoWithMaxAbs
   SOURCES
     support/png_writer.cpp
     compare/test_png_read.cpp
@@ -167,6 +196,7 @@ vkshade_test_executable(vkshade_compare_tests BINARY FAULT_LAYER OUTPUT compare_
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
 vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_test_output
                         TIMEOUT 120
+  LABEL viewer
   SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
           viewer/test_viewer_present.cpp
   LIBS nlohmann_json::nlohmann_json stb_headers
@@ -178,6 +208,8 @@ add_dependencies(vkshade_viewer_tests vkshade_viewer)
 # library and the binary (tests/robustness/test_robustness.cpp, tests/robustness/test_signals.cpp).
 vkshade_test_executable(vkshade_robustness_tests BINARY FAULT_LAYER OUTPUT robustness_test_output
                         TIMEOUT 300
+  LABEL cli
+  SLOW StopPhases.SigintWhileParsingAModelStopsWithinASecond
   SOURCES
     robustness/test_robustness.cpp
     robustness/test_signals.cpp
@@ -191,6 +223,8 @@ vkshade_test_executable(vkshade_robustness_tests BINARY FAULT_LAYER OUTPUT robus
 # (The real schedulers are the "scheduler" tests below.)
 vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_out_test_output
                         TIMEOUT 300
+  LABEL cli
+  SLOW ReportShards.MergeToTheSingleRunsReportAndRefuseBadShards
   SOURCES
     scale_out/test_shards.cpp
     scale_out/test_merge_input.cpp
@@ -222,6 +256,7 @@ set_tests_properties(scheduler_gnu_parallel scheduler_slurm PROPERTIES
 # check is the plain entries'.
 add_test(NAME gpu_tests_sync_validation COMMAND vkshade_gpu_tests)
 set_tests_properties(gpu_tests_sync_validation PROPERTIES
+  LABELS "gpu;slow"
   ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
   TIMEOUT 600)
 
@@ -232,10 +267,12 @@ set_tests_properties(gpu_tests_sync_validation PROPERTIES
 add_test(NAME viewer_tests_sync_validation COMMAND vkshade_viewer_tests
   "--gtest_filter=ViewerSession.KeysSwitch*:ViewerSession.CompareViews*:ViewerSession.SliderLightResize*:ViewerSession.ThePanelResizes*:ViewerSession.TheMeshList*:ViewerSession.ValidationIsOn*:PresentPaths.BothPaths*")
 set_tests_properties(viewer_tests_sync_validation PROPERTIES
+  LABELS "viewer;slow"
   ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
   TIMEOUT 600)
 add_test(NAME view_tests_sync_validation COMMAND vkshade_view_tests)
 set_tests_properties(view_tests_sync_validation PROPERTIES
+  LABELS "gpu;slow"
   ENVIRONMENT "${VKSHADE_GPU_ENV};VKSHADE_SYNC_VALIDATION=1;ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0"
   TIMEOUT 600)
 
@@ -250,3 +287,5 @@ add_test(NAME compile_check_vk_function_result_is_nodiscard
 add_test(NAME compile_check_no_raw_vulkan_function_pointers
   COMMAND ${CMAKE_COMMAND} "-DROOT=${PROJECT_SOURCE_DIR}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/no_raw_function_pointers.cmake")
+set_tests_properties(compile_check_vk_function_result_is_nodiscard
+                     compile_check_no_raw_vulkan_function_pointers PROPERTIES LABELS unit)
