@@ -106,8 +106,10 @@ FlagGroup output_flags() {
           "also pipe the frames into ffmpeg (on PATH) at --fps: .mp4 (H.264, yuv420p), .webm "
           "(VP9) or .gif (its own palette)",
           "", set_video},
-         {"--vsync", "on|off", "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off)", "on",
-          set_vsync},
+         {"--vsync", "on|off",
+          "viewer: FIFO presentation (on) or MAILBOX/IMMEDIATE (off); on is refused with "
+          "--present shm",
+          "on (off with --present shm)", set_vsync},
          {"--present", "auto|swapchain|shm",
           "viewer: how frames reach the window; auto = X11 MIT-SHM for a CPU device on a server "
           "without DRI3 with --vsync off (no copy through the X socket), else the swapchain",
@@ -260,6 +262,15 @@ Result<void> check_shard_option(const Options& options) {
     }
     return check_shard_fits(*options.shard, options.frames,
                             "--frames " + std::to_string(options.frames));
+}
+
+Result<void> check_present_option(const Options& options) {
+    if (options.present == PresentChoice::kShm && options.vsync.value_or(false)) {
+        return engine::invalid_input(
+            "--vsync: on needs --present swapchain or auto (MIT-SHM does not wait for the "
+            "monitor)");
+    }
+    return {};
 }
 
 Result<void> check_video_option(const Options& options) {

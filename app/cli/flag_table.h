@@ -51,6 +51,9 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus);
 /// frames.
 engine::Result<void> check_shard_option(const Options& options);
 
+/// Checks --present against --vsync: an explicit --vsync on needs the swapchain.
+engine::Result<void> check_present_option(const Options& options);
+
 /// Checks --video against the rest of the command line: it needs --frames, and neither --shard
 /// nor --resume.
 engine::Result<void> check_video_option(const Options& options);

@@ -183,6 +183,9 @@ Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCom
     if (auto shard = check_shard_option(options); !shard) {
         return std::unexpected(shard.error());
     }
+    if (auto present = check_present_option(options); !present) {
+        return std::unexpected(present.error());
+    }
     if (auto video = check_video_option(options); !video) {
         return std::unexpected(video.error());
     }

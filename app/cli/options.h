@@ -38,14 +38,16 @@ enum class ImageFormat { kPng, kPpm, kNone };
 struct Options {
     Mode mode = Mode::kViewer;
     engine::SceneParams scene;
-    int frames = 0;                                ///< >= 1 in capture mode
-    std::filesystem::path out_dir = "frames";      ///< --out
-    std::optional<uint32_t> gpu_index;             ///< --gpu N
-    bool validation = false;                       ///< --validation
-    bool quiet = false;                            ///< --quiet: no progress line
-    bool verbose = false;                          ///< --verbose: list what the engine created
-    ImageFormat format = ImageFormat::kPng;        ///< --format png|ppm|none
-    bool vsync = true;                             ///< --vsync on|off (viewer: FIFO or not)
+    int frames = 0;                            ///< >= 1 in capture mode
+    std::filesystem::path out_dir = "frames";  ///< --out
+    std::optional<uint32_t> gpu_index;         ///< --gpu N
+    bool validation = false;                   ///< --validation
+    bool quiet = false;                        ///< --quiet: no progress line
+    bool verbose = false;                      ///< --verbose: list what the engine created
+    ImageFormat format = ImageFormat::kPng;    ///< --format png|ppm|none
+    /// --vsync on|off (viewer: FIFO or not); unset means on for the swapchain. Only the swapchain
+    /// waits for the monitor, so an explicit on is refused with --present shm.
+    std::optional<bool> vsync;
     PresentChoice present = PresentChoice::kAuto;  ///< --present auto|swapchain|shm (viewer)
     std::string help_text;                         ///< filled for kHelp
     bool resume = false;               ///< --resume: continue the partial capture in out_dir

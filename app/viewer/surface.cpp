@@ -52,7 +52,7 @@ engine::Result<Surface> create_surface(const engine::Context& context, const Win
 GLFWwindow* shm_window(const app::Options& options, const engine::Context& context,
                        const Window& window) {
     if (options.present == app::PresentChoice::kSwapchain ||
-        (options.present == app::PresentChoice::kAuto && options.vsync)) {
+        (options.present == app::PresentChoice::kAuto && options.vsync.value_or(true))) {
         return nullptr;  // only the swapchain waits for the monitor (--vsync on)
     }
     const bool auto_choice = options.present == app::PresentChoice::kAuto;

@@ -158,7 +158,7 @@ engine::Result<void> Viewer::run() {
 
 engine::Result<void> Viewer::create_frame_loop(Surface surface, GLFWwindow* shm) {
     auto loop = FrameLoop::create(context_, std::move(surface), window_.framebuffer_extent(),
-                                  options_.vsync, shm);
+                                  options_.vsync.value_or(true), shm);
     if (!loop && shm != nullptr && options_.present == app::PresentChoice::kAuto &&
         loop.error().vk_result == VK_SUCCESS) {
         // The system or the server refused the segments (shmget, or XShmAttach from another

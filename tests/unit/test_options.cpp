@@ -322,6 +322,18 @@ TEST(ParseOptions, PresentChoosesHowTheViewerReachesTheWindow) {
     expect_refused({"--present", "xshm"}, "--present: expected auto, swapchain or shm, got 'xshm'");
 }
 
+TEST(ParseOptions, VsyncOnIsRefusedWithMitShmWhichCannotWaitForTheMonitor) {
+    EXPECT_FALSE(parse_ok({}).vsync.has_value()) << "unset: on for the swapchain";
+    EXPECT_EQ(parse_ok({"--vsync", "off"}).vsync, false);
+    EXPECT_EQ(parse_ok({"--present", "shm", "--vsync", "off"}).present, app::PresentChoice::kShm);
+    EXPECT_EQ(parse_ok({"--present", "shm"}).present, app::PresentChoice::kShm);
+    EXPECT_EQ(parse_ok({"--present", "swapchain", "--vsync", "on"}).vsync, true);
+    expect_refused({"--present", "shm", "--vsync", "on"},
+                   "--vsync: on needs --present swapchain or auto (MIT-SHM does not wait for the "
+                   "monitor)");
+    expect_refused({"--vsync", "on", "--present", "shm"}, "--vsync: on needs --present");
+}
+
 TEST(ParseOptions, HelpDocumentsEveryFlag) {
     const Options o = parse_ok({"--help"});
     EXPECT_EQ(o.mode, Mode::kHelp);

@@ -64,8 +64,8 @@ TEST_F(PresentPaths, AutoChoosesMitShmForLavapipeOnXvfbOnlyWithVsyncOff) {
         quit_after_mode("swapchain", {"--present", "swapchain", "--vsync", "off"});
     EXPECT_NE(swapchain, "mit-shm");
     EXPECT_FALSE(swapchain.empty());
-    EXPECT_EQ(quit_after_mode("shm", {"--present", "shm", "--vsync", "on"}), "mit-shm")
-        << "asked for, MIT-SHM is used whatever --vsync says";
+    EXPECT_EQ(quit_after_mode("shm", {"--present", "shm"}), "mit-shm")
+        << "asked for without --vsync, MIT-SHM is used (--vsync on is refused with it)";
 }
 
 TEST_F(PresentPaths, BothPathsShowTheHeadlessFrameBeforeAndAfterAResize) {
