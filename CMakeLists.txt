@@ -20,9 +20,16 @@ include(Dependencies)
 include(VulkanNodiscard)
 include(Shaders)
 
+# Where an install puts vkshade's parts, relative to the prefix (cmake/Install.cmake); bin/vkshade
+# finds them from its own path (app/common/install_paths.h), so any prefix works.
+set(VKSHADE_INSTALL_MODULE_DIR "lib/vkshade")
+set(VKSHADE_INSTALL_DATA_DIR "share/vkshade")
+
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(app)
+
+include(Install)
 
 if(VKSHADE_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,8 @@
 #   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
 #   cli      -> scene_io, common              (the flag table; --scene is read while parsing)
 #   scene_io -> common                        (OBJ files, scene files and their JSON)
-#   common                                    (text parsers, the stop signal)
+#   common                                    (text parsers, the stop signal, install paths)
+#   docgen   -> cli                           (build-time tool: man page, bash completion)
 # and every part uses the engine's libraries (engine/CMakeLists.txt).
 add_subdirectory(common)
 add_subdirectory(scene_io)
@@ -18,6 +19,7 @@ add_subdirectory(merge)
 add_subdirectory(report)
 add_subdirectory(bench)
 add_subdirectory(compare)
+add_subdirectory(docgen)
 
 # Everything the executable links, for the tests and fuzzers that drive the same code.
 add_library(vkshade_app INTERFACE)

@@ -1,22 +1,24 @@
 // app/main.cpp — vkshade's entry point: parse, pick the mode, map errors to exit codes.
 //
-// Exit codes: 0 success; 1 no Vulkan device, no display, a Vulkan or I/O failure; 2 bad input
-// (flags, files, parameter values); 3 `vkshade compare` found a mismatch; 130 / 143 a capture
-// stopped by SIGINT / SIGTERM (its finished frames and a partial capture.json are kept). Every
-// error is one line on stderr.
+// The exit codes are listed once, in app/cli/subcommands.cpp (--help and the man page show that
+// list). Every error is one line on stderr.
 #include <dlfcn.h>
 
+#include <array>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <string_view>
 
 #include "app/capture/capture.h"
 #include "app/cli/commands.h"
+#include "app/cli/flag_docs.h"
 #include "app/cli/options.h"
+#include "app/cli/subcommands.h"
 #include "app/cli/viewer_entry.h"
 #include "app/common/command.h"
+#include "app/common/install_paths.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/scene_file.h"
 #include "engine/core/context.h"
@@ -37,11 +39,10 @@ int list_gpus() {
     return 0;
 }
 
-/// Loads the viewer module next to the executable and runs it.
+/// Loads the viewer module (next to the executable in a build tree, in lib/vkshade/ of an install)
+/// and runs it.
 int run_viewer(const app::Options& options) {
-    std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    const std::filesystem::path module = exe.parent_path() / app::kViewerModuleName;
+    const std::filesystem::path module = app::find_module(app::kViewerModuleName);
     void* handle = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
         std::fprintf(stderr,
@@ -90,18 +91,58 @@ int save_scene(const app::Options& options) {
     return 0;
 }
 
+/// The subcommands beside the viewer and capture (app/cli/subcommands.h lists them for --help).
+struct Runner {
+    std::string_view name;
+    int (*run)(int argc, const char* const* argv);
+};
+constexpr std::array kRunners = {
+    Runner{"report", app::run_report_command}, Runner{"compare", app::run_compare_command},
+    Runner{"bench", app::run_bench_command}, Runner{"merge", app::run_merge_command}};
+
+const Runner* find_runner(std::string_view name) {
+    for (const Runner& runner : kRunners) {
+        if (runner.name == name) {
+            return &runner;
+        }
+    }
+    return nullptr;
+}
+
+/// `vkshade help [SUBCOMMAND]` (argv[0] is "help"): `vkshade --help`, or SUBCOMMAND's --help.
+int run_help(int argc, char** argv) {
+    if (argc == 1) {
+        std::cout << app::main_help_text();
+        return 0;
+    }
+    const std::string_view name = argv[1];
+    if (argc > 2) {
+        return app::report_error(engine::invalid_input("help: takes one SUBCOMMAND, got '" +
+                                                       std::string(argv[2]) +
+                                                       "' too (see vkshade help help)")
+                                     .error());
+    }
+    if (name == "help" || name == "--help" || name == "-h") {
+        std::cout << app::help_command_usage();
+        return 0;
+    }
+    const Runner* runner = find_runner(name);
+    if (runner == nullptr) {
+        return app::report_error(engine::invalid_input("help: unknown subcommand '" +
+                                                       std::string(name) +
+                                                       "' (see vkshade help help)")
+                                     .error());
+    }
+    const std::array<const char*, 2> args = {runner->name.data(), "--help"};
+    return runner->run(static_cast<int>(args.size()), args.data());
+}
+
 int run(int argc, char** argv) {
-    if (argc > 1 && std::strcmp(argv[1], "report") == 0) {
-        return app::run_report_command(argc - 1, argv + 1);
+    if (argc > 1 && std::string_view(argv[1]) == "help") {
+        return run_help(argc - 1, argv + 1);
     }
-    if (argc > 1 && std::strcmp(argv[1], "bench") == 0) {
-        return app::run_bench_command(argc - 1, argv + 1);
-    }
-    if (argc > 1 && std::strcmp(argv[1], "merge") == 0) {
-        return app::run_merge_command(argc - 1, argv + 1);
-    }
-    if (argc > 1 && std::strcmp(argv[1], "compare") == 0) {
-        return app::run_compare_command(argc - 1, argv + 1);
+    if (const Runner* runner = argc > 1 ? find_runner(argv[1]) : nullptr; runner != nullptr) {
+        return runner->run(argc - 1, argv + 1);
     }
     auto options = app::parse_options(argc, argv);
     if (!options) {

@@ -89,6 +89,7 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_stats.cpp
     unit/test_json_text.cpp
     unit/test_lighting_numbers.cpp
+    unit/test_flag_docs.cpp
   LIBS vkshade_app stb_headers)
 
 vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
@@ -108,8 +109,9 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
 
 # The executable as a user runs it: exit codes, files written, reproducibility.
 vkshade_test_executable(vkshade_cli_tests BINARY OUTPUT cli_test_output TIMEOUT 300
-  SOURCES cli/test_cli.cpp cli/test_headless_libraries.cpp
-  LIBS vkshade_test_support vkshade_app stb_headers)
+  SOURCES cli/test_cli.cpp cli/test_headless_libraries.cpp cli/test_unix_conventions.cpp
+  LIBS vkshade_test_support vkshade_app stb_headers
+  DEFINES VKSHADE_PROJECT_VERSION="${PROJECT_VERSION}")
 
 # Performance features as a user runs them: vkshade bench, --format, --verbose (tests/cli/test_bench.cpp).
 vkshade_test_executable(vkshade_bench_tests BINARY OUTPUT bench_test_output TIMEOUT 300
@@ -250,3 +252,30 @@ add_test(NAME compile_check_vk_function_result_is_nodiscard
 add_test(NAME compile_check_no_raw_vulkan_function_pointers
   COMMAND ${CMAKE_COMMAND} "-DROOT=${PROJECT_SOURCE_DIR}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/no_raw_function_pointers.cmake")
+
+# Install and package (issue 26, tests/install/): `cmake --install` into a scratch prefix, and
+# `cpack -G DEB` unpacked with `dpkg -x` into a scratch root; each runs the installed vkshade (a
+# capture of a sample scene by name; the viewer from lib/vkshade/ under Xvfb), reads the man page
+# and calls the bash completion. They install what the build made, so the setup test only checks
+# that it is there (a clear failure before a build, not a rebuild).
+set(VKSHADE_INSTALL_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/install_test_output")
+add_test(NAME install_parts_built
+  COMMAND ${CMAKE_COMMAND} -E md5sum "$<TARGET_FILE:vkshade>" "$<TARGET_FILE:vkshade_viewer>"
+          "${PROJECT_BINARY_DIR}/generated/vkshade.1"
+          "${PROJECT_BINARY_DIR}/generated/vkshade.bash-completion")
+set_tests_properties(install_parts_built PROPERTIES FIXTURES_SETUP vkshade_install_parts)
+add_test(NAME install_into_a_prefix
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh" "${PROJECT_BINARY_DIR}"
+          "${VKSHADE_INSTALL_OUTPUT}/prefix_test" "${PROJECT_SOURCE_DIR}")
+add_test(NAME install_debian_package
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh" "${PROJECT_BINARY_DIR}"
+          "${VKSHADE_INSTALL_OUTPUT}/deb_test")
+set_tests_properties(install_into_a_prefix install_debian_package PROPERTIES
+  FIXTURES_REQUIRED vkshade_install_parts ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)
+
+# --version from a tree without .git (a release tarball): no revision, and the header is only
+# rewritten when its text changes (tests/install/git_revision_test.cmake).
+add_test(NAME git_revision_without_a_checkout
+  COMMAND ${CMAKE_COMMAND} "-DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake"
+          "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DOUT_DIR=${VKSHADE_INSTALL_OUTPUT}/git_revision"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/install/git_revision_test.cmake")

@@ -16,8 +16,12 @@
 #include <string_view>
 #include <utility>
 
+#include "app/cli/flag_docs.h"
 #include "app/cli/flag_table.h"
 #include "app/cli/scene_command.h"
+#include "app/cli/subcommands.h"
+#include "app/cli/version.h"
+#include "app/common/install_paths.h"
 #include "app/common/text.h"
 #include "app/scene_io/scene_file.h"
 
@@ -106,6 +110,20 @@ void add_flags(CLI::App& cli, const std::vector<FlagGroup>& groups, const SceneC
     cli.footer(command->footer);
 }
 
+constexpr const char* kMainDescription =
+    "vkshade: Phong vs Gouraud shading with Vulkan. Without --frames it opens a window.";
+
+/// The parser of `vkshade` (command == nullptr) or of a scene command, with every flag. The
+/// parser's callbacks and `pending` point into `groups`: it must outlive them.
+void configure(CLI::App& cli, const std::vector<FlagGroup>& groups, const SceneCommand* command,
+               Options& options, std::vector<Pending>& pending, bool& list_gpus) {
+    add_flags(cli, groups, command, options, pending, list_gpus);
+    if (command == nullptr) {
+        cli.set_version_flag("--version", version_line(), "print the version and exit");
+        cli.footer(main_help_footer());
+    }
+}
+
 /// An explicit --object-color, --specular or --shininess wins over an OBJ's MTL values: the flag
 /// that sets the parameter marks it as the scene's (engine/scene/mesh_parts.h).
 void prefer_over_materials(const std::vector<engine::Param>& params, engine::MtlUse& mtl) {
@@ -121,6 +139,8 @@ void prefer_over_materials(const std::vector<engine::Param>& params, engine::Mtl
 Result<void> apply_scene_file_and_flags(const CLI::App& cli, const std::vector<Pending>& pending,
                                         Options& options) {
     if (!options.scene_file.empty()) {
+        // A bare name with no such file here is a sample scene (app/common/install_paths.h).
+        options.scene_file = resolve_scene_path(options.scene_file);
         auto loaded = read_scene_file(options.scene_file, {}, &options.sources.from_scene_file);
         if (!loaded) {
             return std::unexpected(loaded.error());
@@ -147,18 +167,20 @@ Result<void> apply_scene_file_and_flags(const CLI::App& cli, const std::vector<P
 Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCommand* command) {
     Options options;
     const std::vector<FlagGroup> groups = value_flag_groups();
-    CLI::App cli{command != nullptr ? command->description
-                                    : "vkshade: Phong vs Gouraud shading with Vulkan. Without "
-                                      "--frames it opens a window.",
+    CLI::App cli{command != nullptr ? command->description : kMainDescription,
                  command != nullptr ? command->name : "vkshade"};
     std::vector<Pending> pending;
     bool list_gpus = false;
-    add_flags(cli, groups, command, options, pending, list_gpus);
+    configure(cli, groups, command, options, pending, list_gpus);
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
         options.mode = Mode::kHelp;
         options.help_text = cli.help();
+        return options;
+    } catch (const CLI::CallForVersion&) {
+        options.mode = Mode::kHelp;  // printed as --help is: a text on stdout, exit 0
+        options.help_text = version_line() + "\n";
         return options;
     } catch (const CLI::ParseError& e) {
         return from_cli_error(e);
@@ -197,7 +219,36 @@ Result<Options> as_one_line(Result<Options> options) {
     return options;
 }
 
+/// `read(cli)` of the parser parse_options builds (its flags write into a scratch Options).
+template <typename Read>
+auto with_main_parser(Read read) {
+    Options options;
+    const std::vector<FlagGroup> groups = value_flag_groups();
+    CLI::App cli{kMainDescription, "vkshade"};
+    std::vector<Pending> pending;
+    bool list_gpus = false;
+    configure(cli, groups, nullptr, options, pending, list_gpus);
+    return read(std::as_const(cli));
+}
+
 }  // namespace
+
+std::vector<FlagDoc> flag_docs() {
+    return with_main_parser([](const CLI::App& cli) {
+        std::vector<FlagDoc> docs;
+        for (const CLI::Option* option : cli.get_options()) {
+            const bool is_switch = option->get_type_size_max() == 0;
+            docs.push_back({option->get_name(), is_switch ? "" : option->get_type_name(),
+                            option->get_description(), option->get_default_str(),
+                            option->get_group()});
+        }
+        return docs;
+    });
+}
+
+std::string main_help_text() {
+    return with_main_parser([](const CLI::App& cli) { return cli.help(); });
+}
 
 Result<Options> parse_options(int argc, const char* const* argv) {
     return as_one_line(parse_as_typed(argc, argv, nullptr));

@@ -24,7 +24,7 @@ enum class Mode {
     kViewer,    ///< no --frames: open the window
     kCapture,   ///< --frames N: headless capture
     kListGpus,  ///< --list-gpus
-    kHelp,      ///< --help: print Options::help_text, exit 0
+    kHelp,      ///< --help or --version: print Options::help_text, exit 0
 };
 
 /// How the viewer's frames reach the window (`--present`): kAuto presents through X11 MIT-SHM

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/common/install_paths.h"
 #include "app/common/json_text.h"
 #include "engine/core/atomic_file.h"
 #include "engine/image/png.h"
@@ -220,12 +221,10 @@ engine::Result<void> run_report_plots(const fs::path& dir) {
 }
 
 fs::path plot_script_path() {
+    // Beside the executable in a build tree, share/vkshade/ of an install, else the source tree's.
     std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec && fs::exists(exe.parent_path() / "report_plots.py")) {
-        return exe.parent_path() / "report_plots.py";
-    }
-    return VKSHADE_REPORT_PLOTS_SOURCE;
+    const fs::path found = find_data_file("report_plots.py");
+    return fs::exists(found, ec) ? found : fs::path(VKSHADE_REPORT_PLOTS_SOURCE);
 }
 
 std::string report_markdown(const ReportData& data);  // app/report/report_markdown.cpp

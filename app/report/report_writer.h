@@ -43,7 +43,8 @@ engine::Result<void> run_report_plots(const std::filesystem::path& dir);
 /// "_image.png".
 std::string map_path_stem(const ErrorMap& map);
 
-/// The plotting script: next to the executable when installed there, else in the source tree.
+/// The plotting script: next to the executable (a build tree), in share/vkshade/ of an install,
+/// else in the source tree.
 std::filesystem::path plot_script_path();
 
 /// What `vkshade report` exits with after writing its files: 0 when every extreme case passes and
