@@ -6,9 +6,12 @@
 // user's process pays: wall time, peak RSS, page faults) in app/bench/bench_process.*, the table
 // and Markdown in app/bench/bench_table.*; this file decides what to measure (full or --quick),
 // runs it and writes the JSON.
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -50,18 +53,25 @@ constexpr const char* kUsage =
     "  --quick             a small subset (2 sizes, 2 meshes, few frames) for tests\n"
     "  --validation        enable the Vulkan validation layer; any message fails the bench\n";
 
+/// Whether `path` can be written as the bench writes it (a temporary file beside it, renamed),
+/// tried for real: access(2) says yes to root for /proc, where nothing can be created.
 engine::Result<void> check_output_file(const std::string& flag, const fs::path& path) {
-    const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     std::error_code ec;
+    const auto refuse = [&](const std::string& why) {
+        return engine::fail(engine::Error::Kind::kInvalidInput,
+                            flag + " " + path.string() + ": " + why);
+    };
     if (path.filename().empty() || fs::is_directory(path, ec)) {
-        return engine::fail(engine::Error::Kind::kInvalidInput,
-                            flag + " " + path.string() + ": must name a file, not a folder");
+        return refuse("must name a file, not a folder");
     }
-    if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0) {
-        return engine::fail(engine::Error::Kind::kInvalidInput,
-                            flag + " " + path.string() + ": the folder " + parent.string() +
-                                " does not exist or is not writable");
+    const fs::path probe =
+        path.string() + ".vkshade-probe-" + std::to_string(static_cast<long>(::getpid()));
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd < 0) {
+        return refuse(std::string("cannot be written (") + std::strerror(errno) + ")");
     }
+    ::close(fd);
+    fs::remove(probe, ec);
     return {};
 }
 

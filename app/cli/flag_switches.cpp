@@ -45,11 +45,13 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
     cli.add_option("--scene", o.scene_file,
                    "read a scene file (or a capture.json) first; the other flags override it")
         ->type_name("FILE.json")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)  // twice: our error, not CLI11's
         ->group("Scene file");
     cli.add_option("--save-scene", o.save_scene,
                    "write the effective scene as JSON (after a capture; without --frames, write "
                    "and exit)")
         ->type_name("FILE.json")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
         ->group("Scene file");
     cli.add_flag("--list-gpus", list_gpus, "list Vulkan devices and exit")->group("Output");
     cli.add_flag("--validation", o.validation, "enable the Vulkan validation layers")

@@ -135,9 +135,33 @@ void prefer_over_materials(const std::vector<engine::Param>& params, engine::Mtl
     mtl.scene_shininess = mtl.scene_shininess || sets(engine::Param::kShininess);
 }
 
+/// --scene and --save-scene name one file each: given twice, empty or blank is refused (an unset
+/// shell variable, `--scene "$S"`, must not quietly mean "no scene file").
+Result<void> check_scene_file_flags(const CLI::App& cli, const Options& options) {
+    const std::pair<const char*, const std::filesystem::path*> flags[] = {
+        {"--scene", &options.scene_file}, {"--save-scene", &options.save_scene}};
+    for (const auto& [flag, path] : flags) {
+        const CLI::Option* option = cli.get_option_no_throw(flag);
+        const size_t count = option != nullptr ? option->count() : 0;
+        const std::string name = path->string();
+        if (count > 1) {
+            return engine::invalid_input(std::string(flag) + ": given " + std::to_string(count) +
+                                         " times; it takes one file");
+        }
+        if (count == 1 && name.find_first_not_of(" \t") == std::string::npos) {
+            return engine::invalid_input(std::string(flag) + ": the file name is " +
+                                         (name.empty() ? "empty" : "blank ('" + name + "')"));
+        }
+    }
+    return {};
+}
+
 /// defaults → scene file → flags (DESIGN.md): the file is read before any value flag is applied.
 Result<void> apply_scene_file_and_flags(const CLI::App& cli, const std::vector<Pending>& pending,
                                         Options& options) {
+    if (auto checked = check_scene_file_flags(cli, options); !checked) {
+        return checked;
+    }
     if (!options.scene_file.empty()) {
         // A bare name with no such file here is a sample scene (app/common/install_paths.h).
         options.scene_file = resolve_scene_path(options.scene_file);

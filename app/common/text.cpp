@@ -6,18 +6,67 @@
 #include <cstdio>
 
 namespace app {
-namespace {}  // namespace
+namespace {
+
+/// The length of the well-formed UTF-8 sequence at text[at] (RFC 3629: no overlong forms, no
+/// surrogates, nothing above U+10FFFF), or 0 when the byte there does not start one.
+size_t utf8_length(std::string_view text, size_t at) {
+    const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[at + i]); };
+    const unsigned lead = byte(0);
+    size_t length = 0;
+    unsigned low = 0x80, high = 0xbf;  // the allowed range of the second byte
+    if (lead < 0x80) {
+        return 1;
+    } else if (lead >= 0xc2 && lead <= 0xdf) {
+        length = 2;
+    } else if (lead >= 0xe0 && lead <= 0xef) {
+        length = 3;
+        low = lead == 0xe0 ? 0xa0 : 0x80;
+        high = lead == 0xed ? 0x9f : 0xbf;
+    } else if (lead >= 0xf0 && lead <= 0xf4) {
+        length = 4;
+        low = lead == 0xf0 ? 0x90 : 0x80;
+        high = lead == 0xf4 ? 0x8f : 0xbf;
+    } else {
+        return 0;
+    }
+    if (at + length > text.size() || byte(1) < low || byte(1) > high) {
+        return 0;
+    }
+    for (size_t i = 2; i < length; ++i) {
+        if (byte(i) < 0x80 || byte(i) > 0xbf) {
+            return 0;
+        }
+    }
+    return length;
+}
+
+void append_escaped(std::string& out, unsigned char byte) {
+    char escaped[8];
+    std::snprintf(escaped, sizeof escaped, "\\x%02x", unsigned{byte});
+    out += escaped;
+}
+
+}  // namespace
 
 std::string one_line(std::string_view text) {
     std::string out;
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (byte < 0x20 || byte == 0x7f) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\x%02x", unsigned{byte});
-            out += escaped;
+    for (size_t at = 0; at < text.size();) {
+        const auto byte = static_cast<unsigned char>(text[at]);
+        const size_t length = utf8_length(text, at);
+        // U+0080..U+009F (C2 80..C2 9F) are the C1 controls: escaped as their bytes.
+        const bool c1 =
+            length == 2 && byte == 0xc2 && static_cast<unsigned char>(text[at + 1]) < 0xa0;
+        if (length == 0 || byte < 0x20 || byte == 0x7f) {
+            append_escaped(out, byte);
+            ++at;
+        } else if (c1) {
+            append_escaped(out, byte);
+            append_escaped(out, static_cast<unsigned char>(text[at + 1]));
+            at += 2;
         } else {
-            out += c;
+            out.append(text.substr(at, length));
+            at += length;
         }
     }
     return out;

@@ -19,8 +19,9 @@
 
 namespace app {
 
-/// `text` with control characters (a newline in a flag value or a file name) written as "\xNN",
-/// so an error that quotes the user's text stays one line.
+/// `text` with control characters (a newline in a flag value or a file name; C1 controls too) and
+/// bytes that are not UTF-8 written as "\xNN", so an error that quotes the user's text stays one
+/// line and sends the terminal nothing it would interpret.
 std::string one_line(std::string_view text);
 
 /// The shortest text that reads back as `value` ("0.1", "1e+300"); "?" if it cannot be written.

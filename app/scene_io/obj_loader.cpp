@@ -325,6 +325,10 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
                             const MeshParams& params, ObjIgnored* ignored,
                             ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used,
                             const MtlSource& mtl) {
+    // A UTF-8 byte order mark (editors on Windows write one) is not part of the first statement.
+    if (text.starts_with("\xEF\xBB\xBF")) {
+        text.remove_prefix(3);
+    }
     int64_t smoothing_statements = 0;
     if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
         return std::unexpected(checked.error());

@@ -27,6 +27,10 @@ constexpr double kCancelRatio = 1e-6;
 /// Slack on the angle test, so a face always counts as within 0° of a coplanar neighbour and of
 /// itself despite the rounding of the unit normals' dot product.
 constexpr double kCosSlack = 1e-12;
+/// Angles within this of the crease angle are creases, so ties go one way: a hexagonal prism's
+/// sides meet at exactly 60 degrees (the default), and the rounding of their normals put some of
+/// those edges a hair below 60 and smoothed them, others not (streaks).
+constexpr double kCreaseTieDeg = 1e-3;
 constexpr glm::vec3 kFallbackNormal{0.0f, 0.0f, 1.0f};
 /// Above this many faces around a vertex, its corners are computed through classes of faces.
 constexpr uint32_t kDirectValence = 64;
@@ -276,7 +280,8 @@ void compute_crease_normals(Mesh& mesh, double crease_angle_deg) {
         return;
     }
     Sharing sharing;
-    sharing.cos_limit = std::cos(crease_angle_deg * std::numbers::pi / 180.0) - kCosSlack;
+    const double limit_deg = std::max(crease_angle_deg - kCreaseTieDeg, 0.0);
+    sharing.cos_limit = std::cos(limit_deg * std::numbers::pi / 180.0) - kCosSlack;
     split_corner_normals(mesh, sharing);
 }
 

@@ -9,7 +9,9 @@
 namespace engine {
 
 /// Gives every triangle corner the normalised sum of the normals of the faces around its vertex
-/// that lie within `crease_angle_deg` of the corner's own face normal, then splits each vertex
+/// that lie within `crease_angle_deg` of the corner's own face normal (an angle within 1e-3 degrees
+/// of `crease_angle_deg` is a crease, so exact ties such as a hexagonal prism's 60 degrees are
+/// decided the same way on every edge), then splits each vertex
 /// into one vertex per distinct corner normal. The mesh must be welded (corners at one position
 /// share a vertex). 0 gives flat faces; >= 180 is exactly compute_smooth_normals (unweighted).
 /// The degenerate cases follow compute_smooth_normals: zero-area faces contribute nothing, their

@@ -107,4 +107,27 @@ TEST(UnixConventions, HelpRefusesAnUnknownSubcommandInOneLineWithExitCode2) {
     }
 }
 
+TEST(ErrorLines, RawInvalidBytesAreEscaped) {
+    const RunResult r = run_vkshade({"--frames", "1", "--shininess", "\xff\xfe"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "vkshade: error: --shininess: '\\xff\\xfe' is not a number\n");
+}
+
+TEST(ErrorLines, ReportAndBenchRefuseAnOutTheyCannotWriteWithExitCode2BeforeRunning) {
+    const std::string dir = vkshade_test::test_dir("unix").string();
+    // /proc/x: access(2) tells root it may write /proc; creating anything there fails.
+    const std::vector<std::vector<std::string>> runs = {
+        {"report", "--quick", "--out", "/proc/vkshade_report"},
+        {"report", "--quick", "--out", VKSHADE_BINARY},  // a file, not a folder
+        {"bench", "--quick", "--out", "/proc/vkshade_bench.json"},
+        {"bench", "--quick", "--out", dir + "/no_such_folder/bench.json"}};
+    for (const std::vector<std::string>& args : runs) {
+        const RunResult r = run_vkshade(args);
+        EXPECT_EQ(r.exit_code, 2) << args[0] << " " << args[3] << ": " << r.err;
+        EXPECT_TRUE(r.out.empty()) << "refused before measuring: " << r.out;
+        EXPECT_TRUE(r.err.starts_with("vkshade: error: --out " + args[3] + ": ")) << r.err;
+        EXPECT_EQ(std::ranges::count(r.err, '\n'), 1) << r.err;
+    }
+}
+
 }  // namespace

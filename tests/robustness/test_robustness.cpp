@@ -135,7 +135,8 @@ TEST(FuzzFinding, ControlCharactersInArgumentsAreEscapedInErrors) {
     const std::vector<const char*> args = {"vkshade", "--tut\nva\x98l"};
     const auto options = app::parse_options(2, args.data());
     ASSERT_FALSE(options.has_value());
-    EXPECT_EQ(options.error().message, "unknown option '--tut\\x0ava\x98l' (see --help)");
+    // The stray byte 0x98 (not UTF-8) is escaped too (issue 26): raw, a terminal may act on it.
+    EXPECT_EQ(options.error().message, "unknown option '--tut\\x0ava\\x98l' (see --help)");
 }
 
 // Fuzzer finding 3 (fuzz_obj_loader in the clean-clone CI run, 60 s): tinyobjloader also ends a

@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -151,6 +152,67 @@ TEST(ObjLoader, MissingNormalsGiveWeldedSmoothNormalsAndFlatOrCreaseKeepEdgesHar
     }
 }
 
+/// A regular hexagonal prism (side 1, height 1) with outward faces: its sides meet at exactly
+/// 60 degrees, the default crease angle, and the caps meet them at 90.
+std::string hex_prism_obj() {
+    std::string text;
+    for (const double y : {-0.5, 0.5}) {  // vertices 1..6 the bottom ring, 7..12 the top
+        for (int k = 0; k < 6; ++k) {
+            const double a = k * std::numbers::pi / 3.0;
+            char line[96];
+            std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", std::cos(a), y, std::sin(a));
+            text += line;
+        }
+    }
+    for (int k = 0; k < 6; ++k) {
+        const int next = (k + 1) % 6;
+        text += "f " + std::to_string(k + 1) + " " + std::to_string(k + 7) + " " +
+                std::to_string(next + 7) + " " + std::to_string(next + 1) + "\n";
+    }
+    return text + "f 1 2 3 4 5 6\nf 12 11 10 9 8 7\n";
+}
+
+/// The smallest dot product of a side triangle's corner normal with its face normal.
+float least_side_corner_alignment(const Mesh& mesh) {
+    float least = 1.0f;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        const glm::vec3 a = mesh.vertices[mesh.indices[3 * t]].position;
+        const glm::vec3 b = mesh.vertices[mesh.indices[3 * t + 1]].position;
+        const glm::vec3 c = mesh.vertices[mesh.indices[3 * t + 2]].position;
+        const glm::vec3 face = glm::normalize(glm::cross(b - a, c - a));
+        if (std::abs(face.y) > 0.5f) {
+            continue;  // a cap
+        }
+        for (size_t corner = 0; corner < 3; ++corner) {
+            least =
+                std::min(least, glm::dot(mesh.vertices[mesh.indices[3 * t + corner]].normal, face));
+        }
+    }
+    return least;
+}
+
+TEST(CreaseNormals, AnglesAtTheCreaseAngleAreCreasesOnEveryEdgeOfAHexagonalPrism) {
+    // Rounding puts each 60-degree edge a hair above or below 60: a tie rule that followed it
+    // smoothed some sides and not others (streaks). Within 1e-3 degrees of the angle is a crease.
+    MeshParams at = obj_params(engine::NormalsMode::kSmooth);
+    ASSERT_EQ(at.crease_angle_deg, 60.0) << "the default";
+    const Mesh hard = parse_ok(hex_prism_obj(), at);
+    EXPECT_EQ(hard.vertices.size(), 36u) << "4 corners per side, 6 per cap: every edge is hard";
+    EXPECT_GT(least_side_corner_alignment(hard), 0.9999f) << "each side flat";
+    at.crease_angle_deg = 60.0 + 0.9e-3;  // still within the tie band
+    EXPECT_EQ(parse_ok(hex_prism_obj(), at).vertices.size(), 36u);
+
+    MeshParams above = obj_params(engine::NormalsMode::kSmooth);
+    above.crease_angle_deg = 60.01;
+    const Mesh smooth = parse_ok(hex_prism_obj(), above);
+    EXPECT_EQ(smooth.vertices.size(), 24u) << "the sides share their rings; the caps stay hard";
+    // A side corner's normal is between its two faces' (unweighted triangle normals, each quad
+    // counting once or twice at a corner, as for the cube above): 30 to 41 degrees from each.
+    const float least = least_side_corner_alignment(smooth);
+    EXPECT_LT(least, std::cos(std::numbers::pi / 6.0) + 1e-5) << "the sides are smoothed";
+    EXPECT_GT(least, 0.75f);
+}
+
 TEST(CreaseNormals, A180DegreeCreaseIsExactlyTheSmoothNormals) {
     Mesh a = engine::make_sphere(6, 9);
     Mesh b = a;
@@ -170,6 +232,19 @@ TEST(CreaseNormals, DegenerateFacesGetAFiniteNormalFromTheirNeighbours) {
     engine::compute_crease_normals(mesh, 30.0);
     for (const engine::Vertex& v : mesh.vertices) {
         EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+    }
+}
+
+TEST(ObjLoader, AUtf8ByteOrderMarkAtTheStartIsSkipped) {
+    // Before, the mark made the first `v` line an unknown statement, and the face that used
+    // vertex 3 was then refused as an index out of range.
+    const std::string plain = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const Mesh with_mark = parse_ok("\xEF\xBB\xBF" + plain);
+    const Mesh without = parse_ok(plain);
+    ASSERT_EQ(with_mark.triangle_count(), 1u);
+    ASSERT_EQ(with_mark.vertices.size(), without.vertices.size());
+    for (size_t i = 0; i < without.vertices.size(); ++i) {
+        EXPECT_EQ(with_mark.vertices[i].position, without.vertices[i].position);
     }
 }
 
