@@ -35,6 +35,9 @@ std::string value_arms(const std::vector<FlagDoc>& docs) {
         if (!choices.empty()) {
             reply += words_reply(choices) + "; ";
         }
+        if (doc.name == "--scene") {
+            reply += "_vkshade_sample_scenes; ";
+        }
         if (path.kind == PathValue::Kind::kDir) {
             reply += "_vkshade_dirs; ";
         } else if (path.kind == PathValue::Kind::kFile) {
@@ -68,6 +71,18 @@ _vkshade_files() {
         COMPREPLY+=($(compgen -f -- "$cur"))
     fi
     compopt -o filenames 2>/dev/null
+}
+# --scene NAME.json also finds the sample scenes installed beside vkshade (bin/../share/vkshade/
+# scenes; app/common/install_paths.h): offered for a bare name.
+_vkshade_sample_scenes() {
+    [[ $cur == */* ]] && return 0
+    local exe=${COMP_WORDS[0]}
+    [[ $exe == */* ]] || exe=$(command -v -- "$exe") || return 0
+    exe=$(readlink -f -- "$exe") || return 0
+    local dir=${exe%/*}/../share/vkshade/scenes
+    [[ -d $dir ]] || return 0
+    local IFS=$'\n'
+    COMPREPLY+=($(cd "$dir" && compgen -f -X '!*.json' -- "$cur"))
 }
 _vkshade() {
     local cur=${COMP_WORDS[COMP_CWORD]} prev=""

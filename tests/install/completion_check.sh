@@ -1,6 +1,7 @@
-# tests/install/completion_check.sh — sourced by the install tests: check_completion FILE sources
-# an installed bash completion and calls _vkshade as bash does (COMP_WORDS, COMP_CWORD), in a
-# scratch folder with a model, a scene and a text file, and fails on the first wrong reply.
+# tests/install/completion_check.sh — sourced by the install tests: check_completion FILE VKSHADE
+# sources an installed bash completion and calls _vkshade as bash does (COMP_WORDS, COMP_CWORD;
+# word 0 is "vkshade", found on PATH, or the installed VKSHADE), in a scratch folder with a model,
+# a scene and a text file, and fails on the first wrong reply.
 
 # complete_words CWORD WORD... : prints the candidates _vkshade offers, one per line, sorted.
 complete_words() {
@@ -24,7 +25,7 @@ expect_reply() {  # expect_reply "WANTED (sorted, space-separated)" CWORD WORD..
 }
 
 check_completion() {
-    local file=$1 dir
+    local file=$1 vkshade=$2 dir
     dir=$(mktemp -d)
     (
         set -e
@@ -38,7 +39,12 @@ check_completion() {
         expect_reply "bench compare help merge report" 1 vkshade ""
         expect_reply "bench compare help merge report" 2 vkshade help ""
         expect_reply "bunny.obj cube models plane sphere teapot torus" 2 vkshade --mesh ""
-        expect_reply "models room.json" 2 vkshade --scene ""
+        expect_reply "models room.json" 2 ./vkshade --scene ""  # no vkshade here: no samples
+        # The installed sample scenes, by the path of the vkshade typed or found on PATH.
+        expect_reply "teapot.json torus_coarse.json torus_fine.json" 2 "$vkshade" --scene t
+        expect_reply "room.json" 2 "$vkshade" --scene r
+        PATH="$(dirname "$vkshade"):$PATH" expect_reply "sphere_coarse.json sphere_fine.json" \
+            2 vkshade --scene sp
         expect_reply "models" 2 vkshade --out ""
         expect_reply "bunny.obj models notes.txt room.json" 2 vkshade merge ""
         expect_reply "none png ppm" 4 vkshade --frames 1 --format ""

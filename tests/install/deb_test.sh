@@ -35,5 +35,5 @@ cd "$out/cwd"
 
 page="$root/usr/share/man/man1/vkshade.1"
 man -l "$page" 2>/dev/null | grep -q "EXIT STATUS" || fail "man -l shows no EXIT STATUS"
-check_completion "$root/usr/share/bash-completion/completions/vkshade" || fail "completion"
+check_completion "$root/usr/share/bash-completion/completions/vkshade" "$root/usr/bin/vkshade" || fail "completion"
 echo "deb test passed: $(basename "$deb"), Depends: $depends"

@@ -57,5 +57,5 @@ warnings=$(groff -man -Tutf8 -ww -z "$prefix/share/man/man1/vkshade.1" 2>&1)
 [[ -z $warnings ]] || fail "groff warns: $warnings"
 man -l "$prefix/share/man/man1/vkshade.1" 2>/dev/null | grep -q -- "--shading" ||
     fail "man -l shows no --shading"
-check_completion "$prefix/share/bash-completion/completions/vkshade" || fail "completion"
+check_completion "$prefix/share/bash-completion/completions/vkshade" "$prefix/bin/vkshade" || fail "completion"
 echo "install test passed"

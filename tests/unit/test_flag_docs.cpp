@@ -108,7 +108,8 @@ TEST(Completion, OffersTheEnumeratedValuesFilesAndSubcommands) {
     EXPECT_NE(script.find("--mesh) COMPREPLY+=($(compgen -W \"cube sphere torus plane teapot\" "
                           "-- \"$cur\")); _vkshade_files \"obj\";"),
               std::string::npos);
-    EXPECT_NE(script.find("--scene) _vkshade_files \"json\";"), std::string::npos);
+    EXPECT_NE(script.find("--scene) _vkshade_sample_scenes; _vkshade_files \"json\";"),
+              std::string::npos);
     EXPECT_NE(script.find("--out) _vkshade_dirs;"), std::string::npos);
     EXPECT_NE(script.find("compgen -W \"report compare bench merge help\""), std::string::npos);
     // The last reply, when nothing more specific applies, is every flag.
