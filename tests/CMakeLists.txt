@@ -108,11 +108,17 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_lighting_numbers.cpp
   LIBS vkshade_app stb_headers)
 
+# Whether --version has a git revision to show (a checkout) or not (a release tarball).
+if(EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  set(VKSHADE_SOURCE_IS_CHECKOUT 1)
+else()
+  set(VKSHADE_SOURCE_IS_CHECKOUT 0)
+endif()
 # The executable as a user runs it: exit codes, files written, reproducibility.
 vkshade_test_executable(vkshade_cli_tests BINARY OUTPUT cli_test_output TIMEOUT 300
   SOURCES cli/test_cli.cpp cli/test_headless_libraries.cpp cli/test_unix_conventions.cpp
   LIBS vkshade_test_support vkshade_app stb_headers
-  DEFINES VKSHADE_PROJECT_VERSION="${PROJECT_VERSION}")
+  DEFINES VKSHADE_PROJECT_VERSION="${PROJECT_VERSION}" VKSHADE_SOURCE_IS_CHECKOUT=${VKSHADE_SOURCE_IS_CHECKOUT})
 
 # Performance features as a user runs them: vkshade bench, --format, --verbose (tests/cli/test_bench.cpp).
 vkshade_test_executable(vkshade_bench_tests BINARY OUTPUT bench_test_output TIMEOUT 300

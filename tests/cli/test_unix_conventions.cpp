@@ -36,9 +36,13 @@ TEST(UnixConventions, VersionPrintsTheProjectVersionAndTheGitRevisionOfACheckout
     const std::string number = rest.substr(0, rest.find(' '));
     EXPECT_TRUE(is_version_number(number)) << r.out;
     EXPECT_EQ(number, VKSHADE_PROJECT_VERSION) << "project(vkshade VERSION ...) in CMakeLists.txt";
-    // The test tree is a git checkout (the revision-less tarball case is the ctest entry
-    // git_revision_without_a_checkout): "(git 1a2b3c4d5e6f)" or "(git 1a2b3c4d5e6f-dirty)".
     const std::string tail = rest.substr(number.size());
+    if (VKSHADE_SOURCE_IS_CHECKOUT == 0) {
+        EXPECT_EQ(tail, "") << "a tree without .git has no revision to show: " << r.out;
+        return;
+    }
+    // A checkout: "(git 1a2b3c4d5e6f)" or "(git 1a2b3c4d5e6f-dirty)". (The script's tarball case
+    // is also the ctest entry git_revision_without_a_checkout.)
     ASSERT_TRUE(tail.starts_with(" (git ") && tail.ends_with(")")) << r.out;
     const std::string revision = tail.substr(6, tail.size() - 7);
     const std::string hex = revision.substr(0, revision.find('-'));
