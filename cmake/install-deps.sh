@@ -23,8 +23,9 @@ packages=(
   libmeshoptimizer-dev
   # testing the viewer in a real X window, and the report's plots
   xvfb xdotool x11-apps x11-utils imagemagick python3-matplotlib python3-numpy
-  # the install tests: the package (cpack -G DEB with dpkg-shlibdeps), the man page, completion
-  dpkg-dev groff man-db bash
+  # the install tests: the package (cpack -G DEB with dpkg-shlibdeps), the man page, completion,
+  # xvfb-run (which needs xauth, only a Recommends of xvfb) for the installed viewer
+  dpkg-dev groff man-db bash xauth
   # `--video`: the capture pipes its frames into ffmpeg (its tests decode with ffmpeg/ffprobe)
   ffmpeg
   # a small window manager for the viewer tests: minimise/restore and the close request need one
