@@ -274,7 +274,7 @@ engine::Result<void> run_terms(const engine::Context& context, const Plan& plan,
                 return std::unexpected(stats.error());
             }
             results.terms.push_back(
-                {shading, label, engine::describe(engine::key_for(scene)), *stats});
+                {shading, label, engine::describe(renderer->scene().object_key()), *stats});
         }
     }
     results.terms_size = size;

@@ -108,7 +108,8 @@ size_t SceneView::triangle_count() const {
 }
 
 void SceneView::update_description() {
-    const engine::PipelineKey key = engine::key_for(applied_);
+    const engine::PipelineKey& key =
+        compare_ ? compare_->scene().object_key() : single_.object_key();
     if (described_key_ && *described_key_ == key && described_mode_ == view_.mode &&
         described_compare_ == compare_.has_value()) {
         return;

@@ -213,7 +213,7 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         return std::unexpected(object_pipeline.error());
     }
     object_pipeline_ = *object_pipeline;
-    object_depth_ = object_key.depth_test;
+    object_key_ = object_key;
     note_variant(object_key);
     return prepare_lamp(lamp);
 }
@@ -284,7 +284,7 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
         pass.lamp = lamp_constants(params);
     }
-    pass.depth = object_depth_;
+    pass.depth = object_key_.depth_test;
     return pass;
 }
 

@@ -131,6 +131,9 @@ class SceneRenderer {
     const RenderCounters& counters() const { return counters_; }
     /// The distinct pipeline keys prepare() chose for a frame so far, in first-use order.
     const std::vector<PipelineKey>& variants_used() const { return variants_used_; }
+    /// The key of the object's pipeline that the last successful prepare() chose: key_for() plus
+    /// the choices only prepare() can make (a material's specular, flat inputs, the depth test).
+    const PipelineKey& object_key() const { return object_key_; }
     size_t triangle_count() const { return object_triangles_; }
     /// Changes whenever prepare() is given parameters unequal to the last ones (t aside).
     uint64_t params_version() const { return params_version_; }
@@ -192,7 +195,7 @@ class SceneRenderer {
     bool always_depth_ = false;
     bool single_coverage_ = false;  // single_coverage(*validated_)
     uint64_t params_version_ = 0;
-    bool object_depth_ = true;  // resolved by prepare(): the object's pipeline tests depth
+    PipelineKey object_key_;  // resolved by prepare(): the object's pipeline, depth test included
     // Resolved by prepare() for record().
     VkPipeline object_pipeline_ = VK_NULL_HANDLE;
     VkPipeline lamp_pipeline_ = VK_NULL_HANDLE;

@@ -63,11 +63,12 @@ TEST(Bench, QuickRunWritesEveryModeSizeMeshFloorAndFit) {
     }
     EXPECT_EQ(modes, (std::set<std::string>{"phong", "gouraud"}));
     ASSERT_EQ(doc["fit"].size(), 2u);
-    // The terms rows name the variant each frame used: no specular term when ks = 0.
+    // The terms rows name the variant each frame used: no specular term when ks = 0, and the
+    // choices the renderer made for the mesh (its few triangles get the flat lighting inputs).
     const auto& terms = doc["terms"]["rows"];
     ASSERT_EQ(terms.size(), 6u);
-    EXPECT_EQ(terms[1]["variant"], "phong[ambient+diffuse, ccw]");
-    EXPECT_EQ(terms[2]["variant"], "phong[ambient, ccw]");
+    EXPECT_EQ(terms[1]["variant"], "phong[ambient+diffuse, ccw, flat inputs]");
+    EXPECT_EQ(terms[2]["variant"], "phong[ambient, ccw, flat inputs]");
     // The captures ran as child processes: their peak RSS comes from the kernel, and after the
     // long one the engine had recorded each frame slot's timed and untimed command buffers once
     // (and slot 0's timed one again: its first frame clears, the later ones keep the colour) and

@@ -126,6 +126,25 @@ TEST_F(LeaveOut, APhongMeshOfFewTrianglesGetsTheFlatLightingVariant) {
               "phong[ambient+diffuse+specular, ccw, flat inputs, no depth]");
 }
 
+TEST_F(LeaveOut, TheObjectKeyNamesThePipelinePrepareChoseNotTheSceneAlone) {
+    // What the viewer's pipeline label and the bench's table show: key_for(params) knows only the
+    // scene's choices; the flat inputs and the depth-free pass are prepare()'s.
+    engine::OffscreenRenderer r = make_renderer();
+    engine::SceneParams params = small_scene();
+    ASSERT_TRUE(r.prepare(params, 0.0).has_value());
+    EXPECT_EQ(engine::describe(r.scene().object_key()),
+              "phong[ambient+diffuse+specular, ccw, flat inputs, no depth]");
+    EXPECT_NE(engine::describe(engine::key_for(params)), engine::describe(r.scene().object_key()));
+    params.shading = engine::Shading::kGouraud;
+    params.material.specular = 0.0;
+    ASSERT_TRUE(r.prepare(params, 0.0).has_value());
+    EXPECT_EQ(engine::describe(r.scene().object_key()), "gouraud[ambient+diffuse, ccw, no depth]");
+    render_frames(r, params, 1);
+    EXPECT_TRUE(std::ranges::find(r.scene().variants_used(), r.scene().object_key()) !=
+                r.scene().variants_used().end())
+        << "the key is one the frames were drawn with";
+}
+
 TEST_F(LeaveOut, AHeavyPhongMeshAndGouraudReadTheBlocks) {
     engine::SceneParams params = small_scene();
     params.mesh.kind = engine::MeshKind::kSphere;
