@@ -162,7 +162,9 @@ vkshade_test_executable(vkshade_compare_tests BINARY FAULT_LAYER OUTPUT compare_
     compare/test_compare_options.cpp
     compare/test_compare_cli.cpp
     compare/test_compare_input.cpp
-  LIBS vkshade_test_support vkshade_app ZLIB::ZLIB)
+    compare/test_compare_rule.cpp
+  LIBS vkshade_test_support vkshade_app ZLIB::ZLIB
+  DEFINES VKSHADE_PEER_IMAGES="${CMAKE_CURRENT_SOURCE_DIR}/compare/peer")
 
 # The desktop viewer in a real window under Xvfb, driven with xdotool (tests/viewer/test_viewer.cpp).
 vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_test_output

@@ -14,6 +14,7 @@
 #include "app/compare/compare_check.h"
 #include "app/compare/compare_options.h"
 #include "app/compare/compare_output.h"
+#include "app/compare/compare_rule.h"
 #include "app/scene_io/obj_loader.h"
 #include "engine/core/context.h"
 #include "engine/reference/reference_renderer.h"
@@ -122,7 +123,7 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
                          &candidate->info,
                          judge(*image, *expected, reference.mask, o.thresholds),
                          command};
-    if (record.verdict.same_size && record.verdict.stats.compared == 0) {
+    if (record.verdict.same_size && record.verdict.diff.compared == 0) {
         return engine::fail(Error::Kind::kInvalidInput,
                             o.image.string() +
                                 ": every pixel lies in the band left out at silhouettes and "

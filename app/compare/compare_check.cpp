@@ -44,25 +44,4 @@ engine::Result<engine::ImageRgba8> decode_candidate(const Candidate& candidate) 
     return std::move(png->image);
 }
 
-Verdict judge(const engine::ImageRgba8& candidate, const engine::ImageRgba8& expected,
-              const std::vector<uint8_t>& mask, const Thresholds& thresholds) {
-    Verdict v;
-    v.same_size = candidate.width == expected.width && candidate.height == expected.height;
-    if (!v.same_size) {
-        return v;
-    }
-    v.stats = engine::compare_images(engine::to_levels(candidate), engine::to_levels(expected),
-                                     mask, thresholds.tolerance);
-    const uint64_t all = v.stats.compared + v.stats.masked;
-    v.masked_fraction = all > 0 ? static_cast<double>(v.stats.masked) / double(all) : 0.0;
-    if (v.stats.compared > 0) {
-        v.within_percent = 100.0 * static_cast<double>(v.stats.compared - v.stats.over_tolerance) /
-                           static_cast<double>(v.stats.compared);
-    }
-    v.mean_ok = v.stats.compared > 0 && v.stats.mean_abs <= thresholds.max_mean;
-    v.within_ok = v.stats.compared > 0 && v.within_percent >= thresholds.min_within;
-    v.max_ok = v.stats.max_abs <= thresholds.max_abs;
-    return v;
-}
-
 }  // namespace app

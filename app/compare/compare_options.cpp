@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "app/cli/scene_command.h"
 #include "app/common/text.h"
@@ -13,8 +14,10 @@ namespace {
 
 using engine::Result;
 
-/// A setter for a number in [min, max] (max may be infinite), stored through `target`.
-Setter number_in(double* target, double min, double max, bool min_allowed) {
+/// A setter for a number in [min, max] (max may be infinite), stored through `target` (a double
+/// or a std::optional<double>).
+template <typename Target>
+Setter number_in(Target* target, double min, double max, bool min_allowed) {
     return [=](const std::string& flag, const std::string& text, Options&) -> Result<void> {
         auto value = parse_number<double>(flag, text);
         if (!value) {
@@ -31,8 +34,23 @@ Setter number_in(double* target, double min, double max, bool min_allowed) {
     };
 }
 
+/// A default as help shows it: the raster rule's, and the other rules' where they differ.
+std::string per_rule(double Thresholds::*field) {
+    const auto text = [](double v) { return std::isinf(v) ? std::string("off") : show(v); };
+    const Thresholds raster = thresholds_for(Rule::kRaster, {});
+    std::string out = text(raster.*field);
+    for (const Rule r : {Rule::kStrict, Rule::kPerceptual}) {
+        const double v = thresholds_for(r, {}).*field;
+        if (v != raster.*field) {
+            out += std::string(", ") + to_string(r) + " " + text(v);
+        }
+    }
+    return out;
+}
+
 std::vector<FlagGroup> compare_flags(CompareOptions& o) {
     const CompareOptions d;
+    ThresholdFlags& g = o.given;
     constexpr double kInf = std::numeric_limits<double>::infinity();
     Setter set_out = [&o](const std::string& flag, const std::string& text,
                           Options&) -> Result<void> {
@@ -40,6 +58,16 @@ std::vector<FlagGroup> compare_flags(CompareOptions& o) {
             return engine::invalid_input(flag + ": the output folder must not be empty");
         }
         o.out_dir = text;
+        return {};
+    };
+    Setter set_rule = [&o](const std::string& flag, const std::string& text,
+                           Options&) -> Result<void> {
+        const auto rule = parse_rule(text);
+        if (!rule) {
+            return engine::invalid_input(flag + ": must be strict, raster or perceptual, got '" +
+                                         text + "'");
+        }
+        o.thresholds.rule = *rule;
         return {};
     };
     Setter set_frame = [&o](const std::string& flag, const std::string& text,
@@ -51,23 +79,31 @@ std::vector<FlagGroup> compare_flags(CompareOptions& o) {
         o.frame = static_cast<int>(*k);
         return {};
     };
-    return {
-        {"Compare (8-bit levels: 1 = 1/255)",
-         {{"--max-mean", "L", "pass only if the mean |difference| (pixels x RGB) is <= L",
-           show(d.thresholds.max_mean), number_in(&o.thresholds.max_mean, 0.0, kInf, true)},
-          {"--tolerance", "L", "a pixel is within when its largest channel |difference| <= L",
-           show(d.thresholds.tolerance), number_in(&o.thresholds.tolerance, 0.0, kInf, true)},
-          {"--min-within", "P", "pass only if >= P percent of the pixels are within",
-           show(d.thresholds.min_within), number_in(&o.thresholds.min_within, 0.0, 100.0, true)},
-          {"--max-abs", "L", "pass only if no pixel's largest channel |difference| is > L",
-           "no limit", number_in(&o.thresholds.max_abs, 0.0, kInf, true)},
-          {"--diff-scale", "L", "difference.png: the |difference| drawn white", show(d.diff_scale),
-           number_in(&o.diff_scale, 0.0, kInf, false)},
-          {"--frame", "K", "with --move-light: compare with frame K (t = K / fps)", show(d.frame),
-           set_frame},
-          {"--out", "DIR",
-           "write expected.png, difference.png and compare.json into DIR (default: none)", "",
-           set_out}}}};
+    return {{"Compare (8-bit levels: 1 = 1/255)",
+             {{"--rule", "RULE", "strict, raster or perceptual (README: what each accepts)",
+               "raster", set_rule},
+              {"--max-mean", "L", "pass only if the mean |difference| (pixels x RGB) is <= L",
+               per_rule(&Thresholds::max_mean), number_in(&g.max_mean, 0.0, kInf, true)},
+              {"--tolerance", "L", "a pixel is over when its largest channel |difference| > L",
+               per_rule(&Thresholds::tolerance), number_in(&g.tolerance, 0.0, kInf, true)},
+              {"--min-within", "P", "pass only if >= P percent of the pixels are not over",
+               per_rule(&Thresholds::min_within), number_in(&g.min_within, 0.0, 100.0, true)},
+              {"--max-abs", "L", "pass only if no pixel's largest channel |difference| is > L",
+               per_rule(&Thresholds::max_abs), number_in(&g.max_abs, 0.0, kInf, true)},
+              {"--max-region", "N", "pass only if no connected region of over pixels has > N",
+               per_rule(&Thresholds::max_region), number_in(&g.max_region, 0.0, kInf, true)},
+              {"--max-shift", "L",
+               "pass only if no 16x16 window's mean signed difference is beyond +-L",
+               per_rule(&Thresholds::max_shift), number_in(&g.max_shift, 0.0, kInf, true)},
+              {"--min-ssim", "S", "pass only if no pixel's local SSIM (of luma) is < S",
+               per_rule(&Thresholds::min_ssim), number_in(&g.min_ssim, -1.0, 1.0, true)},
+              {"--diff-scale", "L", "difference.png: the |difference| drawn white",
+               show(d.diff_scale), number_in(&o.diff_scale, 0.0, kInf, false)},
+              {"--frame", "K", "with --move-light: compare with frame K (t = K / fps)",
+               show(d.frame), set_frame},
+              {"--out", "DIR",
+               "write expected.png, difference.png and compare.json into DIR (default: none)", "",
+               set_out}}}};
 }
 
 }  // namespace
@@ -103,6 +139,7 @@ Result<CompareOptions> parse_compare_options(int argc, const char* const* argv) 
         return std::unexpected(base.error());
     }
     o->base = std::move(*base);
+    o->thresholds = thresholds_for(o->thresholds.rule, o->given);
     if (o->base.mode != Mode::kHelp && o->image.empty()) {
         return engine::invalid_input("IMAGE: the file name is empty (see vkshade compare --help)");
     }

@@ -33,6 +33,61 @@ std::string size_text(uint32_t width, uint32_t height) {
 
 }  // namespace
 
+namespace {
+
+/// " <= 3/255" or " > 3/255" when the check is made (its threshold is finite), else "".
+std::string bound(bool ok, double threshold, const char* unit, bool upper = true) {
+    if (!std::isfinite(threshold)) {
+        return "";
+    }
+    const char* sign = upper ? (ok ? " <= " : " > ") : (ok ? " >= " : " < ");
+    return sign + show(threshold) + unit;
+}
+
+std::string at(int x, int y) {
+    return "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
+}
+
+const char* channel_name(int c) {
+    return c == 0 ? "R" : c == 1 ? "G" : "B";
+}
+
+std::string region_text(const Verdict& v, const Thresholds& t) {
+    const engine::DifferenceRegion& r = v.diff.largest_region;
+    std::string text = "largest region over " + show(t.tolerance) + "/255: ";
+    if (r.pixels == 0) {
+        return text + "none";
+    }
+    return text + std::to_string(r.pixels) + " px in " + at(r.min_x, r.min_y) + "-" +
+           at(r.max_x, r.max_y) + ", peak " + std::to_string(r.peak) + "/255" +
+           bound(v.region_ok, t.max_region, " px");
+}
+
+std::string shift_text(const Verdict& v, const Thresholds& t) {
+    const engine::WindowShift& s = v.diff.largest_shift;
+    const std::string side = std::to_string(s.side);
+    std::string text = "largest " + side + "x" + side + " shift ";
+    if (s.channel < 0) {
+        return text + "0/255";
+    }
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%+.2f", s.mean);
+    return text + mean + "/255 (" + channel_name(s.channel) + ") at " + at(s.x, s.y) +
+           (std::isfinite(t.max_shift)
+                ? std::string(v.shift_ok ? " within +-" : " beyond +-") + show(t.max_shift) + "/255"
+                : std::string());
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) {
+        out += (out.empty() ? "" : ", ") + n;
+    }
+    return out;
+}
+
+}  // namespace
+
 std::string summary_line(const CompareRecord& r) {
     const Verdict& v = r.verdict;
     const Thresholds& t = r.options->thresholds;
@@ -42,50 +97,95 @@ std::string summary_line(const CompareRecord& r) {
                size_text(r.image->width, r.image->height) + ", the scene is rendered at " +
                size_text(r.scene->width, r.scene->height) + " (--size)";
     }
-    line += " | mean |diff| " + fixed(v.stats.mean_abs, 3) + "/255 " + (v.mean_ok ? "<= " : "> ") +
-            show(t.max_mean) + "/255";
+    const engine::DifferenceAnalysis& d = v.diff;
+    line +=
+        " | mean |diff| " + fixed(d.mean_abs, 3) + "/255" + bound(v.mean_ok, t.max_mean, "/255");
+    line += " | p95 " + std::to_string(d.p95) + ", p99 " + std::to_string(d.p99) + ", max " +
+            std::to_string(d.max_abs) + "/255 at " + at(d.worst_x, d.worst_y) +
+            bound(v.max_ok, t.max_abs, "/255");
     line += " | " + fixed(v.within_percent, 3) + "% of pixels within " + show(t.tolerance) +
-            "/255 " + (v.within_ok ? ">= " : "< ") + show(t.min_within) + "%";
-    line += " | largest " + fixed(v.stats.max_abs, 0) + "/255 at (" +
-            std::to_string(v.stats.worst_x) + ", " + std::to_string(v.stats.worst_y) + ")";
-    if (std::isfinite(t.max_abs)) {
-        line += std::string(v.max_ok ? " <= " : " > ") + show(t.max_abs) + "/255";
-    }
+            "/255" + bound(v.within_ok, t.min_within, "%", false);
+    line += " | " + region_text(v, t) + " | " + shift_text(v, t);
+    line += " | SSIM min " + fixed(v.ssim.min, 4) + " at " + at(v.ssim.min_x, v.ssim.min_y) +
+            bound(v.ssim_ok, t.min_ssim, "", false) + ", mean " + fixed(v.ssim.mean, 4);
+    line += std::string(" | rule ") + to_string(t.rule) +
+            (v.match() ? "" : ", failed: " + joined(v.failed()));
     line += " | " + size_text(r.scene->width, r.scene->height) + ", " +
             fixed(100.0 * v.masked_fraction, 2) + "% masked";
     return line + " | " + r.options->image.string();
 }
 
+namespace {
+
+nlohmann::json finite_or_null(double value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json figures_json(const Verdict& v) {
+    if (!v.same_size) {
+        return nullptr;
+    }
+    const engine::DifferenceAnalysis& d = v.diff;
+    const engine::DifferenceRegion& r = d.largest_region;
+    const engine::WindowShift& s = d.largest_shift;
+    nlohmann::json region = nullptr;
+    if (r.pixels > 0) {
+        region = {
+            {"pixels", r.pixels}, {"box", {r.min_x, r.min_y, r.max_x, r.max_y}}, {"peak", r.peak}};
+    }
+    nlohmann::json shift = nullptr;
+    if (s.channel >= 0) {
+        shift = {
+            {"mean", s.mean}, {"channel", channel_name(s.channel)}, {"window", {s.x, s.y, s.side}}};
+    }
+    return {{"mean_abs", d.mean_abs},
+            {"p95", d.p95},
+            {"p99", d.p99},
+            {"p999", d.p999},
+            {"max_abs", d.max_abs},
+            {"worst_pixel", {d.worst_x, d.worst_y}},
+            {"within_percent", v.within_percent},
+            {"over_tolerance", d.over_tolerance},
+            {"regions", d.regions},
+            {"largest_region", region},
+            {"largest_shift", shift},
+            {"ssim_min", v.ssim.min},
+            {"ssim_min_pixel", {v.ssim.min_x, v.ssim.min_y}},
+            {"ssim_mean", v.ssim.mean},
+            {"compared", d.compared},
+            {"masked", d.masked},
+            {"masked_fraction", v.masked_fraction}};
+}
+
+}  // namespace
+
 nlohmann::json compare_json(const CompareRecord& r, const engine::DeviceInfo& d) {
     const Verdict& v = r.verdict;
     const Thresholds& t = r.options->thresholds;
-    nlohmann::json figures = nullptr;
-    if (v.same_size) {
-        figures = {{"mean_abs", v.stats.mean_abs},
-                   {"rmse", v.stats.rmse},
-                   {"max_abs", v.stats.max_abs},
-                   {"worst_pixel", {v.stats.worst_x, v.stats.worst_y}},
-                   {"p999", v.stats.p999},
-                   {"within_percent", v.within_percent},
-                   {"over_tolerance", v.stats.over_tolerance},
-                   {"compared", v.stats.compared},
-                   {"masked", v.stats.masked},
-                   {"masked_fraction", v.masked_fraction}};
-    }
     return {{"result", v.match() ? "match" : "mismatch"},
+            {"rule", to_string(t.rule)},
+            {"failed", v.failed()},
             {"same_size", v.same_size},
             {"mean_ok", v.mean_ok},
             {"within_ok", v.within_ok},
             {"max_ok", v.max_ok},
+            {"region_ok", v.region_ok},
+            {"shift_ok", v.shift_ok},
+            {"ssim_ok", v.ssim_ok},
             {"units",
              "8-bit levels (1 = 1/255), over the RGB channels of the pixels outside the "
-             "1-pixel band at silhouettes and edges"},
-            {"figures", figures},
+             "1-pixel band at silhouettes and edges; a threshold of null is a check the rule "
+             "does not make"},
+            {"figures", figures_json(v)},
             {"thresholds",
-             {{"max_mean", t.max_mean},
+             {{"max_mean", finite_or_null(t.max_mean)},
               {"tolerance", t.tolerance},
-              {"min_within_percent", t.min_within},
-              {"max_abs", std::isfinite(t.max_abs) ? nlohmann::json(t.max_abs) : nullptr}}},
+              {"min_within_percent", finite_or_null(t.min_within)},
+              {"max_abs", finite_or_null(t.max_abs)},
+              {"max_region", finite_or_null(t.max_region)},
+              {"max_shift", finite_or_null(t.max_shift)},
+              {"shift_window", kShiftWindow},
+              {"min_ssim", finite_or_null(t.min_ssim)}}},
             {"image",
              {{"path", r.options->image.string()},
               {"width", r.image->width},

@@ -9,6 +9,7 @@
 
 #include "app/compare/compare_check.h"
 #include "app/compare/compare_options.h"
+#include "app/compare/compare_rule.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/image/image.h"

@@ -55,34 +55,28 @@ TEST(CompareMatch, OneLevelOffOnEveryChannelMatchesAndTwoLevelsDoNot) {
     const Outcome two = compare(save(offset_levels(expected, 2), "off2.png"), flags);
     EXPECT_EQ(two.exit_code, 3) << two.line;
     EXPECT_EQ(two.record["mean_ok"], false);
-    EXPECT_EQ(two.record["within_ok"], true) << "2 levels are within the tolerance of 3";
+    EXPECT_EQ(two.record["shift_ok"], false);
+    EXPECT_EQ(two.record["within_ok"], true) << "2 levels are within the tolerance of 2";
     EXPECT_NE(two.line.find("mismatch | mean |diff| "), std::string::npos) << two.line;
     EXPECT_NE(two.line.find("> 1/255"), std::string::npos) << two.line;
 }
 
 // --- mismatches ----------------------------------------------------------------------------
 
-TEST(CompareMismatch, AShiftedImageIsCaughtFromSixPixelsOrFromTwoWithMaxAbs) {
+TEST(CompareMismatch, AShiftOfTwoPixelsOrMoreIsAMismatch) {
     // The default scene at 800x600: a flat face on a flat background. The band hides a shift by
-    // one pixel entirely; shifts of 2 to 4 pixels differ only along two edges of the face, under
-    // the 0.5% the default rule allows; --max-abs sees them.
+    // one pixel entirely. From 2 pixels the face's edges differ in lines of pixels outside the
+    // band, each a connected region far larger than the rule allows.
     const ImageRgba8 reference = reference_png({});
     const Outcome one = compare(save(shifted(reference, 1), "shift1.png"), {});
     EXPECT_EQ(one.exit_code, 0) << one.line;
     EXPECT_LE(figure(one, "max_abs"), 2.0);
-    for (const uint32_t dx : {2u, 3u, 4u}) {
+    for (const uint32_t dx : {2u, 3u, 4u, 6u}) {
         const Outcome o = compare(save(shifted(reference, dx), "shift.png"), {});
-        EXPECT_EQ(o.exit_code, 0) << dx << ": " << o.line;
-        EXPECT_GT(figure(o, "max_abs"), 200.0) << dx;
-        EXPECT_LT(figure(o, "within_percent"), 99.9) << dx;
+        EXPECT_EQ(o.exit_code, 3) << dx << ": " << o.line;
+        EXPECT_EQ(o.record["region_ok"], false) << dx;
+        EXPECT_GT(o.record["figures"]["largest_region"]["pixels"].get<int>(), 100) << dx;
     }
-    const Outcome strict = compare(save(shifted(reference, 2), "shift2.png"), {"--max-abs", "16"});
-    EXPECT_EQ(strict.exit_code, 3) << strict.line;
-    EXPECT_EQ(strict.record["max_ok"], false);
-    const Outcome six = compare(save(shifted(reference, 6), "shift6.png"), {});
-    EXPECT_EQ(six.exit_code, 3) << six.line;
-    EXPECT_EQ(six.record["within_ok"], false);
-    EXPECT_LT(figure(six, "within_percent"), 99.5);
 }
 
 TEST(CompareMismatch, ADifferentSceneIsAMismatch) {
@@ -99,7 +93,7 @@ TEST(CompareMismatch, ADifferentSceneIsAMismatch) {
         const Outcome o = compare(image, size);
         EXPECT_EQ(o.exit_code, 3) << other.what << ": " << o.line << o.err;
         EXPECT_EQ(o.record["result"], "mismatch") << other.what;
-        EXPECT_FALSE(o.record["mean_ok"] == true && o.record["within_ok"] == true) << other.what;
+        EXPECT_FALSE(o.record["failed"].empty()) << other.what;
         EXPECT_GE(figure(o, "max_abs"), 20.0) << other.what;
     }
 }
@@ -161,9 +155,10 @@ TEST(CompareOutput, OutHoldsTheCapturesImageTheHeatMapWithItsLegendAndTheRecord)
             .exit_code,
         0);
     ImageRgba8 candidate = reference_png(flags);
-    candidate.bytes[(100 * 320 + 200) * 4] ^= 0x80;  // one pixel far off
+    candidate.bytes[(100 * 320 + 200) * 4] ^= 0x80;  // one pixel far off: a mismatch
     const Outcome o = compare(save(candidate, "candidate.png"), flags);
-    ASSERT_EQ(o.exit_code, 0) << o.line;
+    ASSERT_EQ(o.exit_code, 3) << o.line;
+    EXPECT_EQ(o.record["failed"], (nlohmann::json{"max"}));
     const fs::path out = test_dir() / "out";
     EXPECT_EQ(decode_file(out / "expected.png").bytes, decode_file(frames / frame_name(0)).bytes)
         << "expected.png is the image a capture of the scene writes";
@@ -177,10 +172,14 @@ TEST(CompareOutput, OutHoldsTheCapturesImageTheHeatMapWithItsLegendAndTheRecord)
     EXPECT_EQ(figure(o, "max_abs"), 128.0);
     EXPECT_EQ(o.record["figures"]["worst_pixel"], (nlohmann::json{200, 100}));
 
+    EXPECT_EQ(o.record["rule"], "raster");
     EXPECT_EQ(o.record["thresholds"]["max_mean"], 1.0);
-    EXPECT_EQ(o.record["thresholds"]["tolerance"], 3.0);
+    EXPECT_EQ(o.record["thresholds"]["tolerance"], 2.0);
     EXPECT_EQ(o.record["thresholds"]["min_within_percent"], 99.5);
-    EXPECT_TRUE(o.record["thresholds"]["max_abs"].is_null());
+    EXPECT_EQ(o.record["thresholds"]["max_abs"], 12.0);
+    EXPECT_EQ(o.record["thresholds"]["max_region"], 3.0);
+    EXPECT_EQ(o.record["thresholds"]["max_shift"], 1.5);
+    EXPECT_TRUE(o.record["thresholds"]["min_ssim"].is_null());
     EXPECT_EQ(o.record["scene"]["camera"]["eye"], (nlohmann::json{1.5, 1.8, 2.6}));
     EXPECT_EQ(o.record["scene"]["width"], 320);
     EXPECT_FALSE(o.record["device"]["name"].get<std::string>().empty());
@@ -227,10 +226,12 @@ TEST(CompareOutput, HelpListsEveryFlagAndTheExitCodes) {
     const RunOutput r = run_child(VKSHADE_BINARY, {"compare", "--help"}, test_dir("logs"));
     EXPECT_EQ(r.exit_code, 0);
     for (const char* text :
-         {"Usage: vkshade compare [OPTIONS] IMAGE", "--max-mean L=1", "--tolerance L=3",
-          "--min-within P=99.5", "--max-abs L=no limit", "--diff-scale L=12", "--frame K=0",
-          "--out DIR", "--size WxH=IMAGE's size", "--shading", "--scene", "--light-pos",
-          "Exit codes: 0 match, 3 mismatch, 2 bad input"}) {
+         {"Usage: vkshade compare [OPTIONS] IMAGE", "--rule RULE=raster",
+          "--max-mean L=1, perceptual off", "--tolerance L=2, strict 1",
+          "--min-within P=99.5, strict 100, perceptual off", "--max-abs L=12, strict 1",
+          "--max-region N=3, strict 0", "--max-shift L=1.5", "--min-ssim S=off, perceptual 0.98",
+          "--diff-scale L=12", "--frame K=0", "--out DIR", "--size WxH=IMAGE's size", "--shading",
+          "--scene", "--light-pos", "Exit codes: 0 match, 3 mismatch, 2 bad input"}) {
         EXPECT_NE(r.out.find(text), std::string::npos) << text;
     }
     EXPECT_EQ(r.out.find("--frames"), std::string::npos) << "capture flags are not compare's";

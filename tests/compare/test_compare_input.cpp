@@ -146,6 +146,10 @@ TEST(CompareBadInput, BadFlagsAreRefused) {
     expect_refused({image, "--max-abs", "x"}, "--max-abs: 'x' is not a number");
     expect_refused({image, "--frame", "-1"}, "--frame");
     expect_refused({image, "--frames", "3"}, "unknown option '--frames'");
+    expect_refused({image, "--rule", "loose"}, "--rule: must be strict, raster or perceptual");
+    expect_refused({image, "--max-region", "-1"}, "--max-region: must be >= 0, got -1");
+    expect_refused({image, "--max-shift", "inf"}, "--max-shift");
+    expect_refused({image, "--min-ssim", "2"}, "--min-ssim: must be >= -1 and <= 1, got 2");
     expect_refused({image, "--shininess", "-2"}, "--shininess");
     expect_refused({image, "other.png"}, "unexpected argument 'other.png'");
     expect_refused({image, "--scene", (test_dir() / "none.json").string()}, "none.json");

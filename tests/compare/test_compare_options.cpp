@@ -21,14 +21,18 @@ engine::Result<app::CompareOptions> parse(std::vector<std::string> args) {
     return app::parse_compare_options(static_cast<int>(argv.size()), argv.data());
 }
 
-TEST(CompareOptions, DefaultsAreTheIssuesRule) {
+TEST(CompareOptions, DefaultsAreTheRasterRule) {
     auto o = parse({"shot.png"});
     ASSERT_TRUE(o.has_value()) << o.error().message;
     EXPECT_EQ(o->image, "shot.png");
+    EXPECT_EQ(o->thresholds.rule, app::Rule::kRaster);
     EXPECT_EQ(o->thresholds.max_mean, 1.0);
-    EXPECT_EQ(o->thresholds.tolerance, 3.0);
+    EXPECT_EQ(o->thresholds.tolerance, 2.0);
     EXPECT_EQ(o->thresholds.min_within, 99.5);
-    EXPECT_TRUE(std::isinf(o->thresholds.max_abs));
+    EXPECT_EQ(o->thresholds.max_abs, 12.0);
+    EXPECT_EQ(o->thresholds.max_region, 3.0);
+    EXPECT_EQ(o->thresholds.max_shift, 1.5);
+    EXPECT_TRUE(std::isinf(o->thresholds.min_ssim));
     EXPECT_TRUE(o->out_dir.empty());
     EXPECT_FALSE(o->base.size_given);
     EXPECT_EQ(o->frame, 0);
@@ -82,6 +86,30 @@ TEST(CompareOptions, TheTablesSceneFlagsAreTakenAndNoOthers) {
         ASSERT_FALSE(o.has_value()) << capture_switch;
         EXPECT_NE(o.error().message.find("unknown option"), std::string::npos) << o.error().message;
     }
+}
+
+TEST(CompareOptions, RuleSetsTheThresholdsAndFlagsOverrideThem) {
+    auto strict = parse({"shot.png", "--rule", "strict"});
+    ASSERT_TRUE(strict.has_value()) << strict.error().message;
+    EXPECT_EQ(strict->thresholds.rule, app::Rule::kStrict);
+    EXPECT_EQ(strict->thresholds.tolerance, 1.0);
+    EXPECT_EQ(strict->thresholds.max_abs, 1.0);
+    // A flag before or after --rule replaces the rule's value.
+    auto loose = parse({"shot.png", "--max-abs", "5", "--rule", "strict", "--max-region", "2"});
+    ASSERT_TRUE(loose.has_value()) << loose.error().message;
+    EXPECT_EQ(loose->thresholds.max_abs, 5.0);
+    EXPECT_EQ(loose->thresholds.max_region, 2.0);
+    EXPECT_EQ(loose->thresholds.tolerance, 1.0);
+    auto perceptual = parse({"shot.png", "--rule", "perceptual", "--min-ssim", "0.9"});
+    ASSERT_TRUE(perceptual.has_value()) << perceptual.error().message;
+    EXPECT_EQ(perceptual->thresholds.min_ssim, 0.9);
+    EXPECT_TRUE(std::isinf(perceptual->thresholds.max_abs));
+    auto bad = parse({"shot.png", "--rule", "lenient"});
+    ASSERT_FALSE(bad.has_value());
+    EXPECT_NE(bad.error().message.find("--rule: must be strict, raster or perceptual, got "
+                                       "'lenient'"),
+              std::string::npos)
+        << bad.error().message;
 }
 
 TEST(CompareOptions, HelpIsReturnedNotPrinted) {
