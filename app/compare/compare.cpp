@@ -7,7 +7,9 @@
 // correct rasteriser may cover a pixel that another does not. Every input is checked before the
 // device is asked for anything, and nothing is written unless every input was good.
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <new>
 
 #include "app/cli/commands.h"
 #include "app/common/command.h"
@@ -44,6 +46,11 @@ Result<engine::SceneParams> scene_for(const CompareOptions& o, const engine::Png
         }
         scene.width = image.width;
         scene.height = image.height;
+    } else if (uint64_t{scene.width} * scene.height > kMaxComparePixels) {
+        return engine::fail(Error::Kind::kInvalidInput,
+                            "--size " + std::to_string(scene.width) + "x" +
+                                std::to_string(scene.height) +
+                                ": compare renders at most 4096x4096 pixels (16.8 million)");
     }
     if (auto valid = engine::validate(scene); !valid) {
         return std::unexpected(valid.error());
@@ -154,11 +161,25 @@ int run_compare_command(int argc, const char* const* argv) {
         })) {
         return *done;
     }
-    auto matched = compare(*options, command_line(argc, argv));
-    if (!matched) {
-        return report_error(matched.error());
+    // The command's edge: whatever escapes (a failed allocation, a library's exception) is one
+    // line and exit code 1, never std::terminate.
+    try {
+        auto matched = compare(*options, command_line(argc, argv));
+        if (!matched) {
+            return report_error(matched.error());
+        }
+        return *matched ? 0 : 3;
+    } catch (const std::bad_alloc&) {
+        return report_error(engine::fail(Error::Kind::kIo,
+                                         "compare: out of memory (" + options->image.string() + ")")
+                                .error());
+    } catch (const std::exception& e) {
+        return report_error(
+            engine::fail(Error::Kind::kIo, std::string("compare: ") + e.what()).error());
+    } catch (...) {
+        return report_error(
+            engine::fail(Error::Kind::kIo, "compare: an unknown internal error").error());
     }
-    return *matched ? 0 : 3;
 }
 
 }  // namespace app

@@ -39,6 +39,10 @@ struct PngInfo {
 /// "shot.png: truncated: the IDAT chunk at byte 41 needs 8192 bytes, the file has 100 left".
 Result<PngInfo> inspect_png(std::span<const uint8_t> bytes, const std::string& name);
 
+/// The bytes `info`'s image data inflates to: per row a filter byte and the packed samples, per
+/// Adam7 pass when interlaced. What decoding must hold at least, known from the header alone.
+uint64_t png_raw_bytes(const PngInfo& info);
+
 /// A decoded PNG: every colour type and depth expanded to 8-bit RGBA.
 struct DecodedPng {
     PngInfo info;
@@ -49,7 +53,9 @@ struct DecodedPng {
     double transparent_alpha = 1.0;
 };
 
-/// inspect_png, then decodes. 16-bit samples are rounded to the nearest 8-bit level
+/// inspect_png, then decodes. The image data is first inflated in a small buffer and refused when
+/// it holds more than png_raw_bytes (a decompression bomb), so decoding holds the header's size
+/// and no more. 16-bit samples are rounded to the nearest 8-bit level
 /// (v8 = round(v16 · 255 / 65535)). Colour-space chunks (gAMA, cHRM, sRGB, iCCP) are ignored:
 /// values are taken as stored. Errors are kInvalidInput naming `name`.
 Result<DecodedPng> decode_png(std::span<const uint8_t> bytes, const std::string& name);

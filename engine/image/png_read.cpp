@@ -252,7 +252,75 @@ std::vector<uint8_t> decoder_stream(std::span<const uint8_t> bytes, const Walk& 
     return out;
 }
 
+/// Refuses image data that inflates past `limit` bytes, counting in a 64 KiB buffer; a stream
+/// that zlib cannot read is refused too. (A short stream is left to the decoder to report.)
+Result<void> check_inflated_size(std::span<const uint8_t> bytes, const Walk& walk, uint64_t limit,
+                                 const std::string& name) {
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) {
+        return fail(Error::Kind::kIo, name + ": zlib could not start");
+    }
+    std::vector<uint8_t> scratch(64 * 1024);
+    uint64_t total = 0;
+    int status = Z_OK;
+    for (const ChunkRef& c : walk.needed) {
+        if (c.type != "IDAT" || status == Z_STREAM_END) {
+            continue;
+        }
+        z.next_in = const_cast<Bytef*>(bytes.data() + c.data);
+        z.avail_in = c.length;
+        while (z.avail_in > 0 && status == Z_OK) {
+            z.next_out = scratch.data();
+            z.avail_out = static_cast<uInt>(scratch.size());
+            status = inflate(&z, Z_NO_FLUSH);
+            total += scratch.size() - z.avail_out;
+            if (status == Z_BUF_ERROR && z.avail_out == 0) {
+                status = Z_OK;
+            }
+            if (total > limit) {
+                inflateEnd(&z);
+                return bad(name, "the image data inflates to more than the " +
+                                     std::to_string(limit) + " bytes its header's " +
+                                     std::to_string(walk.info.width) + "x" +
+                                     std::to_string(walk.info.height) +
+                                     " needs (a decompression bomb); refused");
+            }
+        }
+        if (status != Z_OK && status != Z_STREAM_END) {
+            const std::string why = z.msg != nullptr ? z.msg : "error " + std::to_string(status);
+            inflateEnd(&z);
+            return bad(name, "cannot decode the image data (zlib: " + why + ")");
+        }
+    }
+    inflateEnd(&z);
+    return {};
+}
+
 }  // namespace
+
+uint64_t png_raw_bytes(const PngInfo& info) {
+    const uint64_t channels = info.color_type == 0 || info.color_type == 3 ? 1
+                              : info.color_type == 4                       ? 2
+                              : info.color_type == 2                       ? 3
+                                                                           : 4;
+    const uint64_t bits = channels * static_cast<uint64_t>(info.bit_depth);
+    const auto rows = [&](uint64_t w, uint64_t h) {
+        return w == 0 || h == 0 ? 0 : h * (1 + (w * bits + 7) / 8);
+    };
+    if (!info.interlaced) {
+        return rows(info.width, info.height);
+    }
+    // Adam7: each pass's first column and row, and its steps.
+    constexpr uint64_t x0[] = {0, 4, 0, 2, 0, 1, 0}, dx[] = {8, 8, 4, 4, 2, 2, 1};
+    constexpr uint64_t y0[] = {0, 0, 4, 0, 2, 0, 1}, dy[] = {8, 8, 8, 4, 4, 2, 2};
+    uint64_t total = 0;
+    for (size_t p = 0; p < 7; ++p) {
+        const uint64_t w = info.width > x0[p] ? (info.width - x0[p] + dx[p] - 1) / dx[p] : 0;
+        const uint64_t h = info.height > y0[p] ? (info.height - y0[p] + dy[p] - 1) / dy[p] : 0;
+        total += rows(w, h);
+    }
+    return total;
+}
 
 Result<PngInfo> inspect_png(std::span<const uint8_t> bytes, const std::string& name) {
     auto walk = walk_chunks(bytes, name);
@@ -294,6 +362,9 @@ Result<DecodedPng> decode_png(std::span<const uint8_t> bytes, const std::string&
     if (!walk) {
         return std::unexpected(walk.error());
     }
+    if (auto size = check_inflated_size(bytes, *walk, png_raw_bytes(walk->info), name); !size) {
+        return std::unexpected(size.error());
+    }
     const std::vector<uint8_t> stream = decoder_stream(bytes, *walk);
     if (stream.size() > size_t{0x7fffffff}) {
         return bad(name, "too large to decode (over 2 GiB of image data)");
@@ -312,7 +383,8 @@ Result<DecodedPng> decode_png(std::span<const uint8_t> bytes, const std::string&
     }
     if (!pixels) {
         // stb's reason can quote a chunk's bytes: keep it printable, so the error stays one line.
-        std::string reason = stbi_failure_reason();
+        const char* failure = stbi_failure_reason();
+        std::string reason = failure != nullptr ? failure : "no reason given";
         for (char& c : reason) {
             c = c >= 32 && c < 127 ? c : '?';
         }

@@ -1,6 +1,8 @@
 // tests/compare/test_compare_input.cpp — what `vkshade compare` refuses: every kind of bad image,
 // flag and --out, each with exit code 2, one line naming it and nothing written; and the failures
 // that are exit code 1.
+#include <zlib.h>
+
 #include "tests/compare/compare_run.h"
 
 namespace vkshade_test {
@@ -78,6 +80,102 @@ TEST(CompareBadInput, AnImageLargerThanVkshadeRendersIsRefused) {
     expect_refused(
         {save(reference_png({"--size", "80x60"}), "small.png").string(), "--size", "20000x60"},
         "--size: width must be an integer in 1..16384, got 20000");
+}
+
+// --- hostile images: refused from the header, or while inflating, before they cost memory ------
+
+void put32(std::vector<uint8_t>& out, uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) {
+        out.push_back(static_cast<uint8_t>(v >> shift));
+    }
+}
+
+void put_chunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data) {
+    put32(out, static_cast<uint32_t>(data.size()));
+    const size_t start = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data.begin(), data.end());
+    put32(out, static_cast<uint32_t>(
+                   crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start))));
+}
+
+/// A well-formed PNG whose header says `width`x`height` and whose image data is `raw` deflated,
+/// whatever its size: what a hostile file looks like to the chunk walk.
+std::vector<uint8_t> png_claiming(uint32_t width, uint32_t height, int depth, int color_type,
+                                  const std::vector<uint8_t>& raw) {
+    std::vector<uint8_t> out{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    std::vector<uint8_t> ihdr;
+    put32(ihdr, width);
+    put32(ihdr, height);
+    ihdr.insert(ihdr.end(),
+                {static_cast<uint8_t>(depth), static_cast<uint8_t>(color_type), 0, 0, 0});
+    put_chunk(out, "IHDR", ihdr);
+    uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
+    std::vector<uint8_t> packed(packed_size);
+    EXPECT_EQ(compress2(packed.data(), &packed_size, raw.data(), static_cast<uLong>(raw.size()), 9),
+              Z_OK);
+    packed.resize(packed_size);
+    put_chunk(out, "IDAT", packed);
+    put_chunk(out, "IEND", {});
+    return out;
+}
+
+TEST(CompareHostileImages, ImagesPastThePixelBudgetAreRefusedFromTheHeader) {
+    // The crash of the issue (16-bit RGBA, 16384 a side), an 8192x8192 16-bit image and one pixel
+    // row past 4096x4096: each refused before anything is decoded.
+    const fs::path dir = test_dir();
+    write_bytes(dir / "huge16.png", png_claiming(16384, 16384, 16, 6, std::vector<uint8_t>(64)));
+    expect_refused({(dir / "huge16.png").string()},
+                   "huge16.png: 16384x16384 is 268.4 million pixels; compare takes at most 16.8 "
+                   "million (4096x4096)");
+    write_bytes(dir / "big16.png", png_claiming(8192, 8192, 16, 2, std::vector<uint8_t>(64)));
+    expect_refused({(dir / "big16.png").string()}, "big16.png: 8192x8192 is 67.1 million pixels");
+    write_bytes(dir / "past.png", png_claiming(4096, 4097, 1, 0, std::vector<uint8_t>(64)));
+    expect_refused({(dir / "past.png").string()}, "past.png: 4096x4097 is 16.8 million pixels");
+    const std::string small = save(reference_png({"--size", "80x60"}), "small.png").string();
+    expect_refused({small, "--size", "4097x4096"},
+                   "--size 4097x4096: compare renders at most 4096x4096 pixels");
+}
+
+TEST(CompareHostileImages, ADecompressionBombIsRefusedWhileInflating) {
+    // 64x64 8-bit RGB needs 64 x (1 + 192) = 12352 bytes; the data inflates to 64 MiB of zeros
+    // (64 KiB in the file).
+    write_bytes(test_dir() / "bomb.png",
+                png_claiming(64, 64, 8, 2, std::vector<uint8_t>(size_t{64} << 20, 0)));
+    ASSERT_LT(fs::file_size(test_dir() / "bomb.png"), 200000u);
+    expect_refused({(test_dir() / "bomb.png").string()},
+                   "bomb.png: the image data inflates to more than the 12352 bytes its header's "
+                   "64x64 needs (a decompression bomb); refused");
+    // Data that zlib cannot read is named as such.
+    std::vector<uint8_t> garbage = png_claiming(8, 8, 8, 2, std::vector<uint8_t>(200, 7));
+    std::vector<uint8_t> broken = garbage;
+    const size_t idat = 8 + 25 + 8;  // the IDAT chunk's data: a zlib header, then deflate
+    broken[idat + 2] = 0xff;         // an invalid block type
+    // The CRC must still match, or the chunk walk refuses the file first.
+    const uint32_t length = (uint32_t{broken[33]} << 24) | (uint32_t{broken[34]} << 16) |
+                            (uint32_t{broken[35]} << 8) | broken[36];
+    const uint32_t crc = static_cast<uint32_t>(crc32(0L, broken.data() + 37, length + 4));
+    for (int i = 0; i < 4; ++i) {
+        broken[37 + 4 + length + size_t(i)] = static_cast<uint8_t>(crc >> (24 - 8 * i));
+    }
+    write_bytes(test_dir() / "broken.png", broken);
+    expect_refused({(test_dir() / "broken.png").string()},
+                   "broken.png: cannot decode the image data (zlib: ");
+}
+
+TEST(CompareHostileImages, AFileLargerThanItsImageCanNeedIsRefusedFromItsSize) {
+    // An 8x8 image with a 17 MiB text chunk: more than the 16 MiB of chunks a PNG may carry.
+    RawPng padded = png_rgba(reference_png({"--size", "8x8"}));
+    padded.extra_chunks.push_back({"tEXt", std::vector<uint8_t>(size_t{17} << 20, 'a')});
+    const fs::path path = save_raw(padded, "padded.png");
+    expect_refused({path.string()}, "padded.png: the file has ");
+    expect_refused({path.string()}, "bytes, more than a 8x8 8-bit RGBA PNG can need");
+    // A file past what the largest image can need is refused from its size, before it is read
+    // (a sparse file: nothing is written to disk).
+    const fs::path sparse = test_dir() / "sparse.png";
+    write_bytes(sparse, engine::encode_png(reference_png({"--size", "8x8"})));
+    fs::resize_file(sparse, uintmax_t{1} << 31);
+    expect_refused({sparse.string()}, "sparse.png: the image is too large (2147483648 bytes");
 }
 
 TEST(CompareBadInput, AnOutFolderThatCannotBeCreatedIsRefused) {

@@ -204,5 +204,17 @@ TEST(PngRead, ImageDataSplitOverChunksIsJoinedAndOnlyKnownCriticalChunksPass) {
     EXPECT_NE(refusal(encode_raw_png(bad_type)).find("not four letters"), std::string::npos);
 }
 
+TEST(PngRead, RawBytesAreTheRowsWithTheirFilterBytesPerAdam7Pass) {
+    engine::PngInfo rgb{64, 64, 8, 2, false, false};
+    EXPECT_EQ(engine::png_raw_bytes(rgb), 64u * (1 + 192));
+    engine::PngInfo bits{9, 2, 1, 0, false, false};
+    EXPECT_EQ(engine::png_raw_bytes(bits), 2u * (1 + 2)) << "9 one-bit samples need 2 bytes";
+    // 8x8 grey, interlaced: passes of 1x1, 1x1, 2x1, 2x2, 4x2, 4x4 and 8x4 pixels.
+    engine::PngInfo interlaced{8, 8, 8, 0, true, false};
+    EXPECT_EQ(engine::png_raw_bytes(interlaced), 2u + 2 + 3 + 6 + 10 + 20 + 36);
+    engine::PngInfo one{1, 1, 16, 6, true, false};
+    EXPECT_EQ(engine::png_raw_bytes(one), 1u + 8) << "only the first pass has a pixel";
+}
+
 }  // namespace
 }  // namespace vkshade_test
