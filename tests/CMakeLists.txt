@@ -163,6 +163,7 @@ vkshade_test_executable(vkshade_compare_tests BINARY FAULT_LAYER OUTPUT compare_
     compare/test_compare_cli.cpp
     compare/test_compare_input.cpp
     compare/test_compare_rule.cpp
+    compare/test_compare_diagnose.cpp
   LIBS vkshade_test_support vkshade_app ZLIB::ZLIB
   DEFINES VKSHADE_PEER_IMAGES="${CMAKE_CURRENT_SOURCE_DIR}/compare/peer")
 

@@ -5,6 +5,7 @@ add_library(vkshade_compare STATIC
   compare_options.cpp
   compare_check.cpp
   compare_rule.cpp
+  compare_diagnose.cpp
   compare_output.cpp)
 target_link_libraries(vkshade_compare
   PUBLIC vkshade_cli vkshade_rendering vkshade_reference vkshade_image nlohmann_json::nlohmann_json

@@ -10,10 +10,12 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <optional>
 
 #include "app/cli/commands.h"
 #include "app/common/command.h"
 #include "app/compare/compare_check.h"
+#include "app/compare/compare_diagnose.h"
 #include "app/compare/compare_options.h"
 #include "app/compare/compare_output.h"
 #include "app/compare/compare_rule.h"
@@ -71,22 +73,18 @@ Result<void> check_device_size(const engine::SceneParams& scene, const CompareOp
                             std::to_string(limit) + " (compare renders the scene at this size)");
 }
 
-/// What `vkshade --frames` writes for the scene at time t: the GPU image in its output format.
-Result<engine::ImageRgba8> render_expected(const engine::Context& context,
-                                           const engine::SceneParams& scene,
-                                           const engine::Mesh& mesh, double t) {
+/// The renderer of what `vkshade --frames` writes for the scene: the GPU image in its output
+/// format, at the scene's size. `mesh` must outlive it.
+Result<engine::OffscreenRenderer> make_renderer(const engine::Context& context,
+                                                const engine::SceneParams& scene,
+                                                const engine::Mesh& mesh) {
     const auto format =
         scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
     // The mesh was loaded (and an OBJ checked) before; the renderer gets a copy of it.
     engine::MeshLoader loader = [&mesh](const engine::MeshParams&) -> Result<engine::Mesh> {
         return mesh;
     };
-    auto renderer =
-        engine::OffscreenRenderer::create(context, format, scene.width, scene.height, 1, loader);
-    if (!renderer) {
-        return std::unexpected(renderer.error());
-    }
-    return renderer->render_rgba8(scene, t);
+    return engine::OffscreenRenderer::create(context, format, scene.width, scene.height, 1, loader);
 }
 
 /// Runs the comparison; returns whether the image matches.
@@ -119,7 +117,11 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
         return std::unexpected(image.error());
     }
     const double t = double(o.frame) / scene->fps;
-    auto expected = render_expected(*context, *scene, *mesh, t);
+    auto renderer = make_renderer(*context, *scene, *mesh);
+    if (!renderer) {
+        return std::unexpected(renderer.error());
+    }
+    auto expected = renderer->render_rgba8(*scene, t);
     if (!expected) {
         return std::unexpected(expected.error());
     }
@@ -129,12 +131,26 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
                          t,
                          &candidate->info,
                          judge(*image, *expected, reference.mask, o.thresholds),
-                         command};
+                         command,
+                         nullptr};
     if (record.verdict.same_size && record.verdict.diff.compared == 0) {
         return engine::fail(Error::Kind::kInvalidInput,
                             o.image.string() +
                                 ": every pixel lies in the band left out at silhouettes and "
                                 "edges; nothing to compare (use a larger image)");
+    }
+    std::optional<Diagnosis> diagnosis;
+    if (o.diagnose && record.verdict.same_size && !record.verdict.match()) {
+        auto found =
+            diagnose(*scene, *image, reference.mask, o.thresholds, record.verdict.diff.mean_abs,
+                     [&](const engine::SceneParams& s) -> Result<engine::ImageRgba8> {
+                         return renderer->render_rgba8(s, t);
+                     });
+        if (!found) {
+            return std::unexpected(found.error());
+        }
+        diagnosis = std::move(*found);
+        record.diagnosis = &*diagnosis;
     }
     if (!o.out_dir.empty()) {
         if (auto written = write_compare_files(o.out_dir, record, context->device_info(), *image,

@@ -126,6 +126,10 @@ Result<CompareOptions> parse_compare_options(int argc, const char* const* argv) 
     command.own_flags = compare_flags(*o);
     CompareOptions* target = o.get();
     command.add_own = [target](CLI::App& cli) {
+        cli.add_flag("--diagnose", target->diagnose,
+                     "on a mismatch, render the common parameter slips (a term missing, a "
+                     "strength or shininess x2 or x0.5, the other shading, white light or "
+                     "object, no lamp) and name the one closest to IMAGE");
         cli.add_option("IMAGE", target->image, "the PNG to check")
             ->type_name("IMAGE.png")
             ->required();

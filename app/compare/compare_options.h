@@ -20,6 +20,7 @@ struct CompareOptions {
     Thresholds thresholds;          ///< --rule's, with `given` applied
     double diff_scale = 12.0;       ///< --diff-scale: the difference drawn white, in levels
     int frame = 0;                  ///< --frame K: with --move-light, t = K / fps
+    bool diagnose = false;          ///< --diagnose: on a mismatch, which parameter slip fits best
 };
 
 /// Parses argv (argv[0] is "compare"). Errors are kInvalidInput, one line naming the flag.

@@ -86,6 +86,22 @@ std::string joined(const std::vector<std::string>& names) {
     return out;
 }
 
+/// " | closest slip: specular term missing: mean 0.000/255 (the scene: 0.070/255), max 1/255,
+/// a match by the rule".
+std::string diagnosis_text(const Diagnosis& d) {
+    if (d.closest < 0) {
+        return " | no parameter slip of " + std::to_string(d.fits.size()) +
+               " explains the image better than the scene (mean " + fixed(d.scene_mean, 3) +
+               "/255)";
+    }
+    const SlipFit& f = d.fits[static_cast<size_t>(d.closest)];
+    const engine::DifferenceAnalysis& a = f.verdict.diff;
+    return " | closest slip: " + f.name + ": mean " + fixed(a.mean_abs, 3) +
+           "/255 (the scene: " + fixed(d.scene_mean, 3) + "/255), max " +
+           std::to_string(a.max_abs) + "/255, " +
+           (f.verdict.match() ? "a match by the rule" : "still a mismatch by the rule");
+}
+
 }  // namespace
 
 std::string summary_line(const CompareRecord& r) {
@@ -110,6 +126,9 @@ std::string summary_line(const CompareRecord& r) {
             bound(v.ssim_ok, t.min_ssim, "", false) + ", mean " + fixed(v.ssim.mean, 4);
     line += std::string(" | rule ") + to_string(t.rule) +
             (v.match() ? "" : ", failed: " + joined(v.failed()));
+    if (r.diagnosis != nullptr) {
+        line += diagnosis_text(*r.diagnosis);
+    }
     line += " | " + size_text(r.scene->width, r.scene->height) + ", " +
             fixed(100.0 * v.masked_fraction, 2) + "% masked";
     return line + " | " + r.options->image.string();
@@ -157,6 +176,25 @@ nlohmann::json figures_json(const Verdict& v) {
             {"masked_fraction", v.masked_fraction}};
 }
 
+nlohmann::json diagnosis_json(const Diagnosis* d) {
+    if (d == nullptr) {
+        return nullptr;
+    }
+    nlohmann::json slips = nlohmann::json::array();
+    for (const SlipFit& f : d->fits) {
+        slips.push_back({{"id", f.id},
+                         {"name", f.name},
+                         {"mean_abs", f.verdict.diff.mean_abs},
+                         {"max_abs", f.verdict.diff.max_abs},
+                         {"largest_region", f.verdict.diff.largest_region.pixels},
+                         {"match", f.verdict.match()}});
+    }
+    return {{"closest", d->closest < 0 ? nlohmann::json(nullptr)
+                                       : nlohmann::json(d->fits[size_t(d->closest)].id)},
+            {"scene_mean_abs", d->scene_mean},
+            {"slips", slips}};
+}
+
 }  // namespace
 
 nlohmann::json compare_json(const CompareRecord& r, const engine::DeviceInfo& d) {
@@ -177,6 +215,7 @@ nlohmann::json compare_json(const CompareRecord& r, const engine::DeviceInfo& d)
              "1-pixel band at silhouettes and edges; a threshold of null is a check the rule "
              "does not make"},
             {"figures", figures_json(v)},
+            {"diagnosis", diagnosis_json(r.diagnosis)},
             {"thresholds",
              {{"max_mean", finite_or_null(t.max_mean)},
               {"tolerance", t.tolerance},

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/compare/compare_check.h"
+#include "app/compare/compare_diagnose.h"
 #include "app/compare/compare_options.h"
 #include "app/compare/compare_rule.h"
 #include "engine/core/context.h"
@@ -24,7 +25,8 @@ struct CompareRecord {
     double t = 0.0;
     const engine::PngInfo* image = nullptr;
     Verdict verdict;
-    std::string command;  ///< the command line as typed
+    std::string command;                   ///< the command line as typed
+    const Diagnosis* diagnosis = nullptr;  ///< with --diagnose, on a mismatch
 };
 
 /// "vkshade compare: match | mean 0.012/255 <= 1/255 | 100.000% within 3/255 >= 99.5% | ...".

@@ -230,8 +230,8 @@ TEST(CompareOutput, HelpListsEveryFlagAndTheExitCodes) {
           "--max-mean L=1, perceptual off", "--tolerance L=2, strict 1",
           "--min-within P=99.5, strict 100, perceptual off", "--max-abs L=12, strict 1",
           "--max-region N=3, strict 0", "--max-shift L=1.5", "--min-ssim S=off, perceptual 0.98",
-          "--diff-scale L=12", "--frame K=0", "--out DIR", "--size WxH=IMAGE's size", "--shading",
-          "--scene", "--light-pos", "Exit codes: 0 match, 3 mismatch, 2 bad input"}) {
+          "--diff-scale L=12", "--frame K=0", "--diagnose", "--out DIR", "--size WxH=IMAGE's size",
+          "--shading", "--scene", "--light-pos", "Exit codes: 0 match, 3 mismatch, 2 bad input"}) {
         EXPECT_NE(r.out.find(text), std::string::npos) << text;
     }
     EXPECT_EQ(r.out.find("--frames"), std::string::npos) << "capture flags are not compare's";
