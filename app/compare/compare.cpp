@@ -87,6 +87,33 @@ Result<engine::OffscreenRenderer> make_renderer(const engine::Context& context,
     return engine::OffscreenRenderer::create(context, format, scene.width, scene.height, 1, loader);
 }
 
+Result<engine::Context> make_context(const CompareOptions& o) {
+    engine::ContextOptions options;
+    options.validation = o.base.validation;
+    options.gpu_index = o.base.gpu_index;
+    return engine::Context::create(options);
+}
+
+/// The command's end: the files of --out, the validation layer's verdict, then the line.
+Result<void> report(const CompareOptions& o, const CompareRecord& record,
+                    const engine::Context& context, const engine::ImageRgba8& image,
+                    const engine::ImageRgba8& expected, const std::vector<uint8_t>& mask) {
+    if (!o.out_dir.empty()) {
+        if (auto written = write_compare_files(o.out_dir, record, context.device_info(), image,
+                                               expected, mask);
+            !written) {
+            return written;
+        }
+    }
+    if (o.base.validation && context.validation_counts().total() > 0) {
+        return engine::fail(Error::Kind::kVulkan,
+                            "the validation layer reported " +
+                                std::to_string(context.validation_counts().total()) + " messages");
+    }
+    std::cout << summary_line(record) << "\n";
+    return {};
+}
+
 /// Runs the comparison; returns whether the image matches.
 Result<bool> compare(const CompareOptions& o, const std::string& command) {
     auto candidate = read_candidate(o.image);
@@ -101,10 +128,7 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
     if (!mesh) {
         return std::unexpected(mesh.error());
     }
-    engine::ContextOptions context_options;
-    context_options.validation = o.base.validation;
-    context_options.gpu_index = o.base.gpu_index;
-    auto context = engine::Context::create(context_options);
+    auto context = make_context(o);
     if (!context) {
         return std::unexpected(context.error());
     }
@@ -152,19 +176,9 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
         diagnosis = std::move(*found);
         record.diagnosis = &*diagnosis;
     }
-    if (!o.out_dir.empty()) {
-        if (auto written = write_compare_files(o.out_dir, record, context->device_info(), *image,
-                                               *expected, reference.mask);
-            !written) {
-            return std::unexpected(written.error());
-        }
+    if (auto done = report(o, record, *context, *image, *expected, reference.mask); !done) {
+        return std::unexpected(done.error());
     }
-    if (o.base.validation && context->validation_counts().total() > 0) {
-        return engine::fail(Error::Kind::kVulkan,
-                            "the validation layer reported " +
-                                std::to_string(context->validation_counts().total()) + " messages");
-    }
-    std::cout << summary_line(record) << "\n";
     return record.verdict.match();
 }
 

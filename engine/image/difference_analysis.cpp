@@ -89,8 +89,10 @@ void regions(std::vector<int16_t> d, uint32_t width, uint32_t height, double tol
             stack.pop_back();
             ++r.pixels;
             const auto x = static_cast<int>(i % width), y = static_cast<int>(i / width);
-            r.min_x = std::min(r.min_x, x), r.max_x = std::max(r.max_x, x);
-            r.min_y = std::min(r.min_y, y), r.max_y = std::max(r.max_y, y);
+            r.min_x = std::min(r.min_x, x);
+            r.max_x = std::max(r.max_x, x);
+            r.min_y = std::min(r.min_y, y);
+            r.max_y = std::max(r.max_y, y);
             for (int dy = -1; dy <= 1; ++dy) {
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int nx = x + dx, ny = y + dy;
