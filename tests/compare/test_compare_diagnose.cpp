@@ -85,6 +85,15 @@ TEST(CompareDiagnose, EachSlipIsNamedForTheImageItMakes) {
     }
 }
 
+TEST(CompareDiagnose, ThePeersSphereIsShininessHalvedWhenSixtyFourWasAsked) {
+    const Outcome o = compare(fs::path(VKSHADE_PEER_IMAGES) / "peer_sphere_400x300.png",
+                              {"--mesh", "sphere", "--shininess", "64", "--diagnose"});
+    EXPECT_EQ(o.exit_code, 3) << o.line;
+    EXPECT_EQ(o.record["diagnosis"]["closest"], "shininess-x0.5") << o.line;
+    EXPECT_NE(o.line.find("closest slip: shininess x0.5: mean "), std::string::npos) << o.line;
+    EXPECT_NE(o.line.find("a match by the rule"), std::string::npos) << o.line;
+}
+
 TEST(CompareDiagnose, ABlemishIsExplainedByNoSlipAndAMatchIsNotDiagnosed) {
     ImageRgba8 image = reference_png(kSize);
     for (uint32_t y = 140; y < 146; ++y) {

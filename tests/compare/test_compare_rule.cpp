@@ -50,16 +50,40 @@ bool failed(const Outcome& o, const std::string& check) {
 
 // --- correct renderings: each matches ------------------------------------------------------
 
-TEST(CompareRuleCorrect, TheOpenGlPeerMatchesAtFourSizes) {
-    for (const char* size : {"800x600", "400x300", "1024x768", "333x250"}) {
-        const fs::path image =
-            fs::path(VKSHADE_PEER_IMAGES) / ("peer_" + std::string(size) + ".png");
-        const Outcome o = compare(image, {});
-        EXPECT_EQ(o.exit_code, 0) << size << ": " << o.line << o.err;
+fs::path peer_image(const std::string& name) {
+    return fs::path(VKSHADE_PEER_IMAGES) / name;
+}
+
+TEST(CompareRuleCorrect, TheOpenGlPeerMatchesAtFourSizesAndOnTheSphere) {
+    const std::pair<const char*, std::vector<std::string>> shots[] = {
+        {"peer_800x600.png", {}},
+        {"peer_400x300.png", {}},
+        {"peer_1024x768.png", {}},
+        {"peer_333x250.png", {}},
+        {"peer_sphere_800x600.png", {"--mesh", "sphere"}},
+        {"peer_sphere_400x300.png", {"--mesh", "sphere"}}};
+    for (const auto& [name, flags] : shots) {
+        const Outcome o = compare(peer_image(name), flags);
+        EXPECT_EQ(o.exit_code, 0) << name << ": " << o.line << o.err;
         EXPECT_EQ(o.record["rule"], "raster");
-        EXPECT_TRUE(o.record["failed"].empty()) << size;
-        std::cout << "peer " << size << ": " << o.line;
+        EXPECT_TRUE(o.record["failed"].empty()) << name;
+        EXPECT_LE(figure(o, "max_abs"), 1.0) << name;
+        std::cout << name << ": " << o.line;
     }
+}
+
+TEST(CompareRuleWrong, ThePeersSphereIsNotTheSphereOfAnotherShininessOrWithoutSpecular) {
+    // Shininess 32 where 64 was asked: 99.52% of the pixels are within the tolerance, which the
+    // old rule's 99.5% let through; the highlight's ring is one region of 570 pixels.
+    const Outcome shininess =
+        compare(peer_image("peer_sphere_400x300.png"), {"--mesh", "sphere", "--shininess", "64"});
+    EXPECT_EQ(shininess.exit_code, 3) << shininess.line;
+    EXPECT_TRUE(failed(shininess, "region")) << failed_list(shininess);
+    EXPECT_GT(figure(shininess, "within_percent"), 99.5);
+    const Outcome specular =
+        compare(peer_image("peer_sphere_400x300.png"), {"--mesh", "sphere", "--specular", "0"});
+    EXPECT_EQ(specular.exit_code, 3) << specular.line;
+    EXPECT_TRUE(failed(specular, "region")) << failed_list(specular);
 }
 
 TEST(CompareRuleCorrect, TheCpuReferenceOfManyScenesAndSizesMatches) {
