@@ -298,30 +298,6 @@ Result<void> check_inflated_size(std::span<const uint8_t> bytes, const Walk& wal
 
 }  // namespace
 
-uint64_t png_raw_bytes(const PngInfo& info) {
-    const uint64_t channels = info.color_type == 0 || info.color_type == 3 ? 1
-                              : info.color_type == 4                       ? 2
-                              : info.color_type == 2                       ? 3
-                                                                           : 4;
-    const uint64_t bits = channels * static_cast<uint64_t>(info.bit_depth);
-    const auto rows = [&](uint64_t w, uint64_t h) {
-        return w == 0 || h == 0 ? 0 : h * (1 + (w * bits + 7) / 8);
-    };
-    if (!info.interlaced) {
-        return rows(info.width, info.height);
-    }
-    // Adam7: each pass's first column and row, and its steps.
-    constexpr uint64_t x0[] = {0, 4, 0, 2, 0, 1, 0}, dx[] = {8, 8, 4, 4, 2, 2, 1};
-    constexpr uint64_t y0[] = {0, 0, 4, 0, 2, 0, 1}, dy[] = {8, 8, 8, 4, 4, 2, 2};
-    uint64_t total = 0;
-    for (size_t p = 0; p < 7; ++p) {
-        const uint64_t w = info.width > x0[p] ? (info.width - x0[p] + dx[p] - 1) / dx[p] : 0;
-        const uint64_t h = info.height > y0[p] ? (info.height - y0[p] + dy[p] - 1) / dy[p] : 0;
-        total += rows(w, h);
-    }
-    return total;
-}
-
 Result<PngInfo> inspect_png(std::span<const uint8_t> bytes, const std::string& name) {
     auto walk = walk_chunks(bytes, name);
     if (!walk) {
@@ -384,7 +360,12 @@ Result<DecodedPng> decode_png(std::span<const uint8_t> bytes, const std::string&
     if (!pixels) {
         // stb's reason can quote a chunk's bytes: keep it printable, so the error stays one line.
         const char* failure = stbi_failure_reason();
-        std::string reason = failure != nullptr ? failure : "no reason given";
+        // stb gives "outofmem", or no reason at all where its inflate buffer's malloc fails: the
+        // machine's failure (exit code 1), not the file's.
+        if (failure == nullptr || std::strcmp(failure, "outofmem") == 0) {
+            return fail(Error::Kind::kIo, name + ": out of memory while decoding the image");
+        }
+        std::string reason = failure;
         for (char& c : reason) {
             c = c >= 32 && c < 127 ? c : '?';
         }
