@@ -7,13 +7,18 @@
 // correct rasteriser may cover a pixel that another does not. Every input is checked before the
 // device is asked for anything, and nothing is written unless every input was good.
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <new>
+#include <optional>
 
 #include "app/cli/commands.h"
 #include "app/common/command.h"
 #include "app/compare/compare_check.h"
+#include "app/compare/compare_diagnose.h"
 #include "app/compare/compare_options.h"
 #include "app/compare/compare_output.h"
+#include "app/compare/compare_rule.h"
 #include "app/scene_io/obj_loader.h"
 #include "engine/core/context.h"
 #include "engine/reference/reference_renderer.h"
@@ -43,6 +48,11 @@ Result<engine::SceneParams> scene_for(const CompareOptions& o, const engine::Png
         }
         scene.width = image.width;
         scene.height = image.height;
+    } else if (uint64_t{scene.width} * scene.height > kMaxComparePixels) {
+        return engine::fail(Error::Kind::kInvalidInput,
+                            "--size " + std::to_string(scene.width) + "x" +
+                                std::to_string(scene.height) +
+                                ": compare renders at most 4096x4096 pixels (16.8 million)");
     }
     if (auto valid = engine::validate(scene); !valid) {
         return std::unexpected(valid.error());
@@ -63,22 +73,45 @@ Result<void> check_device_size(const engine::SceneParams& scene, const CompareOp
                             std::to_string(limit) + " (compare renders the scene at this size)");
 }
 
-/// What `vkshade --frames` writes for the scene at time t: the GPU image in its output format.
-Result<engine::ImageRgba8> render_expected(const engine::Context& context,
-                                           const engine::SceneParams& scene,
-                                           const engine::Mesh& mesh, double t) {
+/// The renderer of what `vkshade --frames` writes for the scene: the GPU image in its output
+/// format, at the scene's size. `mesh` must outlive it.
+Result<engine::OffscreenRenderer> make_renderer(const engine::Context& context,
+                                                const engine::SceneParams& scene,
+                                                const engine::Mesh& mesh) {
     const auto format =
         scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
     // The mesh was loaded (and an OBJ checked) before; the renderer gets a copy of it.
     engine::MeshLoader loader = [&mesh](const engine::MeshParams&) -> Result<engine::Mesh> {
         return mesh;
     };
-    auto renderer =
-        engine::OffscreenRenderer::create(context, format, scene.width, scene.height, 1, loader);
-    if (!renderer) {
-        return std::unexpected(renderer.error());
+    return engine::OffscreenRenderer::create(context, format, scene.width, scene.height, 1, loader);
+}
+
+Result<engine::Context> make_context(const CompareOptions& o) {
+    engine::ContextOptions options;
+    options.validation = o.base.validation;
+    options.gpu_index = o.base.gpu_index;
+    return engine::Context::create(options);
+}
+
+/// The command's end: the files of --out, the validation layer's verdict, then the line.
+Result<void> report(const CompareOptions& o, const CompareRecord& record,
+                    const engine::Context& context, const engine::ImageRgba8& image,
+                    const engine::ImageRgba8& expected, const std::vector<uint8_t>& mask) {
+    if (!o.out_dir.empty()) {
+        if (auto written = write_compare_files(o.out_dir, record, context.device_info(), image,
+                                               expected, mask);
+            !written) {
+            return written;
+        }
     }
-    return renderer->render_rgba8(scene, t);
+    if (o.base.validation && context.validation_counts().total() > 0) {
+        return engine::fail(Error::Kind::kVulkan,
+                            "the validation layer reported " +
+                                std::to_string(context.validation_counts().total()) + " messages");
+    }
+    std::cout << summary_line(record) << "\n";
+    return {};
 }
 
 /// Runs the comparison; returns whether the image matches.
@@ -95,10 +128,7 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
     if (!mesh) {
         return std::unexpected(mesh.error());
     }
-    engine::ContextOptions context_options;
-    context_options.validation = o.base.validation;
-    context_options.gpu_index = o.base.gpu_index;
-    auto context = engine::Context::create(context_options);
+    auto context = make_context(o);
     if (!context) {
         return std::unexpected(context.error());
     }
@@ -111,7 +141,11 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
         return std::unexpected(image.error());
     }
     const double t = double(o.frame) / scene->fps;
-    auto expected = render_expected(*context, *scene, *mesh, t);
+    auto renderer = make_renderer(*context, *scene, *mesh);
+    if (!renderer) {
+        return std::unexpected(renderer.error());
+    }
+    auto expected = renderer->render_rgba8(*scene, t);
     if (!expected) {
         return std::unexpected(expected.error());
     }
@@ -121,26 +155,30 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
                          t,
                          &candidate->info,
                          judge(*image, *expected, reference.mask, o.thresholds),
-                         command};
-    if (record.verdict.same_size && record.verdict.stats.compared == 0) {
+                         command,
+                         nullptr};
+    if (record.verdict.same_size && record.verdict.diff.compared == 0) {
         return engine::fail(Error::Kind::kInvalidInput,
                             o.image.string() +
                                 ": every pixel lies in the band left out at silhouettes and "
                                 "edges; nothing to compare (use a larger image)");
     }
-    if (!o.out_dir.empty()) {
-        if (auto written = write_compare_files(o.out_dir, record, context->device_info(), *image,
-                                               *expected, reference.mask);
-            !written) {
-            return std::unexpected(written.error());
+    std::optional<Diagnosis> diagnosis;
+    if (o.diagnose && record.verdict.same_size && !record.verdict.match()) {
+        auto found =
+            diagnose(*scene, *image, reference.mask, o.thresholds, record.verdict.diff.mean_abs,
+                     [&](const engine::SceneParams& s) -> Result<engine::ImageRgba8> {
+                         return renderer->render_rgba8(s, t);
+                     });
+        if (!found) {
+            return std::unexpected(found.error());
         }
+        diagnosis = std::move(*found);
+        record.diagnosis = &*diagnosis;
     }
-    if (o.base.validation && context->validation_counts().total() > 0) {
-        return engine::fail(Error::Kind::kVulkan,
-                            "the validation layer reported " +
-                                std::to_string(context->validation_counts().total()) + " messages");
+    if (auto done = report(o, record, *context, *image, *expected, reference.mask); !done) {
+        return std::unexpected(done.error());
     }
-    std::cout << summary_line(record) << "\n";
     return record.verdict.match();
 }
 
@@ -153,11 +191,25 @@ int run_compare_command(int argc, const char* const* argv) {
         })) {
         return *done;
     }
-    auto matched = compare(*options, command_line(argc, argv));
-    if (!matched) {
-        return report_error(matched.error());
+    // The command's edge: whatever escapes (a failed allocation, a library's exception) is one
+    // line and exit code 1, never std::terminate.
+    try {
+        auto matched = compare(*options, command_line(argc, argv));
+        if (!matched) {
+            return report_error(matched.error());
+        }
+        return *matched ? 0 : 3;
+    } catch (const std::bad_alloc&) {
+        return report_error(engine::fail(Error::Kind::kIo,
+                                         "compare: out of memory (" + options->image.string() + ")")
+                                .error());
+    } catch (const std::exception& e) {
+        return report_error(
+            engine::fail(Error::Kind::kIo, std::string("compare: ") + e.what()).error());
+    } catch (...) {
+        return report_error(
+            engine::fail(Error::Kind::kIo, "compare: an unknown internal error").error());
     }
-    return *matched ? 0 : 3;
 }
 
 }  // namespace app

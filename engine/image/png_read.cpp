@@ -252,6 +252,50 @@ std::vector<uint8_t> decoder_stream(std::span<const uint8_t> bytes, const Walk& 
     return out;
 }
 
+/// Refuses image data that inflates past `limit` bytes, counting in a 64 KiB buffer; a stream
+/// that zlib cannot read is refused too. (A short stream is left to the decoder to report.)
+Result<void> check_inflated_size(std::span<const uint8_t> bytes, const Walk& walk, uint64_t limit,
+                                 const std::string& name) {
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) {
+        return fail(Error::Kind::kIo, name + ": zlib could not start");
+    }
+    std::vector<uint8_t> scratch(64 * 1024);
+    uint64_t total = 0;
+    int status = Z_OK;
+    for (const ChunkRef& c : walk.needed) {
+        if (c.type != "IDAT" || status == Z_STREAM_END) {
+            continue;
+        }
+        z.next_in = const_cast<Bytef*>(bytes.data() + c.data);
+        z.avail_in = c.length;
+        while (z.avail_in > 0 && status == Z_OK) {
+            z.next_out = scratch.data();
+            z.avail_out = static_cast<uInt>(scratch.size());
+            status = inflate(&z, Z_NO_FLUSH);
+            total += scratch.size() - z.avail_out;
+            if (status == Z_BUF_ERROR && z.avail_out == 0) {
+                status = Z_OK;
+            }
+            if (total > limit) {
+                inflateEnd(&z);
+                return bad(name, "the image data inflates to more than the " +
+                                     std::to_string(limit) + " bytes its header's " +
+                                     std::to_string(walk.info.width) + "x" +
+                                     std::to_string(walk.info.height) +
+                                     " needs (a decompression bomb); refused");
+            }
+        }
+        if (status != Z_OK && status != Z_STREAM_END) {
+            const std::string why = z.msg != nullptr ? z.msg : "error " + std::to_string(status);
+            inflateEnd(&z);
+            return bad(name, "cannot decode the image data (zlib: " + why + ")");
+        }
+    }
+    inflateEnd(&z);
+    return {};
+}
+
 }  // namespace
 
 Result<PngInfo> inspect_png(std::span<const uint8_t> bytes, const std::string& name) {
@@ -294,6 +338,9 @@ Result<DecodedPng> decode_png(std::span<const uint8_t> bytes, const std::string&
     if (!walk) {
         return std::unexpected(walk.error());
     }
+    if (auto size = check_inflated_size(bytes, *walk, png_raw_bytes(walk->info), name); !size) {
+        return std::unexpected(size.error());
+    }
     const std::vector<uint8_t> stream = decoder_stream(bytes, *walk);
     if (stream.size() > size_t{0x7fffffff}) {
         return bad(name, "too large to decode (over 2 GiB of image data)");
@@ -312,7 +359,13 @@ Result<DecodedPng> decode_png(std::span<const uint8_t> bytes, const std::string&
     }
     if (!pixels) {
         // stb's reason can quote a chunk's bytes: keep it printable, so the error stays one line.
-        std::string reason = stbi_failure_reason();
+        const char* failure = stbi_failure_reason();
+        // stb gives "outofmem", or no reason at all where its inflate buffer's malloc fails: the
+        // machine's failure (exit code 1), not the file's.
+        if (failure == nullptr || std::strcmp(failure, "outofmem") == 0) {
+            return fail(Error::Kind::kIo, name + ": out of memory while decoding the image");
+        }
+        std::string reason = failure;
         for (char& c : reason) {
             c = c >= 32 && c < 127 ? c : '?';
         }
