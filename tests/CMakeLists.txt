@@ -192,7 +192,9 @@ find_package(ZLIB REQUIRED)
 vkshade_test_executable(vkshade_compare_tests BINARY FAULT_LAYER OUTPUT compare_test_output
                         TIMEOUT 300
   LABEL cli
-  SLOW CompareMismatch.AShiftedImageIsCaughtFromSixPixelsOrFromTwoWithMaxAbs
+  SLOW CompareDiagnose.EachSlipIsNamedForTheImageItMakes
+       CompareRuleWrong.ParameterSlipsAreMismatches
+       CompareRuleCorrect.TheCpuReferenceOfManyScenesAndSizesMatches
   SOURCES
     support/png_writer.cpp
     compare/test_png_read.cpp
