@@ -70,7 +70,7 @@ float specular_power(float x, float shininess) {
 // / unpack_lighting): lavapipe (Mesa 22.3) loads each push-constant and uniform-block component in
 // a fragment shader with an 8-lane gather and a bounds check per lane, a fifth of the cube's Phong
 // frame; a flat input is one broadcast per 4x4 block, but it costs setup per triangle, which a
-// heavy mesh pays more for than it saves (app/docs/bench.md), even when declared and unused: hence
+// heavy mesh pays more for than it saves (docs/bench.md), even when declared and unused: hence
 // a variant compiled with the macro, not a specialization constant. The values are passed on bit
 // for bit: both variants give the same image.
 struct Lighting {

@@ -329,3 +329,13 @@ add_test(NAME git_revision_without_a_checkout
 set_tests_properties(install_parts_built git_revision_without_a_checkout PROPERTIES LABELS unit)
 set_tests_properties(install_into_a_prefix PROPERTIES LABELS viewer)
 set_tests_properties(install_debian_package PROPERTIES LABELS "cli;slow")
+
+# The docs cannot go stale (issue 26): every command of every ```sh block in README.md and
+# docs/*.md runs in a scratch folder per page, with the build installed into a prefix whose bin/
+# is first on PATH; viewer commands under xvfb-run with --quit-after; the quick start checked
+# against .ci/run; links and anchors resolved (tests/docs/docs_commands_test.py says what runs how).
+add_test(NAME docs_commands
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands_test.py"
+          "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/docs_test_output")
+set_tests_properties(docs_commands PROPERTIES FIXTURES_REQUIRED vkshade_install_parts
+  LABELS slow ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 600)

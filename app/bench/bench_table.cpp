@@ -308,7 +308,7 @@ nlohmann::json to_json(const BenchResults& r) {
 
 std::string to_markdown(const BenchResults& r) {
     std::string md =
-        "# vkshade bench\n\nMeasured with `vkshade bench --markdown app/docs/bench.md` on " +
+        "# vkshade bench\n\nMeasured with `vkshade bench --markdown docs/bench.md` on " +
         r.machine["cpu"].get<std::string>() + " (" +
         std::to_string(r.machine["cpu_threads"].get<unsigned>()) + " threads), " +
         r.machine["device"].get<std::string>() + ", " + r.machine["driver"].get<std::string>() +

@@ -11,7 +11,7 @@ with the load average before and after.
 
 With --per-frame LONG,SHORT each command runs twice a round, with `--frames LONG` and with
 `--frames SHORT` appended, and the figures are (LONG − SHORT) / (LONG − SHORT frames), in ms per
-frame: start-up cancels out (the heavy-mesh figures in app/docs/bench.md).
+frame: start-up cancels out (the heavy-mesh figures in docs/bench.md).
 
 Peak RSS is the child's ru_maxrss, which Linux counts from the fork, so it includes this script's
 own (small) image; vkshade's own figure is capture.json's summary.peak_rss_mib.

@@ -15,7 +15,7 @@ subtraction), which other processes on a shared machine disturb far less than wa
 The peer is built by ../shared/peers/build.sh (/tmp/gl_phong_peer). It needs an X server: this
 script starts Xvfb on a free display unless DISPLAY is set, and runs the peer with
 LIBGL_ALWAYS_SOFTWARE=1 (llvmpipe, the OpenGL twin of lavapipe). `--variant NAME=BINARY` adds
-other vkshade builds or environments to the rotation (the levers in app/docs/bench.md were
+other vkshade builds or environments to the rotation (the levers in docs/bench.md were
 measured this way).
 """
 import argparse

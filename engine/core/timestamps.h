@@ -6,7 +6,7 @@
 // vkDeviceWaitIdle, so reading one frame's times would wait for the next frame in flight as well.
 // Used by the offscreen renderer (engine/rendering/offscreen.cpp), one per frame slot. The
 // viewer's frame loop, whose frames do not overlap, keeps vkGetQueryPoolResults
-// (engine/core/commands.h); app/docs/bench.md has the measurements behind both choices.
+// (engine/core/commands.h); docs/bench.md has the measurements behind both choices.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -46,7 +46,7 @@ struct PipelineKey {
 PipelineKey key_for(const SceneParams& params);
 /// Whether a Phong mesh of `triangles` triangles is drawn with flat lighting inputs (the
 /// phong_flat variant): they trade per-fragment loads for per-triangle setup, so they pay only
-/// for light meshes. The limit's measurements are in app/docs/bench.md (the flat-lighting
+/// for light meshes. The limit's measurements are in docs/bench.md (the flat-lighting
 /// variant).
 inline constexpr size_t kFlatLightingMaxTriangles = 8192;
 inline bool flat_lighting_pays(size_t triangles, size_t max_triangles = kFlatLightingMaxTriangles) {

@@ -61,10 +61,10 @@ for tool in munged mungekey munge unmunge slurmctld slurmd sbatch sinfo squeue s
     fail "$tool is not installed (cmake/install-deps.sh installs munge, slurmctld, slurmd, slurm-client)"
 done
 [ "$(id -u)" = 0 ] || fail "needs root (slurmd starts each job as its user); CI runs as root"
-# The README shows this sbatch script as the one to use: it must be the file tested here.
+# docs/scale-out.md shows this sbatch script as the one to use: it must be the file tested here.
 /usr/bin/python3 -c 'import sys; sys.exit(open(sys.argv[1]).read() not in open(sys.argv[2]).read())' \
-  "$here/render_shards.sbatch" "$here/../../README.md" ||
-  fail "README.md does not show tests/scale_out/render_shards.sbatch as it is"
+  "$here/render_shards.sbatch" "$here/../../docs/scale-out.md" ||
+  fail "docs/scale-out.md does not show tests/scale_out/render_shards.sbatch as it is"
 
 rm -rf "$work"
 mkdir -p "$work"/{munge,state,spool,log,out}
