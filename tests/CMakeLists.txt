@@ -339,3 +339,10 @@ add_test(NAME docs_commands
           "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/docs_test_output")
 set_tests_properties(docs_commands PROPERTIES FIXTURES_REQUIRED vkshade_install_parts
   LABELS slow ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 600)
+# The checker itself, on a small stale source tree: each kind of staleness fails, naming the file
+# and line (tests/docs/docs_commands_fail_test.sh).
+add_test(NAME docs_commands_reports_stale_docs
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands_fail_test.sh" "${PROJECT_BINARY_DIR}"
+          "${CMAKE_CURRENT_BINARY_DIR}/docs_stale_test_output")
+set_tests_properties(docs_commands_reports_stale_docs PROPERTIES
+  FIXTURES_REQUIRED vkshade_install_parts LABELS cli ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)
