@@ -28,6 +28,7 @@
 #include "app/scene_io/obj_loader.h"
 #include "engine/core/pipeline_cache.h"
 #include "engine/rendering/offscreen.h"
+#include "engine/scene/mesh_size.h"
 #include "engine/view/view_pass.h"
 
 namespace app {
@@ -78,6 +79,20 @@ struct Renderer {
 bool captures_a_view(const Options& options) {
     return options.view.mode != engine::view::ViewMode::kSingle;
 }
+/// From 2^22 triangles a generated mesh takes seconds to make (a 1024-segment teapot, 2^26,
+/// minutes and gigabytes of host memory): the wait is announced in one line, unless --quiet.
+void note_big_mesh(const Options& options) {
+    constexpr uint64_t kBigMeshTriangles = uint64_t{1} << 22;
+    const auto size = engine::generated_mesh_size(options.scene.mesh);
+    if (options.quiet || !size || size->triangles < kBigMeshTriangles) {
+        return;
+    }
+    std::fprintf(stderr,
+                 "vkshade: note: %s (%s of vertices and indices): making it takes a while\n",
+                 engine::describe_mesh_size(options.scene.mesh, *size).c_str(),
+                 engine::mebibytes(size->device_bytes()).c_str());
+}
+
 engine::Result<Renderer> create_renderer(const Options& options, const engine::Context& context,
                                          int first_frame) {
     const engine::SceneParams& scene = options.scene;
@@ -100,6 +115,11 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     if (!loader) {
         return std::unexpected(loader.error());
     }
+    // Refused first: a mesh that will not be made needs no note that making it takes a while.
+    if (auto fits = engine::check_mesh_fits(context, scene.mesh); !fits) {
+        return std::unexpected(fits.error());
+    }
+    note_big_mesh(options);
     // --video needs the pixels even when no image is written.
     const bool images = options.format != ImageFormat::kNone;
     const auto read_back =
@@ -248,10 +268,14 @@ void finish_video(std::optional<VideoWriter>& video, LoopOutcome& loop) {
     }
 }
 
-/// ffmpeg for --video, looked for before anything is written; an empty path without --video.
+/// ffmpeg for --video, looked for (and the video's path checked) before anything is written; an
+/// empty path without --video.
 engine::Result<std::filesystem::path> ffmpeg_for(const Options& options) {
     if (options.video.empty()) {
         return std::filesystem::path();
+    }
+    if (auto writable = VideoWriter::check_path(options.video); !writable) {
+        return std::unexpected(writable.error());
     }
     return VideoWriter::find_ffmpeg(options.video);
 }

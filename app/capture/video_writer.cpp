@@ -26,7 +26,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // A ffmpeg that takes no bytes for this long has stopped: the capture ends instead of hanging.
-constexpr int kWriteStallMs = 60 * 1000;
+// ffmpeg reads ahead of its encoder (x264's look-ahead, a gif's palette buffers every frame), so
+// a working one empties the pipe far sooner; failure() then gives it 5 s more to say why.
+constexpr int kWriteStallMs = 10 * 1000;
 
 std::string video_flag(const fs::path& file) {
     return "--video " + utf8_or_escaped(file.string());
@@ -134,6 +136,40 @@ engine::Result<fs::path> VideoWriter::find_ffmpeg(const fs::path& file) {
                                 "install ffmpeg)");
     }
     return *ffmpeg;
+}
+
+engine::Result<void> VideoWriter::check_path(const fs::path& file) {
+    const auto refuse = [&](const std::string& why) {
+        return engine::invalid_input(video_flag(file) + ": " + why);
+    };
+    std::error_code ec;
+    if (fs::is_directory(file, ec)) {
+        return refuse("is a folder, not a file");
+    }
+    const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+    fs::path existing = folder;  // the nearest folder that is there: what is made below it goes
+    while (!existing.empty() && !fs::exists(existing, ec)) {
+        existing = existing.parent_path();
+    }
+    fs::create_directories(folder, ec);
+    if (ec || !fs::is_directory(folder)) {
+        return refuse("cannot create the folder " + utf8_or_escaped(folder.string()) + " (" +
+                      (ec ? ec.message() : std::string("not a folder")) + ")");
+    }
+    const std::string probe = file.string() + ".tmp-" + std::to_string(::getpid());
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    const int why = fd < 0 ? errno : 0;
+    if (fd >= 0) {
+        ::close(fd);
+        ::unlink(probe.c_str());
+    }
+    for (fs::path made = folder; !made.empty() && made != existing; made = made.parent_path()) {
+        fs::remove(made, ec);  // only the empty folders made above
+    }
+    if (why != 0 && why != EEXIST) {
+        return refuse(std::string("cannot write a file there (") + std::strerror(why) + ")");
+    }
+    return {};
 }
 
 engine::Result<VideoWriter> VideoWriter::start(const fs::path& ffmpeg, const fs::path& file,
@@ -267,7 +303,8 @@ engine::Result<void> VideoWriter::write(std::span<const uint8_t> rgba) {
             pollfd p{pipe_fd_, POLLOUT, 0};
             const int ready = ::poll(&p, 1, kWriteStallMs);
             if (ready == 0) {
-                return failure("took no frame data for 60 s");
+                return failure("took no frame data for " + std::to_string(kWriteStallMs / 1000) +
+                               " s");
             }
             continue;  // writable, or an error the next write reports (EPIPE)
         }

@@ -7,7 +7,7 @@
 // column or row), .webm is VP9 in yuv420p (padded the same way), .gif gets a palette generated
 // from all its frames and mapped without dithering (each pixel becomes its nearest palette
 // colour). ffmpeg's stderr goes to an anonymous in-memory file, so a failure can quote its last
-// line. Writes to the pipe are bounded (a ffmpeg that stops reading is an error after 60 s), so
+// line. Writes to the pipe are bounded (a ffmpeg that stops reading is an error after 10 s), so
 // is the wait for it to finish, SIGPIPE is ignored (a dead ffmpeg is a write error, EPIPE), and
 // every write is checked.
 #pragma once
@@ -40,6 +40,11 @@ class VideoWriter {
     /// Finds ffmpeg on PATH: its absence is bad input (kInvalidInput naming --video and the
     /// program), checked before anything is written.
     static engine::Result<std::filesystem::path> find_ffmpeg(const std::filesystem::path& file);
+
+    /// Refuses (kInvalidInput naming --video) a `file` that cannot be written: a folder, a folder
+    /// above it that cannot be made, a folder that takes no new file (/proc). Checked before any
+    /// frame is rendered, by making the folders and a temporary file; what it made is removed.
+    static engine::Result<void> check_path(const std::filesystem::path& file);
 
     /// Makes `file`'s folder and starts `ffmpeg` writing `file` from frames of width × height at
     /// `fps`.

@@ -1,6 +1,7 @@
 // app/scene_io/bounded_json.cpp — the SAX handler behind parse_bounded_json.
 #include "app/scene_io/bounded_json.h"
 
+#include <algorithm>
 #include <optional>
 #include <set>
 #include <utility>
@@ -195,11 +196,27 @@ class BoundedSax : public nlohmann::json_sax<json> {
     std::optional<std::string> error_;
 };
 
+/// "line 3, column 7" of the byte at `offset`, counted from 1 as nlohmann's messages are.
+std::string line_and_column(std::string_view text, size_t offset) {
+    const std::string_view before = text.substr(0, offset);
+    const auto line = static_cast<size_t>(std::ranges::count(before, '\n')) + 1;
+    const size_t newline = before.rfind('\n');
+    const size_t column = newline == std::string_view::npos ? offset + 1 : offset - newline;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 }  // namespace
 
 engine::Result<BoundedDocument> parse_bounded_json(
     std::string_view text, const std::function<bool(std::string_view)>& keep,
     const JsonBounds& bounds) {
+    // nlohmann's lexer takes a NUL for the end of input, so the bytes after one would go unread
+    // where the same bytes after a space are refused: JSON text holds no NUL, so it is refused.
+    if (const size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        return engine::fail(engine::Error::Kind::kInvalidInput,
+                            "not valid JSON: a NUL byte at " + line_and_column(text, nul) +
+                                " (JSON is text and holds none)");
+    }
     BoundedSax sax(keep, bounds);
     const bool ok = json::sax_parse(text, &sax);
     if (!ok || sax.error()) {

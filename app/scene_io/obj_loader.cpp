@@ -386,7 +386,12 @@ Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
                             ObjNormalsUsed* normals_used, ObjMaterialsUsed* materials_used) {
     auto text = read_text(params.obj_path);
     if (!text) {
-        return std::unexpected(text.error());
+        // The path is an input: the front end names where it came from ("s.json: mesh.obj_path:",
+        // "--mesh:"), keeping the message whole as the detail.
+        Error error = text.error();
+        error.param = engine::Param::kObjPath;
+        error.detail = error.message;
+        return std::unexpected(std::move(error));
     }
     ObjMaterialsUsed own;
     auto mesh = parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used,

@@ -10,6 +10,7 @@
 #include "engine/core/pipeline_layout.h"
 #include "engine/scene/mesh_order.h"
 #include "engine/scene/mesh_parts.h"
+#include "engine/scene/mesh_size.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
@@ -127,7 +128,26 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
                    short_indices ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
 }
 
+Result<void> check_mesh_fits(const Context& context, const MeshParams& mesh) {
+    const std::optional<MeshSize> size = generated_mesh_size(mesh);
+    if (!size) {
+        return {};
+    }
+    const Context::Heap local = context.largest_heap_with(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (size->device_bytes() <= local.bytes) {
+        return {};
+    }
+    return fail_input(mesh_size_param(mesh.kind),
+                      describe_mesh_size(mesh, *size) + ", about " +
+                          mebibytes(size->device_bytes()) +
+                          " of vertices and indices: more than the device's largest heap (" +
+                          mebibytes(local.bytes) + ")");
+}
+
 Result<void> SceneRenderer::upload_object(const SceneParams& params) {
+    if (auto fits = check_mesh_fits(*context_, params.mesh); !fits) {
+        return fits;
+    }
     Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
                                                                       : make_mesh(params.mesh);
     if (!mesh) {

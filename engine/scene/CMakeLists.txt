@@ -6,6 +6,7 @@ add_library(vkshade_scene STATIC
   scene_params.cpp
   transform.cpp
   mesh.cpp
+  mesh_size.cpp
   mesh_order.cpp
   mesh_parts.cpp
   teapot.cpp

@@ -11,11 +11,13 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -243,6 +245,60 @@ TEST(CaptureVideo, OtherExtensionsAreRefusedNamingTheFlag) {
               std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(out));
+}
+
+// An unwritable video path is bad input found before any frame is rendered: exit 2, one line
+// naming --video, and neither the --out folder nor a temporary file left behind.
+TEST(CaptureVideo, AnUnwritableVideoPathIsRefusedBeforeAnyFrame) {
+    const fs::path out = vkshade_test::fresh_dir("unwritable");
+    const fs::path folder = vkshade_test::fresh_dir("a_folder.mp4");
+    fs::create_directories(folder);
+    const fs::path file = vkshade_test::fresh_dir("a_file");
+    std::ofstream(file) << "not a folder";
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"/proc/v.mp4", "cannot write a file there ("},
+        {folder.string(), "is a folder, not a file"},
+        {(file / "sub" / "v.mp4").string(), "cannot create the folder " + (file / "sub").string()},
+    };
+    for (const auto& [video, why] : cases) {
+        std::vector<std::string> args = capture_args(out, "light.mp4");
+        args.back() = video;
+        const RunOutput r = run_vkshade(args);
+        EXPECT_EQ(r.exit_code, 2) << video << ": " << r.err;
+        EXPECT_TRUE(r.err.starts_with("vkshade: error: --video " + video + ": " + why)) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(fs::exists(out)) << video << ": nothing is written";
+    }
+    EXPECT_TRUE(fs::is_empty(folder)) << "no temporary file left in the folder";
+    // A missing parent that can be made is made only for the probe, and again by the capture.
+    const fs::path deep = vkshade_test::fresh_dir("deep");
+    std::vector<std::string> args = capture_args(out, "light.mp4");
+    args.back() = (deep / "a" / "b" / "v.mp4").string();
+    args[1] = "2";
+    const RunOutput made = run_vkshade(args);
+    EXPECT_EQ(made.exit_code, 0) << made.err;
+    EXPECT_TRUE(fs::exists(deep / "a" / "b" / "v.mp4"));
+}
+
+// A ffmpeg that never reads: the first write that makes no progress for 10 s ends the capture
+// (exit 1) and the stuck ffmpeg is stopped 5 s later, so it returns within 15 s and some slack.
+TEST(CaptureVideo, AFfmpegThatNeverReadsEndsTheCaptureWithinItsBound) {
+    const fs::path out = vkshade_test::fresh_dir("never_reads");
+    const fs::path bin = vkshade_test::fresh_dir("sleeping_bin");
+    fs::create_directories(bin);
+    std::ofstream(bin / "ffmpeg") << "#!/bin/sh\nexec sleep 600\n";
+    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+    const auto start = std::chrono::steady_clock::now();
+    const RunOutput r =
+        run_vkshade(capture_args(out, "light.mp4"), {"PATH=" + bin.string() + ":/usr/bin:/bin"});
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(": ffmpeg took no frame data for 10 s"), std::string::npos) << r.err;
+    EXPECT_GE(seconds, 10.0);
+    EXPECT_LT(seconds, 40.0) << "bounded: 10 s without progress, then 5 s for ffmpeg to exit";
+    EXPECT_FALSE(fs::exists(out / "light.mp4"));
+    EXPECT_TRUE(vkshade_test::leftover_temporaries(out).empty());
 }
 
 // A ffmpeg that reads a few frames' bytes, complains and exits: the capture stops with exit 1 and

@@ -183,6 +183,17 @@ TEST(HostileJson, ABinaryFileIsRefusedAsNotJson) {
     expect_one_line_naming(message, "s.json: not valid JSON");
 }
 
+TEST(HostileJson, BytesAfterANulAreRefusedLikeBytesAfterASpace) {
+    // nlohmann's lexer ends its input at a NUL: unchecked, "{...}\0junk" would read as "{...}".
+    using namespace std::string_literals;
+    EXPECT_NE(scene_error("{\"width\": 64} junk"), "") << "the reference: after a space";
+    const std::string after = scene_error("{\"width\": 64}\0junk"s);
+    expect_one_line_naming(after, "s.json: not valid JSON: a NUL byte at line 1, column 14");
+    const std::string inside = scene_error("{\n  \"description\": \"a\0b\"\n}"s);
+    expect_one_line_naming(inside, "s.json: not valid JSON: a NUL byte at line 2, column 20");
+    EXPECT_NE(scene_error("{\"width\": 64}\0"s), "") << "a NUL at the very end too";
+}
+
 TEST(HostileJson, HugeNumbersAndLongStringsAreRefusedWithAShortMessage) {
     const std::string message = scene_error("{\"fps\": 1e999}");
     expect_one_line_naming(message, "s.json");

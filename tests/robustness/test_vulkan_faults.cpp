@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -362,22 +363,35 @@ TEST(DeviceMemory, RunningOutOfMemoryForTheRenderTargetNamesTheSize) {
     EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(DeviceMemory, AMeshBeyondTheDeviceHeapNamesTheMesh) {
-    // A 1024 x 1024 sphere: 24 MiB of vertices, against a 16 MiB heap. The capture builds and
-    // uploads the mesh before it writes anything, so nothing is left behind.
+TEST(DeviceMemory, AMeshBeyondTheDeviceHeapIsRefusedFromItsParametersBeforeItIsMade) {
+    // A 1024 x 1024 sphere: 48 MiB of vertices and indices, against a 16 MiB heap. The size is
+    // known from the parameters, so it is bad input before the mesh is made or anything written.
     const fs::path out = test_dir() / "out";
     fs::remove_all(out);
     const int code =
         expect_refused({"--frames", "1", "--size", "160x120", "--mesh", "sphere", "--sphere-rings",
                         "1024", "--sphere-segments", "1024", "--out", out.string()},
                        "",
-                       {"vkshade: error: vkAllocateMemory (buffer) failed: "
-                        "VK_ERROR_OUT_OF_DEVICE_MEMORY: 24.0 MiB is more than the "
-                        "device's whole 16.0 MiB memory heap",
-                        "(the mesh: 2095104 triangles"},
+                       {"vkshade: error: --sphere-rings: 1024 rings x 1024 segments make a sphere "
+                        "of 2095104 triangles, about 48.0 MiB of vertices and indices: more than "
+                        "the device's largest heap (16.0 MiB)"},
                        "16");
-    EXPECT_EQ(code, 1);
+    EXPECT_EQ(code, 2);
     EXPECT_FALSE(fs::exists(out)) << "refused before anything is written";
+    // The teapot at its largest documented tessellation: 67M triangles, refused at once where it
+    // would otherwise take minutes and gigabytes of host memory to make.
+    const auto start = std::chrono::steady_clock::now();
+    const int teapot =
+        expect_refused({"--frames", "1", "--size", "160x120", "--mesh", "teapot",
+                        "--teapot-segments", "1024", "--out", out.string()},
+                       "",
+                       {"vkshade: error: --teapot-segments: 1024 segments a patch side make a "
+                        "teapot of 67108864 triangles, about ",
+                        "the device's largest heap (1024.0 MiB)"},
+                       "1024");
+    EXPECT_EQ(teapot, 2);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0)
+        << "refused from the parameters, not after making the mesh";
 }
 
 }  // namespace

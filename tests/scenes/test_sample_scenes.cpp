@@ -263,6 +263,55 @@ TEST(SceneCli, SaveSceneWritesTheEffectiveSceneAndExitsWithoutAWindow) {
     EXPECT_EQ(scene->mesh.kind, engine::MeshKind::kTeapot) << "the file over the default";
 }
 
+TEST(SceneFiles, AMissingObjNamedInASceneFileNamesTheFileTheKeyAndThePath) {
+    // The path is read relative to the scene file's folder, and the line says so.
+    const fs::path scene = test_dir() / "points_elsewhere.json";
+    std::ofstream(scene) << R"({"mesh": {"kind": "obj", "obj_path": "models/nowhere.obj"}})";
+    const RunResult r = run_vkshade(
+        {"--scene", scene.string(), "--frames", "1", "--out", (test_dir() / "out").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err, "vkshade: error: " + scene.string() +
+                         ": mesh.obj_path: " + (test_dir() / "models" / "nowhere.obj").string() +
+                         ": cannot open the OBJ file (No such file or directory)\n");
+    // Given by --mesh instead, the flag is named.
+    const RunResult flag = run_vkshade(
+        {"--scene", scene.string(), "--mesh", (test_dir() / "gone.obj").string(), "--frames", "1"});
+    EXPECT_EQ(flag.exit_code, 2) << flag.err;
+    EXPECT_TRUE(
+        flag.err.starts_with("vkshade: error: --mesh: " + (test_dir() / "gone.obj").string()))
+        << flag.err;
+}
+
+TEST(BigMeshes, AGeneratedMeshOfMillionsOfTrianglesIsAnnouncedInOneLine) {
+    // 2 x 2048 x 1024 = 2^22 triangles, the first count announced; --quiet keeps it silent.
+    const std::vector<std::string> args{"--mesh",
+                                        "sphere",
+                                        "--sphere-rings",
+                                        "1025",
+                                        "--sphere-segments",
+                                        "2048",
+                                        "--frames",
+                                        "1",
+                                        "--size",
+                                        "32x24",
+                                        "--format",
+                                        "none",
+                                        "--out",
+                                        (test_dir() / "big").string()};
+    const RunResult r = run_vkshade(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("vkshade: note: 1025 rings x 2048 segments make a sphere of 4194304 "
+                         "triangles (96.0 MiB of vertices and indices): making it takes a while\n"),
+              std::string::npos)
+        << r.err;
+    std::vector<std::string> quiet = args;
+    quiet.back() = (test_dir() / "big_quiet").string();
+    quiet.push_back("--quiet");
+    const RunResult q = run_vkshade(quiet);
+    EXPECT_EQ(q.exit_code, 0) << q.err;
+    EXPECT_EQ(q.err.find("note:"), std::string::npos) << q.err;
+}
+
 struct BadFile {
     std::string name;
     std::string text;
@@ -293,14 +342,16 @@ TEST_P(RefusedFile, ExitsWithCode2AndOneLineNamingTheFileAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Files, RefusedFile,
-    ::testing::Values(BadFile{"missing.json", "", "--scene", ": cannot open"},
-                      BadFile{"typo.json", R"({"camera": {"fov": 30}})", "--scene",
-                              ": unknown key 'camera.fov'"},
-                      BadFile{"type.json", R"({"width": "wide"})", "--scene", ": 'width' must be"},
-                      BadFile{"missing.obj", "", "--mesh", ": cannot open"},
-                      BadFile{"bad.obj", "v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n", "--mesh", ":2: "},
-                      BadFile{"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "--mesh",
-                              ":4: vertex index 7"}),
+    ::testing::Values(
+        BadFile{"missing.json", "", "--scene", ": cannot open"},
+        BadFile{"typo.json", R"({"camera": {"fov": 30}})", "--scene", ": unknown key 'camera.fov'"},
+        BadFile{"type.json", R"({"width": "wide"})", "--scene", ": 'width' must be"},
+        BadFile{"points_nowhere.json", R"({"mesh": {"kind": "obj", "obj_path": "nowhere.obj"}})",
+                "--scene", ": mesh.obj_path: "},
+        BadFile{"missing.obj", "", "--mesh", ": cannot open"},
+        BadFile{"bad.obj", "v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n", "--mesh", ":2: "},
+        BadFile{"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "--mesh",
+                ":4: vertex index 7"}),
     [](const auto& param_info) {
         std::string name = param_info.param.name;
         std::ranges::replace(name, '.', '_');

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/scene/mesh.h"
+#include "engine/scene/mesh_size.h"
 #include "tests/support/mesh_checks.h"
 
 namespace engine {
@@ -254,6 +255,40 @@ TEST(MakeMesh, DispatchesOnKindAndRefusesObjAndBadTessellation) {
     params.kind = MeshKind::kTorus;
     params.torus_segments = 2;
     ASSERT_FALSE(make_mesh(params).has_value());
+}
+
+// The size the budget check reads before a mesh is made is the size make_mesh() makes: exact
+// triangles everywhere, exact vertices for the sphere and torus, an upper bound for the teapot
+// (its patches share welded edges).
+TEST(MeshSize, TheEstimateIsWhatMakeMeshMakes) {
+    for (const auto& [kind, a, b] :
+         std::vector<std::tuple<MeshKind, int, int>>{{MeshKind::kSphere, 2, 3},
+                                                     {MeshKind::kSphere, 7, 12},
+                                                     {MeshKind::kTorus, 3, 3},
+                                                     {MeshKind::kTorus, 9, 5},
+                                                     {MeshKind::kTeapot, 1, 0},
+                                                     {MeshKind::kTeapot, 6, 0}}) {
+        MeshParams p;
+        p.kind = kind;
+        p.sphere_rings = p.torus_rings = p.teapot_segments = a;
+        p.sphere_segments = p.torus_segments = b;
+        const auto size = generated_mesh_size(p);
+        ASSERT_TRUE(size.has_value());
+        const auto mesh = make_mesh(p);
+        ASSERT_TRUE(mesh.has_value());
+        EXPECT_EQ(size->triangles, mesh->triangle_count()) << a << " " << b;
+        if (kind == MeshKind::kTeapot) {
+            EXPECT_GE(size->vertices, mesh->vertices.size()) << a;
+        } else {
+            EXPECT_EQ(size->vertices, mesh->vertices.size()) << a << " " << b;
+        }
+        EXPECT_EQ(size->device_bytes(), size->vertices * 24 + size->triangles * 12);
+    }
+    MeshParams teapot;
+    teapot.kind = MeshKind::kTeapot;
+    teapot.teapot_segments = 1024;
+    EXPECT_EQ(generated_mesh_size(teapot)->triangles, 67108864u) << "known without making it";
+    EXPECT_FALSE(generated_mesh_size(MeshParams{}).has_value()) << "the cube needs no estimate";
 }
 
 }  // namespace
