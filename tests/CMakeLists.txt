@@ -299,6 +299,14 @@ add_test(NAME compile_check_no_raw_vulkan_function_pointers
 set_tests_properties(compile_check_vk_function_result_is_nodiscard
                      compile_check_no_raw_vulkan_function_pointers PROPERTIES LABELS unit)
 
+# The report's figures from a made-up report.json (issue 26 item 7): monotone times after the
+# median of the shininess runs, each mode's end labelled once without overlaps, and the heat
+# maps' colour-bar label inside the figure. /usr/bin/python3, as vkshade report runs the script.
+add_test(NAME report_plots_figures
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/accuracy/test_report_plots.py"
+          "${PROJECT_SOURCE_DIR}/app/report/report_plots.py")
+set_tests_properties(report_plots_figures PROPERTIES LABELS unit ENVIRONMENT "MPLBACKEND=Agg")
+
 # Install and package (issue 26, tests/install/): `cmake --install` into a scratch prefix, and
 # `cpack -G DEB` unpacked with `dpkg -x` into a scratch root; each runs the installed vkshade (a
 # capture of a sample scene by name; the viewer from lib/vkshade/ under Xvfb), reads the man page

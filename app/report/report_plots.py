@@ -45,23 +45,46 @@ def save(fig, out, name, dpi):
     plt.close(fig)
 
 
-def plot_error_vs_time(doc, out):
+def median_gpu_ms(cases, mode):
+    """{rings: median gpu_ms} over the shininess runs of `mode`.
+
+    Each case's time is already the median of its frames; the runs at different shininess draw
+    the same mesh over the same pixels (only the exponent differs), so they are repeats of one
+    cost. Their median keeps one slow run (another process on the cores) from bending a curve
+    back on itself at the coarse end, where all the times are within a millisecond.
+    """
+    by_rings = {}
+    for c in cases:
+        if c["mode"] == mode:
+            by_rings.setdefault(c["rings"], []).append(c["gpu_ms"])
+    return {r: float(np.median(t)) for r, t in by_rings.items()}
+
+
+def error_vs_time_figure(doc):
     cases, shin = doc["cases"], doc["config"]["shininess"]
     col = colours(shin)
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    for s in shin:
-        for mode in ("gouraud", "phong"):
+    for mode in ("gouraud", "phong"):
+        gpu_ms = median_gpu_ms(cases, mode)
+        ends = []
+        for s in shin:
             rows = series(cases, mode, s)
-            ax.plot([c["gpu_ms"] for c in rows], [c["rmse"] for c in rows], STYLE[mode],
+            ax.plot([gpu_ms[c["rings"]] for c in rows], [c["rmse"] for c in rows], STYLE[mode],
                     marker=MARKER[mode], color=col[s], markersize=4,
                     label=f"{mode}, shininess {s:g}")
-            last = rows[-1]
-            ax.annotate(f"{last['rings']}", (last["gpu_ms"], last["rmse"]), fontsize=7,
-                        textcoords="offset points", xytext=(4, -2), color=col[s])
+            if rows:
+                ends.append(rows[-1])
+        if ends:
+            # One label a mode: its curves end at one time (the median), and Phong's at one error.
+            top = max(ends, key=lambda c: c["rmse"])
+            ax.annotate(f"{mode}: {top['rings']} rings", (gpu_ms[top["rings"]], top["rmse"]),
+                        fontsize=7, textcoords="offset points", xytext=(-4, 6), ha="right",
+                        color="0.2")
     target_line(ax)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("GPU time per frame, ms (median, timestamp queries)")
+    ax.set_xlabel("GPU time per frame, ms (timestamp queries; median of the shininess runs, "
+                  "each the median of its frames)", fontsize=9)
     ax.set_ylabel("RMSE against the exact sphere")
     cfg = doc["config"]
     ax.set_title(f"Error against cost: rings {cfg['rings'][0]}..{cfg['rings'][-1]}, "
@@ -69,7 +92,11 @@ def plot_error_vs_time(doc, out):
     ax.grid(True, which="both", alpha=0.25)
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
-    save(fig, out, "error_vs_gpu_time.png", 110)
+    return fig
+
+
+def plot_error_vs_time(doc, out):
+    save(error_vs_time_figure(doc), out, "error_vs_gpu_time.png", 110)
 
 
 def plot_error_vs_rings(doc, out):
@@ -102,10 +129,11 @@ def plot_error_vs_rings(doc, out):
     save(fig, out, "error_vs_rings.png", 110)
 
 
-def plot_heat_maps(doc, out):
+def heat_maps_figure(doc, out):
+    """The figure of doc's maps (read from out), or None without maps."""
     maps = doc.get("maps", [])
     if not maps:
-        return
+        return None
     fig, axes = plt.subplots(2, len(maps), figsize=(3.4 * len(maps) + 1.0, 5.4), squeeze=False,
                              layout="constrained")
     norm = LogNorm(vmin=1e-5, vmax=1.0)
@@ -125,11 +153,18 @@ def plot_heat_maps(doc, out):
         for ax in (axes[0][i], axes[1][i]):
             ax.set_xticks([])
             ax.set_yticks([])
-    fig.colorbar(image, ax=axes[1].tolist(), shrink=0.8,
-                 label="|GPU − truth|, max over RGB (black: < 1e-5)")
+    # The bar is as tall as the error row; its label, on two short lines, fits inside it.
+    bar = fig.colorbar(image, ax=axes[1].tolist())
+    bar.set_label("|GPU − truth|, max over RGB\n(black: < 1e-5)", fontsize=8)
     fig.suptitle("Rendered image (top) and per-pixel error against the exact sphere (bottom; grey: "
                  "not compared)", fontsize=10)
-    save(fig, out, "heat_maps.png", 100)
+    return fig
+
+
+def plot_heat_maps(doc, out):
+    fig = heat_maps_figure(doc, out)
+    if fig is not None:
+        save(fig, out, "heat_maps.png", 100)
 
 
 def plot_normals(doc, out):
