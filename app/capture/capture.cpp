@@ -79,6 +79,7 @@ struct Renderer {
 bool captures_a_view(const Options& options) {
     return options.view.mode != engine::view::ViewMode::kSingle;
 }
+
 /// From 2^22 triangles a generated mesh takes seconds to make (a 1024-segment teapot, 2^26,
 /// minutes and gigabytes of host memory): the wait is announced in one line, unless --quiet.
 void note_big_mesh(const Options& options) {
