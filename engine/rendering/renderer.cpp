@@ -129,19 +129,11 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
 }
 
 Result<void> check_mesh_fits(const Context& context, const MeshParams& mesh) {
-    const std::optional<MeshSize> size = generated_mesh_size(mesh);
-    if (!size) {
-        return {};
+    if (!generated_mesh_size(mesh)) {
+        return {};  // no /proc/meminfo read for the meshes that need no budget
     }
     const Context::Heap local = context.largest_heap_with(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (size->device_bytes() <= local.bytes) {
-        return {};
-    }
-    return fail_input(mesh_size_param(mesh.kind),
-                      describe_mesh_size(mesh, *size) + ", about " +
-                          mebibytes(size->device_bytes()) +
-                          " of vertices and indices: more than the device's largest heap (" +
-                          mebibytes(local.bytes) + ")");
+    return check_mesh_budget(mesh, MeshBudget{local.bytes, host_available_bytes()});
 }
 
 Result<void> SceneRenderer::upload_object(const SceneParams& params) {

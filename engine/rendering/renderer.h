@@ -94,9 +94,10 @@ bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
 bool single_coverage(const SceneParams& params);
 
 /// A generated mesh (sphere, torus, teapot) whose vertices and indices exceed the device's
-/// largest heap is bad input naming its size parameter, known from `mesh` before it is made (the
-/// largest take minutes). SceneRenderer checks it before each mesh; a front end may call it
-/// first, to say nothing about a mesh it will not make.
+/// largest heap, or whose making would need more host memory than is available, is bad input
+/// naming its size parameter, known from `mesh` before it is made (the largest take minutes).
+/// SceneRenderer checks it before each mesh; a front end may call it first, to say nothing about a
+/// mesh it will not make.
 Result<void> check_mesh_fits(const Context& context, const MeshParams& mesh);
 
 class SceneRenderer {

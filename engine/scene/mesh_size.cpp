@@ -1,12 +1,58 @@
 // engine/scene/mesh_size.cpp — the generators' triangle and vertex counts, as closed forms.
 #include "engine/scene/mesh_size.h"
 
+#include <fstream>
+#include <limits>
+
 #include "engine/scene/mesh.h"
 
 namespace engine {
 
 uint64_t MeshSize::device_bytes() const {
     return vertices * sizeof(Vertex) + triangles * 3 * sizeof(uint32_t);
+}
+
+uint64_t MeshSize::host_peak_bytes() const {
+    // Per triangle: its 3 indices and id, half a vertex with its double-precision normal sums,
+    // the weld's hash entry, the reordered copy for the GPU and the vectors' growth slack; on a
+    // CPU driver (lavapipe) the device buffers are host memory too.
+    constexpr uint64_t kPeakBytesPerTriangle = 200;
+    return triangles * kPeakBytesPerTriangle;
+}
+
+uint64_t host_available_bytes() {
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    uint64_t kib = 0;
+    std::string unit;
+    while (meminfo >> key >> kib >> unit) {
+        if (key == "MemAvailable:") {
+            return kib * 1024;
+        }
+    }
+    return std::numeric_limits<uint64_t>::max();
+}
+
+Result<void> check_mesh_budget(const MeshParams& params, const MeshBudget& budget) {
+    const std::optional<MeshSize> size = generated_mesh_size(params);
+    if (!size) {
+        return {};
+    }
+    const Param param = mesh_size_param(params.kind);
+    if (size->device_bytes() > budget.device_heap_bytes) {
+        return fail_input(param, describe_mesh_size(params, *size) + ", about " +
+                                     mebibytes(size->device_bytes()) +
+                                     " of vertices and indices: more than the device's largest "
+                                     "heap (" +
+                                     mebibytes(budget.device_heap_bytes) + ")");
+    }
+    if (size->host_peak_bytes() > budget.host_available_bytes) {
+        return fail_input(param, describe_mesh_size(params, *size) + ", up to " +
+                                     mebibytes(size->host_peak_bytes()) +
+                                     " of host memory while it is made: more than the " +
+                                     mebibytes(budget.host_available_bytes) + " available");
+    }
+    return {};
 }
 
 std::optional<MeshSize> generated_mesh_size(const MeshParams& params) {

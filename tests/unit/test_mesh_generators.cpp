@@ -291,5 +291,34 @@ TEST(MeshSize, TheEstimateIsWhatMakeMeshMakes) {
     EXPECT_FALSE(generated_mesh_size(MeshParams{}).has_value()) << "the cube needs no estimate";
 }
 
+// The budget: the device's largest heap first, then the host memory available while the mesh is
+// made; each refusal names the size parameter and both sizes.
+TEST(MeshSize, AMeshBeyondTheDeviceHeapOrTheHostMemoryIsRefusedNamingItsParameter) {
+    MeshParams teapot;
+    teapot.kind = MeshKind::kTeapot;
+    teapot.teapot_segments = 1024;  // 2^26 triangles, 1537.5 MiB on the device
+    constexpr uint64_t kGiB = uint64_t{1} << 30;
+    EXPECT_TRUE(check_mesh_budget(teapot, {2 * kGiB, 16 * kGiB}).has_value());
+    const auto device = check_mesh_budget(teapot, {kGiB, 16 * kGiB});
+    ASSERT_FALSE(device.has_value());
+    EXPECT_EQ(device.error().param, Param::kTeapotSegments);
+    EXPECT_EQ(device.error().detail,
+              "1024 segments a patch side make a teapot of 67108864 triangles, about 1537.5 MiB "
+              "of vertices and indices: more than the device's largest heap (1024.0 MiB)");
+    const auto host = check_mesh_budget(teapot, {2 * kGiB, 8 * kGiB});
+    ASSERT_FALSE(host.has_value());
+    EXPECT_EQ(host.error().detail,
+              "1024 segments a patch side make a teapot of 67108864 triangles, up to 12800.0 MiB "
+              "of host memory while it is made: more than the 8192.0 MiB available");
+    MeshParams torus;
+    torus.kind = MeshKind::kTorus;
+    torus.torus_rings = torus.torus_segments = 4096;
+    const auto small_host = check_mesh_budget(torus, {2 * kGiB, kGiB});
+    ASSERT_FALSE(small_host.has_value());
+    EXPECT_EQ(small_host.error().param, Param::kTorusRings);
+    EXPECT_TRUE(check_mesh_budget(MeshParams{}, {0, 0}).has_value()) << "the cube: no budget";
+    EXPECT_GT(host_available_bytes(), 0u);
+}
+
 }  // namespace
 }  // namespace engine
