@@ -10,6 +10,7 @@
 #include "engine/core/pipeline_layout.h"
 #include "engine/scene/mesh_order.h"
 #include "engine/scene/mesh_parts.h"
+#include "engine/scene/mesh_size.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
@@ -127,7 +128,18 @@ Result<SceneRenderer::GpuMesh> SceneRenderer::upload(const Context& context, con
                    short_indices ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32};
 }
 
+Result<void> check_mesh_fits(const Context& context, const MeshParams& mesh) {
+    if (!generated_mesh_size(mesh)) {
+        return {};  // no /proc/meminfo read for the meshes that need no budget
+    }
+    const Context::Heap local = context.largest_heap_with(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    return check_mesh_budget(mesh, MeshBudget{local.bytes, host_available_bytes()});
+}
+
 Result<void> SceneRenderer::upload_object(const SceneParams& params) {
+    if (auto fits = check_mesh_fits(*context_, params.mesh); !fits) {
+        return fits;
+    }
     Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
                                                                       : make_mesh(params.mesh);
     if (!mesh) {
