@@ -300,6 +300,11 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!resume) {
         return std::unexpected(resume.error());
     }
+    if (resume->finished) {  // rewriting the record would only lose its timings
+        out << "vkshade: " << capture_record_path(options).string() << " is complete ("
+            << capture_frames(options).size() << " frames, every one checked); nothing to resume\n";
+        return {};
+    }
     const auto ffmpeg = ffmpeg_for(options);
     if (!ffmpeg) {
         return std::unexpected(ffmpeg.error());

@@ -1,6 +1,7 @@
 // app/capture/capture_record.cpp — capture.json and the --verbose account (capture_record.h).
 #include "app/capture/capture_record.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include "app/common/json_text.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/scene_json.h"
+#include "engine/core/atomic_file.h"
 #include "engine/scene/mesh_parts.h"
 
 namespace app {
@@ -70,10 +72,17 @@ engine::Result<void> write_with_frames(const fs::path& path, const nlohmann::jso
     if (log != nullptr) {
         text.resize(text.size() - 2);  // "\n}": the frames array goes before the brace
     }
+    // O_NOFOLLOW: a link planted under the temporary's name is not written through.
     const std::string temp = path.string() + ".tmp-" + std::to_string(::getpid());
-    std::FILE* file = std::fopen(temp.c_str(), "wb");
+    const int fd =
+        ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
+    std::FILE* file = fd < 0 ? nullptr : ::fdopen(fd, "wb");
     if (file == nullptr) {
-        return engine::fail(engine::Error::Kind::kIo, path.string() + ": " + std::strerror(errno));
+        const int why = errno;
+        if (fd >= 0) {
+            ::close(fd);
+        }
+        return engine::fail(engine::Error::Kind::kIo, path.string() + ": " + std::strerror(why));
     }
     errno = 0;
     bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
@@ -81,7 +90,9 @@ engine::Result<void> write_with_frames(const fs::path& path, const nlohmann::jso
         ok = ok && std::fputs(",\n  \"frames\": [", file) >= 0 && log->write_frames_json(file) &&
              std::fputs("]\n}", file) >= 0;
     }
-    ok = ok && std::fputs("\n", file) >= 0 && std::fflush(file) == 0;
+    // fsync before the rename: a crash must leave the old record or the new one, never an empty
+    // file under the record's name.
+    ok = ok && std::fputs("\n", file) >= 0 && std::fflush(file) == 0 && ::fsync(fd) == 0;
     const int error_number = errno != 0 ? errno : EIO;
     ok = (std::fclose(file) == 0) && ok;  // fclose reports delayed write errors (a full disk)
     if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
@@ -89,7 +100,7 @@ engine::Result<void> write_with_frames(const fs::path& path, const nlohmann::jso
         std::remove(temp.c_str());
         return engine::fail(engine::Error::Kind::kIo, path.string() + ": " + std::strerror(why));
     }
-    return {};
+    return engine::sync_folder(path.parent_path().empty() ? fs::path(".") : path.parent_path());
 }
 
 /// What every capture.json starts with: the scene, the device, how frames are named and where
@@ -251,6 +262,12 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
     doc["engine"] = engine;
     doc["summary"] = summary;
     mark_progress(doc, options, outcome.first, outcome.end, outcome.failure);
+    // The frames' renames are made durable before the record that lists them.
+    if (options.format != ImageFormat::kNone) {
+        if (auto synced = engine::sync_folder(options.out_dir); !synced) {
+            return synced;
+        }
+    }
     return write_with_frames(capture_record_path(options), doc, log.streaming() ? nullptr : &log);
 }
 

@@ -3,15 +3,18 @@
 #include "app/capture/capture_resume.h"
 
 #include <algorithm>
-#include <fstream>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <system_error>
 
 #include "app/capture/capture_record.h"
+#include "app/capture/frame_check.h"
 #include "app/capture/frame_name.h"
 #include "app/capture/shard.h"
 #include "app/common/json_text.h"
+#include "app/common/untrusted_file.h"
 #include "app/scene_io/scene_json.h"
 
 namespace app {
@@ -40,19 +43,79 @@ engine::Result<int> resumed_digits(const nlohmann::json& doc, const fs::path& js
     return digits;
 }
 
+/// The most bytes a record or its frames.jsonl may have: about 200 bytes a frame, for ten million.
+constexpr size_t kMaxRecordBytes = size_t{2} << 30;
+
 engine::Result<nlohmann::json> read_capture_json(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    auto text = read_untrusted_file(path, kMaxRecordBytes, "--resume: ");
+    if (!text) {
+        return std::unexpected(text.error());
+    }
+    if (!*text) {
         return engine::invalid_input("--resume: " + path.string() +
                                      " not found: there is no capture to resume");
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    nlohmann::json doc = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+    nlohmann::json doc = nlohmann::json::parse(**text, nullptr, /*allow_exceptions=*/false);
     if (!doc.is_object() || !doc.contains("scene")) {
         return engine::invalid_input("--resume: " + path.string() + " is not a capture.json");
     }
     return doc;
+}
+
+/// The frame number of a per-frame record, if it is one.
+std::optional<int> record_frame(const nlohmann::json& f) {
+    if (!f.is_object() || !f.contains("frame") || !f["frame"].is_number_integer()) {
+        return std::nullopt;
+    }
+    const auto k = f["frame"].get<int64_t>();
+    return k >= 0 && k <= int64_t{1} << 30 ? std::optional<int>(static_cast<int>(k)) : std::nullopt;
+}
+
+/// The earlier run's per-frame records by frame number: capture.json's, then (for a capture that
+/// streamed them) the lines of its frames.jsonl. A line cut short by a crash is no record.
+engine::Result<std::map<int, nlohmann::json>> earlier_records(const nlohmann::json& doc,
+                                                              const Options& options) {
+    std::map<int, nlohmann::json> records;
+    const nlohmann::json& frames = doc.value("frames", nlohmann::json::array());
+    for (const nlohmann::json& f : frames.is_array() ? frames : nlohmann::json::array()) {
+        if (const auto k = record_frame(f)) {
+            records.emplace(*k, f);
+        }
+    }
+    if (!doc.contains("frames_file")) {
+        return records;
+    }
+    auto text = read_untrusted_file(capture_stream_path(options), kMaxRecordBytes, "--resume: ");
+    if (!text) {
+        return std::unexpected(text.error());
+    }
+    std::istringstream in(text->value_or(""));
+    std::string line;
+    while (std::getline(in, line)) {
+        auto f = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+        if (const auto k = record_frame(f)) {
+            records.emplace(*k, std::move(f));
+        }
+    }
+    return records;
+}
+
+/// Checks the frame files from the block's first: the first frame that is missing or damaged.
+engine::Result<int> first_frame_to_render(const Options& options, const Block& block, int digits) {
+    std::string name;
+    int k = block.begin;
+    for (; options.format != ImageFormat::kNone && k < block.end; ++k) {
+        format_frame_name(name, k, digits, options.format);
+        auto check = check_frame_file(options.out_dir / name, options.format, options.scene.width,
+                                      options.scene.height, "--resume: ");
+        if (!check) {
+            return std::unexpected(check.error());
+        }
+        if (check->state != FrameCheck::State::kWhole) {
+            break;
+        }
+    }
+    return k;
 }
 
 /// Removes "<name>.tmp-<pid>" files a killed run left behind: never complete, never needed. Only
@@ -103,6 +166,14 @@ engine::Result<void> check_same_capture(nlohmann::json& doc, const fs::path& jso
 
 }  // namespace
 
+nlohmann::json unrecorded_frame(int frame, int digits, ImageFormat format, double fps) {
+    const nlohmann::json file = format == ImageFormat::kNone
+                                    ? nlohmann::json()
+                                    : nlohmann::json(frame_file_name(frame, digits, format));
+    return {{"frame", frame},      {"file", file},      {"t", double(frame) / fps},
+            {"frame_ms", nullptr}, {"gpu_ms", nullptr}, {"latency_ms", nullptr}};
+}
+
 engine::Result<ResumePoint> find_resume_point(const Options& options) {
     const Block block = capture_frames(options);  // [0, frames), or a --shard's frames
     ResumePoint point;
@@ -130,22 +201,33 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
     }
     point.name_digits = *digits;
     point.earlier_streamed = doc->contains("frames_file");
-    std::string name;
-    while (options.format != ImageFormat::kNone && point.first_frame < block.end) {
-        format_frame_name(name, point.first_frame, point.name_digits, options.format);
-        if (!fs::exists(options.out_dir / name)) {
-            break;
-        }
-        ++point.first_frame;
+    auto first = first_frame_to_render(options, block, point.name_digits);
+    if (!first) {
+        return std::unexpected(first.error());
     }
-    const nlohmann::json& frames = doc->value("frames", nlohmann::json::array());
-    for (const nlohmann::json& f : frames.is_array() ? frames : nlohmann::json::array()) {
-        const nlohmann::json* index = f.is_object() && f.contains("frame") ? &f["frame"] : nullptr;
-        if (index != nullptr && index->is_number_integer() &&
-            index->get<int64_t>() < point.first_frame && index->get<int64_t>() >= block.begin) {
-            point.earlier_frames.push_back(f);
-        }
+    point.first_frame = *first;
+    auto records = earlier_records(*doc, options);
+    if (!records) {
+        return std::unexpected(records.error());
     }
+    // One record a frame on disk, named by its number: never a name an earlier record gave.
+    bool all_recorded = true;
+    for (int k = block.begin; k < point.first_frame; ++k) {
+        const auto found = records->find(k);
+        nlohmann::json f = found != records->end() ? found->second : nlohmann::json();
+        all_recorded = all_recorded && f.is_object();
+        const nlohmann::json fresh =
+            unrecorded_frame(k, point.name_digits, options.format, options.scene.fps);
+        if (!f.is_object()) {
+            f = fresh;
+        }
+        f["file"] = fresh["file"];
+        f["t"] = fresh["t"];
+        point.earlier_frames.push_back(std::move(f));
+    }
+    point.finished = point.first_frame == block.end && all_recorded &&
+                     doc->value("partial", true) == false &&
+                     doc->value("frames_completed", -1) == block.end;
     remove_temporaries(options);
     return point;
 }

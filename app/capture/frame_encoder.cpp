@@ -207,7 +207,8 @@ engine::Result<void> FrameWriter::write_file(const PixelsRgba8& image, const std
     char suffix[32];
     std::snprintf(suffix, sizeof(suffix), ".tmp-%d", static_cast<int>(::getpid()));
     temp_path_.assign(path).append(suffix);  // reuses the string's storage
-    const int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    const int fd =
+        ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
     if (fd < 0) {
         return engine::fail(engine::Error::Kind::kIo, path + ": " + std::strerror(errno));
     }
@@ -215,6 +216,11 @@ engine::Result<void> FrameWriter::write_file(const PixelsRgba8& image, const std
     const bool encoded = format_ == ImageFormat::kPng ? encode_png(image, sink, done)
                                                       : encode_ppm(image, sink, done);
     int error_number = sink.error();
+    // fsync before the rename, so a crash leaves no empty or partial file under a frame's name
+    // (the folder is synced once, before the record that lists the frames is written).
+    if (error_number == 0 && encoded && ::fsync(fd) != 0) {
+        error_number = errno;
+    }
     // close reports write errors that were delayed (a full disk on some file systems).
     if (::close(fd) != 0 && error_number == 0) {
         error_number = errno;

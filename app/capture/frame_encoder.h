@@ -52,9 +52,10 @@ class FrameWriter {
     FrameWriter(const FrameWriter&) = delete;
     FrameWriter& operator=(const FrameWriter&) = delete;
 
-    /// Encodes `image` into `path` through "<path>.tmp-<pid>" and a rename, so a reader never
-    /// sees a half-written frame; `done` runs as soon as `image` is no longer read (a PNG once
-    /// compressed, a PPM once converted, before its write). Errors name the file
+    /// Encodes `image` into `path` through "<path>.tmp-<pid>" (not through a link put there),
+    /// fsync and a rename, so a reader never sees a half-written frame, nor a crash leaves one;
+    /// `done` runs as soon as `image` is no longer read (a PNG once compressed, a PPM once
+    /// converted, before its write). Errors name the file
     /// ("DIR/frame_0003.png: File too large").
     engine::Result<void> write_file(const PixelsRgba8& image, const std::string& path,
                                     const SourceDone& done = {});

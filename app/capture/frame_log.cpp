@@ -46,23 +46,12 @@ bool is_earlier(const nlohmann::json& record, int first) {
     return frame >= 0 && frame < first;
 }
 
-/// Writes the earlier records a resumed streaming capture keeps into `out`, one a line: those of
-/// capture.json and those of the old frames.jsonl, of frames before `first`.
-void copy_earlier_lines(const fs::path& old_stream, const ResumePoint& resume, std::ostream& out) {
+/// Writes the earlier records a resumed streaming capture keeps into `out`, one a line (--resume
+/// gathered them from the old capture.json and frames.jsonl, app/capture/capture_resume.h).
+void copy_earlier_lines(const ResumePoint& resume, std::ostream& out) {
     for (const nlohmann::json& record : resume.earlier_frames) {
         if (is_earlier(record, resume.first_frame)) {
             out << json_text(record) << '\n';
-        }
-    }
-    if (!resume.earlier_streamed) {
-        return;
-    }
-    std::ifstream in(old_stream);
-    std::string line;
-    while (std::getline(in, line)) {
-        const auto record = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-        if (is_earlier(record, resume.first_frame)) {
-            out << line << '\n';
         }
     }
 }
@@ -156,7 +145,7 @@ engine::Result<void> FrameLog::open_stream(const fs::path& path, const ResumePoi
     const std::string temp = stream_path_ + ".tmp-" + std::to_string(::getpid());
     {
         std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        copy_earlier_lines(path, resume, out);
+        copy_earlier_lines(resume, out);
         out.flush();
         if (!out) {
             std::remove(temp.c_str());

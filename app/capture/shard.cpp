@@ -29,13 +29,15 @@ std::filesystem::path capture_record_path(const Options& options) {
            (options.shard ? shard_record_name(*options.shard) : std::string("capture.json"));
 }
 
-std::filesystem::path capture_stream_path(const Options& options) {
-    if (!options.shard) {
-        return options.out_dir / "frames.jsonl";
-    }
-    std::string name = shard_record_name(*options.shard);  // "shard-2-of-4.json"
+std::string shard_stream_name(const Shard& shard) {
+    std::string name = shard_record_name(shard);  // "shard-2-of-4.json"
     name.replace(name.size() - 5, 5, ".frames.jsonl");
-    return options.out_dir / name;
+    return name;
+}
+
+std::filesystem::path capture_stream_path(const Options& options) {
+    return options.out_dir /
+           (options.shard ? shard_stream_name(*options.shard) : std::string("frames.jsonl"));
 }
 
 nlohmann::json shard_json(const Shard& shard, int frames) {

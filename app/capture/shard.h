@@ -32,6 +32,9 @@ std::optional<Shard> parse_shard_record_name(std::string_view name);
 /// Where the capture writes its record: <out>/capture.json, or <out>/shard-I-of-N.json.
 std::filesystem::path capture_record_path(const Options& options);
 
+/// "shard-02-of-16.frames.jsonl": where shard `shard` streams its per-frame records.
+std::string shard_stream_name(const Shard& shard);
+
 /// Where a long capture streams its per-frame records (app/capture/frame_log.h):
 /// <out>/frames.jsonl, or <out>/shard-I-of-N.frames.jsonl, so shards sharing a folder never share
 /// the file.

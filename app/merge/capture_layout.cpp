@@ -3,16 +3,16 @@
 #include "app/merge/capture_layout.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <sstream>
 
 #include "app/capture/frame_log.h"
 #include "app/capture/frame_name.h"
+#include "app/capture/shard.h"
+#include "app/common/json_text.h"
 #include "app/common/stats.h"
+#include "app/common/untrusted_file.h"
 
 namespace app {
 namespace {
@@ -58,15 +58,43 @@ bool read_format(const json& doc, ShardRecord& r) {
     return true;
 }
 
-engine::Result<json> parse_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return engine::invalid_input("merge: cannot read " + path.string() + " (" +
-                                     std::strerror(errno) + ")");
+/// The most bytes a record or a frames.jsonl may have: about 200 bytes a frame, for ten million.
+constexpr size_t kMaxRecordBytes = size_t{2} << 30;
+
+/// The text of the record file at `path`, read without following a symbolic link.
+engine::Result<std::string> read_record_text(const fs::path& path) {
+    auto read = read_untrusted_file(path, kMaxRecordBytes, "merge: ");
+    if (!read) {
+        return std::unexpected(read.error());
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    json doc = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+    if (!*read) {
+        return engine::invalid_input("merge: " + path.string() + ": no such file");
+    }
+    return std::move(**read);
+}
+
+/// The frames' size and name padding; false when the record lacks them or they cannot be ours.
+bool read_frame_geometry(const json& doc, ShardRecord& r) {
+    const auto width = int_field(doc["scene"], "width");
+    const auto height = int_field(doc["scene"], "height");
+    const auto digits = doc.contains("frame_name_digits") ? int_field(doc, "frame_name_digits")
+                                                          : std::optional<int>(kMinFrameDigits);
+    if (!width || !height || *width == 0 || *height == 0 || !digits || *digits > 10 ||
+        *digits < frame_name_digits(r.frames)) {
+        return false;
+    }
+    r.width = static_cast<uint32_t>(*width);
+    r.height = static_cast<uint32_t>(*height);
+    r.digits = *digits;
+    return true;
+}
+
+engine::Result<json> parse_file(const fs::path& path) {
+    auto text = read_record_text(path);
+    if (!text) {
+        return std::unexpected(text.error());
+    }
+    json doc = json::parse(*text, nullptr, /*allow_exceptions=*/false);
     if (doc.is_discarded() || !doc.is_object()) {
         return engine::invalid_input("merge: " + path.string() +
                                      " is not a shard record (not a JSON object)");
@@ -76,11 +104,11 @@ engine::Result<json> parse_file(const fs::path& path) {
 
 /// The per-frame records of a JSON Lines file, one object a line.
 engine::Result<json> read_frame_lines(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return engine::invalid_input("merge: cannot read " + path.string() + " (" +
-                                     std::strerror(errno) + ")");
+    auto text = read_record_text(path);
+    if (!text) {
+        return std::unexpected(text.error());
     }
+    std::istringstream in(std::move(*text));
     json frames = json::array();
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
@@ -156,8 +184,8 @@ json shard_entry(const ShardRecord& s) {
 
 }  // namespace
 
-std::string capture_frame_file(int frame, int frames, ImageFormat format) {
-    return frame_file_name(frame, frame_name_digits(frames), format);
+std::string capture_frame_file(int frame, int digits, ImageFormat format) {
+    return frame_file_name(frame, digits, format);
 }
 
 std::string capture_record_file() {
@@ -181,14 +209,27 @@ engine::Result<ShardRecord> read_shard_record(const fs::path& dir, const fs::pat
             " is not a shard record (it lacks the shard, scene, summary format, "
             "partial or frames_completed field)");
     }
+    if (!read_frame_geometry(*doc, r)) {
+        return engine::invalid_input(
+            "merge: " + path.string() +
+            " is not a shard record of this vkshade (its scene has no width and height, or its "
+            "frame_name_digits is not 4..10 or too few for its frames)");
+    }
     r.partial = (*doc)["partial"].get<bool>();
     r.frames_completed = *completed;
     if (doc->contains("stopped_by") && (*doc)["stopped_by"].is_string()) {
         r.stopped_by = (*doc)["stopped_by"].get<std::string>();
     }
-    if (doc->contains("frames_file") && (*doc)["frames_file"].is_string()) {
-        // A long shard streamed its per-frame records beside its record (app/capture/frame_log.h).
-        auto streamed = read_frame_lines(dir / (*doc)["frames_file"].get<std::string>());
+    if (doc->contains("frames_file")) {
+        // A long shard streamed its per-frame records beside its record (app/capture/frame_log.h),
+        // under the name its index gives: a record naming another file names no file of ours.
+        const std::string name = shard_stream_name(r.shard);
+        if ((*doc)["frames_file"] != name) {
+            return engine::invalid_input("merge: " + path.string() + " names " +
+                                         json_text((*doc)["frames_file"]) +
+                                         " as its frames_file, not " + name);
+        }
+        auto streamed = read_frame_lines(dir / name);
         if (!streamed) {
             return std::unexpected(streamed.error());
         }
@@ -235,7 +276,7 @@ json merged_capture_json(const std::vector<ShardRecord>& shards) {
     json doc = {{"vkshade_version", first.doc["vkshade_version"]},
                 {"scene", record_scene(first)},
                 {"device", first.doc.value("device", json::object())},
-                {"frame_name_digits", frame_name_digits(first.frames)},
+                {"frame_name_digits", first.digits},
                 {"pipelines", first.doc.value("pipelines", json::array())},
                 {"engine", first.doc.value("engine", json::object())},
                 {"summary", summary_over(shards)},

@@ -19,9 +19,9 @@
 
 namespace app {
 
-/// The file name of frame `frame` of a capture of `frames` frames in `format`, as the capture
-/// names it (app/capture/frame_encoder.h).
-std::string capture_frame_file(int frame, int frames, ImageFormat format);
+/// The file name of frame `frame` padded to `digits` in `format`, as the capture names it
+/// (app/capture/frame_name.h). Merge takes every name from here, never from a record's strings.
+std::string capture_frame_file(int frame, int digits, ImageFormat format);
 
 /// The name of the record a whole (or merged) capture writes: "capture.json".
 std::string capture_record_file();
@@ -34,14 +34,18 @@ struct ShardRecord {
     Block block;     ///< the frames its record says it covers
     int frames = 0;  ///< the whole capture's --frames
     ImageFormat format = ImageFormat::kPng;
+    int digits = 4;      ///< the padding of its frame names ("frame_name_digits")
+    uint32_t width = 0;  ///< the frames' size, from the record's scene
+    uint32_t height = 0;
     bool partial = true;
     int frames_completed = 0;  ///< frames [block.begin, frames_completed) are on disk
     std::string stopped_by;    ///< why it stopped early, when its record says
     nlohmann::json doc;        ///< the whole record
 };
 
-/// Reads the shard record at `path` (found in `dir`). A file that cannot be read, is not JSON or
-/// lacks a field is kInvalidInput, one line naming the file.
+/// Reads the shard record at `path` (found in `dir`) and the per-frame records it streamed (under
+/// the name its shard index gives, never one the record names). A file that cannot be read, is a
+/// symbolic link, is not JSON or lacks a field is kInvalidInput, one line naming the file.
 engine::Result<ShardRecord> read_shard_record(const std::filesystem::path& dir,
                                               const std::filesystem::path& path);
 

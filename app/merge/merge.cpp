@@ -2,8 +2,10 @@
 // capture, copies or moves their frames into DIR and writes the capture.json a single run would.
 //
 // Everything is checked first (app/merge/merge_plan.h): bad input is one line, exit 2, and nothing
-// is written to --out, which is not even created. Frames are copied through a temporary name and
-// a rename, and capture.json is written last, so a folder with a capture.json is a whole capture.
+// is written to --out, which is not even created. A frame is copied from the bytes that were read
+// and checked (app/capture/frame_check.h; a symbolic link is never followed), through a temporary
+// name, fsync and a rename; the folder is fsync'd and capture.json is written last, so a folder
+// with a capture.json is a whole capture, after a crash too.
 #include <unistd.h>
 
 // GCC 12's false -Wnull-dereference in libstdc++'s string code when CLI11's parser is inlined
@@ -17,6 +19,7 @@
 #include <system_error>
 #include <vector>
 
+#include "app/capture/frame_check.h"
 #include "app/capture/frame_log.h"
 #include "app/cli/commands.h"
 #include "app/common/command.h"
@@ -107,30 +110,29 @@ Result<void> check_out(const fs::path& out, const MergePlan& plan) {
     return {};
 }
 
-/// Copies `from` to `to` through a temporary name in `to`'s folder and a rename.
-Result<void> copy_whole(const fs::path& from, const fs::path& to) {
-    const fs::path tmp = to.string() + ".tmp-" + std::to_string(::getpid());
-    std::error_code ec;
-    fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
-    if (!ec) {
-        fs::rename(tmp, to, ec);
+/// Copies the frame `from` to `to`: read once without following a link, checked, and written
+/// from those bytes through a temporary name, fsync and a rename (the folder is synced later).
+Result<void> copy_whole(const MergePlan& plan, const fs::path& from, const fs::path& to) {
+    auto check = check_frame_file(from, plan.format, plan.width, plan.height, "merge: ");
+    if (!check) {
+        return std::unexpected(check.error());
     }
-    if (ec) {
-        fs::remove(tmp, ec);
-        return io_error("cannot copy " + from.string() + " to " + to.string() + " (" +
-                        ec.message() + ")");
+    if (check->state != FrameCheck::State::kWhole) {  // changed since the plan checked it
+        return merge_invalid(from.string() + " changed while merging (" +
+                             (check->state == FrameCheck::State::kMissing ? "gone" : check->why) +
+                             ")");
     }
-    return {};
+    return engine::write_bytes_atomic(to, check->bytes, engine::SyncFolder::kNo);
 }
 
-Result<void> transfer(const fs::path& from, const fs::path& to, bool move) {
+Result<void> transfer(const MergePlan& plan, const fs::path& from, const fs::path& to, bool move) {
     if (!move) {
-        return copy_whole(from, to);
+        return copy_whole(plan, from, to);
     }
     std::error_code ec;
-    fs::rename(from, to, ec);
+    fs::rename(from, to, ec);  // renames a link itself, were one put there since the check
     if (ec == std::errc::cross_device_link) {  // another file system: copy, then remove
-        if (auto copied = copy_whole(from, to); !copied) {
+        if (auto copied = copy_whole(plan, from, to); !copied) {
             return copied;
         }
         fs::remove(from, ec);
@@ -151,7 +153,7 @@ Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move)
         }
         for (int k = s.block.begin; k < s.block.end; ++k) {
             const fs::path from = frame_source(plan, s, k);
-            if (auto done = transfer(from, out / from.filename(), move); !done) {
+            if (auto done = transfer(plan, from, out / from.filename(), move); !done) {
                 return std::unexpected(done.error());
             }
             ++moved;
@@ -172,7 +174,7 @@ Result<void> stream_long_frames(nlohmann::json& merged, const fs::path& out) {
         text += json_text(f) + "\n";
     }
     const fs::path path = out / "frames.jsonl";
-    if (auto w = engine::write_file_atomic(path, {text.begin(), text.end()}); !w) {
+    if (auto w = engine::write_bytes_atomic(path, text); !w) {
         return std::unexpected(w.error());
     }
     merged.erase("frames");
@@ -190,12 +192,17 @@ Result<std::string> run_merge(const MergeOptions& o) {
     }
     std::error_code ec;
     fs::create_directories(o.out, ec);
-    if (ec) {
-        return io_error("cannot create --out " + o.out.string() + " (" + ec.message() + ")");
+    if (ec || !fs::is_directory(o.out, ec)) {  // bad input, as for a capture's --out: exit 2
+        return merge_invalid("--out " + o.out.string() + ": cannot create the folder (" +
+                             (ec ? ec.message() : std::string("not a folder")) + ")");
     }
     auto moved = gather_frames(*plan, o.out, o.move);
     if (!moved) {
         return std::unexpected(moved.error());
+    }
+    // The frames' names are durable before the record that lists them is written.
+    if (auto synced = engine::sync_folder(o.out); !synced) {
+        return std::unexpected(synced.error());
     }
     nlohmann::json merged = merged_capture_json(plan->shards);
     if (auto streamed = stream_long_frames(merged, o.out); !streamed) {
@@ -203,7 +210,7 @@ Result<std::string> run_merge(const MergeOptions& o) {
     }
     const std::string text = json_text(merged, 2) + "\n";
     const fs::path record = o.out / capture_record_file();
-    if (auto w = engine::write_file_atomic(record, {text.begin(), text.end()}); !w) {
+    if (auto w = engine::write_bytes_atomic(record, text); !w) {
         return std::unexpected(w.error());
     }
     return "vkshade merge: " + std::to_string(plan->frames) + " frames from " +

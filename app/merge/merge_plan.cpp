@@ -7,9 +7,11 @@
 #include <string>
 #include <system_error>
 
+#include "app/capture/frame_check.h"
 #include "app/capture/shard.h"
 #include "app/common/json_text.h"
 #include "app/common/record_folders.h"
+#include "app/common/text.h"
 
 namespace app {
 
@@ -73,6 +75,10 @@ Result<void> check_same_capture(const ShardRecord& ref, const ShardRecord& r) {
         return merge_invalid(p + " and " + q +
                              " show different views (--view, --split, --diff-scale)");
     }
+    if (r.digits != ref.digits) {
+        return merge_invalid(p + " pads its frame names to " + std::to_string(r.digits) +
+                             " digits, " + q + " to " + std::to_string(ref.digits));
+    }
     if (r.format != ref.format) {
         return merge_invalid(p + " and " + q + " wrote their frames in different formats");
     }
@@ -100,6 +106,8 @@ Result<void> check_block(const ShardRecord& r) {
                              (r.stopped_by.empty() ? "" : "; stopped by " + r.stopped_by) +
                              "); rerun that task, --resume continues it");
     }
+    // Exactly one record for each frame of the block, under the name its number gives: the
+    // merged capture.json lists what the shards rendered, and nothing a record made up.
     std::set<int64_t> seen;
     for (const nlohmann::json& f : record_frames(r)) {
         const bool numbered =
@@ -107,8 +115,20 @@ Result<void> check_block(const ShardRecord& r) {
         const int64_t k = numbered ? f["frame"].get<int64_t>() : -1;
         if (k < r.block.begin || k >= r.block.end || !seen.insert(k).second) {
             return merge_invalid(p + " lists a frame record outside its " + frame_span(r.block) +
-                                 " or twice: " + json_text(f));
+                                 " or twice: " + one_line(json_text(f)));
         }
+        const std::string name = capture_frame_file(static_cast<int>(k), r.digits, r.format);
+        if (!f.contains("file") || f["file"] != name) {
+            return merge_invalid(p + " names frame " + std::to_string(k) + "'s file " +
+                                 one_line(json_text(f.value("file", nlohmann::json()))) + ", not " +
+                                 name);
+        }
+    }
+    if (seen.size() != static_cast<size_t>(r.block.size())) {
+        return merge_invalid(p + " lists " + std::to_string(seen.size()) +
+                             " frame records for its " + std::to_string(r.block.size()) +
+                             " frames (" + frame_span(r.block) +
+                             "); rerun that task with --resume to rebuild it");
     }
     return {};
 }
@@ -145,21 +165,33 @@ Result<std::vector<ShardRecord>> by_index(std::vector<ShardRecord> all) {
     return ordered;
 }
 
+/// Every frame file of every shard, checked as a frame of the capture: a symbolic link or other
+/// non-file is an error naming it; missing or damaged frames are listed.
 Result<void> check_frame_files(const MergePlan& plan) {
     std::vector<std::string> missing;
-    size_t count = 0;
+    std::vector<std::string> damaged;
     for (const ShardRecord& s : plan.shards) {
         for (int k = s.block.begin; k < s.block.end; ++k) {
             const fs::path file = frame_source(plan, s, k);
-            std::error_code ec;
-            if (!fs::is_regular_file(file, ec) || fs::file_size(file, ec) == 0 || ec) {
-                ++count;
+            auto check = check_frame_file(file, plan.format, plan.width, plan.height, "merge: ");
+            if (!check) {
+                return std::unexpected(check.error());
+            }
+            if (check->state == FrameCheck::State::kMissing) {
                 missing.push_back(file.string());
+            } else if (check->state == FrameCheck::State::kDamaged) {
+                damaged.push_back(file.string() + " (" + check->why + ")");
             }
         }
     }
-    if (count > 0) {
-        return merge_invalid(std::to_string(count) + (count == 1 ? " frame is" : " frames are") +
+    if (!damaged.empty()) {
+        return merge_invalid(
+            std::to_string(damaged.size()) + (damaged.size() == 1 ? " frame is" : " frames are") +
+            " damaged: " + listing(damaged) + "; rerun its task with --resume to redo it");
+    }
+    if (!missing.empty()) {
+        return merge_invalid(std::to_string(missing.size()) +
+                             (missing.size() == 1 ? " frame is" : " frames are") +
                              " missing: " + listing(missing));
     }
     return {};
@@ -168,7 +200,7 @@ Result<void> check_frame_files(const MergePlan& plan) {
 }  // namespace
 
 fs::path frame_source(const MergePlan& plan, const ShardRecord& shard, int frame) {
-    return shard.dir / capture_frame_file(frame, plan.frames, plan.format);
+    return shard.dir / capture_frame_file(frame, plan.digits, plan.format);
 }
 
 Result<MergePlan> plan_merge(const std::vector<fs::path>& dirs) {
@@ -188,6 +220,9 @@ Result<MergePlan> plan_merge(const std::vector<fs::path>& dirs) {
     MergePlan plan;
     plan.frames = all.front().frames;
     plan.format = all.front().format;
+    plan.digits = all.front().digits;
+    plan.width = all.front().width;
+    plan.height = all.front().height;
     auto ordered = by_index(std::move(all));
     if (!ordered) {
         return std::unexpected(ordered.error());

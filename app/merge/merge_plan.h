@@ -5,7 +5,10 @@
 // shard record, a record that is not one, shards of another scene, frame count, format, shard
 // count or vkshade version, a shard given twice (overlapping), a record whose frames are not its
 // block, a half-written shard (a task killed mid-way: its record is marked partial), a missing
-// shard and a missing frame file. Each is kInvalidInput, one line naming the folder or file.
+// shard and a missing frame file. Nothing in a folder is trusted: frame names come from frame
+// numbers and the records' digit count, every record must list exactly its block's frames under
+// those names, and every frame file is checked (app/capture/frame_check.h) before it is counted;
+// a symbolic link is refused. Each is kInvalidInput, one line naming the folder or file.
 #pragma once
 
 #include <filesystem>
@@ -24,6 +27,9 @@ struct MergePlan {
     std::vector<ShardRecord> shards;  ///< one per index 0..N-1, in index order
     int frames = 0;                   ///< the whole capture's --frames
     ImageFormat format = ImageFormat::kPng;
+    int digits = 4;  ///< the padding of every frame name (the shards agree on it)
+    uint32_t width = 0;
+    uint32_t height = 0;
 };
 
 /// Finds and checks the shard records in `dirs` (one folder is fine: shards that shared it).
