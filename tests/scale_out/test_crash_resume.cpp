@@ -1,0 +1,131 @@
+// tests/scale_out/test_crash_resume.cpp — crash consistency (issue 25, item 2): a capture or a
+// shard killed outright (SIGKILL: the OOM killer, a lost node, a scheduler's KillWait) at a random
+// moment, then rerun with --resume, is the uninterrupted capture: the same frame files byte for
+// byte and a complete record (frames_completed == N, partial false, every frame listed once).
+// The moments are seeded, so a failure reruns the same way.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/scale_out/shard_runs.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using vkshade_test::frame_name;
+using vkshade_test::fresh_dir;
+using vkshade_test::read_json;
+using vkshade_test::RunOutput;
+using vkshade_test::test_dir;
+using vkshade_test::vkshade;
+
+// Long enough that a kill lands mid-capture on a fast machine (lavapipe renders a 32x24 frame in
+// well under a millisecond), short enough to keep each run about a second.
+constexpr int kFrames = 1200;
+
+std::vector<std::string> scene(const fs::path& out, const std::string& shard = "") {
+    std::vector<std::string> args{
+        "--frames",  std::to_string(kFrames), "--size", "32x24", "--move-light", "--quiet", "--out",
+        out.string()};
+    if (!shard.empty()) {
+        args.insert(args.end(), {"--shard", shard});
+    }
+    return args;
+}
+
+/// Starts `args`, waits for frame `frame`'s file in `out` and `delay` more, then kills it with
+/// SIGKILL. Returns false when the run had finished first (the kill then tested nothing).
+bool kill_at(const std::vector<std::string>& args, const fs::path& out, int frame,
+             std::chrono::microseconds delay, const std::string& name) {
+    vkshade_test::Child run(VKSHADE_BINARY, args, test_dir() / ("log_" + name));
+    EXPECT_TRUE(vkshade_test::wait_for_file(out / frame_name(frame), std::chrono::seconds(120)))
+        << run.err();
+    std::this_thread::sleep_for(delay);
+    run.send(SIGKILL);
+    return run.wait() == 128 + SIGKILL;
+}
+
+/// Expects `dir` to hold the capture in `single`: every frame byte for byte, the same record
+/// but for timings and where the resumed run started.
+void expect_uninterrupted(const fs::path& single, const fs::path& dir, const std::string& record) {
+    for (int k = 0; k < kFrames; ++k) {
+        ASSERT_EQ(vkshade_test::read_file(single / frame_name(k)),
+                  vkshade_test::read_file(dir / frame_name(k)))
+            << frame_name(k) << " differs";
+    }
+    EXPECT_TRUE(vkshade_test::leftover_temporaries(dir).empty());
+    json a = vkshade_test::comparable(read_json(single / "capture.json"));
+    json b = vkshade_test::comparable(read_json(dir / record));
+    EXPECT_EQ(b["partial"], false);
+    EXPECT_EQ(b["frames_completed"], kFrames);
+    // Where the resumed run started, and the order in which it happened to create the same
+    // pipelines (its first frame decides which is needed first), are no part of the capture.
+    for (json* doc : {&a, &b}) {
+        doc->erase("resumed_from");
+        std::sort((*doc)["pipelines"].begin(), (*doc)["pipelines"].end());
+    }
+    EXPECT_TRUE(a == b) << json::diff(a, b).dump();
+}
+
+/// A random moment in a run: the frame whose file appears, and a few hundred microseconds more.
+struct Moment {
+    int frame;
+    std::chrono::microseconds delay;
+};
+Moment random_moment(unsigned seed, int first, int last) {
+    std::mt19937 random(seed);
+    return {std::uniform_int_distribution<int>(first, last)(random),
+            std::chrono::microseconds(std::uniform_int_distribution<int>(0, 900)(random))};
+}
+
+TEST(CrashResume, SigkillAtRandomMomentsThenResumeIsTheUninterruptedCapture) {
+    const fs::path single = fresh_dir("single");
+    ASSERT_EQ(vkshade(scene(single), "single").exit_code, 0);
+    int killed = 0;
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const fs::path dir = fresh_dir("run" + std::to_string(seed));
+        const Moment m = random_moment(seed, 1, kFrames * 3 / 4);
+        killed += kill_at(scene(dir), dir, m.frame, m.delay, "run" + std::to_string(seed)) ? 1 : 0;
+        std::vector<std::string> again = scene(dir);
+        again.push_back("--resume");
+        const RunOutput r = vkshade(again, "resume" + std::to_string(seed));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        expect_uninterrupted(single, dir, "capture.json");
+    }
+    EXPECT_GE(killed, 4) << "most runs finished before their kill: the test tested little";
+}
+
+TEST(CrashResume, AKilledShardResumedMergesToTheUninterruptedCapture) {
+    const fs::path single = fresh_dir("single");
+    ASSERT_EQ(vkshade(scene(single), "single").exit_code, 0);
+    for (unsigned seed = 7; seed <= 8; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const fs::path dir = fresh_dir("shared" + std::to_string(seed));
+        ASSERT_EQ(vkshade(scene(dir, "0/2"), "shard0").exit_code, 0);
+        const Moment m = random_moment(seed, kFrames / 2 + 1, kFrames * 7 / 8);
+        EXPECT_TRUE(kill_at(scene(dir, "1/2"), dir, m.frame, m.delay, "shard1"));
+        std::vector<std::string> again = scene(dir, "1/2");
+        again.push_back("--resume");
+        const RunOutput r = vkshade(again, "resume" + std::to_string(seed));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const json record = read_json(dir / "shard-1-of-2.json");
+        EXPECT_EQ(record["frames_completed"], kFrames);
+        EXPECT_EQ(record["frames"].size(), static_cast<size_t>(kFrames / 2));
+        const fs::path merged = fresh_dir("merged" + std::to_string(seed));
+        const RunOutput m2 = vkshade({"merge", "--out", merged.string(), dir.string()}, "merge");
+        ASSERT_EQ(m2.exit_code, 0) << m2.err;
+        expect_uninterrupted(single, merged, "capture.json");
+    }
+}
+
+}  // namespace
