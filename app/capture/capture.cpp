@@ -19,11 +19,13 @@
 #include <thread>
 #include <vector>
 
+#include "app/capture/capture_folder.h"
 #include "app/capture/capture_loop.h"
 #include "app/capture/capture_record.h"
 #include "app/capture/capture_resume.h"
 #include "app/capture/encoder_pool.h"
 #include "app/capture/shard.h"
+#include "app/common/folder_lock.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/obj_loader.h"
 #include "engine/core/pipeline_cache.h"
@@ -58,6 +60,34 @@ engine::Result<void> prepare_out_dir(const fs::path& dir) {
     }
     ::close(fd);
     ::unlink(probe.c_str());
+    return {};
+}
+
+/// Under the folder's lock: --overwrite removes the other capture's files, --resume its own
+/// temporaries.
+engine::Result<void> clear_out_dir(const Options& options) {
+    if (options.overwrite) {
+        auto removed = remove_capture_files(options.out_dir);
+        if (!removed) {
+            return std::unexpected(removed.error());
+        }
+    }
+    if (options.resume) {
+        remove_own_temporaries(options);
+    }
+    return {};
+}
+
+/// A --resume of a finished capture: its leftover temporaries go (under its lock), nothing else
+/// is written; rewriting the record would only lose its timings.
+engine::Result<void> report_finished(const Options& options, std::ostream& out) {
+    auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
+    if (!lock) {
+        return std::unexpected(lock.error());
+    }
+    remove_own_temporaries(options);
+    out << "vkshade: " << capture_record_path(options).string() << " is complete ("
+        << capture_frames(options).size() << " frames, every one checked); nothing to resume\n";
     return {};
 }
 
@@ -300,10 +330,11 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!resume) {
         return std::unexpected(resume.error());
     }
-    if (resume->finished) {  // rewriting the record would only lose its timings
-        out << "vkshade: " << capture_record_path(options).string() << " is complete ("
-            << capture_frames(options).size() << " frames, every one checked); nothing to resume\n";
-        return {};
+    if (auto one = check_one_capture(options, resume->name_digits); !one) {
+        return std::unexpected(one.error());
+    }
+    if (resume->finished) {
+        return report_finished(options, out);
     }
     const auto ffmpeg = ffmpeg_for(options);
     if (!ffmpeg) {
@@ -316,6 +347,13 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     // Every input has been checked by now: only now is anything written.
     if (auto dir = prepare_out_dir(options.out_dir); !dir) {
         return dir;
+    }
+    auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
+    if (!lock) {
+        return std::unexpected(lock.error());
+    }
+    if (auto cleared = clear_out_dir(options); !cleared) {
+        return cleared;
     }
     auto log = FrameLog::open(options, *resume, resume->name_digits, tuning.log);
     if (!log) {

@@ -118,19 +118,6 @@ engine::Result<int> first_frame_to_render(const Options& options, const Block& b
     return k;
 }
 
-/// Removes "<name>.tmp-<pid>" files a killed run left behind: never complete, never needed. Only
-/// this capture's own: a shard leaves the other shards' in a shared folder alone.
-void remove_temporaries(const Options& options) {
-    std::error_code ec;
-    for (const fs::directory_entry& entry : fs::directory_iterator(options.out_dir, ec)) {
-        const std::string name = entry.path().filename().string();
-        const size_t tmp = name.find(".tmp-");
-        if (tmp != std::string::npos && capture_owns_file(options, name.substr(0, tmp))) {
-            fs::remove(entry.path(), ec);
-        }
-    }
-}
-
 /// Whether the capture.json at `json_path` (read into `doc`) was made with the same scene, view
 /// and format as `options` ask for: --resume only continues the same capture. (Not const: a
 /// record without "scene" reads as null there, as operator[] makes it.)
@@ -165,6 +152,17 @@ engine::Result<void> check_same_capture(nlohmann::json& doc, const fs::path& jso
 }
 
 }  // namespace
+
+void remove_own_temporaries(const Options& options) {
+    std::error_code ec;
+    for (const fs::directory_entry& entry : fs::directory_iterator(options.out_dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const size_t tmp = name.find(".tmp-");
+        if (tmp != std::string::npos && capture_owns_file(options, name.substr(0, tmp))) {
+            fs::remove(entry.path(), ec);
+        }
+    }
+}
 
 nlohmann::json unrecorded_frame(int frame, int digits, ImageFormat format, double fps) {
     const nlohmann::json file = format == ImageFormat::kNone
@@ -228,7 +226,6 @@ engine::Result<ResumePoint> find_resume_point(const Options& options) {
     point.finished = point.first_frame == block.end && all_recorded &&
                      doc->value("partial", true) == false &&
                      doc->value("frames_completed", -1) == block.end;
-    remove_temporaries(options);
     return point;
 }
 

@@ -41,8 +41,12 @@ nlohmann::json unrecorded_frame(int frame, int digits, ImageFormat format, doubl
 /// `options`, or one whose frame names are too narrow for --frames, is kInvalidInput naming the
 /// file, as is a symbolic link in place of the record or a frame; a shard whose record is missing
 /// starts afresh. earlier_frames then holds one record for each frame before first_frame, in
-/// frame order, its "file" the name its number gives. Leftover temporary files of an interrupted
-/// run are removed.
+/// frame order, its "file" the name its number gives.
 engine::Result<ResumePoint> find_resume_point(const Options& options);
+
+/// Removes "<name>.tmp-<pid>" files a killed run of this capture left in --out: never complete,
+/// never needed. Only this capture's own (a shard leaves the other shards' alone), and only once
+/// its lock is held (app/common/folder_lock.h), so never a live twin's.
+void remove_own_temporaries(const Options& options);
 
 }  // namespace app

@@ -58,6 +58,9 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
     cli.add_flag("--resume", o.resume,
                  "continue the capture in --out from its first missing frame (same flags)")
         ->group("Output");
+    cli.add_flag("--overwrite", o.overwrite,
+                 "replace another capture's files in --out (frames, records), nothing else")
+        ->group("Output");
     cli.add_flag("--verbose", o.verbose, "list the pipelines and resources the engine created")
         ->group("Output");
 }

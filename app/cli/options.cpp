@@ -180,6 +180,13 @@ Result<Options> parse_as_typed(int argc, const char* const* argv, const SceneCom
     if (options.resume && options.mode != Mode::kCapture) {
         return engine::invalid_input("--resume: needs --frames N (it continues a capture)");
     }
+    if (options.overwrite && options.mode != Mode::kCapture) {
+        return engine::invalid_input("--overwrite: needs --frames N (it replaces a capture)");
+    }
+    if (options.overwrite && options.resume) {
+        return engine::invalid_input(
+            "--overwrite: not with --resume (one replaces the capture, the other continues it)");
+    }
     if (auto shard = check_shard_option(options); !shard) {
         return std::unexpected(shard.error());
     }

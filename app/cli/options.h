@@ -48,6 +48,8 @@ struct Options {
     bool vsync = true;                             ///< --vsync on|off (viewer: FIFO or not)
     PresentChoice present = PresentChoice::kAuto;  ///< --present auto|swapchain|shm (viewer)
     std::string help_text;                         ///< filled for kHelp
+    bool overwrite = false;            ///< --overwrite: replace another capture in out_dir
+                                       ///< (app/capture/capture_folder.h)
     bool resume = false;               ///< --resume: continue the partial capture in out_dir
                                        ///< (app/capture/capture_resume.h)
     std::filesystem::path scene_file;  ///< --scene: read before the flags, which override it

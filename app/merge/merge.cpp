@@ -23,6 +23,7 @@
 #include "app/capture/frame_log.h"
 #include "app/cli/commands.h"
 #include "app/common/command.h"
+#include "app/common/folder_lock.h"
 #include "app/common/json_text.h"
 #include "app/common/text.h"
 #include "app/merge/merge_plan.h"
@@ -195,6 +196,12 @@ Result<std::string> run_merge(const MergeOptions& o) {
     if (ec || !fs::is_directory(o.out, ec)) {  // bad input, as for a capture's --out: exit 2
         return merge_invalid("--out " + o.out.string() + ": cannot create the folder (" +
                              (ec ? ec.message() : std::string("not a folder")) + ")");
+    }
+    // One writer of the merged record at a time (a capture into the same folder takes it too).
+    auto lock =
+        FolderLock::take(lock_path_for(o.out / capture_record_file()), "merge: --out ", stderr);
+    if (!lock) {
+        return std::unexpected(lock.error());
     }
     auto moved = gather_frames(*plan, o.out, o.move);
     if (!moved) {
