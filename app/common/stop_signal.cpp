@@ -16,6 +16,8 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 
 struct sigaction g_previous_int {};
 struct sigaction g_previous_term {};
+struct sigaction g_previous_hup {};
+struct sigaction g_previous_xfsz {};
 
 extern "C" void record_stop_signal(int signal_number) {
     if (!g_polled.load()) {
@@ -47,11 +49,20 @@ StopOnSignals::StopOnSignals() {
     g_polled.store(false);
     install(SIGINT, g_previous_int);
     install(SIGTERM, g_previous_term);
+    install(SIGHUP, g_previous_hup);
+    // A write past RLIMIT_FSIZE (ulimit -f, a scheduler's file-size limit) then fails with EFBIG,
+    // reported with the file's name like a full disk, instead of killing the process mid-write.
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGXFSZ, &ignore, &g_previous_xfsz);
 }
 
 StopOnSignals::~StopOnSignals() {
     sigaction(SIGINT, &g_previous_int, nullptr);
     sigaction(SIGTERM, &g_previous_term, nullptr);
+    sigaction(SIGHUP, &g_previous_hup, nullptr);
+    sigaction(SIGXFSZ, &g_previous_xfsz, nullptr);
 }
 
 int stop_signal() {
@@ -65,6 +76,8 @@ const char* stop_signal_name(int signal_number) {
             return "SIGINT";
         case SIGTERM:
             return "SIGTERM";
+        case SIGHUP:
+            return "SIGHUP";
         default:
             return "a signal";
     }

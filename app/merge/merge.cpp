@@ -25,6 +25,7 @@
 #include "app/common/command.h"
 #include "app/common/folder_lock.h"
 #include "app/common/json_text.h"
+#include "app/common/stop_signal.h"
 #include "app/common/text.h"
 #include "app/merge/merge_plan.h"
 #include "engine/core/atomic_file.h"
@@ -153,6 +154,11 @@ Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move)
             continue;  // a shared folder merged in place: its frames are where they belong
         }
         for (int k = s.block.begin; k < s.block.end; ++k) {
+            if (const int signal_number = stop_signal(); signal_number != 0) {
+                return io_error(std::string("stopped by ") + stop_signal_name(signal_number) +
+                                " after " + std::to_string(moved) + " frames, each whole; " +
+                                "no capture.json written: rerun the same merge to finish it");
+            }
             const fs::path from = frame_source(plan, s, k);
             if (auto done = transfer(plan, from, out / from.filename(), move); !done) {
                 return std::unexpected(done.error());
@@ -191,6 +197,9 @@ Result<std::string> run_merge(const MergeOptions& o) {
     if (auto out = check_out(o.out, *plan); !out) {
         return std::unexpected(out.error());
     }
+    // From here a signal stops the merge between two frames (stop_signal() arms it): every
+    // file written is whole, and the temporary of a frame being written is never left.
+    (void)stop_signal();
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec || !fs::is_directory(o.out, ec)) {  // bad input, as for a capture's --out: exit 2
@@ -234,7 +243,12 @@ int run_merge_command(int argc, const char* const* argv) {
         })) {
         return *done;
     }
+    const StopOnSignals stop_on_signals;  // SIGINT, SIGTERM, SIGHUP: stop between frames
     auto line = run_merge(*options);
+    if (const int signal_number = stop_signal(); !line && signal_number != 0) {
+        (void)report_error(line.error());
+        return 128 + signal_number;
+    }
     if (!line) {
         return report_error(line.error());
     }

@@ -86,6 +86,11 @@ TEST(StopSignal, SigtermFinishesTheFramesInFlightMarksCapturePartialAndExits143)
     expect_clean_stop(SIGTERM, 143, "SIGTERM");
 }
 
+TEST(StopSignal, SighupFinishesTheFramesInFlightMarksCapturePartialAndExits129) {
+    // A closed terminal or a scheduler's hang-up stops the capture like SIGTERM.
+    expect_clean_stop(SIGHUP, 129, "SIGHUP");
+}
+
 TEST(Resume, ContinuesFromTheFirstMissingFrameWithTheSameImages) {
     const fs::path out = fresh_dir("out");
     const std::vector<std::string> args = {"--frames",     "5",       "--size", "64x48",
@@ -173,6 +178,23 @@ TEST(FullDisk, IsReportedWithTheFileNameExit1AndLeavesNoTruncatedFrame) {
     // The capture stops at the failure instead of rendering the other 49 frames for nothing.
     const nlohmann::json doc = read_json(out / "capture.json");
     EXPECT_EQ(doc["partial"], true);
+}
+
+// `ulimit -f` as a user or a scheduler sets it: SIGXFSZ keeps its default action (kill) in the
+// shell, so only vkshade's own handling turns the write past the limit into an error line.
+TEST(FullDisk, AFileSizeLimitIsReportedAsFileTooLargeNotKilledBySigxfsz) {
+    const fs::path out = fresh_dir("out");
+    const auto run =
+        run_child("/bin/bash",
+                  {"-c", "ulimit -f 6 && exec \"$0\" \"$@\"", VKSHADE_BINARY, "--frames", "50",
+                   "--size", "256x192", "--quiet", "--out", out.string()},
+                  log_dir("run"));
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    EXPECT_NE(run.err.find(": File too large"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("(Success)"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;
+    EXPECT_TRUE(leftover_temporaries(out).empty());
+    EXPECT_EQ(read_json(out / "capture.json")["partial"], true);
 }
 
 }  // namespace

@@ -128,4 +128,26 @@ TEST(CrashResume, AKilledShardResumedMergesToTheUninterruptedCapture) {
     }
 }
 
+TEST(CrashResume, AnInterruptedMergeLeavesWholeFilesAndIsRerun) {
+    const fs::path shards = fresh_dir("shards");
+    ASSERT_EQ(vkshade(scene(shards, "0/1"), "shard").exit_code, 0);
+    const fs::path merged = fresh_dir("merged");
+    vkshade_test::Child merge(VKSHADE_BINARY, {"merge", "--out", merged.string(), shards.string()},
+                              test_dir() / "log_merge");
+    ASSERT_TRUE(vkshade_test::wait_for_file(merged / frame_name(100), std::chrono::seconds(120)))
+        << merge.err();
+    merge.send(SIGINT);
+    // 1200 frames, each written with an fsync: the merge is far from done at frame 100.
+    EXPECT_EQ(merge.wait(), 128 + SIGINT) << merge.err();
+    EXPECT_NE(merge.err().find("merge: stopped by SIGINT after "), std::string::npos)
+        << merge.err();
+    EXPECT_FALSE(fs::exists(merged / "capture.json"));
+    EXPECT_TRUE(vkshade_test::leftover_temporaries(merged).empty());
+    EXPECT_FALSE(fs::exists(merged / "capture.json.lock"));
+    const RunOutput again =
+        vkshade({"merge", "--out", merged.string(), shards.string()}, "merge_again");
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_EQ(read_json(merged / "capture.json")["frames"].size(), static_cast<size_t>(kFrames));
+}
+
 }  // namespace
