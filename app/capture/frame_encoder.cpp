@@ -216,9 +216,9 @@ engine::Result<void> FrameWriter::write_file(const PixelsRgba8& image, const std
     const bool encoded = format_ == ImageFormat::kPng ? encode_png(image, sink, done)
                                                       : encode_ppm(image, sink, done);
     int error_number = sink.error();
-    // fsync before the rename, so a crash leaves no empty or partial file under a frame's name
+    // fdatasync before the rename, so a crash leaves no empty or partial file under a frame's name
     // (the folder is synced once, before the record that lists the frames is written).
-    if (error_number == 0 && encoded && ::fsync(fd) != 0) {
+    if (error_number == 0 && encoded && ::fdatasync(fd) != 0) {
         error_number = errno;
     }
     // close reports write errors that were delayed (a full disk on some file systems).

@@ -10,6 +10,11 @@ namespace fs = std::filesystem;
 engine::Result<std::vector<fs::path>> record_files(const fs::path& dir, const RecordKind& kind) {
     std::error_code ec;
     const fs::file_status status = fs::status(dir, ec);
+    // A folder behind one this process may not enter (a 0700 parent) is not "missing".
+    if (ec && status.type() == fs::file_type::none) {
+        return engine::invalid_input(kind.error_prefix + "cannot reach the folder " + dir.string() +
+                                     " (" + ec.message() + ")");
+    }
     if (!fs::exists(status)) {
         return engine::invalid_input(kind.error_prefix + dir.string() + ": no such folder");
     }

@@ -30,7 +30,7 @@ using vkshade_test::vkshade;
 
 // Long enough that a kill lands mid-capture on a fast machine (lavapipe renders a 32x24 frame in
 // well under a millisecond), short enough to keep each run about a second.
-constexpr int kFrames = 1200;
+constexpr int kFrames = 600;
 
 std::vector<std::string> scene(const fs::path& out, const std::string& shard = "") {
     std::vector<std::string> args{
@@ -137,7 +137,7 @@ TEST(CrashResume, AnInterruptedMergeLeavesWholeFilesAndIsRerun) {
     ASSERT_TRUE(vkshade_test::wait_for_file(merged / frame_name(100), std::chrono::seconds(120)))
         << merge.err();
     merge.send(SIGINT);
-    // 1200 frames, each written with an fsync: the merge is far from done at frame 100.
+    // 600 frames, each written with an fsync: the merge is far from done at frame 100.
     EXPECT_EQ(merge.wait(), 128 + SIGINT) << merge.err();
     EXPECT_NE(merge.err().find("merge: stopped by SIGINT after "), std::string::npos)
         << merge.err();

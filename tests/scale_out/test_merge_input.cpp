@@ -65,33 +65,89 @@ void write_text(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
 }
 
+/// A folder that user nobody can reach whatever the test tree's parents are (a clone in a 0700
+/// home, a `mktemp -d` folder): made with mkdtemp in /tmp and opened to everyone, removed after.
+class ReachableByNobody {
+  public:
+    ReachableByNobody() {
+        std::string name = (fs::temp_directory_path() / "vkshade-merge-XXXXXX").string();
+        if (::mkdtemp(name.data()) != nullptr) {
+            dir_ = name;
+            fs::permissions(dir_, fs::perms::all);
+        }
+    }
+    ~ReachableByNobody() {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    ReachableByNobody(const ReachableByNobody&) = delete;
+    ReachableByNobody& operator=(const ReachableByNobody&) = delete;
+    const fs::path& dir() const { return dir_; }
+
+  private:
+    fs::path dir_;
+};
+
+/// Runs `vkshade merge --out <dir>/out dirs...` as user nobody (setpriv, util-linux) and expects
+/// it refused with one line holding `needle`, --out not created.
+void expect_refused_as_nobody(const fs::path& dir, const std::vector<fs::path>& dirs,
+                              const std::string& needle) {
+    const fs::path out = dir / "out";
+    std::vector<std::string> args{"--reuid=65534", "--regid=65534", "--clear-groups",
+                                  VKSHADE_BINARY,  "merge",         "--out",
+                                  out.string()};
+    for (const fs::path& d : dirs) {
+        args.push_back(d.string());
+    }
+    const RunOutput r =
+        vkshade_test::run_child("/usr/bin/setpriv", args, test_dir() / "log_nobody");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(MergeInput, AnUnreadableFolderIsNamed) {
     const std::vector<fs::path> good = shards(2, {0, 1});
     expect_refused({good[0], good[1], test_dir() / "nowhere"}, "nowhere: no such folder");
     write_text(test_dir() / "a_file", "x");
     expect_refused({good[0], test_dir() / "a_file"}, "a_file is not a folder");
-    // A folder this process may not list. Root reads every folder, so as root the merge runs as
-    // nobody (setpriv, util-linux): the shard folders' parents are world-readable.
-    const fs::path locked = fresh_dir("locked");
-    fs::copy(good[1], locked);
-    fs::permissions(locked, fs::perms::owner_all);
     if (::getuid() != 0) {
+        // A folder this process may not list, and one behind a parent it may not enter.
+        const fs::path locked = fresh_dir("locked");
+        fs::copy(good[1], locked);
+        fs::permissions(locked, fs::perms::none);
         expect_refused({good[0], locked}, "cannot read the folder");
-    } else {
-        const fs::path out = test_dir() / "merged_as_nobody";
-        fs::remove_all(out);
-        const RunOutput r = vkshade_test::run_child(
-            "/usr/bin/setpriv",
-            {"--reuid=65534", "--regid=65534", "--clear-groups", VKSHADE_BINARY, "merge", "--out",
-             out.string(), good[0].string(), locked.string()},
-            test_dir() / "log_nobody");
-        EXPECT_EQ(r.exit_code, 2) << r.err;
-        EXPECT_NE(r.err.find("cannot read the folder " + locked.string()), std::string::npos)
-            << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_FALSE(fs::exists(out));
+        fs::permissions(locked, fs::perms::owner_all);
+        const fs::path parent = fresh_dir("private");
+        fs::create_directories(parent / "shard1");
+        fs::copy(good[1], parent / "shard1");
+        fs::permissions(parent, fs::perms::none);
+        expect_refused(
+            {good[0], parent / "shard1"},
+            "cannot reach the folder " + (parent / "shard1").string() + " (Permission denied)");
+        fs::permissions(parent, fs::perms::owner_all);
+        return;
     }
-    fs::permissions(locked, fs::perms::all);
+    // Root reads every folder, so the merge runs as nobody, on copies of the shards in a folder
+    // nobody can reach.
+    const ReachableByNobody staging;
+    ASSERT_FALSE(staging.dir().empty());
+    const fs::path shard0 = staging.dir() / "shard0";
+    const fs::path locked = staging.dir() / "locked";
+    const fs::path parent = staging.dir() / "private";
+    for (const fs::path& d : {shard0, locked, parent / "shard1"}) {
+        fs::create_directories(d);
+        fs::copy(d == shard0 ? good[0] : good[1], d);
+        fs::permissions(d, fs::perms::all);
+    }
+    fs::permissions(locked, fs::perms::owner_all);  // nobody may not list it
+    fs::permissions(parent, fs::perms::owner_all);  // nobody may not enter it
+    expect_refused_as_nobody(staging.dir(), {shard0, locked},
+                             "cannot read the folder " + locked.string());
+    expect_refused_as_nobody(
+        staging.dir(), {shard0, parent / "shard1"},
+        "cannot reach the folder " + (parent / "shard1").string() + " (Permission denied)");
 }
 
 TEST(MergeInput, AFolderWithoutShardRecordsIsRefused) {
