@@ -68,14 +68,15 @@ Result<EnvIndex> slurm_index(const EnvLookup& env, long long id, const std::stri
                     true};
 }
 
-/// I from the first scheduler variable that is set (Slurm, then Kubernetes, then GNU parallel).
+/// I from the innermost scheduler whose variable is set: GNU parallel (run inside a Slurm task or
+/// a pod, its PARALLEL_SEQ is this process's own), then Kubernetes, then Slurm.
 Result<EnvIndex> index_from_env(const EnvLookup& env, const std::string& prefix) {
-    auto slurm = env_integer(env, "SLURM_ARRAY_TASK_ID", 0, prefix);
-    if (!slurm) {
-        return std::unexpected(slurm.error());
+    auto seq = env_integer(env, "PARALLEL_SEQ", 1, prefix);
+    if (!seq) {
+        return std::unexpected(seq.error());
     }
-    if (*slurm) {
-        return slurm_index(env, **slurm, prefix);
+    if (*seq) {
+        return EnvIndex{static_cast<int>(**seq - 1), "PARALLEL_SEQ - 1", false};
     }
     auto k8s = env_integer(env, "JOB_COMPLETION_INDEX", 0, prefix);
     if (!k8s) {
@@ -84,17 +85,17 @@ Result<EnvIndex> index_from_env(const EnvLookup& env, const std::string& prefix)
     if (*k8s) {
         return EnvIndex{static_cast<int>(**k8s), "JOB_COMPLETION_INDEX", false};
     }
-    auto seq = env_integer(env, "PARALLEL_SEQ", 1, prefix);
-    if (!seq) {
-        return std::unexpected(seq.error());
+    auto slurm = env_integer(env, "SLURM_ARRAY_TASK_ID", 0, prefix);
+    if (!slurm) {
+        return std::unexpected(slurm.error());
     }
-    if (*seq) {
-        return EnvIndex{static_cast<int>(**seq - 1), "PARALLEL_SEQ - 1", false};
+    if (*slurm) {
+        return slurm_index(env, **slurm, prefix);
     }
     return engine::invalid_input(
         prefix +
-        "I is auto but none of SLURM_ARRAY_TASK_ID (Slurm), JOB_COMPLETION_INDEX "
-        "(Kubernetes) or PARALLEL_SEQ (GNU parallel) is set");
+        "I is auto but none of PARALLEL_SEQ (GNU parallel), JOB_COMPLETION_INDEX "
+        "(Kubernetes) or SLURM_ARRAY_TASK_ID (Slurm) is set");
 }
 
 Result<int> count_from_env(const EnvLookup& env, const std::string& prefix) {
@@ -204,6 +205,11 @@ Result<Shard> parse_shard(const std::string& flag, std::string_view text, const 
     auto from_env = index_from_env(env, prefix);
     if (!from_env) {
         return std::unexpected(from_env.error());
+    }
+    // N from the Slurm array but I from a scheduler inside it would number another split.
+    if (!from_env->slurm && is_auto(parts[1])) {
+        return engine::invalid_input(prefix + "I comes from " + from_env->source +
+                                     ", inside the Slurm array N would come from: give N");
     }
     // A Slurm array of another size than N would render some blocks twice or never.
     if (from_env->slurm && !is_auto(parts[1])) {

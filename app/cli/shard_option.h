@@ -42,11 +42,13 @@ using EnvLookup = std::function<const char*(const char*)>;
 /// The process environment (std::getenv).
 EnvLookup process_environment();
 
-/// Parses `I/N` (`flag` names the flag in errors). I is an integer >= 0 or `auto`: under Slurm
-/// SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN (divided by SLURM_ARRAY_TASK_STEP when that is
-/// above 1), else JOB_COMPLETION_INDEX (Kubernetes Indexed Jobs), else PARALLEL_SEQ - 1 (GNU
-/// parallel). N is an integer >= 1 or `auto`: SLURM_ARRAY_TASK_COUNT. A missing, malformed or
-/// inconsistent value is kInvalidInput, one line naming the variable.
+/// Parses `I/N` (`flag` names the flag in errors); an explicit I/N never reads the environment.
+/// I is an integer >= 0 or `auto`, from the innermost scheduler: PARALLEL_SEQ - 1 (GNU parallel,
+/// also when it runs inside a Slurm task or a pod), else JOB_COMPLETION_INDEX (Kubernetes Indexed
+/// Jobs), else SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN (divided by SLURM_ARRAY_TASK_STEP when
+/// that is above 1). N is an integer >= 1 or `auto`: SLURM_ARRAY_TASK_COUNT, only when I is
+/// Slurm's too. A missing, malformed or inconsistent value is kInvalidInput, one line naming the
+/// variable.
 engine::Result<Shard> parse_shard(const std::string& flag, std::string_view text,
                                   const EnvLookup& env);
 

@@ -80,6 +80,26 @@ TEST(Shard, AutoIndexFromTheEnvironmentPicksTheBlock) {
     EXPECT_TRUE(fs::exists(out / frame_name(1)));
 }
 
+TEST(Shard, AnExplicitShardBeatsTheSchedulerAndTheInnermostSchedulerWins) {
+    // Rerunning task 1 of 4 by hand as a one-task Slurm array: its variables say 0 of 1.
+    const fs::path out = fresh_dir("out");
+    ChildOptions rerun;
+    rerun.extra_env = {"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_MIN=1",
+                       "SLURM_ARRAY_TASK_COUNT=1", "PARALLEL_SEQ=", "JOB_COMPLETION_INDEX="};
+    std::vector<std::string> args = scene_args(kFrames);
+    args.insert(args.end(), {"--out", out.string(), "--shard", "1/4"});
+    ASSERT_EQ(vkshade(args, "rerun", rerun).exit_code, 0);
+    EXPECT_TRUE(fs::exists(out / "shard-1-of-4.json"));
+    EXPECT_FALSE(fs::exists(out / "shard-0-of-1.json"));
+    // GNU parallel inside a Slurm task: parallel's job number picks the block.
+    ChildOptions nested;
+    nested.extra_env = {"SLURM_ARRAY_TASK_ID=0", "SLURM_ARRAY_TASK_MIN=0",
+                        "SLURM_ARRAY_TASK_COUNT=1", "PARALLEL_SEQ=3", "JOB_COMPLETION_INDEX="};
+    args.back() = "auto/4";
+    ASSERT_EQ(vkshade(args, "nested", nested).exit_code, 0);
+    EXPECT_TRUE(fs::exists(out / "shard-2-of-4.json"));
+}
+
 TEST(Shard, AnAutoIndexWithNoSchedulerIsOneLineNamingTheVariablesAndWritesNothing) {
     const fs::path out = fresh_dir("out");
     std::vector<std::string> args = scene_args(kFrames);

@@ -76,20 +76,31 @@ TEST(ShardOption, TakesExplicitIndexAndCount) {
     EXPECT_EQ(parse_ok("1/4", {{"PARALLEL_SEQ", "3"}}), (Shard{1, 4}));
 }
 
-TEST(ShardOption, AutoIndexComesFromSlurmThenKubernetesThenGnuParallel) {
+TEST(ShardOption, AutoIndexComesFromTheInnermostScheduler) {
     EXPECT_EQ(parse_ok("auto/4", {{"SLURM_ARRAY_TASK_ID", "12"}, {"SLURM_ARRAY_TASK_MIN", "10"}}),
               (Shard{2, 4}));
     EXPECT_EQ(parse_ok("auto/4", {{"JOB_COMPLETION_INDEX", "3"}}), (Shard{3, 4}));
     EXPECT_EQ(parse_ok("auto/4", {{"PARALLEL_SEQ", "1"}}), (Shard{0, 4}));
     EXPECT_EQ(parse_ok("AUTO/4", {{"PARALLEL_SEQ", "4"}}), (Shard{3, 4}));
-    // Slurm first, then Kubernetes, then GNU parallel.
+    // GNU parallel inside a Slurm task or a pod: parallel's job is this process.
     EXPECT_EQ(parse_ok("auto/4", {{"SLURM_ARRAY_TASK_ID", "1"},
                                   {"SLURM_ARRAY_TASK_MIN", "0"},
                                   {"JOB_COMPLETION_INDEX", "2"},
                                   {"PARALLEL_SEQ", "4"}}),
-              (Shard{1, 4}));
+              (Shard{3, 4}));
     EXPECT_EQ(parse_ok("auto/4", {{"JOB_COMPLETION_INDEX", "2"}, {"PARALLEL_SEQ", "4"}}),
+              (Shard{3, 4}));
+    // A pod's index beats a Slurm array's variables.
+    EXPECT_EQ(parse_ok("auto/4", {{"SLURM_ARRAY_TASK_ID", "1"},
+                                  {"SLURM_ARRAY_TASK_MIN", "0"},
+                                  {"JOB_COMPLETION_INDEX", "2"}}),
               (Shard{2, 4}));
+    // An explicit I/N beats every variable (rerunning one task by hand).
+    EXPECT_EQ(parse_ok("1/4", {{"SLURM_ARRAY_TASK_ID", "0"},
+                               {"SLURM_ARRAY_TASK_MIN", "0"},
+                               {"SLURM_ARRAY_TASK_COUNT", "1"},
+                               {"PARALLEL_SEQ", "3"}}),
+              (Shard{1, 4}));
 }
 
 TEST(ShardOption, AutoCountComesFromSlurm) {
@@ -131,6 +142,13 @@ TEST(ShardOption, RefusesMissingOrInconsistentVariablesNamingThem) {
     expect_refused("auto/4", {{"JOB_COMPLETION_INDEX", "4"}}, "JOB_COMPLETION_INDEX = 4");
     expect_refused("auto/4", {{"PARALLEL_SEQ", "0"}}, "PARALLEL_SEQ");
     expect_refused("auto/4", {{"PARALLEL_SEQ", "5"}}, "PARALLEL_SEQ - 1 = 4");
+    // N from the Slurm array and I from GNU parallel inside it are two different splits.
+    expect_refused("auto/auto",
+                   {{"SLURM_ARRAY_TASK_ID", "0"},
+                    {"SLURM_ARRAY_TASK_MIN", "0"},
+                    {"SLURM_ARRAY_TASK_COUNT", "2"},
+                    {"PARALLEL_SEQ", "1"}},
+                   "I comes from PARALLEL_SEQ - 1, inside the Slurm array N would come from");
 }
 
 TEST(ShardOption, RefusesMalformedText) {
