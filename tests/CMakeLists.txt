@@ -197,6 +197,7 @@ vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_
     scale_out/test_hostile_folders.cpp
     scale_out/test_crash_resume.cpp
     scale_out/test_one_capture.cpp
+    scale_out/test_run_record.cpp
     scale_out/test_report_shards.cpp
   LIBS vkshade_test_support nlohmann_json::nlohmann_json)
 

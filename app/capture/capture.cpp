@@ -24,6 +24,7 @@
 #include "app/capture/capture_record.h"
 #include "app/capture/capture_resume.h"
 #include "app/capture/encoder_pool.h"
+#include "app/capture/run_host.h"
 #include "app/capture/shard.h"
 #include "app/common/folder_lock.h"
 #include "app/common/stop_signal.h"
@@ -178,16 +179,19 @@ std::string summary_line(const Options& options, const FrameLog& log, const Capt
     if (!options.video.empty()) {
         to += (to.empty() ? "" : " and ") + options.video.string();
     }
+    // A shard's line says which shard it is: every task's log of a job array reads alike else.
+    const std::string who = options.shard ? "shard " + to_string(*options.shard) + ": " : "";
     char line[1024];
     // A compare view shows both shadings: it is named instead of the one --shading.
     const char* shown = captures_a_view(options) ? engine::view::to_string(options.view.mode)
                                                  : engine::to_string(scene.shading);
     std::snprintf(line, sizeof(line),
-                  "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f | GPU ms "
-                  "median %s | latency ms median %.2f | %.1f frames/s",
-                  frames, shown, scene.width, scene.height, to.empty() ? "no images" : to.c_str(),
-                  log.frame_ms_quantile(0.5), log.frame_ms_quantile(0.95), gpu_text,
-                  log.latency_ms_median(), o.wall_s > 0.0 ? frames / o.wall_s : 0.0);
+                  "vkshade: %s%d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f | GPU "
+                  "ms median %s | latency ms median %.2f | %.1f frames/s",
+                  who.c_str(), frames, shown, scene.width, scene.height,
+                  to.empty() ? "no images" : to.c_str(), log.frame_ms_quantile(0.5),
+                  log.frame_ms_quantile(0.95), gpu_text, log.latency_ms_median(),
+                  o.wall_s > 0.0 ? frames / o.wall_s : 0.0);
     return line;
 }
 
@@ -289,7 +293,7 @@ engine::Result<std::filesystem::path> ffmpeg_for(const Options& options) {
 }  // namespace
 
 unsigned capture_encoder_threads() {
-    return std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+    return std::clamp(usable_cpus(), 1u, 4u);
 }
 
 uint32_t capture_frame_slots() {
@@ -297,7 +301,7 @@ uint32_t capture_frame_slots() {
     // slot than encoder threads lets every thread encode while the next frame renders; without
     // one (2 cores, 2 encoders) the extra slot only costs a frame of memory.
     const unsigned threads = capture_encoder_threads();
-    return std::thread::hardware_concurrency() > threads ? threads + 1 : threads;
+    return usable_cpus() > threads ? threads + 1 : threads;
 }
 
 std::vector<std::string> mapped_window_system_libraries() {

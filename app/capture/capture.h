@@ -43,7 +43,8 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
 /// wayland-client WSI libraries in every process; those are not counted.)
 std::vector<std::string> mapped_window_system_libraries();
 
-/// The number of encoder threads a capture uses on this machine.
+/// The number of encoder threads a capture uses: the CPUs this process may use (its affinity
+/// and cgroup quota, app/capture/run_host.h), 1 to 4.
 unsigned capture_encoder_threads();
 
 /// The number of frame slots (each with a read-back buffer the encoders read in place) an image

@@ -14,6 +14,7 @@
 
 #include "app/capture/capture.h"
 #include "app/capture/frame_name.h"
+#include "app/capture/run_host.h"
 #include "app/capture/shard.h"
 #include "app/common/json_text.h"
 #include "app/common/stop_signal.h"
@@ -112,6 +113,7 @@ nlohmann::json document(const Options& options, const engine::Context& context, 
                           {"view", view_json(options.view)},
                           {"device", device_json(context.device_info())},
                           {"frame_name_digits", name_digits}};
+    doc["run"] = run_json();  // host, scheduler ids, start time, usable CPUs
     if (!options.video.empty()) {
         doc["video"] = options.video.string();  // UTF-8: the flag refuses any other path
     }

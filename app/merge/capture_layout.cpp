@@ -179,6 +179,7 @@ json shard_entry(const ShardRecord& s) {
             {"record", s.path.filename().string()},
             {"device", s.doc.value("device", json::object())},
             {"engine", s.doc.value("engine", json::object())},
+            {"run", s.doc.value("run", json::object())},
             {"summary", s.doc["summary"]}};
 }
 

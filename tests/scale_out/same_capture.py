@@ -2,14 +2,14 @@
 """Checks that a merged capture equals a single run: usage: same_capture.py SINGLE_DIR MERGED_DIR
 
 The frame files must be byte-identical and the same set; capture.json must be equal except what
-differs from run to run (device, engine, summary, shards, and each frame's frame_ms / latency_ms / gpu_ms).
+differs from run to run (device, engine, run, summary, shards, and each frame's frame_ms / latency_ms / gpu_ms).
 Exit 0 when they match; 1 with one line per difference otherwise.
 """
 import json
 import os
 import sys
 
-PER_RUN = ("device", "engine", "summary", "shards")
+PER_RUN = ("device", "engine", "run", "summary", "shards")
 PER_FRAME_TIMING = ("frame_ms", "latency_ms", "gpu_ms")
 
 

@@ -45,10 +45,10 @@ inline void render(const std::vector<std::string>& scene, const std::filesystem:
     ASSERT_EQ(r.exit_code, 0) << r.err;
 }
 
-/// capture.json without what differs from run to run: the device and engine accounts, the
-/// summary, the shards' entries and each frame's timings.
+/// capture.json without what differs from run to run: the device and engine accounts, where and
+/// when it ran, the summary, the shards' entries and each frame's timings.
 inline nlohmann::json comparable(nlohmann::json doc) {
-    for (const char* key : {"device", "engine", "summary", "shards"}) {
+    for (const char* key : {"device", "engine", "run", "summary", "shards"}) {
         doc.erase(key);
     }
     for (nlohmann::json& f : doc["frames"]) {
