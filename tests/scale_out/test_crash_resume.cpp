@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <thread>
@@ -126,6 +127,38 @@ TEST(CrashResume, AKilledShardResumedMergesToTheUninterruptedCapture) {
         ASSERT_EQ(m2.exit_code, 0) << m2.err;
         expect_uninterrupted(single, merged, "capture.json");
     }
+}
+
+TEST(CrashResume, AKilledShardThatStreamsItsRecordsIsRebuiltFromItsFramesAndLines) {
+    // A block of more than 10,000 frames streams its per-frame records to
+    // shard-1-of-2.frames.jsonl (README "What a capture writes"); killed late in the block.
+    constexpr int kTotal = 20020;
+    constexpr int kBegin = kTotal / 2;  // shard 1 of 2: frames 10010..20019
+    const fs::path dir = fresh_dir("shared");
+    const std::vector<std::string> args{
+        "--frames", std::to_string(kTotal), "--size",  "8x8", "--quiet",
+        "--out",    dir.string(),           "--shard", "1/2"};
+    const Moment m = random_moment(9, kTotal - 1500, kTotal - 500);
+    ASSERT_TRUE(kill_at(args, dir, m.frame, m.delay, "streaming"));
+    std::vector<std::string> again = args;
+    again.push_back("--resume");
+    const RunOutput r = vkshade(again, "resume");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json record = read_json(dir / "shard-1-of-2.json");
+    EXPECT_EQ(record["partial"], false);
+    EXPECT_EQ(record["frames_completed"], kTotal);
+    std::ifstream lines(dir / "shard-1-of-2.frames.jsonl");
+    std::string line;
+    int next = kBegin;
+    while (std::getline(lines, line)) {
+        const json f = json::parse(line, nullptr, false);
+        ASSERT_TRUE(f.is_object()) << line;
+        ASSERT_EQ(f["frame"], next) << "records out of order, missing or twice";
+        EXPECT_EQ(f["file"], frame_name(next, kTotal));
+        ++next;
+    }
+    EXPECT_EQ(next, kTotal);
+    EXPECT_TRUE(vkshade_test::leftover_temporaries(dir).empty());
 }
 
 TEST(CrashResume, AnInterruptedMergeLeavesWholeFilesAndIsRerun) {
