@@ -64,19 +64,25 @@ engine::Result<void> prepare_out_dir(const fs::path& dir) {
     return {};
 }
 
-/// Under the folder's lock: --overwrite removes the other capture's files, --resume its own
-/// temporaries.
-engine::Result<void> clear_out_dir(const Options& options) {
+/// Creates --out and takes its lock for this capture's record; then --overwrite removes the
+/// other capture's files and --resume this capture's own temporaries.
+engine::Result<FolderLock> take_out_dir(const Options& options) {
+    if (auto dir = prepare_out_dir(options.out_dir); !dir) {
+        return std::unexpected(dir.error());
+    }
+    auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
+    if (!lock) {
+        return std::unexpected(lock.error());
+    }
     if (options.overwrite) {
-        auto removed = remove_capture_files(options.out_dir);
-        if (!removed) {
+        if (auto removed = remove_capture_files(options.out_dir); !removed) {
             return std::unexpected(removed.error());
         }
     }
     if (options.resume) {
         remove_own_temporaries(options);
     }
-    return {};
+    return lock;
 }
 
 /// A --resume of a finished capture: its leftover temporaries go (under its lock), nothing else
@@ -349,15 +355,9 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
         return std::unexpected(setup.error());
     }
     // Every input has been checked by now: only now is anything written.
-    if (auto dir = prepare_out_dir(options.out_dir); !dir) {
-        return dir;
-    }
-    auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
+    auto lock = take_out_dir(options);  // held until the record is written
     if (!lock) {
         return std::unexpected(lock.error());
-    }
-    if (auto cleared = clear_out_dir(options); !cleared) {
-        return cleared;
     }
     auto log = FrameLog::open(options, *resume, resume->name_digits, tuning.log);
     if (!log) {
