@@ -19,11 +19,14 @@
 #include <thread>
 #include <vector>
 
+#include "app/capture/capture_folder.h"
 #include "app/capture/capture_loop.h"
 #include "app/capture/capture_record.h"
 #include "app/capture/capture_resume.h"
 #include "app/capture/encoder_pool.h"
+#include "app/capture/run_host.h"
 #include "app/capture/shard.h"
+#include "app/common/folder_lock.h"
 #include "app/common/stop_signal.h"
 #include "app/scene_io/obj_loader.h"
 #include "engine/core/pipeline_cache.h"
@@ -59,6 +62,40 @@ engine::Result<void> prepare_out_dir(const fs::path& dir) {
     }
     ::close(fd);
     ::unlink(probe.c_str());
+    return {};
+}
+
+/// Creates --out and takes its lock for this capture's record; then --overwrite removes the
+/// other capture's files and --resume this capture's own temporaries.
+engine::Result<FolderLock> take_out_dir(const Options& options) {
+    if (auto dir = prepare_out_dir(options.out_dir); !dir) {
+        return std::unexpected(dir.error());
+    }
+    auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
+    if (!lock) {
+        return std::unexpected(lock.error());
+    }
+    if (options.overwrite) {
+        if (auto removed = remove_capture_files(options.out_dir); !removed) {
+            return std::unexpected(removed.error());
+        }
+    }
+    if (options.resume) {
+        remove_own_temporaries(options);
+    }
+    return lock;
+}
+
+/// A --resume of a finished capture: its leftover temporaries go (under its lock), nothing else
+/// is written; rewriting the record would only lose its timings.
+engine::Result<void> report_finished(const Options& options, std::ostream& out) {
+    auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
+    if (!lock) {
+        return std::unexpected(lock.error());
+    }
+    remove_own_temporaries(options);
+    out << "vkshade: " << capture_record_path(options).string() << " is complete ("
+        << capture_frames(options).size() << " frames, every one checked); nothing to resume\n";
     return {};
 }
 
@@ -169,16 +206,19 @@ std::string summary_line(const Options& options, const FrameLog& log, const Capt
     if (!options.video.empty()) {
         to += (to.empty() ? "" : " and ") + options.video.string();
     }
+    // A shard's line says which shard it is: every task's log of a job array reads alike else.
+    const std::string who = options.shard ? "shard " + to_string(*options.shard) + ": " : "";
     char line[1024];
     // A compare view shows both shadings: it is named instead of the one --shading.
     const char* shown = captures_a_view(options) ? engine::view::to_string(options.view.mode)
                                                  : engine::to_string(scene.shading);
     std::snprintf(line, sizeof(line),
-                  "vkshade: %d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f | GPU ms "
-                  "median %s | latency ms median %.2f | %.1f frames/s",
-                  frames, shown, scene.width, scene.height, to.empty() ? "no images" : to.c_str(),
-                  log.frame_ms_quantile(0.5), log.frame_ms_quantile(0.95), gpu_text,
-                  log.latency_ms_median(), o.wall_s > 0.0 ? frames / o.wall_s : 0.0);
+                  "vkshade: %s%d frames (%s, %ux%u) -> %s | frame ms median %.2f, p95 %.2f | GPU "
+                  "ms median %s | latency ms median %.2f | %.1f frames/s",
+                  who.c_str(), frames, shown, scene.width, scene.height,
+                  to.empty() ? "no images" : to.c_str(), log.frame_ms_quantile(0.5),
+                  log.frame_ms_quantile(0.95), gpu_text, log.latency_ms_median(),
+                  o.wall_s > 0.0 ? frames / o.wall_s : 0.0);
     return line;
 }
 
@@ -284,7 +324,7 @@ engine::Result<std::filesystem::path> ffmpeg_for(const Options& options) {
 }  // namespace
 
 unsigned capture_encoder_threads() {
-    return std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+    return std::clamp(usable_cpus(), 1u, 4u);
 }
 
 uint32_t capture_frame_slots() {
@@ -292,7 +332,7 @@ uint32_t capture_frame_slots() {
     // slot than encoder threads lets every thread encode while the next frame renders; without
     // one (2 cores, 2 encoders) the extra slot only costs a frame of memory.
     const unsigned threads = capture_encoder_threads();
-    return std::thread::hardware_concurrency() > threads ? threads + 1 : threads;
+    return usable_cpus() > threads ? threads + 1 : threads;
 }
 
 std::vector<std::string> mapped_window_system_libraries() {
@@ -325,6 +365,12 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!resume) {
         return std::unexpected(resume.error());
     }
+    if (auto one = check_one_capture(options, resume->name_digits); !one) {
+        return std::unexpected(one.error());
+    }
+    if (resume->finished) {
+        return report_finished(options, out);
+    }
     const auto ffmpeg = ffmpeg_for(options);
     if (!ffmpeg) {
         return std::unexpected(ffmpeg.error());
@@ -334,8 +380,9 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
         return std::unexpected(setup.error());
     }
     // Every input has been checked by now: only now is anything written.
-    if (auto dir = prepare_out_dir(options.out_dir); !dir) {
-        return dir;
+    auto lock = take_out_dir(options);  // held until the record is written
+    if (!lock) {
+        return std::unexpected(lock.error());
     }
     auto log = FrameLog::open(options, *resume, resume->name_digits, tuning.log);
     if (!log) {

@@ -2,8 +2,10 @@
 // capture, copies or moves their frames into DIR and writes the capture.json a single run would.
 //
 // Everything is checked first (app/merge/merge_plan.h): bad input is one line, exit 2, and nothing
-// is written to --out, which is not even created. Frames are copied through a temporary name and
-// a rename, and capture.json is written last, so a folder with a capture.json is a whole capture.
+// is written to --out, which is not even created. A frame is copied from the bytes that were read
+// and checked (app/capture/frame_check.h; a symbolic link is never followed), through a temporary
+// name, fsync and a rename; the folder is fsync'd and capture.json is written last, so a folder
+// with a capture.json is a whole capture, after a crash too.
 #include <unistd.h>
 
 // GCC 12's false -Wnull-dereference in libstdc++'s string code when CLI11's parser is inlined
@@ -17,10 +19,13 @@
 #include <system_error>
 #include <vector>
 
+#include "app/capture/frame_check.h"
 #include "app/capture/frame_log.h"
 #include "app/cli/commands.h"
 #include "app/common/command.h"
+#include "app/common/folder_lock.h"
 #include "app/common/json_text.h"
+#include "app/common/stop_signal.h"
 #include "app/common/text.h"
 #include "app/merge/merge_plan.h"
 #include "engine/core/atomic_file.h"
@@ -107,30 +112,29 @@ Result<void> check_out(const fs::path& out, const MergePlan& plan) {
     return {};
 }
 
-/// Copies `from` to `to` through a temporary name in `to`'s folder and a rename.
-Result<void> copy_whole(const fs::path& from, const fs::path& to) {
-    const fs::path tmp = to.string() + ".tmp-" + std::to_string(::getpid());
-    std::error_code ec;
-    fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
-    if (!ec) {
-        fs::rename(tmp, to, ec);
+/// Copies the frame `from` to `to`: read once without following a link, checked, and written
+/// from those bytes through a temporary name, fsync and a rename (the folder is synced later).
+Result<void> copy_whole(const MergePlan& plan, const fs::path& from, const fs::path& to) {
+    auto check = check_frame_file(from, plan.format, plan.width, plan.height, "merge: ");
+    if (!check) {
+        return std::unexpected(check.error());
     }
-    if (ec) {
-        fs::remove(tmp, ec);
-        return io_error("cannot copy " + from.string() + " to " + to.string() + " (" +
-                        ec.message() + ")");
+    if (check->state != FrameCheck::State::kWhole) {  // changed since the plan checked it
+        return merge_invalid(from.string() + " changed while merging (" +
+                             (check->state == FrameCheck::State::kMissing ? "gone" : check->why) +
+                             ")");
     }
-    return {};
+    return engine::write_bytes_atomic(to, check->bytes, engine::SyncFolder::kNo);
 }
 
-Result<void> transfer(const fs::path& from, const fs::path& to, bool move) {
+Result<void> transfer(const MergePlan& plan, const fs::path& from, const fs::path& to, bool move) {
     if (!move) {
-        return copy_whole(from, to);
+        return copy_whole(plan, from, to);
     }
     std::error_code ec;
-    fs::rename(from, to, ec);
+    fs::rename(from, to, ec);  // renames a link itself, were one put there since the check
     if (ec == std::errc::cross_device_link) {  // another file system: copy, then remove
-        if (auto copied = copy_whole(from, to); !copied) {
+        if (auto copied = copy_whole(plan, from, to); !copied) {
             return copied;
         }
         fs::remove(from, ec);
@@ -150,8 +154,13 @@ Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move)
             continue;  // a shared folder merged in place: its frames are where they belong
         }
         for (int k = s.block.begin; k < s.block.end; ++k) {
+            if (const int signal_number = stop_signal(); signal_number != 0) {
+                return io_error(std::string("stopped by ") + stop_signal_name(signal_number) +
+                                " after " + std::to_string(moved) + " frames, each whole; " +
+                                "no capture.json written: rerun the same merge to finish it");
+            }
             const fs::path from = frame_source(plan, s, k);
-            if (auto done = transfer(from, out / from.filename(), move); !done) {
+            if (auto done = transfer(plan, from, out / from.filename(), move); !done) {
                 return std::unexpected(done.error());
             }
             ++moved;
@@ -172,7 +181,7 @@ Result<void> stream_long_frames(nlohmann::json& merged, const fs::path& out) {
         text += json_text(f) + "\n";
     }
     const fs::path path = out / "frames.jsonl";
-    if (auto w = engine::write_file_atomic(path, {text.begin(), text.end()}); !w) {
+    if (auto w = engine::write_bytes_atomic(path, text); !w) {
         return std::unexpected(w.error());
     }
     merged.erase("frames");
@@ -188,14 +197,28 @@ Result<std::string> run_merge(const MergeOptions& o) {
     if (auto out = check_out(o.out, *plan); !out) {
         return std::unexpected(out.error());
     }
+    // From here a signal stops the merge between two frames (stop_signal() arms it): every
+    // file written is whole, and the temporary of a frame being written is never left.
+    (void)stop_signal();
     std::error_code ec;
     fs::create_directories(o.out, ec);
-    if (ec) {
-        return io_error("cannot create --out " + o.out.string() + " (" + ec.message() + ")");
+    if (ec || !fs::is_directory(o.out, ec)) {  // bad input, as for a capture's --out: exit 2
+        return merge_invalid("--out " + o.out.string() + ": cannot create the folder (" +
+                             (ec ? ec.message() : std::string("not a folder")) + ")");
+    }
+    // One writer of the merged record at a time (a capture into the same folder takes it too).
+    auto lock =
+        FolderLock::take(lock_path_for(o.out / capture_record_file()), "merge: --out ", stderr);
+    if (!lock) {
+        return std::unexpected(lock.error());
     }
     auto moved = gather_frames(*plan, o.out, o.move);
     if (!moved) {
         return std::unexpected(moved.error());
+    }
+    // The frames' names are durable before the record that lists them is written.
+    if (auto synced = engine::sync_folder(o.out); !synced) {
+        return std::unexpected(synced.error());
     }
     nlohmann::json merged = merged_capture_json(plan->shards);
     if (auto streamed = stream_long_frames(merged, o.out); !streamed) {
@@ -203,7 +226,7 @@ Result<std::string> run_merge(const MergeOptions& o) {
     }
     const std::string text = json_text(merged, 2) + "\n";
     const fs::path record = o.out / capture_record_file();
-    if (auto w = engine::write_file_atomic(record, {text.begin(), text.end()}); !w) {
+    if (auto w = engine::write_bytes_atomic(record, text); !w) {
         return std::unexpected(w.error());
     }
     return "vkshade merge: " + std::to_string(plan->frames) + " frames from " +
@@ -220,7 +243,12 @@ int run_merge_command(int argc, const char* const* argv) {
         })) {
         return *done;
     }
+    const StopOnSignals stop_on_signals;  // SIGINT, SIGTERM, SIGHUP: stop between frames
     auto line = run_merge(*options);
+    if (const int signal_number = stop_signal(); !line && signal_number != 0) {
+        (void)report_error(line.error());
+        return 128 + signal_number;
+    }
     if (!line) {
         return report_error(line.error());
     }
