@@ -150,6 +150,7 @@ vkshade_test_executable(vkshade_bench_tests BINARY OUTPUT bench_test_output TIME
 vkshade_test_executable(vkshade_capture_tests BINARY OUTPUT capture_test_output TIMEOUT 300
   LABEL cli
   SLOW FrameNames.PastFrame9999KeepSortingInFrameOrder
+       CaptureVideo.AFfmpegThatNeverReadsEndsTheCaptureWithinItsBound
        LongCapture.StreamsItsRecordsAndKeepsMemoryFlat
        SteadyCapture.AllocatesNothingAndFaultsFewPagesPerFrameOver200Frames
   SOURCES
@@ -171,6 +172,7 @@ vkshade_test_executable(vkshade_accuracy_tests OUTPUT accuracy_test_output TIMEO
 vkshade_test_executable(vkshade_scene_tests BINARY OUTPUT scene_test_output TIMEOUT 300
   LABEL cli
   SLOW GpuTest.AMillionTriangleObjLoadsAndRenders
+       BigMeshes.AGeneratedMeshOfMillionsOfTrianglesIsAnnouncedInOneLine
   SOURCES
     support/gpu_fixture.cpp
     scenes/test_obj_loader.cpp
@@ -239,6 +241,7 @@ vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_
                         TIMEOUT 300
   LABEL cli
   SLOW ReportShards.MergeToTheSingleRunsReportAndRefuseBadShards
+       CrashResume.*
   SOURCES
     scale_out/test_shards.cpp
     scale_out/test_merge_input.cpp
