@@ -48,9 +48,15 @@ def timed(cmd, env):
 
 def vkshade_frame_ms(binary, size, env, out):
     """(wall, CPU) ms per frame: the 600-frame run minus the 60-frame run, over 540."""
-    base = [binary, "--format", "none", "--quiet", "--size", size, "--out", out]
-    long_wall, long_cpu, _ = timed(base + ["--frames", "600"], env)
-    short_wall, short_cpu, _ = timed(base + ["--frames", "60"], env)
+    # The 600- and 60-frame runs are two captures: each gets its own folder (a folder holds one),
+    # made fresh by the run, so every round does the same work.
+    base = [binary, "--format", "none", "--quiet", "--size", size]
+    for sub in ("long", "short"):
+        shutil.rmtree(os.path.join(out, sub), ignore_errors=True)
+    long_wall, long_cpu, _ = timed(base + ["--out", os.path.join(out, "long"), "--frames", "600"],
+                                   env)
+    short_wall, short_cpu, _ = timed(base + ["--out", os.path.join(out, "short"), "--frames", "60"],
+                                     env)
     return ((long_wall - short_wall) / 540.0 * 1000.0, (long_cpu - short_cpu) / 540.0 * 1000.0)
 
 
