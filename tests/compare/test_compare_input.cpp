@@ -84,39 +84,24 @@ TEST(CompareBadInput, AnImageLargerThanVkshadeRendersIsRefused) {
 
 // --- hostile images: refused from the header, or while inflating, before they cost memory ------
 
-void put32(std::vector<uint8_t>& out, uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8) {
-        out.push_back(static_cast<uint8_t>(v >> shift));
-    }
-}
-
-void put_chunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data) {
-    put32(out, static_cast<uint32_t>(data.size()));
-    const size_t start = out.size();
-    out.insert(out.end(), type, type + 4);
-    out.insert(out.end(), data.begin(), data.end());
-    put32(out, static_cast<uint32_t>(
-                   crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start))));
-}
-
 /// A well-formed PNG whose header says `width`x`height` and whose image data is `raw` deflated,
 /// whatever its size: what a hostile file looks like to the chunk walk.
 std::vector<uint8_t> png_claiming(uint32_t width, uint32_t height, int depth, int color_type,
                                   const std::vector<uint8_t>& raw) {
     std::vector<uint8_t> out{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     std::vector<uint8_t> ihdr;
-    put32(ihdr, width);
-    put32(ihdr, height);
+    put_be32(ihdr, width);
+    put_be32(ihdr, height);
     ihdr.insert(ihdr.end(),
                 {static_cast<uint8_t>(depth), static_cast<uint8_t>(color_type), 0, 0, 0});
-    put_chunk(out, "IHDR", ihdr);
+    put_png_chunk(out, "IHDR", ihdr);
     uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
     std::vector<uint8_t> packed(packed_size);
     EXPECT_EQ(compress2(packed.data(), &packed_size, raw.data(), static_cast<uLong>(raw.size()), 9),
               Z_OK);
     packed.resize(packed_size);
-    put_chunk(out, "IDAT", packed);
-    put_chunk(out, "IEND", {});
+    put_png_chunk(out, "IDAT", packed);
+    put_png_chunk(out, "IEND", {});
     return out;
 }
 

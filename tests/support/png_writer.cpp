@@ -11,22 +11,23 @@
 #include <string>
 
 namespace vkshade_test {
-namespace {
 
-void put32(std::vector<uint8_t>& out, uint32_t v) {
+void put_be32(std::vector<uint8_t>& out, uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8) {
         out.push_back(static_cast<uint8_t>(v >> shift));
     }
 }
 
-void chunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data) {
-    put32(out, static_cast<uint32_t>(data.size()));
+void put_png_chunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data) {
+    put_be32(out, static_cast<uint32_t>(data.size()));
     const size_t start = out.size();
     out.insert(out.end(), type, type + 4);
     out.insert(out.end(), data.begin(), data.end());
-    put32(out, static_cast<uint32_t>(
-                   crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start))));
+    put_be32(out, static_cast<uint32_t>(
+                      crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start))));
 }
+
+namespace {
 
 int channels(int color_type) {
     switch (color_type) {
@@ -81,31 +82,32 @@ std::vector<uint8_t> encode_raw_png(const RawPng& png) {
 
     std::vector<uint8_t> out{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     std::vector<uint8_t> ihdr;
-    put32(ihdr, png.width);
-    put32(ihdr, png.height);
+    put_be32(ihdr, png.width);
+    put_be32(ihdr, png.height);
     ihdr.insert(ihdr.end(), {static_cast<uint8_t>(png.bit_depth),
                              static_cast<uint8_t>(png.color_type), 0, 0, 0});
-    chunk(out, "IHDR", ihdr);
+    put_png_chunk(out, "IHDR", ihdr);
     if (!png.palette.empty()) {
-        chunk(out, "PLTE", png.palette);
+        put_png_chunk(out, "PLTE", png.palette);
     }
     if (!png.trns.empty()) {
-        chunk(out, "tRNS", png.trns);
+        put_png_chunk(out, "tRNS", png.trns);
     }
     for (const auto& [type, data] : png.extra_chunks) {
-        chunk(out, type.c_str(), data);
+        put_png_chunk(out, type.c_str(), data);
     }
     for (size_t i = 0; i < png.empty_idats; ++i) {
-        chunk(out, "IDAT", {});
+        put_png_chunk(out, "IDAT", {});
     }
     const size_t pieces = std::max<size_t>(png.idat_pieces, 1);
     const size_t piece = (packed.size() + pieces - 1) / pieces;
     for (size_t start = 0; png.idat_pieces > 0 && start < packed.size(); start += piece) {
         const size_t end = std::min(packed.size(), start + piece);
-        chunk(out, "IDAT",
-              {packed.begin() + static_cast<long>(start), packed.begin() + static_cast<long>(end)});
+        put_png_chunk(
+            out, "IDAT",
+            {packed.begin() + static_cast<long>(start), packed.begin() + static_cast<long>(end)});
     }
-    chunk(out, "IEND", {});
+    put_png_chunk(out, "IEND", {});
     return out;
 }
 

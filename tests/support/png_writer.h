@@ -29,6 +29,11 @@ struct RawPng {
     size_t empty_idats = 0;
 };
 
+/// Appends `v` big-endian, as PNG stores its 32-bit fields.
+void put_be32(std::vector<uint8_t>& out, uint32_t v);
+/// Appends one PNG chunk: its length, `type` (4 characters), `data` and their CRC.
+void put_png_chunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data);
+
 /// A RawPng with these fields and no extra chunks.
 RawPng raw_png(uint32_t width, uint32_t height, int bit_depth, int color_type,
                std::vector<uint8_t> samples, std::vector<uint8_t> palette = {});
