@@ -105,6 +105,7 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_lighting_numbers.cpp
     unit/test_flag_docs.cpp
     unit/test_input_refusals.cpp
+    unit/test_sha256.cpp
   LIBS vkshade_app stb_headers)
 
 vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
