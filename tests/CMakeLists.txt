@@ -251,6 +251,8 @@ vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_
     scale_out/test_one_capture.cpp
     scale_out/test_run_record.cpp
     scale_out/test_report_shards.cpp
+    scale_out/test_content_identity.cpp
+    scale_out/test_merge_move.cpp
   LIBS vkshade_test_support nlohmann_json::nlohmann_json)
 
 # The real schedulers (issue 15), label "scheduler" (ctest -L scheduler): GNU parallel runs 4 shards

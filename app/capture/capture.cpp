@@ -24,6 +24,7 @@
 #include "app/capture/capture_record.h"
 #include "app/capture/capture_resume.h"
 #include "app/capture/encoder_pool.h"
+#include "app/capture/input_identity.h"
 #include "app/capture/run_host.h"
 #include "app/capture/shard.h"
 #include "app/common/folder_lock.h"
@@ -379,6 +380,12 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!setup) {
         return std::unexpected(setup.error());
     }
+    const nlohmann::json inputs =  // the mesh files, by content (app/capture/input_identity.h)
+        setup->obj_materials ? inputs_json(setup->obj_materials->files_read, options)
+                             : nlohmann::json::array();
+    if (auto same = check_same_inputs(options, inputs); !same) {
+        return same;
+    }
     // Every input has been checked by now: only now is anything written.
     auto lock = take_out_dir(options);  // held until the record is written
     if (!lock) {
@@ -388,7 +395,8 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!log) {
         return std::unexpected(log.error());
     }
-    if (auto w = write_partial_capture_json(options, context, *resume, log->streaming()); !w) {
+    if (auto w = write_partial_capture_json(options, context, inputs, *resume, log->streaming());
+        !w) {
         return w;
     }
     const unsigned threads = options.format == ImageFormat::kNone ? 0 : capture_encoder_threads();
@@ -421,7 +429,7 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     encoders.reset();
     const nlohmann::json created = finish_engine(options, *setup, loop.error.has_value(), threads);
     const auto recorded =
-        write_capture_json(options, context, created, *log, *resume, encode, outcome);
+        write_capture_json(options, context, inputs, created, *log, *resume, encode, outcome);
     return report_end(options, *log, outcome, recorded, out);
 }
 

@@ -11,6 +11,7 @@
 
 #include "app/capture/capture_record.h"
 #include "app/capture/frame_name.h"
+#include "app/capture/input_identity.h"
 #include "app/capture/shard.h"
 #include "app/common/untrusted_file.h"
 #include "app/scene_io/scene_json.h"
@@ -65,7 +66,14 @@ std::string difference(const json& doc, const Options& options, bool shard_recor
     if (!doc.is_object()) {
         return "a record that is not a capture's";
     }
-    if (doc.value("scene", json()) != scene_to_json(options.scene)) {
+    // Compared as identity_scene does: where a record identifies its mesh files by content, their
+    // paths are no part of the capture (check_same_inputs compares the contents once they are
+    // read).
+    json ours = {{"scene", scene_to_json(options.scene)}};
+    if (doc.contains("inputs")) {
+        ours["inputs"] = json::array();
+    }
+    if (identity_scene(doc) != identity_scene(ours)) {
         return "another scene";
     }
     const json& shard = doc.value("shard", json::object());
@@ -91,23 +99,46 @@ std::string difference(const json& doc, const Options& options, bool shard_recor
     return "";
 }
 
-/// The difference a record file in --out makes; "" when it is this capture's or no record.
-engine::Result<std::string> record_difference(const fs::path& path, const Options& options) {
-    const std::string name = path.filename().string();
-    const bool shard_record = parse_shard_record_name(name).has_value();
-    if (name != "capture.json" && !shard_record) {
-        return std::string();
-    }
+/// Whether `name` is a record's: capture.json or shard-I-of-N.json.
+bool is_record_name(const std::string& name) {
+    return name == "capture.json" || parse_shard_record_name(name).has_value();
+}
+
+/// The record at `path` as JSON (discarded when it is not JSON); nullopt when it is gone.
+engine::Result<std::optional<json>> read_record(const fs::path& path) {
     auto text = read_untrusted_file(path, kMaxRecordBytes, "--out: ");
     if (!text) {
         return std::unexpected(text.error());
     }
     if (!*text) {
-        return std::string();  // gone since the folder was listed
+        return std::optional<json>();  // gone since the folder was listed
     }
-    const json doc = json::parse(**text, nullptr, /*allow_exceptions=*/false);
-    const std::string why = difference(doc, options, shard_record);
+    return std::optional<json>(json::parse(**text, nullptr, /*allow_exceptions=*/false));
+}
+
+/// The difference a record file in --out makes; "" when it is this capture's or no record.
+engine::Result<std::string> record_difference(const fs::path& path, const Options& options) {
+    const std::string name = path.filename().string();
+    if (!is_record_name(name)) {
+        return std::string();
+    }
+    auto doc = read_record(path);
+    if (!doc || !*doc) {
+        return doc ? std::string() : engine::Result<std::string>(std::unexpected(doc.error()));
+    }
+    const std::string why = difference(**doc, options, parse_shard_record_name(name).has_value());
     return why.empty() ? why : name + ": " + why;
+}
+
+/// The names in `dir`, sorted (none when it is not a folder).
+std::vector<std::string> sorted_names(const fs::path& dir) {
+    std::error_code ec;
+    std::vector<std::string> names;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        names.push_back(it->path().filename().string());
+    }
+    std::ranges::sort(names);
+    return names;
 }
 
 /// The difference a frame file in --out makes; "" when a frame of this capture is so named.
@@ -133,7 +164,9 @@ std::string frame_difference(const std::string& name, const Options& options, in
 }  // namespace
 
 bool is_capture_file(const std::string& name) {
-    if (name == "capture.json" || name == "frames.jsonl" || parse_frame_name(name)) {
+    // merge-move.json: an interrupted `merge --move`'s journal (app/merge/move_journal.h).
+    if (name == "capture.json" || name == "frames.jsonl" || name == "merge-move.json" ||
+        parse_frame_name(name)) {
         return true;
     }
     if (parse_shard_record_name(name)) {
@@ -149,11 +182,7 @@ engine::Result<void> check_one_capture(const Options& options, int digits) {
     if (options.overwrite || !fs::is_directory(options.out_dir, ec)) {
         return {};
     }
-    std::vector<std::string> names;
-    for (fs::directory_iterator it(options.out_dir, ec), end; !ec && it != end; it.increment(ec)) {
-        names.push_back(it->path().filename().string());
-    }
-    std::ranges::sort(names);
+    const std::vector<std::string> names = sorted_names(options.out_dir);
     // The records first (they say the most about what differs), then the frames, lowest first.
     std::string why;
     for (const std::string& name : names) {
@@ -173,6 +202,30 @@ engine::Result<void> check_one_capture(const Options& options, int digits) {
         return engine::invalid_input("--out " + options.out_dir.string() +
                                      " holds another capture (" + why +
                                      "); use another folder, or --overwrite to replace it");
+    }
+    return {};
+}
+
+engine::Result<void> check_same_inputs(const Options& options, const json& inputs) {
+    if (options.overwrite) {
+        return {};
+    }
+    for (const std::string& name : sorted_names(options.out_dir)) {
+        if (!is_record_name(name)) {
+            continue;
+        }
+        auto doc = read_record(options.out_dir / name);
+        if (!doc) {
+            return std::unexpected(doc.error());
+        }
+        if (!*doc || !(*doc)->is_object() || !(*doc)->contains("inputs")) {
+            continue;  // gone, or refused by check_one_capture already
+        }
+        if (const std::string why = inputs_difference(inputs, (**doc)["inputs"]); !why.empty()) {
+            return engine::invalid_input("--out " + options.out_dir.string() +
+                                         " holds another capture (" + name + ": " + why +
+                                         "); use another folder, or --overwrite to replace it");
+        }
     }
     return {};
 }

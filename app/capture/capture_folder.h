@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "app/cli/options.h"
 #include "engine/core/error.h"
 
@@ -20,8 +22,14 @@ namespace app {
 /// padded to `digits`: kInvalidInput "--out DIR holds another capture (...)" when it may not.
 engine::Result<void> check_one_capture(const Options& options, int digits);
 
+/// Once the mesh files are read: whether every record in `options.out_dir` that identifies its
+/// files by content (app/capture/input_identity.h) read the same `inputs` (this capture's
+/// "inputs"): a --resume, or a shard beside its siblings, after the OBJ or an MTL changed is
+/// kInvalidInput naming the record and the file, unless --overwrite.
+engine::Result<void> check_same_inputs(const Options& options, const nlohmann::json& inputs);
+
 /// Whether the file called `name` is one a capture writes: frame_*.png|ppm, capture.json,
-/// frames.jsonl, shard-I-of-N.json, shard-I-of-N.frames.jsonl.
+/// frames.jsonl, shard-I-of-N.json, shard-I-of-N.frames.jsonl, merge-move.json.
 bool is_capture_file(const std::string& name);
 
 /// --overwrite: removes the capture files (is_capture_file) in `dir`, nothing else; how many.

@@ -106,10 +106,11 @@ engine::Result<void> write_with_frames(const fs::path& path, const nlohmann::jso
 
 /// What every capture.json starts with: the scene, the device, how frames are named and where
 /// their records are.
-nlohmann::json document(const Options& options, const engine::Context& context, int name_digits,
-                        bool streaming) {
+nlohmann::json document(const Options& options, const engine::Context& context,
+                        const nlohmann::json& inputs, int name_digits, bool streaming) {
     nlohmann::json doc = {{"vkshade_version", "0.1.0"},
                           {"scene", scene_to_json(options.scene)},
+                          {"inputs", inputs},
                           {"view", view_json(options.view)},
                           {"device", device_json(context.device_info())},
                           {"frame_name_digits", name_digits}};
@@ -234,8 +235,9 @@ void print_verbose(const nlohmann::json& created, unsigned threads, ImageFormat 
 
 engine::Result<void> write_partial_capture_json(const Options& options,
                                                 const engine::Context& context,
+                                                const nlohmann::json& inputs,
                                                 const ResumePoint& resume, bool streaming) {
-    nlohmann::json doc = document(options, context, resume.name_digits, streaming);
+    nlohmann::json doc = document(options, context, inputs, resume.name_digits, streaming);
     doc["summary"] = {{"format", format_name(options.format)}};
     if (!streaming) {
         doc["frames"] = resume.earlier_frames;
@@ -246,8 +248,9 @@ engine::Result<void> write_partial_capture_json(const Options& options,
 }
 
 engine::Result<void> write_capture_json(const Options& options, const engine::Context& context,
-                                        const nlohmann::json& engine, const FrameLog& log,
-                                        const ResumePoint& resume, const EncodeFigures& encode,
+                                        const nlohmann::json& inputs, const nlohmann::json& engine,
+                                        const FrameLog& log, const ResumePoint& resume,
+                                        const EncodeFigures& encode,
                                         const CaptureOutcome& outcome) {
     const int frames = outcome.end - outcome.first;
     nlohmann::json summary = log.summary_json();
@@ -259,7 +262,7 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
                     {"encoder_threads", encode.threads},
                     {"encode_busy_s", encode.busy_s},
                     {"peak_rss_mib", peak_rss_mib()}});
-    nlohmann::json doc = document(options, context, resume.name_digits, log.streaming());
+    nlohmann::json doc = document(options, context, inputs, resume.name_digits, log.streaming());
     doc["pipelines"] = engine["pipelines_created"];
     doc["engine"] = engine;
     doc["summary"] = summary;

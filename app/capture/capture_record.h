@@ -55,8 +55,10 @@ void print_verbose(const nlohmann::json& engine, unsigned encoder_threads, Image
 
 /// Written before the first frame, so a capture killed outright still leaves its scene beside its
 /// frames, marked partial, for --resume.
+/// `inputs` is the record's "inputs" (app/capture/input_identity.h).
 engine::Result<void> write_partial_capture_json(const Options& options,
                                                 const engine::Context& context,
+                                                const nlohmann::json& inputs,
                                                 const ResumePoint& resume, bool streaming);
 
 /// The final capture.json. `encoder_threads` and `encode_busy_s` are 0 for --format none.
@@ -65,8 +67,8 @@ struct EncodeFigures {
     double busy_s = 0.0;
 };
 engine::Result<void> write_capture_json(const Options& options, const engine::Context& context,
-                                        const nlohmann::json& engine, const FrameLog& log,
-                                        const ResumePoint& resume, const EncodeFigures& encode,
-                                        const CaptureOutcome& outcome);
+                                        const nlohmann::json& inputs, const nlohmann::json& engine,
+                                        const FrameLog& log, const ResumePoint& resume,
+                                        const EncodeFigures& encode, const CaptureOutcome& outcome);
 
 }  // namespace app

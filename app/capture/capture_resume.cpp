@@ -12,6 +12,7 @@
 #include "app/capture/capture_record.h"
 #include "app/capture/frame_check.h"
 #include "app/capture/frame_name.h"
+#include "app/capture/input_identity.h"
 #include "app/capture/shard.h"
 #include "app/common/json_text.h"
 #include "app/common/untrusted_file.h"
@@ -123,7 +124,12 @@ engine::Result<int> first_frame_to_render(const Options& options, const Block& b
 /// record without "scene" reads as null there, as operator[] makes it.)
 engine::Result<void> check_same_capture(nlohmann::json& doc, const fs::path& json_path,
                                         const Options& options) {
-    if (doc["scene"] != scene_to_json(options.scene)) {
+    // The mesh files' contents are compared once read (check_same_inputs), not their paths.
+    nlohmann::json ours = {{"scene", scene_to_json(options.scene)}};
+    if (doc.contains("inputs")) {
+        ours["inputs"] = nlohmann::json::array();
+    }
+    if (identity_scene(doc) != identity_scene(ours)) {
         return engine::invalid_input(
             "--resume: " + json_path.string() +
             " was captured with other scene parameters; resume with the same flags");

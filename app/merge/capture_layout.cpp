@@ -139,6 +139,16 @@ double summary_number(const ShardRecord& s, const char* key) {
     return summary.contains(key) && summary[key].is_number() ? summary[key].get<double>() : 0.0;
 }
 
+/// summary.frames_per_device: each device (and driver) the shards ran on, with its shards and
+/// the frames they rendered.
+json frames_per_device(const std::vector<ShardRecord>& shards) {
+    json out = json::array();
+    for (const ShardDevices& d : shard_devices(shards)) {
+        out.push_back({{"device", d.device}, {"shards", d.shards}, {"frames", d.frames}});
+    }
+    return out;
+}
+
 /// A single run's summary fields, computed over every shard's frames and runs.
 json summary_over(const std::vector<ShardRecord>& shards) {
     double wall_sum = 0.0, wall_max = 0.0, encode_busy = 0.0, rendered = 0.0;
@@ -164,6 +174,7 @@ json summary_over(const std::vector<ShardRecord>& shards) {
                     {"latency_ms_median", quantile(latency, 0.5)},
                     {"latency_ms_p95", quantile(latency, 0.95)},
                     {"statistics_frames", frame_ms.size()}};
+    summary["frames_per_device"] = frames_per_device(shards);
     if (!gpu.empty()) {
         summary["gpu_ms_median"] = quantile(gpu, 0.5);
         summary["gpu_ms_p95"] = quantile(gpu, 0.95);
@@ -261,6 +272,31 @@ const json& record_frames(const ShardRecord& record) {
     return record.doc["frames"];
 }
 
+std::vector<ShardDevices> shard_devices(const std::vector<ShardRecord>& shards) {
+    std::vector<ShardDevices> devices;
+    for (const ShardRecord& s : shards) {
+        const json device = s.doc.value("device", json::object());
+        auto it = std::ranges::find_if(devices,
+                                       [&](const ShardDevices& d) { return d.device == device; });
+        if (it == devices.end()) {
+            devices.push_back({device, {}, 0});
+            it = devices.end() - 1;
+        }
+        it->shards.push_back(s.shard.index);
+        it->frames += s.block.size();
+    }
+    return devices;
+}
+
+std::string describe_device(const json& device) {
+    const auto text = [&](const char* key) {
+        const json v = device.is_object() ? device.value(key, json()) : json();
+        return v.is_string() ? v.get<std::string>() : v.is_null() ? std::string("?") : v.dump();
+    };
+    return text("name") + " (driver " + text("driver") + " " + text("driver_info") + ", version " +
+           text("driver_version") + ")";
+}
+
 json merged_capture_json(const std::vector<ShardRecord>& shards) {
     const ShardRecord& first = shards.front();
     json frames = json::array();
@@ -288,6 +324,9 @@ json merged_capture_json(const std::vector<ShardRecord>& shards) {
                 {"shards", std::move(entries)}};
     if (first.doc.contains("view")) {
         doc["view"] = first.doc["view"];
+    }
+    if (first.doc.contains("inputs")) {
+        doc["inputs"] = first.doc["inputs"];  // the same in every shard (merge_plan.h checks)
     }
     return doc;
 }

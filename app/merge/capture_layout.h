@@ -59,11 +59,25 @@ std::string record_version(const ShardRecord& record);
 /// The per-frame records (frame number, file, t, timings) it holds.
 const nlohmann::json& record_frames(const ShardRecord& record);
 
+/// A device (and driver) some shards ran on: its record's "device", their indices and frames.
+struct ShardDevices {
+    nlohmann::json device;
+    std::vector<int> shards;
+    int frames = 0;
+};
+
+/// The devices `shards` ran on, in the order their first shard comes (one when all agree).
+std::vector<ShardDevices> shard_devices(const std::vector<ShardRecord>& shards);
+
+/// A record's "device" in one phrase: "llvmpipe (LLVM 15.0.6, 256 bits) (driver llvmpipe Mesa
+/// 22.3.6 (LLVM 15.0.6), version 1)".
+std::string describe_device(const nlohmann::json& device);
+
 /// The capture.json of the whole capture, from its shards in index order (each complete): every
 /// field a single run writes, with the scene, pipelines, frame count and per-frame records equal
 /// to a single run's except each frame's timings, which are its shard's. A single run's device
 /// and engine fields are shard 0's; "shards" keeps each shard's range, record, device, engine and
-/// summary, and "summary" is over all shards.
+/// summary, and "summary" is over all shards (with "frames_per_device"). "inputs" is shard 0's.
 nlohmann::json merged_capture_json(const std::vector<ShardRecord>& shards);
 
 }  // namespace app

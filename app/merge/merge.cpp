@@ -14,7 +14,10 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -86,8 +89,9 @@ bool same_folder(const fs::path& a, const fs::path& b) {
 }
 
 /// Whether the capture can be written to `out`: a folder that is one of the shard folders, or
-/// one that holds no capture yet and that this process may write.
-Result<void> check_out(const fs::path& out, const MergePlan& plan) {
+/// one that holds no capture yet (or only the one an interrupted move of it was finishing, when
+/// `resuming_move`) and that this process may write.
+Result<void> check_out(const fs::path& out, const MergePlan& plan, bool resuming_move) {
     std::error_code ec;
     const fs::file_status status = fs::status(out, ec);
     if (fs::exists(status) && !fs::is_directory(status)) {
@@ -95,7 +99,7 @@ Result<void> check_out(const fs::path& out, const MergePlan& plan) {
     }
     const bool is_shard_folder = std::ranges::any_of(
         plan.shards, [&](const ShardRecord& s) { return same_folder(s.dir, out); });
-    if (!is_shard_folder && fs::exists(out / capture_record_file(), ec)) {
+    if (!is_shard_folder && !resuming_move && fs::exists(out / capture_record_file(), ec)) {
         return merge_invalid("--out " + out.string() + " already holds a capture (" +
                              capture_record_file() +
                              "); merge into a new folder or into the folder the shards shared");
@@ -146,6 +150,17 @@ Result<void> transfer(const MergePlan& plan, const fs::path& from, const fs::pat
     return {};
 }
 
+/// The tests' fault injection point: with VKSHADE_TEST_MERGE_KILL_AT equal to `point`, the merge
+/// kills itself with SIGKILL there, as the OOM killer or a lost node would. Points: "journal"
+/// (written, nothing moved), "K" (K frames moved), "record" (capture.json written, the journal
+/// not yet removed).
+void kill_at_test_point(const std::string& point) {
+    const char* at = std::getenv("VKSHADE_TEST_MERGE_KILL_AT");
+    if (at != nullptr && point == at) {
+        std::raise(SIGKILL);
+    }
+}
+
 /// Brings every frame into `out`; returns how many were copied or moved.
 Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move) {
     int moved = 0;
@@ -154,6 +169,10 @@ Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move)
             continue;  // a shared folder merged in place: its frames are where they belong
         }
         for (int k = s.block.begin; k < s.block.end; ++k) {
+            if (!plan.moved.empty() && plan.moved[static_cast<size_t>(k)]) {
+                ++moved;  // in `out` already: moved by the interrupted run the journal is of
+                continue;
+            }
             if (const int signal_number = stop_signal(); signal_number != 0) {
                 return io_error(std::string("stopped by ") + stop_signal_name(signal_number) +
                                 " after " + std::to_string(moved) + " frames, each whole; " +
@@ -164,6 +183,7 @@ Result<int> gather_frames(const MergePlan& plan, const fs::path& out, bool move)
                 return std::unexpected(done.error());
             }
             ++moved;
+            kill_at_test_point(std::to_string(moved));
         }
     }
     return moved;
@@ -189,14 +209,57 @@ Result<void> stream_long_frames(nlohmann::json& merged, const fs::path& out) {
     return {};
 }
 
+/// One warning line when the shards ran on more than one device or driver: a driver may round a
+/// last bit differently, so the merged frames may not be one device's capture.
+void warn_mixed_devices(const MergePlan& plan) {
+    const std::vector<ShardDevices> devices = shard_devices(plan.shards);
+    if (devices.size() < 2) {
+        return;
+    }
+    std::string which;
+    for (const ShardDevices& d : devices) {
+        std::string indices;
+        for (const int i : d.shards) {
+            indices += (indices.empty() ? "" : ", ") + std::to_string(i);
+        }
+        which += (which.empty() ? "" : "; ") +
+                 std::string(d.shards.size() == 1 ? "shard " : "shards ") + indices + " on " +
+                 describe_device(d.device);
+    }
+    std::fprintf(stderr,
+                 "vkshade: warning: merge: the shards ran on %zu devices or drivers: %s (their "
+                 "frames may differ in the last bit; capture.json's summary.frames_per_device "
+                 "lists them)\n",
+                 devices.size(), one_line(which).c_str());
+}
+
+/// Whether a merge of `plan` into `out` moves any frame (a shard folder that is `out` keeps its
+/// frames where they are).
+bool moves_frames(const MergePlan& plan, const fs::path& out) {
+    return std::ranges::any_of(plan.shards,
+                               [&](const ShardRecord& s) { return !same_folder(s.dir, out); });
+}
+
 Result<std::string> run_merge(const MergeOptions& o) {
-    auto plan = plan_merge(o.dirs);
+    // --move: the journal of an interrupted move (app/merge/move_journal.h) lets the plan find
+    // the frames it moved.
+    std::optional<MoveJournal> journal;
+    if (o.move) {
+        auto read = read_move_journal(o.out);
+        if (!read) {
+            return std::unexpected(read.error());
+        }
+        journal = std::move(*read);
+    }
+    const MoveContext move{o.out, journal ? &*journal : nullptr};
+    auto plan = plan_merge(o.dirs, o.move ? &move : nullptr);
     if (!plan) {
         return std::unexpected(plan.error());
     }
-    if (auto out = check_out(o.out, *plan); !out) {
+    if (auto out = check_out(o.out, *plan, journal.has_value()); !out) {
         return std::unexpected(out.error());
     }
+    warn_mixed_devices(*plan);
     // From here a signal stops the merge between two frames (stop_signal() arms it): every
     // file written is whole, and the temporary of a frame being written is never left.
     (void)stop_signal();
@@ -211,6 +274,13 @@ Result<std::string> run_merge(const MergeOptions& o) {
         FolderLock::take(lock_path_for(o.out / capture_record_file()), "merge: --out ", stderr);
     if (!lock) {
         return std::unexpected(lock.error());
+    }
+    const bool journaled = o.move && moves_frames(*plan, o.out);
+    if (journaled && !journal) {  // before the first frame leaves its shard folder
+        if (auto w = write_move_journal(o.out, *plan); !w) {
+            return std::unexpected(w.error());
+        }
+        kill_at_test_point("journal");
     }
     auto moved = gather_frames(*plan, o.out, o.move);
     if (!moved) {
@@ -228,6 +298,12 @@ Result<std::string> run_merge(const MergeOptions& o) {
     const fs::path record = o.out / capture_record_file();
     if (auto w = engine::write_bytes_atomic(record, text); !w) {
         return std::unexpected(w.error());
+    }
+    if (journaled || journal) {
+        kill_at_test_point("record");
+        if (auto removed = remove_move_journal(o.out); !removed) {
+            return std::unexpected(removed.error());
+        }
     }
     return "vkshade merge: " + std::to_string(plan->frames) + " frames from " +
            std::to_string(plan->shards.size()) + " shards (" + std::to_string(*moved) +

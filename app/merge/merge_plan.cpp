@@ -8,9 +8,11 @@
 #include <system_error>
 
 #include "app/capture/frame_check.h"
+#include "app/capture/input_identity.h"
 #include "app/capture/shard.h"
 #include "app/common/json_text.h"
 #include "app/common/record_folders.h"
+#include "app/common/sha256.h"
 #include "app/common/text.h"
 
 namespace app {
@@ -68,8 +70,17 @@ Result<void> check_same_capture(const ShardRecord& ref, const ShardRecord& r) {
         return merge_invalid(p + " is a shard of --frames " + std::to_string(r.frames) + ", but " +
                              q + " of --frames " + std::to_string(ref.frames));
     }
-    if (record_scene(r) != record_scene(ref)) {
+    // Mesh and material files are compared by content, not by path (app/capture/input_identity.h).
+    if (identity_scene(r.doc) != identity_scene(ref.doc)) {
         return merge_invalid(p + " was rendered from another scene than " + q);
+    }
+    if (r.doc.contains("inputs") || ref.doc.contains("inputs")) {
+        const nlohmann::json none;
+        const std::string why =
+            inputs_difference(r.doc.value("inputs", none), ref.doc.value("inputs", none));
+        if (!why.empty()) {
+            return merge_invalid(p + " was rendered from other files than " + q + ": " + why);
+        }
     }
     if (record_view(r) != record_view(ref)) {
         return merge_invalid(p + " and " + q +
@@ -165,11 +176,36 @@ Result<std::vector<ShardRecord>> by_index(std::vector<ShardRecord> all) {
     return ordered;
 }
 
+/// Whether frame `k`, gone from its shard folder, is in `move->out` whole with the journal's hash:
+/// moved there by the interrupted merge --move that wrote the journal.
+Result<bool> moved_already(MergePlan& plan, const MoveContext* move, int k) {
+    if (move == nullptr || move->journal == nullptr) {
+        return false;
+    }
+    const fs::path file = move->out / capture_frame_file(k, plan.digits, plan.format);
+    auto check = check_frame_file(file, plan.format, plan.width, plan.height, "merge: ");
+    if (!check) {
+        return std::unexpected(check.error());
+    }
+    const std::string& expected = move->journal->frame_sha256[static_cast<size_t>(k)];
+    if (check->state != FrameCheck::State::kWhole || sha256_hex(check->bytes) != expected) {
+        return false;
+    }
+    plan.moved[static_cast<size_t>(k)] = true;
+    plan.frame_sha256[static_cast<size_t>(k)] = expected;
+    return true;
+}
+
 /// Every frame file of every shard, checked as a frame of the capture: a symbolic link or other
-/// non-file is an error naming it; missing or damaged frames are listed.
-Result<void> check_frame_files(const MergePlan& plan) {
+/// non-file is an error naming it; missing or damaged frames are listed. With `move`, each is
+/// hashed, and one an interrupted move took to --out is found there.
+Result<void> check_frame_files(MergePlan& plan, const MoveContext* move) {
     std::vector<std::string> missing;
     std::vector<std::string> damaged;
+    if (move != nullptr) {
+        plan.frame_sha256.assign(static_cast<size_t>(plan.frames), std::string());
+        plan.moved.assign(static_cast<size_t>(plan.frames), false);
+    }
     for (const ShardRecord& s : plan.shards) {
         for (int k = s.block.begin; k < s.block.end; ++k) {
             const fs::path file = frame_source(plan, s, k);
@@ -178,9 +214,17 @@ Result<void> check_frame_files(const MergePlan& plan) {
                 return std::unexpected(check.error());
             }
             if (check->state == FrameCheck::State::kMissing) {
-                missing.push_back(file.string());
+                auto moved = moved_already(plan, move, k);
+                if (!moved) {
+                    return std::unexpected(moved.error());
+                }
+                if (!*moved) {
+                    missing.push_back(file.string());
+                }
             } else if (check->state == FrameCheck::State::kDamaged) {
                 damaged.push_back(file.string() + " (" + check->why + ")");
+            } else if (move != nullptr) {
+                plan.frame_sha256[static_cast<size_t>(k)] = sha256_hex(check->bytes);
             }
         }
     }
@@ -197,13 +241,28 @@ Result<void> check_frame_files(const MergePlan& plan) {
     return {};
 }
 
+/// Whether an interrupted move's journal in --out is of the capture `plan` merges.
+Result<void> check_journal(const MergePlan& plan, const MoveContext* move) {
+    if (move == nullptr || move->journal == nullptr) {
+        return {};
+    }
+    if (move->journal->capture != move_identity(plan) ||
+        move->journal->frame_sha256.size() != static_cast<size_t>(plan.frames)) {
+        return merge_invalid("--out " + move->out.string() + " holds " +
+                             move_journal_path(move->out).filename().string() +
+                             ", the journal of an unfinished merge --move of another capture "
+                             "or other shard folders: rerun that merge as it was, or remove it");
+    }
+    return {};
+}
+
 }  // namespace
 
 fs::path frame_source(const MergePlan& plan, const ShardRecord& shard, int frame) {
     return shard.dir / capture_frame_file(frame, plan.digits, plan.format);
 }
 
-Result<MergePlan> plan_merge(const std::vector<fs::path>& dirs) {
+Result<MergePlan> plan_merge(const std::vector<fs::path>& dirs, const MoveContext* move) {
     auto read = read_record_folders<ShardRecord>(dirs, capture_shard_records(), read_shard_record);
     if (!read) {
         return std::unexpected(read.error());
@@ -228,7 +287,10 @@ Result<MergePlan> plan_merge(const std::vector<fs::path>& dirs) {
         return std::unexpected(ordered.error());
     }
     plan.shards = std::move(*ordered);
-    if (auto files = check_frame_files(plan); !files) {
+    if (auto journal = check_journal(plan, move); !journal) {
+        return std::unexpected(journal.error());
+    }
+    if (auto files = check_frame_files(plan, move); !files) {
         return std::unexpected(files.error());
     }
     return plan;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/merge/capture_layout.h"
+#include "app/merge/move_journal.h"
 #include "engine/core/error.h"
 
 namespace app {
@@ -30,10 +31,25 @@ struct MergePlan {
     int digits = 4;  ///< the padding of every frame name (the shards agree on it)
     uint32_t width = 0;
     uint32_t height = 0;
+    /// With a MoveContext: frame k's SHA-256, for the journal (app/merge/move_journal.h).
+    std::vector<std::string> frame_sha256;
+    /// With a MoveContext's journal: whether frame k is in --out already, moved by the
+    /// interrupted run (then it is no longer in its shard folder).
+    std::vector<bool> moved;
+};
+
+/// What a merge --move plans with: its --out, and the journal an interrupted move left there.
+struct MoveContext {
+    std::filesystem::path out;
+    const MoveJournal* journal = nullptr;
 };
 
 /// Finds and checks the shard records in `dirs` (one folder is fine: shards that shared it).
-engine::Result<MergePlan> plan_merge(const std::vector<std::filesystem::path>& dirs);
+/// With `move`, every frame is hashed, and a journal of another capture is refused; a frame
+/// missing from its shard folder counts as moved when `move->out` holds it whole with the
+/// journal's hash.
+engine::Result<MergePlan> plan_merge(const std::vector<std::filesystem::path>& dirs,
+                                     const MoveContext* move = nullptr);
 
 /// Where frame `frame` of `plan` is now: the folder of the shard that rendered it / its name.
 std::filesystem::path frame_source(const MergePlan& plan, const ShardRecord& shard, int frame);

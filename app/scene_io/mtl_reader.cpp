@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "app/common/sha256.h"
 #include "app/scene_io/input_file.h"
 
 namespace app {
@@ -36,6 +37,8 @@ bool MtlReader::operator()(const std::string& mtllib, std::vector<tinyobj::mater
         return false;
     }
     used_.libraries.push_back(text->name);
+    used_.files_read.push_back(
+        ObjFileRead{"mtl", text->name, text->text.size(), sha256_hex(text->text)});
     used_.texture_statements += library->texture_statements;
     for (const MtlMaterial& m : library->materials) {
         if (names->contains(m.name)) {

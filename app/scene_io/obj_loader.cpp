@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/common/sha256.h"
 #include "app/scene_io/input_file.h"
 #include "app/scene_io/mtl_reader.h"
 #include "app/scene_io/obj_lines.h"
@@ -393,10 +394,13 @@ Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
         error.detail = error.message;
         return std::unexpected(std::move(error));
     }
+    // Hashed from the bytes just read (the parse frees them): a large model is read once.
+    ObjFileRead obj{"obj", params.obj_path, text->size(), sha256_hex(*text)};
     ObjMaterialsUsed own;
-    auto mesh = parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used,
-                               materials_used != nullptr ? materials_used : &own,
+    ObjMaterialsUsed* used = materials_used != nullptr ? materials_used : &own;
+    auto mesh = parse_obj_text(*text, &*text, params.obj_path, params, ignored, normals_used, used,
                                mtl_files_beside(params.obj_path));
+    used->files_read.insert(used->files_read.begin(), std::move(obj));  // the OBJ, then its MTLs
     if (mesh && materials_used == nullptr) {
         for (const std::string& line : material_messages(own)) {
             std::fprintf(stderr, "%s\n", line.c_str());

@@ -49,6 +49,14 @@ using MtlSource = std::function<engine::Result<MtlText>(const std::string& mtlli
 /// `mtllib` names resolved relative to the folder of the OBJ file at `obj_path`.
 MtlSource mtl_files_beside(const std::string& obj_path);
 
+/// A file a model was read from, identified by the bytes read (capture.json's "inputs").
+struct ObjFileRead {
+    std::string role;    ///< "obj" or "mtl"
+    std::string path;    ///< as opened
+    uint64_t bytes = 0;  ///< the size read
+    std::string sha256;  ///< of the bytes read (app/common/sha256.h), hashed in memory
+};
+
 /// The materials an OBJ model was read with (capture.json's "engine.obj_materials", stderr).
 struct ObjMaterialsUsed {
     std::vector<std::string> libraries;  ///< the MTL files read, as named in messages
@@ -58,6 +66,8 @@ struct ObjMaterialsUsed {
     int64_t texture_statements = 0;       ///< map_Kd, bump, ...: counted, not drawn
     std::vector<engine::MeshPart> parts;  ///< the model's parts (filled by make_mesh_loader)
     size_t triangles = 0;                 ///< the model's triangles (filled by make_mesh_loader)
+    /// The OBJ file and each MTL library read, in the order read (filled by load_obj_model).
+    std::vector<ObjFileRead> files_read;
 };
 
 /// The lines stderr gets for `used`: "vkshade: warning: ..." per unreadable library, and one
