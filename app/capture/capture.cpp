@@ -88,14 +88,26 @@ engine::Result<FolderLock> take_out_dir(const Options& options) {
 }
 
 /// A --resume of a finished capture: its leftover temporaries go (under its lock), nothing else
-/// is written; rewriting the record would only lose its timings.
+/// is written; rewriting the record would only lose its timings. An OBJ whose content changed
+/// since the record was written is refused (the MTLs are not read: nothing is parsed).
 engine::Result<void> report_finished(const Options& options, std::ostream& out) {
+    if (options.scene.mesh.kind == engine::MeshKind::kObj) {
+        auto obj = read_obj_identity(options.scene.mesh.obj_path);
+        if (!obj) {
+            return std::unexpected(obj.error());
+        }
+        if (auto same = check_same_inputs(options, inputs_json({*obj}, options), true); !same) {
+            return same;
+        }
+    }
     auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
     if (!lock) {
         return std::unexpected(lock.error());
     }
     remove_own_temporaries(options);
-    out << "vkshade: " << capture_record_path(options).string() << " is complete ("
+    // A shard's line names it, as its summary line does.
+    const std::string who = options.shard ? "shard " + to_string(*options.shard) + ": " : "";
+    out << "vkshade: " << who << capture_record_path(options).string() << " is complete ("
         << capture_frames(options).size() << " frames, every one checked); nothing to resume\n";
     return {};
 }

@@ -206,7 +206,7 @@ engine::Result<void> check_one_capture(const Options& options, int digits) {
     return {};
 }
 
-engine::Result<void> check_same_inputs(const Options& options, const json& inputs) {
+engine::Result<void> check_same_inputs(const Options& options, const json& inputs, bool obj_only) {
     if (options.overwrite) {
         return {};
     }
@@ -221,7 +221,11 @@ engine::Result<void> check_same_inputs(const Options& options, const json& input
         if (!*doc || !(*doc)->is_object() || !(*doc)->contains("inputs")) {
             continue;  // gone, or refused by check_one_capture already
         }
-        if (const std::string why = inputs_difference(inputs, (**doc)["inputs"]); !why.empty()) {
+        json theirs = (**doc)["inputs"];
+        if (obj_only && theirs.is_array() && !theirs.empty()) {
+            theirs = json::array({theirs[0]});
+        }
+        if (const std::string why = inputs_difference(inputs, theirs); !why.empty()) {
             return engine::invalid_input("--out " + options.out_dir.string() +
                                          " holds another capture (" + name + ": " + why +
                                          "); use another folder, or --overwrite to replace it");

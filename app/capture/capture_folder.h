@@ -25,8 +25,10 @@ engine::Result<void> check_one_capture(const Options& options, int digits);
 /// Once the mesh files are read: whether every record in `options.out_dir` that identifies its
 /// files by content (app/capture/input_identity.h) read the same `inputs` (this capture's
 /// "inputs"): a --resume, or a shard beside its siblings, after the OBJ or an MTL changed is
-/// kInvalidInput naming the record and the file, unless --overwrite.
-engine::Result<void> check_same_inputs(const Options& options, const nlohmann::json& inputs);
+/// kInvalidInput naming the record and the file, unless --overwrite. With `obj_only`, only the
+/// first file (the OBJ) of each is compared: `inputs` holds the OBJ alone.
+engine::Result<void> check_same_inputs(const Options& options, const nlohmann::json& inputs,
+                                       bool obj_only = false);
 
 /// Whether the file called `name` is one a capture writes: frame_*.png|ppm, capture.json,
 /// frames.jsonl, shard-I-of-N.json, shard-I-of-N.frames.jsonl, merge-move.json.

@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -152,8 +153,8 @@ Result<void> transfer(const MergePlan& plan, const fs::path& from, const fs::pat
 
 /// The tests' fault injection point: with VKSHADE_TEST_MERGE_KILL_AT equal to `point`, the merge
 /// kills itself with SIGKILL there, as the OOM killer or a lost node would. Points: "journal"
-/// (written, nothing moved), "K" (K frames moved), "record" (capture.json written, the journal
-/// not yet removed).
+/// (written, nothing moved), "K" (K frames moved), "record" (capture.json written, the merge not
+/// yet exited).
 void kill_at_test_point(const std::string& point) {
     const char* at = std::getenv("VKSHADE_TEST_MERGE_KILL_AT");
     if (at != nullptr && point == at) {
@@ -233,6 +234,46 @@ void warn_mixed_devices(const MergePlan& plan) {
                  devices.size(), one_line(which).c_str());
 }
 
+/// Whether `name` is a file a merge of `plan` writes in `out`: a frame of the capture (under the
+/// name its number gives), capture.json, frames.jsonl or the journal.
+bool is_merge_file(const MergePlan& plan, const std::string& name, const fs::path& out) {
+    if (name == capture_record_file() || name == "frames.jsonl" ||
+        name == move_journal_path(out).filename().string()) {
+        return true;
+    }
+    constexpr std::string_view kPrefix = "frame_";
+    if (!name.starts_with(kPrefix)) {
+        return false;
+    }
+    int k = -1;
+    const char* first = name.data() + kPrefix.size();
+    const auto [end, ec] = std::from_chars(first, name.data() + name.size(), k);
+    return ec == std::errc() && end != first && k >= 0 && k < plan.frames &&
+           name == capture_frame_file(k, plan.digits, plan.format);
+}
+
+/// Removes the temporaries ("NAME.tmp-PID") of the files this merge writes in `out` (its frames,
+/// capture.json, frames.jsonl, the journal) that a killed merge left: never complete, never
+/// needed. Called under the lock of `out`'s record, so never a live merge's.
+void remove_merge_temporaries(const MergePlan& plan, const fs::path& out) {
+    std::error_code ec;
+    std::vector<fs::path> doomed;
+    for (const fs::directory_entry& entry : fs::directory_iterator(out, ec)) {
+        const std::string name = entry.path().filename().string();
+        const size_t tmp = name.find(".tmp-");
+        if (tmp == std::string::npos) {
+            continue;
+        }
+        const std::string base = name.substr(0, tmp);
+        if (is_merge_file(plan, base, out)) {
+            doomed.push_back(entry.path());
+        }
+    }
+    for (const fs::path& path : doomed) {
+        fs::remove(path, ec);
+    }
+}
+
 /// Whether a merge of `plan` into `out` moves any frame (a shard folder that is `out` keeps its
 /// frames where they are).
 bool moves_frames(const MergePlan& plan, const fs::path& out) {
@@ -275,6 +316,7 @@ Result<std::string> run_merge(const MergeOptions& o) {
     if (!lock) {
         return std::unexpected(lock.error());
     }
+    remove_merge_temporaries(*plan, o.out);
     const bool journaled = o.move && moves_frames(*plan, o.out);
     if (journaled && !journal) {  // before the first frame leaves its shard folder
         if (auto w = write_move_journal(o.out, *plan); !w) {
@@ -299,11 +341,8 @@ Result<std::string> run_merge(const MergeOptions& o) {
     if (auto w = engine::write_bytes_atomic(record, text); !w) {
         return std::unexpected(w.error());
     }
-    if (journaled || journal) {
+    if (journaled) {
         kill_at_test_point("record");
-        if (auto removed = remove_move_journal(o.out); !removed) {
-            return std::unexpected(removed.error());
-        }
     }
     return "vkshade merge: " + std::to_string(plan->frames) + " frames from " +
            std::to_string(plan->shards.size()) + " shards (" + std::to_string(*moved) +

@@ -1,8 +1,6 @@
 // app/merge/move_journal.cpp — the journal of `vkshade merge --move` (app/merge/move_journal.h).
 #include "app/merge/move_journal.h"
 
-#include <cerrno>
-#include <cstring>
 #include <system_error>
 
 #include "app/capture/input_identity.h"
@@ -86,15 +84,6 @@ engine::Result<void> write_move_journal(const fs::path& out, const MergePlan& pl
                       {"capture", move_identity(plan)},
                       {"frame_sha256", plan.frame_sha256}};
     return engine::write_bytes_atomic(move_journal_path(out), json_text(doc) + "\n");
-}
-
-engine::Result<void> remove_move_journal(const fs::path& out) {
-    const fs::path path = move_journal_path(out);
-    if (std::remove(path.c_str()) != 0 && errno != ENOENT) {
-        return engine::fail(engine::Error::Kind::kIo, "merge: cannot remove " + path.string() +
-                                                          " (" + std::strerror(errno) + ")");
-    }
-    return engine::sync_folder(out);
 }
 
 }  // namespace app

@@ -409,6 +409,22 @@ Result<Mesh> load_obj_model(const MeshParams& params, ObjIgnored* ignored,
     return mesh;
 }
 
+Result<ObjFileRead> read_obj_identity(const std::string& path) {
+    auto text = read_text(path);
+    if (!text) {
+        Error error = text.error();  // named by the front end, as load_obj_model's
+        error.param = engine::Param::kObjPath;
+        error.detail = error.message;
+        return std::unexpected(std::move(error));
+    }
+    ObjFileRead read;
+    read.role = "obj";
+    read.path = path;
+    read.bytes = text->size();
+    read.sha256 = sha256_hex(*text);
+    return read;
+}
+
 Result<engine::MeshLoader> make_mesh_loader(const MeshParams& mesh, std::FILE* verbose,
                                             ObjNormalsUsed* normals_used,
                                             ObjMaterialsUsed* materials_used) {

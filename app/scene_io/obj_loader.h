@@ -107,6 +107,10 @@ engine::Result<engine::Mesh> parse_obj_mesh(std::string_view text, const std::st
                                             ObjMaterialsUsed* materials_used = nullptr,
                                             const MtlSource& mtl = {});
 
+/// The OBJ file at `path` as capture.json's "inputs" names it (its size and SHA-256), read
+/// within the loader's size limit but not parsed; errors as load_obj_mesh's "cannot open".
+engine::Result<ObjFileRead> read_obj_identity(const std::string& path);
+
 /// The renderer's MeshLoader for a scene. When `mesh` is an OBJ it is loaded now, so a bad file
 /// is refused before a capture writes anything, and handed to the renderer on its first request;
 /// later requests (a changed mesh) load from disk. With `verbose`, the statements the file holds

@@ -167,6 +167,27 @@ TEST(ContentIdentity, AShardOrResumeWhoseMeshChangedIsRefused) {
     EXPECT_TRUE(vkshade_test::is_complete_png(shared / frame_name(2)));
 }
 
+// A --resume of a finished shard renders nothing, but still notices that its OBJ changed.
+TEST(ContentIdentity, AResumeOfAFinishedShardWhoseObjChangedIsRefused) {
+    const fs::path root = fresh_dir("finished");
+    const fs::path obj = stage_model(root / "scratch");
+    const fs::path out = root / "frames";
+    ASSERT_EQ(render_shard(obj, out, "1/2").exit_code, 0);
+    const std::string record = vkshade_test::read_file(out / "shard-1-of-2.json");
+    const RunOutput same = render_shard(obj, out, "1/2", {"--resume"});
+    EXPECT_EQ(same.exit_code, 0) << same.err;
+    EXPECT_NE(same.out.find("nothing to resume"), std::string::npos) << same.out;
+    std::string moved = kObj;
+    moved.replace(moved.find("v 0 0 1"), 7, "v 0 0 5");
+    stage_model(root / "scratch", moved);
+    const RunOutput changed = render_shard(obj, out, "1/2", {"--resume"});
+    EXPECT_EQ(changed.exit_code, 2) << changed.err;
+    EXPECT_EQ(lines(changed.err), 1u) << changed.err;
+    EXPECT_NE(changed.err.find("shard-1-of-2.json: the OBJ file"), std::string::npos)
+        << changed.err;
+    EXPECT_EQ(vkshade_test::read_file(out / "shard-1-of-2.json"), record);
+}
+
 // A record edited to claim another device and driver: the merge goes on, with one warning line
 // naming both, and the merged summary counts the frames of each.
 TEST(ContentIdentity, ShardsFromDifferentDevicesMergeWithAWarning) {

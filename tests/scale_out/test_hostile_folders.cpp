@@ -270,10 +270,23 @@ TEST(HostileResume, ANoOpResumeOfAFinishedCaptureOrShardChangesNothing) {
     EXPECT_NE(r.out.find("nothing to resume"), std::string::npos) << r.out;
     EXPECT_EQ(read_file(dir / "capture.json"), before);
     const fs::path shard = fresh_dir("shard");
+    render(scene_args(kFrames), shard, "0/2");
     render(scene_args(kFrames), shard, "1/2");
     const std::string record = read_file(shard / "shard-1-of-2.json");
-    render(scene_args(kFrames), shard, "1/2", {"--resume"});
+    std::vector<std::string> args = scene_args(kFrames);
+    args.insert(args.end(), {"--out", shard.string(), "--shard", "1/2", "--resume"});
+    const RunOutput again = vkshade(args, "resume_shard");
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_TRUE(again.out.starts_with("vkshade: shard 1/2: ")) << again.out;
+    EXPECT_NE(again.out.find("nothing to resume"), std::string::npos) << again.out;
     EXPECT_EQ(read_file(shard / "shard-1-of-2.json"), record);
+    // Its timings stay: the merged rate is the shards' (issue 25: it read 0.0).
+    const RunOutput merged = vkshade({"merge", "--out", shard.string(), shard.string()}, "merge");
+    ASSERT_EQ(merged.exit_code, 0) << merged.err;
+    const json summary = read_json(shard / "capture.json")["summary"];
+    EXPECT_GT(summary["frames_per_s_per_shard"].get<double>(), 0.0);
+    EXPECT_EQ(read_json(shard / "capture.json")["shards"][1]["summary"],
+              json::parse(record)["summary"]);
 }
 
 }  // namespace

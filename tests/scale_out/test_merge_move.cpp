@@ -1,10 +1,10 @@
 // tests/scale_out/test_merge_move.cpp — `merge --move` can be rerun after an interruption (issue
 // 25, item 4): a merge killed with SIGKILL at each point of its protocol (the journal written,
 // some frames moved, every frame moved, capture.json written) and then rerun completes, and its
-// --out is byte for byte an uninterrupted merge's; the shard folders keep their records at every
-// moment and hold no frames at the end. The kill points are the merge's fault injection points
-// (VKSHADE_TEST_MERGE_KILL_AT, app/merge/merge.cpp); a SIGKILL sent at a random moment is tried
-// too.
+// --out is byte for byte an uninterrupted merge's (its journal, merge-move.json, included); the
+// shard folders keep their records at every moment and hold no frames at the end. The kill points
+// are the merge's fault injection points (VKSHADE_TEST_MERGE_KILL_AT, app/merge/merge.cpp); a
+// SIGKILL sent at a random moment is tried too.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -99,8 +99,13 @@ TEST(MergeMove, AMergeKilledAtAnyPointIsFinishedByRerunningIt) {
     const RunOutput whole = merge_move(s, out, "", "uninterrupted");
     ASSERT_EQ(whole.exit_code, 0) << whole.err;
     const std::map<std::string, std::string> expected = files_of(out);
-    ASSERT_EQ(expected.size(), static_cast<size_t>(kFrames) + 1) << "frames and capture.json";
+    ASSERT_EQ(expected.size(), static_cast<size_t>(kFrames) + 2)
+        << "frames, capture.json and merge-move.json";
     expect_shards_emptied(s);
+    // A rerun of the finished merge finds every frame moved and changes nothing.
+    const RunOutput again = merge_move(s, out, "", "again");
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_TRUE(files_of(out) == expected);
 
     for (const std::string point : {"journal", "1", "4", "7", "10", "record"}) {
         SCOPED_TRACE("killed at " + point);
@@ -141,11 +146,18 @@ TEST(MergeMove, AMergeKilledFromOutsideIsFinishedByRerunningIt) {
                 vkshade_test::test_dir() / ("log_outside_" + std::to_string(delay_us)));
             std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
             run.send(SIGKILL);
-            run.wait();
+            if (run.wait() == 0) {  // it finished first: nothing was interrupted
+                EXPECT_TRUE(files_of(out) == expected);
+                continue;
+            }
         }
         const RunOutput rerun = merge_move(s, out, "", "rerun_" + std::to_string(delay_us));
         ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
-        EXPECT_TRUE(files_of(out) == expected);
+        std::string names;
+        for (const auto& [name, bytes] : files_of(out)) {
+            names += name + (expected.contains(name) && expected.at(name) == bytes ? " " : "* ");
+        }
+        EXPECT_TRUE(files_of(out) == expected) << names;
         expect_shards_emptied(s);
     }
 }
