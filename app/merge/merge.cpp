@@ -5,7 +5,8 @@
 // is written to --out, which is not even created. A frame is copied from the bytes that were read
 // and checked (app/capture/frame_check.h; a symbolic link is never followed), through a temporary
 // name, fsync and a rename; the folder is fsync'd and capture.json is written last, so a folder
-// with a capture.json is a whole capture, after a crash too.
+// with a capture.json is a whole capture, after a crash too. --move keeps a journal in DIR first
+// (app/merge/move_journal.h), so a move stopped at any moment is finished by rerunning it.
 #include <unistd.h>
 
 // GCC 12's false -Wnull-dereference in libstdc++'s string code when CLI11's parser is inlined
@@ -254,8 +255,11 @@ bool is_merge_file(const MergePlan& plan, const std::string& name, const fs::pat
 
 /// Removes the temporaries ("NAME.tmp-PID") of the files this merge writes in `out` (its frames,
 /// capture.json, frames.jsonl, the journal) that a killed merge left: never complete, never
-/// needed. Called under the lock of `out`'s record, so never a live merge's.
+/// needed. Called under the lock of `out`'s record, so never a live merge's; not in a shard folder
+/// merged in place, where the frames' temporaries are its shards' (each under its own lock).
 void remove_merge_temporaries(const MergePlan& plan, const fs::path& out) {
+    const bool shard_folder = std::ranges::any_of(
+        plan.shards, [&](const ShardRecord& s) { return same_folder(s.dir, out); });
     std::error_code ec;
     std::vector<fs::path> doomed;
     for (const fs::directory_entry& entry : fs::directory_iterator(out, ec)) {
@@ -265,7 +269,7 @@ void remove_merge_temporaries(const MergePlan& plan, const fs::path& out) {
             continue;
         }
         const std::string base = name.substr(0, tmp);
-        if (is_merge_file(plan, base, out)) {
+        if (is_merge_file(plan, base, out) && !(shard_folder && base.starts_with("frame_"))) {
             doomed.push_back(entry.path());
         }
     }
