@@ -105,6 +105,7 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_lighting_numbers.cpp
     unit/test_flag_docs.cpp
     unit/test_input_refusals.cpp
+    unit/test_sha256.cpp
   LIBS vkshade_app stb_headers)
 
 vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
@@ -250,6 +251,8 @@ vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_
     scale_out/test_one_capture.cpp
     scale_out/test_run_record.cpp
     scale_out/test_report_shards.cpp
+    scale_out/test_content_identity.cpp
+    scale_out/test_merge_move.cpp
   LIBS vkshade_test_support nlohmann_json::nlohmann_json)
 
 # The real schedulers (issue 15), label "scheduler" (ctest -L scheduler): GNU parallel runs 4 shards

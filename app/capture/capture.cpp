@@ -24,6 +24,7 @@
 #include "app/capture/capture_record.h"
 #include "app/capture/capture_resume.h"
 #include "app/capture/encoder_pool.h"
+#include "app/capture/input_identity.h"
 #include "app/capture/run_host.h"
 #include "app/capture/shard.h"
 #include "app/common/folder_lock.h"
@@ -87,14 +88,26 @@ engine::Result<FolderLock> take_out_dir(const Options& options) {
 }
 
 /// A --resume of a finished capture: its leftover temporaries go (under its lock), nothing else
-/// is written; rewriting the record would only lose its timings.
+/// is written; rewriting the record would only lose its timings. An OBJ whose content changed
+/// since the record was written is refused (the MTLs are not read: nothing is parsed).
 engine::Result<void> report_finished(const Options& options, std::ostream& out) {
+    if (options.scene.mesh.kind == engine::MeshKind::kObj) {
+        auto obj = read_obj_identity(options.scene.mesh.obj_path);
+        if (!obj) {
+            return std::unexpected(obj.error());
+        }
+        if (auto same = check_same_inputs(options, inputs_json({*obj}, options), true); !same) {
+            return same;
+        }
+    }
     auto lock = FolderLock::take(lock_path_for(capture_record_path(options)), "--out: ", stderr);
     if (!lock) {
         return std::unexpected(lock.error());
     }
     remove_own_temporaries(options);
-    out << "vkshade: " << capture_record_path(options).string() << " is complete ("
+    // A shard's line names it, as its summary line does.
+    const std::string who = options.shard ? "shard " + to_string(*options.shard) + ": " : "";
+    out << "vkshade: " << who << capture_record_path(options).string() << " is complete ("
         << capture_frames(options).size() << " frames, every one checked); nothing to resume\n";
     return {};
 }
@@ -379,6 +392,12 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!setup) {
         return std::unexpected(setup.error());
     }
+    const nlohmann::json inputs =  // the mesh files, by content (app/capture/input_identity.h)
+        setup->obj_materials ? inputs_json(setup->obj_materials->files_read, options)
+                             : nlohmann::json::array();
+    if (auto same = check_same_inputs(options, inputs); !same) {
+        return same;
+    }
     // Every input has been checked by now: only now is anything written.
     auto lock = take_out_dir(options);  // held until the record is written
     if (!lock) {
@@ -388,7 +407,8 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (!log) {
         return std::unexpected(log.error());
     }
-    if (auto w = write_partial_capture_json(options, context, *resume, log->streaming()); !w) {
+    if (auto w = write_partial_capture_json(options, context, inputs, *resume, log->streaming());
+        !w) {
         return w;
     }
     const unsigned threads = options.format == ImageFormat::kNone ? 0 : capture_encoder_threads();
@@ -421,7 +441,7 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     encoders.reset();
     const nlohmann::json created = finish_engine(options, *setup, loop.error.has_value(), threads);
     const auto recorded =
-        write_capture_json(options, context, created, *log, *resume, encode, outcome);
+        write_capture_json(options, context, inputs, created, *log, *resume, encode, outcome);
     return report_end(options, *log, outcome, recorded, out);
 }
 
