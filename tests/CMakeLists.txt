@@ -256,15 +256,19 @@ vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_
 # into one shared folder (tests/scale_out/gnu_parallel_test.sh); a real single-node Slurm, whose
 # munged, slurmctld and slurmd tests/scale_out/slurm_test.sh starts with a throw-away slurm.conf
 # and stops after, runs `sbatch --wait --array=0-3` of the README's sbatch script. Each merged
-# capture must equal a single run byte for byte. About 1 s and 12 s on the 2-core machine. The
+# capture must equal a single run byte for byte; in each, one task (shard 1) is SIGKILLed mid-way
+# (tests/scale_out/killed_task.sh: the fault layer slows that task's device) and rerun the documented
+# way. About 2 s and 15 s on the 2-core machine. The
 # Slurm test needs root (CI runs as root) and fails, never skips, when a daemon does not come up.
 set(VKSHADE_SCHEDULER_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/scheduler_test_output")
 add_test(NAME scheduler_gnu_parallel
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/gnu_parallel_test.sh"
-          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/gnu_parallel")
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/gnu_parallel"
+          "${VKSHADE_FAULT_LAYER_HOME}")
 add_test(NAME scheduler_slurm
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/slurm_test.sh"
-          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/slurm")
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/slurm"
+          "${VKSHADE_FAULT_LAYER_HOME}")
 set_tests_properties(scheduler_gnu_parallel scheduler_slurm PROPERTIES
   LABELS scheduler ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 180)
 

@@ -11,6 +11,8 @@
 //   VKSHADE_FAULT_CALLS=FILE     at vkDestroyInstance, write "name count" for each hooked function
 //                                the run called (how the tests find every call to fail)
 //   VKSHADE_FAULT_HEAP_MB=N      report every memory heap as at most N MiB
+//   VKSHADE_FAULT_SUBMIT_DELAY_MS=N  sleep N ms before each vkQueueSubmit: a slow device, so
+//                                that a test can kill a capture mid-way without racing its end
 //
 // A failed creation or allocation does not reach the driver: nothing is created, as when the driver
 // fails. VK_ERROR_DEVICE_LOST is sticky, as a real loss is: the failing call and every later
@@ -20,6 +22,7 @@
 #include <vulkan/vulkan.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -27,6 +30,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -43,6 +47,7 @@ struct State {
     std::map<std::string, uint64_t> calls;
     std::string calls_file;
     VkDeviceSize heap_limit = 0;
+    unsigned long submit_delay_ms = 0;
     PFN_vkGetInstanceProcAddr next_gipa = nullptr;
     PFN_vkGetDeviceProcAddr next_gdpa = nullptr;
     PFN_vkDestroyInstance next_destroy_instance = nullptr;
@@ -82,6 +87,9 @@ bool configure(State& s) {
     }
     if (const char* mb = std::getenv("VKSHADE_FAULT_HEAP_MB")) {
         s.heap_limit = VkDeviceSize{std::strtoull(mb, nullptr, 10)} << 20;
+    }
+    if (const char* ms = std::getenv("VKSHADE_FAULT_SUBMIT_DELAY_MS")) {
+        s.submit_delay_ms = std::strtoul(ms, nullptr, 10);
     }
     const char* spec = std::getenv("VKSHADE_FAULT");
     if (spec == nullptr || *spec == '\0') {
@@ -125,6 +133,10 @@ bool fails_after_loss(const char* name) {
 /// result to return, with `call_down` saying whether the driver still runs the call.
 std::optional<VkResult> decide(const char* name, bool& call_down) {
     State& s = state();
+    // Set once at instance creation, before any submit; slept outside the lock.
+    if (s.submit_delay_ms != 0 && std::strcmp(name, "vkQueueSubmit") == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(s.submit_delay_ms));
+    }
     const std::lock_guard lock(s.mutex);
     const uint64_t n = ++s.calls[name];
     const bool is_work = fails_after_loss(name);

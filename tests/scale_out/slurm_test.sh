@@ -1,10 +1,12 @@
 #!/bin/bash
-# tests/scale_out/slurm_test.sh VKSHADE WORK_DIR — a real single-node Slurm, started here and
-# stopped after: munged, slurmctld and slurmd from Debian's packages with a throw-away slurm.conf
-# in WORK_DIR (this machine's hostname and CPUs, proctrack/linuxproc, task/none, free ports, its
-# own munge socket and key). `sbatch --wait --array=0-3` runs render_shards.sbatch (the README's
-# script: vkshade --shard auto/auto), vkshade merge puts the 4 shards together, and the result
-# must equal a single run byte for byte.
+# tests/scale_out/slurm_test.sh VKSHADE WORK_DIR FAULT_LAYER_HOME — a real single-node Slurm,
+# started here and stopped after: munged, slurmctld and slurmd from Debian's packages with a
+# throw-away slurm.conf in WORK_DIR (this machine's hostname and CPUs, proctrack/linuxproc,
+# task/none, free ports, its own munge socket and key). `sbatch --wait --array=0-3` runs
+# render_shards.sbatch (the README's script: vkshade --shard auto/auto); array task 1 is SIGKILLed
+# mid-way (killed_task.sh), so the array fails and merge refuses the shards; task 1 is rerun as
+# the script's comment says (`sbatch --array=1 ... --shard 1/4`), vkshade merge puts the 4 shards
+# together, and the result must equal a single run byte for byte.
 #
 # It fails loudly, and never skips: a missing package or a daemon that does not come up is a
 # failure with the daemons' logs. Whatever happens, the daemons it started (and any job step they
@@ -12,7 +14,10 @@
 set -euo pipefail
 vkshade=$1
 work=$2
+fault_home=$3
 here=$(cd "$(dirname "$0")" && pwd)
+# shellcheck source=tests/scale_out/killed_task.sh
+source "$here/killed_task.sh"
 scene=(--frames 12 --size 64x48 --move-light)
 daemons=()  # pids; each daemon leads its own process group (setsid)
 
@@ -142,11 +147,25 @@ wait_for 30 "slurmd (node $host idle)" node_idle
 echo "slurm_test: slurmctld and slurmd up on $host ($(sinfo -h -o '%c CPUs'))"
 
 "$vkshade" "${scene[@]}" --quiet --out "$work/single" >/dev/null || fail "the single run failed"
+slow_first_try "$work/vkshade" "$vkshade" "$fault_home" "$work/killed.pid" SLURM_ARRAY_TASK_ID 1
 start=$SECONDS
-VKSHADE=$vkshade timeout 120 sbatch --wait --array=0-3 --output="$work/log/task-%a.txt" \
-  --chdir="$work" "$here/render_shards.sbatch" "$work/out" "${scene[@]}" ||
-  fail "sbatch --wait --array=0-3 failed (task logs above)"
-echo "slurm_test: the array of 4 tasks finished in $((SECONDS - start)) s"
+VKSHADE=$work/vkshade timeout 120 sbatch --wait --array=0-3 --output="$work/log/task-%a.txt" \
+  --chdir="$work" "$here/render_shards.sbatch" "$work/out" "${scene[@]}" >"$work/log/sbatch.txt" 2>&1 &
+sbatch_pid=$!
+kill_when_written "$work/out/shard-1/frame_0003.png" "$work/killed.pid" # task 1's first frame
+if wait "$sbatch_pid"; then
+  fail "sbatch --wait exited 0 although array task 1 was killed"
+fi
+echo "slurm_test: the array of 4 tasks, task 1 killed, finished in $((SECONDS - start)) s"
+expect_partial "$work/out/shard-1/shard-1-of-4.json"
+if "$vkshade" merge --out "$work/merged" "$work"/out/shard-* 2>"$work/log/merge_refused.txt"; then
+  fail "vkshade merge accepted the shards although task 1 was killed mid-way"
+fi
+[ ! -e "$work/merged" ] || fail "the refused merge wrote $work/merged"
+# The rerun of one task, as render_shards.sbatch's comment says: its shard given explicitly.
+VKSHADE=$vkshade timeout 120 sbatch --wait --array=1 --output="$work/log/rerun-%a.txt" \
+  --chdir="$work" "$here/render_shards.sbatch" "$work/out" "${scene[@]}" --shard 1/4 ||
+  fail "the rerun of task 1 (sbatch --wait --array=1 ... --shard 1/4) failed"
 for i in 0 1 2 3; do
   [ -f "$work/out/shard-$i/shard-$i-of-4.json" ] || fail "array task $i wrote no shard-$i-of-4.json"
 done
@@ -154,4 +173,4 @@ done
 /usr/bin/python3 "$here/same_capture.py" "$work/single" "$work/merged" ||
   fail "the merged capture differs from the single run"
 stop_all
-echo "slurm_test: PASS: a Slurm job array of 4 shards equals the single run"
+echo "slurm_test: PASS: a Slurm job array of 4 shards, task 1 killed and rerun, equals the single run"

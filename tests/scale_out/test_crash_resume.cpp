@@ -32,10 +32,15 @@ using vkshade_test::vkshade;
 // Long enough that a kill lands mid-capture on a fast machine (lavapipe renders a 32x24 frame in
 // well under a millisecond), short enough to keep each run about a second.
 constexpr int kFrames = 600;
+// The ten seeded kills of one small capture: a few dozen 64x48 frames, each written with an
+// fdatasync, take tens of milliseconds, so a kill after one of its first three quarters lands
+// mid-capture and each run takes a fraction of a second.
+constexpr int kSmallFrames = 48;
 
-std::vector<std::string> scene(const fs::path& out, const std::string& shard = "") {
+std::vector<std::string> scene(const fs::path& out, const std::string& shard = "",
+                               int frames = kFrames, const std::string& size = "32x24") {
     std::vector<std::string> args{
-        "--frames",  std::to_string(kFrames), "--size", "32x24", "--move-light", "--quiet", "--out",
+        "--frames",  std::to_string(frames), "--size", size, "--move-light", "--quiet", "--out",
         out.string()};
     if (!shard.empty()) {
         args.insert(args.end(), {"--shard", shard});
@@ -55,10 +60,12 @@ bool kill_at(const std::vector<std::string>& args, const fs::path& out, int fram
     return run.wait() == 128 + SIGKILL;
 }
 
-/// Expects `dir` to hold the capture in `single`: every frame byte for byte, the same record
-/// but for timings and where the resumed run started.
-void expect_uninterrupted(const fs::path& single, const fs::path& dir, const std::string& record) {
-    for (int k = 0; k < kFrames; ++k) {
+/// Expects `dir` to hold the capture of `frames` frames in `single`: every frame byte for byte,
+/// nothing past them, the same record but for timings and where the resumed run started.
+void expect_uninterrupted(const fs::path& single, const fs::path& dir, const std::string& record,
+                          int frames = kFrames) {
+    EXPECT_FALSE(fs::exists(dir / frame_name(frames, frames)));
+    for (int k = 0; k < frames; ++k) {
         ASSERT_EQ(vkshade_test::read_file(single / frame_name(k)),
                   vkshade_test::read_file(dir / frame_name(k)))
             << frame_name(k) << " differs";
@@ -67,12 +74,19 @@ void expect_uninterrupted(const fs::path& single, const fs::path& dir, const std
     json a = vkshade_test::comparable(read_json(single / "capture.json"));
     json b = vkshade_test::comparable(read_json(dir / record));
     EXPECT_EQ(b["partial"], false);
-    EXPECT_EQ(b["frames_completed"], kFrames);
-    // Where the resumed run started, and the order in which it happened to create the same
-    // pipelines (its first frame decides which is needed first), are no part of the capture.
+    EXPECT_EQ(b["frames_completed"], frames);
+    EXPECT_EQ(b["frames"].size(), static_cast<size_t>(frames));
+    // Where the resumed run started is no part of the capture, nor are the pipelines: the record
+    // lists those its last run created, which its frames decide (a 64x48 capture resumed after
+    // frame 20 never draws the lamp again). Each must be one the uninterrupted run created.
+    for (const json& p : b["pipelines"]) {
+        EXPECT_NE(std::find(a["pipelines"].begin(), a["pipelines"].end(), p), a["pipelines"].end())
+            << p << " was not created by the uninterrupted run";
+    }
+    EXPECT_FALSE(b["pipelines"].empty());
     for (json* doc : {&a, &b}) {
         doc->erase("resumed_from");
-        std::sort((*doc)["pipelines"].begin(), (*doc)["pipelines"].end());
+        doc->erase("pipelines");
     }
     EXPECT_TRUE(a == b) << json::diff(a, b).dump();
 }
@@ -88,11 +102,32 @@ Moment random_moment(unsigned seed, int first, int last) {
             std::chrono::microseconds(std::uniform_int_distribution<int>(0, 900)(random))};
 }
 
+// Ten fixed seeds, each a kill at another frame and moment of a small capture.
+TEST(CrashResume, SigkillAtTenSeededMomentsThenResumeIsTheUninterruptedCapture) {
+    const auto small = [](const fs::path& out) { return scene(out, "", kSmallFrames, "64x48"); };
+    const fs::path single = fresh_dir("single");
+    ASSERT_EQ(vkshade(small(single), "single").exit_code, 0);
+    int killed = 0;
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const fs::path dir = fresh_dir("run" + std::to_string(seed));
+        const Moment m = random_moment(seed, 0, kSmallFrames * 3 / 4);
+        killed += kill_at(small(dir), dir, m.frame, m.delay, "run" + std::to_string(seed)) ? 1 : 0;
+        std::vector<std::string> again = small(dir);
+        again.push_back("--resume");
+        const RunOutput r = vkshade(again, "resume" + std::to_string(seed));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        expect_uninterrupted(single, dir, "capture.json", kSmallFrames);
+    }
+    EXPECT_GE(killed, 7) << "most runs finished before their kill: the test tested little";
+}
+
+// The same with the 600 smaller frames: kills further into a longer capture.
 TEST(CrashResume, SigkillAtRandomMomentsThenResumeIsTheUninterruptedCapture) {
     const fs::path single = fresh_dir("single");
     ASSERT_EQ(vkshade(scene(single), "single").exit_code, 0);
     int killed = 0;
-    for (unsigned seed = 1; seed <= 6; ++seed) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
         SCOPED_TRACE("seed " + std::to_string(seed));
         const fs::path dir = fresh_dir("run" + std::to_string(seed));
         const Moment m = random_moment(seed, 1, kFrames * 3 / 4);
@@ -103,7 +138,7 @@ TEST(CrashResume, SigkillAtRandomMomentsThenResumeIsTheUninterruptedCapture) {
         ASSERT_EQ(r.exit_code, 0) << r.err;
         expect_uninterrupted(single, dir, "capture.json");
     }
-    EXPECT_GE(killed, 4) << "most runs finished before their kill: the test tested little";
+    EXPECT_GE(killed, 2) << "most runs finished before their kill: the test tested little";
 }
 
 TEST(CrashResume, AKilledShardResumedMergesToTheUninterruptedCapture) {
