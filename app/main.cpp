@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "app/capture/capture.h"
+#include "app/capture/memory_limit.h"
 #include "app/cli/commands.h"
 #include "app/cli/flag_docs.h"
 #include "app/cli/options.h"
@@ -63,6 +64,10 @@ int run_viewer(const app::Options& options) {
 int run_capture(const app::Options& options) {
     // Ctrl-C / SIGTERM: finish the frames in flight, mark capture.json partial, exit 128 + signal.
     const app::StopOnSignals stop_on_signals;
+    // Before the device: under too low a limit the driver's compiler threads abort the process.
+    if (auto fits = app::check_memory_limits(options); !fits) {
+        return app::report_error(app::for_command_line(fits.error(), options.sources));
+    }
     engine::ContextOptions context_options;
     context_options.validation = options.validation;
     context_options.gpu_index = options.gpu_index;

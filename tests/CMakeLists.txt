@@ -48,6 +48,12 @@ target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json v
 # built first). Its tests run on lavapipe (VKSHADE_GPU_ENV_PROPERTY) unless NO_GPU. They get the
 # ctest LABEL given (unit, gpu, cli or viewer; `ctest -L gpu`), except the tests named in SLOW,
 # which get the label "slow" instead: the `fast` test preset leaves out viewer, scheduler and slow.
+# libvkshade_full_disk.so (tests/full_disk/): an LD_PRELOAD library that makes one folder a full
+# disk (ENOSPC after a given number of bytes), for the full-disk tests; it needs no root or mount.
+add_library(vkshade_full_disk MODULE full_disk/full_disk.cpp)
+target_link_libraries(vkshade_full_disk PRIVATE vkshade_warnings)
+set(VKSHADE_FULL_DISK_LIBRARY "$<TARGET_FILE:vkshade_full_disk>")
+
 function(vkshade_test_executable name)
   cmake_parse_arguments(PARSE_ARGV 1 T "BINARY;FAULT_LAYER;NO_GPU" "OUTPUT;TIMEOUT;LABEL"
                         "SOURCES;LIBS;DEFINES;SLOW")
@@ -226,12 +232,16 @@ vkshade_test_executable(vkshade_robustness_tests BINARY FAULT_LAYER OUTPUT robus
                         TIMEOUT 300
   LABEL cli
   SLOW StopPhases.SigintWhileParsingAModelStopsWithinASecond
+  DEFINES VKSHADE_FULL_DISK_LIBRARY="${VKSHADE_FULL_DISK_LIBRARY}"
   SOURCES
+    robustness/test_full_disk.cpp
+    robustness/test_memory_limits.cpp
     robustness/test_robustness.cpp
     robustness/test_signals.cpp
     robustness/test_stop_phases.cpp
     robustness/test_vulkan_faults.cpp
   LIBS vkshade_test_support vkshade_app nlohmann_json::nlohmann_json)
+add_dependencies(vkshade_robustness_tests vkshade_full_disk)
 
 # Scale-out (issue 15, tests/scale_out/): --shard and vkshade merge through the binary: shards equal
 # a single run byte for byte, a failed shard is rerun with --resume, and every kind of bad input to
