@@ -33,6 +33,8 @@ packages=(
   # the scale-out tests' real schedulers: GNU parallel, and a single-node Slurm (its controller,
   # node daemon and client commands) with munge for its authentication
   parallel slurmctld slurmd slurm-client munge
+  # the Kubernetes manifests' test parses deploy/k8s/*.yaml
+  python3-yaml
   # the fuzz preset: libFuzzer and clang's sanitizer runtimes (clang 14's headers cannot compile
   # libstdc++ 12's std::expected; clang 19 can)
   clang-19 libclang-rt-19-dev

@@ -282,6 +282,17 @@ add_test(NAME scheduler_slurm
 set_tests_properties(scheduler_gnu_parallel scheduler_slurm PROPERTIES
   LABELS scheduler ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 180)
 
+# Kubernetes (issue 25): deploy/k8s/*.yaml parsed and checked against what docs/scale-out.md
+# promises (RWX volume, Indexed Job of N completions for --shard auto/N, podFailurePolicy FailJob
+# on exit code 2, resources, a merge Job), and the shard pod's command run with the binary
+# (tests/scale_out/k8s_manifests_test.py). There is no cluster or container runtime here.
+add_test(NAME deploy_k8s_manifests
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/k8s_manifests_test.py"
+          "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:vkshade>"
+          "${CMAKE_CURRENT_BINARY_DIR}/k8s_test_output")
+set_tests_properties(deploy_k8s_manifests PROPERTIES
+  LABELS cli ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
+
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
 # between commands (a missing barrier) is a message, and any message fails the test. They include
 # whole headless captures (gpu/test_capture_validation.cpp) and a canary with a deliberate hazard
