@@ -5,7 +5,7 @@ find_package(ZLIB REQUIRED)
 add_library(vkshade_capture STATIC
   capture.cpp capture_folder.cpp capture_loop.cpp capture_record.cpp capture_resume.cpp
   encoder_pool.cpp frame_check.cpp frame_encoder.cpp frame_log.cpp frame_name.cpp memory_limit.cpp
-  run_host.cpp shard.cpp video_writer.cpp)
+  record_reserve.cpp run_host.cpp shard.cpp video_writer.cpp)
 target_link_libraries(vkshade_capture
   PUBLIC vkshade_cli vkshade_scene_io vkshade_common vkshade_rendering vkshade_view Threads::Threads ZLIB::ZLIB
   PRIVATE vkshade_warnings)

@@ -24,6 +24,7 @@
 #include "app/capture/capture_record.h"
 #include "app/capture/capture_resume.h"
 #include "app/capture/encoder_pool.h"
+#include "app/capture/record_reserve.h"
 #include "app/capture/run_host.h"
 #include "app/capture/shard.h"
 #include "app/common/folder_lock.h"
@@ -294,6 +295,10 @@ void finish_writing(std::optional<EncoderPool>& encoders, FrameLog& log, LoopOut
     if (encoders && encoders->first_failed_frame()) {
         loop.end = std::min(loop.end, *encoders->first_failed_frame());
     }
+    // Frames handed over after the one that failed may be missing too: none is listed.
+    if (auto dropped = log.drop_from(loop.end); !dropped && !loop.error) {
+        loop.error = dropped.error();
+    }
 }
 
 /// Ends the video after the frames (a stopped capture's video holds the frames done): ffmpeg's
@@ -391,6 +396,10 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     if (auto w = write_partial_capture_json(options, context, *resume, log->streaming()); !w) {
         return w;
     }
+    // Room for the final record, so that a disk the frames fill still gets one listing them.
+    const fs::path record = capture_record_path(options);
+    const uint64_t listed = log->streaming() ? 0 : uint64_t(capture_frames(options).size());
+    RecordReserve reserve = RecordReserve::make(record, RecordReserve::bytes_for(record, listed));
     const unsigned threads = options.format == ImageFormat::kNone ? 0 : capture_encoder_threads();
     std::optional<EncoderPool> encoders;
     if (threads > 0) {
@@ -420,6 +429,7 @@ engine::Result<void> run_capture(const Options& options, const engine::Context& 
     const EncodeFigures encode{threads, encoders ? encoders->busy_s() : 0.0};
     encoders.reset();
     const nlohmann::json created = finish_engine(options, *setup, loop.error.has_value(), threads);
+    reserve.release();
     const auto recorded =
         write_capture_json(options, context, created, *log, *resume, encode, outcome);
     return report_end(options, *log, outcome, recorded, out);

@@ -101,6 +101,9 @@ FrameLog::FrameLog(FrameLog&& other) noexcept
       stream_path_(std::move(other.stream_path_)),
       buffer_(std::move(other.buffer_)),
       buffered_(std::exchange(other.buffered_, 0)),
+      written_(other.written_),
+      line_starts_(other.line_starts_),
+      lines_(other.lines_),
       error_(std::move(other.error_)),
       frame_ms_(std::move(other.frame_ms_)),
       latency_ms_(std::move(other.latency_ms_)),
@@ -161,6 +164,7 @@ engine::Result<void> FrameLog::open_stream(const fs::path& path, const ResumePoi
     if (fd_ < 0) {
         return io_fail(stream_path_, errno);
     }
+    written_ = ::lseek(fd_, 0, SEEK_END);
     buffer_.resize(kStreamBuffer);
     return {};
 }
@@ -208,8 +212,33 @@ void FrameLog::append_line(const FrameRecord& record) {
     if (buffered_ + kLineMax > buffer_.size()) {
         (void)flush();
     }
+    line_starts_[lines_++ % line_starts_.size()] = {record.frame,
+                                                    written_ + static_cast<off_t>(buffered_)};
     buffered_ += format_record(record, 9, buffer_.data() + buffered_, kLineMax - 1);
     buffer_[buffered_++] = '\n';
+}
+
+engine::Result<void> FrameLog::drop_from(int end) {
+    while (!records_.empty() && records_.back().frame >= end) {
+        records_.pop_back();  // added in frame order: the dropped ones are last
+    }
+    if (!streaming()) {
+        return {};
+    }
+    const auto flushed = flush();  // a failed flush has cut the stream back to a whole line
+    std::optional<off_t> cut;
+    for (size_t i = 0; i < std::min(lines_, line_starts_.size()); ++i) {
+        if (line_starts_[i].frame >= end && (!cut || line_starts_[i].offset < *cut)) {
+            cut = line_starts_[i].offset;
+        }
+    }
+    if (cut && *cut < written_) {
+        if (::ftruncate(fd_, *cut) != 0) {
+            return io_fail(stream_path_, errno);
+        }
+        written_ = *cut;
+    }
+    return flushed;
 }
 
 engine::Result<void> FrameLog::flush() {
@@ -225,6 +254,18 @@ engine::Result<void> FrameLog::flush() {
         }
         done += static_cast<size_t>(n);
     }
+    if (error_ && fd_ >= 0) {
+        // A full disk wrote part of the buffer: the stream keeps its whole lines only.
+        const char* data = buffer_.data();
+        size_t whole = done;
+        while (whole > 0 && data[whole - 1] != '\n') {
+            --whole;
+        }
+        if (whole < done && ::ftruncate(fd_, written_ + static_cast<off_t>(whole)) == 0) {
+            done = whole;
+        }
+    }
+    written_ += static_cast<off_t>(done);
     buffered_ = 0;
     if (error_) {
         return std::unexpected(*error_);

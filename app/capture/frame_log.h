@@ -11,6 +11,9 @@
 // same capture samples the same frames); up to that many frames they are exact.
 #pragma once
 
+#include <sys/types.h>
+
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -76,6 +79,10 @@ class FrameLog {
     engine::Result<void> flush();
     /// Whether writing frames.jsonl failed (a full disk): the capture stops.
     bool failed() const { return error_.has_value(); }
+    /// Forgets the records of frame `end` and later: frames handed to the encoders that were
+    /// never written (a full disk stopped the capture), so that the record lists only frames on
+    /// disk. A stream is cut back to its first such line. The error names frames.jsonl.
+    engine::Result<void> drop_from(int end);
 
     /// Whether the records stream to capture_stream_path (app/capture/shard.h): frames.jsonl, or
     /// a shard's shard-I-of-N.frames.jsonl.
@@ -115,6 +122,14 @@ class FrameLog {
     std::string stream_path_;
     std::vector<char> buffer_;  // streaming: lines waiting for write()
     size_t buffered_ = 0;
+    off_t written_ = 0;  // streaming: the bytes in the stream, whole lines
+    /// Streaming: where the latest lines start, for drop_from (frames in flight are far fewer).
+    struct LineStart {
+        int32_t frame = 0;
+        off_t offset = 0;
+    };
+    std::array<LineStart, 64> line_starts_{};
+    size_t lines_ = 0;
     std::optional<engine::Error> error_;
     Reservoir frame_ms_;
     Reservoir latency_ms_;

@@ -9,7 +9,8 @@
 // file system does, and fsync / fdatasync of a file in DIR fail with ENOSPC while the files hold
 // more than N (data that stdio wrote past the limit: glibc's stdio writes through its own internal
 // write, which a preloaded write() does not see; so does a file system that allocates late, such
-// as NFS or XFS, report a full disk). Removing a file gives its bytes back. Other files, and every
+// as NFS or XFS, report a full disk); posix_fallocate past N fails with ENOSPC. Removing a file
+// gives its bytes back. Other files, and every
 // other call, are untouched. One lock serialises the checked writes, so that threads writing at
 // once cannot overfill the folder between a check and its write.
 #include <dirent.h>
@@ -173,6 +174,24 @@ ssize_t writev(int fd, const struct iovec* parts, int count) {
         }
         return real(fd, parts, count);
     });
+}
+
+int posix_fallocate(int fd, off_t offset, off_t length) {
+    using Fallocate = int (*)(int, off_t, off_t);
+    static const Fallocate real = next<Fallocate>("posix_fallocate");
+    off_t size = 0;
+    if (length > 0 && in_full_dir(fd, size)) {
+        const std::lock_guard lock(disk().mutex);
+        if (fitting(offset, static_cast<size_t>(length), size) < static_cast<size_t>(length)) {
+            return ENOSPC;  // posix_fallocate returns the error; errno is not set
+        }
+        return real(fd, offset, length);
+    }
+    return real(fd, offset, length);
+}
+
+int posix_fallocate64(int fd, off_t offset, off_t length) {
+    return posix_fallocate(fd, offset, length);
 }
 
 int fsync(int fd) {

@@ -71,13 +71,14 @@ void expect_enospc_line(const std::string& err, const fs::path& dir) {
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
 }
 
-// Room for the record and a handful of 64x48 frames: the disk fills a few frames in.
-TEST(FullDisk, ENospcStopsTheCaptureWithARecordOfFramesOnDiskAndResumeCompletesIt) {
+// Room for the first record, the room the capture keeps for its final one (about 14 KB for 40
+// frames) and a dozen 64x48 frames (under 400 bytes each): the disk fills a dozen frames in.
+TEST(FullDisk, ENospcStopsTheCaptureWithARecordOfTheFramesOnDiskAndResumeCompletesIt) {
     const fs::path single = fresh_dir("single");
     ASSERT_EQ(vkshade(scene(single), "single").exit_code, 0);
     const fs::path out = fresh_dir("full");
     fs::create_directories(out);
-    const RunOutput r = vkshade(scene(out), "full", full_disk(out, 16000));
+    const RunOutput r = vkshade(scene(out), "full", full_disk(out, 24000));
     EXPECT_EQ(r.exit_code, 1) << r.err;
     expect_enospc_line(r.err, out);
     EXPECT_TRUE(vkshade_test::leftover_temporaries(out).empty());
@@ -88,17 +89,21 @@ TEST(FullDisk, ENospcStopsTheCaptureWithARecordOfFramesOnDiskAndResumeCompletesI
     for (const int k : on_disk) {
         EXPECT_EQ(read_file(out / frame_name(k)), read_file(single / frame_name(k))) << k;
     }
+    EXPECT_FALSE(on_disk.empty()) << "the disk filled before the first frame";
+    // The final record was written (the reserve gave its room back), listing exactly those
+    // frames: not the frames handed to the encoders after the one that failed.
     const nlohmann::json record = read_json(out / "capture.json");
     ASSERT_TRUE(record.is_object());
     EXPECT_EQ(record["partial"], true);
-    size_t listed = 0;
+    ASSERT_TRUE(record["stopped_by"].is_string()) << record.dump();
+    EXPECT_NE(record["stopped_by"].get<std::string>().find("No space left on device"),
+              std::string::npos);
+    std::set<int> listed;
     for (const nlohmann::json& f : record["frames"]) {
-        if (!f["file"].is_null()) {
-            EXPECT_TRUE(on_disk.contains(f["frame"].get<int>())) << "lists unwritten " << f;
-            ++listed;
-        }
+        listed.insert(f["frame"].get<int>());
     }
-    EXPECT_EQ(record["frames_completed"], listed);
+    EXPECT_EQ(listed, on_disk);
+    EXPECT_EQ(record["frames_completed"], on_disk.size());
 
     // Room again: --resume completes the capture to the uninterrupted one.
     std::vector<std::string> again = scene(out);
