@@ -48,6 +48,12 @@ target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json v
 # built first). Its tests run on lavapipe (VKSHADE_GPU_ENV_PROPERTY) unless NO_GPU. They get the
 # ctest LABEL given (unit, gpu, cli or viewer; `ctest -L gpu`), except the tests named in SLOW,
 # which get the label "slow" instead: the `fast` test preset leaves out viewer, scheduler and slow.
+# libvkshade_full_disk.so (tests/full_disk/): an LD_PRELOAD library that makes one folder a full
+# disk (ENOSPC after a given number of bytes), for the full-disk tests; it needs no root or mount.
+add_library(vkshade_full_disk MODULE full_disk/full_disk.cpp)
+target_link_libraries(vkshade_full_disk PRIVATE vkshade_warnings)
+set(VKSHADE_FULL_DISK_LIBRARY "$<TARGET_FILE:vkshade_full_disk>")
+
 function(vkshade_test_executable name)
   cmake_parse_arguments(PARSE_ARGV 1 T "BINARY;FAULT_LAYER;NO_GPU" "OUTPUT;TIMEOUT;LABEL"
                         "SOURCES;LIBS;DEFINES;SLOW")
@@ -227,12 +233,16 @@ vkshade_test_executable(vkshade_robustness_tests BINARY FAULT_LAYER OUTPUT robus
                         TIMEOUT 300
   LABEL cli
   SLOW StopPhases.SigintWhileParsingAModelStopsWithinASecond
+  DEFINES VKSHADE_FULL_DISK_LIBRARY="${VKSHADE_FULL_DISK_LIBRARY}"
   SOURCES
+    robustness/test_full_disk.cpp
+    robustness/test_memory_limits.cpp
     robustness/test_robustness.cpp
     robustness/test_signals.cpp
     robustness/test_stop_phases.cpp
     robustness/test_vulkan_faults.cpp
   LIBS vkshade_test_support vkshade_app nlohmann_json::nlohmann_json)
+add_dependencies(vkshade_robustness_tests vkshade_full_disk)
 
 # Scale-out (issue 15, tests/scale_out/): --shard and vkshade merge through the binary: shards equal
 # a single run byte for byte, a failed shard is rerun with --resume, and every kind of bad input to
@@ -259,17 +269,32 @@ vkshade_test_executable(vkshade_scale_out_tests BINARY FAULT_LAYER OUTPUT scale_
 # into one shared folder (tests/scale_out/gnu_parallel_test.sh); a real single-node Slurm, whose
 # munged, slurmctld and slurmd tests/scale_out/slurm_test.sh starts with a throw-away slurm.conf
 # and stops after, runs `sbatch --wait --array=0-3` of the README's sbatch script. Each merged
-# capture must equal a single run byte for byte. About 1 s and 12 s on the 2-core machine. The
+# capture must equal a single run byte for byte; in each, one task (shard 1) is SIGKILLed mid-way
+# (tests/scale_out/killed_task.sh: the fault layer slows that task's device) and rerun the documented
+# way. About 2 s and 15 s on the 2-core machine. The
 # Slurm test needs root (CI runs as root) and fails, never skips, when a daemon does not come up.
 set(VKSHADE_SCHEDULER_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/scheduler_test_output")
 add_test(NAME scheduler_gnu_parallel
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/gnu_parallel_test.sh"
-          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/gnu_parallel")
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/gnu_parallel"
+          "${VKSHADE_FAULT_LAYER_HOME}")
 add_test(NAME scheduler_slurm
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/slurm_test.sh"
-          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/slurm")
+          "$<TARGET_FILE:vkshade>" "${VKSHADE_SCHEDULER_OUTPUT}/slurm"
+          "${VKSHADE_FAULT_LAYER_HOME}")
 set_tests_properties(scheduler_gnu_parallel scheduler_slurm PROPERTIES
   LABELS scheduler ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 180)
+
+# Kubernetes (issue 25): deploy/k8s/*.yaml parsed and checked against what docs/scale-out.md
+# promises (RWX volume, Indexed Job of N completions for --shard auto/N, podFailurePolicy FailJob
+# on exit code 2, resources, a merge Job), and the shard pod's command run with the binary
+# (tests/scale_out/k8s_manifests_test.py). There is no cluster or container runtime here.
+add_test(NAME deploy_k8s_manifests
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/scale_out/k8s_manifests_test.py"
+          "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:vkshade>"
+          "${CMAKE_CURRENT_BINARY_DIR}/k8s_test_output")
+set_tests_properties(deploy_k8s_manifests PROPERTIES
+  LABELS cli ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 300)
 
 # The GPU tests once more with the validation layer's synchronization validation on: a hazard
 # between commands (a missing barrier) is a message, and any message fails the test. They include
