@@ -1,4 +1,4 @@
-# libvkshade_viewer.so: window, swapchain, ImGui panel. Loaded by the executable with dlopen.
+# libvkshade_viewer.so: window, presenters (swapchain, MIT-SHM), ImGui panel. Loaded by the executable with dlopen.
 add_library(vkshade_viewer MODULE
   viewer_main.cpp
   viewer_app.cpp
@@ -6,6 +6,8 @@ add_library(vkshade_viewer MODULE
   window.cpp
   frame_loop.cpp
   frame_data.cpp
+  presenter.cpp
+  presenter_swapchain.cpp
   shm_present.cpp
   surface.cpp
   scene_view.cpp

@@ -1,4 +1,4 @@
-// app/viewer/frame_loop.cpp — swapchain (re)creation, acquire, submit, present, GPU timestamps.
+// app/viewer/frame_loop.cpp — window targets per resize, acquire, submit, present, GPU timestamps.
 #include "app/viewer/frame_loop.h"
 
 #include <algorithm>
@@ -25,29 +25,12 @@ engine::RenderPassDesc window_pass_desc(VkFormat color, VkFormat depth,
     return desc;
 }
 
-engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context, Surface surface,
-                                            VkExtent2D extent, bool vsync, GLFWwindow* shm_window) {
+engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context,
+                                            std::unique_ptr<Presenter> presenter,
+                                            VkExtent2D extent) {
     FrameLoop loop;
     loop.context_ = &context;
-    loop.vsync_ = vsync;
-    loop.shm_window_ = shm_window;
-    if (shm_window != nullptr) {
-        // The X server reads the image's memory once the frame's fence has signalled.
-        loop.present_layout_ = VK_IMAGE_LAYOUT_GENERAL;
-    }
-    // UNORM: the scene's shaders write values as they are (DESIGN.md's default encoding), as into
-    // the capture's RGBA8 UNORM target, and ImGui's colours stay as ImGui means them.
-    if (shm_window != nullptr) {
-        loop.format_ = {ShmPresenter::kFormat, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR};
-    } else {
-        auto format = engine::choose_surface_format(
-            context, surface.get(), {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM});
-        if (!format) {
-            return std::unexpected(format.error());
-        }
-        loop.format_ = *format;
-    }
-    loop.surface_ = std::move(surface);
+    loop.presenter_ = std::move(presenter);
     auto depth = engine::choose_depth_format(context);
     if (!depth) {
         return std::unexpected(depth.error());
@@ -56,9 +39,9 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context, Surf
     // Two variants: left for presentation, or for the panel's copy into the image first.
     for (bool copy_after : {false, true}) {
         auto pass = engine::create_render_pass(
-            context, window_pass_desc(
-                         loop.format_.format, loop.depth_format_,
-                         copy_after ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL : loop.present_layout_));
+            context, window_pass_desc(loop.presenter_->format(), loop.depth_format_,
+                                      copy_after ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                                                 : loop.presenter_->present_layout()));
         if (!pass) {
             return std::unexpected(pass.error());
         }
@@ -82,16 +65,10 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context, Surf
 
 FrameLoop::FrameLoop(FrameLoop&& other) noexcept
     : context_(std::exchange(other.context_, nullptr)),
-      surface_(std::move(other.surface_)),
-      vsync_(other.vsync_),
-      format_(other.format_),
+      presenter_(std::move(other.presenter_)),
       depth_format_(other.depth_format_),
       render_pass_(std::move(other.render_pass_)),
       copy_render_pass_(std::move(other.copy_render_pass_)),
-      swapchain_(std::move(other.swapchain_)),
-      shm_window_(other.shm_window_),
-      shm_(std::move(other.shm_)),
-      present_layout_(other.present_layout_),
       depth_(std::move(other.depth_)),
       framebuffers_(std::move(other.framebuffers_)),
       frames_(std::move(other.frames_)),
@@ -202,9 +179,8 @@ engine::Result<void> FrameLoop::create_window_targets() {
         return std::unexpected(depth.error());
     }
     depth_ = std::move(*depth);
-    for (uint32_t i = 0; i < (shm_ ? shm_->image_count() : swapchain_.image_count()); ++i) {
-        const std::array<VkImageView, 2> views{shm_ ? shm_->view(i) : swapchain_.view(i),
-                                               depth_.view()};
+    for (uint32_t i = 0; i < presenter_->image_count(); ++i) {
+        const std::array<VkImageView, 2> views{presenter_->view(i), depth_.view()};
         auto framebuffer = engine::create_framebuffer(context_->device(), render_pass_.get(), views,
                                                       extent(), "window image");
         if (!framebuffer) {
@@ -219,42 +195,19 @@ engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
     if (extent.width == 0 || extent.height == 0) {
         return false;  // minimised: wait for a size instead of failing
     }
-    auto zero = engine::Swapchain::surface_is_zero_sized(*context_, surface_.get());
-    if (!zero) {
-        return std::unexpected(zero.error());
-    }
-    if (*zero) {
-        return false;
-    }
-    // The old swapchain's images may still be read by a pending frame.
+    // The old images may still be read by a pending frame.
     if (auto idle = wait_idle(); !idle) {
         return std::unexpected(idle.error());
     }
-    if (shm_window_ != nullptr) {
-        framebuffers_.clear();  // they name the old images
-        shm_.reset();
-        auto images = ShmPresenter::create(*context_, shm_window_, extent);
-        if (!images) {
-            return std::unexpected(images.error());
-        }
-        shm_.emplace(std::move(*images));
-        if (auto targets = create_window_targets(); !targets) {
-            return std::unexpected(targets.error());
-        }
-        recreate_pending_ = false;
-        return true;
+    framebuffers_.clear();  // they name the old images
+    auto made = presenter_->resize(extent);
+    if (!made) {
+        return std::unexpected(made.error());
     }
-    engine::SwapchainConfig config;
-    config.extent = extent;
-    config.vsync = vsync_;
-    config.format = format_;
-    config.extra_usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;  // the panel's copy, where supported
-    auto fresh = engine::Swapchain::create(*context_, surface_.get(), config, swapchain_.get());
-    if (!fresh) {
-        return std::unexpected(fresh.error());
+    if (!*made) {
+        recreate_pending_ = true;  // the surface is 0×0 (minimised): try again next frame
+        return false;
     }
-    framebuffers_.clear();           // they name the old images
-    swapchain_ = std::move(*fresh);  // retires and destroys the old one
     if (auto targets = create_window_targets(); !targets) {
         return std::unexpected(targets.error());
     }
@@ -267,8 +220,7 @@ engine::Result<bool> FrameLoop::images_fit(VkExtent2D window_extent) {
         return false;
     }
     const VkExtent2D current = extent();
-    const bool none = shm_window_ != nullptr ? !shm_ : swapchain_.get() == VK_NULL_HANDLE;
-    if (recreate_pending_ || none || current.width != window_extent.width ||
+    if (recreate_pending_ || !presenter_->has_images() || current.width != window_extent.width ||
         current.height != window_extent.height) {
         return recreate(window_extent);
     }
@@ -297,11 +249,7 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     }
     Frame frame;
     frame.slot = slot;
-    auto status = shm_ ? engine::Result<engine::SwapchainStatus>(engine::SwapchainStatus::kOk)
-                       : swapchain_.acquire(f.image_ready.get(), frame.image);
-    if (shm_) {
-        frame.image = shm_->acquire();
-    }
+    auto status = presenter_->acquire(f.image_ready.get(), frame.image);
     if (!status) {
         return std::unexpected(status.error());
     }
@@ -352,7 +300,7 @@ void FrameLoop::to_present(const Frame& frame) const {
     b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     b.dstAccessMask = 0;  // presentation waits on the render-finished semaphore
     b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    b.newLayout = present_layout_;
+    b.newLayout = presenter_->present_layout();
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = image(frame.image);
@@ -366,17 +314,7 @@ engine::Result<void> FrameLoop::end(const Frame& frame) {
     if (f.queries) {
         engine::record_timestamp_end(f.cmd, f.queries.get());
     }
-    if (shm_) {
-        // The X server reads the image as host memory once the fence has signalled: make the
-        // pass's or the copy's writes available to the host.
-        VkMemoryBarrier host{};
-        host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
-        host.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
-        host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-        vkCmdPipelineBarrier(
-            f.cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-            VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0, nullptr);
-    }
+    presenter_->record_end_of_frame(f.cmd);
     if (VkResult r = vkEndCommandBuffer(f.cmd); r != VK_SUCCESS) {
         return engine::vk_fail("vkEndCommandBuffer", r);
     }
@@ -386,44 +324,33 @@ engine::Result<void> FrameLoop::end(const Frame& frame) {
     if (VkResult r = vkResetFences(context_->device(), 1, &fence); r != VK_SUCCESS) {
         return engine::vk_fail("vkResetFences", r);
     }
-    // A swapchain image is written after acquire signals, and presented after the frame signals;
-    // a shared-memory image is free once present() returned, and read after the fence.
-    const VkSemaphore wait = f.image_ready.get();
-    const VkSemaphore signal = shm_ ? VK_NULL_HANDLE : swapchain_.render_finished(frame.image);
+    // What the presenter orders the frame with (a swapchain: acquire's semaphore before, the
+    // image's render-finished one after; MIT-SHM: only the fence).
+    const SubmitSemaphores sync = presenter_->semaphores(frame.image, f.image_ready.get());
     const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     VkSubmitInfo submit{};
     submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-    submit.waitSemaphoreCount = shm_ ? 0 : 1;
-    submit.pWaitSemaphores = &wait;
+    submit.waitSemaphoreCount = sync.wait != VK_NULL_HANDLE ? 1 : 0;
+    submit.pWaitSemaphores = &sync.wait;
     submit.pWaitDstStageMask = &wait_stage;
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &f.cmd;
-    submit.signalSemaphoreCount = shm_ ? 0 : 1;
-    submit.pSignalSemaphores = &signal;
+    submit.signalSemaphoreCount = sync.signal != VK_NULL_HANDLE ? 1 : 0;
+    submit.pSignalSemaphores = &sync.signal;
     if (VkResult r = vkQueueSubmit(context_->queue(), 1, &submit, fence); r != VK_SUCCESS) {
         return engine::vk_fail("vkQueueSubmit", r);
     }
     f.in_flight = true;
     f.timestamps_pending = static_cast<bool>(f.queries);
-    if (shm_) {
-        if (auto shown = shm_->present(frame.image, fence); !shown) {
-            note_error(shown.error());
-            return shown;
-        }
-        return {};
-    }
-    auto status = swapchain_.present(frame.image);
+    auto status = presenter_->present(frame.image, fence);
     if (!status) {
+        note_error(status.error());
         return std::unexpected(status.error());
     }
     if (*status != engine::SwapchainStatus::kOk) {
         recreate_pending_ = true;
     }
     return {};
-}
-
-const char* FrameLoop::present_name() const {
-    return shm_window_ != nullptr ? "mit-shm" : engine::to_string(swapchain_.present_mode());
 }
 
 }  // namespace viewer

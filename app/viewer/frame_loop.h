@@ -1,32 +1,31 @@
-// app/viewer/frame_loop.h — the window's surface, swapchain, render pass and frames in flight.
+// app/viewer/frame_loop.h — the window's render pass, its framebuffers and the frames in flight,
+// over a Presenter (presenter.h) that owns the window images.
 //
-// The window pass draws straight into the swapchain image: colour (cleared to the scene's clear
+// The window pass draws straight into the presenter's image: colour (cleared to the scene's clear
 // colour) and a depth image of the same size, so the single view's scene, a compare view's
 // composite and ImGui's panel all go into one pass. Each FrameData owns what one frame in flight
-// needs: a command buffer, a fence, the semaphore that acquire signals and timestamp queries.
+// needs: a command buffer, a fence, the semaphore that acquire may signal and timestamp queries.
 // begin() waits for the slot's previous frame, acquires an image and hands back a recording
-// command buffer; end() submits and presents. Every wait is bounded (engine/core/commands.h). A
-// swapchain that is OUT_OF_DATE or SUBOPTIMAL, or whose size no longer matches the window, is
-// recreated; a 0×0 window yields no frame until it has a size again. Where the viewer presents
-// through MIT-SHM (shm_present.h) the images are ShmPresenter's instead of a swapchain's: no
-// semaphores, the pass leaves them in GENERAL for the X server to read, present() copies them.
+// command buffer; end() submits and presents. Every wait is bounded (engine/core/commands.h).
+// Images that are OUT_OF_DATE or SUBOPTIMAL, or whose size no longer matches the window, are made
+// anew; a 0×0 window yields no frame until it has a size again.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
+#include <algorithm>
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "app/viewer/frame_data.h"
-#include "app/viewer/shm_present.h"
-#include "app/viewer/surface.h"
+#include "app/viewer/presenter.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/gpu_image.h"
 #include "engine/core/handle.h"
 #include "engine/core/render_pass.h"
-#include "engine/core/swapchain.h"
 
 namespace viewer {
 
@@ -41,7 +40,7 @@ engine::RenderPassDesc window_pass_desc(VkFormat color, VkFormat depth, VkImageL
 /// A frame being recorded.
 struct Frame {
     uint32_t slot = 0;   ///< index of the FrameData (and of the renderers' uniform buffers)
-    uint32_t image = 0;  ///< swapchain image
+    uint32_t image = 0;  ///< the presenter's image
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkExtent2D extent{0, 0};
     VkFramebuffer framebuffer = VK_NULL_HANDLE;
@@ -49,11 +48,10 @@ struct Frame {
 
 class FrameLoop {
   public:
-    /// `shm_window`: present through MIT-SHM into this window (shm_present_problem() found no
-    /// problem) instead of a swapchain of `surface`.
-    static engine::Result<FrameLoop> create(const engine::Context& context, Surface surface,
-                                            VkExtent2D extent, bool vsync,
-                                            GLFWwindow* shm_window = nullptr);
+    /// Frames of `extent` presented by `presenter` (make_presenter()).
+    static engine::Result<FrameLoop> create(const engine::Context& context,
+                                            std::unique_ptr<Presenter> presenter,
+                                            VkExtent2D extent);
     FrameLoop() = default;
     FrameLoop(FrameLoop&& other) noexcept;
     FrameLoop& operator=(FrameLoop&&) = delete;
@@ -80,22 +78,21 @@ class FrameLoop {
 
     /// The window pass (any of its two variants: they are compatible).
     VkRenderPass render_pass() const { return render_pass_.get(); }
-    /// Whether end_pass_and_copy can be used (the surface lets the swapchain be a copy target).
-    bool can_copy_into_image() const {
-        return shm_ || (swapchain_.usage() & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
-    }
-    VkFormat color_format() const { return format_.format; }
+    /// Whether end_pass_and_copy can be used (the images may be a copy's target).
+    bool can_copy_into_image() const { return presenter_->can_copy_into_image(); }
+    VkFormat color_format() const { return presenter_->format(); }
     VkFormat depth_format() const { return depth_format_; }
     VkImageView depth_view() const { return depth_.view(); }
-    /// The window images' size, and how many there are (at least, and in all; ImGui's backend
-    /// keeps a vertex buffer per image and wants 2 at least, as many as the frames in flight).
-    VkExtent2D extent() const { return shm_ ? shm_->extent() : swapchain_.extent(); }
+    /// The window images' size, and how many there are for ImGui's backend (at least, and in
+    /// all): it keeps a vertex buffer per image and wants 2 at least, as many as the frames in
+    /// flight.
+    VkExtent2D extent() const { return presenter_->extent(); }
     uint32_t min_image_count() const {
-        return shm_ ? kFramesInFlight : swapchain_.min_image_count();
+        return std::max(presenter_->min_image_count(), kFramesInFlight);
     }
-    uint32_t image_count() const { return shm_ ? kFramesInFlight : swapchain_.image_count(); }
+    uint32_t image_count() const { return std::max(presenter_->image_count(), kFramesInFlight); }
     /// How frames reach the window: "mit-shm", or the swapchain's present mode ("mailbox").
-    const char* present_name() const;
+    const char* present_name() const { return presenter_->name(); }
     /// GPU time of the last finished frame whose timestamps were read.
     std::optional<double> last_gpu_ms() const { return last_gpu_ms_; }
     /// Every GPU time read since clear_gpu_times(), oldest first.
@@ -116,23 +113,15 @@ class FrameLoop {
     engine::Result<void> create_window_targets();
     engine::Result<void> read_gpu_time(FrameData& f);
     void to_present(const Frame& frame) const;
-    VkImage image(uint32_t index) const {
-        return shm_ ? shm_->image(index) : swapchain_.image(index);
-    }
+    VkImage image(uint32_t index) const { return presenter_->image(index); }
 
     const engine::Context* context_ = nullptr;
-    Surface surface_;
-    bool vsync_ = true;
-    VkSurfaceFormatKHR format_{};
+    std::unique_ptr<Presenter> presenter_;  // owns the window images
     VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
-    engine::RenderPassHandle render_pass_;       // ends in PRESENT_SRC_KHR
+    engine::RenderPassHandle render_pass_;       // ends in the presenter's present_layout()
     engine::RenderPassHandle copy_render_pass_;  // ends in TRANSFER_DST_OPTIMAL, for a copy
-    engine::Swapchain swapchain_;
-    GLFWwindow* shm_window_ = nullptr;  // presenting through MIT-SHM into this window
-    std::optional<ShmPresenter> shm_;   // then the window images are these
-    VkImageLayout present_layout_ = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;  // GENERAL for MIT-SHM
     engine::GpuImage depth_;  // one for all frames: the pass orders their depth writes
-    std::vector<engine::FramebufferHandle> framebuffers_;  // one per swapchain image
+    std::vector<engine::FramebufferHandle> framebuffers_;  // one per presenter image
     std::array<FrameData, kFramesInFlight> frames_;
     engine::FenceHandle idle_fence_;  // wait_idle's
     bool idle_pending_ = false;       // submitted with idle_fence_, not yet seen to finish

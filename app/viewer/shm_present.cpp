@@ -123,23 +123,28 @@ std::string shm_present_problem(const engine::Context& context, GLFWwindow* wind
 }
 
 engine::Result<ShmPresenter> ShmPresenter::create(const engine::Context& context,
-                                                  GLFWwindow* window, VkExtent2D extent) {
+                                                  GLFWwindow* window) {
     ShmPresenter p;
     p.context_ = &context;
     Display* display = glfwGetX11Display();
     p.display_ = display;
     p.window_ = glfwGetX11Window(window);
-    p.extent_ = extent;
     p.gc_ = XCreateGC(display, static_cast<::Window>(p.window_), 0, nullptr);
-    for (Segment& s : p.images_) {
-        if (auto made = p.create_image(s); !made) {
+    return p;
+}
+
+engine::Result<bool> ShmPresenter::resize(VkExtent2D extent) {
+    release_images();
+    extent_ = extent;
+    for (Segment& s : images_) {
+        if (auto made = create_image(s); !made) {
             return std::unexpected(made.error());
         }
-        if (auto attached = p.attach(s); !attached) {
+        if (auto attached = attach(s); !attached) {
             return std::unexpected(attached.error());
         }
     }
-    return p;
+    return true;
 }
 
 engine::Result<void> ShmPresenter::create_image(Segment& s) const {
@@ -284,9 +289,19 @@ engine::Result<void> ShmPresenter::attach(Segment& s) const {
     return {};
 }
 
-engine::Result<void> ShmPresenter::present(uint32_t index, VkFence rendered) {
+void ShmPresenter::record_end_of_frame(VkCommandBuffer cmd) const {
+    VkMemoryBarrier host{};
+    host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+    host.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(
+        cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+        VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0, nullptr);
+}
+
+engine::Result<engine::SwapchainStatus> ShmPresenter::present(uint32_t index, VkFence rendered) {
     if (auto waited = engine::wait_for_fences(context_->device(), {&rendered, 1}); !waited) {
-        return waited;
+        return std::unexpected(waited.error());
     }
     Display* display = display_of(display_);
     Segment& s = images_[index];
@@ -297,12 +312,14 @@ engine::Result<void> ShmPresenter::present(uint32_t index, VkFence rendered) {
                  static_cast<XImage*>(s.ximage), 0, 0, 0, 0, extent_.width, extent_.height, False);
     // Once the server answers, it has copied the image: the next frame may draw into it.
     XSync(display, False);
-    return {};
+    return engine::SwapchainStatus::kOk;
 }
 
-void ShmPresenter::release() {
+void ShmPresenter::release_images() {
     Display* display = display_of(display_);
+    bool any = false;
     for (Segment& s : images_) {
+        any = any || s.image || s.shmid >= 0;
         if (s.attached && display != nullptr) {
             XShmDetach(display, static_cast<XShmSegmentInfo*>(s.xinfo));
             s.attached = false;
@@ -326,13 +343,22 @@ void ShmPresenter::release() {
             shmctl(s.shmid, IPC_RMID, nullptr);  // a segment never attached is removed here
             s.shmid = -1;
         }
+        s = Segment{};
     }
+    if (any && display != nullptr) {
+        XSync(display, False);  // the detaches reach the server before the memory goes
+    }
+}
+
+void ShmPresenter::release() {
+    release_images();
+    Display* display = display_of(display_);
     if (gc_ != nullptr && display != nullptr) {
         XFreeGC(display, static_cast<GC>(gc_));
         gc_ = nullptr;
     }
     if (display != nullptr) {
-        XSync(display, False);  // the detaches reach the server before the memory goes
+        XSync(display, False);  // the GC is gone before the window may be
     }
     display_ = nullptr;
 }

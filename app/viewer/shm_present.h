@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <string>
 
+#include "app/viewer/presenter.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
@@ -37,40 +38,51 @@ inline constexpr const char* kShmDeviceExtension = VK_EXT_EXTERNAL_MEMORY_HOST_E
 std::string shm_present_problem(const engine::Context& context, GLFWwindow* window,
                                 bool auto_choice);
 
-class ShmPresenter {
+class ShmPresenter final : public Presenter {
   public:
     /// One: present() returns once the server has copied the image, so the next frame can draw
     /// into it again (a second image would only add its memory to the viewer's).
     static constexpr uint32_t kImageCount = 1;
     static constexpr VkFormat kFormat = VK_FORMAT_B8G8R8A8_UNORM;  ///< the 24-bit visual's bytes
 
-    /// kImageCount images of `extent` (COLOR_ATTACHMENT and TRANSFER_DST, layout UNDEFINED), each
-    /// in a shared-memory segment attached to the X server. Call only where
+    /// A presenter into `window`; resize() makes its images. Call only where
     /// shm_present_problem(..., false) is "".
-    static engine::Result<ShmPresenter> create(const engine::Context& context, GLFWwindow* window,
-                                               VkExtent2D extent);
+    static engine::Result<ShmPresenter> create(const engine::Context& context, GLFWwindow* window);
 
     ShmPresenter() = default;
     ShmPresenter(ShmPresenter&& other) noexcept;
     ShmPresenter& operator=(ShmPresenter&& other) noexcept;
-    ShmPresenter(const ShmPresenter&) = delete;
-    ShmPresenter& operator=(const ShmPresenter&) = delete;
-    ~ShmPresenter();
+    ~ShmPresenter() override;
 
-    VkExtent2D extent() const { return extent_; }
-    uint32_t image_count() const { return kImageCount; }
-    VkImage image(uint32_t i) const { return images_[i].image.get(); }
-    VkImageView view(uint32_t i) const { return images_[i].view.get(); }
+    const char* name() const override { return "mit-shm"; }
+    VkFormat format() const override { return kFormat; }
+    /// The X server reads the image's memory once the frame's fence has signalled.
+    VkImageLayout present_layout() const override { return VK_IMAGE_LAYOUT_GENERAL; }
+    bool can_copy_into_image() const override { return true; }
+
+    bool has_images() const override { return images_[0].ximage != nullptr; }
+    /// kImageCount images of `extent` (COLOR_ATTACHMENT and TRANSFER_DST, layout UNDEFINED), each
+    /// in a shared-memory segment attached to the X server.
+    engine::Result<bool> resize(VkExtent2D extent) override;
+    VkExtent2D extent() const override { return extent_; }
+    uint32_t min_image_count() const override { return kImageCount; }
+    uint32_t image_count() const override { return kImageCount; }
+    VkImage image(uint32_t i) const override { return images_[i].image.get(); }
+    VkImageView view(uint32_t i) const override { return images_[i].view.get(); }
 
     /// The image to draw into: always free, since present() returns only once the server has
-    /// copied the image it was given.
-    uint32_t acquire() {
+    /// copied the image it was given. No semaphore: the submission waits for nothing.
+    engine::Result<engine::SwapchainStatus> acquire(VkSemaphore, uint32_t& index) override {
         next_ = (next_ + 1) % kImageCount;
-        return next_;
+        index = next_;
+        return engine::SwapchainStatus::kOk;
     }
+    SubmitSemaphores semaphores(uint32_t, VkSemaphore) const override { return {}; }
+    /// Makes the pass's or the copy's writes available to the host, which the X server reads.
+    void record_end_of_frame(VkCommandBuffer cmd) const override;
     /// Waits (bounded) for `rendered`, the fence of the submission that drew image `index`, then
     /// copies the image into the window and waits for the server to have done so.
-    engine::Result<void> present(uint32_t index, VkFence rendered);
+    engine::Result<engine::SwapchainStatus> present(uint32_t index, VkFence rendered) override;
 
   private:
     struct Segment {
@@ -89,6 +101,7 @@ class ShmPresenter {
     engine::Result<void> map_segment(Segment& s, VkDeviceSize needed) const;
     engine::Result<void> import_segment(Segment& s, const VkMemoryRequirements& needs) const;
     engine::Result<void> attach(Segment& s) const;  // the XImage over it, XShmAttach
+    void release_images();
     void release();
 
     const engine::Context* context_ = nullptr;

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "app/scene_io/obj_loader.h"
+#include "app/viewer/shm_present.h"
 #include "engine/view/annotations.h"
 
 namespace viewer {
@@ -157,8 +158,11 @@ engine::Result<void> Viewer::run() {
 }
 
 engine::Result<void> Viewer::create_frame_loop(Surface surface, GLFWwindow* shm) {
-    auto loop = FrameLoop::create(context_, std::move(surface), window_.framebuffer_extent(),
-                                  options_.vsync.value_or(true), shm);
+    auto presenter =
+        make_presenter(context_, std::move(surface), options_.vsync.value_or(true), shm);
+    auto loop =
+        presenter ? FrameLoop::create(context_, std::move(*presenter), window_.framebuffer_extent())
+                  : engine::Result<FrameLoop>(std::unexpected(presenter.error()));
     if (!loop && shm != nullptr && options_.present == app::PresentChoice::kAuto &&
         loop.error().vk_result == VK_SUCCESS) {
         // The system or the server refused the segments (shmget, or XShmAttach from another
