@@ -6,7 +6,7 @@ add_library(vkshade_viewer MODULE
   window.cpp
   frame_loop.cpp
   frame_data.cpp
-  presenter.cpp
+  presenter_factory.cpp
   presenter_swapchain.cpp
   shm_present.cpp
   surface.cpp

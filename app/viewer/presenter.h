@@ -3,22 +3,18 @@
 //
 // Two implementations: SwapchainPresenter (presenter_swapchain.h), a Vulkan swapchain of the
 // window's surface, and ShmPresenter (shm_present.h), X11 MIT-SHM images for a CPU device on a
-// server without DRI3. FrameLoop (frame_loop.h) owns one and knows nothing of which: it makes the
-// framebuffers over the images, waits for the frames in flight before resize(), and submits each
-// frame with the semaphores the presenter names.
+// server without DRI3; make_presenter() (presenter_factory.h) chooses. FrameLoop (frame_loop.h)
+// owns one and knows nothing of which: it makes the framebuffers over the images, waits for the
+// frames in flight before resize(), and submits each frame with the semaphores the presenter names.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <memory>
 
-#include "app/viewer/surface.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/swapchain.h"
-
-struct GLFWwindow;
 
 namespace viewer {
 
@@ -72,11 +68,5 @@ class Presenter {
     Presenter(Presenter&&) = default;  // for the implementations' own moves
     Presenter& operator=(Presenter&&) = default;
 };
-
-/// The presenter for `window`: MIT-SHM images where `shm_window` is not null (shm_window() chose
-/// it), else a swapchain of `surface` (FIFO with `vsync`). Images are made by the first resize().
-engine::Result<std::unique_ptr<Presenter>> make_presenter(const engine::Context& context,
-                                                          Surface surface, bool vsync,
-                                                          GLFWwindow* shm_window);
 
 }  // namespace viewer

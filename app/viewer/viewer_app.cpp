@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "app/scene_io/obj_loader.h"
+#include "app/viewer/presenter_factory.h"
 #include "app/viewer/shm_present.h"
 #include "engine/view/annotations.h"
 

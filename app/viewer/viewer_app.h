@@ -21,6 +21,7 @@
 #include "app/viewer/panel.h"
 #include "app/viewer/panel_cache.h"
 #include "app/viewer/scene_view.h"
+#include "app/viewer/surface.h"
 #include "app/viewer/widget_rects.h"
 #include "app/viewer/window.h"
 #include "engine/core/context.h"

@@ -1,5 +1,5 @@
-// app/viewer/presenter.cpp — the choice between the two presenters.
-#include "app/viewer/presenter.h"
+// app/viewer/presenter_factory.cpp — the choice between the two presenters.
+#include "app/viewer/presenter_factory.h"
 
 #include <utility>
 
