@@ -130,6 +130,26 @@ engine::Result<ShmPresenter> ShmPresenter::create(const engine::Context& context
     p.display_ = display;
     p.window_ = glfwGetX11Window(window);
     p.gc_ = XCreateGC(display, static_cast<::Window>(p.window_), 0, nullptr);
+    XWindowAttributes attributes{};
+    if (XGetWindowAttributes(display, static_cast<::Window>(p.window_), &attributes) == 0) {
+        return engine::fail(engine::Error::Kind::kVulkan, "XGetWindowAttributes failed");
+    }
+    p.visual_ = attributes.visual;
+    p.host_pointer_properties_ =
+        HostPointerProperties::load_device(context.device(), "vkGetMemoryHostPointerPropertiesEXT");
+    if (!*p.host_pointer_properties_) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "vkGetMemoryHostPointerPropertiesEXT is not available");
+    }
+    VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{};
+    host.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT;
+    VkPhysicalDeviceProperties2 props{};
+    props.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
+    props.pNext = &host;
+    vkGetPhysicalDeviceProperties2(context.physical_device(), &props);
+    // An imported pointer and size must both be multiples of the alignment (shmat's mapping is
+    // page-aligned, and so is the alignment on every implementation seen).
+    p.host_pointer_alignment_ = std::max<VkDeviceSize>(host.minImportedHostPointerAlignment, 1);
     return p;
 }
 
@@ -184,16 +204,9 @@ engine::Result<void> ShmPresenter::create_image(Segment& s) const {
 engine::Result<void> ShmPresenter::import_segment(Segment& s,
                                                   const VkMemoryRequirements& needs) const {
     const VkDevice device = context_->device();
-    const auto host_pointer_properties =
-        engine::VkFunction<PFN_vkGetMemoryHostPointerPropertiesEXT>::load_device(
-            device, "vkGetMemoryHostPointerPropertiesEXT");
-    if (!host_pointer_properties) {
-        return engine::fail(engine::Error::Kind::kVulkan,
-                            "vkGetMemoryHostPointerPropertiesEXT is not available");
-    }
     VkMemoryHostPointerPropertiesEXT pointer{};
     pointer.sType = VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT;
-    if (VkResult r = host_pointer_properties(device, kHostAllocation, s.address, &pointer);
+    if (VkResult r = (*host_pointer_properties_)(device, kHostAllocation, s.address, &pointer);
         r != VK_SUCCESS) {
         return engine::vk_fail("vkGetMemoryHostPointerPropertiesEXT", r);
     }
@@ -222,15 +235,7 @@ engine::Result<void> ShmPresenter::import_segment(Segment& s,
 }
 
 engine::Result<void> ShmPresenter::map_segment(Segment& s, VkDeviceSize needed) const {
-    VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{};
-    host.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT;
-    VkPhysicalDeviceProperties2 props{};
-    props.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
-    props.pNext = &host;
-    vkGetPhysicalDeviceProperties2(context_->physical_device(), &props);
-    // An imported pointer and size must both be multiples of the alignment (shmat's mapping is
-    // page-aligned, and so is the alignment on every implementation seen).
-    const VkDeviceSize align = std::max<VkDeviceSize>(host.minImportedHostPointerAlignment, 1);
+    const VkDeviceSize align = host_pointer_alignment_;
     s.bytes = (needed + align - 1) / align * align;
     s.shmid = shmget(IPC_PRIVATE, static_cast<size_t>(s.bytes), IPC_CREAT | 0600);
     if (s.shmid < 0) {
@@ -255,16 +260,14 @@ engine::Result<void> ShmPresenter::attach(Segment& s) const {
                             "the linear image's rows are not whole pixels from offset 0");
     }
     s.row_pixels = static_cast<uint32_t>(layout.rowPitch / 4);
-    XWindowAttributes attributes{};
-    XGetWindowAttributes(display, static_cast<::Window>(window_), &attributes);
     auto* info = new XShmSegmentInfo{};
     s.xinfo = info;
     info->shmid = s.shmid;
     info->shmaddr = static_cast<char*>(s.address);
     info->readOnly = True;  // the server only reads
     // As wide as a row of the Vulkan image, so its bytes_per_line is the image's row pitch.
-    XImage* ximage = XShmCreateImage(display, attributes.visual, 24, ZPixmap, info->shmaddr, info,
-                                     s.row_pixels, extent_.height);
+    XImage* ximage = XShmCreateImage(display, static_cast<Visual*>(visual_), 24, ZPixmap,
+                                     info->shmaddr, info, s.row_pixels, extent_.height);
     if (ximage != nullptr) {
         s.ximage = ximage;  // release() destroys it
     }
@@ -368,6 +371,9 @@ ShmPresenter::ShmPresenter(ShmPresenter&& other) noexcept
       display_(std::exchange(other.display_, nullptr)),
       window_(other.window_),
       gc_(std::exchange(other.gc_, nullptr)),
+      visual_(other.visual_),
+      host_pointer_properties_(other.host_pointer_properties_),
+      host_pointer_alignment_(other.host_pointer_alignment_),
       extent_(other.extent_),
       images_(std::move(other.images_)),
       next_(other.next_) {
@@ -383,6 +389,9 @@ ShmPresenter& ShmPresenter::operator=(ShmPresenter&& other) noexcept {
         display_ = std::exchange(other.display_, nullptr);
         window_ = other.window_;
         gc_ = std::exchange(other.gc_, nullptr);
+        visual_ = other.visual_;
+        host_pointer_properties_ = other.host_pointer_properties_;
+        host_pointer_alignment_ = other.host_pointer_alignment_;
         extent_ = other.extent_;
         images_ = std::move(other.images_);
         for (Segment& s : other.images_) {

@@ -9,21 +9,25 @@
 // plain OpenGL program on llvmpipe uses MIT-SHM on the same server (XShmPutImage). ShmPresenter
 // does the same for the viewer: its images are linear images whose memory is a SysV shared-memory
 // segment imported into Vulkan (VK_EXT_external_memory_host), so lavapipe renders straight into
-// memory the server reads. present() waits for the frame's fence (as Mesa's WSI does for a
-// software device), then XShmPutImage and XSync: once the server has answered, the copy into the
-// window is done and the image may be drawn again.
+// memory the server reads. What the image needs of the device and the window (the import
+// function, the pointer alignment, the visual) is looked up once, by create(); resize() only makes
+// segments. present() waits for the frame's fence (as Mesa's WSI does for a software device), then
+// XShmPutImage and XSync: once the server has answered, the copy into the window is done and the
+// image may be drawn again.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "app/viewer/presenter.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
+#include "engine/core/vk_function.h"
 
 struct GLFWwindow;
 
@@ -45,7 +49,8 @@ class ShmPresenter final : public Presenter {
     static constexpr uint32_t kImageCount = 1;
     static constexpr VkFormat kFormat = VK_FORMAT_B8G8R8A8_UNORM;  ///< the 24-bit visual's bytes
 
-    /// A presenter into `window`; resize() makes its images. Call only where
+    /// A presenter into `window`: looks up the device's import function and pointer alignment and
+    /// the window's visual; resize() makes the images. Call only where
     /// shm_present_problem(..., false) is "".
     static engine::Result<ShmPresenter> create(const engine::Context& context, GLFWwindow* window);
 
@@ -104,10 +109,16 @@ class ShmPresenter final : public Presenter {
     void release_images();
     void release();
 
+    using HostPointerProperties =
+        engine::VkFunction<PFN_vkGetMemoryHostPointerPropertiesEXT>;  // resolved by create()
+
     const engine::Context* context_ = nullptr;
     void* display_ = nullptr;   // GLFW's Display*
     unsigned long window_ = 0;  // the X window
     void* gc_ = nullptr;        // a GC for the window
+    void* visual_ = nullptr;    // the window's Visual*
+    std::optional<HostPointerProperties> host_pointer_properties_;
+    VkDeviceSize host_pointer_alignment_ = 1;  // of an imported pointer and size
     VkExtent2D extent_{0, 0};
     std::array<Segment, kImageCount> images_;
     uint32_t next_ = kImageCount - 1;
