@@ -101,6 +101,21 @@ void FrameLoop::note_error(const engine::Error& error) {
 }
 
 engine::Result<void> FrameLoop::wait_idle() {
+    if (auto idle = wait_queue_idle(); !idle || lost_ || !presenter_) {
+        return idle;  // a lost device shows nothing more
+    }
+    return show_presented();
+}
+
+engine::Result<void> FrameLoop::show_presented() {
+    if (auto shown = presenter_->show_presented(); !shown) {
+        note_error(shown.error());
+        return shown;
+    }
+    return {};
+}
+
+engine::Result<void> FrameLoop::wait_queue_idle() {
     if (context_ == nullptr || !idle_fence_) {
         return {};
     }

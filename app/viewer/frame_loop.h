@@ -73,8 +73,11 @@ class FrameLoop {
         copy(frame.cmd, image(frame.image));
         to_present(frame);
     }
-    /// Ends the command buffer, submits it and presents.
+    /// Ends the command buffer, submits it and presents. The presenter may show the frame only
+    /// when the next one begins (MIT-SHM: so the next is built while the device draws this one).
     engine::Result<void> end(const Frame& frame);
+    /// Shows the frame end() presented last, waiting for it, e.g. before the viewer sleeps.
+    [[nodiscard]] engine::Result<void> show_presented();
 
     /// The window pass (any of its two variants: they are compatible).
     VkRenderPass render_pass() const { return render_pass_.get(); }
@@ -99,13 +102,15 @@ class FrameLoop {
     const std::vector<double>& gpu_times() const { return gpu_times_; }
     void clear_gpu_times() { gpu_times_.clear(); }
     /// Waits (bounded, engine::kGpuTimeoutNs) for everything submitted to the queue, e.g. before
-    /// resources the frames in flight use change or go away, and reads their GPU times.
+    /// resources the frames in flight use change or go away, reads their GPU times and shows the
+    /// last frame presented.
     [[nodiscard]] engine::Result<void> wait_idle();
     /// Notes a failure from anywhere in a frame, so the waits on the way out fit it: none after a
     /// timeout (the device stopped answering), vkDeviceWaitIdle after a lost device.
     void note_error(const engine::Error& error);
 
   private:
+    engine::Result<void> wait_queue_idle();  // wait_idle but for showing the last frame
     engine::Result<bool> recreate(VkExtent2D extent);
     /// Window images of `window_extent` exist (made anew where the size changed or the swapchain
     /// asked for it); false when there is nothing to draw into now (0×0, minimised).

@@ -61,8 +61,11 @@ class Presenter {
     virtual SubmitSemaphores semaphores(uint32_t index, VkSemaphore image_ready) const = 0;
     /// Records, at the end of the frame's command buffer, what present() needs of the writes.
     virtual void record_end_of_frame(VkCommandBuffer cmd) const = 0;
-    /// Hands image `index` to the window; `rendered` is the fence of the submission that drew it.
+    /// Hands image `index` to the window; `rendered` is the fence of the submission that draws
+    /// it. A presenter may show it only at the next acquire() or show_presented().
     virtual engine::Result<engine::SwapchainStatus> present(uint32_t index, VkFence rendered) = 0;
+    /// Shows now what present() was given (waiting for its frame), e.g. before the viewer sleeps.
+    virtual engine::Result<void> show_presented() = 0;
 
   protected:
     Presenter(Presenter&&) = default;  // for the implementations' own moves

@@ -50,6 +50,7 @@ class SwapchainPresenter final : public Presenter {
     engine::Result<engine::SwapchainStatus> present(uint32_t index, VkFence) override {
         return swapchain_.present(index);
     }
+    engine::Result<void> show_presented() override { return {}; }  // the queue presents
 
   private:
     const engine::Context* context_ = nullptr;

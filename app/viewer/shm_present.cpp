@@ -302,12 +302,31 @@ void ShmPresenter::record_end_of_frame(VkCommandBuffer cmd) const {
         VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0, nullptr);
 }
 
+engine::Result<engine::SwapchainStatus> ShmPresenter::acquire(VkSemaphore, uint32_t& index) {
+    if (auto shown = show_presented(); !shown) {
+        return std::unexpected(shown.error());
+    }
+    next_ = (next_ + 1) % kImageCount;
+    index = next_;
+    return engine::SwapchainStatus::kOk;
+}
+
 engine::Result<engine::SwapchainStatus> ShmPresenter::present(uint32_t index, VkFence rendered) {
+    presented_ = index;
+    presented_fence_ = rendered;
+    return engine::SwapchainStatus::kOk;
+}
+
+engine::Result<void> ShmPresenter::show_presented() {
+    const VkFence rendered = std::exchange(presented_fence_, VK_NULL_HANDLE);
+    if (rendered == VK_NULL_HANDLE) {
+        return {};
+    }
     if (auto waited = engine::wait_for_fences(context_->device(), {&rendered, 1}); !waited) {
-        return std::unexpected(waited.error());
+        return waited;
     }
     Display* display = display_of(display_);
-    Segment& s = images_[index];
+    Segment& s = images_[presented_];
     // After GLFW's calls Xlib's default handler may be back: a window destroyed from outside
     // must end the loop as a close does (window.h), not the process.
     install_x11_error_handler();
@@ -315,10 +334,11 @@ engine::Result<engine::SwapchainStatus> ShmPresenter::present(uint32_t index, Vk
                  static_cast<XImage*>(s.ximage), 0, 0, 0, 0, extent_.width, extent_.height, False);
     // Once the server answers, it has copied the image: the next frame may draw into it.
     XSync(display, False);
-    return engine::SwapchainStatus::kOk;
+    return {};
 }
 
 void ShmPresenter::release_images() {
+    presented_fence_ = VK_NULL_HANDLE;  // its image goes (the caller waited for its frame)
     Display* display = display_of(display_);
     bool any = false;
     for (Segment& s : images_) {
@@ -376,7 +396,9 @@ ShmPresenter::ShmPresenter(ShmPresenter&& other) noexcept
       host_pointer_alignment_(other.host_pointer_alignment_),
       extent_(other.extent_),
       images_(std::move(other.images_)),
-      next_(other.next_) {
+      next_(other.next_),
+      presented_(other.presented_),
+      presented_fence_(std::exchange(other.presented_fence_, VK_NULL_HANDLE)) {
     for (Segment& s : other.images_) {
         s = Segment{};
     }
@@ -398,6 +420,8 @@ ShmPresenter& ShmPresenter::operator=(ShmPresenter&& other) noexcept {
             s = Segment{};
         }
         next_ = other.next_;
+        presented_ = other.presented_;
+        presented_fence_ = std::exchange(other.presented_fence_, VK_NULL_HANDLE);
     }
     return *this;
 }

@@ -11,9 +11,10 @@
 // segment imported into Vulkan (VK_EXT_external_memory_host), so lavapipe renders straight into
 // memory the server reads. What the image needs of the device and the window (the import
 // function, the pointer alignment, the visual) is looked up once, by create(); resize() only makes
-// segments. present() waits for the frame's fence (as Mesa's WSI does for a software device), then
-// XShmPutImage and XSync: once the server has answered, the copy into the window is done and the
-// image may be drawn again.
+// segments. present() only notes the frame: the next acquire() (or show_presented(), before the
+// viewer sleeps) waits for its fence (as Mesa's WSI does for a software device), then XShmPutImage
+// and XSync: once the server has answered, the copy into the window is done and the image may be
+// drawn again. So the viewer builds and records frame N+1 while the device draws frame N.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -44,8 +45,8 @@ std::string shm_present_problem(const engine::Context& context, GLFWwindow* wind
 
 class ShmPresenter final : public Presenter {
   public:
-    /// One: present() returns once the server has copied the image, so the next frame can draw
-    /// into it again (a second image would only add its memory to the viewer's).
+    /// One: acquire() returns once the server has copied the frame before, so the next frame can
+    /// draw into it again (a second image would only add its memory to the viewer's).
     static constexpr uint32_t kImageCount = 1;
     static constexpr VkFormat kFormat = VK_FORMAT_B8G8R8A8_UNORM;  ///< the 24-bit visual's bytes
 
@@ -75,19 +76,18 @@ class ShmPresenter final : public Presenter {
     VkImage image(uint32_t i) const override { return images_[i].image.get(); }
     VkImageView view(uint32_t i) const override { return images_[i].view.get(); }
 
-    /// The image to draw into: always free, since present() returns only once the server has
-    /// copied the image it was given. No semaphore: the submission waits for nothing.
-    engine::Result<engine::SwapchainStatus> acquire(VkSemaphore, uint32_t& index) override {
-        next_ = (next_ + 1) % kImageCount;
-        index = next_;
-        return engine::SwapchainStatus::kOk;
-    }
+    /// The image to draw into, once the frame presented before it is in the window (so the
+    /// image is free). No semaphore: the submission waits for nothing.
+    engine::Result<engine::SwapchainStatus> acquire(VkSemaphore, uint32_t& index) override;
     SubmitSemaphores semaphores(uint32_t, VkSemaphore) const override { return {}; }
     /// Makes the pass's or the copy's writes available to the host, which the X server reads.
     void record_end_of_frame(VkCommandBuffer cmd) const override;
-    /// Waits (bounded) for `rendered`, the fence of the submission that drew image `index`, then
-    /// copies the image into the window and waits for the server to have done so.
+    /// Notes image `index` and `rendered`, the fence of the submission that draws it, for the next
+    /// acquire() or show_presented().
     engine::Result<engine::SwapchainStatus> present(uint32_t index, VkFence rendered) override;
+    /// Waits (bounded) for the presented frame's fence, copies its image into the window and
+    /// waits for the server to have done so.
+    engine::Result<void> show_presented() override;
 
   private:
     struct Segment {
@@ -122,6 +122,8 @@ class ShmPresenter final : public Presenter {
     VkExtent2D extent_{0, 0};
     std::array<Segment, kImageCount> images_;
     uint32_t next_ = kImageCount - 1;
+    uint32_t presented_ = 0;  // the image present() noted, while presented_fence_ is set
+    VkFence presented_fence_ = VK_NULL_HANDLE;  // the fence of the submission that draws it
 };
 
 }  // namespace viewer

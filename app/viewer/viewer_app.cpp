@@ -120,6 +120,12 @@ engine::Result<void> Viewer::run() {
         // --quit-after measures frames back to back; otherwise an unchanged scene sleeps.
         const bool busy = animating || settle_ > 0 || options_.quit_after > 0;
         const bool block = hidden || !busy;
+        if (block) {
+            // The presenter may hold the last frame until the next begins: show it first.
+            if (auto shown = loop_->show_presented(); !shown) {
+                return shown;
+            }
+        }
         window_.process_events(block);
         continuous_ = !block;
         const InputEvents events = window_.take_events();
