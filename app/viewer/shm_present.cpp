@@ -123,23 +123,48 @@ std::string shm_present_problem(const engine::Context& context, GLFWwindow* wind
 }
 
 engine::Result<ShmPresenter> ShmPresenter::create(const engine::Context& context,
-                                                  GLFWwindow* window, VkExtent2D extent) {
+                                                  GLFWwindow* window) {
     ShmPresenter p;
     p.context_ = &context;
     Display* display = glfwGetX11Display();
     p.display_ = display;
     p.window_ = glfwGetX11Window(window);
-    p.extent_ = extent;
     p.gc_ = XCreateGC(display, static_cast<::Window>(p.window_), 0, nullptr);
-    for (Segment& s : p.images_) {
-        if (auto made = p.create_image(s); !made) {
+    XWindowAttributes attributes{};
+    if (XGetWindowAttributes(display, static_cast<::Window>(p.window_), &attributes) == 0) {
+        return engine::fail(engine::Error::Kind::kVulkan, "XGetWindowAttributes failed");
+    }
+    p.visual_ = attributes.visual;
+    p.host_pointer_properties_ =
+        HostPointerProperties::load_device(context.device(), "vkGetMemoryHostPointerPropertiesEXT");
+    if (!*p.host_pointer_properties_) {
+        return engine::fail(engine::Error::Kind::kVulkan,
+                            "vkGetMemoryHostPointerPropertiesEXT is not available");
+    }
+    VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{};
+    host.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT;
+    VkPhysicalDeviceProperties2 props{};
+    props.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
+    props.pNext = &host;
+    vkGetPhysicalDeviceProperties2(context.physical_device(), &props);
+    // An imported pointer and size must both be multiples of the alignment (shmat's mapping is
+    // page-aligned, and so is the alignment on every implementation seen).
+    p.host_pointer_alignment_ = std::max<VkDeviceSize>(host.minImportedHostPointerAlignment, 1);
+    return p;
+}
+
+engine::Result<bool> ShmPresenter::resize(VkExtent2D extent) {
+    release_images();
+    extent_ = extent;
+    for (Segment& s : images_) {
+        if (auto made = create_image(s); !made) {
             return std::unexpected(made.error());
         }
-        if (auto attached = p.attach(s); !attached) {
+        if (auto attached = attach(s); !attached) {
             return std::unexpected(attached.error());
         }
     }
-    return p;
+    return true;
 }
 
 engine::Result<void> ShmPresenter::create_image(Segment& s) const {
@@ -179,16 +204,9 @@ engine::Result<void> ShmPresenter::create_image(Segment& s) const {
 engine::Result<void> ShmPresenter::import_segment(Segment& s,
                                                   const VkMemoryRequirements& needs) const {
     const VkDevice device = context_->device();
-    const auto host_pointer_properties =
-        engine::VkFunction<PFN_vkGetMemoryHostPointerPropertiesEXT>::load_device(
-            device, "vkGetMemoryHostPointerPropertiesEXT");
-    if (!host_pointer_properties) {
-        return engine::fail(engine::Error::Kind::kVulkan,
-                            "vkGetMemoryHostPointerPropertiesEXT is not available");
-    }
     VkMemoryHostPointerPropertiesEXT pointer{};
     pointer.sType = VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT;
-    if (VkResult r = host_pointer_properties(device, kHostAllocation, s.address, &pointer);
+    if (VkResult r = (*host_pointer_properties_)(device, kHostAllocation, s.address, &pointer);
         r != VK_SUCCESS) {
         return engine::vk_fail("vkGetMemoryHostPointerPropertiesEXT", r);
     }
@@ -217,15 +235,7 @@ engine::Result<void> ShmPresenter::import_segment(Segment& s,
 }
 
 engine::Result<void> ShmPresenter::map_segment(Segment& s, VkDeviceSize needed) const {
-    VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{};
-    host.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT;
-    VkPhysicalDeviceProperties2 props{};
-    props.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
-    props.pNext = &host;
-    vkGetPhysicalDeviceProperties2(context_->physical_device(), &props);
-    // An imported pointer and size must both be multiples of the alignment (shmat's mapping is
-    // page-aligned, and so is the alignment on every implementation seen).
-    const VkDeviceSize align = std::max<VkDeviceSize>(host.minImportedHostPointerAlignment, 1);
+    const VkDeviceSize align = host_pointer_alignment_;
     s.bytes = (needed + align - 1) / align * align;
     s.shmid = shmget(IPC_PRIVATE, static_cast<size_t>(s.bytes), IPC_CREAT | 0600);
     if (s.shmid < 0) {
@@ -250,16 +260,14 @@ engine::Result<void> ShmPresenter::attach(Segment& s) const {
                             "the linear image's rows are not whole pixels from offset 0");
     }
     s.row_pixels = static_cast<uint32_t>(layout.rowPitch / 4);
-    XWindowAttributes attributes{};
-    XGetWindowAttributes(display, static_cast<::Window>(window_), &attributes);
     auto* info = new XShmSegmentInfo{};
     s.xinfo = info;
     info->shmid = s.shmid;
     info->shmaddr = static_cast<char*>(s.address);
     info->readOnly = True;  // the server only reads
     // As wide as a row of the Vulkan image, so its bytes_per_line is the image's row pitch.
-    XImage* ximage = XShmCreateImage(display, attributes.visual, 24, ZPixmap, info->shmaddr, info,
-                                     s.row_pixels, extent_.height);
+    XImage* ximage = XShmCreateImage(display, static_cast<Visual*>(visual_), 24, ZPixmap,
+                                     info->shmaddr, info, s.row_pixels, extent_.height);
     if (ximage != nullptr) {
         s.ximage = ximage;  // release() destroys it
     }
@@ -284,12 +292,41 @@ engine::Result<void> ShmPresenter::attach(Segment& s) const {
     return {};
 }
 
-engine::Result<void> ShmPresenter::present(uint32_t index, VkFence rendered) {
+void ShmPresenter::record_end_of_frame(VkCommandBuffer cmd) const {
+    VkMemoryBarrier host{};
+    host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+    host.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(
+        cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+        VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0, nullptr);
+}
+
+engine::Result<engine::SwapchainStatus> ShmPresenter::acquire(VkSemaphore, uint32_t& index) {
+    if (auto shown = show_presented(); !shown) {
+        return std::unexpected(shown.error());
+    }
+    next_ = (next_ + 1) % kImageCount;
+    index = next_;
+    return engine::SwapchainStatus::kOk;
+}
+
+engine::Result<engine::SwapchainStatus> ShmPresenter::present(uint32_t index, VkFence rendered) {
+    presented_ = index;
+    presented_fence_ = rendered;
+    return engine::SwapchainStatus::kOk;
+}
+
+engine::Result<void> ShmPresenter::show_presented() {
+    const VkFence rendered = std::exchange(presented_fence_, VK_NULL_HANDLE);
+    if (rendered == VK_NULL_HANDLE) {
+        return {};
+    }
     if (auto waited = engine::wait_for_fences(context_->device(), {&rendered, 1}); !waited) {
         return waited;
     }
     Display* display = display_of(display_);
-    Segment& s = images_[index];
+    Segment& s = images_[presented_];
     // After GLFW's calls Xlib's default handler may be back: a window destroyed from outside
     // must end the loop as a close does (window.h), not the process.
     install_x11_error_handler();
@@ -300,9 +337,12 @@ engine::Result<void> ShmPresenter::present(uint32_t index, VkFence rendered) {
     return {};
 }
 
-void ShmPresenter::release() {
+void ShmPresenter::release_images() {
+    presented_fence_ = VK_NULL_HANDLE;  // its image goes (the caller waited for its frame)
     Display* display = display_of(display_);
+    bool any = false;
     for (Segment& s : images_) {
+        any = any || s.image || s.shmid >= 0;
         if (s.attached && display != nullptr) {
             XShmDetach(display, static_cast<XShmSegmentInfo*>(s.xinfo));
             s.attached = false;
@@ -326,13 +366,22 @@ void ShmPresenter::release() {
             shmctl(s.shmid, IPC_RMID, nullptr);  // a segment never attached is removed here
             s.shmid = -1;
         }
+        s = Segment{};
     }
+    if (any && display != nullptr) {
+        XSync(display, False);  // the detaches reach the server before the memory goes
+    }
+}
+
+void ShmPresenter::release() {
+    release_images();
+    Display* display = display_of(display_);
     if (gc_ != nullptr && display != nullptr) {
         XFreeGC(display, static_cast<GC>(gc_));
         gc_ = nullptr;
     }
     if (display != nullptr) {
-        XSync(display, False);  // the detaches reach the server before the memory goes
+        XSync(display, False);  // the GC is gone before the window may be
     }
     display_ = nullptr;
 }
@@ -342,9 +391,14 @@ ShmPresenter::ShmPresenter(ShmPresenter&& other) noexcept
       display_(std::exchange(other.display_, nullptr)),
       window_(other.window_),
       gc_(std::exchange(other.gc_, nullptr)),
+      visual_(other.visual_),
+      host_pointer_properties_(other.host_pointer_properties_),
+      host_pointer_alignment_(other.host_pointer_alignment_),
       extent_(other.extent_),
       images_(std::move(other.images_)),
-      next_(other.next_) {
+      next_(other.next_),
+      presented_(other.presented_),
+      presented_fence_(std::exchange(other.presented_fence_, VK_NULL_HANDLE)) {
     for (Segment& s : other.images_) {
         s = Segment{};
     }
@@ -357,12 +411,17 @@ ShmPresenter& ShmPresenter::operator=(ShmPresenter&& other) noexcept {
         display_ = std::exchange(other.display_, nullptr);
         window_ = other.window_;
         gc_ = std::exchange(other.gc_, nullptr);
+        visual_ = other.visual_;
+        host_pointer_properties_ = other.host_pointer_properties_;
+        host_pointer_alignment_ = other.host_pointer_alignment_;
         extent_ = other.extent_;
         images_ = std::move(other.images_);
         for (Segment& s : other.images_) {
             s = Segment{};
         }
         next_ = other.next_;
+        presented_ = other.presented_;
+        presented_fence_ = std::exchange(other.presented_fence_, VK_NULL_HANDLE);
     }
     return *this;
 }

@@ -10,6 +10,8 @@
 #include <cstdio>
 
 #include "app/scene_io/obj_loader.h"
+#include "app/viewer/presenter_factory.h"
+#include "app/viewer/shm_present.h"
 #include "engine/view/annotations.h"
 
 namespace viewer {
@@ -118,6 +120,12 @@ engine::Result<void> Viewer::run() {
         // --quit-after measures frames back to back; otherwise an unchanged scene sleeps.
         const bool busy = animating || settle_ > 0 || options_.quit_after > 0;
         const bool block = hidden || !busy;
+        if (block) {
+            // The presenter may hold the last frame until the next begins: show it first.
+            if (auto shown = loop_->show_presented(); !shown) {
+                return shown;
+            }
+        }
         window_.process_events(block);
         continuous_ = !block;
         const InputEvents events = window_.take_events();
@@ -157,8 +165,11 @@ engine::Result<void> Viewer::run() {
 }
 
 engine::Result<void> Viewer::create_frame_loop(Surface surface, GLFWwindow* shm) {
-    auto loop = FrameLoop::create(context_, std::move(surface), window_.framebuffer_extent(),
-                                  options_.vsync.value_or(true), shm);
+    auto presenter =
+        make_presenter(context_, std::move(surface), options_.vsync.value_or(true), shm);
+    auto loop =
+        presenter ? FrameLoop::create(context_, std::move(*presenter), window_.framebuffer_extent())
+                  : engine::Result<FrameLoop>(std::unexpected(presenter.error()));
     if (!loop && shm != nullptr && options_.present == app::PresentChoice::kAuto &&
         loop.error().vk_result == VK_SUCCESS) {
         // The system or the server refused the segments (shmget, or XShmAttach from another
