@@ -11,6 +11,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 #include <thread>
@@ -102,42 +103,42 @@ Moment random_moment(unsigned seed, int first, int last) {
             std::chrono::microseconds(std::uniform_int_distribution<int>(0, 900)(random))};
 }
 
+/// For each seed in [1, seeds]: a capture of `frames` frames (made by `make(out)`) killed at a
+/// seeded moment after frame `first`, then resumed, must equal `single`. Returns how many kills
+/// landed mid-capture.
+int kill_and_resume_seeds(const std::function<std::vector<std::string>(const fs::path&)>& make,
+                          const fs::path& single, unsigned seeds, int first, int frames) {
+    int killed = 0;
+    for (unsigned seed = 1; seed <= seeds; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const std::string n = std::to_string(seed);
+        const fs::path dir = fresh_dir("run" + n);
+        const Moment m = random_moment(seed, first, frames * 3 / 4);
+        killed += kill_at(make(dir), dir, m.frame, m.delay, "run" + n) ? 1 : 0;
+        std::vector<std::string> again = make(dir);
+        again.push_back("--resume");
+        const RunOutput r = vkshade(again, "resume" + n);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        expect_uninterrupted(single, dir, "capture.json", frames);
+    }
+    return killed;
+}
+
 // Ten fixed seeds, each a kill at another frame and moment of a small capture.
 TEST(CrashResume, SigkillAtTenSeededMomentsThenResumeIsTheUninterruptedCapture) {
     const auto small = [](const fs::path& out) { return scene(out, "", kSmallFrames, "64x48"); };
     const fs::path single = fresh_dir("single");
     ASSERT_EQ(vkshade(small(single), "single").exit_code, 0);
-    int killed = 0;
-    for (unsigned seed = 1; seed <= 10; ++seed) {
-        SCOPED_TRACE("seed " + std::to_string(seed));
-        const fs::path dir = fresh_dir("run" + std::to_string(seed));
-        const Moment m = random_moment(seed, 0, kSmallFrames * 3 / 4);
-        killed += kill_at(small(dir), dir, m.frame, m.delay, "run" + std::to_string(seed)) ? 1 : 0;
-        std::vector<std::string> again = small(dir);
-        again.push_back("--resume");
-        const RunOutput r = vkshade(again, "resume" + std::to_string(seed));
-        ASSERT_EQ(r.exit_code, 0) << r.err;
-        expect_uninterrupted(single, dir, "capture.json", kSmallFrames);
-    }
+    const int killed = kill_and_resume_seeds(small, single, 10, 0, kSmallFrames);
     EXPECT_GE(killed, 7) << "most runs finished before their kill: the test tested little";
 }
 
 // The same with the 600 smaller frames: kills further into a longer capture.
 TEST(CrashResume, SigkillAtRandomMomentsThenResumeIsTheUninterruptedCapture) {
+    const auto big = [](const fs::path& out) { return scene(out); };
     const fs::path single = fresh_dir("single");
-    ASSERT_EQ(vkshade(scene(single), "single").exit_code, 0);
-    int killed = 0;
-    for (unsigned seed = 1; seed <= 3; ++seed) {
-        SCOPED_TRACE("seed " + std::to_string(seed));
-        const fs::path dir = fresh_dir("run" + std::to_string(seed));
-        const Moment m = random_moment(seed, 1, kFrames * 3 / 4);
-        killed += kill_at(scene(dir), dir, m.frame, m.delay, "run" + std::to_string(seed)) ? 1 : 0;
-        std::vector<std::string> again = scene(dir);
-        again.push_back("--resume");
-        const RunOutput r = vkshade(again, "resume" + std::to_string(seed));
-        ASSERT_EQ(r.exit_code, 0) << r.err;
-        expect_uninterrupted(single, dir, "capture.json");
-    }
+    ASSERT_EQ(vkshade(big(single), "single").exit_code, 0);
+    const int killed = kill_and_resume_seeds(big, single, 3, 1, kFrames);
     EXPECT_GE(killed, 2) << "most runs finished before their kill: the test tested little";
 }
 
