@@ -286,15 +286,24 @@ std::vector<std::string_view> split_words(std::string_view line) {
 }
 
 Result<void> check_obj_text(std::string_view text, const std::string& name, ObjIgnored* ignored,
-                            int64_t* smoothing_statements) {
+                            int64_t* smoothing_statements, size_t* orphan_usemtl) {
     Counts totals;
+    size_t first_usemtl = 0;
+    bool mtllib = false;
     // An error here (a line too long) is found again, and reported, by the checking pass.
-    (void)for_each_line(text, name, [&](size_t, const std::vector<std::string_view>& words) {
+    (void)for_each_line(text, name, [&](size_t line, const std::vector<std::string_view>& words) {
         totals.v += words[0] == "v";
         totals.vt += words[0] == "vt";
         totals.vn += words[0] == "vn";
+        mtllib = mtllib || words[0] == "mtllib";
+        if (words[0] == "usemtl" && first_usemtl == 0) {
+            first_usemtl = line;
+        }
         return Result<void>{};
     });
+    if (orphan_usemtl != nullptr) {
+        *orphan_usemtl = mtllib ? 0 : first_usemtl;
+    }
     LineChecker checker(name, totals);
     auto checked =
         for_each_line(text, name, [&](size_t line, const std::vector<std::string_view>& words) {

@@ -25,9 +25,12 @@ struct ObjIgnored {
 
 /// Checks every line of `text` (`name` is the file, for messages); fills `ignored` and the number
 /// of smoothing-group (`s`) statements when given. An `s` statement must be `s off` or `s N`.
+/// `orphan_usemtl`, when given, gets the line of the first `usemtl` of a file that names no
+/// `mtllib` (whose materials therefore cannot be found), else 0.
 engine::Result<void> check_obj_text(std::string_view text, const std::string& name,
                                     ObjIgnored* ignored = nullptr,
-                                    int64_t* smoothing_statements = nullptr);
+                                    int64_t* smoothing_statements = nullptr,
+                                    size_t* orphan_usemtl = nullptr);
 
 /// The words of one line of an OBJ or MTL file: split at spaces, tabs and carriage returns.
 std::vector<std::string_view> split_words(std::string_view line);

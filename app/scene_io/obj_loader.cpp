@@ -330,12 +330,20 @@ Result<Mesh> parse_obj_text(std::string_view text, std::string* owned, const std
         text.remove_prefix(3);
     }
     int64_t smoothing_statements = 0;
-    if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements); !checked) {
+    size_t orphan_usemtl = 0;
+    if (auto checked = check_obj_text(text, name, ignored, &smoothing_statements, &orphan_usemtl);
+        !checked) {
         return std::unexpected(checked.error());
     }
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     ObjMaterialsUsed materials_read;
+    if (orphan_usemtl != 0) {
+        materials_read.warnings.push_back(
+            name + ":" + std::to_string(orphan_usemtl) +
+            ": usemtl without any mtllib: the file names no MTL library, so its faces are drawn "
+            "in the object colour");
+    }
     MtlReader reader(mtl, materials_read);
     if (auto read = read_obj(text, name, attrib, shapes, mtl ? &reader : nullptr); !read) {
         return std::unexpected(read.error());

@@ -298,6 +298,31 @@ TEST(ObjMaterials, AMissingMtlIsOneWarningAndTheModelDrawsInTheObjectColour) {
     EXPECT_EQ(materials["parts"][0]["color"], nlohmann::json::array({1.0, 0.5, 0.31}));
 }
 
+TEST(ObjMaterials, AUsemtlWithoutAnyMtllibIsOneWarningNamingTheFileAndLine) {
+    const fs::path dir = vkshade_test::test_dir();
+    const fs::path obj = dir / "orphan.obj";
+    std::ofstream(obj) << two_quads_obj("", "red", "blue");  // usemtl red on line 9
+    const fs::path out = dir / "out";
+    const auto r = vkshade_test::run_child(VKSHADE_BINARY,
+                                           {"--frames", "1", "--size", "32x24", "--quiet", "--mesh",
+                                            obj.string(), "--out", out.string()},
+                                           dir / "log");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "vkshade: warning: " + obj.string() +
+                         ":9: usemtl without any mtllib: the file names no MTL library, so its "
+                         "faces are drawn in the object colour\n");
+    // With a library named, the same usemtl lines say nothing.
+    std::ofstream(dir / "m.mtl") << kTwoColours;
+    std::ofstream(obj) << two_quads_obj("m.mtl", "red", "blue");
+    const auto named =
+        vkshade_test::run_child(VKSHADE_BINARY,
+                                {"--frames", "1", "--size", "32x24", "--quiet", "--mesh",
+                                 obj.string(), "--out", (dir / "out2").string()},
+                                dir / "log2");
+    ASSERT_EQ(named.exit_code, 0) << named.err;
+    EXPECT_EQ(named.err, "");
+}
+
 TEST(ObjMaterials, ABadKdFailsWithFileAndLine) {
     const fs::path dir = vkshade_test::test_dir();
     std::ofstream(dir / "bad.mtl") << "newmtl red\nKd 0.9 nan 0.1\n";
