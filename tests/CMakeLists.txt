@@ -105,6 +105,8 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_lighting_numbers.cpp
     unit/test_flag_docs.cpp
     unit/test_input_refusals.cpp
+    unit/test_view_framing.cpp
+    ${PROJECT_SOURCE_DIR}/app/viewer/view_framing.cpp
   LIBS vkshade_app stb_headers)
 
 vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
@@ -214,7 +216,7 @@ vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_te
                         TIMEOUT 120
   LABEL viewer
   SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
-          viewer/test_viewer_present.cpp
+          viewer/test_viewer_present.cpp viewer/test_viewer_edges.cpp
   LIBS nlohmann_json::nlohmann_json stb_headers
   DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc")
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")

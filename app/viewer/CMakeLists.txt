@@ -3,6 +3,7 @@ add_library(vkshade_viewer MODULE
   viewer_main.cpp
   viewer_app.cpp
   viewer_input.cpp
+  viewer_requests.cpp
   window.cpp
   frame_loop.cpp
   frame_data.cpp
@@ -17,6 +18,7 @@ add_library(vkshade_viewer MODULE
   frame_stats.cpp
   file_actions.cpp
   orbit_camera.cpp
+  view_framing.cpp
   screenshot.cpp)
 # Debian's libimgui.a leaves the font rasteriser (stb_truetype, stb_rect_pack) to libstb
 # (libstb-dev): it must follow libimgui.a on the link line, so it joins imgui_lib's interface.

@@ -39,6 +39,9 @@ void check_vk_result(VkResult r) {
 void scale_ui(float scale) {
     ImGuiIO& io = ImGui::GetIO();
     ImGui::StyleColorsDark();
+    // Popups (the mesh list, the colour picker, tooltips) opaque: the dark style's 0.94 alpha let
+    // the widgets behind them show through.
+    ImGui::GetStyle().Colors[ImGuiCol_PopupBg].w = 1.0f;
     ImGui::GetStyle().ScaleAllSizes(scale);
     // The built-in bitmap font rendered at the scaled size rather than stretched afterwards.
     ImFontConfig font;

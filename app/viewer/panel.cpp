@@ -59,6 +59,7 @@ float draw_collapsed(PanelState& s, float height, WidgetRects& rects) {
 
 void draw_sections(PanelState& s, const FramePlot& stats, const PanelInfo& info,
                    WidgetRects& rects) {
+    s.refused_shown = false;
     sections::view(s, rects);
     if (ImGui::CollapsingHeader("material", ImGuiTreeNodeFlags_DefaultOpen)) {
         sections::material(s, info, rects);
@@ -80,9 +81,13 @@ void draw_sections(PanelState& s, const FramePlot& stats, const PanelInfo& info,
     if (ImGui::CollapsingHeader("scene", ImGuiTreeNodeFlags_DefaultOpen)) {
         sections::scene(s, rects);
     }
+    if (!s.refused_shown) {  // a value no control shows (a camera refused as a whole)
+        sections::error_text(s.refused.message);
+    }
     sections::error_text(s.error);
     if (!s.message.empty()) {
         ImGui::TextWrapped("%s", s.message.c_str());
+        rects.note("panel_message");
     }
     if (ImGui::CollapsingHeader("stats", ImGuiTreeNodeFlags_DefaultOpen)) {
         sections::stats(stats, info);
@@ -101,6 +106,18 @@ void set_path_field(std::array<char, 1024>& field, const std::string& path) {
     std::strncpy(field.data(), path.c_str(), field.size() - 1);
 }
 
+void draw_loading(const std::string& text, float centre_x, float centre_y, WidgetRects& rects) {
+    ImGui::SetNextWindowPos(ImVec2(centre_x, centre_y), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(1.0f);
+    ImGui::Begin("##loading", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing);
+    ImGui::TextUnformatted(text.c_str());
+    rects.note("loading");
+    ImGui::End();
+}
+
 float draw_panel(PanelState& s, const FramePlot& stats, const PanelInfo& info, WidgetRects& rects) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     const float em = ImGui::GetFontSize();
@@ -114,9 +131,13 @@ float draw_panel(PanelState& s, const FramePlot& stats, const PanelInfo& info, W
         // The view keeps at least 40% of the window; the panel its smallest readable width.
         const float min_width = std::min(kMinWidth * em, display.x);
         const float max_width = std::max(min_width, 0.6f * display.x);
-        begin_column("##panel", std::clamp(s.width, min_width, max_width), min_width, max_width,
-                     display.y, 0);
-        s.width = ImGui::GetWindowWidth();  // after a drag of its right edge
+        const float shown = std::clamp(s.width, min_width, max_width);
+        begin_column("##panel", shown, min_width, max_width, display.y, 0);
+        // s.width is the width asked for (the default or a drag of the right edge), not the one
+        // a small window allowed: when the window grows again, the panel grows back to it.
+        if (std::abs(ImGui::GetWindowWidth() - shown) > 0.5f) {
+            s.width = ImGui::GetWindowWidth();
+        }
         if (ImGui::Button("<<")) {
             s.collapsed = true;
         }

@@ -43,6 +43,13 @@ struct PanelInfo {
     engine::Camera camera;      ///< the camera drawn (the orbit applied)
 };
 
+/// A value typed into a control that validation refused: the control shows its last good value
+/// again, framed red, with `message` under it.
+struct FieldRefusal {
+    engine::Param param = engine::Param::kNone;
+    std::string message;
+};
+
 /// What the panel edits and what it asks the viewer to do.
 struct PanelState {
     engine::SceneParams draft;
@@ -54,6 +61,12 @@ struct PanelState {
     std::string error;                    ///< why the draft is not drawn, or ""
     std::string scene_error;              ///< why the last scene save or load failed, or ""
     std::string message;                  ///< last screenshot path and such
+    FieldRefusal refused;                 ///< shown at its control until the next good edit
+    bool refused_shown = false;           ///< a section drew `refused` this frame
+    std::string loading;                  ///< "loading m.obj (31.2 MB)" while a big model loads
+    /// A mesh chosen from the list: the camera moves to its first view (view_framing.h).
+    std::optional<engine::MeshKind> first_view_requested;
+    bool frame_model_requested = false;  ///< "frame the model": the camera fits its bounds
     std::optional<engine::Camera> camera_request;  ///< typed into the camera fields
     bool reset_requested = false;
     bool reset_camera_requested = false;
@@ -73,5 +86,9 @@ float draw_panel(PanelState& state, const FramePlot& stats, const PanelInfo& inf
 
 /// Shows `path` in one of the panel's text fields (cut to the field's size).
 void set_path_field(std::array<char, 1024>& field, const std::string& path);
+
+/// Draws `text` in a box at the centre of the view region (`centre`, ImGui units): what the
+/// window shows while a big model loads.
+void draw_loading(const std::string& text, float centre_x, float centre_y, WidgetRects& rects);
 
 }  // namespace viewer

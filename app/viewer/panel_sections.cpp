@@ -3,8 +3,10 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cstdio>
+#include <string>
 
 namespace viewer::sections {
 
@@ -69,6 +71,69 @@ bool drag3(const char* label, glm::dvec3& v, float speed) {
                               "%.2f");
 }
 
+const ImVec4 kErrorColor(1.0f, 0.35f, 0.3f, 1.0f);
+
+/// After the control of `param`: the value the viewer refused for it (the control shows its last
+/// good value again), as a red frame around the control and the reason in red right under it.
+void refusal_at(PanelState& s, engine::Param param, WidgetRects& rects) {
+    if (s.refused.param != param || s.refused.message.empty()) {
+        return;
+    }
+    // The item's frame, without its label (the label column is right of CalcItemWidth).
+    const ImVec2 min = ImGui::GetItemRectMin();
+    ImVec2 max = ImGui::GetItemRectMax();
+    max.x = std::min(max.x, min.x + ImGui::CalcItemWidth());
+    ImGui::GetWindowDrawList()->AddRect(min, max, ImGui::GetColorU32(kErrorColor), 0.0f, 0, 2.0f);
+    rects.note("refused_field");
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+    ImGui::TextWrapped("%s", s.refused.message.c_str());
+    ImGui::PopStyleColor();
+    rects.note("refused_message");
+    s.refused_shown = true;
+}
+
+/// A combo of `count` choices named by `names`, noted for the tests as `id` and `id`_0, _1, ...;
+/// returns whether `value` changed.
+template <typename Enum>
+bool enum_combo(const char* label, const char* id, Enum& value, const Enum* choices,
+                const char* const* names, int count, WidgetRects& rects) {
+    int at = 0;
+    for (int i = 0; i < count; ++i) {
+        at = choices[i] == value ? i : at;
+    }
+    bool changed = false;
+    if (ImGui::BeginCombo(label, names[at])) {
+        for (int i = 0; i < count; ++i) {
+            if (ImGui::Selectable(names[i], i == at)) {
+                changed = choices[i] != value;
+                value = choices[i];
+            }
+            if (rects.enabled()) {
+                rects.note(std::string(id) + "_" + std::to_string(i));
+            }
+        }
+        ImGui::EndCombo();
+    }
+    rects.note(id);
+    return changed;
+}
+
+/// An OBJ model's own settings (the flags --up, --normals, --crease-angle).
+void obj_settings(engine::MeshParams& m, PanelState& s, WidgetRects& rects) {
+    static constexpr engine::UpAxis kUps[] = {engine::UpAxis::kY, engine::UpAxis::kZ};
+    static constexpr const char* kUpNames[] = {"+Y (as drawn)", "+Z (turned to +Y)"};
+    enum_combo("up axis", "obj_up", m.up, kUps, kUpNames, 2, rects);
+    static constexpr engine::NormalsMode kModes[] = {
+        engine::NormalsMode::kFile, engine::NormalsMode::kSmooth, engine::NormalsMode::kFlat};
+    static constexpr const char* kModeNames[] = {"file (else smooth)", "smooth", "flat"};
+    enum_combo("normals", "obj_normals", m.normals, kModes, kModeNames, 3, rects);
+    ImGui::BeginDisabled(m.normals == engine::NormalsMode::kFlat);
+    slider("crease angle", m.crease_angle_deg, 0.0, 180.0, "%.1f deg");
+    ImGui::EndDisabled();
+    rects.note("obj_crease");
+    refusal_at(s, engine::Param::kCreaseAngle, rects);
+}
+
 }  // namespace
 
 void error_text(const std::string& error) {
@@ -123,21 +188,26 @@ void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     engine::MtlUse& mtl = s.draft.mtl;
     slider("ambient", m.ambient, 0.0, 1.0, "%.3f");
     rects.note("ambient");
+    refusal_at(s, engine::Param::kAmbient, rects);
     slider("diffuse", m.diffuse, 0.0, 1.0, "%.3f");
     rects.note("diffuse");
+    refusal_at(s, engine::Param::kDiffuse, rects);
     mtl.scene_specular = slider("specular", m.specular, 0.0, 1.0, "%.3f") || mtl.scene_specular;
     rects.note("specular");
+    refusal_at(s, engine::Param::kSpecular, rects);
     // Logarithmic: 1..1024 spans three decades evenly. Ctrl+click types any value; validation
     // refuses what the flag would refuse.
     mtl.scene_shininess = slider("shininess", m.shininess, 1.0, 1024.0, "%.1f",
                                  ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat) ||
                           mtl.scene_shininess;
     rects.note("shininess");
+    refusal_at(s, engine::Param::kShininess, rects);
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("Ctrl+click to type a value");
     }
     mtl.scene_color =
         color_edit("object", "object_color", s.draft.object_color, rects) || mtl.scene_color;
+    refusal_at(s, engine::Param::kObjectColor, rects);
     if (info.mesh_parts != nullptr && !info.mesh_parts->empty()) {
         mesh_materials(s, *info.mesh_parts, rects);
     }
@@ -146,6 +216,7 @@ void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
 void light(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     engine::Light& l = s.draft.light;
     color_edit("light", "light_color", l.color, rects);
+    refusal_at(s, engine::Param::kLightColor, rects);
     if (l.moving) {
         // The orbit decides the position: show where the light is now instead of the field.
         glm::dvec3 now = info.light_now;
@@ -156,34 +227,62 @@ void light(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
         drag3("position", l.position, 0.01f);
     }
     rects.note("light_pos");
+    refusal_at(s, engine::Param::kLightPos, rects);
     ImGui::Checkbox("moving light (Space)", &l.moving);
     rects.note("moving");
     slider("speed", l.speed, 0.0, 5.0, "%.2f");
     rects.note("speed");
+    refusal_at(s, engine::Param::kLightSpeed, rects);
     ImGui::Checkbox("lamp", &l.draw_lamp);
     rects.note("lamp");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-FLT_MIN);
     slider("##lamp_size", l.lamp_size, 0.01, 1.0, "size %.2f", ImGuiSliderFlags_Logarithmic);
     rects.note("lamp_size", "size 0.20");
+    refusal_at(s, engine::Param::kLampSize, rects);
 }
 
 void camera(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     engine::Camera shown = info.camera;
     bool edited = drag3("eye", shown.eye, 0.01f);
     rects.note("camera_pos");
+    refusal_at(s, engine::Param::kCameraPos, rects);
     edited = drag3("target", shown.target, 0.01f) || edited;
     rects.note("camera_target");
+    refusal_at(s, engine::Param::kCameraTarget, rects);
     if (edited) {
         s.camera_request = shown;
     }
     slider("fov", s.draft.camera.fov_deg, 1.0, 179.0, "%.1f deg");
     rects.note("fov");
+    refusal_at(s, engine::Param::kFov, rects);
     if (ImGui::Button("reset camera (R)")) {
         s.reset_camera_requested = true;
     }
     rects.note("camera_reset");
 }
+
+namespace {
+
+/// The object's rotation and scale (--rotate, --scale) and "frame the model".
+void object_transform(PanelState& s, WidgetRects& rects) {
+    engine::Transform& t = s.draft.transform;
+    slider("rotate", t.rotate_deg, -180.0, 180.0, "%.1f deg");
+    rects.note("rotate");
+    refusal_at(s, engine::Param::kRotateAngle, rects);
+    drag3("about axis", t.rotate_axis, 0.01f);
+    rects.note("rotate_axis");
+    refusal_at(s, engine::Param::kRotateAxis, rects);
+    drag3("scale", t.scale, 0.01f);
+    rects.note("scale");
+    refusal_at(s, engine::Param::kScale, rects);
+    if (ImGui::Button("frame the model (F)")) {
+        s.frame_model_requested = true;
+    }
+    rects.note("frame_model");
+}
+
+}  // namespace
 
 void mesh(PanelState& s, WidgetRects& rects) {
     engine::MeshParams& m = s.draft.mesh;
@@ -199,6 +298,7 @@ void mesh(PanelState& s, WidgetRects& rects) {
         for (engine::MeshKind kind : kKinds) {
             if (ImGui::Selectable(engine::to_string(kind), kind == m.kind)) {
                 m.kind = kind;
+                s.first_view_requested = kind;
             }
             if (rects.enabled()) {
                 rects.note(std::string("mesh_item_") + engine::to_string(kind));
@@ -212,26 +312,37 @@ void mesh(PanelState& s, WidgetRects& rects) {
     rects.note("mesh");
     if (m.kind == engine::MeshKind::kSphere) {
         ImGui::SliderInt("rings", &m.sphere_rings, 2, 128);
+        refusal_at(s, engine::Param::kSphereRings, rects);
         ImGui::SliderInt("segments", &m.sphere_segments, 3, 256);
+        refusal_at(s, engine::Param::kSphereSegments, rects);
     } else if (m.kind == engine::MeshKind::kTorus) {
         ImGui::SliderInt("rings", &m.torus_rings, 3, 256);
+        refusal_at(s, engine::Param::kTorusRings, rects);
         ImGui::SliderInt("segments", &m.torus_segments, 3, 128);
+        refusal_at(s, engine::Param::kTorusSegments, rects);
     } else if (m.kind == engine::MeshKind::kTeapot) {
         ImGui::SliderInt("segments", &m.teapot_segments, 1, 64);
+        refusal_at(s, engine::Param::kTeapotSegments, rects);
     }
     const char* hint = "OBJ file (or drop one)";
     const float button =
         ImGui::CalcTextSize("load OBJ").x + 2.0f * ImGui::GetStyle().FramePadding.x;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - button -
                             ImGui::GetStyle().ItemSpacing.x);
-    ImGui::InputTextWithHint("##obj", hint, s.obj_path.data(), s.obj_path.size());
+    // Enter in the field loads the file, as the button does.
+    const bool entered = ImGui::InputTextWithHint(
+        "##obj", hint, s.obj_path.data(), s.obj_path.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     rects.note("obj_path", hint);
     ImGui::SameLine();
-    if (ImGui::Button("load OBJ")) {
+    if (ImGui::Button("load OBJ") || entered) {
         m.kind = engine::MeshKind::kObj;
         m.obj_path = s.obj_path.data();
     }
     rects.note("obj_load");
+    if (m.kind == engine::MeshKind::kObj) {  // what an imported model may need fixed
+        obj_settings(m, s, rects);
+        object_transform(s, rects);
+    }
 }
 
 void scene(PanelState& s, WidgetRects& rects) {

@@ -103,6 +103,10 @@ const std::vector<engine::MeshPart>& SceneView::mesh_parts() const {
     return compare_ ? compare_->scene().mesh_parts() : single_.mesh_parts();
 }
 
+const engine::MeshBounds& SceneView::mesh_bounds() const {
+    return compare_ ? compare_->scene().mesh_bounds() : single_.mesh_bounds();
+}
+
 size_t SceneView::triangle_count() const {
     return compare_ ? compare_->scene().triangle_count() : single_.triangle_count();
 }

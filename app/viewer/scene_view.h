@@ -59,6 +59,8 @@ class SceneView {
     size_t triangle_count() const;
     /// The material parts of the mesh drawn (an OBJ's usemtl groups; empty without).
     const std::vector<engine::MeshPart>& mesh_parts() const;
+    /// The model-space box of the mesh drawn.
+    const engine::MeshBounds& mesh_bounds() const;
     /// What draws now, e.g. "phong[ambient+diffuse+specular, ccw]" (made when it changes, not
     /// every frame).
     const std::string& describe() const { return description_; }

@@ -22,9 +22,6 @@ using Clock = std::chrono::steady_clock;
 // readable, and the panel's pixels can be reused in between (panel_cache.h).
 constexpr std::chrono::milliseconds kLiveRefresh{250};
 
-// Frames drawn after the last input, so ImGui's hover and active states settle.
-constexpr int kSettleFrames = 3;
-
 double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -39,6 +36,7 @@ Viewer::Viewer(const app::Options& options, const engine::Context& context, Wind
       orbit_(options.scene.camera),
       log_(options.quit_after > 0) {
     panel_.draft = options.scene;
+    last_good_draft_ = options.scene;
     set_path_field(panel_.obj_path, options.scene.mesh.obj_path);
     set_path_field(panel_.scene_path, files_.initial_scene_path().string());
     info_.device = context.device_info().name;
@@ -77,7 +75,8 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
     const VkExtent2D extent = v->loop_->extent();
     first.width = extent.width;
     first.height = extent.height;
-    auto scene = SceneView::create(context, v->loop_->render_pass(), app::load_obj_mesh, first);
+    auto scene = SceneView::create(context, v->loop_->render_pass(),
+                                   loader_with_warnings(v->load_warnings_), first);
     if (!scene) {
         return std::unexpected(scene.error());
     }
@@ -230,15 +229,25 @@ engine::Result<void> Viewer::apply_draft(VkExtent2D region, double t) {
     if (std::exchange(panel_.reset_camera_requested, false)) {
         orbit_.reset();
     }
+    move_camera_on_request(region);
     engine::SceneParams candidate = panel_.draft;
     candidate.camera = orbit_.apply(panel_.draft.camera);
     candidate.width = region.width;
     candidate.height = region.height;
+    if (announce_loading(candidate)) {
+        return {};  // the scene before it keeps drawing, with the message over it
+    }
     const bool mesh_changed = !(candidate.mesh == scene_.applied().mesh);
     auto outcome = scene_.apply(candidate, panel_.view, t, *loop_);
+    if (loading_stage_ != LoadingStage::kNone) {
+        settle_ = kSettleFrames;  // loaded (or refused): the frames after it drop the message
+    }
+    loading_stage_ = LoadingStage::kNone;
+    panel_.loading.clear();
     if (!outcome) {
         return std::unexpected(outcome.error());
     }
+    show_load_warnings();
     const engine::Error* refusal = *outcome ? &**outcome : nullptr;
     if (files_.settle_load(panel_, orbit_, refusal)) {
         return {};  // a loaded scene that cannot be drawn: the one from before is back
@@ -248,14 +257,24 @@ engine::Result<void> Viewer::apply_draft(VkExtent2D region, double t) {
             mesh_error_.clear();
         }
         panel_.error = mesh_error_;
+        if (!(panel_.draft == last_good_draft_)) {  // an edit that draws: the refusal is old news
+            panel_.refused = {};
+            last_good_draft_ = panel_.draft;
+        }
         return {};
     }
     if (engine::validate(candidate)) {
         // Valid but not drawable: its mesh did not load. Do not retry the file every frame.
         mesh_error_ = refusal->message;
         panel_.draft.mesh = scene_.applied().mesh;
+        panel_.error = refusal->message;
+        return {};
     }
-    panel_.error = refusal->message;
+    // A value validation refused: its control gets the last good value back and shows why
+    // (panel_sections.cpp), where the user typed it.
+    panel_.refused = {refusal->param, refusal->message};
+    panel_.draft = last_good_draft_;
+    panel_.error = mesh_error_;
     return {};
 }
 
@@ -287,6 +306,15 @@ void Viewer::build_ui(double t, bool live) {
         toggle_motion(t);
     }
     region_ = view_region(panel_width);
+    if (!panel_.loading.empty()) {
+        const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+        draw_loading(panel_.loading,
+                     (float(region_.offset.x) + 0.5f * float(region_.extent.width)) / scale,
+                     0.5f * float(region_.extent.height) / scale, rects_);
+        if (loading_stage_ == LoadingStage::kAsked) {
+            loading_stage_ = LoadingStage::kDrawn;
+        }
+    }
     if (rects_.enabled()) {
         note_for_tests();
     }
@@ -300,6 +328,8 @@ void Viewer::note_for_tests() {
                      {o.x, o.y, o.x + int(region_.extent.width), o.y + int(region_.extent.height)});
     rects_.note_value("popup_open", overlay_->popup_open() ? 1.0 : 0.0);
     rects_.note_value("panel_collapsed", panel_.collapsed ? 1.0 : 0.0);
+    rects_.note_value("loading_shown", panel_.loading.empty() ? 0.0 : 1.0);
+    rects_.note_value("refused_shown", panel_.refused_shown ? 1.0 : 0.0);
     rects_.note_value("shown_cpu_ms", plot_shown_.latest_cpu());
     rects_.note_value("shown_gpu_ms", plot_shown_.latest_gpu().value_or(-1.0));
     rects_.note_value("ui_scale", double(ui_scale_));
@@ -393,6 +423,9 @@ engine::Result<void> Viewer::frame(double t, bool last_before_sleep) {
     }
     if (auto ended = loop_->end(**begun); !ended) {
         return ended;
+    }
+    if (loading_stage_ == LoadingStage::kDrawn) {
+        loading_stage_ = LoadingStage::kShown;  // on screen: the next frame loads the model
     }
     window_.set_title(title());
     if (std::exchange(panel_.screenshot_requested, false)) {

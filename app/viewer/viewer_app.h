@@ -11,6 +11,8 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "app/cli/options.h"
 #include "app/viewer/file_actions.h"
@@ -63,6 +65,19 @@ class Viewer {
     /// Tries the panel's draft (with the orbit camera and the region's size) and shows why it was
     /// refused, if it was.
     engine::Result<void> apply_draft(VkExtent2D region, double t);
+    /// The panel's camera requests: a mesh's first view, "frame the model".
+    void move_camera_on_request(VkExtent2D region);
+    /// Whether `candidate` waits for the "loading" message to be on screen (a big OBJ file).
+    bool announce_loading(const engine::SceneParams& candidate);
+    /// The OBJ loader's warnings since the last call, as the panel's message.
+    void show_load_warnings();
+    /// load_obj_mesh whose material warnings ("usemtl without any mtllib", an unreadable
+    /// library) go to `warnings` for the panel as well as to stderr.
+    static engine::MeshLoader loader_with_warnings(
+        std::shared_ptr<std::vector<std::string>> warnings);
+
+    // Frames drawn after the last input, so ImGui's hover and active states settle.
+    static constexpr int kSettleFrames = 3;
     /// `live`: refresh the numbers that change every frame (else 4 times a second).
     void update_info(double t, bool live);
     void report_frame(double cpu_ms);
@@ -94,6 +109,13 @@ class Viewer {
     float ui_scale_ = 1.0f;
     double t_ = 0.0;          // the light's animation time
     std::string mesh_error_;  // a mesh that failed to load: sticky until the mesh changes
+    engine::SceneParams last_good_draft_;  // the panel's last draft that validated
+    // The OBJ loader's material warnings, for the panel's message.
+    std::shared_ptr<std::vector<std::string>> load_warnings_ =
+        std::make_shared<std::vector<std::string>>();
+    // A big model's load: asked for, its message drawn into a frame, that frame presented.
+    enum class LoadingStage { kNone, kAsked, kDrawn, kShown };
+    LoadingStage loading_stage_ = LoadingStage::kNone;
     bool dragging_split_ = false;
     bool continuous_ = false;  // the last frame followed the one before it without a sleep
     int settle_ = 0;           // frames still to draw after the last input

@@ -47,6 +47,9 @@ void Viewer::handle_key(int key) {
         case GLFW_KEY_C:
             panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 3);
             break;
+        case GLFW_KEY_F:
+            panel_.frame_model_requested = true;
+            break;
         case GLFW_KEY_F12:
             panel_.screenshot_requested = true;
             break;

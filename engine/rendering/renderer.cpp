@@ -5,7 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
 #include <cstring>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "engine/core/pipeline_layout.h"
 #include "engine/scene/mesh_order.h"
@@ -17,6 +22,12 @@ namespace engine {
 
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
     if (!params.light.draw_lamp) {
+        return false;
+    }
+    // Its height on screen is about size / (2 d tan(fov / 2)) of the view's.
+    const double distance = glm::length(setup.light_pos - setup.eye);
+    const double half_fov = std::tan(glm::radians(params.camera.fov_deg) / 2.0);
+    if (params.light.lamp_size > kLampMaxViewFraction * 2.0 * distance * half_fov) {
         return false;
     }
     // Conservative: the lamp is out of view only when all 8 corners lie outside the same clip
@@ -41,6 +52,18 @@ bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
         }
     }
     return true;
+}
+
+MeshBounds mesh_bounds(const Mesh& mesh) {
+    if (mesh.vertices.empty()) {
+        return {};
+    }
+    glm::vec3 lo = mesh.vertices[0].position, hi = lo;
+    for (const Vertex& v : mesh.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    return {glm::dvec3(lo), glm::dvec3(hi)};
 }
 
 bool single_coverage(const SceneParams& params) {
@@ -162,6 +185,7 @@ Result<void> SceneRenderer::upload_object(const SceneParams& params) {
     object_ = std::move(*gpu);
     object_params_ = params.mesh;
     object_triangles_ = mesh->triangle_count();
+    object_bounds_ = engine::mesh_bounds(*mesh);
     object_parts_ = std::move(mesh->parts);
     ++counters_.mesh_uploads;
     return {};

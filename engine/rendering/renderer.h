@@ -83,8 +83,22 @@ struct RecordedPass {
     bool same_coverage(const RecordedPass& other) const;
 };
 
-/// Whether any part of the lamp cube can be inside the view frustum (a conservative test).
+/// The lamp is not drawn where it would be taller than this fraction of the view's height (it is
+/// then close to the eye: at the default size and field of view, nearer than 1.2 units), so that
+/// orbiting past the light never puts it across the view.
+inline constexpr double kLampMaxViewFraction = 0.2;
+
+/// Whether any part of the lamp cube can be inside the view frustum (a conservative test), and
+/// it is not so near the eye that it would fill more than kLampMaxViewFraction of the view.
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
+
+/// An axis-aligned box in model space (a mesh's vertices).
+struct MeshBounds {
+    glm::dvec3 min{0.0};
+    glm::dvec3 max{0.0};
+};
+/// The box around `mesh`'s vertices (zero for a mesh without any).
+MeshBounds mesh_bounds(const Mesh& mesh);
 
 /// Whether the object of `params` covers every pixel at most once with front faces, so that it can
 /// be drawn without a depth test to the same image: a convex procedural mesh (cube, sphere, plane)
@@ -161,6 +175,8 @@ class SceneRenderer {
     }
     /// The material parts of the mesh drawn (empty for a mesh without materials).
     const std::vector<MeshPart>& mesh_parts() const { return object_parts_; }
+    /// The model-space box of the mesh drawn (its vertices, as uploaded).
+    const MeshBounds& mesh_bounds() const { return object_bounds_; }
 
   private:
     struct GpuMesh {
@@ -192,6 +208,7 @@ class SceneRenderer {
     std::optional<GpuMesh> object_;
     std::optional<GpuMesh> lamp_;
     size_t object_triangles_ = 0;
+    MeshBounds object_bounds_;
     std::vector<MeshPart> object_parts_;
     std::vector<ObjectDraw> object_draws_;
     uint64_t object_draws_version_ = 0;
