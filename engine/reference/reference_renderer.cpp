@@ -292,7 +292,7 @@ std::vector<SceneTriangle> scene_triangles(const SceneParams& params, const Mesh
     const bool mirrored = glm::determinant(glm::dmat3(model)) < 0.0;
     std::vector<SceneTriangle> triangles;
     add_mesh_triangles(mesh, model, eye, mirrored, false, triangles);
-    if (params.light.draw_lamp) {
+    if (params.light.draw_lamp && !lamp_too_near(params, light_world)) {  // as the GPU
         const Mesh lamp = make_cube(1.0f);
         const glm::dmat4 lamp_model =
             glm::dmat4(glm::dvec4(params.light.lamp_size, 0, 0, 0),

@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <cmath>
 #include <cstring>
 
 #include <glm/common.hpp>
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 
 #include "engine/core/pipeline_layout.h"
+#include "engine/scene/lighting.h"
 #include "engine/scene/mesh_order.h"
 #include "engine/scene/mesh_parts.h"
 #include "engine/scene/mesh_size.h"
@@ -24,10 +22,7 @@ bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
     if (!params.light.draw_lamp) {
         return false;
     }
-    // Its height on screen is about size / (2 d tan(fov / 2)) of the view's.
-    const double distance = glm::length(setup.light_pos - setup.eye);
-    const double half_fov = std::tan(glm::radians(params.camera.fov_deg) / 2.0);
-    if (params.light.lamp_size > kLampMaxViewFraction * 2.0 * distance * half_fov) {
+    if (lamp_too_near(params, setup.light_pos)) {
         return false;
     }
     // Conservative: the lamp is out of view only when all 8 corners lie outside the same clip

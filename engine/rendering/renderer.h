@@ -83,13 +83,8 @@ struct RecordedPass {
     bool same_coverage(const RecordedPass& other) const;
 };
 
-/// The lamp is not drawn where it would be taller than this fraction of the view's height (it is
-/// then close to the eye: at the default size and field of view, nearer than 1.2 units), so that
-/// orbiting past the light never puts it across the view.
-inline constexpr double kLampMaxViewFraction = 0.2;
-
 /// Whether any part of the lamp cube can be inside the view frustum (a conservative test), and
-/// it is not so near the eye that it would fill more than kLampMaxViewFraction of the view.
+/// it is not so near the eye that it would fill much of the view (lamp_too_near, lighting.h).
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
 
 /// An axis-aligned box in model space (a mesh's vertices).

@@ -3,6 +3,7 @@
 #include "engine/scene/lighting.h"
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -67,6 +68,12 @@ glm::dvec3 shade(const LightingInputs& in) {
                    in.light_color;
     }
     return (ambient + diffuse + specular) * in.object_color;
+}
+
+bool lamp_too_near(const SceneParams& params, const glm::dvec3& light_pos) {
+    const double distance = glm::length(light_pos - params.camera.eye);
+    const double half_fov = std::tan(glm::radians(params.camera.fov_deg) / 2.0);
+    return params.light.lamp_size > kLampMaxViewFraction * 2.0 * distance * half_fov;
 }
 
 }  // namespace engine

@@ -33,4 +33,14 @@ double specular_power(double x, double shininess);
 /// The shaded colour (ambient + diffuse + specular) · objectColor, unclamped.
 glm::dvec3 shade(const LightingInputs& in);
 
+/// The lamp is not drawn where it would be taller than this fraction of the view's height (it is
+/// then close to the eye: at the default size and field of view, nearer than 1.2 units), so that
+/// orbiting past the light never puts it across the view.
+inline constexpr double kLampMaxViewFraction = 0.2;
+
+/// Whether the lamp at `light_pos` (world space) is too near `params`' eye to be drawn: its
+/// height on screen, about size / (2 d tan(fov / 2)) of the view's, is above
+/// kLampMaxViewFraction. The GPU renderer and the reference renderer both leave it out then.
+bool lamp_too_near(const SceneParams& params, const glm::dvec3& light_pos);
+
 }  // namespace engine

@@ -183,7 +183,7 @@ TEST_F(EdgeSession, EnterInTheObjFieldLoadsTheFileAndABigModelSaysLoadingFirst) 
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     click("obj_path");
     std::this_thread::sleep_for(300ms);
-    sh("xdotool type --delay 5 '" + model.string() + "'");
+    sh("xdotool type --delay 25 '" + model.string() + "'");  // quick typing drops keys under load
     key("Return");
     ASSERT_TRUE(wait_until([&] { return widget_value("loading_shown") == 1.0; }, 20000ms))
         << "no loading message: " << read_file(dir_ / "viewer.out");
