@@ -107,12 +107,17 @@ void set_path_field(std::array<char, 1024>& field, const std::string& path) {
 }
 
 void draw_loading(const std::string& text, float centre_x, float centre_y, WidgetRects& rects) {
+    // Sized here, not auto-fitted: ImGui hides an auto-fitted window in the first frame it
+    // appears, and the next frame waits for the load.
+    const ImVec2 padding = ImGui::GetStyle().WindowPadding;
+    const ImVec2 text_size = ImGui::CalcTextSize(text.c_str());
+    ImGui::SetNextWindowSize(ImVec2(text_size.x + 2.0f * padding.x, text_size.y + 2.0f * padding.y),
+                             ImGuiCond_Always);
     ImGui::SetNextWindowPos(ImVec2(centre_x, centre_y), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(1.0f);
     ImGui::Begin("##loading", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
-                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
-                     ImGuiWindowFlags_NoFocusOnAppearing);
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
     ImGui::TextUnformatted(text.c_str());
     rects.note("loading");
     ImGui::End();

@@ -33,6 +33,9 @@ Image crop_rect(const Image& img, const std::array<int, 4>& r, int inset = 0) {
 
 class EdgeSession : public ViewerSession {
   protected:
+    /// Holds `k` down for a while: ImGui 1.86 reads a key's state once per frame, so a press and
+    /// release within one frame of a busy viewer (xdotool key) would be missed by a text field.
+    void press(const std::string& k) const { sh("xdotool keydown " + k + " sleep 0.3 keyup " + k); }
     /// The pointer over the view's lower right corner: it hovers no control.
     void park() const {
         const auto v = view_rect();
@@ -75,7 +78,7 @@ TEST_F(EdgeSession, ARefusedValueIsShownAtItsFieldWhichGetsItsLastGoodValueBack)
        " sleep 0.5 keydown Control_L sleep 0.5 click 1 sleep 0.5 keyup Control_L");
     std::this_thread::sleep_for(500ms);
     sh("xdotool type --delay 150 -- -5");
-    key("Return");
+    press("Return");
     ASSERT_TRUE(wait_until([&] { return widget_value("refused_shown") == 1.0; }, 15000ms))
         << "no refusal shown";
     park();
@@ -184,12 +187,27 @@ TEST_F(EdgeSession, EnterInTheObjFieldLoadsTheFileAndABigModelSaysLoadingFirst) 
     click("obj_path");
     std::this_thread::sleep_for(300ms);
     sh("xdotool type --delay 25 '" + model.string() + "'");  // quick typing drops keys under load
-    key("Return");
-    ASSERT_TRUE(wait_until([&] { return widget_value("loading_shown") == 1.0; }, 20000ms))
-        << "no loading message: " << read_file(dir_ / "viewer.out");
-    const Image shown = window_image();
+    press("Return");
+    const bool announced =
+        wait_until([&] { return widget_value("loading_shown") == 1.0; }, 20000ms);
+    if (!announced) {
+        sh("xwd -root -silent | convert xwd:- " + (dir_ / "not_announced.png").string());
+    }
+    ASSERT_TRUE(announced) << "no loading message: " << read_file(dir_ / "viewer.out");
+    // On screen while the model loads: the message's text (white) over the cube, which is still
+    // drawn above and below it (the flat grid, once loaded, is edge-on: background there).
     const auto box = widget("loading");
-    EXPECT_GT(count(crop_rect(shown, box), [](const Rgb& p) { return p.r > 180 && p.g > 180; }), 50)
+    const auto on_screen = [&] {
+        const Image img = window_image();
+        if (img.width == 0) {
+            return false;
+        }
+        const auto white = [](const Rgb& p) { return p.r > 180 && p.g > 180 && p.b > 180; };
+        return count(crop_rect(img, box), white) > 50 &&
+               coral(img.at((box[0] + box[2]) / 2, box[1] - 60)) &&
+               coral(img.at((box[0] + box[2]) / 2, box[3] + 60));
+    };
+    EXPECT_TRUE(wait_until(on_screen, 10000ms))
         << "the message is not on screen while the model loads";
     ASSERT_TRUE(wait_until([&] { return widget_value("loading_shown") == 0.0; }, 30000ms));
     const std::string out = read_file(dir_ / "viewer.out");
