@@ -7,7 +7,10 @@
 #include <cassert>
 #include <cstring>
 
+#include <glm/common.hpp>
+
 #include "engine/core/pipeline_layout.h"
+#include "engine/scene/lighting.h"
 #include "engine/scene/mesh_order.h"
 #include "engine/scene/mesh_parts.h"
 #include "engine/scene/mesh_size.h"
@@ -17,6 +20,9 @@ namespace engine {
 
 bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
     if (!params.light.draw_lamp) {
+        return false;
+    }
+    if (lamp_too_near(params, setup.light_pos)) {
         return false;
     }
     // Conservative: the lamp is out of view only when all 8 corners lie outside the same clip
@@ -41,6 +47,18 @@ bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
         }
     }
     return true;
+}
+
+MeshBounds mesh_bounds(const Mesh& mesh) {
+    if (mesh.vertices.empty()) {
+        return {};
+    }
+    glm::vec3 lo = mesh.vertices[0].position, hi = lo;
+    for (const Vertex& v : mesh.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    return {glm::dvec3(lo), glm::dvec3(hi)};
 }
 
 bool single_coverage(const SceneParams& params) {
@@ -162,6 +180,7 @@ Result<void> SceneRenderer::upload_object(const SceneParams& params) {
     object_ = std::move(*gpu);
     object_params_ = params.mesh;
     object_triangles_ = mesh->triangle_count();
+    object_bounds_ = engine::mesh_bounds(*mesh);
     object_parts_ = std::move(mesh->parts);
     ++counters_.mesh_uploads;
     return {};
