@@ -5,4 +5,8 @@ vkshade_add_shaders(TARGET vkshade_shaders SOURCES
   lamp.vert lamp.frag
   # Phong with the lighting inputs as flat varyings (lighting.glsl, VKSHADE_FLAT_LIGHTING)
   VARIANTS phong_flat.vert:phong.vert:VKSHADE_FLAT_LIGHTING
-           phong_flat.frag:phong.frag:VKSHADE_FLAT_LIGHTING)
+           phong_flat.frag:phong.frag:VKSHADE_FLAT_LIGHTING
+  # Phong with the specular term per vertex: the gouraud-specular-only-vertices mistake
+  # (mistakes.glsl), which needs one more varying
+           phong_vertex_specular.vert:phong.vert:VKSHADE_VERTEX_SPECULAR
+           phong_vertex_specular.frag:phong.frag:VKSHADE_VERTEX_SPECULAR)

@@ -21,6 +21,10 @@ layout(set = 0, binding = 0, std140) uniform FrameUniforms {
     vec4 material;    // ambient, diffuse (and the scene's specular, shininess: the draws carry
                       // their own, in draw.color.a and draw.normal_matrix[0].w)
     vec4 view_pos;    // camera-relative eye, (0,0,0) unless a test moves it
+    // The world-space light position taken for a view-space one, brought back to camera-relative
+    // world space (transpose(view) · world light): the light the view-space-mix mistake lights
+    // with (shaders/mistakes.glsl).
+    vec4 view_space_light;
 } frame;
 
 // Terms a scene leaves out (strength 0) are removed at pipeline creation, not branched on per pixel.
@@ -29,6 +33,8 @@ layout(constant_id = 1) const bool kDiffuse = true;
 layout(constant_id = 2) const bool kSpecular = true;
 // Two-sided lighting: back faces are drawn (no culling) and lit with the flipped normal.
 layout(constant_id = 3) const bool kTwoSided = false;
+// constant_id 4: the classic mistake, if any.
+#include "mistakes.glsl"
 
 // Below this length a direction is undefined (the C++ twin uses the same value).
 const float kMinLength = 1e-30;
@@ -85,7 +91,9 @@ struct Lighting {
 };
 
 Lighting draw_lighting() {
-    return Lighting(frame.light_pos.xyz, frame.view_pos.xyz, frame.light_color.rgb, draw.color.rgb,
+    vec3 light_pos = kMistake == kMistakeViewSpaceMix ? frame.view_space_light.xyz
+                                                      : frame.light_pos.xyz;
+    return Lighting(light_pos, frame.view_pos.xyz, frame.light_color.rgb, draw.color.rgb,
                     frame.material.x, frame.material.y, draw.color.a, draw.normal_matrix[0].w);
 }
 
@@ -101,30 +109,46 @@ Lighting unpack_lighting(vec4 v[kLightingVaryings]) {
     return Lighting(v[0].xyz, v[1].xyz, v[2].xyz, v[3].xyz, v[0].w, v[1].w, v[2].w, v[3].w);
 }
 
-// (ambient + diffuse + specular) · objectColor at camera-relative point p with normal n_in.
-vec3 phong_lighting(Lighting s, vec3 p, vec3 n_in) {
+// The terms asked for (ambient + diffuse + specular) at camera-relative point p with normal n_in,
+// before the object colour. The pipeline asks for kAmbient, kDiffuse and kSpecular; the
+// gouraud-specular-only-vertices mistake splits them between the stages.
+vec3 lighting_terms(Lighting s, vec3 p, vec3 n_in, bool ambient, bool diffuse, bool specular) {
     vec3 to_eye = s.view_pos - p;
     // Fallbacks: a zero normal faces the eye; an eye or light on the surface looks or shines
-    // along the normal.
-    vec3 n = safe_normalize(n_in, safe_normalize(to_eye, vec3(0.0, 0.0, 1.0)));
+    // along the normal. no-renormalize takes the interpolated normal as it comes.
+    vec3 n = kMistake == kMistakeNoRenormalize
+                 ? n_in
+                 : safe_normalize(n_in, safe_normalize(to_eye, vec3(0.0, 0.0, 1.0)));
     vec3 v = direction_between(p, s.view_pos, n);
     vec3 l = direction_between(p, s.light_pos, n);
 
     float n_dot_l = dot(n, l);
     vec3 result = vec3(0.0);
-    if (kAmbient) {
+    if (ambient) {
         result += s.ka * s.light_color;
     }
-    if (kDiffuse) {
-        result += s.kd * max(n_dot_l, 0.0) * s.light_color;
+    if (diffuse) {
+        float lit = kMistake == kMistakeUnclampedDiffuse ? n_dot_l : max(n_dot_l, 0.0);
+        result += s.kd * lit * s.light_color;
     }
-    if (kSpecular && n_dot_l > 0.0) {
-        vec3 r = reflect(-l, n);
+    if (specular && (n_dot_l > 0.0 || kMistake == kMistakeSpecularBehind)) {
+        vec3 r = kMistake == kMistakeReflectSign ? reflect(l, n) : reflect(-l, n);
         result += s.ks * specular_power(dot(v, r), s.shininess) * s.light_color;
     }
-    return result * s.object_color;
+    return result;
+}
+
+// (ambient + diffuse + specular) · objectColor at camera-relative point p with normal n_in.
+vec3 phong_lighting(Lighting s, vec3 p, vec3 n_in) {
+    return lighting_terms(s, p, n_in, kAmbient, kDiffuse, kSpecular) * s.object_color;
 }
 
 vec3 transform_normal(vec3 n) {
-    return mat3(draw.normal_matrix[0].xyz, draw.normal_matrix[1].xyz, draw.normal_matrix[2].xyz) * n;
+    if (kMistake == kMistakeModelMatrixNormals) {
+        return mat3(draw.model) * n;
+    }
+    vec3 t = mat3(draw.normal_matrix[0].xyz, draw.normal_matrix[1].xyz, draw.normal_matrix[2].xyz) * n;
+    // no-renormalize: the vertex normal is unit, as a rigid model's inverse transpose leaves it;
+    // only the interpolated one is left short (lighting_terms).
+    return kMistake == kMistakeNoRenormalize ? safe_normalize(t, vec3(0.0)) : t;
 }

@@ -1,7 +1,8 @@
 #version 450
 // Phong shading, vertex stage: pass the camera-relative position and the transformed normal on
 // (and in the phong_flat variant the draw's lighting inputs, flat); the fragment stage lights
-// every pixel.
+// every pixel. The phong_vertex_specular variant (VKSHADE_VERTEX_SPECULAR) is the
+// gouraud-specular-only-vertices mistake: it lights the specular term here, per vertex.
 #extension GL_GOOGLE_include_directive : require
 #include "lighting.glsl"
 
@@ -13,6 +14,9 @@ layout(location = 1) out vec3 out_normal;
 #ifdef VKSHADE_FLAT_LIGHTING
 layout(location = 2) flat out vec4 out_lighting[kLightingVaryings];
 #endif
+#ifdef VKSHADE_VERTEX_SPECULAR
+layout(location = 6) out vec3 out_specular;
+#endif
 
 void main() {
     vec4 p = draw.model * vec4(in_position, 1.0);
@@ -20,6 +24,9 @@ void main() {
     out_normal = transform_normal(in_normal);
 #ifdef VKSHADE_FLAT_LIGHTING
     out_lighting = pack_lighting(draw_lighting());
+#endif
+#ifdef VKSHADE_VERTEX_SPECULAR
+    out_specular = lighting_terms(draw_lighting(), p.xyz, out_normal, false, false, kSpecular);
 #endif
     gl_Position = frame.view_proj * p;
 }

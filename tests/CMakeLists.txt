@@ -122,7 +122,9 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_capture_validation.cpp
     gpu/test_transformed_reference.cpp
     gpu/test_lighting_numbers.cpp
-  LIBS vkshade_app stb_headers)
+    gpu/test_mistakes.cpp
+  LIBS vkshade_app stb_headers
+  DEFINES VKSHADE_BEFORE_MISTAKES="${CMAKE_CURRENT_SOURCE_DIR}/gpu/before_mistakes")
 
 # Whether --version has a git revision to show (a checkout) or not (a release tarball).
 if(EXISTS "${PROJECT_SOURCE_DIR}/.git")

@@ -143,8 +143,8 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     }
     // A compare view encodes sRGB in its composite, into UNORM (as the viewer's swapchain image).
     const bool view = captures_a_view(options);
-    const auto format =
-        scene.srgb && !view ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
+    const auto format = engine::srgb_output(scene) && !view ? engine::ColorFormat::kRgba8Srgb
+                                                            : engine::ColorFormat::kRgba8Unorm;
     // An OBJ is loaded here, before anything is written, so a bad file leaves no output behind.
     ObjNormalsUsed obj_normals;
     ObjMaterialsUsed obj_materials;
@@ -171,7 +171,8 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     }
     std::unique_ptr<engine::view::ViewPass> pass;
     if (view) {
-        auto created = engine::view::ViewPass::create(context, *renderer, options.view, scene.srgb,
+        auto created = engine::view::ViewPass::create(context, *renderer, options.view,
+                                                      engine::srgb_output(scene),
                                                       std::move(*loader), cache->get());
         if (!created) {
             return std::unexpected(created.error());

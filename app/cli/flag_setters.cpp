@@ -167,6 +167,19 @@ Result<void> set_shading(const std::string& flag, const std::string& text, Optio
     return {};
 }
 
+Result<void> set_mistake(const std::string& flag, const std::string& text, Options& o) {
+    if (const auto mistake = engine::mistake_from_name(lower(text))) {
+        o.scene.mistake = *mistake;
+        return {};
+    }
+    std::string names;
+    for (const engine::Mistake mistake : engine::kAllMistakes) {
+        names += (names.empty() ? "" : ", ") + std::string(engine::to_string(mistake));
+    }
+    return engine::invalid_input(flag + ": unknown mistake '" + text + "' (expected one of " +
+                                 names + ")");
+}
+
 Result<void> set_mesh(const std::string& flag, const std::string& text, Options& o) {
     using engine::MeshKind;
     const std::string name = lower(text);

@@ -184,6 +184,18 @@ FlagGroup mesh_flags() {
               {P::kMaterials}}}};
 }
 
+/// "none|model-matrix-normals|...": the value name lists the choices for --help and completion.
+const char* mistake_choices() {
+    static const std::string names = [] {
+        std::string text;
+        for (const engine::Mistake mistake : engine::kAllMistakes) {
+            text += (text.empty() ? "" : "|") + std::string(engine::to_string(mistake));
+        }
+        return text;
+    }();
+    return names.c_str();
+}
+
 FlagGroup material_flags() {
     return {"Material",
             {scene_flag("--ambient", "K", "ambient strength ka, 0.." + num(L::kMaxStrength),
@@ -195,7 +207,13 @@ FlagGroup material_flags() {
              scene_flag("--shininess", "N", "specular exponent, >= 0 (0 is a flat lobe)",
                         P::kShininess, &SceneParams::material, &Material::shininess),
              scene_flag("--object-color", "R,G,B", "object colour, each 0.." + num(L::kMaxColor),
-                        P::kObjectColor, &SceneParams::object_color)}};
+                        P::kObjectColor, &SceneParams::object_color),
+             {"--mistake",
+              mistake_choices(),
+              "draw one classic student mistake on purpose (docs/compare.md shows each)",
+              engine::to_string(engine::Mistake::kNone),
+              set_mistake,
+              {P::kMistake}}}};
 }
 
 FlagGroup light_flags() {

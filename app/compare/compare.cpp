@@ -78,8 +78,8 @@ Result<void> check_device_size(const engine::SceneParams& scene, const CompareOp
 Result<engine::OffscreenRenderer> make_renderer(const engine::Context& context,
                                                 const engine::SceneParams& scene,
                                                 const engine::Mesh& mesh) {
-    const auto format =
-        scene.srgb ? engine::ColorFormat::kRgba8Srgb : engine::ColorFormat::kRgba8Unorm;
+    const auto format = engine::srgb_output(scene) ? engine::ColorFormat::kRgba8Srgb
+                                                   : engine::ColorFormat::kRgba8Unorm;
     // The mesh was loaded (and an OBJ checked) before; the renderer gets a copy of it.
     engine::MeshLoader loader = [&mesh](const engine::MeshParams&) -> Result<engine::Mesh> {
         return mesh;
@@ -165,11 +165,23 @@ Result<bool> compare(const CompareOptions& o, const std::string& command) {
     }
     std::optional<Diagnosis> diagnosis;
     if (o.diagnose && record.verdict.same_size && !record.verdict.match()) {
-        auto found =
-            diagnose(*scene, *image, reference.mask, o.thresholds, record.verdict.diff.mean_abs,
-                     [&](const engine::SceneParams& s) -> Result<engine::ImageRgba8> {
-                         return renderer->render_rgba8(s, t);
-                     });
+        // gamma-twice writes sRGB although the scene may not: it gets a renderer of its own.
+        std::optional<engine::OffscreenRenderer> other_encoding;
+        const auto render = [&](const engine::SceneParams& s) -> Result<engine::ImageRgba8> {
+            if (engine::srgb_output(s) == engine::srgb_output(*scene)) {
+                return renderer->render_rgba8(s, t);
+            }
+            if (!other_encoding) {
+                auto made = make_renderer(*context, s, *mesh);
+                if (!made) {
+                    return std::unexpected(made.error());
+                }
+                other_encoding = std::move(*made);
+            }
+            return other_encoding->render_rgba8(s, t);
+        };
+        auto found = diagnose(*scene, *image, reference.mask, o.thresholds,
+                              record.verdict.diff.mean_abs, render);
         if (!found) {
             return std::unexpected(found.error());
         }

@@ -215,6 +215,8 @@ std::vector<SceneKey> make_keys() {
         boolean("mtl.scene_shininess", Param::kMtlSceneShininess, &S::mtl,
                 &engine::MtlUse::scene_shininess),
         number("fps", Param::kFps, &S::fps),
+        choice("mistake", Param::kMistake,
+               std::vector(engine::kAllMistakes.begin(), engine::kAllMistakes.end()), &S::mistake),
     };
 }
 

@@ -115,6 +115,22 @@ void view(PanelState& s, WidgetRects& rects) {
     rects.note("srgb");
     ImGui::Checkbox("two-sided lighting", &s.draft.two_sided);
     rects.note("two_sided");
+    // A classic student mistake drawn on purpose (--mistake); its tooltip says what it does.
+    if (ImGui::BeginCombo("mistake", engine::to_string(s.draft.mistake))) {
+        for (const engine::Mistake mistake : engine::kAllMistakes) {
+            if (ImGui::Selectable(engine::to_string(mistake), mistake == s.draft.mistake)) {
+                s.draft.mistake = mistake;
+            }
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s", engine::describe(mistake));
+            }
+            if (rects.enabled()) {
+                rects.note(std::string("mistake_item_") + engine::to_string(mistake));
+            }
+        }
+        ImGui::EndCombo();
+    }
+    rects.note("mistake");
 }
 
 void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {

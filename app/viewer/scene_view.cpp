@@ -58,15 +58,16 @@ engine::Result<std::optional<engine::Error>> SceneView::apply(const engine::Scen
             return std::unexpected(idle.error());
         }
     }
-    if (auto synced = sync_compare(engine::view::needs_float_targets(view, candidate.srgb), loop);
+    if (auto synced = sync_compare(
+            engine::view::needs_float_targets(view, engine::srgb_output(candidate)), loop);
         !synced) {
         return std::unexpected(synced.error());
     }
     auto ready = compare_ ? compare_->prepare(candidate, view, t) : single_.prepare(candidate, t);
     if (!ready) {
         // Back to what was drawn: the renderers kept their mesh, and this re-selects pipelines.
-        if (auto synced =
-                sync_compare(engine::view::needs_float_targets(view_, applied_.srgb), loop);
+        if (auto synced = sync_compare(
+                engine::view::needs_float_targets(view_, engine::srgb_output(applied_)), loop);
             !synced) {
             return std::unexpected(synced.error());
         }
@@ -92,7 +93,8 @@ engine::Result<void> SceneView::record_before_pass(const Frame& frame, double t)
 
 void SceneView::record_in_pass(const Frame& frame, VkRect2D region, double t) {
     if (compare_) {
-        compare_->record_composite(frame.cmd, frame.slot, region, view_, applied_.srgb);
+        compare_->record_composite(frame.cmd, frame.slot, region, view_,
+                                   engine::srgb_output(applied_));
         return;
     }
     // apply() prepared applied_ at this t (the lamp's pipeline, when it is in view).

@@ -97,6 +97,8 @@ const char* param_name(Param param) {
             return "specular over the OBJ materials";
         case Param::kMtlSceneShininess:
             return "shininess over the OBJ materials";
+        case Param::kMistake:
+            return "mistake";
         case Param::kFps:
             return "fps";
         case Param::kGpu:

@@ -57,6 +57,7 @@ enum class Param {
     kMtlSceneSpecular,   ///< the specular strength replaces every material's Ks
     kMtlSceneShininess,  ///< the shininess replaces every material's Ns
     kFps,
+    kMistake,  ///< the classic mistake drawn on purpose (`--mistake`)
     // The device.
     kGpu,
     kValidation,

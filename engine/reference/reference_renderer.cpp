@@ -204,18 +204,28 @@ struct ShadingContext {
     /// The draws, as the GPU makes them (engine/scene/mesh_parts.h), and each triangle's draw.
     std::vector<DrawnPart> parts;
     std::vector<uint32_t> part_of_triangle;
-    /// Gouraud only: the lighting model per part and mesh vertex (a vertex two parts share is lit
-    /// once in each, as each draw lights it).
+    /// Gouraud: the lighting model per part and mesh vertex (a vertex two parts share is lit
+    /// once in each, as each draw lights it). Phong with gouraud-specular-only-vertices: the
+    /// specular term alone, before the object colour.
     std::vector<std::vector<glm::dvec3>> vertex_colors;
 
-    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& model_normal,
+    LightingInputs inputs(const glm::dvec3& position, const glm::dvec3& normal,
+                          const Surface& surface) const {
+        return LightingInputs{position,           normal,        light_pos,        glm::dvec3(0.0),
+                              params.light.color, surface.color, surface.material, params.mistake};
+    }
+    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal,
                         const Surface& surface) const {
-        return shade(LightingInputs{position, normal_matrix * model_normal, light_pos,
-                                    glm::dvec3(0.0), params.light.color, surface.color,
-                                    surface.material});
+        return shade(inputs(position, normal, surface));
     }
     glm::dvec3 vertex_position(uint32_t index) const {
         return glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[index].position), 1.0)) - eye;
+    }
+    /// The vertex's normal as the vertex stage passes it on: through the normal matrix (the
+    /// model matrix for model-matrix-normals), unit for no-renormalize (lighting.glsl).
+    glm::dvec3 vertex_normal(uint32_t index) const {
+        const glm::dvec3 n = normal_matrix * glm::dvec3(mesh.vertices[index].normal);
+        return params.mistake == Mistake::kNoRenormalize ? safe_normalize(n, glm::dvec3(0.0)) : n;
     }
 };
 
@@ -235,10 +245,32 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
         const std::vector<glm::dvec3>& colors = ctx.vertex_colors[part];
         return w0 * colors[i0] + hit.u * colors[i1] + hit.v * colors[i2];
     }
-    const auto normal = [&](uint32_t i) { return glm::dvec3(ctx.mesh.vertices[i].normal); };
-    const glm::dvec3 n = w0 * normal(i0) + hit.u * normal(i1) + hit.v * normal(i2);
+    const glm::dvec3 n =
+        w0 * ctx.vertex_normal(i0) + hit.u * ctx.vertex_normal(i1) + hit.v * ctx.vertex_normal(i2);
     const glm::dvec3 p = w0 * hit.triangle->a + hit.u * hit.triangle->b + hit.v * hit.triangle->c;
-    return ctx.shade_at(p, n, ctx.parts[part].surface);
+    const Surface& surface = ctx.parts[part].surface;
+    if (ctx.params.mistake == Mistake::kSpecularAtVertices) {
+        // Ambient and diffuse here, the specular interpolated from the vertices (phong.frag).
+        const std::vector<glm::dvec3>& specular = ctx.vertex_colors[part];
+        const glm::dvec3 lit =
+            lighting_terms(ctx.inputs(p, n, surface),
+                           Terms{.ambient = true, .diffuse = true, .specular = false}) +
+            (w0 * specular[i0] + hit.u * specular[i1] + hit.v * specular[i2]);
+        return lit * surface.color;
+    }
+    return ctx.shade_at(p, n, surface);
+}
+
+// The vertices' specular term alone, before the object colour: Phong with
+// gouraud-specular-only-vertices lights it per vertex (phong.vert's vertex-specular variant).
+std::vector<glm::dvec3> vertex_specular(const ShadingContext& ctx, const Surface& surface) {
+    std::vector<glm::dvec3> specular(ctx.mesh.vertices.size());
+    for (uint32_t i = 0; i < specular.size(); ++i) {
+        specular[i] =
+            lighting_terms(ctx.inputs(ctx.vertex_position(i), ctx.vertex_normal(i), surface),
+                           Terms{.ambient = false, .diffuse = false, .specular = true});
+    }
+    return specular;
 }
 
 // Gouraud's per-vertex colours: each vertex lit with its own transformed normal and position, in
@@ -246,8 +278,7 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
 std::vector<glm::dvec3> gouraud_vertex_colors(const ShadingContext& ctx, const Surface& surface) {
     std::vector<glm::dvec3> colors(ctx.mesh.vertices.size());
     for (uint32_t i = 0; i < colors.size(); ++i) {
-        colors[i] =
-            ctx.shade_at(ctx.vertex_position(i), glm::dvec3(ctx.mesh.vertices[i].normal), surface);
+        colors[i] = ctx.shade_at(ctx.vertex_position(i), ctx.vertex_normal(i), surface);
     }
     return colors;
 }
@@ -306,15 +337,19 @@ std::vector<SceneTriangle> scene_triangles(const SceneParams& params, const Mesh
 ShadingContext shading_context(const SceneParams& params, const Mesh& mesh, const glm::dmat4& model,
                                const glm::dvec3& light_world) {
     const glm::dvec3 eye = params.camera.eye;
-    ShadingContext ctx{params,
-                       mesh,
-                       model,
-                       normal_matrix(model),
-                       eye,
-                       light_world - eye,
-                       drawn_parts(params, mesh),
-                       {},
-                       {}};
+    const Mistake mistake = params.mistake;
+    ShadingContext ctx{
+        params,
+        mesh,
+        model,
+        mistake == Mistake::kModelMatrixNormals ? glm::dmat3(model) : normal_matrix(model),
+        eye,
+        mistake == Mistake::kViewSpaceMix
+            ? view_space_light(camera_relative_view(params.camera), light_world)
+            : light_world - eye,
+        drawn_parts(params, mesh),
+        {},
+        {}};
     ctx.part_of_triangle.resize(mesh.triangle_count());
     for (uint32_t p = 0; p < ctx.parts.size(); ++p) {
         const DrawnPart& part = ctx.parts[p];
@@ -323,6 +358,10 @@ ShadingContext shading_context(const SceneParams& params, const Mesh& mesh, cons
     if (params.shading == Shading::kGouraud) {
         for (const DrawnPart& part : ctx.parts) {
             ctx.vertex_colors.push_back(gouraud_vertex_colors(ctx, part.surface));
+        }
+    } else if (mistake == Mistake::kSpecularAtVertices) {
+        for (const DrawnPart& part : ctx.parts) {
+            ctx.vertex_colors.push_back(vertex_specular(ctx, part.surface));
         }
     }
     return ctx;
@@ -338,6 +377,9 @@ ReferenceImage shade_pixels(const ShadingContext& ctx, const std::vector<PixelHi
         glm::dvec3 color = ctx.params.clear_color;
         if (hits[i].triangle != nullptr) {
             color = shade_hit(ctx, hits[i]);
+            if (ctx.params.mistake == Mistake::kGammaTwice && !hits[i].triangle->lamp) {
+                color = srgb_encode(color);  // the shader's encoding; the target's comes later
+            }
             image.patch[i] =
                 hits[i].triangle->lamp
                     ? kLampPatch

@@ -31,8 +31,9 @@ struct ReferenceImage {
 };
 
 /// Renders `mesh` as `params` describe (shading mode, transform, camera, light at time t, material,
-/// size, clear colour; the lamp when params.light.draw_lamp). Values are linear and unclamped;
-/// params.srgb is ignored (the comparison happens before encoding).
+/// size, clear colour; the lamp when params.light.draw_lamp; the mistake). Values are linear and
+/// unclamped; params.srgb is ignored (the comparison happens before encoding), and gamma-twice
+/// gives the object's values as its shader encodes them (the target's encoding comes after).
 ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t = 0.0);
 
 }  // namespace engine

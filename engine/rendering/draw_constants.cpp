@@ -107,6 +107,7 @@ FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
         glm::vec4(float(params.material.ambient), float(params.material.diffuse),
                   float(params.material.specular), to_gpu_exponent(params.material.shininess));
     u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    u.view_space_light = glm::vec4(glm::vec3(view_space_light(s.view, s.light_pos)), 1.0f);
     assert(is_finite(u) && "validate() bounds the inputs so that the frame uniforms are finite");
     return u;
 }

@@ -24,6 +24,8 @@
 #include "shaders/phong.vert.h"
 #include "shaders/phong_flat.frag.h"
 #include "shaders/phong_flat.vert.h"
+#include "shaders/phong_vertex_specular.frag.h"
+#include "shaders/phong_vertex_specular.vert.h"
 
 namespace engine {
 
@@ -37,6 +39,9 @@ struct ProgramCode {
 ProgramCode code_for(const PipelineKey& key) {
     switch (key.program) {
         case Program::kPhong:
+            if (key.mistake == Mistake::kSpecularAtVertices) {
+                return {kPhongVertexSpecularVert, kPhongVertexSpecularFrag};
+            }
             if (key.flat_lighting) {
                 return {kPhongFlatVert, kPhongFlatFrag};
             }
@@ -78,6 +83,7 @@ PipelineKey key_for(const SceneParams& params) {
     }
     key.front_ccw = glm::determinant(glm::dmat3(model_matrix(params.transform))) >= 0.0;
     key.two_sided = params.two_sided;
+    key.mistake = params.mistake;
     return key;
 }
 
@@ -95,7 +101,10 @@ std::string describe(const PipelineKey& key) {
     }
     return std::string(to_string(key.program)) + "[" + (terms.empty() ? "black" : terms) + ", " +
            (key.front_ccw ? "ccw" : "cw") + (key.two_sided ? ", two-sided" : "") +
-           (key.flat_lighting ? ", flat inputs" : "") + (key.depth_test ? "" : ", no depth") + "]";
+           (key.flat_lighting ? ", flat inputs" : "") + (key.depth_test ? "" : ", no depth") +
+           (key.mistake == Mistake::kNone ? ""
+                                          : std::string(", mistake ") + to_string(key.mistake)) +
+           "]";
 }
 
 Result<Pipelines> Pipelines::create(const Context& context, VkRenderPass render_pass,
@@ -131,9 +140,15 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
         key.terms = kAllTerms;
         key.two_sided = false;
         key.depth_test = true;
+        key.mistake = Mistake::kNone;  // the lamp's shaders light nothing
     }
-    if (key.program != Program::kPhong) {
-        key.flat_lighting = false;  // Gouraud lights per vertex; the lamp is unlit
+    if (key.program != Program::kPhong || key.mistake == Mistake::kSpecularAtVertices) {
+        // Gouraud lights per vertex; the lamp is unlit; the vertex-specular variant has no flat
+        // inputs.
+        key.flat_lighting = false;
+    }
+    if (key.program == Program::kGouraud && key.mistake == Mistake::kSpecularAtVertices) {
+        key.mistake = Mistake::kNone;  // Gouraud lights the specular per vertex anyway
     }
     for (size_t i = 0; i < keys_.size(); ++i) {
         if (keys_[i] == key) {
@@ -159,13 +174,16 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
 
     // Terms left out are compiled out through the specialization constants of lighting.glsl, and
     // so is the back-face branch of a one-sided pipeline.
-    const std::array<VkBool32, 4> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
+    // The mistake (an int constant) compiles away the same way.
+    static_assert(sizeof(VkBool32) == sizeof(int32_t));
+    const std::array<uint32_t, 5> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
                                         (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
                                         (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE,
-                                        key.two_sided ? VK_TRUE : VK_FALSE};
-    std::array<VkSpecializationMapEntry, 4> entries{};
+                                        key.two_sided ? VK_TRUE : VK_FALSE,
+                                        static_cast<uint32_t>(key.mistake)};
+    std::array<VkSpecializationMapEntry, 5> entries{};
     for (uint32_t i = 0; i < entries.size(); ++i) {
-        entries[i] = {kSpecAmbient + i, i * uint32_t{sizeof(VkBool32)}, sizeof(VkBool32)};
+        entries[i] = {kSpecAmbient + i, i * uint32_t{sizeof(uint32_t)}, sizeof(uint32_t)};
     }
     VkSpecializationInfo spec{};
     spec.mapEntryCount = static_cast<uint32_t>(entries.size());

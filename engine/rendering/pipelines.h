@@ -38,11 +38,14 @@ struct PipelineKey {
     /// false: drawn without a depth test, for a frame whose object covers each pixel at most once
     /// and has no lamp beside it (SceneRenderer, single_coverage). Always true for the lamp.
     bool depth_test = true;
+    /// The classic mistake the object's shaders make (kMistake, shaders/mistakes.glsl); kNone
+    /// compiles every mistake branch away. Always kNone for the lamp.
+    Mistake mistake = Mistake::kNone;
     bool operator==(const PipelineKey&) const = default;
 };
 
 /// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, the
-/// winding of its transform and whether back faces are drawn.
+/// winding of its transform, whether back faces are drawn and its mistake.
 PipelineKey key_for(const SceneParams& params);
 /// Whether a Phong mesh of `triangles` triangles is drawn with flat lighting inputs (the
 /// phong_flat variant): they trade per-fragment loads for per-triangle setup, so they pay only
@@ -54,8 +57,8 @@ inline bool flat_lighting_pays(size_t triangles, size_t max_triangles = kFlatLig
 }
 
 /// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces, ", flat
-/// inputs" with flat lighting inputs, ", no depth" without the depth test), for --verbose and test
-/// messages.
+/// inputs" with flat lighting inputs, ", no depth" without the depth test, ", mistake NAME" with a
+/// mistake), for --verbose and test messages.
 std::string describe(const PipelineKey& key);
 const char* to_string(Program program);
 

@@ -33,21 +33,27 @@ struct FrameUniforms {
     glm::vec4
         material;  ///< ambient, diffuse, specular, shininess (the draws carry their own ks, s)
     glm::vec4 view_pos;  ///< camera-relative eye (the origin)
+    /// The world-space light position taken for a view-space one, in camera-relative world
+    /// space (transpose(view) · world light): what the view-space-mix mistake lights with.
+    glm::vec4 view_space_light;
 };
 static_assert(offsetof(FrameUniforms, view_proj) == 0);
 static_assert(offsetof(FrameUniforms, light_pos) == 64);
 static_assert(offsetof(FrameUniforms, light_color) == 80);
 static_assert(offsetof(FrameUniforms, material) == 96);
 static_assert(offsetof(FrameUniforms, view_pos) == 112);
-static_assert(sizeof(FrameUniforms) == 128);
+static_assert(offsetof(FrameUniforms, view_space_light) == 128);
+static_assert(sizeof(FrameUniforms) == 144);
 
 /// Specialization constant ids of lighting.glsl: a term whose strength is 0 is compiled out.
-/// kSpecTwoSided: back faces are drawn and lit with the flipped normal.
+/// kSpecTwoSided: back faces are drawn and lit with the flipped normal. kSpecMistake (an int,
+/// shaders/mistakes.glsl): the classic mistake drawn, 0 for none.
 enum SpecConstant : uint32_t {
     kSpecAmbient = 0,
     kSpecDiffuse = 1,
     kSpecSpecular = 2,
-    kSpecTwoSided = 3
+    kSpecTwoSided = 3,
+    kSpecMistake = 4
 };
 
 }  // namespace engine

@@ -11,6 +11,7 @@ add_library(vkshade_scene STATIC
   mesh_parts.cpp
   teapot.cpp
   crease_normals.cpp
-  lighting.cpp)
+  lighting.cpp
+  mistake.cpp)
 target_link_libraries(vkshade_scene PUBLIC vkshade_core PRIVATE vkshade_warnings
                                            meshoptimizer::meshoptimizer)

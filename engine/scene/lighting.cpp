@@ -48,25 +48,47 @@ double specular_power(double x, double shininess) {
     return std::exp2(shininess * std::log2(std::min(x, 1.0)));
 }
 
-glm::dvec3 shade(const LightingInputs& in) {
+glm::dvec3 lighting_terms(const LightingInputs& in, Terms terms) {
     const glm::dvec3 to_eye = in.view_pos - in.position;
     // Fallback chain (DESIGN.md): a zero normal faces the eye; an eye or light on the surface looks
-    // or shines along the normal.
+    // or shines along the normal. no-renormalize takes the interpolated normal as it comes.
     const glm::dvec3 n =
-        safe_normalize(in.normal, safe_normalize(to_eye, glm::dvec3(0.0, 0.0, 1.0)));
+        in.mistake == Mistake::kNoRenormalize
+            ? in.normal
+            : safe_normalize(in.normal, safe_normalize(to_eye, glm::dvec3(0.0, 0.0, 1.0)));
     const glm::dvec3 v = direction_between(in.position, in.view_pos, n);
     const glm::dvec3 l = direction_between(in.position, in.light_pos, n);
 
     const double n_dot_l = glm::dot(n, l);
-    const glm::dvec3 ambient = in.material.ambient * in.light_color;
-    const glm::dvec3 diffuse = in.material.diffuse * std::max(n_dot_l, 0.0) * in.light_color;
-    glm::dvec3 specular(0.0);
-    if (n_dot_l > 0.0) {
-        const glm::dvec3 r = glm::reflect(-l, n);
-        specular = in.material.specular * specular_power(glm::dot(v, r), in.material.shininess) *
-                   in.light_color;
+    glm::dvec3 result(0.0);
+    if (terms.ambient) {
+        result += in.material.ambient * in.light_color;
     }
-    return (ambient + diffuse + specular) * in.object_color;
+    if (terms.diffuse) {
+        const double lit =
+            in.mistake == Mistake::kUnclampedDiffuse ? n_dot_l : std::max(n_dot_l, 0.0);
+        result += in.material.diffuse * lit * in.light_color;
+    }
+    if (terms.specular && (n_dot_l > 0.0 || in.mistake == Mistake::kSpecularBehind)) {
+        const glm::dvec3 r =
+            in.mistake == Mistake::kReflectSign ? glm::reflect(l, n) : glm::reflect(-l, n);
+        result += in.material.specular * specular_power(glm::dot(v, r), in.material.shininess) *
+                  in.light_color;
+    }
+    return result;
+}
+
+glm::dvec3 shade(const LightingInputs& in) {
+    return lighting_terms(in, Terms{}) * in.object_color;
+}
+
+glm::dvec3 srgb_encode(const glm::dvec3& linear) {
+    glm::dvec3 out(0.0);
+    for (int i = 0; i < 3; ++i) {
+        const double c = std::clamp(linear[i], 0.0, 1.0);
+        out[i] = c > 0.0031308 ? 1.055 * std::pow(c, 1.0 / 2.4) - 0.055 : 12.92 * c;
+    }
+    return out;
 }
 
 }  // namespace engine

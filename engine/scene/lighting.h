@@ -22,6 +22,17 @@ struct LightingInputs {
     glm::dvec3 light_color;
     glm::dvec3 object_color;
     Material material;
+    /// The classic mistake made in this evaluation (shaders/mistakes.glsl): no-renormalize,
+    /// unclamped-diffuse, specular-behind and reflect-sign change the model itself; the others
+    /// change its inputs (engine/reference/reference_renderer.cpp).
+    Mistake mistake = Mistake::kNone;
+};
+
+/// Which terms lighting_terms() adds up.
+struct Terms {
+    bool ambient = true;
+    bool diffuse = true;
+    bool specular = true;
 };
 
 /// v / |v|, or `fallback` when |v| is too small to divide by (the same threshold as the GLSL).
@@ -30,7 +41,15 @@ glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback);
 /// max(x, 0)^shininess with the conventions above: 0 for x <= 0, 1 for shininess 0 and x > 0.
 double specular_power(double x, double shininess);
 
+/// The terms asked for, ambient + diffuse + specular, before the object colour (the
+/// gouraud-specular-only-vertices mistake lights them at different places).
+glm::dvec3 lighting_terms(const LightingInputs& in, Terms terms);
+
 /// The shaded colour (ambient + diffuse + specular) · objectColor, unclamped.
 glm::dvec3 shade(const LightingInputs& in);
+
+/// The sRGB transfer function of the colour clamped to [0, 1], as the gamma-twice mistake's shader
+/// applies it (the same formula as an sRGB target's).
+glm::dvec3 srgb_encode(const glm::dvec3& linear);
 
 }  // namespace engine

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/scene/mistake.h"
 
 namespace engine {
 
@@ -129,6 +130,8 @@ struct SceneParams {
     bool two_sided = false;
     MtlUse mtl;         ///< an OBJ model's MTL materials (`--materials`)
     double fps = 60.0;  ///< capture time step: t = frame / fps
+    /// One classic student mistake drawn on purpose (`--mistake`), or none.
+    Mistake mistake = Mistake::kNone;
 
     /// Equal values render equal frames (the renderer validates a value once, not every frame).
     bool operator==(const SceneParams&) const = default;

@@ -100,4 +100,8 @@ glm::dmat4 projection(const Camera& camera, double aspect) {
     return proj;
 }
 
+glm::dvec3 view_space_light(const glm::dmat4& camera_view, const glm::dvec3& light_world) {
+    return glm::transpose(glm::dmat3(camera_view)) * light_world;
+}
+
 }  // namespace engine

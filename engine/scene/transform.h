@@ -28,6 +28,12 @@ glm::dmat3 normal_matrix(const glm::dmat4& model);
 /// to the camera (computed in double), so only the rotation is left.
 glm::dmat4 camera_relative_view(const Camera& camera);
 
+/// The light the view-space-mix mistake lights with, in camera-relative world space: a student who
+/// lights in view space (position, normal and eye there) but passes the world-space light position
+/// lights as if the light were at transpose(view) · light_world (view is camera_relative_view, a
+/// rotation, so every dot product is the same in both spaces).
+glm::dvec3 view_space_light(const glm::dmat4& camera_view, const glm::dvec3& light_world);
+
 /// Vulkan projection: depth 0..1, Y flipped so that +Y is up in the image.
 glm::dmat4 projection(const Camera& camera, double aspect);
 

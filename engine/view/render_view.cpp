@@ -9,7 +9,7 @@ namespace engine::view {
 
 Result<ImageRgba8> render_view(const Context& context, const SceneParams& params, double t,
                                const ViewSettings& settings, MeshLoader loader) {
-    if (!needs_float_targets(settings, params.srgb)) {
+    if (!needs_float_targets(settings, srgb_output(params))) {
         auto renderer = OffscreenRenderer::create(context, ColorFormat::kRgba8Unorm, params.width,
                                                   params.height, 1, std::move(loader));
         if (!renderer) {
@@ -23,7 +23,8 @@ Result<ImageRgba8> render_view(const Context& context, const SceneParams& params
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
-    auto pass = ViewPass::create(context, *renderer, settings, params.srgb, std::move(loader));
+    auto pass =
+        ViewPass::create(context, *renderer, settings, srgb_output(params), std::move(loader));
     if (!pass) {
         return std::unexpected(pass.error());
     }

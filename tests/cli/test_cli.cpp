@@ -187,6 +187,28 @@ INSTANTIATE_TEST_SUITE_P(
         return name;
     });
 
+TEST(Cli, AnUnknownMistakeIsOneLineNamingTheFlagAndEveryMistake) {
+    const fs::path dir = fresh_dir("mistake");
+    const RunResult r =
+        run_vkshade({"--frames", "1", "--mistake", "reflect", "--out", dir.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    for (const char* text :
+         {"--mistake", "'reflect'", "none", "model-matrix-normals", "no-renormalize",
+          "unclamped-diffuse", "specular-behind", "reflect-sign", "gouraud-specular-only-vertices",
+          "gamma-twice", "view-space-mix"}) {
+        EXPECT_NE(r.err.find(text), std::string::npos) << text << ": " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir));
+    const fs::path scene = vkshade_test::test_dir("mistake_scene") / "scene.json";
+    std::ofstream(scene) << R"({"mistake": "reflect"})";
+    const RunResult from_file =
+        run_vkshade({"--frames", "1", "--scene", scene.string(), "--out", dir.string()});
+    EXPECT_EQ(from_file.exit_code, 2) << from_file.err;
+    EXPECT_NE(from_file.err.find("mistake"), std::string::npos) << from_file.err;
+    EXPECT_NE(from_file.err.find("view-space-mix"), std::string::npos) << from_file.err;
+}
+
 TEST(Cli, NoVulkanDeviceIsACleanErrorWithCode1) {
     const fs::path dir = fresh_dir("no_device");
     const RunResult r = run_vkshade(

@@ -53,7 +53,8 @@ inline ImageRgba8 reference_png(const std::vector<std::string>& flags, double t 
     const engine::SceneParams params = scene_of(flags);
     auto mesh = engine::make_mesh(params.mesh);
     EXPECT_TRUE(mesh.has_value());
-    return engine::to_rgba8(engine::render_reference(params, *mesh, t).color, params.srgb);
+    return engine::to_rgba8(engine::render_reference(params, *mesh, t).color,
+                            engine::srgb_output(params));
 }
 
 inline fs::path save(const ImageRgba8& image, const std::string& name) {

@@ -222,6 +222,31 @@ TEST(CompareOutput, SrgbCapturesAreComparedInTheirEncoding) {
               0);
 }
 
+TEST(CompareOutput, ACaptureRecordsItsMistakeAndItsSceneReproducesIt) {
+    const fs::path frames = fresh_dir("frames");
+    const std::vector<std::string> flags{"--mesh", "sphere",    "--size",
+                                         "120x90", "--mistake", "gamma-twice"};
+    ASSERT_EQ(
+        run_child(
+            VKSHADE_BINARY,
+            std::vector<std::string>{"--frames", "1", "--quiet", "--out", frames.string()} + flags,
+            test_dir("logs"))
+            .exit_code,
+        0);
+    const nlohmann::json record =
+        nlohmann::json::parse(read_file(frames / "capture.json"))["scene"];
+    EXPECT_EQ(record["mistake"], "gamma-twice");
+    EXPECT_EQ(record["srgb"], false) << "the mistake turns the sRGB target on, not --srgb";
+    const fs::path frame = frames / frame_name(0);
+    const Outcome replay = compare(frame, {"--scene", (frames / "capture.json").string()});
+    EXPECT_EQ(replay.exit_code, 0) << replay.line << replay.err;
+    EXPECT_EQ(figure(replay, "max_abs"), 0.0) << "the same renderer, the same pixels";
+    EXPECT_EQ(compare(frame, {"--mesh", "sphere", "--size", "120x90"}).exit_code, 3)
+        << "the correct scene is a mismatch";
+    EXPECT_EQ(compare(frame, {"--mesh", "sphere", "--size", "120x90", "--srgb"}).exit_code, 3)
+        << "encoded twice is not encoded once";
+}
+
 TEST(CompareOutput, HelpListsEveryFlagAndTheExitCodes) {
     const RunOutput r = run_child(VKSHADE_BINARY, {"compare", "--help"}, test_dir("logs"));
     EXPECT_EQ(r.exit_code, 0);

@@ -51,6 +51,7 @@ SceneParams every_field_changed() {
     p.two_sided = true;
     p.mtl = {engine::MaterialsMode::kNone, true, true, true};
     p.fps = 24.0;
+    p.mistake = engine::Mistake::kReflectSign;
     return p;
 }
 
