@@ -6,8 +6,8 @@ namespace {
 
 using engine::SceneParams;
 
-void add(std::vector<Slip>& out, const SceneParams& scene, const char* id, const char* name,
-         const std::function<void(SceneParams&)>& change) {
+void add(std::vector<Slip>& out, const SceneParams& scene, const std::string& id,
+         const std::string& name, const std::function<void(SceneParams&)>& change) {
     SceneParams slipped = scene;
     change(slipped);
     // A slip the renderer would refuse (a strength doubled past its range) is not tried.
@@ -45,6 +45,17 @@ std::vector<Slip> parameter_slips(const SceneParams& s) {
     add(out, s, "object-color-forgotten", "object colour forgotten (white)",
         [&](auto& p) { p.object_color = white; });
     add(out, s, "lamp-missing", "lamp missing", [](auto& p) { p.light.draw_lamp = false; });
+    // The classic mistakes (--mistake), for a scene drawn without one; one that cannot show in
+    // this scene renders the scene itself and so is never the closest.
+    if (s.mistake == engine::Mistake::kNone) {
+        for (const engine::Mistake mistake : engine::kAllMistakes) {
+            if (mistake != engine::Mistake::kNone) {
+                const std::string name = engine::to_string(mistake);
+                add(out, s, "mistake-" + name, "mistake " + name,
+                    [mistake](auto& p) { p.mistake = mistake; });
+            }
+        }
+    }
     return out;
 }
 

@@ -1,8 +1,9 @@
 // app/compare/compare_diagnose.h — `vkshade compare --diagnose`: when an image does not match,
 // which common parameter slip explains it best. Each slip is the scene with one parameter as a
 // student typically gets it wrong (a term missing, a strength or the shininess off by a factor
-// of two, the other shading frequency, the light or object colour left white, the lamp missing),
-// rendered like the scene and measured against the image.
+// of two, the other shading frequency, the light or object colour left white, the lamp missing)
+// or one of the classic mistakes (--mistake), rendered like the scene and measured against the
+// image.
 #pragma once
 
 #include <functional>
@@ -18,8 +19,8 @@ namespace app {
 
 /// One slip: a name for the line, an id for compare.json, and the scene with it.
 struct Slip {
-    std::string id;    ///< "specular-missing"
-    std::string name;  ///< "specular term missing"
+    std::string id;    ///< "specular-missing", "mistake-reflect-sign"
+    std::string name;  ///< "specular term missing", "mistake reflect-sign"
     engine::SceneParams scene;
 };
 

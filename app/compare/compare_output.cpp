@@ -86,17 +86,17 @@ std::string joined(const std::vector<std::string>& names) {
     return out;
 }
 
-/// " | closest slip: specular term missing: mean 0.000/255 (the scene: 0.070/255), max 1/255,
-/// a match by the rule".
+/// " | closest: specular term missing, mean 0.000/255 (the scene: 0.070/255), max 1/255,
+/// a match by the rule" ("closest: mistake reflect-sign, ..." for a classic mistake).
 std::string diagnosis_text(const Diagnosis& d) {
     if (d.closest < 0) {
-        return " | no parameter slip of " + std::to_string(d.fits.size()) +
+        return " | no slip or mistake of " + std::to_string(d.fits.size()) +
                " explains the image better than the scene (mean " + fixed(d.scene_mean, 3) +
                "/255)";
     }
     const SlipFit& f = d.fits[static_cast<size_t>(d.closest)];
     const engine::DifferenceAnalysis& a = f.verdict.diff;
-    return " | closest slip: " + f.name + ": mean " + fixed(a.mean_abs, 3) +
+    return " | closest: " + f.name + ", mean " + fixed(a.mean_abs, 3) +
            "/255 (the scene: " + fixed(d.scene_mean, 3) + "/255), max " +
            std::to_string(a.max_abs) + "/255, " +
            (f.verdict.match() ? "a match by the rule" : "still a mismatch by the rule");

@@ -3,6 +3,7 @@
 // an image no slip explains, it says so; on a match it does nothing.
 #include "app/compare/compare_diagnose.h"
 #include "tests/compare/compare_run.h"
+#include "tests/support/mistake_scenes.h"
 
 namespace vkshade_test {
 namespace {
@@ -24,7 +25,7 @@ bool has(const std::vector<std::string>& list, const std::string& id) {
 
 TEST(CompareDiagnose, OnlySlipsThatChangeTheSceneAreTried) {
     const std::vector<std::string> all = ids(app::parameter_slips(scene_of({})));
-    EXPECT_EQ(all.size(), 14u);
+    EXPECT_EQ(all.size(), 14u + 8u) << "14 parameter slips and the 8 classic mistakes";
     EXPECT_TRUE(has(all, "gouraud-for-phong"));
     EXPECT_FALSE(has(all, "phong-for-gouraud"));
     EXPECT_FALSE(has(all, "light-color-forgotten")) << "the light is white already";
@@ -79,7 +80,7 @@ TEST(CompareDiagnose, EachSlipIsNamedForTheImageItMakes) {
         EXPECT_EQ(o.exit_code, 3) << c.id << ": " << o.line << o.err;
         ASSERT_TRUE(o.record["diagnosis"].is_object()) << c.id << ": " << o.line;
         EXPECT_EQ(o.record["diagnosis"]["closest"], c.id) << o.line;
-        EXPECT_NE(o.line.find(std::string("closest slip: ") + c.name), std::string::npos) << o.line;
+        EXPECT_NE(o.line.find(std::string("closest: ") + c.name), std::string::npos) << o.line;
         EXPECT_NE(o.line.find("a match by the rule"), std::string::npos)
             << c.id << ": the CPU reference of the slipped scene matches its rendering: " << o.line;
     }
@@ -90,8 +91,27 @@ TEST(CompareDiagnose, ThePeersSphereIsShininessHalvedWhenSixtyFourWasAsked) {
                               {"--mesh", "sphere", "--shininess", "64", "--diagnose"});
     EXPECT_EQ(o.exit_code, 3) << o.line;
     EXPECT_EQ(o.record["diagnosis"]["closest"], "shininess-x0.5") << o.line;
-    EXPECT_NE(o.line.find("closest slip: shininess x0.5: mean "), std::string::npos) << o.line;
+    EXPECT_NE(o.line.find("closest: shininess x0.5, mean "), std::string::npos) << o.line;
     EXPECT_NE(o.line.find("a match by the rule"), std::string::npos) << o.line;
+}
+
+// The CPU reference of each mistake's scene, as a student's wrong image: the default rule fails
+// it against the correct scene, and --diagnose names the mistake, whose GPU rendering matches it.
+TEST(CompareDiagnose, EachMistakeFailsAndIsNamedForTheImageItMakes) {
+    for (const MistakeScene& c : mistake_scenes()) {
+        const std::string id = std::string("mistake-") + c.mistake;
+        const fs::path image = save(
+            reference_png(c.flags + std::vector<std::string>{"--mistake", c.mistake}), id + ".png");
+        const Outcome o = compare(image, c.flags + kDiagnose);
+        EXPECT_EQ(o.exit_code, 3) << id << ": " << o.line << o.err;
+        ASSERT_TRUE(o.record["diagnosis"].is_object()) << id << ": " << o.line;
+        EXPECT_EQ(o.record["diagnosis"]["closest"], id) << o.line;
+        EXPECT_NE(o.line.find("closest: mistake " + std::string(c.mistake) + ", mean "),
+                  std::string::npos)
+            << o.line;
+        EXPECT_NE(o.line.find("a match by the rule"), std::string::npos)
+            << id << ": the CPU reference of the mistake matches its GPU rendering: " << o.line;
+    }
 }
 
 TEST(CompareDiagnose, ABlemishIsExplainedByNoSlipAndAMatchIsNotDiagnosed) {
@@ -104,9 +124,10 @@ TEST(CompareDiagnose, ABlemishIsExplainedByNoSlipAndAMatchIsNotDiagnosed) {
     const Outcome blemish = compare(save(image, "blemish.png"), kSize + kDiagnose);
     EXPECT_EQ(blemish.exit_code, 3) << blemish.line;
     EXPECT_TRUE(blemish.record["diagnosis"]["closest"].is_null()) << blemish.line;
-    EXPECT_EQ(blemish.record["diagnosis"]["slips"].size(), 14u);
-    EXPECT_NE(blemish.line.find("no parameter slip of 14 explains the image better than the scene"),
-              std::string::npos)
+    EXPECT_EQ(blemish.record["diagnosis"]["slips"].size(), 22u);
+    EXPECT_NE(
+        blemish.line.find("no slip or mistake of 22 explains the image better than the scene"),
+        std::string::npos)
         << blemish.line;
     const Outcome match = compare(save(reference_png(kSize), "match.png"), kSize + kDiagnose);
     EXPECT_EQ(match.exit_code, 0) << match.line;
