@@ -27,10 +27,22 @@ std::string options_section() {
                 continue;
             }
             text += ".TP\n\\fB" + roff_escape(doc.name) + "\\fR";
+            // A long list of choices (--mistake) cannot wrap in the tag line: the tag says NAME
+            // and the paragraph lists them, where troff can break and adjust the line.
+            const std::vector<std::string> choices = value_choices(doc.value_name);
+            const bool long_choices = doc.value_name.size() > 40 && !choices.empty();
             if (!doc.value_name.empty()) {
-                text += " \\fI" + roff_escape(doc.value_name) + "\\fR";
+                text += " \\fI" +
+                        (long_choices ? std::string("NAME") : roff_escape(doc.value_name)) + "\\fR";
             }
             text += "\n" + roff_escape(doc.help);
+            if (long_choices) {
+                std::string names;
+                for (const std::string& choice : choices) {
+                    names += (names.empty() ? "" : ", ") + choice;
+                }
+                text += "; NAME is one of " + roff_escape(names);
+            }
             if (!doc.default_text.empty()) {
                 text += " (default: " + roff_escape(doc.default_text) + ")";
             }

@@ -113,10 +113,13 @@ void view(PanelState& s, WidgetRects& rects) {
     }
     ImGui::Checkbox("sRGB output", &s.draft.srgb);
     rects.note("srgb");
+    ImGui::SameLine();  // one row for both, so the mistake combo below adds none to the panel
     ImGui::Checkbox("two-sided lighting", &s.draft.two_sided);
     rects.note("two_sided");
     // A classic student mistake drawn on purpose (--mistake); its tooltip says what it does.
-    if (ImGui::BeginCombo("mistake", engine::to_string(s.draft.mistake))) {
+    // HeightLarge: all nine names in view, none behind a scroll bar.
+    if (ImGui::BeginCombo("mistake", engine::to_string(s.draft.mistake),
+                          ImGuiComboFlags_HeightLarge)) {
         for (const engine::Mistake mistake : engine::kAllMistakes) {
             if (ImGui::Selectable(engine::to_string(mistake), mistake == s.draft.mistake)) {
                 s.draft.mistake = mistake;

@@ -428,4 +428,30 @@ TEST_F(ViewerSession, TheTwoSidedCheckboxReachesTheDrawnScene) {
     expect_clean_exit("Escape");
 }
 
+TEST_F(ViewerSession, TheMistakeComboListsEveryMistakeAndTheChoiceReachesTheDrawnScene) {
+    ASSERT_NO_FATAL_FAILURE(start_viewer());
+    const Rgb before = view_centre();
+    click("mistake");
+    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 15000ms))
+        << "the mistake list does not open";
+    for (const char* mistake :
+         {"none", "model-matrix-normals", "no-renormalize", "unclamped-diffuse", "specular-behind",
+          "reflect-sign", "gouraud-specular-only-vertices", "gamma-twice", "view-space-mix"}) {
+        EXPECT_TRUE(has_widget(std::string("mistake_item_") + mistake)) << mistake;
+    }
+    // view-space-mix shows in the default scene: the light seems 3 units further along +Z, so
+    // the front face is lit more head-on, brighter.
+    click("mistake_item_view-space-mix");
+    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 15000ms));
+    EXPECT_TRUE(
+        wait_until([&] { return !near(view_centre(), before.r, before.g, before.b, 4); }, 10000ms))
+        << "choosing view-space-mix did not change the image";
+    const fs::path scene = dir_ / "shots" / "scene.json";
+    click("scene_save");
+    ASSERT_TRUE(wait_until([&] { return fs::exists(scene); }, 10000ms))
+        << read_file(dir_ / "viewer.err");
+    EXPECT_EQ(nlohmann::json::parse(read_file(scene))["mistake"], "view-space-mix");
+    expect_clean_exit("Escape");
+}
+
 }  // namespace
