@@ -178,8 +178,27 @@ void view(PanelState& s, WidgetRects& rects) {
     }
     ImGui::Checkbox("sRGB output", &s.draft.srgb);
     rects.note("srgb");
+    ImGui::SameLine();  // one row for both, so the mistake combo below adds none to the panel
     ImGui::Checkbox("two-sided lighting", &s.draft.two_sided);
     rects.note("two_sided");
+    // A classic student mistake drawn on purpose (--mistake); its tooltip says what it does.
+    // HeightLarge: all nine names in view, none behind a scroll bar.
+    if (ImGui::BeginCombo("mistake", engine::to_string(s.draft.mistake),
+                          ImGuiComboFlags_HeightLarge)) {
+        for (const engine::Mistake mistake : engine::kAllMistakes) {
+            if (ImGui::Selectable(engine::to_string(mistake), mistake == s.draft.mistake)) {
+                s.draft.mistake = mistake;
+            }
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s", engine::describe(mistake));
+            }
+            if (rects.enabled()) {
+                rects.note(std::string("mistake_item_") + engine::to_string(mistake));
+            }
+        }
+        ImGui::EndCombo();
+    }
+    rects.note("mistake");
 }
 
 void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
