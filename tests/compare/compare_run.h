@@ -20,6 +20,7 @@
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
 #include "tests/support/png_writer.h"
+#include "tests/support/scene_flags.h"
 #include "tests/support/test_dir.h"
 
 namespace vkshade_test {
@@ -35,17 +36,6 @@ inline std::vector<std::string> operator+(std::vector<std::string> a,
                                           const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
-}
-
-/// The scene `flags` describe, through the same parser as vkshade's.
-inline engine::SceneParams scene_of(const std::vector<std::string>& flags) {
-    std::vector<const char*> argv{"vkshade"};
-    for (const std::string& f : flags) {
-        argv.push_back(f.c_str());
-    }
-    auto options = app::parse_options(static_cast<int>(argv.size()), argv.data());
-    EXPECT_TRUE(options.has_value()) << options.error().message;
-    return options ? options->scene : engine::SceneParams{};
 }
 
 /// The CPU reference of the scene as a capture would store it (8 bits, sRGB-encoded with --srgb).

@@ -12,19 +12,10 @@
 #include "engine/scene/mesh.h"
 #include "tests/support/gpu_fixture.h"
 #include "tests/support/mistake_scenes.h"
+#include "tests/support/scene_flags.h"
 
 namespace vkshade_test {
 namespace {
-
-engine::SceneParams scene_of(const std::vector<std::string>& flags) {
-    std::vector<const char*> argv{"vkshade"};
-    for (const std::string& f : flags) {
-        argv.push_back(f.c_str());
-    }
-    auto options = app::parse_options(static_cast<int>(argv.size()), argv.data());
-    EXPECT_TRUE(options.has_value()) << options.error().message;
-    return options ? options->scene : engine::SceneParams{};
-}
 
 class Mistakes : public GpuTest, public ::testing::WithParamInterface<MistakeScene> {};
 
