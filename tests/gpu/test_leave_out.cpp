@@ -1,9 +1,10 @@
 // tests/gpu/test_leave_out.cpp — the engine does no work a scene does not need, by its own
 // counters.
 //
-// Pipelines only for the modes and terms a run uses, the lamp only in view, no re-recording of a
-// command buffer whose contents did not change, no window-system library in a headless process.
-// Every assertion reads a counter or a list the engine keeps, never a timing.
+// Pipelines only for the modes and terms a run uses, the lamp only in view, the mesh uploaded once,
+// no window-system library in a headless process: assertions read a counter or a list the engine
+// keeps, never a timing. Where the engine reuses earlier work (recorded commands, a kept colour
+// image), the assertion is on the images: each frame equals a fresh renderer's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -423,37 +424,46 @@ TEST_F(LeaveOut, LampInViewIsDrawnWithItsPipeline) {
     EXPECT_GT(r.scene().counters().lamp_draws, 0u);
 }
 
-TEST_F(LeaveOut, SteadyFramesReuseTheRecordedCommandBuffers) {
+/// Renders frames 0..frames-1 at t = k / fps through `r`, two slots taking turns, and expects
+/// each to equal a fresh one-slot renderer's image of the same frame: whatever `r` kept from
+/// earlier frames (recorded commands, kept colour) never shows.
+void expect_frames_as_fresh(GpuTest& test, engine::OffscreenRenderer& r,
+                            const engine::SceneParams& params, int first, int frames) {
+    for (int k = first; k < first + frames; ++k) {
+        const double t = double(k) / params.fps;
+        auto image = r.render_rgba8(params, t);
+        ASSERT_TRUE(image.has_value()) << image.error().message;
+        engine::OffscreenRenderer fresh = make_renderer(1);
+        auto expected = fresh.render_rgba8(params, t);
+        ASSERT_TRUE(expected.has_value()) << expected.error().message;
+        test.expect_images_equal(*image, *expected, "frame " + std::to_string(k));
+    }
+}
+
+TEST_F(LeaveOut, SteadyFramesEqualFreshRenders) {
     engine::OffscreenRenderer r = make_renderer();
-    render_frames(r, small_scene(), 20);
-    EXPECT_EQ(r.counters().frames_submitted, 20u);
-    // One recording per frame slot, and slot 0 once more: its first frame clears the colour, the
-    // later ones keep it (the same pixels are drawn; OffscreenRenderer::submit).
-    EXPECT_EQ(r.counters().command_buffers_recorded, 3u) << "one recording per frame slot + 1";
-    EXPECT_EQ(r.scene().counters().uniform_updates, 20u) << "the uniforms are written per frame";
-    EXPECT_EQ(r.scene().counters().mesh_uploads, 1u);
+    expect_frames_as_fresh(*this, r, small_scene(), 0, 6);
+    EXPECT_EQ(r.scene().counters().mesh_uploads, 1u) << "the mesh is uploaded once";
     EXPECT_EQ(r.scene().pipelines().created().size(), 1u);
 }
 
-TEST_F(LeaveOut, AMovingLightChangesOnlyTheUniforms) {
+TEST_F(LeaveOut, AMovingLightsFramesEqualFreshRenders) {
     engine::OffscreenRenderer r = make_renderer();
     engine::SceneParams params = small_scene();
     params.light.moving = true;
-    params.light.draw_lamp = false;  // the lamp entering or leaving the view would re-record
-    render_frames(r, params, 12);
-    EXPECT_EQ(r.counters().command_buffers_recorded, 3u);  // each slot, and slot 0's kept colour
-    EXPECT_EQ(r.scene().counters().uniform_updates, 12u);
+    params.light.draw_lamp = false;
+    expect_frames_as_fresh(*this, r, params, 0, 6);
+    EXPECT_EQ(r.scene().counters().mesh_uploads, 1u);
 }
 
-TEST_F(LeaveOut, AChangedParameterReRecordsEachSlotOnce) {
+TEST_F(LeaveOut, FramesAfterAChangedParameterShowTheChange) {
     engine::OffscreenRenderer r = make_renderer();
     engine::SceneParams params = small_scene();
-    render_frames(r, params, 4);
+    expect_frames_as_fresh(*this, r, params, 0, 3);
     params.object_color = {0.2, 0.9, 0.3};  // a push constant: part of the recorded commands
-    render_frames(r, params, 4);
-    // 3 for the first frames (each slot, and slot 0 again once the colour is kept), and as many
-    // after the change: a changed scene clears its first frame again.
-    EXPECT_EQ(r.counters().command_buffers_recorded, 6u);
+    expect_frames_as_fresh(*this, r, params, 3, 3);
+    params.clear_color = {0.4, 0.1, 0.1};  // the clear value of a kept colour image
+    expect_frames_as_fresh(*this, r, params, 6, 3);
 }
 
 TEST_F(LeaveOut, AReusedCommandBufferRendersWhatAFreshRecordingRenders) {

@@ -2,6 +2,7 @@
 #include "tests/support/gpu_fixture.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -154,18 +155,45 @@ engine::ImageRgba8 GpuTest::render_8bit(const engine::SceneParams& params, doubl
 
 std::filesystem::path GpuTest::save_failure_images(const engine::ImageRgba32f& actual,
                                                    const engine::ImageRgba32f& expected,
-                                                   const engine::ReferenceImage& ref) {
-    return save_failure_images(actual, expected, ref.mask);
+                                                   const engine::ReferenceImage& ref,
+                                                   const std::string& what) {
+    return save_failure_images(actual, expected, ref.mask, what);
 }
+
+namespace {
+/// `what` as part of a file name: letters, digits, '-' and '_' kept, runs of anything else one '-'.
+std::string file_part(const std::string& what) {
+    std::string out;
+    for (const char c : what) {
+        const bool keep = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+        if (keep) {
+            out += c;
+        } else if (!out.empty() && out.back() != '-') {
+            out += '-';
+        }
+    }
+    while (!out.empty() && out.back() == '-') {
+        out.pop_back();
+    }
+    return out.substr(0, 80);
+}
+}  // namespace
 
 std::filesystem::path GpuTest::save_failure_images(const engine::ImageRgba32f& actual,
                                                    const engine::ImageRgba32f& expected,
-                                                   const std::vector<uint8_t>& mask) {
+                                                   const std::vector<uint8_t>& mask,
+                                                   const std::string& what) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     const std::filesystem::path dir = VKSHADE_TEST_OUTPUT_DIR;
     std::filesystem::create_directories(dir);
-    std::string stem = std::string(info->test_suite_name()) + "." + info->name();
-    std::ranges::replace(stem, '/', '_');
+    std::string test = std::string(info->test_suite_name()) + "." + info->name();
+    std::ranges::replace(test, '/', '_');
+    const int failures = ++failure_images_;
+    std::string part = file_part(what);
+    if (part.empty()) {
+        part = "comparison-" + std::to_string(failures);
+    }
+    const std::string stem = test + "." + part;
     (void)engine::write_png(dir / (stem + "_actual.png"), engine::to_rgba8(actual));
     (void)engine::write_png(dir / (stem + "_expected.png"), engine::to_rgba8(expected));
     (void)engine::write_png(dir / (stem + "_difference.png"),
@@ -192,7 +220,7 @@ engine::ImageErrorStats GpuTest::expect_images_near(const engine::ImageRgba32f& 
         << what << ": worst pixel at (" << stats.worst_x << ", " << stats.worst_y << ")";
     if (stats.max_abs > tolerance || non_finite > 0) {
         ADD_FAILURE() << what << ": images written to "
-                      << save_failure_images(actual, expected, mask);
+                      << save_failure_images(actual, expected, mask, what);
     }
     return stats;
 }
@@ -203,7 +231,8 @@ void GpuTest::expect_images_differ(const engine::ImageRgba32f& a, const engine::
     const double max_abs = engine::compare_images(a, b, {}).max_abs;
     EXPECT_GT(max_abs, at_least) << what << ": the images are alike";
     if (!(max_abs > at_least)) {
-        ADD_FAILURE() << what << ": images written to " << save_failure_images(a, b);
+        ADD_FAILURE() << what << ": images written to "
+                      << save_failure_images(a, b, std::vector<uint8_t>{}, what);
     }
 }
 
@@ -223,11 +252,12 @@ engine::ImageRgba32f to_float(const engine::ImageRgba8& image) {
 }  // namespace
 
 void GpuTest::expect_images_equal(const engine::ImageRgba8& actual,
-                                  const engine::ImageRgba8& expected) {
-    EXPECT_TRUE(actual.width == expected.width && actual.height == expected.height);
+                                  const engine::ImageRgba8& expected, const std::string& what) {
+    EXPECT_TRUE(actual.width == expected.width && actual.height == expected.height) << what;
     if (actual.bytes != expected.bytes) {
-        ADD_FAILURE() << "the images differ; written to "
-                      << save_failure_images(to_float(actual), to_float(expected));
+        ADD_FAILURE() << (what.empty() ? "the images" : what) << " differ; written to "
+                      << save_failure_images(to_float(actual), to_float(expected),
+                                             std::vector<uint8_t>{}, what);
     }
 }
 

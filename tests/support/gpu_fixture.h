@@ -34,13 +34,18 @@ class GpuTest : public ::testing::Test {
     engine::ImageRgba8 render_8bit(const engine::SceneParams& params, double t = 0.0);
 
     /// Writes actual, expected and difference PNGs for a failed comparison next to the test log
-    /// (VKSHADE_TEST_OUTPUT_DIR/<test name>_*.png) and returns the folder.
+    /// and returns the folder. The files are named by the test and the comparison:
+    /// VKSHADE_TEST_OUTPUT_DIR/<suite>.<test>.<what>_{actual,expected,difference}.png, `what`
+    /// reduced to letters, digits, '-' and '_'; an empty `what` is numbered (comparison-2 for the
+    /// test's second failure), so two failed comparisons in one test never overwrite each other.
     std::filesystem::path save_failure_images(const engine::ImageRgba32f& actual,
                                               const engine::ImageRgba32f& expected,
-                                              const engine::ReferenceImage& ref);
+                                              const engine::ReferenceImage& ref,
+                                              const std::string& what = {});
     std::filesystem::path save_failure_images(const engine::ImageRgba32f& actual,
                                               const engine::ImageRgba32f& expected,
-                                              const std::vector<uint8_t>& mask = {});
+                                              const std::vector<uint8_t>& mask = {},
+                                              const std::string& what = {});
 
     /// Expects no NaN or infinity in `actual` and every compared channel (mask 0) within
     /// `tolerance` of `expected`; on failure writes the three PNGs and names the folder. Returns
@@ -53,8 +58,9 @@ class GpuTest : public ::testing::Test {
     /// on failure (they are alike) the PNGs as above.
     void expect_images_differ(const engine::ImageRgba32f& a, const engine::ImageRgba32f& b,
                               double at_least, const std::string& what);
-    /// Byte-exact 8-bit images; on failure the PNGs as above.
-    void expect_images_equal(const engine::ImageRgba8& actual, const engine::ImageRgba8& expected);
+    /// Byte-exact 8-bit images; on failure the PNGs as above, named by `what`.
+    void expect_images_equal(const engine::ImageRgba8& actual, const engine::ImageRgba8& expected,
+                             const std::string& what = {});
 
   protected:
     /// For a canary that provokes messages on purpose: returns how many arrived since SetUp (or
@@ -63,6 +69,7 @@ class GpuTest : public ::testing::Test {
 
   private:
     engine::ValidationCounts before_{};
+    int failure_images_ = 0;  ///< comparisons of this test that wrote failure images
 };
 
 /// Whether this run asked for synchronization validation (VKSHADE_SYNC_VALIDATION=1, set by the
