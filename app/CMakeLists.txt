@@ -1,10 +1,12 @@
 # The vkshade executable and its parts. Each folder is one target; an arrow only points down:
-#   main.cpp -> cli, capture, merge, report, bench, compare, scene_io, common (dlopens the viewer)
+#   main.cpp -> cli, capture, merge, report, bench, compare, figures, scene_io, common (dlopens
+#               the viewer)
 #   viewer   -> cli, scene_io                 (libvkshade_viewer.so: window, swapchain, ImGui)
 #   bench    -> capture, cli                  (vkshade bench)
 #   merge    -> capture, cli, common          (vkshade merge: a capture's shards put together)
 #   report   -> cli                           (vkshade report; runs report_plots.py)
 #   compare  -> cli                           (vkshade compare IMAGE.png)
+#   figures  -> cli                           (vkshade figures: the lecture figures, the sheet)
 #   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
 #   cli      -> scene_io, common              (the flag table; --scene is read while parsing)
 #   scene_io -> common                        (OBJ files, scene files and their JSON)
@@ -19,6 +21,7 @@ add_subdirectory(merge)
 add_subdirectory(report)
 add_subdirectory(bench)
 add_subdirectory(compare)
+add_subdirectory(figures)
 add_subdirectory(docgen)
 
 # Everything the executable links, for the tests and fuzzers that drive the same code.
@@ -27,6 +30,7 @@ target_link_libraries(vkshade_app INTERFACE vkshade_common vkshade_scene_io vksh
                                             vkshade_capture vkshade_merge vkshade_report
                                             vkshade_bench
                                             vkshade_compare
+                                            vkshade_figures
                                             vkshade_reference vkshade_rendering)
 
 add_executable(vkshade main.cpp)

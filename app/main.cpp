@@ -103,7 +103,8 @@ struct Runner {
 };
 constexpr std::array kRunners = {
     Runner{"report", app::run_report_command}, Runner{"compare", app::run_compare_command},
-    Runner{"bench", app::run_bench_command}, Runner{"merge", app::run_merge_command}};
+    Runner{"bench", app::run_bench_command}, Runner{"merge", app::run_merge_command},
+    Runner{"figures", app::run_figures_command}};
 
 const Runner* find_runner(std::string_view name) {
     for (const Runner& runner : kRunners) {

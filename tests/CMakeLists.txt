@@ -398,3 +398,12 @@ add_test(NAME docs_commands_reports_stale_docs
           "${CMAKE_CURRENT_BINARY_DIR}/docs_stale_test_output")
 set_tests_properties(docs_commands_reports_stale_docs PROPERTIES
   FIXTURES_REQUIRED vkshade_install_parts LABELS cli ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)
+
+# `vkshade figures` (tests/figures/): every lecture figure, the sheet and figures.json from one run
+# on lavapipe with validation on; panels equal plain captures of their scene files; ambient alone
+# against the CPU reference; bad --out / --size refused.
+vkshade_test_executable(vkshade_figures_tests BINARY OUTPUT figures_test_output TIMEOUT 300
+  LABEL cli
+  SOURCES figures/test_figures.cpp
+  LIBS vkshade_test_support vkshade_app
+  DEFINES VKSHADE_FIGURE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/figures")

@@ -1,5 +1,5 @@
 // app/cli/commands.h — the subcommands beside the viewer and capture: `vkshade report`, `vkshade
-// bench`, `vkshade compare`, `vkshade merge`.
+// bench`, `vkshade compare`, `vkshade merge`, `vkshade figures`.
 //
 // Each takes the arguments after its name (argv[0] is the subcommand) and returns the process exit
 // code: 0 success, 1 a device or I/O failure, 2 bad input (and compare: 3 a mismatch).
@@ -16,6 +16,10 @@ int run_bench_command(int argc, const char* const* argv);
 /// `vkshade merge --out DIR [--move] SHARD_DIR...`: a capture's shards put back together
 /// (app/merge/).
 int run_merge_command(int argc, const char* const* argv);
+
+/// `vkshade figures [--out DIR] [--size WxH]`: the lecture figures and their contact sheet
+/// (app/figures/).
+int run_figures_command(int argc, const char* const* argv);
 
 /// `vkshade compare IMAGE.png [scene flags]`: 0 IMAGE matches the scene, 3 it does not
 /// (app/compare/).

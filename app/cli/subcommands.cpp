@@ -13,6 +13,8 @@ constexpr std::array kSubcommands = {
     SubcommandInfo{"compare", "check an image against the scene vkshade renders (3: a mismatch)"},
     SubcommandInfo{"bench", "the performance table: frame times over sizes, meshes and modes"},
     SubcommandInfo{"merge", "put the shards of a capture (--shard I/N) back together"},
+    SubcommandInfo{"figures",
+                   "the lecture figures (each term alone, factor pairs) and their sheet"},
     SubcommandInfo{"help", "vkshade help [SUBCOMMAND]: this text, or SUBCOMMAND's --help"},
 };
 

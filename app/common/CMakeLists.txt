@@ -4,7 +4,8 @@
 # processes (the bench's captures, the tests' runs).
 add_library(vkshade_common STATIC
   text.cpp command.cpp stop_signal.cpp stats.cpp json_text.cpp child_process.cpp
-  record_folders.cpp install_paths.cpp untrusted_file.cpp folder_lock.cpp sha256.cpp)
+  record_folders.cpp install_paths.cpp untrusted_file.cpp folder_lock.cpp sha256.cpp
+  out_folder.cpp)
 target_link_libraries(vkshade_common PUBLIC vkshade_core nlohmann_json::nlohmann_json
                                      PRIVATE vkshade_warnings)
 # The install's folders (cmake/Install.cmake), for the executable to find its parts from its path.

@@ -4,15 +4,12 @@
 // Bad flags are refused before anything is created or written (exit 2, one line naming the flag).
 // `--shard I/N` runs block I of the cases and writes a shard record; `--merge DIR...` writes the
 // report of the shards in DIR... (app/report/report_shard.h).
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -23,6 +20,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/input_names.h"
 #include "app/common/command.h"
+#include "app/common/out_folder.h"
 #include "app/report/report_extreme.h"
 #include "app/report/report_shard.h"
 #include "app/report/report_sweep.h"
@@ -247,38 +245,6 @@ engine::Result<std::string> write_result(const ReportOptions& options, const Wor
                   work.extreme.size(), extreme_total, data.total_wall_s,
                   (options.out_dir / report_shard_record_name(*work.shard)).c_str());
     return line;
-}
-
-/// --out tried before anything is measured, without creating it: it is a folder or does not exist
-/// yet, and a file can be made in it or in the nearest folder above it that exists. A folder
-/// that cannot be written is bad input (exit 2), not an I/O failure after minutes of work.
-engine::Result<void> check_out_dir(const std::filesystem::path& dir) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const auto refuse = [&](const std::string& why) {
-        return engine::fail(engine::Error::Kind::kInvalidInput,
-                            "--out " + dir.string() + ": " + why);
-    };
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-        return refuse("not a folder");
-    }
-    fs::path existing = fs::absolute(dir, ec);
-    while (!fs::exists(existing, ec) && existing.has_relative_path()) {
-        existing = existing.parent_path();
-    }
-    if (!fs::is_directory(existing, ec)) {
-        return refuse(existing.string() + " is not a folder");
-    }
-    const fs::path probe =
-        existing / (".vkshade-probe-" + std::to_string(static_cast<long>(::getpid())));
-    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-    if (fd < 0) {
-        return refuse("cannot create files in " + existing.string() + " (" + std::strerror(errno) +
-                      ")");
-    }
-    ::close(fd);
-    fs::remove(probe, ec);
-    return {};
 }
 
 }  // namespace

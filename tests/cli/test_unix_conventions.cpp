@@ -62,7 +62,7 @@ TEST(UnixConventions, VersionWinsOverOtherFlagsAsHelpDoes) {
 TEST(UnixConventions, HelpListsEverySubcommandWithOneLineAndTheExitCodes) {
     const RunResult r = run_vkshade({"--help"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    for (const char* name : {"report", "compare", "bench", "merge", "help"}) {
+    for (const char* name : {"report", "compare", "bench", "merge", "figures", "help"}) {
         const std::string line_start = std::string("\n  ") + name + " ";
         const size_t at = r.out.find(line_start);
         ASSERT_NE(at, std::string::npos) << name << " has no line in:\n" << r.out;
@@ -85,7 +85,7 @@ TEST(UnixConventions, HelpWithoutASubcommandIsDashDashHelp) {
 }
 
 TEST(UnixConventions, HelpSubcommandIsTheSameTextAsSubcommandDashDashHelp) {
-    for (const char* name : {"report", "compare", "bench", "merge"}) {
+    for (const char* name : {"report", "compare", "bench", "merge", "figures"}) {
         const RunResult help = run_vkshade({"help", name});
         const RunResult dash = run_vkshade({name, "--help"});
         ASSERT_EQ(help.exit_code, 0) << name << ": " << help.err;

@@ -111,7 +111,8 @@ TEST(Completion, OffersTheEnumeratedValuesFilesAndSubcommands) {
     EXPECT_NE(script.find("--scene) _vkshade_sample_scenes; _vkshade_files \"json\";"),
               std::string::npos);
     EXPECT_NE(script.find("--out) _vkshade_dirs;"), std::string::npos);
-    EXPECT_NE(script.find("compgen -W \"report compare bench merge help\""), std::string::npos);
+    EXPECT_NE(script.find("compgen -W \"report compare bench merge figures help\""),
+              std::string::npos);
     // The last reply, when nothing more specific applies, is every flag.
     const std::string key = "COMPREPLY+=($(compgen -W \"--";
     const size_t at = script.rfind(key);
@@ -123,13 +124,14 @@ TEST(Completion, OffersTheEnumeratedValuesFilesAndSubcommands) {
     }
 }
 
-TEST(Subcommands, AreTheFiveWithASummaryEach) {
+TEST(Subcommands, AreTheSixWithASummaryEach) {
     std::vector<std::string> names;
     for (const app::SubcommandInfo& s : app::subcommands()) {
         names.emplace_back(s.name);
         EXPECT_GT(s.summary.size(), 20u) << s.name;
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"report", "compare", "bench", "merge", "help"}));
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"report", "compare", "bench", "merge", "figures", "help"}));
 }
 
 }  // namespace

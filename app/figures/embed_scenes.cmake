@@ -1,0 +1,20 @@
+# Writes OUTPUT, a C++ file that holds each scene file FOLDER/NAME.json of NAMES as a raw string:
+# app::figure_scene_text (app/figures/figure_list.h) looks them up by name.
+#   cmake -DNAMES="a;b" -DFOLDER=scenes/figures -DOUTPUT=figure_scenes.cpp -P embed_scenes.cmake
+set(text "// Generated from scenes/figures/ by app/figures/embed_scenes.cmake; do not edit.\n")
+string(APPEND text "#include \"app/figures/figure_list.h\"\n\n#include <array>\n#include <utility>\n\n")
+string(APPEND text "namespace app {\nnamespace {\n\nconstexpr std::array kScenes = {\n")
+foreach(name IN LISTS NAMES)
+  file(READ "${FOLDER}/${name}.json" content)
+  string(FIND "${content}" ")vkshade\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${FOLDER}/${name}.json holds the raw string's delimiter")
+  endif()
+  string(APPEND text "    std::pair<std::string_view, std::string_view>{\"${name}.json\", R\"vkshade(${content})vkshade\"},\n")
+endforeach()
+string(APPEND text "};\n\n}  // namespace\n\n")
+string(APPEND text "std::optional<std::string_view> figure_scene_text(std::string_view file) {\n")
+string(APPEND text "    for (const auto& [name, content] : kScenes) {\n        if (name == file) {\n")
+string(APPEND text "            return content;\n        }\n    }\n    return std::nullopt;\n}\n\n")
+string(APPEND text "}  // namespace app\n")
+file(WRITE "${OUTPUT}" "${text}")
