@@ -3,6 +3,8 @@ add_library(vkshade_viewer MODULE
   viewer_main.cpp
   viewer_app.cpp
   viewer_input.cpp
+  key_table.cpp
+  help_window.cpp
   viewer_requests.cpp
   window.cpp
   frame_loop.cpp

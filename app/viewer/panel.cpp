@@ -152,6 +152,14 @@ float draw_panel(PanelState& s, const FramePlot& stats, const PanelInfo& info, W
         }
         ImGui::SameLine();
         ImGui::TextUnformatted("vkshade");
+        ImGui::SameLine();
+        if (ImGui::Button("?")) {
+            s.help_open = !s.help_open;
+        }
+        rects.note("help_button");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("every key and mouse action (F1)");
+        }
         ImGui::PushItemWidth(-kLabelColumn * em);
         draw_sections(s, stats, info, rects);
         ImGui::PopItemWidth();

@@ -67,6 +67,7 @@ struct PanelState {
     /// A mesh chosen from the list: the camera moves to its first view (view_framing.h).
     std::optional<engine::MeshKind> first_view_requested;
     bool frame_model_requested = false;  ///< "frame the model": the camera fits its bounds
+    bool help_open = false;              ///< the help window (F1, "?"; help_window.h) is shown
     std::optional<engine::Camera> camera_request;  ///< typed into the camera fields
     bool reset_requested = false;
     bool reset_camera_requested = false;

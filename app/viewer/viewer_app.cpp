@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "app/scene_io/obj_loader.h"
+#include "app/viewer/help_window.h"
 #include "app/viewer/presenter_factory.h"
 #include "app/viewer/shm_present.h"
 #include "engine/view/annotations.h"
@@ -317,6 +318,10 @@ void Viewer::build_ui(double t, bool live) {
         toggle_motion(t);
     }
     region_ = view_region(panel_width);
+    const float ui_to_pixels = ImGui::GetIO().DisplayFramebufferScale.x;
+    draw_help(panel_.help_open,
+              (float(region_.offset.x) + 0.5f * float(region_.extent.width)) / ui_to_pixels,
+              0.5f * float(region_.extent.height) / ui_to_pixels, rects_);
     if (!panel_.loading.empty()) {
         const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
         draw_loading(panel_.loading,
@@ -338,6 +343,7 @@ void Viewer::note_for_tests() {
     rects_.note_rect("view",
                      {o.x, o.y, o.x + int(region_.extent.width), o.y + int(region_.extent.height)});
     rects_.note_value("popup_open", overlay_->popup_open() ? 1.0 : 0.0);
+    rects_.note_value("help_open", panel_.help_open ? 1.0 : 0.0);
     rects_.note_value("panel_collapsed", panel_.collapsed ? 1.0 : 0.0);
     rects_.note_value("loading_shown", panel_.loading.empty() ? 0.0 : 1.0);
     rects_.note_value("refused_shown", panel_.refused_shown ? 1.0 : 0.0);

@@ -1,11 +1,14 @@
 // app/viewer/viewer_input.cpp — the viewer's keys and mouse: shortcuts, the orbit camera, the split
 // line, dropped files. What ImGui takes (a text field, a click on the panel) never reaches them.
+// Keys are looked up in app/viewer/key_table.h, the table the help window (F1) lists.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "app/viewer/key_table.h"
 #include "app/viewer/viewer_app.h"
 
 namespace viewer {
@@ -20,40 +23,48 @@ void Viewer::toggle_motion(double t) {
 }
 
 void Viewer::handle_key(int key) {
-    switch (key) {
-        case GLFW_KEY_ESCAPE:
+    // Only the keys of the table do anything: the help window lists exactly these.
+    const std::optional<KeyAction> action = key_action(key);
+    if (!action) {
+        return;
+    }
+    switch (*action) {
+        case KeyAction::kCloseOrQuit:
             // What is open closes first; only Esc with nothing open quits.
-            if (overlay_->popup_open()) {
+            if (panel_.help_open) {
+                panel_.help_open = false;
+            } else if (overlay_->popup_open()) {
                 overlay_->close_popups();
             } else {
                 window_.request_close();
             }
             break;
-        case GLFW_KEY_TAB:
+        case KeyAction::kTogglePanel:
             panel_.collapsed = !panel_.collapsed;
             break;
-        case GLFW_KEY_G:
+        case KeyAction::kGouraud:
             panel_.draft.shading = engine::Shading::kGouraud;
             break;
-        case GLFW_KEY_P:
+        case KeyAction::kPhong:
             panel_.draft.shading = engine::Shading::kPhong;
             break;
-        case GLFW_KEY_SPACE:
+        case KeyAction::kToggleMotion:
             toggle_motion(t_);
             break;
-        case GLFW_KEY_R:
+        case KeyAction::kResetCamera:
             orbit_.reset();
             break;
-        case GLFW_KEY_C:
+        case KeyAction::kCycleView:
             panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 3);
             break;
-        case GLFW_KEY_F:
+        case KeyAction::kFrameModel:
             panel_.frame_model_requested = true;
             break;
-        case GLFW_KEY_F12:
+        case KeyAction::kScreenshot:
             panel_.screenshot_requested = true;
             break;
-        default:
+        case KeyAction::kToggleHelp:
+            panel_.help_open = !panel_.help_open;
             break;
     }
 }
