@@ -133,9 +133,11 @@ struct RenderedFigure {
     std::vector<engine::ImageRgba8> panels;
 };
 
-Result<std::vector<RenderedFigure>> render_figures(const FiguresOptions& o,
-                                                   const engine::Context& context) {
-    std::vector<std::vector<engine::SceneParams>> scenes;
+/// Each figure's panels as scenes, in the order of figures().
+using FigureScenes = std::vector<std::vector<engine::SceneParams>>;
+
+Result<FigureScenes> figure_scenes(const FiguresOptions& o) {
+    FigureScenes scenes;
     for (const Figure& figure : figures()) {
         scenes.emplace_back();
         for (const FigurePanel& panel : figure.panels) {
@@ -146,6 +148,12 @@ Result<std::vector<RenderedFigure>> render_figures(const FiguresOptions& o,
             scenes.back().push_back(*scene);
         }
     }
+    return scenes;
+}
+
+Result<std::vector<RenderedFigure>> render_figures(const FiguresOptions& o,
+                                                   const FigureScenes& scenes,
+                                                   const engine::Context& context) {
     auto renderer = engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm,
                                                       o.width, o.height, 1);
     if (!renderer) {
@@ -229,13 +237,17 @@ Result<size_t> run_figures(const FiguresOptions& o) {
     if (auto out = check_out_dir(o.out_dir); !out) {
         return std::unexpected(out.error());
     }
+    auto scenes = figure_scenes(o);
+    if (!scenes) {
+        return std::unexpected(scenes.error());
+    }
     engine::ContextOptions context_options;
     context_options.validation = o.validation;
     auto context = engine::Context::create(context_options);
     if (!context) {
         return std::unexpected(for_command_line(context.error()));
     }
-    auto rendered = render_figures(o, *context);
+    auto rendered = render_figures(o, *scenes, *context);
     if (!rendered) {
         return std::unexpected(rendered.error());
     }
