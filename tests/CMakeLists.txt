@@ -225,9 +225,11 @@ vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_te
                         TIMEOUT 120
   LABEL viewer
   SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
-          viewer/test_viewer_present.cpp viewer/test_viewer_edges.cpp
+          viewer/test_viewer_present.cpp viewer/test_viewer_edges.cpp viewer/test_viewer_help.cpp
+          ${PROJECT_SOURCE_DIR}/app/viewer/key_table.cpp
   LIBS nlohmann_json::nlohmann_json stb_headers
-  DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc")
+  DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"
+          VKSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(vkshade_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 add_dependencies(vkshade_viewer_tests vkshade_viewer)
 
@@ -398,3 +400,12 @@ add_test(NAME docs_commands_reports_stale_docs
           "${CMAKE_CURRENT_BINARY_DIR}/docs_stale_test_output")
 set_tests_properties(docs_commands_reports_stale_docs PROPERTIES
   FIXTURES_REQUIRED vkshade_install_parts LABELS cli ENVIRONMENT "${VKSHADE_GPU_ENV}" TIMEOUT 120)
+
+# `vkshade figures` (tests/figures/): every lecture figure, the sheet and figures.json from one run
+# on lavapipe with validation on; panels equal plain captures of their scene files; ambient alone
+# against the CPU reference; bad --out / --size refused.
+vkshade_test_executable(vkshade_figures_tests BINARY OUTPUT figures_test_output TIMEOUT 300
+  LABEL cli
+  SOURCES figures/test_figures.cpp
+  LIBS vkshade_test_support vkshade_app
+  DEFINES VKSHADE_FIGURE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes/figures")
