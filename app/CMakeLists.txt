@@ -6,12 +6,14 @@
 #   report   -> cli                           (vkshade report; runs report_plots.py)
 #   compare  -> cli                           (vkshade compare IMAGE.png)
 #   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
-#   cli      -> scene_io, common              (the flag table; --scene is read while parsing)
+#   cli      -> scene_io, params, common      (the flag table; --scene is read while parsing)
 #   scene_io -> common                        (OBJ files, scene files and their JSON)
+#   params   -> common                        (the scene parameter table: flags, keys, panel)
 #   common                                    (text parsers, the stop signal, install paths)
 #   docgen   -> cli                           (build-time tool: man page, bash completion)
 # and every part uses the engine's libraries (engine/CMakeLists.txt).
 add_subdirectory(common)
+add_subdirectory(params)
 add_subdirectory(scene_io)
 add_subdirectory(cli)
 add_subdirectory(capture)
@@ -23,7 +25,7 @@ add_subdirectory(docgen)
 
 # Everything the executable links, for the tests and fuzzers that drive the same code.
 add_library(vkshade_app INTERFACE)
-target_link_libraries(vkshade_app INTERFACE vkshade_common vkshade_scene_io vkshade_cli
+target_link_libraries(vkshade_app INTERFACE vkshade_common vkshade_params vkshade_scene_io vkshade_cli
                                             vkshade_capture vkshade_merge vkshade_report
                                             vkshade_bench
                                             vkshade_compare

@@ -103,6 +103,7 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_normal_matrix.cpp
     unit/test_reference_renderer.cpp
     unit/test_params.cpp
+    unit/test_param_table.cpp
     unit/test_options.cpp
     unit/test_scene_file.cpp
     unit/test_shard.cpp

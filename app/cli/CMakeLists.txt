@@ -5,7 +5,7 @@
 add_library(vkshade_cli STATIC options.cpp flag_table.cpp flag_setters.cpp flag_switches.cpp
                                shard_option.cpp input_names.cpp subcommands.cpp version.cpp
                                flag_docs.cpp man_page.cpp completion.cpp)
-target_link_libraries(vkshade_cli PUBLIC vkshade_scene_io vkshade_common vkshade_view CLI11::CLI11
+target_link_libraries(vkshade_cli PUBLIC vkshade_scene_io vkshade_params vkshade_common vkshade_view CLI11::CLI11
                                   PRIVATE vkshade_warnings)
 
 # The git commit for --version, written at every build (only rewritten when it changes, so

@@ -1,5 +1,7 @@
-// app/cli/flag_setters.cpp — the value flags' setters: each converts one flag's text into Options
-// with app/common/text.h, or returns the one-line kInvalidInput error that names the flag.
+// app/cli/flag_setters.cpp — the setters of the flags that are not one scene field: each converts
+// one flag's text into Options with app/common/text.h, or returns the one-line kInvalidInput error
+// that names the flag. A one-field scene flag's setter follows from the field's type
+// (app/cli/flag_table.cpp).
 #include "app/cli/flag_setters.h"
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 
 #include "app/common/json_text.h"
 #include "app/common/text.h"
+#include "engine/scene/enum_names.h"
 
 namespace app {
 
@@ -154,45 +157,19 @@ Result<void> set_present(const std::string& flag, const std::string& text, Optio
     return {};
 }
 
-Result<void> set_shading(const std::string& flag, const std::string& text, Options& o) {
-    const std::string name = lower(text);
-    if (name == "phong") {
-        o.scene.shading = engine::Shading::kPhong;
-    } else if (name == "gouraud") {
-        o.scene.shading = engine::Shading::kGouraud;
-    } else {
-        return engine::invalid_input(flag + ": unknown shading '" + text +
-                                     "' (expected phong or gouraud)");
-    }
-    return {};
-}
-
-Result<void> set_mistake(const std::string& flag, const std::string& text, Options& o) {
-    if (const auto mistake = engine::mistake_from_name(lower(text))) {
-        o.scene.mistake = *mistake;
-        return {};
-    }
-    std::string names;
-    for (const engine::Mistake mistake : engine::kAllMistakes) {
-        names += (names.empty() ? "" : ", ") + std::string(engine::to_string(mistake));
-    }
-    return engine::invalid_input(flag + ": unknown mistake '" + text + "' (expected one of " +
-                                 names + ")");
-}
-
 Result<void> set_mesh(const std::string& flag, const std::string& text, Options& o) {
     using engine::MeshKind;
     const std::string name = lower(text);
-    constexpr std::pair<std::string_view, MeshKind> kBuiltIn[] = {{"cube", MeshKind::kCube},
-                                                                  {"sphere", MeshKind::kSphere},
-                                                                  {"torus", MeshKind::kTorus},
-                                                                  {"plane", MeshKind::kPlane},
-                                                                  {"teapot", MeshKind::kTeapot}};
-    for (const auto& [builtin_name, kind] : kBuiltIn) {
-        if (name == builtin_name) {
+    std::string builtin;  // "cube, sphere, ..., teapot": every kind but an OBJ file
+    for (const auto& [kind, kind_name] : engine::enum_names<MeshKind>()) {
+        if (kind == MeshKind::kObj) {
+            continue;
+        }
+        if (name == kind_name) {
             o.scene.mesh.kind = kind;
             return {};
         }
+        builtin += (builtin.empty() ? "" : ", ") + std::string(kind_name);
     }
     if (name.size() > 4 && name.ends_with(".obj")) {
         // The path is stored in capture.json and --save-scene files, which are UTF-8: a path that
@@ -207,46 +184,8 @@ Result<void> set_mesh(const std::string& flag, const std::string& text, Options&
         o.scene.mesh.obj_path = text;
         return {};
     }
-    return engine::invalid_input(flag + ": unknown mesh '" + text +
-                                 "' (expected cube, sphere, torus, plane, teapot or a .obj file)");
-}
-
-Result<void> set_normals(const std::string& flag, const std::string& text, Options& o) {
-    using engine::NormalsMode;
-    const std::string name = lower(text);
-    for (const NormalsMode mode : {NormalsMode::kFile, NormalsMode::kSmooth, NormalsMode::kFlat}) {
-        if (name == engine::to_string(mode)) {
-            o.scene.mesh.normals = mode;
-            return {};
-        }
-    }
-    return engine::invalid_input(flag + ": unknown normals '" + text +
-                                 "' (expected file, smooth or flat)");
-}
-
-Result<void> set_up(const std::string& flag, const std::string& text, Options& o) {
-    using engine::UpAxis;
-    const std::string name = lower(text);
-    for (const UpAxis up : {UpAxis::kY, UpAxis::kZ}) {
-        if (name == engine::to_string(up)) {
-            o.scene.mesh.up = up;
-            return {};
-        }
-    }
-    return engine::invalid_input(flag + ": unknown up axis '" + text + "' (expected y or z)");
-}
-
-Result<void> set_materials(const std::string& flag, const std::string& text, Options& o) {
-    using engine::MaterialsMode;
-    const std::string name = lower(text);
-    for (const MaterialsMode mode : {MaterialsMode::kFile, MaterialsMode::kNone}) {
-        if (name == engine::to_string(mode)) {
-            o.scene.mtl.mode = mode;
-            return {};
-        }
-    }
-    return engine::invalid_input(flag + ": unknown materials '" + text +
-                                 "' (expected file or none)");
+    return engine::invalid_input(flag + ": unknown mesh '" + text + "' (expected " + builtin +
+                                 " or a .obj file)");
 }
 
 Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o) {

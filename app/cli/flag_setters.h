@@ -51,12 +51,7 @@ Setter fraction_in(float engine::view::ViewSettings::*field, double min, double 
                    bool min_allowed);
 engine::Result<void> set_vsync(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_present(const std::string& flag, const std::string& text, Options& o);
-engine::Result<void> set_shading(const std::string& flag, const std::string& text, Options& o);
-engine::Result<void> set_mistake(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_mesh(const std::string& flag, const std::string& text, Options& o);
-engine::Result<void> set_normals(const std::string& flag, const std::string& text, Options& o);
-engine::Result<void> set_up(const std::string& flag, const std::string& text, Options& o);
-engine::Result<void> set_materials(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_rotate(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_scale(const std::string& flag, const std::string& text, Options& o);

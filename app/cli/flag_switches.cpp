@@ -1,47 +1,56 @@
 // app/cli/flag_switches.cpp — the on/off switches (and the path options CLI11 stores directly):
 // they carry no text to convert, so they are not in the value flag table (app/cli/flag_table.h).
+// The scene's switches are the bool entries of the scene parameter table.
 #include "app/cli/flag_table.h"
+
+#include <variant>
+#include <vector>
+
+#include "app/params/scene_param_table.h"
 
 namespace app {
 
 using P = engine::Param;
 
-const char* switch_of(engine::Param param) {
-    switch (param) {
-        case P::kLightMoving:
-            return "--move-light";
-        case P::kDrawLamp:
-            return "--no-lamp";
-        case P::kSrgb:
-            return "--srgb";
-        case P::kFit:
-            return "--no-fit";
-        case P::kTwoSided:
-            return "--two-sided";
-        case P::kValidation:
-            return "--validation";
-        default:
-            return nullptr;
+namespace {
+
+/// The scene parameter table's switches, in its order.
+std::vector<const SceneParam*> scene_switches() {
+    std::vector<const SceneParam*> switches;
+    for (const SceneParam& entry : scene_params()) {
+        if (*entry.flag != '\0' && std::holds_alternative<FieldOf<bool>>(entry.field)) {
+            switches.push_back(&entry);
+        }
     }
+    return switches;
+}
+
+}  // namespace
+
+const char* switch_of(engine::Param param) {
+    if (param == P::kValidation) {
+        return "--validation";
+    }
+    for (const SceneParam* entry : scene_switches()) {
+        if (entry->param == param) {
+            return entry->flag;
+        }
+    }
+    return nullptr;
 }
 
 /// On/off flags write straight into Options: they carry no text to convert.
 void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
-    cli.add_flag("--move-light", o.scene.light.moving,
-                 "orbit the light: x = 1 + 2 sin(t), y = 1, z = 2 sin(t/2)")
-        ->group("Light");
-    cli.add_flag_callback(
-           "--no-lamp", [&o] { o.scene.light.draw_lamp = false; }, "do not draw the lamp cube")
-        ->group("Light");
-    cli.add_flag("--srgb", o.scene.srgb, "gamma-correct output instead of linear values in UNORM")
-        ->group("Output");
-    cli.add_flag("--two-sided", o.scene.two_sided,
-                 "draw back faces too, lit with the flipped normal (default: back faces culled)")
-        ->group("Mesh");
-    cli.add_flag_callback(
-           "--no-fit", [&o] { o.scene.mesh.fit = false; },
-           "keep an OBJ model's own position and size (default: centred, largest side 1)")
-        ->group("Mesh");
+    for (const SceneParam* entry : scene_switches()) {
+        bool& value = field_in<bool>(*entry, o.scene);
+        if (entry->switch_clears) {
+            cli.add_flag_callback(
+                   entry->flag, [&value] { value = false; }, entry->help)
+                ->group(entry->group);
+        } else {
+            cli.add_flag(entry->flag, value, entry->help)->group(entry->group);
+        }
+    }
     cli.add_option("--scene", o.scene_file,
                    "read a scene file (or a capture.json) first; the other flags override it")
         ->type_name("FILE.json")
@@ -68,20 +77,10 @@ void add_switches(CLI::App& cli, Options& o, bool& list_gpus) {
 }
 
 void reapply_scene_switches(const CLI::App& cli, engine::SceneParams& scene) {
-    if (cli.count("--move-light") > 0) {
-        scene.light.moving = true;
-    }
-    if (cli.count("--no-lamp") > 0) {
-        scene.light.draw_lamp = false;
-    }
-    if (cli.count("--srgb") > 0) {
-        scene.srgb = true;
-    }
-    if (cli.count("--no-fit") > 0) {
-        scene.mesh.fit = false;
-    }
-    if (cli.count("--two-sided") > 0) {
-        scene.two_sided = true;
+    for (const SceneParam* entry : scene_switches()) {
+        if (cli.count(entry->flag) > 0) {
+            field_in<bool>(*entry, scene) = !entry->switch_clears;
+        }
     }
 }
 

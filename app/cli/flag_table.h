@@ -1,5 +1,6 @@
 // app/cli/flag_table.h — the command line's flags as a table: each value flag's name, help,
-// default and setter, in the groups --help shows, and the on/off switches.
+// default and setter, in the groups --help shows, and the on/off switches. The scene's flags come
+// from the scene parameter table (app/params/scene_param_table.h).
 //
 // A setter converts a flag's text with app/common/text.h into Options, or returns the one-line
 // kInvalidInput error that names the flag. app/cli/options.cpp runs the table through CLI11.
@@ -23,7 +24,7 @@ using Setter = std::function<engine::Result<void>(const std::string& flag, const
 
 struct ValueFlag {
     const char* name;
-    const char* value_name;
+    std::string value_name;
     std::string help;
     std::string default_text;  ///< shown in --help; empty for flags with no default value
     Setter apply;
@@ -39,8 +40,9 @@ struct FlagGroup {
 /// Every value flag, in the groups and order --help lists them.
 std::vector<FlagGroup> value_flag_groups();
 
-/// The switch that sets `param` (--move-light, --no-lamp, --srgb, --no-fit, --validation), or
-/// nullptr: switches carry no value, so they are not in value_flag_groups().
+/// The switch that sets `param` (--move-light, --no-lamp, --srgb, --no-fit, --two-sided: the
+/// scene parameter table's switches; --validation), or nullptr: switches carry no value, so they
+/// are not in value_flag_groups().
 const char* switch_of(engine::Param param);
 
 /// Adds the on/off switches (and the path options CLI11 stores directly) to `cli`, writing into

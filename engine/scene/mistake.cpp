@@ -1,41 +1,18 @@
-// engine/scene/mistake.cpp — the mistakes' names and descriptions (engine/scene/mistake.h).
+// engine/scene/mistake.cpp — the mistakes' names (engine/scene/enum_names.h) and descriptions
+// (engine/scene/mistake.h).
 #include "engine/scene/mistake.h"
 
+#include "engine/scene/enum_names.h"
 #include "engine/scene/scene_params.h"
 
 namespace engine {
 
 const char* to_string(Mistake mistake) {
-    switch (mistake) {
-        case Mistake::kNone:
-            return "none";
-        case Mistake::kModelMatrixNormals:
-            return "model-matrix-normals";
-        case Mistake::kNoRenormalize:
-            return "no-renormalize";
-        case Mistake::kUnclampedDiffuse:
-            return "unclamped-diffuse";
-        case Mistake::kSpecularBehind:
-            return "specular-behind";
-        case Mistake::kReflectSign:
-            return "reflect-sign";
-        case Mistake::kSpecularAtVertices:
-            return "gouraud-specular-only-vertices";
-        case Mistake::kGammaTwice:
-            return "gamma-twice";
-        case Mistake::kViewSpaceMix:
-            return "view-space-mix";
-    }
-    return "?";
+    return name_of(mistake);
 }
 
 std::optional<Mistake> mistake_from_name(std::string_view name) {
-    for (const Mistake mistake : kAllMistakes) {
-        if (name == to_string(mistake)) {
-            return mistake;
-        }
-    }
-    return std::nullopt;
+    return value_named<Mistake>(name);
 }
 
 const char* describe(Mistake mistake) {

@@ -1,10 +1,13 @@
-// engine/scene/scene_params.cpp — validation of SceneParams, the moving light, and enum names.
+// engine/scene/scene_params.cpp — validation of SceneParams, the moving light, and the enums'
+// names (read from engine/scene/enum_names.h).
 //
 // validate() is the one gate between user input (flags, scene file, GUI) and the GPU. Its errors
 // name the parameter as an engine::Param with the rule it broke and the bound it crossed; each
 // front end words that for its user (a flag, a scene-file key). The bounds (limits:: in the header)
 // are what keeps every value the GPU receives finite in float.
 #include "engine/scene/scene_params.h"
+
+#include "engine/scene/enum_names.h"
 
 #include <glm/geometric.hpp>
 
@@ -240,63 +243,23 @@ glm::dvec3 light_position_at(const Light& light, double t) {
 }
 
 const char* to_string(Shading shading) {
-    switch (shading) {
-        case Shading::kPhong:
-            return "phong";
-        case Shading::kGouraud:
-            return "gouraud";
-    }
-    return "unknown";
+    return name_of(shading);
 }
 
 const char* to_string(MeshKind kind) {
-    switch (kind) {
-        case MeshKind::kCube:
-            return "cube";
-        case MeshKind::kSphere:
-            return "sphere";
-        case MeshKind::kTorus:
-            return "torus";
-        case MeshKind::kPlane:
-            return "plane";
-        case MeshKind::kObj:
-            return "obj";
-        case MeshKind::kTeapot:
-            return "teapot";
-    }
-    return "unknown";
+    return name_of(kind);
 }
 
 const char* to_string(NormalsMode mode) {
-    switch (mode) {
-        case NormalsMode::kFile:
-            return "file";
-        case NormalsMode::kSmooth:
-            return "smooth";
-        case NormalsMode::kFlat:
-            return "flat";
-    }
-    return "unknown";
+    return name_of(mode);
 }
 
 const char* to_string(UpAxis up) {
-    switch (up) {
-        case UpAxis::kY:
-            return "y";
-        case UpAxis::kZ:
-            return "z";
-    }
-    return "unknown";
+    return name_of(up);
 }
 
 const char* to_string(MaterialsMode mode) {
-    switch (mode) {
-        case MaterialsMode::kFile:
-            return "file";
-        case MaterialsMode::kNone:
-            return "none";
-    }
-    return "unknown";
+    return name_of(mode);
 }
 
 }  // namespace engine
