@@ -7,7 +7,7 @@
 #   compare  -> cli                           (vkshade compare IMAGE.png)
 #   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
 #   cli      -> scene_io, params, common      (the flag table; --scene is read while parsing)
-#   scene_io -> common                        (OBJ files, scene files and their JSON)
+#   scene_io -> params, common                (OBJ files, scene files and their JSON)
 #   params   -> common                        (the scene parameter table: flags, keys, panel)
 #   common                                    (text parsers, the stop signal, install paths)
 #   docgen   -> cli                           (build-time tool: man page, bash completion)

@@ -1,9 +1,10 @@
-// app/scene_io/scene_schema.h — the one table of scene-file keys: each key's path, the parameter it
-// sets, and how it is read from and written to JSON.
+// app/scene_io/scene_schema.h — the scene-file keys: each key's path, the parameter it sets, and how
+// it is read from and written to JSON, generated from the scene parameter table
+// (app/params/scene_param_table.h).
 //
 // Reading (app/scene_io/scene_file.cpp) and writing (app/scene_io/scene_json.cpp) both walk this
 // table, so a key cannot be written and not read, or read with another type than it is written
-// with. Enumerations are spelled by engine::to_string, as the command line spells them.
+// with. Enumerations are spelled by engine/scene/enum_names.h, as the command line spells them.
 #pragma once
 
 #include <nlohmann/json.hpp>
