@@ -16,6 +16,7 @@ add_library(vkshade_viewer MODULE
   panel.cpp
   panel_cache.cpp
   panel_sections.cpp
+  panel_params.cpp
   widget_rects.cpp
   frame_stats.cpp
   file_actions.cpp

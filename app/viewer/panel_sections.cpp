@@ -1,4 +1,5 @@
-// app/viewer/panel_sections.cpp — the controls of each panel section.
+// app/viewer/panel_sections.cpp — the controls of each panel section: the layout, with the scalar
+// controls drawn from the scene parameter table (app/viewer/panel_params.h).
 #include "app/viewer/panel_sections.h"
 
 #include <imgui.h>
@@ -8,14 +9,12 @@
 #include <cstdio>
 #include <string>
 
+#include "app/viewer/panel_params.h"
+#include "engine/scene/enum_names.h"
+
 namespace viewer::sections {
 
 namespace {
-
-bool slider(const char* label, double& value, double lo, double hi, const char* format,
-            ImGuiSliderFlags flags = 0) {
-    return ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &lo, &hi, format, flags);
-}
 
 /// A colour with three value fields and a picker; `rects` checks that "1.000" fits each field.
 /// Returns whether it was edited.
@@ -71,27 +70,6 @@ bool drag3(const char* label, glm::dvec3& v, float speed) {
                               "%.2f");
 }
 
-const ImVec4 kErrorColor(1.0f, 0.35f, 0.3f, 1.0f);
-
-/// After the control of `param`: the value the viewer refused for it (the control shows its last
-/// good value again), as a red frame around the control and the reason in red right under it.
-void refusal_at(PanelState& s, engine::Param param, WidgetRects& rects) {
-    if (s.refused.param != param || s.refused.message.empty()) {
-        return;
-    }
-    // The item's frame, without its label (the label column is right of CalcItemWidth).
-    const ImVec2 min = ImGui::GetItemRectMin();
-    ImVec2 max = ImGui::GetItemRectMax();
-    max.x = std::min(max.x, min.x + ImGui::CalcItemWidth());
-    ImGui::GetWindowDrawList()->AddRect(min, max, ImGui::GetColorU32(kErrorColor), 0.0f, 0, 2.0f);
-    rects.note("refused_field");
-    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-    ImGui::TextWrapped("%s", s.refused.message.c_str());
-    ImGui::PopStyleColor();
-    rects.note("refused_message");
-    s.refused_shown = true;
-}
-
 /// A combo of `count` choices named by `names`, noted for the tests as `id` and `id`_0, _1, ...;
 /// returns whether `value` changed.
 template <typename Enum>
@@ -119,7 +97,7 @@ bool enum_combo(const char* label, const char* id, Enum& value, const Enum* choi
 }
 
 /// An OBJ model's own settings (the flags --up, --normals, --crease-angle).
-void obj_settings(engine::MeshParams& m, PanelState& s, WidgetRects& rects) {
+void obj_settings(engine::MeshParams& m, ParamControls& controls, WidgetRects& rects) {
     static constexpr engine::UpAxis kUps[] = {engine::UpAxis::kY, engine::UpAxis::kZ};
     static constexpr const char* kUpNames[] = {"+Y (as drawn)", "+Z (turned to +Y)"};
     enum_combo("up axis", "obj_up", m.up, kUps, kUpNames, 2, rects);
@@ -128,10 +106,8 @@ void obj_settings(engine::MeshParams& m, PanelState& s, WidgetRects& rects) {
     static constexpr const char* kModeNames[] = {"file (else smooth)", "smooth", "flat"};
     enum_combo("normals", "obj_normals", m.normals, kModes, kModeNames, 3, rects);
     ImGui::BeginDisabled(m.normals == engine::NormalsMode::kFlat);
-    slider("crease angle", m.crease_angle_deg, 0.0, 180.0, "%.1f deg");
+    controls.draw(engine::Param::kCreaseAngle);
     ImGui::EndDisabled();
-    rects.note("obj_crease");
-    refusal_at(s, engine::Param::kCreaseAngle, rects);
 }
 
 }  // namespace
@@ -176,60 +152,46 @@ void view(PanelState& s, WidgetRects& rects) {
                            ImGuiSliderFlags_Logarithmic);
         rects.note("diff_scale");
     }
-    ImGui::Checkbox("sRGB output", &s.draft.srgb);
-    rects.note("srgb");
+    ParamControls controls(s, rects, "Output");
+    controls.draw(engine::Param::kSrgb);
     ImGui::SameLine();  // one row for both, so the mistake combo below adds none to the panel
-    ImGui::Checkbox("two-sided lighting", &s.draft.two_sided);
-    rects.note("two_sided");
+    controls.draw(engine::Param::kTwoSided);
     // A classic student mistake drawn on purpose (--mistake); its tooltip says what it does.
     // HeightLarge: all nine names in view, none behind a scroll bar.
     if (ImGui::BeginCombo("mistake", engine::to_string(s.draft.mistake),
                           ImGuiComboFlags_HeightLarge)) {
-        for (const engine::Mistake mistake : engine::kAllMistakes) {
-            if (ImGui::Selectable(engine::to_string(mistake), mistake == s.draft.mistake)) {
+        for (const auto& [mistake, name] : engine::enum_names<engine::Mistake>()) {
+            if (ImGui::Selectable(name, mistake == s.draft.mistake)) {
                 s.draft.mistake = mistake;
             }
             if (ImGui::IsItemHovered()) {
                 ImGui::SetTooltip("%s", engine::describe(mistake));
             }
             if (rects.enabled()) {
-                rects.note(std::string("mistake_item_") + engine::to_string(mistake));
+                rects.note(std::string("mistake_item_") + name);
             }
         }
         ImGui::EndCombo();
     }
     rects.note("mistake");
+    controls.draw_rest();
 }
 
 void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
-    engine::Material& m = s.draft.material;
     // Edited here, a value wins over an OBJ's materials, as the flag does on the command line.
     engine::MtlUse& mtl = s.draft.mtl;
-    slider("ambient", m.ambient, 0.0, 1.0, "%.3f");
-    rects.note("ambient");
-    refusal_at(s, engine::Param::kAmbient, rects);
-    slider("diffuse", m.diffuse, 0.0, 1.0, "%.3f");
-    rects.note("diffuse");
-    refusal_at(s, engine::Param::kDiffuse, rects);
-    mtl.scene_specular = slider("specular", m.specular, 0.0, 1.0, "%.3f") || mtl.scene_specular;
-    rects.note("specular");
-    refusal_at(s, engine::Param::kSpecular, rects);
-    // Logarithmic: 1..1024 spans three decades evenly. Ctrl+click types any value; validation
-    // refuses what the flag would refuse.
-    mtl.scene_shininess = slider("shininess", m.shininess, 1.0, 1024.0, "%.1f",
-                                 ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat) ||
-                          mtl.scene_shininess;
-    rects.note("shininess");
-    refusal_at(s, engine::Param::kShininess, rects);
-    if (ImGui::IsItemHovered()) {
-        ImGui::SetTooltip("Ctrl+click to type a value");
-    }
+    ParamControls controls(s, rects, "Material");
+    controls.draw(engine::Param::kAmbient);
+    controls.draw(engine::Param::kDiffuse);
+    mtl.scene_specular = controls.draw(engine::Param::kSpecular) || mtl.scene_specular;
+    mtl.scene_shininess = controls.draw(engine::Param::kShininess) || mtl.scene_shininess;
     mtl.scene_color =
         color_edit("object", "object_color", s.draft.object_color, rects) || mtl.scene_color;
     refusal_at(s, engine::Param::kObjectColor, rects);
     if (info.mesh_parts != nullptr && !info.mesh_parts->empty()) {
         mesh_materials(s, *info.mesh_parts, rects);
     }
+    controls.draw_rest();
 }
 
 void light(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
@@ -247,18 +209,14 @@ void light(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     }
     rects.note("light_pos");
     refusal_at(s, engine::Param::kLightPos, rects);
-    ImGui::Checkbox("moving light (Space)", &l.moving);
-    rects.note("moving");
-    slider("speed", l.speed, 0.0, 5.0, "%.2f");
-    rects.note("speed");
-    refusal_at(s, engine::Param::kLightSpeed, rects);
-    ImGui::Checkbox("lamp", &l.draw_lamp);
-    rects.note("lamp");
-    ImGui::SameLine();
+    ParamControls controls(s, rects, "Light");
+    controls.draw(engine::Param::kLightMoving);
+    controls.draw(engine::Param::kLightSpeed);
+    controls.draw(engine::Param::kDrawLamp);
+    ImGui::SameLine();  // the lamp's size right of its checkbox, to the panel's edge
     ImGui::SetNextItemWidth(-FLT_MIN);
-    slider("##lamp_size", l.lamp_size, 0.01, 1.0, "size %.2f", ImGuiSliderFlags_Logarithmic);
-    rects.note("lamp_size", "size 0.20");
-    refusal_at(s, engine::Param::kLampSize, rects);
+    controls.draw(engine::Param::kLampSize);
+    controls.draw_rest();
 }
 
 void camera(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
@@ -272,23 +230,22 @@ void camera(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     if (edited) {
         s.camera_request = shown;
     }
-    slider("fov", s.draft.camera.fov_deg, 1.0, 179.0, "%.1f deg");
-    rects.note("fov");
-    refusal_at(s, engine::Param::kFov, rects);
+    ParamControls controls(s, rects, "Camera and transform");
+    controls.draw(engine::Param::kFov);
     if (ImGui::Button("reset camera (R)")) {
         s.reset_camera_requested = true;
     }
     rects.note("camera_reset");
+    // The object's rotation is an OBJ model's control (mesh section, object_transform()).
+    controls.draw_rest({engine::Param::kRotateAngle});
 }
 
 namespace {
 
 /// The object's rotation and scale (--rotate, --scale) and "frame the model".
-void object_transform(PanelState& s, WidgetRects& rects) {
+void object_transform(PanelState& s, ParamControls& controls, WidgetRects& rects) {
     engine::Transform& t = s.draft.transform;
-    slider("rotate", t.rotate_deg, -180.0, 180.0, "%.1f deg");
-    rects.note("rotate");
-    refusal_at(s, engine::Param::kRotateAngle, rects);
+    controls.draw(engine::Param::kRotateAngle);
     drag3("about axis", t.rotate_axis, 0.01f);
     rects.note("rotate_axis");
     refusal_at(s, engine::Param::kRotateAxis, rects);
@@ -329,19 +286,15 @@ void mesh(PanelState& s, WidgetRects& rects) {
         ImGui::EndCombo();
     }
     rects.note("mesh");
+    ParamControls controls(s, rects, "Mesh");
     if (m.kind == engine::MeshKind::kSphere) {
-        ImGui::SliderInt("rings", &m.sphere_rings, 2, 128);
-        refusal_at(s, engine::Param::kSphereRings, rects);
-        ImGui::SliderInt("segments", &m.sphere_segments, 3, 256);
-        refusal_at(s, engine::Param::kSphereSegments, rects);
+        controls.draw(engine::Param::kSphereRings);
+        controls.draw(engine::Param::kSphereSegments);
     } else if (m.kind == engine::MeshKind::kTorus) {
-        ImGui::SliderInt("rings", &m.torus_rings, 3, 256);
-        refusal_at(s, engine::Param::kTorusRings, rects);
-        ImGui::SliderInt("segments", &m.torus_segments, 3, 128);
-        refusal_at(s, engine::Param::kTorusSegments, rects);
+        controls.draw(engine::Param::kTorusRings);
+        controls.draw(engine::Param::kTorusSegments);
     } else if (m.kind == engine::MeshKind::kTeapot) {
-        ImGui::SliderInt("segments", &m.teapot_segments, 1, 64);
-        refusal_at(s, engine::Param::kTeapotSegments, rects);
+        controls.draw(engine::Param::kTeapotSegments);
     }
     const char* hint = "OBJ file (or drop one)";
     const float button =
@@ -359,8 +312,8 @@ void mesh(PanelState& s, WidgetRects& rects) {
     }
     rects.note("obj_load");
     if (m.kind == engine::MeshKind::kObj) {  // what an imported model may need fixed
-        obj_settings(m, s, rects);
-        object_transform(s, rects);
+        obj_settings(m, controls, rects);
+        object_transform(s, controls, rects);
     }
 }
 
