@@ -46,7 +46,7 @@ using Field = std::variant<std::monostate, FieldOf<double>, FieldOf<int>, FieldO
                            FieldOf<glm::dvec3>, FieldOf<bool>, ChoiceField>;
 
 /// `params.a.b` for a member path &SceneParams::a, &A::b: field<&SceneParams::light,
-/// &engine::Light::lamp_size>().
+/// &engine::Light::speed>().
 template <auto... Path>
 constexpr auto field() {
     using T = std::remove_cvref_t<decltype((std::declval<engine::SceneParams&>().*....*Path))>;
@@ -92,14 +92,14 @@ struct SceneParam {
     Field field;
     /// The --help group, also the panel section the control belongs to ("Material").
     const char* group = "";
-    /// The command-line flag ("--lamp-size"); a switch for a bool field; "" for none. With
+    /// The command-line flag ("--light-speed"); a switch for a bool field; "" for none. With
     /// `custom_flag` the front end supplies the flag's setter (a flag that sets several fields).
     const char* flag = "";
     const char* value_name = "";  ///< the flag's value in --help ("S"); "" lists a choice's names
     std::string help = {};        ///< the flag's --help text
     bool custom_flag = false;
     bool switch_clears = false;  ///< the switch sets false ("--no-lamp")
-    const char* key = "";        ///< the scene-file key ("light.lamp_size"); "" for none
+    const char* key = "";        ///< the scene-file key ("light.speed"); "" for none
     PanelControl panel = {};
     /// The symbol of the lighting formula (docs/lighting.md), shown as the control's tooltip:
     /// "k_a", "n"; "" for none.

@@ -1,0 +1,17 @@
+// app/params/scene_param_entries.h — the scene parameter table's entries, one function per --help
+// group (app/params/scene_param_table.cpp puts them together). Internal to app/params.
+#pragma once
+
+#include <vector>
+
+#include "app/params/scene_param_table.h"
+
+namespace app::entries {
+
+std::vector<SceneParam> output_params();    ///< the image (app/params/scene_entries_mesh.cpp)
+std::vector<SceneParam> mesh_params();      ///< the object and its mesh
+std::vector<SceneParam> material_params();  ///< the material (app/params/scene_entries_light.cpp)
+std::vector<SceneParam> light_params();
+std::vector<SceneParam> camera_params();  ///< the camera and the object's transform
+
+}  // namespace app::entries
