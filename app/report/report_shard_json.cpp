@@ -7,6 +7,8 @@
 #include <memory>
 #include <optional>
 
+#include "engine/scene/enum_names.h"
+
 namespace app {
 namespace {
 
@@ -90,8 +92,9 @@ class Fields {
 };
 
 engine::Shading shading_named(const std::string& name, bool& ok) {
-    ok = ok && (name == "phong" || name == "gouraud");
-    return name == "gouraud" ? engine::Shading::kGouraud : engine::Shading::kPhong;
+    const auto shading = engine::value_named<engine::Shading>(name);
+    ok = ok && shading.has_value();
+    return shading.value_or(engine::Shading::kPhong);
 }
 
 json case_json(const CaseResult& c) {

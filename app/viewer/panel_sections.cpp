@@ -262,22 +262,22 @@ void object_transform(PanelState& s, ParamControls& controls, WidgetRects& rects
 
 void mesh(PanelState& s, WidgetRects& rects) {
     engine::MeshParams& m = s.draft.mesh;
-    static constexpr engine::MeshKind kKinds[] = {
-        engine::MeshKind::kCube, engine::MeshKind::kSphere, engine::MeshKind::kTorus,
-        engine::MeshKind::kPlane, engine::MeshKind::kTeapot};
     // "##kind": the label must differ from the "mesh" header's, or ImGui gives both one ID and
     // the combo never opens.
     ImGui::SetNextItemWidth(-FLT_MIN);
     if (ImGui::BeginCombo("##mesh_kind", m.kind == engine::MeshKind::kObj
                                              ? "OBJ file"
                                              : engine::to_string(m.kind))) {
-        for (engine::MeshKind kind : kKinds) {
-            if (ImGui::Selectable(engine::to_string(kind), kind == m.kind)) {
+        for (const auto& [kind, name] : engine::enum_names<engine::MeshKind>()) {
+            if (kind == engine::MeshKind::kObj) {
+                continue;  // an OBJ file is loaded by its path, below
+            }
+            if (ImGui::Selectable(name, kind == m.kind)) {
                 m.kind = kind;
                 s.first_view_requested = kind;
             }
             if (rects.enabled()) {
-                rects.note(std::string("mesh_item_") + engine::to_string(kind));
+                rects.note(std::string("mesh_item_") + name);
             }
         }
         if (m.kind == engine::MeshKind::kObj) {
