@@ -193,10 +193,12 @@ vkshade_test_executable(vkshade_scene_tests BINARY OUTPUT scene_test_output TIME
   LIBS vkshade_test_support vkshade_app stb_headers nlohmann_json::nlohmann_json
   DEFINES VKSHADE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
-# The compare views the viewer shows (split, difference, sRGB), rendered headless (engine/view/).
+# The compare views the viewer shows (split, difference, pair, sRGB), rendered headless
+# (engine/view/).
 vkshade_test_executable(vkshade_view_tests OUTPUT view_test_output TIMEOUT 300
   LABEL gpu
   SOURCES support/gpu_fixture.cpp viewer/test_compare_view.cpp viewer/test_capture_views.cpp
+          viewer/test_pair_view.cpp
   LIBS vkshade_app vkshade_view stb_headers)
 
 # `vkshade compare` (tests/compare/): PNG decoding of every format, the shared metric and its pass

@@ -84,9 +84,11 @@ Result<void> set_view(const std::string& flag, const std::string& text, Options&
         o.view.mode = ViewMode::kSplit;
     } else if (name == "diff" || name == "difference") {
         o.view.mode = ViewMode::kDifference;
+    } else if (name == "pair") {
+        o.view.mode = ViewMode::kPair;
     } else {
         return engine::invalid_input(flag + ": unknown view '" + text +
-                                     "' (expected single, split or diff)");
+                                     "' (expected single, split, diff or pair)");
     }
     return {};
 }

@@ -155,6 +155,9 @@ void view(PanelState& s, WidgetRects& rects) {
     ImGui::SameLine();
     ImGui::RadioButton("diff", &mode, 2);
     rects.note("view_difference");
+    ImGui::SameLine();
+    ImGui::RadioButton("pair", &mode, 3);
+    rects.note("view_pair");
     s.view.mode = static_cast<ViewMode>(mode);
     // Split and difference show both modes: the choice of one means nothing there.
     const bool compare = s.view.mode != ViewMode::kSingle;
@@ -166,7 +169,7 @@ void view(PanelState& s, WidgetRects& rects) {
     ImGui::EndDisabled();
     rects.note("gouraud");
     if (compare && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-        ImGui::SetTooltip("split and diff show Phong and Gouraud together");
+        ImGui::SetTooltip("split, diff and pair show Phong and Gouraud together");
     }
     if (s.view.mode == ViewMode::kSplit) {
         ImGui::SliderFloat("split at", &s.view.split, 0.0f, 1.0f, "%.2f");

@@ -473,6 +473,8 @@ const char* Viewer::title() const {
             return "vkshade - Phong | Gouraud";
         case ViewMode::kDifference:
             return "vkshade - |Phong - Gouraud|";
+        case ViewMode::kPair:
+            return "vkshade - Phong and Gouraud side by side";
         case ViewMode::kSingle:
             break;
     }

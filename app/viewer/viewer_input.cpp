@@ -45,7 +45,8 @@ void Viewer::handle_key(int key) {
             orbit_.reset();
             break;
         case GLFW_KEY_C:
-            panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 3);
+            // single, split, diff, pair, single again.
+            panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 4);
             break;
         case GLFW_KEY_F:
             panel_.frame_model_requested = true;

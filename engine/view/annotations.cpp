@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include "engine/view/pair_layout.h"
+
 namespace engine::view {
 
 namespace {
@@ -132,7 +134,50 @@ void difference_annotations(const ViewSettings& s, uint32_t width, uint32_t heig
     }
 }
 
+void pair_annotations(uint32_t width, uint32_t height, int scale, AnnotationBlock& block) {
+    Writer w(block, scale);
+    const PairLayout layout = pair_layout(width, height);
+    // Centred under each image, in the black bar below it.
+    const int y = layout.left.y1 + 4 * scale;
+    const auto under = [&](const PixelRect& image, std::string_view text) {
+        w.add((image.x0 + image.x1 - w.width_of(text)) / 2, y, text);
+    };
+    under(layout.left, "Phong");
+    under(layout.right, "Gouraud");
+}
+
+/// The region a view's annotations need, in font pixels (annotation_scale divides by these):
+/// split: "Phong", the line and "Gouraud" with their margins on each side of a middle line;
+/// difference: the scale's box (150 wide, 36 high) and its margins; pair: "Gouraud" and its
+/// margins in each half, and a bar below the images (a quarter of the height) that holds the
+/// label and its margin.
+struct Footprint {
+    int width = 1, height = 1;
+};
+Footprint footprint(ViewMode mode) {
+    switch (mode) {
+        case ViewMode::kSplit:
+            return {92, 12};
+        case ViewMode::kDifference:
+            return {174, 44};
+        case ViewMode::kPair:
+            return {100, 48};
+        case ViewMode::kSingle:
+            break;
+    }
+    return {1, 1};
+}
+
 }  // namespace
+
+int annotation_scale(const ViewSettings& settings, uint32_t width, uint32_t height) {
+    constexpr double kImagePixelsPerFontPixel = 150.0;
+    const int by_height = std::max(2, int(std::lround(double(height) / kImagePixelsPerFontPixel)));
+    const int by_monitor = int(std::lround(2.0 * double(settings.ui_scale)));
+    const Footprint need = footprint(settings.mode);
+    const int fits = std::min(int(width) / need.width, int(height) / need.height);
+    return std::max(1, std::min(std::max(by_height, by_monitor), fits));
+}
 
 const char* to_string(ViewMode mode) {
     switch (mode) {
@@ -142,6 +187,8 @@ const char* to_string(ViewMode mode) {
             return "split";
         case ViewMode::kDifference:
             return "difference";
+        case ViewMode::kPair:
+            return "pair";
     }
     return "single";
 }
@@ -151,13 +198,15 @@ AnnotationBlock annotate(const ViewSettings& settings, uint32_t width, uint32_t 
     for (size_t i = 0; i < kFontRows.size(); ++i) {
         block.font[i / 4] |= uint32_t{kFontRows[i]} << (8 * (i % 4));
     }
-    const int scale = std::max(1, int(std::lround(2.0f * settings.ui_scale)));
+    const int scale = annotation_scale(settings, width, height);
     block.misc[1] = scale;
     block.misc[2] = block.misc[3] = -1;  // no line
     if (settings.mode == ViewMode::kSplit) {
         split_annotations(settings, width, height, scale, block);
     } else if (settings.mode == ViewMode::kDifference) {
         difference_annotations(settings, width, height, scale, block);
+    } else if (settings.mode == ViewMode::kPair) {
+        pair_annotations(width, height, scale, block);
     }
     return block;
 }

@@ -1,6 +1,7 @@
 // engine/view/annotations.h — what the compare views draw over the images: the split line with
-// "Phong" and "Gouraud" beside it, or the heat map's colour scale with its numbers, laid out in
-// pixels of the view region.
+// "Phong" and "Gouraud" beside it, the pair view's "Phong" and "Gouraud" under its two images, or
+// the heat map's colour scale with its numbers, laid out in pixels of the view region, at a scale
+// that grows with the region's height (annotation_scale; the rule is in docs/views.md).
 //
 // The composite shader (shaders/composite.frag) draws them with the 5×8 font this block carries, so
 // the viewer and a headless render of the same view show the same pixels with no font file and no
@@ -47,6 +48,12 @@ struct AnnotationBlock {
 static_assert(sizeof(AnnotationBlock) ==
                   16 * kMaxLabels + kMaxTextBytes + 48 + kGlyphs.size() * kGlyphHeight,
               "must match composite.frag's Annotations block");
+
+/// Screen pixels per font pixel of the labels, the split line's width (at least 2) and the
+/// colour scale in a view region of `width` × `height`: max(2, round(height / 150)), at least
+/// round(2 · ui_scale), at most what lets the view's widest annotation fit the region (never
+/// below 1).
+int annotation_scale(const ViewSettings& settings, uint32_t width, uint32_t height);
 
 /// The annotations of `settings` in a view region of `width` × `height` pixels. Every label lies
 /// inside the region when the region is large enough to hold it (the numbers of a 300 px wide

@@ -3,12 +3,25 @@
 
 #include <utility>
 
+#include "engine/view/pair_layout.h"
+
 namespace engine::view {
 
 namespace {
 
 SceneParams with_shading(SceneParams p, Shading shading) {
     p.shading = shading;
+    return p;
+}
+
+/// The scene as each image of `settings`' view draws it: the pair view's images are
+/// pair_layout's size (and so its aspect), the others the whole region.
+SceneParams as_drawn(SceneParams p, const ViewSettings& settings) {
+    if (settings.mode == ViewMode::kPair) {
+        const PairLayout pair = pair_layout(p.width, p.height);
+        p.width = pair.image_width;
+        p.height = pair.image_height;
+    }
     return p;
 }
 
@@ -56,10 +69,11 @@ Result<void> CompareView::prepare(const SceneParams& params, const ViewSettings&
     if (!compares(settings)) {
         return renderer_.prepare(params, t);
     }
-    if (auto phong = renderer_.prepare(with_shading(params, Shading::kPhong), t); !phong) {
+    const SceneParams drawn = as_drawn(params, settings);
+    if (auto phong = renderer_.prepare(with_shading(drawn, Shading::kPhong), t); !phong) {
         return phong;
     }
-    return renderer_.prepare(with_shading(params, Shading::kGouraud), t);
+    return renderer_.prepare(with_shading(drawn, Shading::kGouraud), t);
 }
 
 Result<void> CompareView::ensure_targets(uint32_t slot, VkExtent2D extent, bool both) {
@@ -95,11 +109,12 @@ Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
                                         const SceneParams& params, const ViewSettings& settings,
                                         double t) {
     const bool both = compares(settings);
-    if (auto ready = ensure_targets(slot, {params.width, params.height}, both); !ready) {
+    const SceneParams drawn = as_drawn(params, settings);
+    const VkExtent2D extent{drawn.width, drawn.height};
+    if (auto ready = ensure_targets(slot, extent, both); !ready) {
         return ready;
     }
     SlotTargets& targets = slots_[slot];
-    const VkExtent2D extent{params.width, params.height};
     if (!both) {
         if (auto ready = renderer_.prepare(params, t); !ready) {
             return ready;
@@ -108,8 +123,8 @@ Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
         return {};
     }
     // Both draws write the same uniforms into the slot's buffer (only the pipeline differs).
-    const SceneParams phong = with_shading(params, Shading::kPhong);
-    const SceneParams gouraud = with_shading(params, Shading::kGouraud);
+    const SceneParams phong = with_shading(drawn, Shading::kPhong);
+    const SceneParams gouraud = with_shading(drawn, Shading::kGouraud);
     if (auto ready = renderer_.prepare(phong, t); !ready) {
         return ready;
     }

@@ -1,5 +1,5 @@
-// engine/view/compare_view.h — the views that need float scene images: split, difference, and the
-// single view with sRGB encoding.
+// engine/view/compare_view.h — the views that need float scene images: split, difference, pair,
+// and the single view with sRGB encoding.
 //
 // CompareView owns everything those views need and nothing the plain single view uses: a float
 // scene render pass with its own SceneRenderer, per-frame-slot RGBA32F targets (made on the first
@@ -27,7 +27,7 @@
 
 namespace engine::view {
 
-/// Whether `settings` and `srgb` need float targets (split, difference, or sRGB output).
+/// Whether `settings` and `srgb` need float targets (split, difference, pair, or sRGB output).
 bool needs_float_targets(const ViewSettings& settings, bool srgb);
 
 class CompareView {
@@ -38,14 +38,14 @@ class CompareView {
                                       VkPipelineCache cache = VK_NULL_HANDLE);
     CompareView() = default;
 
-    /// Checks `params` and builds what its view draws: both shading modes for split and
-    /// difference, the params' own otherwise.
+    /// Checks `params` and builds what its view draws: both shading modes for split, difference
+    /// and pair, the params' own otherwise.
     Result<void> prepare(const SceneParams& params, const ViewSettings& settings, double t);
 
     /// Records, outside any render pass, the scene passes of the view into slot `slot`'s targets
-    /// (params.width × params.height, made or remade first; the slot's previous frame must have
-    /// finished): Phong into the first and Gouraud into the second for split and difference,
-    /// `params` alone into the first otherwise.
+    /// (params.width × params.height, or pair_layout's image size for pair; made or remade
+    /// first; the slot's previous frame must have finished): Phong into the first and Gouraud
+    /// into the second for split, difference and pair, `params` alone into the first otherwise.
     Result<void> record_scenes(VkCommandBuffer cmd, uint32_t slot, const SceneParams& params,
                                const ViewSettings& settings, double t);
 
@@ -60,7 +60,7 @@ class CompareView {
   private:
     struct SlotTargets {
         SceneTarget a;  // Phong in the compare views, the params' mode otherwise
-        SceneTarget b;  // Gouraud; split and difference only
+        SceneTarget b;  // Gouraud; split, difference and pair only
     };
     Result<void> ensure_targets(uint32_t slot, VkExtent2D extent, bool both);
 

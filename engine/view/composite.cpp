@@ -6,6 +6,7 @@
 
 #include "engine/core/graphics_pipeline.h"
 #include "engine/core/pipeline_layout.h"
+#include "engine/view/pair_layout.h"
 #include "shaders/composite.frag.h"
 #include "shaders/composite.vert.h"
 
@@ -143,6 +144,15 @@ void Composite::record(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
     constants.full_scale = settings.diff_scale;
     constants.origin_x = region.offset.x;
     constants.origin_y = region.offset.y;
+    if (settings.mode == ViewMode::kPair) {
+        const PairLayout pair = pair_layout(region.extent.width, region.extent.height);
+        constants.pair_width = static_cast<int32_t>(pair.image_width);
+        constants.pair_height = static_cast<int32_t>(pair.image_height);
+        constants.pair_left_x = pair.left.x0;
+        constants.pair_left_y = pair.left.y0;
+        constants.pair_right_x = pair.right.x0;
+        constants.pair_right_y = pair.right.y0;
+    }
     const VkViewport viewport{float(region.offset.x),
                               float(region.offset.y),
                               float(region.extent.width),

@@ -1,14 +1,16 @@
 // engine/view/composite.h — the pass that shows the compare views' float scene images in an
 // 8-bit output (the viewer's swapchain image, or a headless render target).
 //
-// One small pipeline (shaders/composite.vert/.frag) covers the three views: one image with the
-// output encoding, Phong | Gouraud split at a column, and the |Phong − Gouraud| heat map, each
-// with its annotations (engine/view/annotations.h). It draws into a region of a render pass the
-// caller began, so the viewer's panel (ImGui, in the same pass) sits beside it.
+// One small pipeline (shaders/composite.vert/.frag) covers the four views: one image with the
+// output encoding, Phong | Gouraud split at a column, the |Phong − Gouraud| heat map, and the
+// two whole views side by side (pair_layout.h), each with its annotations
+// (engine/view/annotations.h). It draws into a region of a render pass the caller began, so the
+// viewer's panel (ImGui, in the same pass) sits beside it.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
+#include <cstddef>
 #include <vector>
 
 #include "engine/core/buffer.h"
@@ -28,8 +30,19 @@ struct CompositeConstants {
     float full_scale = 0.1f;
     int32_t origin_x = 0;
     int32_t origin_y = 0;
+    int32_t pair_width = 0;  ///< pair view: each image's size and its corner in the region
+    int32_t pair_height = 0;
+    int32_t pair_left_x = 0;
+    int32_t pair_left_y = 0;
+    int32_t pair_right_x = 0;
+    int32_t pair_right_y = 0;
 };
-static_assert(sizeof(CompositeConstants) == 24, "must match composite.frag's push constants");
+static_assert(sizeof(CompositeConstants) == 48, "must match composite.frag's push constants");
+static_assert(offsetof(CompositeConstants, origin_x) == 16 &&
+                  offsetof(CompositeConstants, pair_width) == 24 &&
+                  offsetof(CompositeConstants, pair_left_x) == 32 &&
+                  offsetof(CompositeConstants, pair_right_x) == 40,
+              "ivec2 members of composite.frag's push constants");
 
 class Composite {
   public:
@@ -40,7 +53,8 @@ class Composite {
     Composite() = default;
 
     /// Points slot `slot`'s descriptor set at the scene images (after they were recreated); `b`
-    /// may equal `a` for the single view. The set must not be in use by a pending frame.
+    /// may equal `a` for the single view. The pair view's images are pair_layout's size. The set
+    /// must not be in use by a pending frame.
     void bind_images(uint32_t slot, VkImageView a, VkImageView b);
 
     /// Records the draw into `region` inside the render pass the caller began; writes the slot's

@@ -4,7 +4,7 @@
 // The single view without sRGB is what `--frames` renders (engine::OffscreenRenderer into
 // RGBA8 UNORM); every other view goes through a CompareView into an RGBA8 UNORM target, as the
 // viewer's go through one into its UNORM swapchain image. The viewer's F12 saves this image; a
-// capture with `--view split|diff` can call it (or keep a CompareView for its frame loop).
+// capture with `--view split|diff|pair` can call it (or keep a CompareView for its frame loop).
 #pragma once
 
 #include "engine/core/context.h"

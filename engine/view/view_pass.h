@@ -1,5 +1,6 @@
 // engine/view/view_pass.h — a compare view as an OffscreenRenderer's frame pass: frames in flight
-// of the split, difference or sRGB view, rendered headless, timed and read back like the scene's.
+// of the split, difference, pair or sRGB view, rendered headless, timed and read back like the
+// scene's.
 //
 // ViewPass owns a CompareView whose composite draws into the renderer's 8-bit UNORM target: each
 // frame records Phong and Gouraud (or the one scene) into the slot's float images, then the

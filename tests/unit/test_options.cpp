@@ -109,11 +109,15 @@ TEST(ParseOptions, ViewFlagsLandInOptionsAndDefaultToTheViewersDefaults) {
     }
     EXPECT_EQ(parse_ok({"--split", "0"}).view.split, 0.0f);
     EXPECT_EQ(parse_ok({"--split", "1"}).view.split, 1.0f);
+    for (const char* name : {"pair", "Pair"}) {
+        EXPECT_EQ(parse_ok({"--view", name}).view.mode, ViewMode::kPair) << name;
+    }
+    EXPECT_STREQ(engine::view::to_string(ViewMode::kPair), "pair");
 }
 
 TEST(ParseOptions, RefusesBadViewsSplitsAndDiffScalesNamingTheFlag) {
     expect_refused({"--view", "both"},
-                   "--view: unknown view 'both' (expected single, split or diff)");
+                   "--view: unknown view 'both' (expected single, split, diff or pair)");
     expect_refused({"--split", "1.5"}, "--split: must be in [0, 1], got 1.5");
     expect_refused({"--split", "-0.1"}, "--split: must be in [0, 1]");
     expect_refused({"--split", "nan"}, "--split");

@@ -1,4 +1,4 @@
-// tests/viewer/test_capture_views.cpp — `--view split|diff` in a capture: every frame is the
+// tests/viewer/test_capture_views.cpp — `--view split|diff|pair` in a capture: every frame is the
 // compare view engine/view renders for the viewer (render_view, the image F12 saves), at the
 // frame's time, through the capture's frames in flight; split is Phong left of the line and
 // Gouraud right of it as the single-view captures draw them; diff follows --diff-scale; and
@@ -163,6 +163,23 @@ TEST_F(CaptureView, DiffFramesAreTheDifferenceViewAtTheirDiffScale) {
     const nlohmann::json doc = capture_json(out);
     EXPECT_EQ(doc["view"]["mode"], "difference");
     EXPECT_EQ(doc["view"]["difference_full_scale"], 0.05);
+}
+
+TEST_F(CaptureView, PairFramesAreThePairViewAtEachFramesTime) {
+    const fs::path out = fresh_dir("pair");
+    const app::Options o = capture_options(out, ViewMode::kPair);
+    const std::string summary = capture(o);
+    EXPECT_NE(summary.find("4 frames (pair, 320x240)"), std::string::npos) << summary;
+    for (int k = 0; k < kFrames; ++k) {
+        auto expected = engine::view::render_view(context(), o.scene, k / o.scene.fps, o.view);
+        ASSERT_TRUE(expected.has_value()) << expected.error().message;
+        EXPECT_EQ(max_diff(frame(out, k), *expected), 0) << "frame " << k;
+    }
+    // The light moves: the frames differ (the test can tell a frame from another).
+    EXPECT_GT(max_diff(frame(out, 0), frame(out, 2)), 20);
+    const nlohmann::json doc = capture_json(out);
+    EXPECT_EQ(doc["view"]["mode"], "pair");
+    EXPECT_GE(doc["engine"]["pipelines_created"].size(), 2u) << doc["engine"].dump();
 }
 
 TEST_F(CaptureView, SrgbSplitEncodesInTheCompositeLikeTheViewer) {

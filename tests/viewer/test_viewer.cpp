@@ -293,8 +293,8 @@ TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
     const Image split = view_image();
     const int mid = split.width / 2;
     // Left of the line: Phong's pixels; right of it: Gouraud's (the line and the labels at the
-    // bottom excluded).
-    const int h = split.height - 40;
+    // bottom excluded: 12 font pixels of height / 150 each, 8 % of the height; docs/views.md).
+    const int h = split.height - split.height / 10;
     EXPECT_LE(
         max_diff(split.crop(0, 0, split.width, h), phong.crop(0, 0, split.width, h), 0, mid - 3),
         1);
@@ -329,9 +329,9 @@ TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
     expect_clean_exit("Escape");
 }
 
-// `vkshade --frames 1 --view split|diff` writes what F12 saves in the viewer's split and
-// difference views of the same scene: the same pixels, line, labels and scale included.
-TEST_F(ViewerSession, HeadlessSplitAndDiffCapturesEqualTheViewersF12Screenshots) {
+// `vkshade --frames 1 --view split|diff|pair` writes what F12 saves in the viewer's split,
+// difference and pair views of the same scene: the same pixels, line, labels and scale included.
+TEST_F(ViewerSession, HeadlessViewCapturesEqualTheViewersF12Screenshots) {
     const std::vector<std::string> scene{"--mesh",  "sphere", "--shininess",  "20",
                                          "--split", "0.45",   "--diff-scale", "0.08"};
     std::vector<std::string> args = scene;
@@ -348,9 +348,16 @@ TEST_F(ViewerSession, HeadlessSplitAndDiffCapturesEqualTheViewersF12Screenshots)
     key("F12");
     ASSERT_TRUE(
         wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0001.json"); }, 10000ms));
+    key("c");  // pair view
+    ASSERT_TRUE(
+        wait_until([&] { return title().find("side by side") != std::string::npos; }, 5000ms));
+    key("F12");
+    ASSERT_TRUE(
+        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0002.json"); }, 10000ms));
     for (const auto& [view, shot] :
          {std::pair<std::string, std::string>{"split", "screenshot_0000.png"},
-          std::pair<std::string, std::string>{"diff", "screenshot_0001.png"}}) {
+          std::pair<std::string, std::string>{"diff", "screenshot_0001.png"},
+          std::pair<std::string, std::string>{"pair", "screenshot_0002.png"}}) {
         std::vector<std::string> capture{VKSHADE_BINARY, "--frames", "1",
                                          "--validation", "--quiet",  "--view",
                                          view,           "--out",    (dir_ / view).string()};
@@ -365,6 +372,44 @@ TEST_F(ViewerSession, HeadlessSplitAndDiffCapturesEqualTheViewersF12Screenshots)
         ASSERT_EQ(headless.width, 800) << "the view is --size";
         EXPECT_EQ(max_diff(headless, viewer, 0, headless.width), 0) << view;
     }
+    expect_clean_exit("Escape");
+}
+
+// The view selector's "pair": two whole views of the cube, Phong left and Gouraud right, each at
+// the view's aspect in half its width between black bars, labelled below; F12 saves them.
+TEST_F(ViewerSession, ThePairButtonShowsAWholePhongViewBesideAWholeGouraudView) {
+    ASSERT_NO_FATAL_FAILURE(start_viewer());
+    const int x0 = panel_right();
+    const Image single_window = window_image();
+    click("view_pair");
+    ASSERT_TRUE(
+        wait_until([&] { return title().find("side by side") != std::string::npos; }, 5000ms))
+        << title();
+    wait_for_change(single_window, x0);
+    const Image pair = view_image();
+    ASSERT_GT(pair.width, 100);
+    // engine/view/pair_layout.h: half the width, the view's aspect, centred vertically.
+    const int w = pair.width / 2;
+    const int h = int(std::lround(double(w) * pair.height / pair.width));
+    const int y0 = (pair.height - h) / 2;
+    const Image left = pair.crop(0, y0, w, h), right = pair.crop(pair.width - w, y0, w, h);
+    EXPECT_TRUE(coral(left.at(w / 2, h / 2))) << "the cube at the centre of the Phong view";
+    EXPECT_TRUE(coral(right.at(w / 2, h / 2))) << "the cube at the centre of the Gouraud view";
+    EXPECT_GT(max_diff(left, right, 0, w), 20) << "Phong and Gouraud differ on the front face";
+    EXPECT_TRUE(near(pair.at(pair.width / 4, y0 / 2), 0, 0, 0, 0)) << "the bar above";
+    int label = 0;  // white text in the bar below the images
+    for (int y = y0 + h; y < pair.height; ++y) {
+        for (int x = 0; x < pair.width; ++x) {
+            label += near(pair.at(x, y), 255, 255, 255, 0);
+        }
+    }
+    EXPECT_GT(label, 100) << "the Phong and Gouraud labels";
+    key("F12");
+    ASSERT_TRUE(
+        wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0000.json"); }, 10000ms));
+    EXPECT_LE(max_diff(load_png(dir_ / "shots" / "screenshot_0000.png"), pair, 0, pair.width), 1);
+    EXPECT_NE(read_file(dir_ / "shots" / "screenshot_0000.json").find("\"view\": \"pair\""),
+              std::string::npos);
     expect_clean_exit("Escape");
 }
 

@@ -84,6 +84,8 @@ TEST_F(ViewerSession, FloatTargetsExistOnlyWhileSplitOrDifferenceIsShown) {
     before = wait_for_change(before, x0);
     key("c");  // difference
     before = wait_for_change(before, x0);
+    key("c");  // pair: the same compare view, its images remade at half the width
+    before = wait_for_change(before, x0);
     key("c");  // single again: the compare view and its targets go
     wait_for_change(before, x0);
     expect_clean_exit("Escape");
@@ -96,7 +98,7 @@ TEST_F(ViewerSession, FloatTargetsExistOnlyWhileSplitOrDifferenceIsShown) {
                           &made, &freed, &targets),
               3)
         << out;
-    EXPECT_EQ(made, 1) << "one compare view for split and difference together";
+    EXPECT_EQ(made, 1) << "one compare view for split, difference and pair together";
     EXPECT_EQ(freed, 1) << "freed when single view came back";
     EXPECT_GE(targets, 2) << "Phong's and Gouraud's images";
 }
@@ -200,6 +202,7 @@ TEST_F(ViewerSession, TheGouraudCheckboxDoesNothingInTheCompareViews) {
     std::this_thread::sleep_for(500ms);
     key("c");
     key("c");
+    key("c");  // difference, pair, single
     ASSERT_TRUE(wait_until([&] { return title() == "vkshade - Phong\n"; }, 15000ms)) << title();
     expect_clean_exit("Escape");
 }

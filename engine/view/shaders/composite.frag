@@ -1,7 +1,8 @@
 #version 450
 // The compare views in a view region: one image (with the output encoding), Phong | Gouraud split
-// at a line, or |Phong − Gouraud| as a heat map, plus their annotations (engine/view/
-// annotations.h): the line, the "Phong"/"Gouraud" labels, the colour scale and its numbers, drawn
+// at a line, |Phong − Gouraud| as a heat map, or the two whole views side by side (engine/view/
+// pair_layout.h), plus their annotations (engine/view/annotations.h): the line, the
+// "Phong"/"Gouraud" labels, the colour scale and its numbers, drawn
 // with a built-in 5x8 font so that a headless render shows exactly what the viewer shows. The
 // scene images hold linear float values; the encoding (as-is or sRGB) happens here because the
 // output is UNORM. The heat map is the GPU twin of engine::difference_heat_map.
@@ -22,11 +23,14 @@ layout(set = 0, binding = 2, std140) uniform Annotations {
 } ann;
 
 layout(push_constant) uniform Composite {
-    int mode;          // 0 one image, 1 split, 2 difference
+    int mode;          // 0 one image, 1 split, 2 difference, 3 pair
     int srgb;          // 1: sRGB-encode the shaded values
     float split_x;     // split: pixels left of this column (region pixels) come from image_a
     float full_scale;  // difference: |a − b| that maps to white
     ivec2 origin;      // the view region's corner in the framebuffer
+    ivec2 pair_size;   // pair: each image's size (both images are this size)
+    ivec2 pair_left;   // pair: image_a's corner in the region
+    ivec2 pair_right;  // pair: image_b's corner in the region
 } pc;
 
 layout(location = 0) out vec4 out_color;
@@ -93,8 +97,26 @@ vec3 annotate(ivec2 p, vec3 c) {
     return text_at(p) ? vec3(1.0) : c;
 }
 
+// The pair view: image_a's whole view at pair_left, image_b's at pair_right, black around them.
+// Only texels inside an image are fetched (out-of-range texelFetch is undefined in Vulkan).
+vec3 pair(ivec2 p) {
+    const ivec2 l = p - pc.pair_left;
+    if (all(greaterThanEqual(l, ivec2(0))) && all(lessThan(l, pc.pair_size))) {
+        return encode(texelFetch(image_a, l, 0).rgb);
+    }
+    const ivec2 r = p - pc.pair_right;
+    if (all(greaterThanEqual(r, ivec2(0))) && all(lessThan(r, pc.pair_size))) {
+        return encode(texelFetch(image_b, r, 0).rgb);
+    }
+    return vec3(0.0);
+}
+
 void main() {
     const ivec2 p = ivec2(gl_FragCoord.xy) - pc.origin;
+    if (pc.mode == 3) {
+        out_color = vec4(annotate(p, pair(p)), 1.0);
+        return;
+    }
     const vec3 a = texelFetch(image_a, p, 0).rgb;
     if (pc.mode == 0) {
         out_color = vec4(encode(a), 1.0);
