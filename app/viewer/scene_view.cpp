@@ -91,14 +91,14 @@ engine::Result<void> SceneView::record_before_pass(const Frame& frame, double t)
     return compare_->record_scenes(frame.cmd, frame.slot, applied_, view_, t);
 }
 
-void SceneView::record_in_pass(const Frame& frame, VkRect2D region, double t) {
+void SceneView::record_in_pass(const Frame& frame, VkRect2D region, double /*t*/) {
     if (compare_) {
         compare_->record_composite(frame.cmd, frame.slot, region, view_,
                                    engine::srgb_output(applied_));
         return;
     }
-    // apply() prepared applied_ at this t (the lamp's pipeline, when it is in view).
-    single_.record_draws(frame.cmd, frame.slot, region, applied_, t);
+    // apply() prepared applied_ at this t: the renderer records the frame it described then.
+    single_.record_draws(frame.cmd, frame.slot, region);
 }
 
 const std::vector<engine::MeshPart>& SceneView::mesh_parts() const {

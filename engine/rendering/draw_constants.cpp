@@ -32,17 +32,6 @@ bool all_finite(const float* values, size_t count) {
 
 }  // namespace
 
-FrameSetup frame_setup(const SceneParams& params, double t) {
-    FrameSetup s;
-    s.model = model_matrix(params.transform);
-    s.normal_matrix = normal_matrix(s.model);
-    s.view = camera_relative_view(params.camera);
-    s.proj = projection(params.camera, double(params.width) / double(params.height));
-    s.eye = params.camera.eye;
-    s.light_pos = light_position_at(params.light, t);
-    return s;
-}
-
 float to_gpu_exponent(double shininess) {
     return static_cast<float>(std::min(shininess, kFloatMax));
 }
@@ -70,16 +59,16 @@ glm::mat3 to_gpu_normal_matrix(const glm::dmat3& normal_matrix) {
     return scaled;
 }
 
-DrawConstants object_constants(const SceneParams& params, const FrameSetup& setup) {
+DrawConstants object_constants(const FrameDesc& frame, const FrameDraw& draw) {
     // Camera-relative in double first: only the small difference is rounded to float.
-    const glm::dmat4 relative = glm::translate(glm::dmat4(1.0), -setup.eye) * setup.model;
+    const glm::dmat4 relative = glm::translate(glm::dmat4(1.0), -frame.eye) * draw.model;
     DrawConstants dc{};
     dc.model = glm::mat4(relative);
-    const glm::mat3 normal = to_gpu_normal_matrix(setup.normal_matrix);
+    const glm::mat3 normal = to_gpu_normal_matrix(draw.normal_matrix);
     for (int i = 0; i < 3; ++i) {
         dc.normal_matrix[i] = glm::vec4(normal[i], 0.0f);
     }
-    apply_surface(dc, surface_for(params, nullptr));
+    apply_surface(dc, frame.materials[draw.material]);
     assert(is_finite(dc) && "validate() bounds the inputs so that the draw constants are finite");
     return dc;
 }
@@ -90,24 +79,27 @@ void apply_surface(DrawConstants& constants, const Surface& surface) {
     constants.normal_matrix[0].w = to_gpu_exponent(surface.material.shininess);
 }
 
-DrawConstants lamp_constants(const SceneParams& params) {
-    DrawConstants lamp{};
-    lamp.model = glm::mat4(glm::scale(glm::dmat4(1.0), glm::dvec3(params.light.lamp_size)));
-    lamp.color = glm::vec4(glm::vec3(params.light.color), 1.0f);
-    assert(is_finite(lamp) && "validate() bounds the lamp size and the light colour");
-    return lamp;
+DrawConstants lamp_constants(const FrameDesc& frame, const FrameDraw& lamp) {
+    DrawConstants dc{};
+    dc.model = glm::mat4(glm::dmat4(glm::dmat3(lamp.model)));
+    dc.color = glm::vec4(glm::vec3(frame.lights.front().color), 1.0f);
+    assert(is_finite(dc) && "validate() bounds the lamp size and the light colour");
+    return dc;
 }
 
-FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& s) {
+FrameUniforms frame_uniforms(const FrameDesc& frame) {
+    const FrameLight& light = frame.lights.front();
+    // Ambient and diffuse are the scene's in every material (mesh_parts.h); the shaders read the
+    // draw's specular strength and shininess from its push constants.
+    const Material& material = frame.materials.front().material;
     FrameUniforms u{};
-    u.view_proj = glm::mat4(s.proj * s.view);
-    u.light_pos = glm::vec4(glm::vec3(s.light_pos - s.eye), 1.0f);
-    u.light_color = glm::vec4(glm::vec3(params.light.color), 1.0f);
-    u.material =
-        glm::vec4(float(params.material.ambient), float(params.material.diffuse),
-                  float(params.material.specular), to_gpu_exponent(params.material.shininess));
+    u.view_proj = glm::mat4(frame.view_proj());
+    u.light_pos = glm::vec4(glm::vec3(light.position - frame.eye), 1.0f);
+    u.light_color = glm::vec4(glm::vec3(light.color), 1.0f);
+    u.material = glm::vec4(float(material.ambient), float(material.diffuse),
+                           float(material.specular), to_gpu_exponent(material.shininess));
     u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    u.view_space_light = glm::vec4(glm::vec3(view_space_light(s.view, s.light_pos)), 1.0f);
+    u.view_space_light = glm::vec4(glm::vec3(view_space_light(frame.view, light.position)), 1.0f);
     assert(is_finite(u) && "validate() bounds the inputs so that the frame uniforms are finite");
     return u;
 }

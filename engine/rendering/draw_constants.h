@@ -1,5 +1,5 @@
-// engine/rendering/draw_constants.h — SceneParams into what the shaders receive: the per-frame
-// set-up in double, then the push constants and the frame uniforms in float.
+// engine/rendering/draw_constants.h — a FrameDesc (engine/scene/frame_desc.h, double) into what the
+// shaders receive: the push constants and the frame uniforms in float.
 //
 // This is where double becomes float, so it is where "finite as double, infinite as float" is
 // decided: validate() bounds every input so that each value converted here is finite
@@ -10,44 +10,31 @@
 #pragma once
 
 #include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 
 #include "engine/core/error.h"
 #include "engine/rendering/shader_interface.h"
+#include "engine/scene/frame_desc.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/mesh_parts.h"
-#include "engine/scene/scene_params.h"
 
 namespace engine {
 
-/// The per-frame values both the GPU path and the CPU reference derive from SceneParams.
-struct FrameSetup {
-    glm::dmat4 model;          ///< world space
-    glm::dmat3 normal_matrix;  ///< cofactor·sign(det) of the model's 3×3
-    glm::dmat4 view;           ///< camera-relative (no translation)
-    glm::dmat4 proj;
-    glm::dvec3 eye;        ///< world space
-    glm::dvec3 light_pos;  ///< world space, at time t
-};
-FrameSetup frame_setup(const SceneParams& params, double t);
-
-/// The object's push constants: model relative to the camera (subtracted in double), the normal
-/// matrix rescaled into float's range (to_gpu_normal_matrix), the scene's surface
-/// (apply_surface; a material part's draw replaces it with its own).
-DrawConstants object_constants(const SceneParams& params, const FrameSetup& setup);
+/// An object draw's push constants: its model relative to the camera (subtracted in double), the
+/// normal matrix rescaled into float's range (to_gpu_normal_matrix), its material (apply_surface).
+DrawConstants object_constants(const FrameDesc& frame, const FrameDraw& draw);
 
 /// Puts a draw's surface into its push constants: the colour in color.rgb, the specular strength
 /// in color.a, the shininess (to_gpu_exponent) in normal_matrix[0].w (the slots the 128 bytes
 /// had free; shaders/lighting.glsl reads them there).
 void apply_surface(DrawConstants& constants, const Surface& surface);
 
-/// The lamp's push constants: only its size and colour (lamp.vert adds the light position from the
-/// frame uniforms, so a moving light does not change what is recorded).
-DrawConstants lamp_constants(const SceneParams& params);
+/// The lamp's push constants: only its size (the 3×3 of its model) and the light's colour
+/// (lamp.vert adds the light position from the frame uniforms, so a moving light does not change
+/// what is recorded).
+DrawConstants lamp_constants(const FrameDesc& frame, const FrameDraw& lamp);
 
 /// The frame's uniforms: camera-relative view-projection and light, light colour, material.
-FrameUniforms frame_uniforms(const SceneParams& params, const FrameSetup& setup);
+FrameUniforms frame_uniforms(const FrameDesc& frame);
 
 /// The shininess as the shaders receive it: clamped to FLT_MAX, same lobe.
 float to_gpu_exponent(double shininess);

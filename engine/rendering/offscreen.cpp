@@ -154,7 +154,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
         if (auto prepared = scene_.prepare(params, t); !prepared) {
             return std::unexpected(prepared.error());
         }
-        RecordedPass pass = scene_.pass_for(target_.framebuffer(), target_.extent(), params, t);
+        RecordedPass pass = scene_.pass_for(target_.framebuffer(), target_.extent());
         if (content == FrameContent::kClearOnly) {
             pass.object_pipeline = VK_NULL_HANDLE;
             pass.lamp_pipeline = VK_NULL_HANDLE;
@@ -177,7 +177,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             }
             rec.recorded = pass;
         }
-        scene_.update_uniforms(index, params, t);
+        scene_.update_uniforms(index);
     }
     VkCommandBuffer cmd = rec.cmd;
     VkFence fence = s.fence.get();

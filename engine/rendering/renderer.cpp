@@ -18,22 +18,20 @@
 
 namespace engine {
 
-bool lamp_in_view(const SceneParams& params, const FrameSetup& setup) {
-    if (!params.light.draw_lamp) {
-        return false;
-    }
-    if (lamp_too_near(params, setup.light_pos)) {
+bool lamp_in_view(const FrameDesc& frame) {
+    const FrameDraw* lamp = frame.lamp();
+    if (lamp == nullptr) {
         return false;
     }
     // Conservative: the lamp is out of view only when all 8 corners lie outside the same clip
     // plane.
-    const glm::dmat4 view_proj = setup.proj * setup.view;
-    const double h = params.light.lamp_size / 2.0;
+    const glm::dmat4 view_proj = frame.view_proj();
     std::array<int, 6> outside{};
     for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 offset((corner & 1) ? h : -h, (corner & 2) ? h : -h,
-                                (corner & 4) ? h : -h);
-        const glm::dvec4 c = view_proj * glm::dvec4(setup.light_pos + offset - setup.eye, 1.0);
+        const glm::dvec4 offset((corner & 1) ? 0.5 : -0.5, (corner & 2) ? 0.5 : -0.5,
+                                (corner & 4) ? 0.5 : -0.5, 1.0);
+        const glm::dvec4 c =
+            view_proj * glm::dvec4(glm::dvec3(lamp->model * offset) - frame.eye, 1.0);
         outside[0] += c.x < -c.w;
         outside[1] += c.x > c.w;
         outside[2] += c.y < -c.w;
@@ -227,7 +225,11 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         draws_stale = true;
     }
     if (draws_stale) {
-        update_object_draws(params);
+        drawn_parts_ = drawn_parts(params, object_parts_, object_triangles_);
+    }
+    describe_frame(frame_, params, drawn_parts_, t);
+    if (draws_stale) {
+        update_object_draws();
     }
     PipelineKey object_key = key_for(params);
     if (draws_specular_) {
@@ -236,7 +238,7 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     object_key.flat_lighting = object_key.program == Program::kPhong &&
                                flat_lighting_pays(object_triangles_, flat_lighting_max_);
     // The lamp and the object can overlap: with the lamp drawn, depth is tested.
-    const bool lamp = lamp_in_view(params, frame_setup(params, t));
+    const bool lamp = lamp_in_view(frame_);
     object_key.depth_test =
         depth_free_pass_ == VK_NULL_HANDLE || always_depth_ || lamp || !single_coverage_;
     auto object_pipeline = pipelines_.get(object_key);
@@ -249,16 +251,18 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     return prepare_lamp(lamp);
 }
 
-void SceneRenderer::update_object_draws(const SceneParams& params) {
-    const std::vector<DrawnPart> parts = drawn_parts(params, object_parts_, object_triangles_);
+void SceneRenderer::update_object_draws() {
     object_draws_.clear();
-    for (const DrawnPart& part : parts) {
+    for (const FrameDraw& draw : frame_.draws) {
+        if (draw.lamp) {
+            continue;
+        }
         DrawConstants surface{};
-        apply_surface(surface, part.surface);
-        object_draws_.push_back(ObjectDraw{3 * part.first_triangle, 3 * part.triangle_count,
+        apply_surface(surface, frame_.materials[draw.material]);
+        object_draws_.push_back(ObjectDraw{3 * draw.first_triangle, 3 * draw.triangle_count,
                                            surface.color, surface.normal_matrix[0].w});
     }
-    draws_specular_ = any_specular(parts);
+    draws_specular_ = any_specular(drawn_parts_);
     ++object_draws_version_;
 }
 
@@ -293,43 +297,42 @@ bool RecordedPass::same_coverage(const RecordedPass& o) const {
            std::memcmp(&object.model, &o.object.model, sizeof(object.model)) == 0;
 }
 
-RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D extent,
-                                     const SceneParams& params, double t) const {
+RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D extent) const {
     assert(object_pipeline_ != VK_NULL_HANDLE && "prepare() must succeed before pass_for()");
-    const FrameSetup setup = frame_setup(params, t);
     RecordedPass pass;
     pass.framebuffer = framebuffer;
     pass.width = extent.width;
     pass.height = extent.height;
-    pass.clear = glm::vec4(glm::vec3(params.clear_color), 1.0f);
+    pass.clear = glm::vec4(glm::vec3(frame_.clear_color), 1.0f);
     pass.object_pipeline = object_pipeline_;
     pass.object_vertices = object_->vertices.get();
     pass.object_indices = object_->indices.get();
     pass.object_index_count = object_->index_count;
     pass.object_index_type = object_->index_type;
-    pass.object = object_constants(params, setup);
+    // Every object draw has the same transform; each sets its own material (record_pass).
+    pass.object = object_constants(frame_, frame_.draws.front());
     pass.object_draws = object_draws_.data();
     pass.object_draw_count = static_cast<uint32_t>(object_draws_.size());
     pass.object_draws_version = object_draws_version_;
     pass.lamp_pipeline = lamp_pipeline_;
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
-        pass.lamp = lamp_constants(params);
+        pass.lamp = lamp_constants(frame_, *frame_.lamp());
     }
     pass.depth = object_key_.depth_test;
     return pass;
 }
 
-void SceneRenderer::update_uniforms(uint32_t slot, const SceneParams& params, double t) {
+void SceneRenderer::update_uniforms(uint32_t slot) {
     assert(slot < uniforms_.size() && "frame slot out of range");
-    const FrameUniforms uniforms = frame_uniforms(params, frame_setup(params, t));
+    const FrameUniforms uniforms = frame_uniforms(frame_);
     std::memcpy(uniforms_[slot].mapped(), &uniforms, sizeof(uniforms));
     ++counters_.uniform_updates;
 }
 
 void SceneRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer,
-                           VkExtent2D extent, const SceneParams& params, double t) {
-    update_uniforms(slot, params, t);
-    record_pass(cmd, slot, pass_for(framebuffer, extent, params, t));
+                           VkExtent2D extent) {
+    update_uniforms(slot);
+    record_pass(cmd, slot, pass_for(framebuffer, extent));
 }
 
 void SceneRenderer::record_pass(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass) {
@@ -350,10 +353,9 @@ void SceneRenderer::record_pass(VkCommandBuffer cmd, uint32_t slot, const Record
     vkCmdEndRenderPass(cmd);
 }
 
-void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
-                                 const SceneParams& params, double t) {
-    update_uniforms(slot, params, t);
-    RecordedPass pass = pass_for(VK_NULL_HANDLE, region.extent, params, t);
+void SceneRenderer::record_draws(VkCommandBuffer cmd, uint32_t slot, VkRect2D region) {
+    update_uniforms(slot);
+    RecordedPass pass = pass_for(VK_NULL_HANDLE, region.extent);
     pass.x = region.offset.x;
     pass.y = region.offset.y;
     record_draw_commands(cmd, slot, pass);

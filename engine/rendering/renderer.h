@@ -1,11 +1,13 @@
-// engine/rendering/renderer.h — records a SceneParams into a render pass: the object and the lamp.
+// engine/rendering/renderer.h — records a frame (FrameDesc) into a render pass: the object and the
+// lamp.
 //
 // SceneRenderer is shared by every path (offscreen capture, tests, report, viewer): it owns the
 // pipelines for one render pass, the GPU copies of the meshes, and one uniform buffer per frame in
-// flight. It builds only what a scene uses — the pipeline of its shading mode and terms, the lamp
-// pipeline only once the lamp is in view — and counts what it built and drew. Per-frame data that
-// depends on t lives in the uniform buffer, so a caller can keep a recorded command buffer and
-// submit it again while only the uniforms change (see RecordedPass).
+// flight. prepare() turns SceneParams and t into the frame's FrameDesc (engine/scene/frame_desc.h),
+// which is all that recording reads. It builds only what a scene uses — the pipeline of its shading
+// mode and terms, the lamp pipeline only once the lamp is in view — and counts what it built and
+// drew. Per-frame data that depends on t lives in the uniform buffer, so a caller can keep a
+// recorded command buffer and submit it again while only the uniforms change (see RecordedPass).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -83,9 +85,9 @@ struct RecordedPass {
     bool same_coverage(const RecordedPass& other) const;
 };
 
-/// Whether any part of the lamp cube can be inside the view frustum (a conservative test), and
-/// it is not so near the eye that it would fill much of the view (lamp_too_near, lighting.h).
-bool lamp_in_view(const SceneParams& params, const FrameSetup& setup);
+/// Whether the frame draws the lamp (not too near the eye: lamp_too_near, lighting.h) and any part
+/// of its cube can be inside the view frustum (a conservative test).
+bool lamp_in_view(const FrameDesc& frame);
 
 /// An axis-aligned box in model space (a mesh's vertices).
 struct MeshBounds {
@@ -117,28 +119,28 @@ class SceneRenderer {
                                         VkPipelineCache cache = VK_NULL_HANDLE);
     SceneRenderer() = default;
 
-    /// Uploads the mesh when params.mesh changed and builds the pipelines the scene needs.
-    /// Refuses invalid parameters (engine::validate) before anything reaches the GPU.
+    /// Uploads the mesh when params.mesh changed, describes the frame of `params` at t (frame())
+    /// and builds the pipelines it needs. Refuses invalid parameters (engine::validate) before
+    /// anything reaches the GPU. The calls below record the frame the last successful prepare()
+    /// described.
     Result<void> prepare(const SceneParams& params, double t);
+    /// The frame the last successful prepare() described.
+    const FrameDesc& frame() const { return frame_; }
 
     /// Records the whole render pass into `cmd` for `framebuffer`: clear, object, lamp. The uniform
     /// buffer of `slot` must not be in use by the GPU (its previous frame's fence has signalled).
-    /// prepare() must have succeeded for the same params and t.
-    void record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer, VkExtent2D extent,
-                const SceneParams& params, double t);
+    void record(VkCommandBuffer cmd, uint32_t slot, VkFramebuffer framebuffer, VkExtent2D extent);
 
     /// Records only the draws, inside a render pass the caller began, into `region` of its
-    /// framebuffer (the viewer draws its panel beside it). params.width × height is the region's
-    /// size: it sets the aspect.
-    void record_draws(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
-                      const SceneParams& params, double t);
+    /// framebuffer (the viewer draws its panel beside it). The frame's width × height (the
+    /// prepared params') is the region's size: it sets the aspect.
+    void record_draws(VkCommandBuffer cmd, uint32_t slot, VkRect2D region);
 
-    /// The commands a frame of `params` at t needs, as a comparable value (prepare() first).
-    RecordedPass pass_for(VkFramebuffer framebuffer, VkExtent2D extent, const SceneParams& params,
-                          double t) const;
-    /// Writes the frame's uniforms — everything that depends on t — into the buffer of `slot`,
-    /// which the GPU must not be reading.
-    void update_uniforms(uint32_t slot, const SceneParams& params, double t);
+    /// The commands the prepared frame needs, as a comparable value.
+    RecordedPass pass_for(VkFramebuffer framebuffer, VkExtent2D extent) const;
+    /// Writes the prepared frame's uniforms — everything that depends on t — into the buffer of
+    /// `slot`, which the GPU must not be reading.
+    void update_uniforms(uint32_t slot);
     /// Records the render pass `pass` describes (clear, object, lamp) with the descriptor set of
     /// `slot`. The uniforms are not written: call update_uniforms() before each submission.
     void record_pass(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass);
@@ -186,9 +188,8 @@ class SceneRenderer {
     Result<void> upload_object(const SceneParams& params);
     /// prepare()'s lamp step: the lamp's pipeline (and its cube, once) when the lamp is in view.
     Result<void> prepare_lamp(bool in_view);
-    /// The object's draws for `params` and the mesh's parts (on a change only: no per-frame
-    /// allocation).
-    void update_object_draws(const SceneParams& params);
+    /// The object's draws from the frame's materials (on a change of the params or the mesh only).
+    void update_object_draws();
     void record_draw_commands(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass);
 
     const Context* context_ = nullptr;
@@ -205,6 +206,8 @@ class SceneRenderer {
     size_t object_triangles_ = 0;
     MeshBounds object_bounds_;
     std::vector<MeshPart> object_parts_;
+    std::vector<DrawnPart> drawn_parts_;  // of object_parts_ under *validated_
+    FrameDesc frame_;                     // described by prepare(), read by recording
     std::vector<ObjectDraw> object_draws_;
     uint64_t object_draws_version_ = 0;
     bool draws_specular_ = false;  // some draw has a specular strength above 0

@@ -9,6 +9,7 @@ add_library(vkshade_scene STATIC
   mesh_size.cpp
   mesh_order.cpp
   mesh_parts.cpp
+  frame_desc.cpp
   teapot.cpp
   crease_normals.cpp
   lighting.cpp

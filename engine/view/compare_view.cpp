@@ -104,7 +104,7 @@ Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
         if (auto ready = renderer_.prepare(params, t); !ready) {
             return ready;
         }
-        renderer_.record(cmd, slot, targets.a.framebuffer(), extent, params, t);
+        renderer_.record(cmd, slot, targets.a.framebuffer(), extent);
         return {};
     }
     // Both draws write the same uniforms into the slot's buffer (only the pipeline differs).
@@ -113,11 +113,11 @@ Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
     if (auto ready = renderer_.prepare(phong, t); !ready) {
         return ready;
     }
-    renderer_.record(cmd, slot, targets.a.framebuffer(), extent, phong, t);
+    renderer_.record(cmd, slot, targets.a.framebuffer(), extent);
     if (auto ready = renderer_.prepare(gouraud, t); !ready) {
         return ready;
     }
-    renderer_.record(cmd, slot, targets.b.framebuffer(), extent, gouraud, t);
+    renderer_.record(cmd, slot, targets.b.framebuffer(), extent);
     return {};
 }
 

@@ -225,10 +225,12 @@ class FloatExtremes : public GpuTest {
             const auto valid = engine::validate(p);
             ASSERT_TRUE(valid.has_value())
                 << "an extreme the sweep means to accept was refused: " << valid.error().message;
-            const engine::FrameSetup setup = engine::frame_setup(p, e.t);
-            EXPECT_TRUE(engine::is_finite(engine::object_constants(p, setup)));
-            EXPECT_TRUE(engine::is_finite(engine::lamp_constants(p)));
-            EXPECT_TRUE(engine::is_finite(engine::frame_uniforms(p, setup)));
+            const engine::FrameDesc frame = engine::describe_frame(p, {}, 0, e.t);
+            EXPECT_TRUE(engine::is_finite(engine::object_constants(frame, frame.draws.front())));
+            if (const engine::FrameDraw* lamp = frame.lamp()) {
+                EXPECT_TRUE(engine::is_finite(engine::lamp_constants(frame, *lamp)));
+            }
+            EXPECT_TRUE(engine::is_finite(engine::frame_uniforms(frame)));
             auto image = renderer_for(p).render_rgba32f(p, e.t);
             ASSERT_TRUE(image.has_value()) << image.error().message;
             EXPECT_EQ(engine::count_non_finite(*image), 0u);

@@ -253,7 +253,7 @@ TEST_F(LeaveOut, TheCubeAloneIsDrawnWithoutDepth) {
     EXPECT_FALSE(r.scene().variants_used()[0].depth_test);
     engine::SceneParams params = small_scene();
     ASSERT_TRUE(r.prepare(params, 0.0).has_value());
-    EXPECT_FALSE(r.scene().pass_for(VK_NULL_HANDLE, {64, 48}, params, 0.0).depth);
+    EXPECT_FALSE(r.scene().pass_for(VK_NULL_HANDLE, {64, 48}).depth);
     render_frames(r, params, 4);
     EXPECT_EQ(r.counters().colour_kept_frames, 5u) << "every frame after the first keeps";
 }
@@ -269,7 +269,7 @@ TEST_P(DepthNeeded, KeepsTheDepthTest) {
     for (const engine::PipelineKey& key : r.scene().variants_used()) {
         EXPECT_TRUE(key.depth_test) << engine::describe(key);
     }
-    EXPECT_TRUE(r.scene().pass_for(VK_NULL_HANDLE, {64, 48}, params, 1.0 / params.fps).depth);
+    EXPECT_TRUE(r.scene().pass_for(VK_NULL_HANDLE, {64, 48}).depth);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -378,8 +378,7 @@ TEST_F(LeaveOut, AKeptColourFrameIsTheFrameRenderedFromScratch) {
         const double t = double(k) / params.fps;
         auto image = kept.render_rgba8(sequence[k], t);
         ASSERT_TRUE(image.has_value()) << image.error().message;
-        const engine::RecordedPass pass =
-            kept.scene().pass_for(VK_NULL_HANDLE, {64, 48}, sequence[k], t);
+        const engine::RecordedPass pass = kept.scene().pass_for(VK_NULL_HANDLE, {64, 48});
         some_lamp = some_lamp || pass.lamp_pipeline != VK_NULL_HANDLE;
         engine::OffscreenRenderer fresh = make_renderer(1);
         auto expected = fresh.render_rgba8(sequence[k], t);
@@ -463,7 +462,7 @@ TEST_F(LeaveOut, AReusedCommandBufferRendersWhatAFreshRecordingRenders) {
     params.light.moving = true;
     params.light.position = {0.5, 0.5, 1.0};
     const double t5 = 5.0 / params.fps;
-    ASSERT_TRUE(engine::lamp_in_view(params, engine::frame_setup(params, t5)));
+    ASSERT_TRUE(engine::lamp_in_view(engine::describe_frame(params, {}, 0, t5)));
     engine::OffscreenRenderer reused = make_renderer(1);
     engine::ImageRgba8 last;
     for (int k = 0; k <= 5; ++k) {

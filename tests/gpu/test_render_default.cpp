@@ -43,8 +43,9 @@ TEST_P(DefaultScene, ImageIsUprightWithTheLampWhereTheLightProjects) {
     // The seed's light (1.2, 1, 2) is outside the seed camera's view; move it into view, above and
     // to the right, so the lamp must appear in the upper-right quadrant of an upright image.
     params.light.position = {0.6, 0.5, 1.5};
-    const engine::FrameSetup setup = engine::frame_setup(params, 0.0);
-    const glm::dvec4 clip = setup.proj * setup.view * glm::dvec4(setup.light_pos - setup.eye, 1.0);
+    const engine::FrameDesc frame = engine::describe_frame(params, {}, 0, 0.0);
+    const glm::dvec4 clip =
+        frame.view_proj() * glm::dvec4(frame.lights.front().position - frame.eye, 1.0);
     const double x = (clip.x / clip.w * 0.5 + 0.5) * 800.0;
     const double y = (clip.y / clip.w * 0.5 + 0.5) * 600.0;
     ASSERT_GT(x, 400.0);

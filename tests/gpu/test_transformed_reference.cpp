@@ -78,15 +78,15 @@ class TransformedReference : public GpuTest, public ::testing::WithParamInterfac
         ASSERT_TRUE(mesh.has_value());
         mesh_ = std::move(*mesh);
         expected_ = engine::render_reference(params_, mesh_);
-        setup_ = engine::frame_setup(params_, 0.0);
+        frame_ = engine::describe_frame(params_, mesh_, 0.0);
     }
 
     /// The GPU image of the mesh with `normal_matrix` baked in and an identity transform.
     engine::ImageRgba32f render_baked(const glm::dmat3& normal_matrix) {
         engine::SceneParams identity = params_;
         identity.transform = {};
-        auto image =
-            app::render_mesh(context(), identity, baked(mesh_, setup_.model, normal_matrix));
+        auto image = app::render_mesh(context(), identity,
+                                      baked(mesh_, frame_.draws.front().model, normal_matrix));
         EXPECT_TRUE(image.has_value()) << (image ? "" : image.error().message);
         return image ? std::move(*image) : engine::ImageRgba32f{};
     }
@@ -94,14 +94,14 @@ class TransformedReference : public GpuTest, public ::testing::WithParamInterfac
     engine::SceneParams params_;
     engine::Mesh mesh_;
     engine::ReferenceImage expected_;
-    engine::FrameSetup setup_{};
+    engine::FrameDesc frame_;
 };
 
 TEST_P(TransformedReference, TheSceneIsReallyRotatedScaledAndMirrored) {
-    const glm::dmat3 m(setup_.model);
+    const glm::dmat3 m(frame_.draws.front().model);
     EXPECT_LT(glm::determinant(m), 0.0) << "a mirror";
     EXPECT_GT(glm::length(m[0] - glm::dvec3(m[0][0], 0, 0)), 0.1) << "not diagonal";
-    const glm::dmat3 n = setup_.normal_matrix;
+    const glm::dmat3 n = frame_.draws.front().normal_matrix;
     EXPECT_GT(glm::length(glm::dvec3(n[0][1] - n[1][0], n[0][2] - n[2][0], n[1][2] - n[2][1])), 0.1)
         << "the normal matrix is not symmetric, so its transpose is another matrix";
     EXPECT_LT(expected_.masked_fraction(), 0.05);
@@ -115,10 +115,11 @@ TEST_P(TransformedReference, TheGpuImageMatchesTheReference) {
 
 TEST_P(TransformedReference, ATransposedNormalMatrixFailsTheSameComparison) {
     // The route itself is faithful: the right matrix, baked, passes ...
-    const engine::ImageRgba32f right = render_baked(setup_.normal_matrix);
+    const engine::ImageRgba32f right = render_baked(frame_.draws.front().normal_matrix);
     expect_images_near(right, expected_.color, expected_.mask, kTolerance, "baked, right matrix");
     // ... and the transposed one fails by far more than the tolerance.
-    const engine::ImageRgba32f wrong = render_baked(glm::transpose(setup_.normal_matrix));
+    const engine::ImageRgba32f wrong =
+        render_baked(glm::transpose(frame_.draws.front().normal_matrix));
     const engine::ImageErrorStats stats =
         engine::compare_images(wrong, expected_.color, expected_.mask);
     std::printf("[ transposed normal matrix ] max |diff| %.3f\n", stats.max_abs);

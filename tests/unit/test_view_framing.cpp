@@ -58,17 +58,17 @@ TEST(FrameBounds, TheModelsBoundingSphereFitsTheNarrowerFieldOfView) {
 TEST(LampNearRange, TheLampIsNotDrawnWhereItWouldFillMoreThanAFifthOfTheView) {
     engine::SceneParams params;  // eye (0, 0, 3), fov 45, lamp 0.2: hidden nearer than 1.21
     params.light.position = {0.0, 0.0, 2.2};  // 0.8 in front of the eye: 30% of the view
-    EXPECT_FALSE(engine::lamp_in_view(params, engine::frame_setup(params, 0.0)));
+    EXPECT_FALSE(engine::lamp_in_view(engine::describe_frame(params, {}, 0, 0.0)));
     params.light.position = {0.6, 0.5, 1.6};  // 1.6 away: 16% of the view
-    EXPECT_TRUE(engine::lamp_in_view(params, engine::frame_setup(params, 0.0)));
+    EXPECT_TRUE(engine::lamp_in_view(engine::describe_frame(params, {}, 0, 0.0)));
     // Either side of 0.2 / (0.2 * 2 * tan(22.5 deg)) = 1.207 straight ahead.
     params.light.position = {0.0, 0.0, 3.0 - 1.25};
-    EXPECT_TRUE(engine::lamp_in_view(params, engine::frame_setup(params, 0.0)));
+    EXPECT_TRUE(engine::lamp_in_view(engine::describe_frame(params, {}, 0, 0.0)));
     params.light.position = {0.0, 0.0, 3.0 - 1.15};
-    EXPECT_FALSE(engine::lamp_in_view(params, engine::frame_setup(params, 0.0)));
+    EXPECT_FALSE(engine::lamp_in_view(engine::describe_frame(params, {}, 0, 0.0)));
     params.light.lamp_size = 0.05;  // a smaller lamp may come nearer: 0.8 is 7.5% of the view
     params.light.position = {0.0, 0.0, 2.2};
-    EXPECT_TRUE(engine::lamp_in_view(params, engine::frame_setup(params, 0.0)));
+    EXPECT_TRUE(engine::lamp_in_view(engine::describe_frame(params, {}, 0, 0.0)));
 }
 
 }  // namespace
