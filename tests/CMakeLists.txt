@@ -130,6 +130,7 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_validation_canaries.cpp
     gpu/test_capture_validation.cpp
     gpu/test_transformed_reference.cpp
+    gpu/test_two_sided_reference.cpp
     gpu/test_lighting_numbers.cpp
     gpu/test_mistakes.cpp
   LIBS vkshade_app stb_headers

@@ -1,5 +1,6 @@
 // engine/reference/reference_renderer.cpp — the CPU reference: a double-precision ray caster.
 //
+// Its only input is the frame's FrameDesc (engine/scene/frame_desc.h), as the GPU recorder's.
 // Everything happens in camera-relative world space (the eye at the origin), as on the GPU. The
 // renderer works in two passes: visibility (per triangle, the pixel centres in its screen bounding
 // box are ray-tested against it and the nearest hit is kept in a depth buffer) and then shading
@@ -17,8 +18,8 @@
 #include <limits>
 #include <optional>
 
+#include "engine/scene/frame_desc.h"
 #include "engine/scene/lighting.h"
-#include "engine/scene/mesh_parts.h"
 #include "engine/scene/transform.h"
 
 namespace engine {
@@ -29,7 +30,9 @@ namespace {
 struct SceneTriangle {
     glm::dvec3 a, b, c;
     size_t mesh_triangle;  ///< index into the mesh's triangles (or the lamp's)
+    uint32_t draw;         ///< index into FrameDesc::draws
     bool lamp;
+    bool back;  ///< a back face, drawn with two-sided lighting (lit with the flipped normal)
 };
 
 // What the visibility pass leaves in a pixel: the ray parameter of the nearest hit (the depth
@@ -100,12 +103,17 @@ std::optional<RayHit> intersect(const Ray& ray, const SceneTriangle& tri) {
     return RayHit{glm::dot(e2, q) * inv_det, u, v};
 }
 
-// The GPU culls back faces. Front means counter-clockwise seen from the eye (at the origin); a
-// mirrored model turns the mesh's outward faces clockwise, and the GPU then declares clockwise
-// front, so `mirrored` flips the test. Zero-area triangles are never front (nor rasterised).
-bool is_front_facing(const SceneTriangle& tri, bool mirrored) {
-    const double facing = glm::dot(glm::cross(tri.b - tri.a, tri.c - tri.a), tri.a);
-    return mirrored ? facing > 0.0 : facing < 0.0;
+// Which way a triangle faces the eye. Front means counter-clockwise seen from the eye (at the
+// origin); a mirrored model turns the mesh's outward faces clockwise, and the GPU then declares
+// clockwise front, so `mirrored` flips the test. Zero-area triangles face neither way (they are
+// not rasterised).
+enum class Facing { kFront, kBack, kEdgeOn };
+Facing facing(const SceneTriangle& tri, bool mirrored) {
+    const double f = glm::dot(glm::cross(tri.b - tri.a, tri.c - tri.a), tri.a);
+    if (f == 0.0 || !std::isfinite(f)) {
+        return Facing::kEdgeOn;
+    }
+    return (mirrored ? f > 0.0 : f < 0.0) ? Facing::kFront : Facing::kBack;
 }
 
 // Clamps a pixel coordinate before it is converted to an integer (a vertex may project far away).
@@ -177,17 +185,27 @@ void rasterize(const RayCamera& cam, const SceneTriangle& tri, std::vector<Pixel
     }
 }
 
-// The mesh's triangles moved by the model matrix and the camera offset, front faces only.
-void add_mesh_triangles(const Mesh& mesh, const glm::dmat4& model, const glm::dvec3& eye,
-                        bool mirrored, bool lamp, std::vector<SceneTriangle>& out) {
+// Triangles [first, first + count) of `mesh` moved by the draw's model matrix and the camera
+// offset: front faces, and back faces too where `two_sided` (the GPU culls them otherwise).
+void add_mesh_triangles(const Mesh& mesh, size_t first, size_t count, const FrameDraw& draw,
+                        uint32_t draw_index, const glm::dvec3& eye, bool two_sided,
+                        std::vector<SceneTriangle>& out) {
+    const bool mirrored = glm::determinant(glm::dmat3(draw.model)) < 0.0;
     const auto to_scene = [&](uint32_t index) {
         const glm::dvec3 p(mesh.vertices[index].position);
-        return glm::dvec3(model * glm::dvec4(p, 1.0)) - eye;
+        return glm::dvec3(draw.model * glm::dvec4(p, 1.0)) - eye;
     };
-    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-        SceneTriangle tri{to_scene(mesh.indices[3 * t]), to_scene(mesh.indices[3 * t + 1]),
-                          to_scene(mesh.indices[3 * t + 2]), t, lamp};
-        if (is_front_facing(tri, mirrored)) {
+    for (size_t t = first; t < first + count; ++t) {
+        SceneTriangle tri{to_scene(mesh.indices[3 * t]),
+                          to_scene(mesh.indices[3 * t + 1]),
+                          to_scene(mesh.indices[3 * t + 2]),
+                          t,
+                          draw_index,
+                          draw.lamp,
+                          false};
+        const Facing f = facing(tri, mirrored);
+        tri.back = f == Facing::kBack;
+        if (f == Facing::kFront || (tri.back && two_sided)) {
             out.push_back(tri);
         }
     }
@@ -195,63 +213,72 @@ void add_mesh_triangles(const Mesh& mesh, const glm::dmat4& model, const glm::dv
 
 // Everything the shading pass needs, in camera-relative world space.
 struct ShadingContext {
-    const SceneParams& params;
+    const FrameDesc& frame;
     const Mesh& mesh;
-    glm::dmat4 model;
-    glm::dmat3 normal_matrix;
-    glm::dvec3 eye;
-    glm::dvec3 light_pos;  ///< camera-relative
-    /// The draws, as the GPU makes them (engine/scene/mesh_parts.h), and each triangle's draw.
-    std::vector<DrawnPart> parts;
-    std::vector<uint32_t> part_of_triangle;
-    /// Gouraud: the lighting model per part and mesh vertex (a vertex two parts share is lit
-    /// once in each, as each draw lights it). Phong with gouraud-specular-only-vertices: the
-    /// specular term alone, before the object colour.
+    glm::dvec3 light_pos;  ///< camera-relative (the view-space-mix mistake's light for that one)
+    /// Per draw (empty for the lamp's): Gouraud's lighting per mesh vertex, front and back (a
+    /// vertex two draws share is lit once in each, as each draw lights it); Phong with
+    /// gouraud-specular-only-vertices: the specular term alone, before the object colour.
     std::vector<std::vector<glm::dvec3>> vertex_colors;
+    std::vector<std::vector<glm::dvec3>> back_vertex_colors;  ///< Gouraud, two-sided only
 
     LightingInputs inputs(const glm::dvec3& position, const glm::dvec3& normal,
                           const Surface& surface) const {
-        return LightingInputs{position,           normal,        light_pos,        glm::dvec3(0.0),
-                              params.light.color, surface.color, surface.material, params.mistake};
+        return LightingInputs{position,
+                              normal,
+                              light_pos,
+                              glm::dvec3(0.0),
+                              frame.lights.front().color,
+                              surface.color,
+                              surface.material,
+                              frame.mistake};
     }
     glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal,
                         const Surface& surface) const {
         return shade(inputs(position, normal, surface));
     }
-    glm::dvec3 vertex_position(uint32_t index) const {
-        return glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[index].position), 1.0)) - eye;
+    glm::dvec3 vertex_position(const FrameDraw& draw, uint32_t index) const {
+        return glm::dvec3(draw.model * glm::dvec4(glm::dvec3(mesh.vertices[index].position), 1.0)) -
+               frame.eye;
     }
     /// The vertex's normal as the vertex stage passes it on: through the normal matrix (the
     /// model matrix for model-matrix-normals), unit for no-renormalize (lighting.glsl).
-    glm::dvec3 vertex_normal(uint32_t index) const {
-        const glm::dvec3 n = normal_matrix * glm::dvec3(mesh.vertices[index].normal);
-        return params.mistake == Mistake::kNoRenormalize ? safe_normalize(n, glm::dvec3(0.0)) : n;
+    glm::dvec3 vertex_normal(const FrameDraw& draw, uint32_t index) const {
+        const glm::dmat3 m = frame.mistake == Mistake::kModelMatrixNormals ? glm::dmat3(draw.model)
+                                                                           : draw.normal_matrix;
+        const glm::dvec3 n = m * glm::dvec3(mesh.vertices[index].normal);
+        return frame.mistake == Mistake::kNoRenormalize ? safe_normalize(n, glm::dvec3(0.0)) : n;
     }
 };
 
 // The colour of a pixel that `hit` won: unlit light colour for the lamp; for the mesh, Phong
 // shades the interpolated normal at the interpolated point, Gouraud interpolates vertex colours.
+// A back face (two-sided) is lit with the flipped normal, as phong.frag and gouraud.vert do.
 glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
     if (hit.triangle->lamp) {
-        return ctx.params.light.color;
+        return ctx.frame.lights.front().color;
     }
     const size_t t = hit.triangle->mesh_triangle;
     const uint32_t i0 = ctx.mesh.indices[3 * t];
     const uint32_t i1 = ctx.mesh.indices[3 * t + 1];
     const uint32_t i2 = ctx.mesh.indices[3 * t + 2];
     const double w0 = 1.0 - hit.u - hit.v;
-    const uint32_t part = ctx.part_of_triangle[t];
-    if (ctx.params.shading == Shading::kGouraud) {
-        const std::vector<glm::dvec3>& colors = ctx.vertex_colors[part];
+    const uint32_t d = hit.triangle->draw;
+    const FrameDraw& draw = ctx.frame.draws[d];
+    if (ctx.frame.shading == Shading::kGouraud) {
+        const std::vector<glm::dvec3>& colors =
+            hit.triangle->back ? ctx.back_vertex_colors[d] : ctx.vertex_colors[d];
         return w0 * colors[i0] + hit.u * colors[i1] + hit.v * colors[i2];
     }
-    const glm::dvec3 n =
-        w0 * ctx.vertex_normal(i0) + hit.u * ctx.vertex_normal(i1) + hit.v * ctx.vertex_normal(i2);
+    const glm::dvec3 interpolated = w0 * ctx.vertex_normal(draw, i0) +
+                                    hit.u * ctx.vertex_normal(draw, i1) +
+                                    hit.v * ctx.vertex_normal(draw, i2);
+    const glm::dvec3 n = hit.triangle->back ? -interpolated : interpolated;
     const glm::dvec3 p = w0 * hit.triangle->a + hit.u * hit.triangle->b + hit.v * hit.triangle->c;
-    const Surface& surface = ctx.parts[part].surface;
-    if (ctx.params.mistake == Mistake::kSpecularAtVertices) {
+    const Surface& surface = ctx.frame.materials[draw.material];
+    if (ctx.frame.mistake == Mistake::kSpecularAtVertices) {
         // Ambient and diffuse here, the specular interpolated from the vertices (phong.frag).
-        const std::vector<glm::dvec3>& specular = ctx.vertex_colors[part];
+        const std::vector<glm::dvec3>& specular = ctx.vertex_colors[d];
         const glm::dvec3 lit =
             lighting_terms(ctx.inputs(p, n, surface),
                            Terms{.ambient = true, .diffuse = true, .specular = false}) +
@@ -262,23 +289,28 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
 }
 
 // The vertices' specular term alone, before the object colour: Phong with
-// gouraud-specular-only-vertices lights it per vertex (phong.vert's vertex-specular variant).
-std::vector<glm::dvec3> vertex_specular(const ShadingContext& ctx, const Surface& surface) {
+// gouraud-specular-only-vertices lights it per vertex (phong.vert's vertex-specular variant),
+// with the normal as the vertex stage has it (not flipped for back faces).
+std::vector<glm::dvec3> vertex_specular(const ShadingContext& ctx, const FrameDraw& draw) {
+    const Surface& surface = ctx.frame.materials[draw.material];
     std::vector<glm::dvec3> specular(ctx.mesh.vertices.size());
     for (uint32_t i = 0; i < specular.size(); ++i) {
-        specular[i] =
-            lighting_terms(ctx.inputs(ctx.vertex_position(i), ctx.vertex_normal(i), surface),
-                           Terms{.ambient = false, .diffuse = false, .specular = true});
+        specular[i] = lighting_terms(
+            ctx.inputs(ctx.vertex_position(draw, i), ctx.vertex_normal(draw, i), surface),
+            Terms{.ambient = false, .diffuse = false, .specular = true});
     }
     return specular;
 }
 
-// Gouraud's per-vertex colours: each vertex lit with its own transformed normal and position, in
-// the surface of `part`.
-std::vector<glm::dvec3> gouraud_vertex_colors(const ShadingContext& ctx, const Surface& surface) {
+// Gouraud's per-vertex colours: each vertex lit with its own transformed normal (times `side`:
+// -1 for the back faces' colours) and position, in the draw's material.
+std::vector<glm::dvec3> gouraud_vertex_colors(const ShadingContext& ctx, const FrameDraw& draw,
+                                              double side) {
+    const Surface& surface = ctx.frame.materials[draw.material];
     std::vector<glm::dvec3> colors(ctx.mesh.vertices.size());
     for (uint32_t i = 0; i < colors.size(); ++i) {
-        colors[i] = ctx.shade_at(ctx.vertex_position(i), ctx.vertex_normal(i), surface);
+        colors[i] =
+            ctx.shade_at(ctx.vertex_position(draw, i), side * ctx.vertex_normal(draw, i), surface);
     }
     return colors;
 }
@@ -304,64 +336,56 @@ std::vector<uint8_t> patch_boundary_mask(const std::vector<int32_t>& patch, uint
     return mask;
 }
 
-RayCamera ray_camera(const SceneParams& params) {
-    const glm::dmat4 view_proj = projection(params.camera, static_cast<double>(params.width) /
-                                                               static_cast<double>(params.height)) *
-                                 camera_relative_view(params.camera);
+RayCamera ray_camera(const FrameDesc& frame) {
+    const glm::dmat4 view_proj = frame.view_proj();
     return RayCamera{.view_proj = view_proj,
                      .inverse_view_proj = glm::inverse(view_proj),
-                     .width = params.width,
-                     .height = params.height,
-                     .near_plane = params.camera.near_plane,
-                     .far_plane = params.camera.far_plane};
+                     .width = frame.width,
+                     .height = frame.height,
+                     .near_plane = frame.near_plane,
+                     .far_plane = frame.far_plane};
 }
 
-// The object first, then the lamp, as the GPU draws them; the lamp is an axis-aligned cube.
-std::vector<SceneTriangle> scene_triangles(const SceneParams& params, const Mesh& mesh,
-                                           const glm::dmat4& model, const glm::dvec3& light_world) {
-    const glm::dvec3 eye = params.camera.eye;
-    const bool mirrored = glm::determinant(glm::dmat3(model)) < 0.0;
+// The draws' triangles in draw order, as the GPU draws them (the object's, then the lamp cube's).
+std::vector<SceneTriangle> scene_triangles(const FrameDesc& frame, const Mesh& mesh,
+                                           const Mesh& lamp) {
     std::vector<SceneTriangle> triangles;
-    add_mesh_triangles(mesh, model, eye, mirrored, false, triangles);
-    if (params.light.draw_lamp && !lamp_too_near(params, light_world)) {  // as the GPU
-        const Mesh lamp = make_cube(1.0f);
-        const glm::dmat4 lamp_model =
-            glm::dmat4(glm::dvec4(params.light.lamp_size, 0, 0, 0),
-                       glm::dvec4(0, params.light.lamp_size, 0, 0),
-                       glm::dvec4(0, 0, params.light.lamp_size, 0), glm::dvec4(light_world, 1.0));
-        add_mesh_triangles(lamp, lamp_model, eye, false, true, triangles);
+    for (uint32_t d = 0; d < frame.draws.size(); ++d) {
+        const FrameDraw& draw = frame.draws[d];
+        if (draw.lamp) {
+            add_mesh_triangles(lamp, 0, lamp.triangle_count(), draw, d, frame.eye, false,
+                               triangles);
+        } else {
+            add_mesh_triangles(mesh, draw.first_triangle, draw.triangle_count, draw, d, frame.eye,
+                               frame.two_sided, triangles);
+        }
     }
     return triangles;
 }
 
-ShadingContext shading_context(const SceneParams& params, const Mesh& mesh, const glm::dmat4& model,
-                               const glm::dvec3& light_world) {
-    const glm::dvec3 eye = params.camera.eye;
-    const Mistake mistake = params.mistake;
-    ShadingContext ctx{
-        params,
-        mesh,
-        model,
-        mistake == Mistake::kModelMatrixNormals ? glm::dmat3(model) : normal_matrix(model),
-        eye,
-        mistake == Mistake::kViewSpaceMix
-            ? view_space_light(camera_relative_view(params.camera), light_world)
-            : light_world - eye,
-        drawn_parts(params, mesh),
-        {},
-        {}};
-    ctx.part_of_triangle.resize(mesh.triangle_count());
-    for (uint32_t p = 0; p < ctx.parts.size(); ++p) {
-        const DrawnPart& part = ctx.parts[p];
-        std::fill_n(ctx.part_of_triangle.begin() + part.first_triangle, part.triangle_count, p);
-    }
-    if (params.shading == Shading::kGouraud) {
-        for (const DrawnPart& part : ctx.parts) {
-            ctx.vertex_colors.push_back(gouraud_vertex_colors(ctx, part.surface));
+ShadingContext shading_context(const FrameDesc& frame, const Mesh& mesh) {
+    const glm::dvec3 light_world = frame.lights.front().position;
+    ShadingContext ctx{frame,
+                       mesh,
+                       frame.mistake == Mistake::kViewSpaceMix
+                           ? view_space_light(frame.view, light_world)
+                           : light_world - frame.eye,
+                       {},
+                       {}};
+    ctx.vertex_colors.resize(frame.draws.size());
+    ctx.back_vertex_colors.resize(frame.draws.size());
+    for (size_t d = 0; d < frame.draws.size(); ++d) {
+        const FrameDraw& draw = frame.draws[d];
+        if (draw.lamp) {
+            continue;
         }
-    } else if (mistake == Mistake::kSpecularAtVertices) {
-        for (const DrawnPart& part : ctx.parts) {
-            ctx.vertex_colors.push_back(vertex_specular(ctx, part.surface));
+        if (frame.shading == Shading::kGouraud) {
+            ctx.vertex_colors[d] = gouraud_vertex_colors(ctx, draw, 1.0);
+            if (frame.two_sided) {
+                ctx.back_vertex_colors[d] = gouraud_vertex_colors(ctx, draw, -1.0);
+            }
+        } else if (frame.mistake == Mistake::kSpecularAtVertices) {
+            ctx.vertex_colors[d] = vertex_specular(ctx, draw);
         }
     }
     return ctx;
@@ -369,15 +393,15 @@ ShadingContext shading_context(const SceneParams& params, const Mesh& mesh, cons
 
 // Each pixel's colour (the clear colour where nothing was hit) and patch id, then the mask.
 ReferenceImage shade_pixels(const ShadingContext& ctx, const std::vector<PixelHit>& hits) {
-    const uint32_t width = ctx.params.width, height = ctx.params.height;
+    const uint32_t width = ctx.frame.width, height = ctx.frame.height;
     ReferenceImage image;
     image.color = ImageRgba32f{width, height, std::vector<glm::vec4>(hits.size())};
     image.patch.assign(hits.size(), kBackgroundPatch);
     for (size_t i = 0; i < hits.size(); ++i) {
-        glm::dvec3 color = ctx.params.clear_color;
+        glm::dvec3 color = ctx.frame.clear_color;
         if (hits[i].triangle != nullptr) {
             color = shade_hit(ctx, hits[i]);
-            if (ctx.params.mistake == Mistake::kGammaTwice && !hits[i].triangle->lamp) {
+            if (ctx.frame.mistake == Mistake::kGammaTwice && !hits[i].triangle->lamp) {
                 color = srgb_encode(color);  // the shader's encoding; the target's comes later
             }
             image.patch[i] =
@@ -401,19 +425,22 @@ double ReferenceImage::masked_fraction() const {
     return static_cast<double>(masked) / static_cast<double>(mask.size());
 }
 
-ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t) {
-    assert(params.width > 0 && params.height > 0 && "render_reference: empty image");
+ReferenceImage render_reference(const FrameDesc& frame, const Mesh& mesh) {
+    assert(frame.width > 0 && frame.height > 0 && "render_reference: empty image");
     assert(mesh.patch_ids.size() == mesh.triangle_count() &&
            "render_reference: the mesh needs one patch id per triangle");
-    const glm::dmat4 model = model_matrix(params.transform);
-    const glm::dvec3 light_world = light_position_at(params.light, t);
-    const RayCamera cam = ray_camera(params);
-    const std::vector<SceneTriangle> triangles = scene_triangles(params, mesh, model, light_world);
-    std::vector<PixelHit> hits(size_t{params.width} * params.height);
+    const RayCamera cam = ray_camera(frame);
+    const Mesh lamp = make_cube(1.0f);
+    const std::vector<SceneTriangle> triangles = scene_triangles(frame, mesh, lamp);
+    std::vector<PixelHit> hits(size_t{frame.width} * frame.height);
     for (const SceneTriangle& tri : triangles) {
         rasterize(cam, tri, hits);
     }
-    return shade_pixels(shading_context(params, mesh, model, light_world), hits);
+    return shade_pixels(shading_context(frame, mesh), hits);
+}
+
+ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t) {
+    return render_reference(describe_frame(params, mesh, t), mesh);
 }
 
 }  // namespace engine

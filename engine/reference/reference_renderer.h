@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/image/image.h"
+#include "engine/scene/frame_desc.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/scene_params.h"
 
@@ -30,10 +31,13 @@ struct ReferenceImage {
     double masked_fraction() const;
 };
 
-/// Renders `mesh` as `params` describe (shading mode, transform, camera, light at time t, material,
-/// size, clear colour; the lamp when params.light.draw_lamp; the mistake). Values are linear and
-/// unclamped; params.srgb is ignored (the comparison happens before encoding), and gamma-twice
+/// Renders the draws of `frame` (engine/scene/frame_desc.h) of `mesh`: its shading mode, camera,
+/// light, materials and size, the clear colour, the lamp when the frame draws it, two-sided
+/// lighting (back faces lit with the flipped normal) and the mistake. Values are linear and
+/// unclamped; sRGB output plays no part (the comparison happens before encoding), and gamma-twice
 /// gives the object's values as its shader encodes them (the target's encoding comes after).
+ReferenceImage render_reference(const FrameDesc& frame, const Mesh& mesh);
+/// The reference of `params` at time t: render_reference(describe_frame(params, mesh, t), mesh).
 ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t = 0.0);
 
 }  // namespace engine
