@@ -6,5 +6,5 @@
 layout(location = 0) out vec4 out_color;
 
 void main() {
-    out_color = vec4(draw.color.rgb, 1.0);
+    out_color = vec4(frame.lights[0].color, 1.0);
 }

@@ -8,5 +8,6 @@
 layout(location = 0) in vec3 in_position;
 
 void main() {
-    gl_Position = frame.view_proj * vec4(frame.light_pos.xyz + mat3(draw.model) * in_position, 1.0);
+    gl_Position =
+        frame.view_proj * vec4(frame.lights[0].position + mat3(draw.model) * in_position, 1.0);
 }

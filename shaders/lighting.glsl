@@ -5,26 +5,43 @@
 // All positions are relative to the camera (the eye is at the origin), computed in double on the
 // CPU, so a scene far from the world origin shades like the same scene at the origin.
 
+// A point light: camera-relative position and colour.
+struct Light {
+    vec3 position;
+    vec3 color;
+};
+
+// A material: the object colour and the reflection model's strengths and exponent.
+struct Material {
+    vec3 color;
+    float ka;
+    float kd;
+    float ks;
+    float shininess;
+};
+
+// The arrays' sizes (engine::kMaxLights, engine::kMaxMaterials).
+const int kMaxLights = 1;
+const int kMaxMaterials = 256;
+
 // Per draw: 128 bytes, the guaranteed minimum of maxPushConstantsSize.
 layout(push_constant, std430) uniform DrawConstants {
-    mat4 model;            // model space -> camera-relative world space
-    vec4 normal_matrix[3]; // columns of cofactor(model3x3)·sign(det); [0].w: the draw's shininess
-    vec4 color;            // object colour (rgb) and specular strength (a) of the draw (a part of
-                           // an OBJ model is drawn in its material's); the lamp's is the light's
+    mat4 model;          // model space -> camera-relative world space
+    mat3 normal_matrix;  // cofactor(model3x3)·sign(det)
+    uint material;       // index into frame.materials (a part of an OBJ model has its own)
 } draw;
 
-// Per frame: camera, light and material.
+// Per frame: camera, lights and materials.
 layout(set = 0, binding = 0, std140) uniform FrameUniforms {
     mat4 view_proj;   // camera-relative world -> clip (the view has no translation)
-    vec4 light_pos;   // camera-relative
-    vec4 light_color;
-    vec4 material;    // ambient, diffuse (and the scene's specular, shininess: the draws carry
-                      // their own, in draw.color.a and draw.normal_matrix[0].w)
-    vec4 view_pos;    // camera-relative eye, (0,0,0) unless a test moves it
+    vec3 view_pos;    // camera-relative eye, (0,0,0) unless a test moves it
+    int light_count;  // lights in use (one today)
     // The world-space light position taken for a view-space one, brought back to camera-relative
     // world space (transpose(view) · world light): the light the view-space-mix mistake lights
     // with (shaders/mistakes.glsl).
-    vec4 view_space_light;
+    vec3 view_space_light;
+    Light lights[kMaxLights];
+    Material materials[kMaxMaterials];
 } frame;
 
 // Terms a scene leaves out (strength 0) are removed at pipeline creation, not branched on per pixel.
@@ -70,85 +87,88 @@ float specular_power(float x, float shininess) {
     return exp2(shininess * log2(min(x, 1.0)));
 }
 
-// What the lighting model needs besides the point and its normal: the same for every point of a
-// draw, read from the blocks (draw_lighting). In the phong_flat variant (VKSHADE_FLAT_LIGHTING)
-// the vertex stage reads them and the fragment stage receives them as flat varyings (pack_lighting
-// / unpack_lighting): lavapipe (Mesa 22.3) loads each push-constant and uniform-block component in
-// a fragment shader with an 8-lane gather and a bounds check per lane, a fifth of the cube's Phong
-// frame; a flat input is one broadcast per 4x4 block, but it costs setup per triangle, which a
-// heavy mesh pays more for than it saves (docs/bench.md), even when declared and unused: hence
-// a variant compiled with the macro, not a specialization constant. The values are passed on bit
-// for bit: both variants give the same image.
-struct Lighting {
-    vec3 light_pos;  // camera-relative
-    vec3 view_pos;   // camera-relative eye
-    vec3 light_color;
-    vec3 object_color;
-    float ka;
-    float kd;
-    float ks;
-    float shininess;
-};
-
-Lighting draw_lighting() {
-    vec3 light_pos = kMistake == kMistakeViewSpaceMix ? frame.view_space_light.xyz
-                                                      : frame.light_pos.xyz;
-    return Lighting(light_pos, frame.view_pos.xyz, frame.light_color.rgb, draw.color.rgb,
-                    frame.material.x, frame.material.y, draw.color.a, draw.normal_matrix[0].w);
+// The light and material a draw is lit with, read from the blocks. In the phong_flat variant
+// (VKSHADE_FLAT_LIGHTING) the vertex stage reads them and the fragment stage receives them as flat
+// varyings (pack_lighting / unpack_lighting): lavapipe (Mesa 22.3) loads each push-constant and
+// uniform-block component in a fragment shader with an 8-lane gather and a bounds check per lane,
+// a fifth of the cube's Phong frame; a flat input is one broadcast per 4x4 block, but it costs
+// setup per triangle, which a heavy mesh pays more for than it saves (docs/bench.md), even when
+// declared and unused: hence a variant compiled with the macro, not a specialization constant.
+// The values are passed on bit for bit: both variants give the same image.
+Light draw_light() {
+    vec3 position = kMistake == kMistakeViewSpaceMix ? frame.view_space_light
+                                                     : frame.lights[0].position;
+    return Light(position, frame.lights[0].color);
 }
 
-// Lighting as four vec4s, for flat varyings at four consecutive locations.
+Material draw_material() {
+    return frame.materials[draw.material];
+}
+
+// A light, a material and the eye as four vec4s, for flat varyings at four consecutive locations.
 const int kLightingVaryings = 4;
 
-vec4[kLightingVaryings] pack_lighting(Lighting s) {
-    return vec4[kLightingVaryings](vec4(s.light_pos, s.ka), vec4(s.view_pos, s.kd),
-                                   vec4(s.light_color, s.ks), vec4(s.object_color, s.shininess));
+vec4[kLightingVaryings] pack_lighting(Light light, Material m, vec3 view_pos) {
+    return vec4[kLightingVaryings](vec4(light.position, m.ka), vec4(light.color, m.kd),
+                                   vec4(m.color, m.ks), vec4(view_pos, m.shininess));
 }
 
-Lighting unpack_lighting(vec4 v[kLightingVaryings]) {
-    return Lighting(v[0].xyz, v[1].xyz, v[2].xyz, v[3].xyz, v[0].w, v[1].w, v[2].w, v[3].w);
+Light unpack_light(vec4 v[kLightingVaryings]) {
+    return Light(v[0].xyz, v[1].xyz);
 }
 
-// The terms asked for (ambient + diffuse + specular) at camera-relative point p with normal n_in,
-// before the object colour. The pipeline asks for kAmbient, kDiffuse and kSpecular; the
-// gouraud-specular-only-vertices mistake splits them between the stages.
-vec3 lighting_terms(Lighting s, vec3 p, vec3 n_in, bool ambient, bool diffuse, bool specular) {
-    vec3 to_eye = s.view_pos - p;
+Material unpack_material(vec4 v[kLightingVaryings]) {
+    return Material(v[2].xyz, v[0].w, v[1].w, v[2].w, v[3].w);
+}
+
+vec3 unpack_view_pos(vec4 v[kLightingVaryings]) {
+    return v[3].xyz;
+}
+
+// The Phong reflection model's terms asked for (ambient + diffuse + specular) at camera-relative
+// point p with normal n_in, seen from view_pos, before the object colour. The pipeline asks for
+// kAmbient, kDiffuse and kSpecular; the gouraud-specular-only-vertices mistake splits them
+// between the stages.
+vec3 phong_terms(Material m, Light light, vec3 p, vec3 n_in, vec3 view_pos, bool ambient,
+                 bool diffuse, bool specular) {
+    vec3 to_eye = view_pos - p;
     // Fallbacks: a zero normal faces the eye; an eye or light on the surface looks or shines
     // along the normal. no-renormalize takes the interpolated normal as it comes.
     vec3 n = kMistake == kMistakeNoRenormalize
                  ? n_in
                  : safe_normalize(n_in, safe_normalize(to_eye, vec3(0.0, 0.0, 1.0)));
-    vec3 v = direction_between(p, s.view_pos, n);
-    vec3 l = direction_between(p, s.light_pos, n);
+    vec3 v = direction_between(p, view_pos, n);
+    vec3 l = direction_between(p, light.position, n);
 
     float n_dot_l = dot(n, l);
     vec3 result = vec3(0.0);
     if (ambient) {
-        result += s.ka * s.light_color;
+        result += m.ka * light.color;
     }
     if (diffuse) {
         float lit = kMistake == kMistakeUnclampedDiffuse ? n_dot_l : max(n_dot_l, 0.0);
-        result += s.kd * lit * s.light_color;
+        result += m.kd * lit * light.color;
     }
     if (specular && (n_dot_l > 0.0 || kMistake == kMistakeSpecularBehind)) {
         vec3 r = kMistake == kMistakeReflectSign ? reflect(l, n) : reflect(-l, n);
-        result += s.ks * specular_power(dot(v, r), s.shininess) * s.light_color;
+        result += m.ks * specular_power(dot(v, r), m.shininess) * light.color;
     }
     return result;
 }
 
-// (ambient + diffuse + specular) · objectColor at camera-relative point p with normal n_in.
-vec3 phong_lighting(Lighting s, vec3 p, vec3 n_in) {
-    return lighting_terms(s, p, n_in, kAmbient, kDiffuse, kSpecular) * s.object_color;
+// The Phong reflection model: (ambient + diffuse + specular) · objectColor at camera-relative
+// point p with normal n, seen from view_pos. Evaluated per vertex by Gouraud shading
+// (gouraud.vert) and per fragment by Phong shading (phong.frag).
+vec3 phong_reflection(Material m, Light light, vec3 p, vec3 n, vec3 view_pos) {
+    return phong_terms(m, light, p, n, view_pos, kAmbient, kDiffuse, kSpecular) * m.color;
 }
 
 vec3 transform_normal(vec3 n) {
     if (kMistake == kMistakeModelMatrixNormals) {
         return mat3(draw.model) * n;
     }
-    vec3 t = mat3(draw.normal_matrix[0].xyz, draw.normal_matrix[1].xyz, draw.normal_matrix[2].xyz) * n;
+    vec3 t = draw.normal_matrix * n;
     // no-renormalize: the vertex normal is unit, as a rigid model's inverse transpose leaves it;
-    // only the interpolated one is left short (lighting_terms).
+    // only the interpolated one is left short (phong_terms).
     return kMistake == kMistakeNoRenormalize ? safe_normalize(t, vec3(0.0)) : t;
 }

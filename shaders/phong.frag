@@ -1,6 +1,6 @@
 #version 450
-// Phong shading, fragment stage: the lighting model per pixel with the interpolated normal
-// (re-normalised inside phong_lighting); gamma-twice encodes it here, before the sRGB target does.
+// Phong shading, fragment stage: the Phong reflection model per pixel with the interpolated normal
+// (re-normalised inside phong_terms); gamma-twice encodes it here, before the sRGB target does.
 #extension GL_GOOGLE_include_directive : require
 #include "lighting.glsl"
 
@@ -19,15 +19,21 @@ void main() {
     // gl_FrontFacing follows the pipeline's front face, so a mirrored transform is handled too.
     vec3 n = (kTwoSided && !gl_FrontFacing) ? -in_normal : in_normal;
 #ifdef VKSHADE_FLAT_LIGHTING
-    Lighting lighting = unpack_lighting(in_lighting);
+    Light light = unpack_light(in_lighting);
+    Material material = unpack_material(in_lighting);
+    vec3 view_pos = unpack_view_pos(in_lighting);
 #else
-    Lighting lighting = draw_lighting();
+    Light light = draw_light();
+    Material material = draw_material();
+    vec3 view_pos = frame.view_pos;
 #endif
 #ifdef VKSHADE_VERTEX_SPECULAR
-    vec3 color = (lighting_terms(lighting, in_position, n, kAmbient, kDiffuse, false) + in_specular) *
-                 lighting.object_color;
+    vec3 color = (phong_terms(material, light, in_position, n, view_pos, kAmbient, kDiffuse,
+                              false) +
+                  in_specular) *
+                 material.color;
 #else
-    vec3 color = phong_lighting(lighting, in_position, n);
+    vec3 color = phong_reflection(material, light, in_position, n, view_pos);
 #endif
     if (kMistake == kMistakeGammaTwice) {
         color = srgb_encode(color);

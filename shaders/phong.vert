@@ -23,10 +23,11 @@ void main() {
     out_position = p.xyz;
     out_normal = transform_normal(in_normal);
 #ifdef VKSHADE_FLAT_LIGHTING
-    out_lighting = pack_lighting(draw_lighting());
+    out_lighting = pack_lighting(draw_light(), draw_material(), frame.view_pos);
 #endif
 #ifdef VKSHADE_VERTEX_SPECULAR
-    out_specular = lighting_terms(draw_lighting(), p.xyz, out_normal, false, false, kSpecular);
+    out_specular = phong_terms(draw_material(), draw_light(), p.xyz, out_normal, frame.view_pos,
+                               false, false, kSpecular);
 #endif
     gl_Position = frame.view_proj * p;
 }

@@ -1,10 +1,11 @@
 // engine/reference/reference_renderer.h — the CPU reference image of a scene, in double.
 //
 // Ray-casts every pixel centre against the mesh (and the lamp cube), so barycentrics are exactly
-// perspective-correct, and shades with engine::shade: per pixel with the interpolated normal for
-// Phong, per vertex with interpolated colours for Gouraud. It uses the same model, normal and
-// projection matrices as the GPU path (engine/scene/transform.h) and the same pixel-centre
-// convention (pixel (x, y) covers NDC ((x+0.5)/W·2−1, (y+0.5)/H·2−1), row 0 at the top).
+// perspective-correct, and shades with engine::phong_reflection: per pixel with the interpolated
+// normal for Phong, per vertex with interpolated colours for Gouraud. It uses the same model,
+// normal and projection matrices as the GPU path (engine/scene/transform.h) and the same
+// pixel-centre convention (pixel (x, y) covers NDC ((x+0.5)/W·2−1, (y+0.5)/H·2−1), row 0 at the
+// top).
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,7 @@
 // A tessellated sphere is only an approximation of the surface the user means. The truth here is
 // the exact sphere, ray-cast in double at pixel centres (the same pixel-centre and camera
 // conventions as engine/reference/reference_renderer.h), with its analytic normal, shaded by the
-// same lighting model (engine::shade). The lamp is not drawn.
+// same lighting model (engine::phong_reflection). The lamp is not drawn.
 #pragma once
 
 #include <glm/vec3.hpp>

@@ -8,7 +8,9 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <string>
 
 #include "engine/scene/transform.h"
 
@@ -68,40 +70,60 @@ DrawConstants object_constants(const FrameDesc& frame, const FrameDraw& draw) {
     for (int i = 0; i < 3; ++i) {
         dc.normal_matrix[i] = glm::vec4(normal[i], 0.0f);
     }
-    apply_surface(dc, frame.materials[draw.material]);
+    dc.material = draw.material;
     assert(is_finite(dc) && "validate() bounds the inputs so that the draw constants are finite");
     return dc;
 }
 
-void apply_surface(DrawConstants& constants, const Surface& surface) {
-    constants.color =
-        glm::vec4(glm::vec3(surface.color), static_cast<float>(surface.material.specular));
-    constants.normal_matrix[0].w = to_gpu_exponent(surface.material.shininess);
-}
-
-DrawConstants lamp_constants(const FrameDesc& frame, const FrameDraw& lamp) {
+DrawConstants lamp_constants(const FrameDraw& lamp) {
     DrawConstants dc{};
     dc.model = glm::mat4(glm::dmat4(glm::dmat3(lamp.model)));
-    dc.color = glm::vec4(glm::vec3(frame.lights.front().color), 1.0f);
-    assert(is_finite(dc) && "validate() bounds the lamp size and the light colour");
+    assert(is_finite(dc) && "validate() bounds the lamp size");
     return dc;
 }
 
+GpuMaterial to_gpu_material(const FrameMaterial& material) {
+    return GpuMaterial{.color = glm::vec3(material.color),
+                       .ka = static_cast<float>(material.material.ambient),
+                       .kd = static_cast<float>(material.material.diffuse),
+                       .ks = static_cast<float>(material.material.specular),
+                       .shininess = to_gpu_exponent(material.material.shininess),
+                       .padding = 0.0f};
+}
+
 FrameUniforms frame_uniforms(const FrameDesc& frame) {
-    const FrameLight& light = frame.lights.front();
-    // Ambient and diffuse are the scene's in every material (mesh_parts.h); the shaders read the
-    // draw's specular strength and shininess from its push constants.
-    const Material& material = frame.materials.front().material;
+    assert(frame.lights.size() <= kMaxLights && frame.materials.size() <= kMaxMaterials &&
+           "check_material_count() bounds the materials; scenes have one light");
     FrameUniforms u{};
     u.view_proj = glm::mat4(frame.view_proj());
-    u.light_pos = glm::vec4(glm::vec3(light.position - frame.eye), 1.0f);
-    u.light_color = glm::vec4(glm::vec3(light.color), 1.0f);
-    u.material = glm::vec4(float(material.ambient), float(material.diffuse),
-                           float(material.specular), to_gpu_exponent(material.shininess));
-    u.view_pos = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    u.view_space_light = glm::vec4(glm::vec3(view_space_light(frame.view, light.position)), 1.0f);
+    u.view_pos = glm::vec3(0.0f);
+    u.light_count = static_cast<int32_t>(frame.lights.size());
+    const glm::dvec3 light = frame.lights.front().position;
+    u.view_space_light = glm::vec3(view_space_light(frame.view, light));
+    for (size_t i = 0; i < frame.lights.size(); ++i) {
+        u.lights[i] = GpuLight{glm::vec3(frame.lights[i].position - frame.eye),
+                               glm::vec3(frame.lights[i].color)};
+    }
+    for (size_t i = 0; i < frame.materials.size(); ++i) {
+        u.materials[i] = to_gpu_material(frame.materials[i]);
+    }
     assert(is_finite(u) && "validate() bounds the inputs so that the frame uniforms are finite");
     return u;
+}
+
+size_t used_bytes(const FrameDesc& frame) {
+    return offsetof(FrameUniforms, materials) + frame.materials.size() * sizeof(GpuMaterial);
+}
+
+Result<void> check_material_count(size_t parts) {
+    if (parts <= kMaxMaterials) {
+        return {};
+    }
+    return fail_input(Param::kObjPath,
+                      "the model is drawn in " + std::to_string(parts) +
+                          " material parts; at most " + std::to_string(kMaxMaterials) +
+                          " are drawn (or --materials none draws it in the scene's colour)",
+                      double(kMaxMaterials));
 }
 
 Result<void> check_mesh_range(const Mesh& mesh) {
@@ -129,14 +151,21 @@ Result<void> check_mesh_range(const Mesh& mesh) {
 }
 
 bool is_finite(const DrawConstants& constants) {
-    static_assert(sizeof(DrawConstants) % sizeof(float) == 0);
-    return all_finite(reinterpret_cast<const float*>(&constants),
-                      sizeof(constants) / sizeof(float));
+    return all_finite(&constants.model[0][0], 16) && all_finite(&constants.normal_matrix[0][0], 12);
 }
 
 bool is_finite(const FrameUniforms& uniforms) {
-    static_assert(sizeof(FrameUniforms) % sizeof(float) == 0);
-    return all_finite(reinterpret_cast<const float*>(&uniforms), sizeof(uniforms) / sizeof(float));
+    bool finite = all_finite(&uniforms.view_proj[0][0], 16) &&
+                  all_finite(&uniforms.view_pos[0], 3) &&
+                  all_finite(&uniforms.view_space_light[0], 3);
+    for (const GpuLight& light : uniforms.lights) {
+        finite = finite && all_finite(&light.position[0], 3) && all_finite(&light.color[0], 3);
+    }
+    for (const GpuMaterial& m : uniforms.materials) {
+        const float values[] = {m.color.r, m.color.g, m.color.b, m.ka, m.kd, m.ks, m.shininess};
+        finite = finite && all_finite(values, 7);
+    }
+    return finite;
 }
 
 }  // namespace engine

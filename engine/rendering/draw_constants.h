@@ -20,21 +20,27 @@
 namespace engine {
 
 /// An object draw's push constants: its model relative to the camera (subtracted in double), the
-/// normal matrix rescaled into float's range (to_gpu_normal_matrix), its material (apply_surface).
+/// normal matrix rescaled into float's range (to_gpu_normal_matrix), its material's index.
 DrawConstants object_constants(const FrameDesc& frame, const FrameDraw& draw);
 
-/// Puts a draw's surface into its push constants: the colour in color.rgb, the specular strength
-/// in color.a, the shininess (to_gpu_exponent) in normal_matrix[0].w (the slots the 128 bytes
-/// had free; shaders/lighting.glsl reads them there).
-void apply_surface(DrawConstants& constants, const Surface& surface);
+/// The lamp's push constants: only its size (the 3×3 of its model); lamp.vert adds the light
+/// position and lamp.frag takes the light's colour from the frame uniforms, so a moving light
+/// does not change what is recorded.
+DrawConstants lamp_constants(const FrameDraw& lamp);
 
-/// The lamp's push constants: only its size (the 3×3 of its model) and the light's colour
-/// (lamp.vert adds the light position from the frame uniforms, so a moving light does not change
-/// what is recorded).
-DrawConstants lamp_constants(const FrameDesc& frame, const FrameDraw& lamp);
+/// A material as the shaders receive it (the shininess through to_gpu_exponent).
+GpuMaterial to_gpu_material(const FrameMaterial& material);
 
-/// The frame's uniforms: camera-relative view-projection and light, light colour, material.
+/// The frame's uniforms: camera-relative view-projection, eye and lights, and the materials
+/// (at most kMaxMaterials: check_material_count).
 FrameUniforms frame_uniforms(const FrameDesc& frame);
+/// The bytes of frame_uniforms() the shaders can read: the header, the lights and the frame's
+/// materials (the rest of the array is never indexed).
+size_t used_bytes(const FrameDesc& frame);
+
+/// Refuses a model with more material parts than the frame block holds (kMaxMaterials); the
+/// error is about Param::kObjPath, with the bound as its limit.
+Result<void> check_material_count(size_t parts);
 
 /// The shininess as the shaders receive it: clamped to FLT_MAX, same lobe.
 float to_gpu_exponent(double shininess);

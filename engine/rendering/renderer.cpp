@@ -227,6 +227,9 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     if (draws_stale) {
         drawn_parts_ = drawn_parts(params, object_parts_, object_triangles_);
     }
+    if (auto fits = check_material_count(drawn_parts_.size()); !fits) {
+        return fits;
+    }
     describe_frame(frame_, params, drawn_parts_, t);
     if (draws_stale) {
         update_object_draws();
@@ -257,10 +260,8 @@ void SceneRenderer::update_object_draws() {
         if (draw.lamp) {
             continue;
         }
-        DrawConstants surface{};
-        apply_surface(surface, frame_.materials[draw.material]);
-        object_draws_.push_back(ObjectDraw{3 * draw.first_triangle, 3 * draw.triangle_count,
-                                           surface.color, surface.normal_matrix[0].w});
+        object_draws_.push_back(
+            ObjectDraw{3 * draw.first_triangle, 3 * draw.triangle_count, draw.material});
     }
     draws_specular_ = any_specular(drawn_parts_);
     ++object_draws_version_;
@@ -276,7 +277,7 @@ void SceneRenderer::note_variant(const PipelineKey& key) {
 }
 
 bool RecordedPass::operator==(const RecordedPass& o) const {
-    // DrawConstants are plain floats without padding: equal bytes are equal push constants.
+    // DrawConstants are plain values with zeroed padding: equal bytes are equal push constants.
     return framebuffer == o.framebuffer && x == o.x && y == o.y && width == o.width &&
            height == o.height && clear == o.clear && object_pipeline == o.object_pipeline &&
            object_vertices == o.object_vertices && object_indices == o.object_indices &&
@@ -316,7 +317,7 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     pass.object_draws_version = object_draws_version_;
     pass.lamp_pipeline = lamp_pipeline_;
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
-        pass.lamp = lamp_constants(frame_, *frame_.lamp());
+        pass.lamp = lamp_constants(*frame_.lamp());
     }
     pass.depth = object_key_.depth_test;
     return pass;
@@ -325,7 +326,7 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
 void SceneRenderer::update_uniforms(uint32_t slot) {
     assert(slot < uniforms_.size() && "frame slot out of range");
     const FrameUniforms uniforms = frame_uniforms(frame_);
-    std::memcpy(uniforms_[slot].mapped(), &uniforms, sizeof(uniforms));
+    std::memcpy(uniforms_[slot].mapped(), &uniforms, used_bytes(frame_));
     ++counters_.uniform_updates;
 }
 
@@ -380,13 +381,12 @@ void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.object_pipeline);
         vkCmdBindVertexBuffers(cmd, 0, 1, &pass.object_vertices, &zero);
         vkCmdBindIndexBuffer(cmd, pass.object_indices, 0, pass.object_index_type);
-        // One draw per material part (one for a mesh without materials): the same transform, the
-        // part's colour and strengths in the free .w / .a slots of the 128 bytes.
+        // One draw per material part (one for a mesh without materials): the same transform, each
+        // with its material's index.
         for (uint32_t i = 0; i < pass.object_draw_count; ++i) {
             const ObjectDraw& draw = pass.object_draws[i];
             DrawConstants constants = pass.object;
-            constants.color = draw.color;
-            constants.normal_matrix[0].w = draw.shininess;
+            constants.material = draw.material;
             vkCmdPushConstants(cmd, layout, kStages, 0, sizeof(constants), &constants);
             vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, 0, 0);
             ++counters_.object_draws;

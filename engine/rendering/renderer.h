@@ -40,18 +40,17 @@ struct RenderCounters {
     uint64_t uniform_updates = 0;  ///< per-frame uniform writes (one per frame rendered)
 };
 
-/// One draw of the object: an index range and the part's colour (rgb, specular strength in a) and
-/// shininess, as they go into the push constants (apply_surface).
+/// One draw of the object: an index range and its material's index in the frame uniforms.
 struct ObjectDraw {
     uint32_t first_index = 0;
     uint32_t index_count = 0;
-    glm::vec4 color{0.0f};
-    float shininess = 0.0f;
+    uint32_t material = 0;
 };
 
 /// Everything a recorded render pass holds besides the per-frame uniforms. Two frames with equal
 /// RecordedPass values record the same commands, so a command buffer recorded for the first can be
-/// submitted again for the second: only the uniform buffer (camera, light, material) is rewritten.
+/// submitted again for the second: only the uniform buffer (camera, lights, materials) is
+/// rewritten.
 struct RecordedPass {
     VkFramebuffer framebuffer = VK_NULL_HANDLE;
     int32_t x = 0;  ///< the viewport's corner in the framebuffer (the viewer's view region)
@@ -64,7 +63,7 @@ struct RecordedPass {
     VkBuffer object_indices = VK_NULL_HANDLE;
     uint32_t object_index_count = 0;
     VkIndexType object_index_type = VK_INDEX_TYPE_UINT32;
-    DrawConstants object{};  ///< the object's transform; each draw sets its colour and strengths
+    DrawConstants object{};  ///< the object's transform; each draw sets its material index
     /// The object's draws, one per material part: the renderer's array, valid until its next
     /// prepare(); `object_draws_version` changes whenever their contents do.
     const ObjectDraw* object_draws = nullptr;
@@ -188,7 +187,7 @@ class SceneRenderer {
     Result<void> upload_object(const SceneParams& params);
     /// prepare()'s lamp step: the lamp's pipeline (and its cube, once) when the lamp is in view.
     Result<void> prepare_lamp(bool in_view);
-    /// The object's draws from the frame's materials (on a change of the params or the mesh only).
+    /// The object's draws from the frame's draws (on a change of the params or the mesh only).
     void update_object_draws();
     void record_draw_commands(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass);
 

@@ -49,7 +49,7 @@ double specular_power(double x, double shininess) {
     return std::exp2(shininess * std::log2(std::min(x, 1.0)));
 }
 
-glm::dvec3 lighting_terms(const LightingInputs& in, Terms terms) {
+glm::dvec3 phong_terms(const LightingInputs& in, Terms terms) {
     const glm::dvec3 to_eye = in.view_pos - in.position;
     // Fallback chain (DESIGN.md): a zero normal faces the eye; an eye or light on the surface looks
     // or shines along the normal. no-renormalize takes the interpolated normal as it comes.
@@ -79,8 +79,8 @@ glm::dvec3 lighting_terms(const LightingInputs& in, Terms terms) {
     return result;
 }
 
-glm::dvec3 shade(const LightingInputs& in) {
-    return lighting_terms(in, Terms{}) * in.object_color;
+glm::dvec3 phong_reflection(const LightingInputs& in) {
+    return phong_terms(in, Terms{}) * in.object_color;
 }
 
 glm::dvec3 srgb_encode(const glm::dvec3& linear) {

@@ -28,7 +28,7 @@ struct LightingInputs {
     Mistake mistake = Mistake::kNone;
 };
 
-/// Which terms lighting_terms() adds up.
+/// Which terms phong_terms() adds up.
 struct Terms {
     bool ambient = true;
     bool diffuse = true;
@@ -43,10 +43,11 @@ double specular_power(double x, double shininess);
 
 /// The terms asked for, ambient + diffuse + specular, before the object colour (the
 /// gouraud-specular-only-vertices mistake lights them at different places).
-glm::dvec3 lighting_terms(const LightingInputs& in, Terms terms);
+glm::dvec3 phong_terms(const LightingInputs& in, Terms terms);
 
-/// The shaded colour (ambient + diffuse + specular) · objectColor, unclamped.
-glm::dvec3 shade(const LightingInputs& in);
+/// The Phong reflection model: (ambient + diffuse + specular) · objectColor, unclamped (the
+/// shaders' phong_reflection; Gouraud shading evaluates it per vertex, Phong per pixel).
+glm::dvec3 phong_reflection(const LightingInputs& in);
 
 /// The lamp is not drawn where it would be taller than this fraction of the view's height (it is
 /// then close to the eye: at the default size and field of view, nearer than 1.2 units), so that

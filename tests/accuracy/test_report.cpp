@@ -47,13 +47,13 @@ TEST(SphereTruth, CentrePixelIsTheAnalyticSphereShadedByTheLightingModel) {
     engine::SceneParams p = app::sweep_scene(8, 32.0, Shading::kPhong, 101, 101);
     const engine::SphereTruthImage truth = engine::render_sphere_truth(p, engine::Sphere{});
     // Odd size: the centre pixel's ray is the view axis and meets the sphere at (0, 0, 1).
-    const glm::dvec3 expected = engine::shade({{0.0, 0.0, 1.0},
-                                               {0.0, 0.0, 1.0},
-                                               p.light.position,
-                                               p.camera.eye,
-                                               p.light.color,
-                                               p.object_color,
-                                               p.material});
+    const glm::dvec3 expected = engine::phong_reflection({{0.0, 0.0, 1.0},
+                                                          {0.0, 0.0, 1.0},
+                                                          p.light.position,
+                                                          p.camera.eye,
+                                                          p.light.color,
+                                                          p.object_color,
+                                                          p.material});
     const glm::vec4 centre = truth.color.at(50, 50);
     for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(double(centre[c]), expected[c], 1e-6) << "channel " << c;  // float storage

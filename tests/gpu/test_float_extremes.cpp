@@ -228,7 +228,7 @@ class FloatExtremes : public GpuTest {
             const engine::FrameDesc frame = engine::describe_frame(p, {}, 0, e.t);
             EXPECT_TRUE(engine::is_finite(engine::object_constants(frame, frame.draws.front())));
             if (const engine::FrameDraw* lamp = frame.lamp()) {
-                EXPECT_TRUE(engine::is_finite(engine::lamp_constants(frame, *lamp)));
+                EXPECT_TRUE(engine::is_finite(engine::lamp_constants(*lamp)));
             }
             EXPECT_TRUE(engine::is_finite(engine::frame_uniforms(frame)));
             auto image = renderer_for(p).render_rgba32f(p, e.t);

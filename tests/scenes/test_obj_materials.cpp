@@ -14,6 +14,7 @@
 #include "app/scene_io/mtl_file.h"
 #include "app/scene_io/obj_loader.h"
 #include "engine/reference/reference_renderer.h"
+#include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/mesh_parts.h"
 #include "tests/support/capture_folder.h"
@@ -204,6 +205,58 @@ TEST_F(GpuTest, ATwoMaterialFileShowsBothColoursAsTheReferenceDoes) {
         EXPECT_NEAR(left.g / left.r, 0.1 / 0.9, 0.01);
         EXPECT_NEAR(right.g / right.b, 0.2 / 0.9, 0.01);
     }
+}
+
+// `count` quads in a grid of 16 columns, quad i in its own material m<i> whose red is i / count.
+void write_many_materials(const std::string& name, int count) {
+    std::string mtl;
+    std::string obj = "mtllib " + name + ".mtl\n";
+    for (int i = 0; i < count; ++i) {
+        mtl += "newmtl m" + std::to_string(i) + "\nKd " + std::to_string(double(i) / count) +
+               " 0.2 0.3\n";
+        const double x0 = (i % 16) / 16.0, x1 = x0 + 1.0 / 16.0;
+        const double y0 = (i / 16) / 16.0, y1 = y0 + 1.0 / 16.0;
+        const auto vertex = [](double x, double y) {
+            return "v " + std::to_string(x) + " " + std::to_string(y) + " 0\n";
+        };
+        obj += vertex(x0, y0) + vertex(x1, y0) + vertex(x1, y1) + vertex(x0, y1);
+        obj += "usemtl m" + std::to_string(i) + "\n";
+        const int v = 4 * i + 1;
+        obj += "f " + std::to_string(v) + " " + std::to_string(v + 1) + " " +
+               std::to_string(v + 2) + " " + std::to_string(v + 3) + "\n";
+    }
+    write_file(name + ".mtl", mtl);
+    write_file(name + ".obj", obj);
+}
+
+TEST_F(GpuTest, AsManyMaterialsAsTheFrameBlockHoldsAreDrawnAndOneMoreIsRefused) {
+    // The frame uniforms hold engine::kMaxMaterials materials, each draw indexes one.
+    const int most = static_cast<int>(engine::kMaxMaterials);
+    write_many_materials("most", most);
+    SceneParams params = quads_scene(folder() / "most.obj");
+    params.width = 480;  // about 12 pixels per quad
+    params.height = 480;
+    const engine::ImageRgba32f image = render_with_loader(params);
+    const engine::ReferenceImage expected = engine::render_reference(params, load_ok(params));
+    // Flat quads, float against double: 1e-5 as the two-material case.
+    expect_images_near(image, expected.color, expected.mask, 1e-5, "256 materials");
+    EXPECT_LT(expected.masked_fraction(), 0.5) << "the quads' insides are compared";
+
+    write_many_materials("too_many", most + 1);
+    params.mesh.obj_path = (folder() / "too_many.obj").string();
+    auto loader = app::make_mesh_loader(params.mesh);
+    ASSERT_TRUE(loader.has_value()) << loader.error().message;
+    auto renderer =
+        engine::OffscreenRenderer::create(context(), engine::ColorFormat::kRgba32f, params.width,
+                                          params.height, 1, std::move(*loader));
+    ASSERT_TRUE(renderer.has_value()) << renderer.error().message;
+    const auto refused = renderer->render_rgba32f(params);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_EQ(refused.error().kind, engine::Error::Kind::kInvalidInput);
+    EXPECT_NE(refused.error().message.find("257 material parts; at most 256"), std::string::npos)
+        << refused.error().message;
+    params.mtl.mode = engine::MaterialsMode::kNone;  // the way out the message names
+    EXPECT_TRUE(renderer->render_rgba32f(params).has_value());
 }
 
 TEST_F(GpuTest, MaterialsNoneDrawsTheWholeModelInTheObjectColour) {

@@ -17,13 +17,13 @@ const glm::dvec3 kObject{1.0, 0.5, 0.31};
 
 glm::dvec3 shade(const glm::dvec3& light, const glm::dvec3& eye, double shininess,
                  const glm::dvec3& normal = {0.0, 0.0, 1.0}) {
-    return engine::shade({{0.0, 0.0, 0.0},
-                          normal,
-                          light,
-                          eye,
-                          {1.0, 1.0, 1.0},
-                          kObject,
-                          engine::Material{0.1, 1.0, 0.5, shininess}});
+    return engine::phong_reflection({{0.0, 0.0, 0.0},
+                                     normal,
+                                     light,
+                                     eye,
+                                     {1.0, 1.0, 1.0},
+                                     kObject,
+                                     engine::Material{0.1, 1.0, 0.5, shininess}});
 }
 
 void expect_colour(const glm::dvec3& got, double brightness) {

@@ -83,13 +83,13 @@ TEST(ReferenceRenderer, FrontFaceCentreEqualsHandShading) {
     const SceneParams params = centred_scene();
     const ReferenceImage image = render_reference(params, make_cube());
     // The axis ray meets the front face (normal +z) at (0, 0, 0.5), seen from the eye at z = 3.
-    const glm::dvec3 expected = shade(LightingInputs{{0.0, 0.0, 0.5},
-                                                     {0.0, 0.0, 1.0},
-                                                     params.light.position,
-                                                     params.camera.eye,
-                                                     params.light.color,
-                                                     params.object_color,
-                                                     params.material});
+    const glm::dvec3 expected = phong_reflection(LightingInputs{{0.0, 0.0, 0.5},
+                                                                {0.0, 0.0, 1.0},
+                                                                params.light.position,
+                                                                params.camera.eye,
+                                                                params.light.color,
+                                                                params.object_color,
+                                                                params.material});
     const glm::dvec3 actual = rgb(image, 100, 75);
     for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(actual[c], expected[c], kFloatTolerance) << "channel " << c;
