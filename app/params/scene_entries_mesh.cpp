@@ -6,25 +6,6 @@
 #include "app/params/scene_param_entries.h"
 
 namespace app::entries {
-namespace {
-
-using P = engine::Param;
-using W = PanelControl::Widget;
-using engine::Camera;
-using engine::Light;
-using engine::Material;
-using engine::MeshParams;
-using engine::MtlUse;
-using engine::Transform;
-using S = engine::SceneParams;
-namespace L = engine::limits;
-
-/// A bound as the engine's messages write it ("1e6").
-std::string num(double value) {
-    return engine::format_number(value);
-}
-
-}  // namespace
 
 std::vector<SceneParam> output_params() {
     return {

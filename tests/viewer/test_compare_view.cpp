@@ -14,6 +14,7 @@
 #include "engine/view/compare_view.h"
 #include "engine/view/render_view.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/view_render.h"
 
 namespace vkshade_test {
 namespace {
@@ -26,18 +27,6 @@ engine::SceneParams scene(uint32_t width = 320, uint32_t height = 240) {
     p.width = width;
     p.height = height;
     return p;
-}
-
-ViewSettings view(ViewMode mode) {
-    ViewSettings s;
-    s.mode = mode;
-    return s;
-}
-
-engine::ImageRgba8 render(const engine::SceneParams& p, const ViewSettings& s) {
-    auto image = engine::view::render_view(GpuTest::context(), p, 0.0, s);
-    EXPECT_TRUE(image.has_value()) << (image ? "" : image.error().message);
-    return image ? std::move(*image) : engine::ImageRgba8{};
 }
 
 struct Rgb {

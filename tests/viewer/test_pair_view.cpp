@@ -12,6 +12,7 @@
 #include "engine/view/pair_layout.h"
 #include "engine/view/render_view.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/view_render.h"
 
 namespace vkshade_test {
 namespace {
@@ -28,18 +29,6 @@ engine::SceneParams scene(uint32_t width, uint32_t height,
     p.height = height;
     p.shading = shading;
     return p;
-}
-
-ViewSettings view(ViewMode mode) {
-    ViewSettings s;
-    s.mode = mode;
-    return s;
-}
-
-engine::ImageRgba8 render(const engine::SceneParams& p, const ViewSettings& s) {
-    auto image = engine::view::render_view(GpuTest::context(), p, 0.0, s);
-    EXPECT_TRUE(image.has_value()) << (image ? "" : image.error().message);
-    return image ? std::move(*image) : engine::ImageRgba8{};
 }
 
 const uint8_t* pixel(const engine::ImageRgba8& img, int x, int y) {
