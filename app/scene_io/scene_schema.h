@@ -1,5 +1,5 @@
-// app/scene_io/scene_schema.h — the scene-file keys: each key's path, the parameter it sets, and how
-// it is read from and written to JSON, generated from the scene parameter table
+// app/scene_io/scene_schema.h — the scene-file keys: each key's path, the parameter it sets, and
+// how it is read from and written to JSON, generated from the scene parameter table
 // (app/params/scene_param_table.h).
 //
 // Reading (app/scene_io/scene_file.cpp) and writing (app/scene_io/scene_json.cpp) both walk this
