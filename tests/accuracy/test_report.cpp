@@ -20,6 +20,7 @@
 #include "engine/reference/sphere_truth.h"
 #include "engine/scene/lighting.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/test_dir.h"
 
 namespace vkshade_test {
 namespace {
@@ -35,12 +36,6 @@ std::string read_text(const fs::path& path) {
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "report" / name;
-    fs::remove_all(dir);
-    return dir;
 }
 
 TEST(SphereTruth, CentrePixelIsTheAnalyticSphereShadedByTheLightingModel) {

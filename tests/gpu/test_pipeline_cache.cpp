@@ -12,6 +12,7 @@
 #include "engine/core/pipeline_cache.h"
 #include "engine/rendering/offscreen.h"
 #include "tests/support/gpu_fixture.h"
+#include "tests/support/test_dir.h"
 
 namespace vkshade_test {
 namespace {
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 using engine::PipelineCache;
 
 fs::path fresh_folder(const std::string& name) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "pipeline_cache" / name;
+    const fs::path dir = test_dir("pipeline_cache") / name;
     fs::remove_all(dir);
     return dir;
 }

@@ -208,8 +208,7 @@ TEST(ObjIntent, AVertexSharedByAHundredThousandFacesCostsNoQuadraticTime) {
 // --- rendered ---
 
 fs::path write_obj(const std::string& name, const std::string& text) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "obj_intent";
-    fs::create_directories(dir);
+    const fs::path dir = test_dir("obj_intent");
     std::ofstream(dir / name) << text;
     return dir / name;
 }

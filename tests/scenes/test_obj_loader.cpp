@@ -382,9 +382,7 @@ TEST(ObjLoader, AMissingFileIsRefusedNamingIt) {
 }
 
 fs::path output_dir() {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "obj_loader";
-    fs::create_directories(dir);
-    return dir;
+    return test_dir("obj_loader");
 }
 
 /// A torus of `rings` × `segments` quads (2·rings·segments triangles) as OBJ text on disk.

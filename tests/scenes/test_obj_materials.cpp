@@ -49,9 +49,7 @@ constexpr const char* kTwoColours =
     "# a red and a blue\nnewmtl red\nKd 0.9 0.1 0.1\nnewmtl blue\nKd 0.1 0.2 0.9\n";
 
 fs::path folder() {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "obj_materials";
-    fs::create_directories(dir);
-    return dir;
+    return test_dir("obj_materials");
 }
 
 fs::path write_file(const std::string& name, const std::string& text) {

@@ -144,8 +144,7 @@ void expect_scale_bar(const Image& diff, const std::array<int, 4>& bar,
 }
 
 TEST(ViewerWithoutDisplay, ExitsWithCode1AndOneLineSuggestingFrames) {
-    const fs::path dir = fs::path(VKSHADE_TEST_OUTPUT_DIR) / "no_display";
-    fs::create_directories(dir);
+    const fs::path dir = vkshade_test::test_dir("no_display");
     std::vector<std::string> env;
     for (char** e = environ; *e != nullptr; ++e) {
         const std::string entry = *e;
