@@ -135,8 +135,10 @@ void view(PanelState& s, WidgetRects& rects) {
     ImGui::RadioButton("pair", &mode, 3);
     rects.note("view_pair");
     s.view.mode = static_cast<ViewMode>(mode);
-    // Split and difference show both modes: the choice of one means nothing there.
-    const bool compare = s.view.mode != ViewMode::kSingle;
+    // Split, difference and pair show both modes: the choice of one means nothing there, unless
+    // a mistake is drawn (then they show it against the correct image in the chosen mode).
+    const bool compare =
+        s.view.mode != ViewMode::kSingle && s.draft.mistake == engine::Mistake::kNone;
     ImGui::BeginDisabled(compare);
     bool gouraud = s.draft.shading == engine::Shading::kGouraud;
     if (ImGui::Checkbox("Gouraud (per vertex)", &gouraud)) {

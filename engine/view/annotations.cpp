@@ -14,7 +14,7 @@ namespace engine::view {
 namespace {
 
 // 5x7 glyphs and a row for descenders, one row per entry (bit 4 = leftmost column), in the order
-// of kGlyphs: " 0123456789.-+|PGadeghnoru". composite.frag reads them from the uniform block.
+// of kGlyphs. composite.frag reads them from the uniform block.
 constexpr std::array<uint8_t, kGlyphs.size() * kGlyphHeight> kFontRows{
     0,  0,  0,  0,  0,  0,  0,  0,   // space
     14, 17, 19, 21, 25, 17, 14, 0,   // 0
@@ -42,6 +42,24 @@ constexpr std::array<uint8_t, kGlyphs.size() * kGlyphHeight> kFontRows{
     0,  0,  14, 17, 17, 17, 14, 0,   // o
     0,  0,  22, 25, 16, 16, 16, 0,   // r
     0,  0,  17, 17, 17, 19, 13, 0,   // u
+    16, 16, 22, 25, 17, 17, 30, 0,   // b
+    0,  0,  14, 16, 16, 17, 14, 0,   // c
+    6,  9,  8,  28, 8,  8,  8,  0,   // f
+    4,  0,  12, 4,  4,  4,  14, 0,   // i
+    2,  0,  6,  2,  2,  2,  18, 12,  // j
+    16, 16, 18, 20, 24, 20, 18, 0,   // k
+    12, 4,  4,  4,  4,  4,  14, 0,   // l
+    0,  0,  26, 21, 21, 17, 17, 0,   // m
+    0,  0,  30, 17, 17, 30, 16, 16,  // p
+    0,  0,  15, 17, 17, 15, 1,  1,   // q
+    0,  0,  15, 16, 14, 1,  30, 0,   // s
+    8,  8,  28, 8,  8,  9,  6,  0,   // t
+    0,  0,  17, 17, 17, 10, 4,  0,   // v
+    0,  0,  17, 17, 21, 21, 10, 0,   // w
+    0,  0,  17, 10, 4,  10, 17, 0,   // x
+    0,  0,  17, 17, 17, 15, 1,  14,  // y
+    0,  0,  31, 2,  4,  8,  31, 0,   // z
+    0,  1,  2,  4,  8,  16, 0,  0,   // /
 };
 
 /// Appends labels as glyph indices; a label that does not fit the block is left out.
@@ -81,6 +99,14 @@ class Writer {
     int used_ = 0;
 };
 
+/// The labels of the two images: "Phong" and "Gouraud", or "mistake" and "correct".
+std::array<std::string_view, 2> side_names(const ViewSettings& s) {
+    if (s.contrast == Contrast::kMistake) {
+        return {"mistake", "correct"};
+    }
+    return {"Phong", "Gouraud"};
+}
+
 void split_annotations(const ViewSettings& s, uint32_t width, uint32_t height, int scale,
                        AnnotationBlock& block) {
     Writer w(block, scale);
@@ -91,8 +117,9 @@ void split_annotations(const ViewSettings& s, uint32_t width, uint32_t height, i
     block.misc[3] = x0 + line;
     const int margin = 4 * scale;
     const int y = int(height) - margin - w.height();
-    w.add(x0 - margin - w.width_of("Phong"), y, "Phong");
-    w.add(x0 + line + margin, y, "Gouraud");
+    const auto [left, right] = side_names(s);
+    w.add(x0 - margin - w.width_of(left), y, left);
+    w.add(x0 + line + margin, y, right);
 }
 
 void difference_annotations(const ViewSettings& s, uint32_t width, uint32_t height, int scale,
@@ -110,7 +137,8 @@ void difference_annotations(const ViewSettings& s, uint32_t width, uint32_t heig
                         box.y0 + pad + w.height() + gap + bar_height};
     block.box = {box.x0, box.y0, box.x1, box.y1};
     block.bar = {bar.x0, bar.y0, bar.x1, bar.y1};
-    w.add(bar.x0, box.y0 + pad, "|Phong - Gouraud|");
+    const auto [first, second] = side_names(s);
+    w.add(bar.x0, box.y0 + pad, "|" + std::string(first) + " - " + std::string(second) + "|");
     const int numbers_y = bar.y1 + gap;
     // 0, a third, two thirds and all of the scale under the bar: the ends align with the bar's
     // ends (so the last number never leaves the box), the middle two centre on their thirds and
@@ -134,7 +162,8 @@ void difference_annotations(const ViewSettings& s, uint32_t width, uint32_t heig
     }
 }
 
-void pair_annotations(uint32_t width, uint32_t height, int scale, AnnotationBlock& block) {
+void pair_annotations(const ViewSettings& s, uint32_t width, uint32_t height, int scale,
+                      AnnotationBlock& block) {
     Writer w(block, scale);
     const PairLayout layout = pair_layout(width, height);
     // Centred under each image, in the black bar below it.
@@ -142,12 +171,14 @@ void pair_annotations(uint32_t width, uint32_t height, int scale, AnnotationBloc
     const auto under = [&](const PixelRect& image, std::string_view text) {
         w.add((image.x0 + image.x1 - w.width_of(text)) / 2, y, text);
     };
-    under(layout.left, "Phong");
-    under(layout.right, "Gouraud");
+    const auto [left, right] = side_names(s);
+    under(layout.left, left);
+    under(layout.right, right);
 }
 
 /// The region a view's annotations need, in font pixels (annotation_scale divides by these):
-/// split: "Phong", the line and "Gouraud" with their margins on each side of a middle line;
+/// split: "Gouraud" (the longest label, 7 letters like "mistake" and "correct"), the line and
+/// margins on each side of a middle line;
 /// difference: the scale's box (150 wide, 36 high) and its margins; pair: "Gouraud" and its
 /// margins in each half, and a bar below the images (a quarter of the height) that holds the
 /// label and its margin.
@@ -206,7 +237,7 @@ AnnotationBlock annotate(const ViewSettings& settings, uint32_t width, uint32_t 
     } else if (settings.mode == ViewMode::kDifference) {
         difference_annotations(settings, width, height, scale, block);
     } else if (settings.mode == ViewMode::kPair) {
-        pair_annotations(width, height, scale, block);
+        pair_annotations(settings, width, height, scale, block);
     }
     return block;
 }

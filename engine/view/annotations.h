@@ -1,5 +1,6 @@
 // engine/view/annotations.h — what the compare views draw over the images: the split line with
-// "Phong" and "Gouraud" beside it, the pair view's "Phong" and "Gouraud" under its two images, or
+// "Phong" and "Gouraud" (or "mistake" and "correct") beside it, the pair view's two labels under
+// its two images, or
 // the heat map's colour scale with its numbers, laid out in pixels of the view region, at a scale
 // that grows with the region's height (annotation_scale; the rule is in docs/views.md).
 //
@@ -19,7 +20,7 @@ namespace engine::view {
 
 /// The font's characters, in the order of annotations.cpp's glyph rows; any other character is
 /// drawn as a space.
-inline constexpr std::string_view kGlyphs = " 0123456789.-+|PGadeghnoru";
+inline constexpr std::string_view kGlyphs = " 0123456789.-+|PGadeghnorubcfijklmpqstvwxyz/";
 inline constexpr int kGlyphWidth = 5;    ///< pixels of the font, before scaling
 inline constexpr int kGlyphHeight = 8;   ///< 7 above the baseline, 1 for descenders
 inline constexpr int kGlyphAdvance = 6;  ///< one column between characters

@@ -1,6 +1,7 @@
 // engine/view/compare_view.cpp — float targets per slot, both shading modes, the composite.
 #include "engine/view/compare_view.h"
 
+#include <array>
 #include <utility>
 
 #include "engine/view/pair_layout.h"
@@ -9,9 +10,17 @@ namespace engine::view {
 
 namespace {
 
-SceneParams with_shading(SceneParams p, Shading shading) {
-    p.shading = shading;
-    return p;
+/// The two scenes a compare view draws: Phong and Gouraud, or the mistake and the correct
+/// scene (contrast_for).
+std::array<SceneParams, 2> sides(const SceneParams& drawn) {
+    std::array<SceneParams, 2> both{drawn, drawn};
+    if (contrast_for(drawn.mistake != Mistake::kNone) == Contrast::kMistake) {
+        both[1].mistake = Mistake::kNone;
+    } else {
+        both[0].shading = Shading::kPhong;
+        both[1].shading = Shading::kGouraud;
+    }
+    return both;
 }
 
 /// The scene as each image of `settings`' view draws it: the pair view's images are
@@ -69,11 +78,11 @@ Result<void> CompareView::prepare(const SceneParams& params, const ViewSettings&
     if (!compares(settings)) {
         return renderer_.prepare(params, t);
     }
-    const SceneParams drawn = as_drawn(params, settings);
-    if (auto phong = renderer_.prepare(with_shading(drawn, Shading::kPhong), t); !phong) {
-        return phong;
+    const std::array<SceneParams, 2> both = sides(as_drawn(params, settings));
+    if (auto first = renderer_.prepare(both[0], t); !first) {
+        return first;
     }
-    return renderer_.prepare(with_shading(drawn, Shading::kGouraud), t);
+    return renderer_.prepare(both[1], t);
 }
 
 Result<void> CompareView::ensure_targets(uint32_t slot, VkExtent2D extent, bool both) {
@@ -122,14 +131,15 @@ Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
         renderer_.record(cmd, slot, targets.a.framebuffer(), extent);
         return {};
     }
-    // Both draws write the same uniforms into the slot's buffer (only the pipeline differs).
-    const SceneParams phong = with_shading(drawn, Shading::kPhong);
-    const SceneParams gouraud = with_shading(drawn, Shading::kGouraud);
-    if (auto ready = renderer_.prepare(phong, t); !ready) {
+    // Both draws write the same uniforms into the slot's buffer (only the pipeline differs: the
+    // shading, or the mistake, is a pipeline choice).
+    const std::array<SceneParams, 2> both_sides = sides(drawn);
+    targets.contrast = contrast_for(drawn.mistake != Mistake::kNone);
+    if (auto ready = renderer_.prepare(both_sides[0], t); !ready) {
         return ready;
     }
     renderer_.record(cmd, slot, targets.a.framebuffer(), extent);
-    if (auto ready = renderer_.prepare(gouraud, t); !ready) {
+    if (auto ready = renderer_.prepare(both_sides[1], t); !ready) {
         return ready;
     }
     renderer_.record(cmd, slot, targets.b.framebuffer(), extent);
@@ -138,7 +148,9 @@ Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
 
 void CompareView::record_composite(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
                                    const ViewSettings& settings, bool srgb) {
-    composite_.record(cmd, slot, region, settings, srgb);
+    ViewSettings drawn = settings;
+    drawn.contrast = slots_[slot].contrast;
+    composite_.record(cmd, slot, region, drawn, srgb);
 }
 
 }  // namespace engine::view

@@ -39,17 +39,20 @@ class CompareView {
     CompareView() = default;
 
     /// Checks `params` and builds what its view draws: both shading modes for split, difference
-    /// and pair, the params' own otherwise.
+    /// and pair (or, with a mistake, the mistake and the correct scene), the params' own
+    /// otherwise.
     Result<void> prepare(const SceneParams& params, const ViewSettings& settings, double t);
 
     /// Records, outside any render pass, the scene passes of the view into slot `slot`'s targets
     /// (params.width × params.height, or pair_layout's image size for pair; made or remade
     /// first; the slot's previous frame must have finished): Phong into the first and Gouraud
-    /// into the second for split, difference and pair, `params` alone into the first otherwise.
+    /// into the second for split, difference and pair (the mistake and the correct scene when
+    /// `params` draws one), `params` alone into the first otherwise.
     Result<void> record_scenes(VkCommandBuffer cmd, uint32_t slot, const SceneParams& params,
                                const ViewSettings& settings, double t);
 
-    /// Records the composite into `region` of the output pass the caller began.
+    /// Records the composite into `region` of the output pass the caller began, labelled as
+    /// record_scenes last drew slot `slot` (settings.contrast is replaced by that).
     void record_composite(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
                           const ViewSettings& settings, bool srgb);
 
@@ -59,8 +62,9 @@ class CompareView {
 
   private:
     struct SlotTargets {
-        SceneTarget a;  // Phong in the compare views, the params' mode otherwise
-        SceneTarget b;  // Gouraud; split, difference and pair only
+        SceneTarget a;  // Phong (or the mistake) in the compare views, the params' mode otherwise
+        SceneTarget b;  // Gouraud (or the correct image); split, difference and pair only
+        Contrast contrast = Contrast::kShadings;  // what a and b were last drawn as
     };
     Result<void> ensure_targets(uint32_t slot, VkExtent2D extent, bool both);
 

@@ -8,10 +8,21 @@ namespace engine::view {
 
 /// single: one shading; split: Phong | Gouraud at a line; difference: |Phong − Gouraud| as a
 /// heat map; pair: a whole Phong view beside a whole Gouraud view (engine/view/pair_layout.h).
+/// With a mistake drawn, the mistake takes Phong's place and the correct image Gouraud's.
 enum class ViewMode { kSingle = 0, kSplit = 1, kDifference = 2, kPair = 3 };
 
 /// "single", "split", "difference", "pair".
 const char* to_string(ViewMode mode);
+
+/// What the two images of split, difference and pair are: Phong | Gouraud, or, when the scene
+/// draws a classic mistake (--mistake), the mistake | the correct image, both in the scene's
+/// shading.
+enum class Contrast { kShadings = 0, kMistake = 1 };
+
+/// kMistake when `mistake_drawn`, else kShadings: the one rule, for CompareView and the labels.
+constexpr Contrast contrast_for(bool mistake_drawn) {
+    return mistake_drawn ? Contrast::kMistake : Contrast::kShadings;
+}
 
 struct ViewSettings {
     ViewMode mode = ViewMode::kSingle;
@@ -21,6 +32,9 @@ struct ViewSettings {
     /// line and the colour scale are at least this many times 2 pixels a font pixel; they also
     /// grow with the view's height (annotation_scale in annotations.h).
     float ui_scale = 1.0f;
+    /// Which pair the images and labels show. CompareView::record_composite sets it from the
+    /// scene it drew (contrast_for), so callers leave it as it is.
+    Contrast contrast = Contrast::kShadings;
 };
 
 }  // namespace engine::view

@@ -19,7 +19,7 @@ layout(set = 0, binding = 2, std140) uniform Annotations {
     // byte g * 8 + r, low byte first, bit 4 = leftmost column. In the uniform block rather than a
     // constant array: lavapipe copies a dynamically indexed constant array into every fragment
     // invocation, which made the labelled views 5-9x slower to draw.
-    uvec4 font[13];
+    uvec4 font[22];
 } ann;
 
 layout(push_constant) uniform Composite {
