@@ -474,13 +474,16 @@ void Viewer::report_frame(double cpu_ms) {
 }
 
 const char* Viewer::title() const {
+    // With a mistake drawn the compare views contrast it with the correct image (CompareView).
+    const bool mistake = scene_.applied().mistake != engine::Mistake::kNone;
     switch (scene_.view().mode) {
         case ViewMode::kSplit:
-            return "vkshade - Phong | Gouraud";
+            return mistake ? "vkshade - mistake | correct" : "vkshade - Phong | Gouraud";
         case ViewMode::kDifference:
-            return "vkshade - |Phong - Gouraud|";
+            return mistake ? "vkshade - |mistake - correct|" : "vkshade - |Phong - Gouraud|";
         case ViewMode::kPair:
-            return "vkshade - Phong and Gouraud side by side";
+            return mistake ? "vkshade - mistake and correct side by side"
+                           : "vkshade - Phong and Gouraud side by side";
         case ViewMode::kSingle:
             break;
     }

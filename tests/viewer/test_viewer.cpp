@@ -330,26 +330,35 @@ TEST_F(ViewerSession, CompareViewsShowPhongBesideGouraudAndTheirDifference) {
 
 // `vkshade --frames 1 --view split|diff|pair` writes what F12 saves in the viewer's split,
 // difference and pair views of the same scene: the same pixels, line, labels and scale included.
-TEST_F(ViewerSession, HeadlessViewCapturesEqualTheViewersF12Screenshots) {
-    const std::vector<std::string> scene{"--mesh",  "sphere", "--shininess",  "20",
-                                         "--split", "0.45",   "--diff-scale", "0.08"};
+// With a mistake drawn, both show the mistake against the correct image.
+class HeadlessViews : public ViewerSession, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(HeadlessViews, EqualTheViewersF12Screenshots) {
+    std::vector<std::string> scene{"--mesh",  "sphere", "--shininess",  "20",
+                                   "--split", "0.45",   "--diff-scale", "0.08"};
+    const bool mistake = GetParam();
+    if (mistake) {
+        scene.insert(scene.end(), {"--mistake", "reflect-sign", "--shading", "gouraud"});
+    }
+    const std::string a = mistake ? "mistake" : "Phong", b = mistake ? "correct" : "Gouraud";
     std::vector<std::string> args = scene;
     args.insert(args.end(), {"--view", "split"});  // the viewer starts in the --view too
     ASSERT_NO_FATAL_FAILURE(start_viewer(args));
     ASSERT_TRUE(
-        wait_until([&] { return title().find("Phong | Gouraud") != std::string::npos; }, 5000ms));
+        wait_until([&] { return title().find(a + " | " + b) != std::string::npos; }, 5000ms));
     key("F12");
     ASSERT_TRUE(
         wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0000.json"); }, 10000ms));
     key("c");  // difference view
-    ASSERT_TRUE(
-        wait_until([&] { return title().find("|Phong - Gouraud|") != std::string::npos; }, 5000ms));
+    ASSERT_TRUE(wait_until(
+        [&] { return title().find("|" + a + " - " + b + "|") != std::string::npos; }, 5000ms));
     key("F12");
     ASSERT_TRUE(
         wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0001.json"); }, 10000ms));
     key("c");  // pair view
-    ASSERT_TRUE(
-        wait_until([&] { return title().find("side by side") != std::string::npos; }, 5000ms));
+    ASSERT_TRUE(wait_until(
+        [&] { return title().find(a + " and " + b + " side by side") != std::string::npos; },
+        5000ms));
     key("F12");
     ASSERT_TRUE(
         wait_until([&] { return fs::exists(dir_ / "shots" / "screenshot_0002.json"); }, 10000ms));
@@ -373,6 +382,9 @@ TEST_F(ViewerSession, HeadlessViewCapturesEqualTheViewersF12Screenshots) {
     }
     expect_clean_exit("Escape");
 }
+
+INSTANTIATE_TEST_SUITE_P(PhongAndGouraudOrAMistake, HeadlessViews, ::testing::Bool(),
+                         [](const auto& p) { return p.param ? "Mistake" : "Shadings"; });
 
 // The view selector's "pair": two whole views of the cube, Phong left and Gouraud right, each at
 // the view's aspect in half its width between black bars, labelled below; F12 saves them.
