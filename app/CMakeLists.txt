@@ -1,11 +1,12 @@
 # The vkshade executable and its parts. Each folder is one target; an arrow only points down:
-#   main.cpp -> cli, capture, merge, report, bench, compare, figures, scene_io, common (dlopens
+#   main.cpp -> cli, capture, merge, report, bench, compare, probe, figures, scene_io, common (dlopens
 #               the viewer)
 #   viewer   -> cli, scene_io                 (libvkshade_viewer.so: window, swapchain, ImGui)
 #   bench    -> capture, cli                  (vkshade bench)
 #   merge    -> capture, cli, common          (vkshade merge: a capture's shards put together)
 #   report   -> cli                           (vkshade report; runs report_plots.py)
 #   compare  -> cli                           (vkshade compare IMAGE.png)
+#   probe    -> cli                           (vkshade probe X,Y: one pixel explained)
 #   figures  -> cli                           (vkshade figures: the lecture figures, the sheet)
 #   capture  -> cli, scene_io, common         (headless frames, encoders, --resume)
 #   cli      -> scene_io, params, common      (the flag table; --scene is read while parsing)
@@ -23,6 +24,7 @@ add_subdirectory(merge)
 add_subdirectory(report)
 add_subdirectory(bench)
 add_subdirectory(compare)
+add_subdirectory(probe)
 add_subdirectory(figures)
 add_subdirectory(docgen)
 
@@ -32,6 +34,7 @@ target_link_libraries(vkshade_app INTERFACE vkshade_common vkshade_params vkshad
                                             vkshade_capture vkshade_merge vkshade_report
                                             vkshade_bench
                                             vkshade_compare
+                                            vkshade_probe
                                             vkshade_figures
                                             vkshade_reference vkshade_rendering)
 

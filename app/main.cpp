@@ -102,9 +102,9 @@ struct Runner {
     int (*run)(int argc, const char* const* argv);
 };
 constexpr std::array kRunners = {
-    Runner{"report", app::run_report_command}, Runner{"compare", app::run_compare_command},
-    Runner{"bench", app::run_bench_command}, Runner{"merge", app::run_merge_command},
-    Runner{"figures", app::run_figures_command}};
+    Runner{"report", app::run_report_command},   Runner{"compare", app::run_compare_command},
+    Runner{"bench", app::run_bench_command},     Runner{"merge", app::run_merge_command},
+    Runner{"figures", app::run_figures_command}, Runner{"probe", app::run_probe_command}};
 
 const Runner* find_runner(std::string_view name) {
     for (const Runner& runner : kRunners) {

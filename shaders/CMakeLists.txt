@@ -3,6 +3,8 @@ vkshade_add_shaders(TARGET vkshade_shaders SOURCES
   phong.vert phong.frag
   gouraud.vert gouraud.frag
   lamp.vert lamp.frag
+  # `vkshade probe`: the fragment's inputs instead of its colour (probe.glsl)
+  phong_probe.frag gouraud_probe.vert gouraud_probe.frag
   # Phong with the lighting inputs as flat varyings (lighting.glsl, VKSHADE_FLAT_LIGHTING)
   VARIANTS phong_flat.vert:phong.vert:VKSHADE_FLAT_LIGHTING
            phong_flat.frag:phong.frag:VKSHADE_FLAT_LIGHTING

@@ -203,6 +203,22 @@ vkshade_test_executable(vkshade_view_tests OUTPUT view_test_output TIMEOUT 300
           viewer/test_pair_view.cpp
   LIBS vkshade_app vkshade_view stb_headers)
 
+# `vkshade probe X,Y` (tests/probe/): the lighting model explained at a point and the reference
+# at one pixel (unit), the GPU's fragment inputs read back against the reference (gpu), and the
+# command against a capture's pixels (cli).
+vkshade_test_executable(vkshade_probe_unit_tests NO_GPU TIMEOUT 120
+  LABEL unit
+  SOURCES probe/test_probe_reference.cpp
+  LIBS vkshade_app)
+vkshade_test_executable(vkshade_probe_gpu_tests OUTPUT probe_test_output TIMEOUT 300
+  LABEL gpu
+  SOURCES support/gpu_fixture.cpp probe/test_probe_gpu.cpp
+  LIBS vkshade_app stb_headers)
+vkshade_test_executable(vkshade_probe_cli_tests BINARY OUTPUT probe_test_output TIMEOUT 300
+  LABEL cli
+  SOURCES probe/test_probe_cli.cpp
+  LIBS vkshade_test_support vkshade_app)
+
 # `vkshade compare` (tests/compare/): PNG decoding of every format, the shared metric and its pass
 # rule, the heat map's legend, and the command against CPU-reference renderings.
 find_package(ZLIB REQUIRED)

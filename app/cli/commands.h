@@ -1,5 +1,5 @@
 // app/cli/commands.h — the subcommands beside the viewer and capture: `vkshade report`, `vkshade
-// bench`, `vkshade compare`, `vkshade merge`, `vkshade figures`.
+// bench`, `vkshade compare`, `vkshade merge`, `vkshade figures`, `vkshade probe`.
 //
 // Each takes the arguments after its name (argv[0] is the subcommand) and returns the process exit
 // code: 0 success, 1 a device or I/O failure, 2 bad input (and compare: 3 a mismatch).
@@ -24,5 +24,9 @@ int run_figures_command(int argc, const char* const* argv);
 /// `vkshade compare IMAGE.png [scene flags]`: 0 IMAGE matches the scene, 3 it does not
 /// (app/compare/).
 int run_compare_command(int argc, const char* const* argv);
+
+/// `vkshade probe X,Y [scene flags]`: the pixel's lighting, GPU against reference, as JSON
+/// (app/probe/).
+int run_probe_command(int argc, const char* const* argv);
 
 }  // namespace app

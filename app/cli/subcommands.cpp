@@ -15,6 +15,7 @@ constexpr std::array kSubcommands = {
     SubcommandInfo{"merge", "put the shards of a capture (--shard I/N) back together"},
     SubcommandInfo{"figures",
                    "the lecture figures (each term alone, factor pairs) and their sheet"},
+    SubcommandInfo{"probe", "explain one pixel: its normal, L, V, R and terms, GPU and reference"},
     SubcommandInfo{"help", "vkshade help [SUBCOMMAND]: this text, or SUBCOMMAND's --help"},
 };
 

@@ -20,7 +20,7 @@ struct ExitCodeInfo {
     std::string_view meaning;
 };
 
-/// report, compare, bench, merge, figures, help, in the order --help lists them.
+/// report, compare, bench, merge, figures, probe, help, in the order --help lists them.
 std::span<const SubcommandInfo> subcommands();
 
 /// Every exit status vkshade and its subcommands return (the one list; README points to it).

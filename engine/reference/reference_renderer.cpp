@@ -164,20 +164,31 @@ bool pixel_box(const RayCamera& cam, const SceneTriangle& tri, uint32_t box[4]) 
     return true;
 }
 
-// Ray-tests the pixel centres in the triangle's box and keeps the nearest hit with depth in [0, 1].
-// On equal depth the earlier triangle wins, as with a LESS depth test.
-void rasterize(const RayCamera& cam, const SceneTriangle& tri, std::vector<PixelHit>& hits) {
+// The pixels a pass computes: the whole image, or the one pixel a probe asks about.
+struct PixelWindow {
+    uint32_t x0, y0, width, height;
+};
+
+// Ray-tests the pixel centres in the triangle's box (within `window`, whose pixels `hits` holds
+// row by row) and keeps the nearest hit with depth in [0, 1]. On equal depth the earlier triangle
+// wins, as with a LESS depth test.
+void rasterize(const RayCamera& cam, const SceneTriangle& tri, const PixelWindow& window,
+               std::vector<PixelHit>& hits) {
     uint32_t box[4];
     if (!pixel_box(cam, tri, box)) {
         return;
     }
+    box[0] = std::max(box[0], window.x0);
+    box[1] = std::min(box[1], window.x0 + window.width - 1);
+    box[2] = std::max(box[2], window.y0);
+    box[3] = std::min(box[3], window.y0 + window.height - 1);
     for (uint32_t y = box[2]; y <= box[3]; ++y) {
         for (uint32_t x = box[0]; x <= box[1]; ++x) {
             const std::optional<RayHit> found = intersect(cam.ray(x, y), tri);
             if (!found || found->s < 0.0 || found->s > 1.0) {
                 continue;
             }
-            PixelHit& hit = hits[size_t{y} * cam.width + x];
+            PixelHit& hit = hits[size_t{y - window.y0} * window.width + (x - window.x0)];
             if (found->s < hit.s) {
                 hit = PixelHit{found->s, &tri, found->u, found->v};
             }
@@ -251,6 +262,39 @@ struct ShadingContext {
     }
 };
 
+// Where a mesh hit lies: its triangle's vertex indices and barycentric weights, the interpolated
+// point and the interpolated normal (flipped on a back face, as phong.frag flips it).
+struct HitPoint {
+    uint32_t i0, i1, i2;
+    double w0, u, v;
+    glm::dvec3 position;
+    glm::dvec3 normal;
+};
+
+// The hit's corners and weights only (Gouraud needs no more); hit_point adds the rest.
+HitPoint hit_corners(const ShadingContext& ctx, const PixelHit& hit) {
+    const size_t t = hit.triangle->mesh_triangle;
+    return HitPoint{ctx.mesh.indices[3 * t],
+                    ctx.mesh.indices[3 * t + 1],
+                    ctx.mesh.indices[3 * t + 2],
+                    1.0 - hit.u - hit.v,
+                    hit.u,
+                    hit.v,
+                    {},
+                    {}};
+}
+
+HitPoint hit_point(const ShadingContext& ctx, const PixelHit& hit) {
+    HitPoint h = hit_corners(ctx, hit);
+    const FrameDraw& draw = ctx.frame.draws[hit.triangle->draw];
+    const glm::dvec3 interpolated = h.w0 * ctx.vertex_normal(draw, h.i0) +
+                                    h.u * ctx.vertex_normal(draw, h.i1) +
+                                    h.v * ctx.vertex_normal(draw, h.i2);
+    h.normal = hit.triangle->back ? -interpolated : interpolated;
+    h.position = h.w0 * hit.triangle->a + h.u * hit.triangle->b + h.v * hit.triangle->c;
+    return h;
+}
+
 // The colour of a pixel that `hit` won: unlit light colour for the lamp; for the mesh, Phong
 // shades the interpolated normal at the interpolated point, Gouraud interpolates vertex colours.
 // A back face (two-sided) is lit with the flipped normal, as phong.frag and gouraud.vert do.
@@ -258,23 +302,19 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
     if (hit.triangle->lamp) {
         return ctx.frame.lights.front().color;
     }
-    const size_t t = hit.triangle->mesh_triangle;
-    const uint32_t i0 = ctx.mesh.indices[3 * t];
-    const uint32_t i1 = ctx.mesh.indices[3 * t + 1];
-    const uint32_t i2 = ctx.mesh.indices[3 * t + 2];
-    const double w0 = 1.0 - hit.u - hit.v;
     const uint32_t d = hit.triangle->draw;
     const FrameDraw& draw = ctx.frame.draws[d];
     if (ctx.frame.shading == Shading::kGouraud) {
+        const HitPoint c = hit_corners(ctx, hit);
         const std::vector<glm::dvec3>& colors =
             hit.triangle->back ? ctx.back_vertex_colors[d] : ctx.vertex_colors[d];
-        return w0 * colors[i0] + hit.u * colors[i1] + hit.v * colors[i2];
+        return c.w0 * colors[c.i0] + c.u * colors[c.i1] + c.v * colors[c.i2];
     }
-    const glm::dvec3 interpolated = w0 * ctx.vertex_normal(draw, i0) +
-                                    hit.u * ctx.vertex_normal(draw, i1) +
-                                    hit.v * ctx.vertex_normal(draw, i2);
-    const glm::dvec3 n = hit.triangle->back ? -interpolated : interpolated;
-    const glm::dvec3 p = w0 * hit.triangle->a + hit.u * hit.triangle->b + hit.v * hit.triangle->c;
+    const HitPoint h = hit_point(ctx, hit);
+    const uint32_t i0 = h.i0, i1 = h.i1, i2 = h.i2;
+    const double w0 = h.w0;
+    const glm::dvec3& n = h.normal;
+    const glm::dvec3& p = h.position;
     const Surface& surface = ctx.frame.materials[draw.material];
     if (ctx.frame.mistake == Mistake::kSpecularAtVertices) {
         // Ambient and diffuse here, the specular interpolated from the vertices (phong.frag).
@@ -391,19 +431,28 @@ ShadingContext shading_context(const FrameDesc& frame, const Mesh& mesh) {
     return ctx;
 }
 
-// Each pixel's colour (the clear colour where nothing was hit) and patch id, then the mask.
+// The colour of a pixel: the clear colour where nothing was hit, else shade_hit (encoded as the
+// gamma-twice shader encodes it).
+glm::dvec3 pixel_color(const ShadingContext& ctx, const PixelHit& hit) {
+    if (hit.triangle == nullptr) {
+        return ctx.frame.clear_color;
+    }
+    const glm::dvec3 color = shade_hit(ctx, hit);
+    if (ctx.frame.mistake == Mistake::kGammaTwice && !hit.triangle->lamp) {
+        return srgb_encode(color);  // the shader's encoding; the target's comes later
+    }
+    return color;
+}
+
+// Each pixel's colour and patch id, then the mask.
 ReferenceImage shade_pixels(const ShadingContext& ctx, const std::vector<PixelHit>& hits) {
     const uint32_t width = ctx.frame.width, height = ctx.frame.height;
     ReferenceImage image;
     image.color = ImageRgba32f{width, height, std::vector<glm::vec4>(hits.size())};
     image.patch.assign(hits.size(), kBackgroundPatch);
     for (size_t i = 0; i < hits.size(); ++i) {
-        glm::dvec3 color = ctx.frame.clear_color;
+        const glm::dvec3 color = pixel_color(ctx, hits[i]);
         if (hits[i].triangle != nullptr) {
-            color = shade_hit(ctx, hits[i]);
-            if (ctx.frame.mistake == Mistake::kGammaTwice && !hits[i].triangle->lamp) {
-                color = srgb_encode(color);  // the shader's encoding; the target's comes later
-            }
             image.patch[i] =
                 hits[i].triangle->lamp
                     ? kLampPatch
@@ -415,7 +464,69 @@ ReferenceImage shade_pixels(const ShadingContext& ctx, const std::vector<PixelHi
     return image;
 }
 
+// The visibility pass over `window`: the nearest hit in each of its pixels.
+std::vector<PixelHit> visible_hits(const FrameDesc& frame,
+                                   const std::vector<SceneTriangle>& triangles,
+                                   const PixelWindow& window) {
+    const RayCamera cam = ray_camera(frame);
+    std::vector<PixelHit> hits(size_t{window.width} * window.height);
+    for (const SceneTriangle& tri : triangles) {
+        rasterize(cam, tri, window, hits);
+    }
+    return hits;
+}
+
+// The terms of a mesh hit before the object colour: Phong's at the pixel (`inputs`), Gouraud's
+// interpolated from the vertices' (each vertex lit as gouraud_vertex_colors lights it).
+void hit_terms(const ShadingContext& ctx, const PixelHit& hit, const HitPoint& h,
+               const LightingInputs& inputs, ReferencePixel& out) {
+    constexpr Terms kAlone[3] = {{.ambient = true, .diffuse = false, .specular = false},
+                                 {.ambient = false, .diffuse = true, .specular = false},
+                                 {.ambient = false, .diffuse = false, .specular = true}};
+    glm::dvec3* terms[3] = {&out.ambient, &out.diffuse, &out.specular};
+    const FrameDraw& draw = ctx.frame.draws[hit.triangle->draw];
+    const Surface& surface = ctx.frame.materials[draw.material];
+    const double side = hit.triangle->back ? -1.0 : 1.0;
+    const auto vertex_term = [&](uint32_t i, Terms alone) {
+        return phong_terms(
+            ctx.inputs(ctx.vertex_position(draw, i), side * ctx.vertex_normal(draw, i), surface),
+            alone);
+    };
+    for (int k = 0; k < 3; ++k) {
+        *terms[k] = ctx.frame.shading == Shading::kGouraud
+                        ? h.w0 * vertex_term(h.i0, kAlone[k]) + h.u * vertex_term(h.i1, kAlone[k]) +
+                              h.v * vertex_term(h.i2, kAlone[k])
+                        : phong_terms(inputs, kAlone[k]);
+    }
+    if (ctx.frame.shading == Shading::kPhong && ctx.frame.mistake == Mistake::kSpecularAtVertices) {
+        const std::vector<glm::dvec3>& s = ctx.vertex_colors[hit.triangle->draw];
+        out.specular = h.w0 * s[h.i0] + h.u * s[h.i1] + h.v * s[h.i2];
+    }
+}
+
 }  // namespace
+
+ReferencePixel reference_pixel(const FrameDesc& frame, const Mesh& mesh, uint32_t x, uint32_t y) {
+    assert(x < frame.width && y < frame.height && "reference_pixel: outside the image");
+    const Mesh lamp = make_cube(1.0f);
+    const std::vector<SceneTriangle> triangles = scene_triangles(frame, mesh, lamp);
+    const PixelHit hit = visible_hits(frame, triangles, PixelWindow{x, y, 1, 1}).front();
+    const ShadingContext ctx = shading_context(frame, mesh);
+    ReferencePixel out;
+    out.color = pixel_color(ctx, hit);
+    if (hit.triangle == nullptr || hit.triangle->lamp) {
+        out.hit =
+            hit.triangle == nullptr ? ReferencePixel::Hit::kBackground : ReferencePixel::Hit::kLamp;
+        return out;
+    }
+    out.hit = ReferencePixel::Hit::kObject;
+    out.draw = hit.triangle->draw;
+    out.triangle = hit.triangle->mesh_triangle;
+    const HitPoint h = hit_point(ctx, hit);
+    out.inputs = ctx.inputs(h.position, h.normal, frame.materials[frame.draws[out.draw].material]);
+    hit_terms(ctx, hit, h, out.inputs, out);
+    return out;
+}
 
 double ReferenceImage::masked_fraction() const {
     if (mask.empty()) {
@@ -429,13 +540,10 @@ ReferenceImage render_reference(const FrameDesc& frame, const Mesh& mesh) {
     assert(frame.width > 0 && frame.height > 0 && "render_reference: empty image");
     assert(mesh.patch_ids.size() == mesh.triangle_count() &&
            "render_reference: the mesh needs one patch id per triangle");
-    const RayCamera cam = ray_camera(frame);
     const Mesh lamp = make_cube(1.0f);
     const std::vector<SceneTriangle> triangles = scene_triangles(frame, mesh, lamp);
-    std::vector<PixelHit> hits(size_t{frame.width} * frame.height);
-    for (const SceneTriangle& tri : triangles) {
-        rasterize(cam, tri, hits);
-    }
+    const std::vector<PixelHit> hits =
+        visible_hits(frame, triangles, PixelWindow{0, 0, frame.width, frame.height});
     return shade_pixels(shading_context(frame, mesh), hits);
 }
 

@@ -13,6 +13,7 @@
 
 #include "engine/image/image.h"
 #include "engine/scene/frame_desc.h"
+#include "engine/scene/lighting.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/scene_params.h"
 
@@ -32,6 +33,24 @@ struct ReferenceImage {
     double masked_fraction() const;
 };
 
+/// What the reference computed at one pixel (reference_pixel), for `vkshade probe`.
+struct ReferencePixel {
+    enum class Hit { kBackground, kLamp, kObject };
+    Hit hit = Hit::kBackground;
+    glm::dvec3 color{0.0};  ///< the pixel of render_reference's image (linear, unclamped)
+    // The object's pixels only:
+    uint32_t draw = 0;    ///< index into FrameDesc::draws
+    size_t triangle = 0;  ///< index into the mesh's triangles
+    /// The pixel's lighting inputs, camera-relative: the interpolated point and normal (flipped on
+    /// a back face), the light, the eye and the draw's material.
+    LightingInputs inputs{};
+    /// The terms before the object colour: Phong shading's at the pixel, Gouraud's interpolated
+    /// from its vertices' (so (ambient + diffuse + specular) · objectColor is `color`).
+    glm::dvec3 ambient{0.0};
+    glm::dvec3 diffuse{0.0};
+    glm::dvec3 specular{0.0};
+};
+
 /// Renders the draws of `frame` (engine/scene/frame_desc.h) of `mesh`: its shading mode, camera,
 /// light, materials and size, the clear colour, the lamp when the frame draws it, two-sided
 /// lighting (back faces lit with the flipped normal) and the mistake. Values are linear and
@@ -40,5 +59,8 @@ struct ReferenceImage {
 ReferenceImage render_reference(const FrameDesc& frame, const Mesh& mesh);
 /// The reference of `params` at time t: render_reference(describe_frame(params, mesh, t), mesh).
 ReferenceImage render_reference(const SceneParams& params, const Mesh& mesh, double t = 0.0);
+/// The reference at pixel (x, y) of `frame` (inside it), by the same visibility and shading passes
+/// as render_reference restricted to that pixel.
+ReferencePixel reference_pixel(const FrameDesc& frame, const Mesh& mesh, uint32_t x, uint32_t y);
 
 }  // namespace engine

@@ -5,7 +5,8 @@ add_library(vkshade_rendering STATIC
   pipelines.cpp
   renderer.cpp
   draw_constants.cpp
-  offscreen.cpp)
+  offscreen.cpp
+  probe_readback.cpp)
 target_link_libraries(vkshade_rendering
   PUBLIC vkshade_core vkshade_image vkshade_scene
   PRIVATE vkshade_shaders vkshade_warnings)

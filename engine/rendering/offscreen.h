@@ -126,6 +126,8 @@ class OffscreenRenderer {
     void set_flat_lighting_max_triangles(size_t triangles) {
         scene_.set_flat_lighting_max_triangles(triangles);
     }
+    /// The scene renderer's probe output (SceneRenderer::set_probe_output).
+    void set_probe_output(ProbeOutput output) { scene_.set_probe_output(output); }
     /// true: every frame tests depth, also where the object alone needs none (tests compare both).
     void set_always_depth(bool always) {
         scene_.set_depth_free_pass(target_.depth_free_pass(), target_.kept_colour_pass(), always);

@@ -18,12 +18,15 @@
 //   glslangValidator --target-env vulkan1.0 -Os --vn kPhongVert -o phong.vert.h shaders/phong.vert
 #include "shaders/gouraud.frag.h"
 #include "shaders/gouraud.vert.h"
+#include "shaders/gouraud_probe.frag.h"
+#include "shaders/gouraud_probe.vert.h"
 #include "shaders/lamp.frag.h"
 #include "shaders/lamp.vert.h"
 #include "shaders/phong.frag.h"
 #include "shaders/phong.vert.h"
 #include "shaders/phong_flat.frag.h"
 #include "shaders/phong_flat.vert.h"
+#include "shaders/phong_probe.frag.h"
 #include "shaders/phong_vertex_specular.frag.h"
 #include "shaders/phong_vertex_specular.vert.h"
 
@@ -39,6 +42,9 @@ struct ProgramCode {
 ProgramCode code_for(const PipelineKey& key) {
     switch (key.program) {
         case Program::kPhong:
+            if (key.probe != ProbeOutput::kNone) {
+                return {kPhongVert, kPhongProbeFrag};
+            }
             if (key.mistake == Mistake::kSpecularAtVertices) {
                 return {kPhongVertexSpecularVert, kPhongVertexSpecularFrag};
             }
@@ -47,6 +53,9 @@ ProgramCode code_for(const PipelineKey& key) {
             }
             return {kPhongVert, kPhongFrag};
         case Program::kGouraud:
+            if (key.probe != ProbeOutput::kNone) {
+                return {kGouraudProbeVert, kGouraudProbeFrag};
+            }
             return {kGouraudVert, kGouraudFrag};
         case Program::kLamp:
             return {kLampVert, kLampFrag};
@@ -104,6 +113,9 @@ std::string describe(const PipelineKey& key) {
            (key.flat_lighting ? ", flat inputs" : "") + (key.depth_test ? "" : ", no depth") +
            (key.mistake == Mistake::kNone ? ""
                                           : std::string(", mistake ") + to_string(key.mistake)) +
+           (key.probe == ProbeOutput::kNone
+                ? ""
+                : ", probe " + std::to_string(static_cast<uint32_t>(key.probe))) +
            "]";
 }
 
@@ -141,10 +153,12 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
         key.two_sided = false;
         key.depth_test = true;
         key.mistake = Mistake::kNone;  // the lamp's shaders light nothing
+        key.probe = ProbeOutput::kNone;
     }
-    if (key.program != Program::kPhong || key.mistake == Mistake::kSpecularAtVertices) {
+    if (key.program != Program::kPhong || key.mistake == Mistake::kSpecularAtVertices ||
+        key.probe != ProbeOutput::kNone) {
         // Gouraud lights per vertex; the lamp is unlit; the vertex-specular variant has no flat
-        // inputs.
+        // inputs; the probe variants read the blocks as they are.
         key.flat_lighting = false;
     }
     if (key.program == Program::kGouraud && key.mistake == Mistake::kSpecularAtVertices) {
@@ -174,17 +188,20 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
 
     // Terms left out are compiled out through the specialization constants of lighting.glsl, and
     // so is the back-face branch of a one-sided pipeline.
-    // The mistake (an int constant) compiles away the same way.
+    // The mistake (an int constant) compiles away the same way; the probe's output (an int) is
+    // read only by the probe variants (a constant a module lacks is ignored).
     static_assert(sizeof(VkBool32) == sizeof(int32_t));
-    const std::array<uint32_t, 5> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
+    const std::array<uint32_t, 6> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
                                         (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
                                         (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE,
                                         key.two_sided ? VK_TRUE : VK_FALSE,
-                                        static_cast<uint32_t>(key.mistake)};
-    std::array<VkSpecializationMapEntry, 5> entries{};
+                                        static_cast<uint32_t>(key.mistake),
+                                        static_cast<uint32_t>(key.probe)};
+    std::array<VkSpecializationMapEntry, 6> entries{};
     for (uint32_t i = 0; i < entries.size(); ++i) {
         entries[i] = {kSpecAmbient + i, i * uint32_t{sizeof(uint32_t)}, sizeof(uint32_t)};
     }
+    entries.back().constantID = kSpecProbeOutput;
     VkSpecializationInfo spec{};
     spec.mapEntryCount = static_cast<uint32_t>(entries.size());
     spec.pMapEntries = entries.data();

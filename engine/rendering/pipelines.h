@@ -26,6 +26,17 @@ enum class Program { kPhong, kGouraud, kLamp };
 /// Which lighting terms a pipeline evaluates (bit set of kTermAmbient | kTermDiffuse | ...).
 enum Term : uint32_t { kTermAmbient = 1, kTermDiffuse = 2, kTermSpecular = 4, kAllTerms = 7 };
 
+/// What a probe pipeline writes instead of the colour (shaders/probe.glsl, `vkshade probe`):
+/// kNone for every pipeline but the probe's, which are built only while probing.
+enum class ProbeOutput : uint32_t {
+    kNone = 0,
+    kPosition = 1,  ///< the fragment's camera-relative position
+    kNormal = 2,    ///< its interpolated normal, not re-normalised (flipped on a back face)
+    kAmbient = 3,   ///< Gouraud: the interpolated ambient term, before the object colour
+    kDiffuse = 4,   ///< Gouraud: the interpolated diffuse term
+    kSpecular = 5,  ///< Gouraud: the interpolated specular term
+};
+
 struct PipelineKey {
     Program program = Program::kPhong;
     uint32_t terms = kAllTerms;  ///< ignored (kAllTerms) for the lamp
@@ -41,6 +52,8 @@ struct PipelineKey {
     /// The classic mistake the object's shaders make (kMistake, shaders/mistakes.glsl); kNone
     /// compiles every mistake branch away. Always kNone for the lamp.
     Mistake mistake = Mistake::kNone;
+    /// The object's probe variant (RGBA32F targets only); kNone for the lamp.
+    ProbeOutput probe = ProbeOutput::kNone;
     bool operator==(const PipelineKey&) const = default;
 };
 

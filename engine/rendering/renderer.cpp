@@ -240,6 +240,7 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     }
     object_key.flat_lighting = object_key.program == Program::kPhong &&
                                flat_lighting_pays(object_triangles_, flat_lighting_max_);
+    object_key.probe = probe_output_;
     // The lamp and the object can overlap: with the lamp drawn, depth is tested.
     const bool lamp = lamp_in_view(frame_);
     object_key.depth_test =

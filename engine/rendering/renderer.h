@@ -169,6 +169,10 @@ class SceneRenderer {
         kept_colour_pass_ = kept_pass;
         always_depth_ = always_depth;
     }
+    /// The object is drawn with its probe variant writing `output` (kNone: its colour, as always);
+    /// only into an RGBA32F target (engine/rendering/probe_readback.h). Takes effect at the next
+    /// prepare().
+    void set_probe_output(ProbeOutput output) { probe_output_ = output; }
     /// The material parts of the mesh drawn (empty for a mesh without materials).
     const std::vector<MeshPart>& mesh_parts() const { return object_parts_; }
     /// The model-space box of the mesh drawn (its vertices, as uploaded).
@@ -214,6 +218,7 @@ class SceneRenderer {
     VkRenderPass depth_free_pass_ = VK_NULL_HANDLE;
     VkRenderPass kept_colour_pass_ = VK_NULL_HANDLE;
     bool always_depth_ = false;
+    ProbeOutput probe_output_ = ProbeOutput::kNone;
     bool single_coverage_ = false;  // single_coverage(*validated_)
     uint64_t params_version_ = 0;
     PipelineKey object_key_;  // resolved by prepare(): the object's pipeline, depth test included

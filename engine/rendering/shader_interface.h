@@ -85,7 +85,10 @@ enum SpecConstant : uint32_t {
     kSpecDiffuse = 1,
     kSpecSpecular = 2,
     kSpecTwoSided = 3,
-    kSpecMistake = 4
+    kSpecMistake = 4,
+    /// The probe variants' output (shaders/probe.glsl, ProbeOutput); apart from the others, so
+    /// that constants added for the shading itself keep their consecutive ids.
+    kSpecProbeOutput = 16
 };
 
 }  // namespace engine

@@ -20,14 +20,13 @@ constexpr double kMinLength = 1e-30;
 // the same rule): float positions carry ~1e-7 relative rounding, so on the GPU the direction of a
 // shorter difference is noise, and a light exactly on a vertex would light it from a random side.
 constexpr double kCoincidentFraction = 1e-5;
+}  // namespace
 
-// The unit direction from p to q, or `fallback` where the points coincide.
 glm::dvec3 direction_between(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& fallback) {
     const glm::dvec3 d = q - p;
     const double size = std::max(glm::length(p), glm::length(q));
     return glm::length(d) > kCoincidentFraction * size ? safe_normalize(d, fallback) : fallback;
 }
-}  // namespace
 
 glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback) {
     const double len = glm::length(v);

@@ -38,6 +38,10 @@ struct Terms {
 /// v / |v|, or `fallback` when |v| is too small to divide by (the same threshold as the GLSL).
 glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback);
 
+/// The unit direction from p to q, or `fallback` where the points coincide (closer than 1e-5 of
+/// their distance from the camera, as above).
+glm::dvec3 direction_between(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& fallback);
+
 /// max(x, 0)^shininess with the conventions above: 0 for x <= 0, 1 for shininess 0 and x > 0.
 double specular_power(double x, double shininess);
 

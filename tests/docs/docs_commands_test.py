@@ -41,7 +41,7 @@ import tempfile
 import time
 from pathlib import Path
 
-SUBCOMMANDS = {"compare", "merge", "report", "bench", "figures", "help"}
+SUBCOMMANDS = {"compare", "merge", "report", "bench", "figures", "probe", "help"}
 NOT_VIEWER_FLAGS = {"--frames", "--help", "-h", "--version", "--list-gpus", "--save-scene"}
 QUICK_START_BUILD = "cmake/build.sh && "
 README_MAX_LINES = 300

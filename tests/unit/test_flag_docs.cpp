@@ -124,14 +124,14 @@ TEST(Completion, OffersTheEnumeratedValuesFilesAndSubcommands) {
     }
 }
 
-TEST(Subcommands, AreTheSixWithASummaryEach) {
+TEST(Subcommands, AreTheSevenWithASummaryEach) {
     std::vector<std::string> names;
     for (const app::SubcommandInfo& s : app::subcommands()) {
         names.emplace_back(s.name);
         EXPECT_GT(s.summary.size(), 20u) << s.name;
     }
-    EXPECT_EQ(names,
-              (std::vector<std::string>{"report", "compare", "bench", "merge", "figures", "help"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"report", "compare", "bench", "merge", "figures",
+                                               "probe", "help"}));
 }
 
 }  // namespace
