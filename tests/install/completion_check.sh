@@ -36,8 +36,8 @@ check_completion() {
         touch bunny.obj notes.txt room.json
         expect_reply "gouraud phong" 2 vkshade --shading ""
         expect_reply "gouraud" 3 vkshade --shading = g
-        expect_reply "bench compare figures help merge report" 1 vkshade ""
-        expect_reply "bench compare figures help merge report" 2 vkshade help ""
+        expect_reply "bench compare figures help merge probe report" 1 vkshade ""
+        expect_reply "bench compare figures help merge probe report" 2 vkshade help ""
         expect_reply "bunny.obj cube models plane sphere teapot torus" 2 vkshade --mesh ""
         expect_reply "models room.json" 2 ./vkshade --scene ""  # no vkshade here: no samples
         # The installed sample scenes, by the path of the vkshade typed or found on PATH.

@@ -111,7 +111,7 @@ TEST(Completion, OffersTheEnumeratedValuesFilesAndSubcommands) {
     EXPECT_NE(script.find("--scene) _vkshade_sample_scenes; _vkshade_files \"json\";"),
               std::string::npos);
     EXPECT_NE(script.find("--out) _vkshade_dirs;"), std::string::npos);
-    EXPECT_NE(script.find("compgen -W \"report compare bench merge figures help\""),
+    EXPECT_NE(script.find("compgen -W \"report compare bench merge figures probe help\""),
               std::string::npos);
     // The last reply, when nothing more specific applies, is every flag.
     const std::string key = "COMPREPLY+=($(compgen -W \"--";
