@@ -246,6 +246,7 @@ vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_te
   LABEL viewer
   SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
           viewer/test_viewer_present.cpp viewer/test_viewer_edges.cpp viewer/test_viewer_help.cpp
+          viewer/test_viewer_probe.cpp
           ${PROJECT_SOURCE_DIR}/app/viewer/key_table.cpp
   LIBS nlohmann_json::nlohmann_json stb_headers
   DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"

@@ -5,6 +5,7 @@ add_library(vkshade_viewer MODULE
   viewer_input.cpp
   key_table.cpp
   help_window.cpp
+  probe_window.cpp
   viewer_requests.cpp
   window.cpp
   frame_loop.cpp
@@ -36,7 +37,7 @@ find_package(X11 REQUIRED)
 if(NOT X11_Xext_FOUND)
   message(FATAL_ERROR "libXext (libxext-dev) is needed for the viewer's MIT-SHM presentation")
 endif()
-target_link_libraries(vkshade_viewer PRIVATE vkshade_cli vkshade_scene_io vkshade_view PkgConfig::GLFW
+target_link_libraries(vkshade_viewer PRIVATE vkshade_cli vkshade_scene_io vkshade_view vkshade_probe PkgConfig::GLFW
                                              imgui_lib vkshade_common X11::X11 X11::Xext
                                              vkshade_warnings)
 # A symbol missing from the module would only show at dlopen time; fail at link time instead.

@@ -21,16 +21,20 @@ constexpr std::array kKeys = {
     KeyBinding{GLFW_KEY_SPACE, "Space", KeyAction::kToggleMotion,
                "Start the light's motion, or stop it where it is."},
     KeyBinding{GLFW_KEY_TAB, "Tab", KeyAction::kTogglePanel, "Collapse or restore the panel."},
+    KeyBinding{GLFW_KEY_I, "I", KeyAction::kToggleProbe,
+               "Probe mode: a left click explains the pixel (values, N, L, V, R arrows)."},
     KeyBinding{GLFW_KEY_F12, "F12", KeyAction::kScreenshot,
                "Save a PNG of the view and the parameters as JSON."},
     KeyBinding{GLFW_KEY_ESCAPE, "Esc", KeyAction::kCloseOrQuit,
-               "Close what is open (help, colour picker, mesh list); else quit."},
+               "Close what is open (help, probe mode, colour picker, mesh list); else quit."},
 };
 
 constexpr std::array kMouse = {
     MouseBinding{"Left drag", "Orbit the camera (on the split line: move the line)."},
     MouseBinding{"Right drag", "Pan."},
     MouseBinding{"Scroll", "Zoom."},
+    MouseBinding{"Left click (probe mode, I)",
+                 "Probe the pixel: the values of vkshade probe, N, L, V, R drawn as arrows."},
     MouseBinding{"Drop a file",
                  "An .obj file becomes the mesh; a .json file is loaded as a scene."},
 };

@@ -20,6 +20,7 @@ enum class KeyAction {
     kCycleView,
     kFrameModel,
     kScreenshot,
+    kToggleProbe,
     kToggleHelp,
 };
 

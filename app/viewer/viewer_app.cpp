@@ -322,6 +322,8 @@ void Viewer::build_ui(double t, bool live) {
     draw_help(panel_.help_open,
               (float(region_.offset.x) + 0.5f * float(region_.extent.width)) / ui_to_pixels,
               0.5f * float(region_.extent.height) / ui_to_pixels, rects_);
+    probe_.follow(scene_.applied());
+    probe_.draw(region_, ui_to_pixels, rects_);
     if (!panel_.loading.empty()) {
         const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
         draw_loading(panel_.loading,
@@ -344,6 +346,9 @@ void Viewer::note_for_tests() {
                      {o.x, o.y, o.x + int(region_.extent.width), o.y + int(region_.extent.height)});
     rects_.note_value("popup_open", overlay_->popup_open() ? 1.0 : 0.0);
     rects_.note_value("help_open", panel_.help_open ? 1.0 : 0.0);
+    rects_.note_value("probe_mode", probe_.active() ? 1.0 : 0.0);
+    rects_.note_value("probe_open", probe_.shown() ? 1.0 : 0.0);
+    rects_.note_value("probe_arrows", double(probe_.arrows_drawn()));
     rects_.note_value("panel_collapsed", panel_.collapsed ? 1.0 : 0.0);
     rects_.note_value("loading_shown", panel_.loading.empty() ? 0.0 : 1.0);
     rects_.note_value("refused_shown", panel_.refused_shown ? 1.0 : 0.0);

@@ -22,6 +22,7 @@
 #include "app/viewer/overlay.h"
 #include "app/viewer/panel.h"
 #include "app/viewer/panel_cache.h"
+#include "app/viewer/probe_window.h"
 #include "app/viewer/scene_view.h"
 #include "app/viewer/surface.h"
 #include "app/viewer/widget_rects.h"
@@ -97,6 +98,7 @@ class Viewer {
     PanelCache panel_cache_;
     std::optional<Overlay> overlay_;  // destroyed first: it draws into the window pass
     FileActions files_;
+    ProbeTool probe_;  // probe mode (key I): the clicked pixel explained
 
     OrbitCamera orbit_;
     PanelState panel_;

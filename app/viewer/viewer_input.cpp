@@ -33,6 +33,8 @@ void Viewer::handle_key(int key) {
             // What is open closes first; only Esc with nothing open quits.
             if (panel_.help_open) {
                 panel_.help_open = false;
+            } else if (probe_.active()) {
+                probe_.toggle();
             } else if (overlay_->popup_open()) {
                 overlay_->close_popups();
             } else {
@@ -64,6 +66,9 @@ void Viewer::handle_key(int key) {
         case KeyAction::kScreenshot:
             panel_.screenshot_requested = true;
             break;
+        case KeyAction::kToggleProbe:
+            probe_.toggle();
+            break;
         case KeyAction::kToggleHelp:
             panel_.help_open = !panel_.help_open;
             break;
@@ -81,7 +86,18 @@ void Viewer::handle_mouse(const InputEvents& ev) {
     if (!window_.button_down(GLFW_MOUSE_BUTTON_LEFT)) {
         dragging_split_ = false;
     }
-    if (dragging_split_) {
+    if (probe_.active() && mouse_free) {
+        // Probe mode: a left click explains the pixel instead of orbiting.
+        const double px = ev.press_x - double(region_.offset.x);
+        const double py = ev.press_y - double(region_.offset.y);
+        if (ev.pressed[GLFW_MOUSE_BUTTON_LEFT] && px >= 0.0 && py >= 0.0 &&
+            px < double(region_.extent.width) && py < double(region_.extent.height)) {
+            probe_.probe(context_, scene_.applied(), t_, uint32_t(px), uint32_t(py));
+        }
+        orbit_.pan(ev.drag_dx[GLFW_MOUSE_BUTTON_RIGHT], ev.drag_dy[GLFW_MOUSE_BUTTON_RIGHT],
+                   double(region_.extent.height), scene_.applied().camera.fov_deg);
+        orbit_.zoom(ev.scroll);
+    } else if (dragging_split_) {
         double x = 0.0, y = 0.0;
         window_.cursor(x, y);
         const double width = std::max(double(region_.extent.width), 1.0);
