@@ -16,6 +16,7 @@
 #include "engine/image/png.h"
 #include "engine/reference/reference_renderer.h"
 #include "engine/scene/mesh.h"
+#include "engine/scene/scene_params.h"
 #include "tests/probe/probe_pixels.h"
 #include "tests/support/capture_folder.h"
 #include "tests/support/child_process.h"
@@ -135,6 +136,36 @@ TEST(ProbeCli, GpuColourIsTheCapturedPixelAndAgreesWithTheReference) {
             }
         }
     }
+}
+
+TEST(ProbeCli, FrameKOfAMovingLightIsTheCapturesFrameK) {
+    // At t = 1.5 the orbit has brought the light in front of the cube's front face, which it
+    // leaves unlit at t = 0.
+    const std::vector<std::string> flags = {"--move-light", "--fps", "10", "--size", "160x120"};
+    const fs::path out = fresh_dir("moving");
+    const RunOutput r = run_child(
+        VKSHADE_BINARY,
+        std::vector<std::string>{"--frames", "16", "--quiet", "--out", out.string()} + flags,
+        test_dir("logs"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string bytes = read_file(out / frame_name(15, 16));
+    auto png = engine::decode_png(
+        std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), "frame 15");
+    ASSERT_TRUE(png.has_value()) << png.error().message;
+    const engine::SceneParams params = scene_of(flags);
+    const Probe p = probe("80,60", flags + std::vector<std::string>{"--frame", "15"});
+    ASSERT_EQ(p.run.exit_code, 0) << p.run.err;
+    EXPECT_EQ(p.out["t"], 1.5) << "t = K / fps, 15 / 10";
+    const size_t i = (size_t{60} * 160 + 80) * 4;
+    const engine::ImageRgba8& frame = png->image;
+    EXPECT_EQ(p.out["gpu"]["color_8bit"],
+              json::array({frame.bytes[i], frame.bytes[i + 1], frame.bytes[i + 2]}));
+    // The light where the orbit has it at t = 1.5, relative to the eye.
+    const glm::dvec3 light = engine::light_position_at(params.light, 1.5) - params.camera.eye;
+    EXPECT_LE(glm::length(vec(p.out["light_position"]) - light), 1e-12);
+    const Probe first = probe("80,60", flags);
+    EXPECT_NE(first.out["light_position"], p.out["light_position"]);
+    EXPECT_NE(first.out["gpu"]["color_8bit"], p.out["gpu"]["color_8bit"]) << "the light moved";
 }
 
 TEST(ProbeCli, APixelOffTheObjectSaysSo) {
