@@ -112,8 +112,8 @@ void ProbeTool::draw_arrows(VkRect2D region, float ui_to_pixels, WidgetRects& re
         return ImVec2(float(px) / ui_to_pixels, float(py) / ui_to_pixels);
     };
     const glm::dvec3 p = vec(gpu["position"]);
-    // A tenth of the distance from the eye: the same size on screen however far the point is.
-    const double length = 0.1 * glm::length(p);
+    // A fifth of the distance from the eye: the same size on screen however far the point is.
+    const double length = 0.2 * glm::length(p);
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const float thickness = 2.0f * ImGui::GetIO().FontGlobalScale;
     for (const Arrow& a : kArrows) {
