@@ -203,6 +203,22 @@ vkshade_test_executable(vkshade_view_tests OUTPUT view_test_output TIMEOUT 300
           viewer/test_pair_view.cpp viewer/test_mistake_view.cpp
   LIBS vkshade_app vkshade_view stb_headers)
 
+# `vkshade probe X,Y` (tests/probe/): the lighting model explained at a point and the reference
+# at one pixel (unit), the GPU's fragment inputs read back against the reference (gpu), and the
+# command against a capture's pixels (cli).
+vkshade_test_executable(vkshade_probe_unit_tests NO_GPU TIMEOUT 120
+  LABEL unit
+  SOURCES probe/test_probe_reference.cpp
+  LIBS vkshade_app)
+vkshade_test_executable(vkshade_probe_gpu_tests OUTPUT probe_test_output TIMEOUT 300
+  LABEL gpu
+  SOURCES support/gpu_fixture.cpp probe/test_probe_gpu.cpp
+  LIBS vkshade_app stb_headers)
+vkshade_test_executable(vkshade_probe_cli_tests BINARY OUTPUT probe_test_output TIMEOUT 300
+  LABEL cli
+  SOURCES probe/test_probe_cli.cpp
+  LIBS vkshade_test_support vkshade_app)
+
 # `vkshade compare` (tests/compare/): PNG decoding of every format, the shared metric and its pass
 # rule, the heat map's legend, and the command against CPU-reference renderings.
 find_package(ZLIB REQUIRED)
@@ -230,6 +246,7 @@ vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_te
   LABEL viewer
   SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
           viewer/test_viewer_present.cpp viewer/test_viewer_edges.cpp viewer/test_viewer_help.cpp
+          viewer/test_viewer_probe.cpp
           ${PROJECT_SOURCE_DIR}/app/viewer/key_table.cpp
   LIBS nlohmann_json::nlohmann_json stb_headers
   DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"
