@@ -114,6 +114,7 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_input_refusals.cpp
     unit/test_sha256.cpp
     unit/test_view_framing.cpp
+    unit/test_overlay_lines.cpp
     ${PROJECT_SOURCE_DIR}/app/viewer/view_framing.cpp
   LIBS vkshade_app stb_headers)
 
@@ -134,6 +135,7 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_two_sided_reference.cpp
     gpu/test_lighting_numbers.cpp
     gpu/test_mistakes.cpp
+    gpu/test_overlays.cpp
   LIBS vkshade_app stb_headers
   DEFINES VKSHADE_BEFORE_MISTAKES="${CMAKE_CURRENT_SOURCE_DIR}/gpu/before_mistakes")
 
@@ -147,6 +149,7 @@ endif()
 vkshade_test_executable(vkshade_cli_tests BINARY OUTPUT cli_test_output TIMEOUT 300
   LABEL cli
   SOURCES cli/test_cli.cpp cli/test_headless_libraries.cpp cli/test_unix_conventions.cpp
+          cli/test_overlays_cli.cpp
   LIBS vkshade_test_support vkshade_app stb_headers
   DEFINES VKSHADE_PROJECT_VERSION="${PROJECT_VERSION}" VKSHADE_SOURCE_IS_CHECKOUT=${VKSHADE_SOURCE_IS_CHECKOUT})
 
@@ -230,6 +233,7 @@ vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_te
   LABEL viewer
   SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
           viewer/test_viewer_present.cpp viewer/test_viewer_edges.cpp viewer/test_viewer_help.cpp
+          viewer/test_viewer_overlays.cpp
           ${PROJECT_SOURCE_DIR}/app/viewer/key_table.cpp
   LIBS nlohmann_json::nlohmann_json stb_headers
   DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"

@@ -30,6 +30,7 @@ std::vector<SceneParam> output_params();    ///< the image (app/params/scene_ent
 std::vector<SceneParam> mesh_params();      ///< the object and its mesh
 std::vector<SceneParam> material_params();  ///< the material (app/params/scene_entries_light.cpp)
 std::vector<SceneParam> light_params();
-std::vector<SceneParam> camera_params();  ///< the camera and the object's transform
+std::vector<SceneParam> camera_params();   ///< the camera and the object's transform
+std::vector<SceneParam> overlay_params();  ///< app/params/scene_entries_overlay.cpp
 
 }  // namespace app::entries

@@ -18,7 +18,7 @@ namespace {
 std::vector<SceneParam> make_table() {
     std::vector<SceneParam> table;
     for (auto part : {entries::output_params, entries::mesh_params, entries::material_params,
-                      entries::light_params, entries::camera_params}) {
+                      entries::light_params, entries::camera_params, entries::overlay_params}) {
         for (SceneParam& entry : part()) {
             table.push_back(std::move(entry));
         }

@@ -110,6 +110,21 @@ void obj_settings(engine::MeshParams& m, ParamControls& controls, WidgetRects& r
     ImGui::EndDisabled();
 }
 
+/// The overlays (docs/overlays.md): the wireframe's checkbox and a row of radio buttons for
+/// --show-normals, noted for the tests as normals_none, normals_vertex and normals_face.
+void overlays(PanelState& s, ParamControls& controls, WidgetRects& rects) {
+    controls.draw(engine::Param::kWireframe);
+    ImGui::TextUnformatted("normals");
+    int normals = static_cast<int>(s.draft.overlays.normals);
+    for (const auto& [mode, name] : engine::enum_names<engine::NormalsOverlay>()) {
+        ImGui::SameLine();
+        ImGui::RadioButton(mode == engine::NormalsOverlay::kNone ? "off" : name, &normals,
+                           static_cast<int>(mode));
+        rects.note(std::string("normals_") + name);
+    }
+    s.draft.overlays.normals = static_cast<engine::NormalsOverlay>(normals);
+}
+
 }  // namespace
 
 void error_text(const std::string& error) {
@@ -177,6 +192,7 @@ void view(PanelState& s, WidgetRects& rects) {
         ImGui::EndCombo();
     }
     rects.note("mistake");
+    overlays(s, controls, rects);
     controls.draw_rest();
 }
 

@@ -76,7 +76,7 @@ Result<PipelineHandle> create_graphics_pipeline(VkDevice device, const GraphicsP
 
     VkPipelineInputAssemblyStateCreateInfo assembly{};
     assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    assembly.topology = desc.topology;
 
     // Viewport and scissor are dynamic: a window resize needs no new pipeline.
     VkPipelineViewportStateCreateInfo viewport{};

@@ -4,7 +4,8 @@
 // Every vkshade pipeline draws filled triangle lists at one sample, with viewport and scissor set
 // per command buffer and no blending; they differ in their shaders, vertex input, culling and
 // depth test. The Phong, Gouraud and lamp pipelines (engine/rendering/pipelines.cpp) and the
-// split and difference views' composite (engine/view/composite.cpp) are built here.
+// split and difference views' composite (engine/view/composite.cpp) are built here; the overlays'
+// pipeline (engine/rendering/overlay_renderer.cpp) draws line lists.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -30,6 +31,8 @@ struct GraphicsPipelineDesc {
     /// No vertex buffers (a full-screen triangle made in the shader) when empty.
     std::span<const VkVertexInputBindingDescription> bindings;
     std::span<const VkVertexInputAttributeDescription> attributes;
+    /// Triangle lists; the overlays (engine/rendering/overlay_renderer.h) draw line lists.
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkCullModeFlags cull = VK_CULL_MODE_NONE;
     VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     bool depth_test = false;  ///< test and write depth with LESS

@@ -61,6 +61,9 @@ enum class Param {
     kMtlSceneShininess,  ///< the shininess replaces every material's Ns
     kFps,
     kMistake,  ///< the classic mistake drawn on purpose (`--mistake`)
+    /// The overlays (`--wireframe`, `--show-normals`).
+    kWireframe,
+    kShowNormals,
     // The device.
     kGpu,
     kValidation,
@@ -122,6 +125,8 @@ inline constexpr ParamName kParamNames[] = {
     {Param::kMtlSceneShininess, "shininess over the OBJ materials"},
     {Param::kFps, "fps"},
     {Param::kMistake, "mistake"},
+    {Param::kWireframe, "wireframe"},
+    {Param::kShowNormals, "normals overlay"},
     {Param::kGpu, "GPU index"},
     {Param::kValidation, "validation"},
 };

@@ -5,6 +5,7 @@ add_library(vkshade_rendering STATIC
   pipelines.cpp
   renderer.cpp
   draw_constants.cpp
+  overlay_renderer.cpp
   offscreen.cpp)
 target_link_libraries(vkshade_rendering
   PUBLIC vkshade_core vkshade_image vkshade_scene

@@ -158,6 +158,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
         if (content == FrameContent::kClearOnly) {
             pass.object_pipeline = VK_NULL_HANDLE;
             pass.lamp_pipeline = VK_NULL_HANDLE;
+            pass.overlays = {};
         } else if (!pass.depth && pass.lamp_pipeline == VK_NULL_HANDLE) {
             // One object that covers each pixel once, alone: where the previous frame drew the
             // same pixels, the colour image already holds this frame's background, and the

@@ -90,6 +90,7 @@ Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass
         return std::unexpected(pipelines.error());
     }
     r.pipelines_ = std::move(*pipelines);
+    r.overlay_ = OverlayRenderer(context, render_pass, r.pipelines_.set_layout(), cache);
 
     const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frames_in_flight};
     auto pool = create_descriptor_pool(context.device(), std::span(&size, 1), frames_in_flight, 0,
@@ -152,9 +153,9 @@ Result<void> check_mesh_fits(const Context& context, const MeshParams& mesh) {
     return check_mesh_budget(mesh, MeshBudget{local.bytes, host_available_bytes()});
 }
 
-Result<void> SceneRenderer::upload_object(const SceneParams& params) {
+Result<Mesh> SceneRenderer::load_mesh(const SceneParams& params) const {
     if (auto fits = check_mesh_fits(*context_, params.mesh); !fits) {
-        return fits;
+        return std::unexpected(fits.error());
     }
     Result<Mesh> mesh = params.mesh.kind == MeshKind::kObj && loader_ ? loader_(params.mesh)
                                                                       : make_mesh(params.mesh);
@@ -162,7 +163,15 @@ Result<void> SceneRenderer::upload_object(const SceneParams& params) {
         return std::unexpected(mesh.error());
     }
     if (auto in_range = check_mesh_range(*mesh); !in_range) {
-        return in_range;
+        return std::unexpected(in_range.error());
+    }
+    return mesh;
+}
+
+Result<void> SceneRenderer::upload_object(const SceneParams& params) {
+    Result<Mesh> mesh = load_mesh(params);
+    if (!mesh) {
+        return std::unexpected(mesh.error());
     }
     auto gpu = upload(*context_, *mesh);
     if (!gpu) {
@@ -174,6 +183,13 @@ Result<void> SceneRenderer::upload_object(const SceneParams& params) {
                          ")";
         }
         return std::unexpected(std::move(e));
+    }
+    // The overlays' lines follow the mesh: built now while it is at hand, when a scene has any.
+    overlay_.drop_lines();
+    if (params.overlays.any()) {
+        if (auto lines = overlay_.build_lines(*mesh, params.overlays); !lines) {
+            return lines;
+        }
     }
     object_ = std::move(*gpu);
     object_params_ = params.mesh;
@@ -202,6 +218,28 @@ Result<void> SceneRenderer::prepare_lamp(bool in_view) {
     }
     lamp_pipeline_ = *lamp_pipeline;
     note_variant(PipelineKey{Program::kLamp, kAllTerms, true});
+    return {};
+}
+
+Result<void> SceneRenderer::prepare_overlays(const SceneParams& params) {
+    overlay_pass_ = {};
+    if (!params.overlays.any()) {
+        return {};
+    }
+    if (!overlay_.has_lines(params.overlays)) {
+        Result<Mesh> mesh = load_mesh(params);
+        if (!mesh) {
+            return std::unexpected(mesh.error());
+        }
+        if (auto lines = overlay_.build_lines(*mesh, params.overlays); !lines) {
+            return lines;
+        }
+    }
+    auto pass = overlay_.prepare(frame_, object_bounds_.min, object_bounds_.max);
+    if (!pass) {
+        return std::unexpected(pass.error());
+    }
+    overlay_pass_ = *pass;
     return {};
 }
 
@@ -240,10 +278,11 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     }
     object_key.flat_lighting = object_key.program == Program::kPhong &&
                                flat_lighting_pays(object_triangles_, flat_lighting_max_);
-    // The lamp and the object can overlap: with the lamp drawn, depth is tested.
+    // The lamp and the object can overlap: with the lamp drawn, depth is tested; the overlays are
+    // depth tested against the object.
     const bool lamp = lamp_in_view(frame_);
-    object_key.depth_test =
-        depth_free_pass_ == VK_NULL_HANDLE || always_depth_ || lamp || !single_coverage_;
+    object_key.depth_test = depth_free_pass_ == VK_NULL_HANDLE || always_depth_ || lamp ||
+                            !single_coverage_ || params.overlays.any();
     auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());
@@ -251,7 +290,10 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     object_pipeline_ = *object_pipeline;
     object_key_ = object_key;
     note_variant(object_key);
-    return prepare_lamp(lamp);
+    if (auto lamp_ready = prepare_lamp(lamp); !lamp_ready) {
+        return lamp_ready;
+    }
+    return prepare_overlays(params);
 }
 
 void SceneRenderer::update_object_draws() {
@@ -284,7 +326,7 @@ bool RecordedPass::operator==(const RecordedPass& o) const {
            object_index_count == o.object_index_count && object_index_type == o.object_index_type &&
            object_draws == o.object_draws && object_draw_count == o.object_draw_count &&
            object_draws_version == o.object_draws_version && lamp_pipeline == o.lamp_pipeline &&
-           depth == o.depth && keep_colour == o.keep_colour &&
+           overlays == o.overlays && depth == o.depth && keep_colour == o.keep_colour &&
            std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
            std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
 }
@@ -319,6 +361,7 @@ RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D exten
     if (lamp_pipeline_ != VK_NULL_HANDLE) {
         pass.lamp = lamp_constants(*frame_.lamp());
     }
+    pass.overlays = overlay_pass_;
     pass.depth = object_key_.depth_test;
     return pass;
 }
@@ -402,6 +445,10 @@ void SceneRenderer::record_draw_commands(VkCommandBuffer cmd, uint32_t slot,
         vkCmdDrawIndexed(cmd, lamp_->index_count, 1, 0, 0, 0);
         ++counters_.lamp_draws;
     }
+
+    // Last, over the object and the lamp; the overlay rebinds the set with its own layout.
+    counters_.overlay_draws +=
+        overlay_.record(cmd, descriptor_sets_[slot], pass.overlays, pass.object);
     ++counters_.frames_recorded;
 }
 

@@ -21,6 +21,7 @@
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
 #include "engine/rendering/draw_constants.h"
+#include "engine/rendering/overlay_renderer.h"
 #include "engine/rendering/pipelines.h"
 #include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
@@ -36,6 +37,7 @@ struct RenderCounters {
     uint64_t frames_recorded = 0;  ///< render passes (or draw sets) recorded into command buffers
     uint64_t object_draws = 0;     ///< object draws recorded
     uint64_t lamp_draws = 0;       ///< lamp draws recorded
+    uint64_t overlay_draws = 0;    ///< wireframe and normals draws recorded
     uint64_t mesh_uploads = 0;
     uint64_t uniform_updates = 0;  ///< per-frame uniform writes (one per frame rendered)
 };
@@ -71,6 +73,7 @@ struct RecordedPass {
     uint64_t object_draws_version = 0;
     VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
     DrawConstants lamp{};
+    OverlayPass overlays{};  ///< the wireframe and normal lines (none: pipeline VK_NULL_HANDLE)
     /// false: the object is drawn without a depth test, in the depth-free twin of the pass.
     bool depth = true;
     /// With depth false: the colour image is kept as the previous frame left it, not cleared (the
@@ -171,6 +174,8 @@ class SceneRenderer {
     }
     /// The material parts of the mesh drawn (empty for a mesh without materials).
     const std::vector<MeshPart>& mesh_parts() const { return object_parts_; }
+    /// The overlays' pipeline and lines (engine/rendering/overlay_renderer.h).
+    const OverlayRenderer& overlays() const { return overlay_; }
     /// The model-space box of the mesh drawn (its vertices, as uploaded).
     const MeshBounds& mesh_bounds() const { return object_bounds_; }
 
@@ -182,11 +187,16 @@ class SceneRenderer {
         VkIndexType index_type = VK_INDEX_TYPE_UINT32;
     };
     static Result<GpuMesh> upload(const Context& context, const Mesh& mesh);
+    /// The object's mesh for `params.mesh`, made or loaded and checked (not uploaded).
+    Result<Mesh> load_mesh(const SceneParams& params) const;
     void note_variant(const PipelineKey& key);
     /// prepare()'s mesh step: makes (or loads) the object's mesh for `params.mesh` and uploads it.
     Result<void> upload_object(const SceneParams& params);
     /// prepare()'s lamp step: the lamp's pipeline (and its cube, once) when the lamp is in view.
     Result<void> prepare_lamp(bool in_view);
+    /// prepare()'s overlay step: the lines of the scene's overlays (the mesh made again the first
+    /// time an overlay is turned on for it) and their pipeline; nothing without an overlay.
+    Result<void> prepare_overlays(const SceneParams& params);
     /// The object's draws from the frame's draws (on a change of the params or the mesh only).
     void update_object_draws();
     void record_draw_commands(VkCommandBuffer cmd, uint32_t slot, const RecordedPass& pass);
@@ -220,6 +230,8 @@ class SceneRenderer {
     // Resolved by prepare() for record().
     VkPipeline object_pipeline_ = VK_NULL_HANDLE;
     VkPipeline lamp_pipeline_ = VK_NULL_HANDLE;
+    OverlayRenderer overlay_;
+    OverlayPass overlay_pass_;
     RenderCounters counters_;
     std::vector<PipelineKey> variants_used_;
 };

@@ -42,6 +42,10 @@ inline constexpr EnumName<Mistake> kMistakeNames[] = {
     {Mistake::kSpecularAtVertices, "gouraud-specular-only-vertices"},
     {Mistake::kGammaTwice, "gamma-twice"},
     {Mistake::kViewSpaceMix, "view-space-mix"}};
+inline constexpr EnumName<NormalsOverlay> kNormalsOverlayNames[] = {
+    {NormalsOverlay::kNone, "none"},
+    {NormalsOverlay::kVertex, "vertex"},
+    {NormalsOverlay::kFace, "face"}};
 
 /// The table of `E`, in the order its choices are listed.
 template <typename E>
@@ -69,6 +73,10 @@ constexpr std::span<const EnumName<MaterialsMode>> enum_names<MaterialsMode>() {
 template <>
 constexpr std::span<const EnumName<Mistake>> enum_names<Mistake>() {
     return kMistakeNames;
+}
+template <>
+constexpr std::span<const EnumName<NormalsOverlay>> enum_names<NormalsOverlay>() {
+    return kNormalsOverlayNames;
 }
 
 /// The name of `value`; "unknown" for a value outside the table.

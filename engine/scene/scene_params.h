@@ -114,6 +114,20 @@ struct Camera {
 /// engine when it creates a target.
 inline constexpr uint32_t kMaxImageSide = 16384;
 
+/// Which normals the normals overlay draws (`--show-normals`): none, one line per vertex along its
+/// normal, or one per triangle from its centroid along the face normal.
+enum class NormalsOverlay { kNone, kVertex, kFace };
+
+/// Lines drawn over the shaded object (docs/overlays.md); none by default, and then nothing of
+/// them is created (engine/rendering/overlay_renderer.h).
+struct Overlays {
+    bool wireframe = false;  ///< every triangle edge (`--wireframe`)
+    NormalsOverlay normals = NormalsOverlay::kNone;
+
+    bool any() const { return wireframe || normals != NormalsOverlay::kNone; }
+    bool operator==(const Overlays&) const = default;
+};
+
 struct SceneParams {
     Shading shading = Shading::kPhong;
     MeshParams mesh;
@@ -132,6 +146,7 @@ struct SceneParams {
     double fps = 60.0;  ///< capture time step: t = frame / fps
     /// One classic student mistake drawn on purpose (`--mistake`), or none.
     Mistake mistake = Mistake::kNone;
+    Overlays overlays;  ///< wireframe and normals lines over the object
 
     /// Equal values render equal frames (the renderer validates a value once, not every frame).
     bool operator==(const SceneParams&) const = default;

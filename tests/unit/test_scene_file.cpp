@@ -52,6 +52,7 @@ SceneParams every_field_changed() {
     p.mtl = {engine::MaterialsMode::kNone, true, true, true};
     p.fps = 24.0;
     p.mistake = engine::Mistake::kReflectSign;
+    p.overlays = {true, engine::NormalsOverlay::kFace};
     return p;
 }
 

@@ -1,0 +1,9 @@
+#version 450
+// The overlays' lines, in their one colour (shaders/overlay.vert).
+
+layout(location = 0) flat in vec3 in_color;
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    out_color = vec4(in_color, 1.0);
+}

@@ -1,0 +1,59 @@
+// tests/viewer/test_viewer_overlays.cpp — the panel's overlay controls under Xvfb
+// (docs/overlays.md): the wireframe checkbox and the normals radio buttons draw their lines over
+// the view, in their colours, and take them away again. The harness is
+// tests/support/viewer_session.h.
+#include "tests/support/viewer_session.h"
+
+namespace {
+
+using namespace vkshade_viewer_test;
+
+/// Pixels of `img` within 2 levels of (r, g, b).
+size_t pixels_near(const Image& img, int r, int g, int b) {
+    size_t n = 0;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            n += near(img.at(x, y), r, g, b, 2);
+        }
+    }
+    return n;
+}
+
+size_t cyan(const Image& img) {
+    return pixels_near(img, 0, 255, 255);
+}
+size_t magenta(const Image& img) {
+    return pixels_near(img, 255, 0, 255);
+}
+
+TEST_F(ViewerSession, TheOverlayTogglesDrawTheirLinesOverTheViewAndTakeThemAway) {
+    ASSERT_NO_FATAL_FAILURE(start_viewer());
+    const Image before = view_image();
+    ASSERT_GT(before.width, 0);
+    ASSERT_EQ(cyan(before), 0u);
+    ASSERT_EQ(magenta(before), 0u);
+
+    click("wireframe");
+    ASSERT_TRUE(wait_until([&] { return cyan(view_image()) > 400; }, 15000ms))
+        << "the wireframe checkbox drew no wireframe";
+    click("normals_face");
+    ASSERT_TRUE(wait_until([&] { return magenta(view_image()) > 10; }, 15000ms))
+        << "the face normals button drew no normals";
+    const size_t face = magenta(view_image());
+    click("normals_vertex");
+    ASSERT_TRUE(wait_until([&] { return magenta(view_image()) != face; }, 15000ms))
+        << "the vertex normals are the face normals";
+
+    click("normals_none");
+    click("wireframe");
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const Image now = view_image();
+            return cyan(now) == 0 && magenta(now) == 0;
+        },
+        15000ms))
+        << "turned off, the overlays are still drawn";
+    expect_clean_exit("Escape");
+}
+
+}  // namespace
