@@ -189,5 +189,26 @@ TEST(Annotations, TheScaleIsOneFontPixelPer150PixelsOfHeightAtLeast2AndFitsTheRe
     EXPECT_EQ(annotation_scale(hidpi, 640, 300), 4);
 }
 
+TEST_F(PairView, EachImageOfThePairGetsTheOverlays) {
+    // The pair draws the scene twice, so --wireframe and --show-normals show in both images.
+    engine::SceneParams p = scene(800, 600);
+    p.overlays.wireframe = true;
+    p.overlays.normals = engine::NormalsOverlay::kFace;
+    const engine::ImageRgba8 shown = render(p, view(ViewMode::kPair));
+    ASSERT_EQ(shown.width, 800u);
+    for (const int half : {0, 1}) {
+        int cyan = 0, magenta = 0;
+        for (int y = 0; y < 600; ++y) {
+            for (int x = half * 400; x < half * 400 + 400; ++x) {
+                const uint8_t* c = pixel(shown, x, y);
+                cyan += c[0] == 0 && c[1] == 255 && c[2] == 255;
+                magenta += c[0] == 255 && c[1] == 0 && c[2] == 255;
+            }
+        }
+        EXPECT_GT(cyan, 100) << (half == 0 ? "Phong" : "Gouraud") << ": the wireframe";
+        EXPECT_GT(magenta, 5) << (half == 0 ? "Phong" : "Gouraud") << ": the normals";
+    }
+}
+
 }  // namespace
 }  // namespace vkshade_test
