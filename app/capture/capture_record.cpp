@@ -160,6 +160,10 @@ nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
     for (const engine::PipelineKey& key : renderer.scene().pipelines().created()) {
         created.push_back(engine::describe(key));
     }
+    if (renderer.scene().overlays().pipelines_created() > 0) {
+        created.push_back(
+            "overlay[line list]");  // the wireframe's and the normals' (docs/overlays.md)
+    }
     nlohmann::json used = nlohmann::json::array();
     for (const engine::PipelineKey& key : renderer.scene().variants_used()) {
         used.push_back(engine::describe(key));
@@ -171,6 +175,7 @@ nlohmann::json engine_json(const engine::OffscreenRenderer& renderer,
             {"command_buffers_recorded", renderer.counters().command_buffers_recorded},
             {"object_draws_recorded", c.object_draws},
             {"lamp_draws_recorded", c.lamp_draws},
+            {"overlay_draws_recorded", c.overlay_draws},
             {"uniform_updates", c.uniform_updates},
             {"mesh_uploads", c.mesh_uploads},
             {"triangles", renderer.scene().triangle_count()},

@@ -57,6 +57,9 @@ TEST(OverlaysCli, ACaptureDrawsBothOverlaysInTheirColoursAndRecordsThem) {
     const auto doc = nlohmann::json::parse(read_file(dir / "capture.json"));
     EXPECT_EQ(doc["scene"]["overlays"]["wireframe"], true) << doc["scene"];
     EXPECT_EQ(doc["scene"]["overlays"]["normals"], "face") << doc["scene"];
+    const auto& created = doc["engine"]["pipelines_created"];
+    EXPECT_EQ(std::count(created.begin(), created.end(), "overlay[line list]"), 1) << created;
+    EXPECT_EQ(doc["engine"]["overlay_draws_recorded"], 2) << "one frame, two overlays";
 
     // The record is a scene file: it renders the same image again.
     const fs::path again = fresh_dir("again");
@@ -73,6 +76,9 @@ TEST(OverlaysCli, WithoutOverlaysNoLineColourAppears) {
     const engine::ImageRgba8 image = read_png(dir / "frame_0000.png");
     EXPECT_EQ(pixels_of(image, 0, 255, 255), 0u);
     EXPECT_EQ(pixels_of(image, 255, 0, 255), 0u);
+    const auto doc = nlohmann::json::parse(read_file(dir / "capture.json"));
+    EXPECT_EQ(doc["engine"]["pipelines_created"].size(), 1u) << "no overlay pipeline";
+    EXPECT_EQ(doc["engine"]["overlay_draws_recorded"], 0);
 }
 
 TEST(OverlaysCli, AnUnknownNormalsModeIsOneLineNamingTheFlagAndTheModes) {
