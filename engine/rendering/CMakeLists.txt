@@ -5,6 +5,7 @@ add_library(vkshade_rendering STATIC
   pipelines.cpp
   renderer.cpp
   draw_constants.cpp
+  overlay_renderer.cpp
   offscreen.cpp
   probe_readback.cpp)
 target_link_libraries(vkshade_rendering

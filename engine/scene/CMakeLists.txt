@@ -14,6 +14,7 @@ add_library(vkshade_scene STATIC
   crease_normals.cpp
   lighting.cpp
   lighting_probe.cpp
-  mistake.cpp)
+  mistake.cpp
+  overlay_lines.cpp)
 target_link_libraries(vkshade_scene PUBLIC vkshade_core PRIVATE vkshade_warnings
                                            meshoptimizer::meshoptimizer)
