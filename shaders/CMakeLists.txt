@@ -9,4 +9,7 @@ vkshade_add_shaders(TARGET vkshade_shaders SOURCES
   # Phong with the specular term per vertex: the gouraud-specular-only-vertices mistake
   # (mistakes.glsl), which needs one more varying
            phong_vertex_specular.vert:phong.vert:VKSHADE_VERTEX_SPECULAR
-           phong_vertex_specular.frag:phong.frag:VKSHADE_VERTEX_SPECULAR)
+           phong_vertex_specular.frag:phong.frag:VKSHADE_VERTEX_SPECULAR
+  # Flat shading: Gouraud's vertex colours as flat varyings, the provoking vertex's per triangle
+           gouraud_flat.vert:gouraud.vert:VKSHADE_FLAT_SHADING
+           gouraud_flat.frag:gouraud.frag:VKSHADE_FLAT_SHADING)

@@ -1,14 +1,22 @@
 #version 450
-// Gouraud shading, vertex stage: the Phong reflection model per vertex; the rasteriser
-// interpolates the colour (perspective-correct).
+// Gouraud shading, vertex stage: the reflection model per vertex; the rasteriser interpolates
+// the colour (perspective-correct). The gouraud_flat variant (VKSHADE_FLAT_SHADING) is flat
+// shading: its colours are flat varyings, so each triangle takes its first (provoking) vertex's.
 #extension GL_GOOGLE_include_directive : require
 #include "lighting.glsl"
+
+#ifdef VKSHADE_FLAT_SHADING
+#define VKSHADE_INTERPOLATION flat
+#else
+#define VKSHADE_INTERPOLATION
+#endif
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 
-layout(location = 0) out vec3 out_color;
-layout(location = 1) out vec3 out_back_color;  // lit with the flipped normal (two-sided only)
+layout(location = 0) VKSHADE_INTERPOLATION out vec3 out_color;
+// Lit with the flipped normal (two-sided only).
+layout(location = 1) VKSHADE_INTERPOLATION out vec3 out_back_color;
 
 void main() {
     vec4 p = draw.model * vec4(in_position, 1.0);

@@ -52,6 +52,10 @@ layout(constant_id = 2) const bool kSpecular = true;
 layout(constant_id = 3) const bool kTwoSided = false;
 // constant_id 4: the classic mistake, if any.
 #include "mistakes.glsl"
+// The reflection model: Blinn-Phong's n·h instead of Phong's v·r in the specular term.
+layout(constant_id = 5) const bool kBlinnPhong = false;
+// The highlight in the light's colour alone instead of times the object colour.
+layout(constant_id = 6) const bool kSpecularLightTint = false;
 
 // Below this length a direction is undefined (the C++ twin uses the same value).
 const float kMinLength = 1e-30;
@@ -85,6 +89,11 @@ float specular_power(float x, float shininess) {
         return 1.0;
     }
     return exp2(shininess * log2(min(x, 1.0)));
+}
+
+// Blinn-Phong's half vector of unit l and v; zero where l = -v (undefined: no highlight).
+vec3 halfway_vector(vec3 l, vec3 v) {
+    return safe_normalize(l + v, vec3(0.0));
 }
 
 // The light and material a draw is lit with, read from the blocks. In the phong_flat variant
@@ -150,17 +159,29 @@ vec3 phong_terms(Material m, Light light, vec3 p, vec3 n_in, vec3 view_pos, bool
         result += m.kd * lit * light.color;
     }
     if (specular && (n_dot_l > 0.0 || kMistake == kMistakeSpecularBehind)) {
+        // Blinn-Phong has no r: reflect-sign is a mistake of the Phong model only.
         vec3 r = kMistake == kMistakeReflectSign ? reflect(l, n) : reflect(-l, n);
-        result += m.ks * specular_power(dot(v, r), m.shininess) * light.color;
+        float lobe = kBlinnPhong ? dot(n, halfway_vector(l, v)) : dot(v, r);
+        result += m.ks * specular_power(lobe, m.shininess) * light.color;
     }
     return result;
 }
 
-// The Phong reflection model: (ambient + diffuse + specular) · objectColor at camera-relative
-// point p with normal n, seen from view_pos. Evaluated per vertex by Gouraud shading
-// (gouraud.vert) and per fragment by Phong shading (phong.frag).
+// The terms before the object colour tinted as kSpecularLightTint asks: the object colour times
+// `lit` (ambient and diffuse, and specular with the object tint) plus `highlight` (the specular
+// term alone with the light tint).
+vec3 tinted(Material m, vec3 lit, vec3 highlight) {
+    return kSpecularLightTint ? lit * m.color + highlight : (lit + highlight) * m.color;
+}
+
+// The reflection model (Phong or Blinn-Phong): (ambient + diffuse + specular) · objectColor at
+// camera-relative point p with normal n, seen from view_pos (the specular term in the light's
+// colour with kSpecularLightTint). Evaluated per vertex by Gouraud shading (gouraud.vert), once
+// per triangle by flat shading (gouraud.vert's flat variant) and per fragment by Phong shading
+// (phong.frag).
 vec3 phong_reflection(Material m, Light light, vec3 p, vec3 n, vec3 view_pos) {
-    return phong_terms(m, light, p, n, view_pos, kAmbient, kDiffuse, kSpecular) * m.color;
+    return tinted(m, phong_terms(m, light, p, n, view_pos, kAmbient, kDiffuse, false),
+                  phong_terms(m, light, p, n, view_pos, false, false, kSpecular));
 }
 
 vec3 transform_normal(vec3 n) {

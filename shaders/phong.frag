@@ -28,10 +28,9 @@ void main() {
     vec3 view_pos = frame.view_pos;
 #endif
 #ifdef VKSHADE_VERTEX_SPECULAR
-    vec3 color = (phong_terms(material, light, in_position, n, view_pos, kAmbient, kDiffuse,
-                              false) +
-                  in_specular) *
-                 material.color;
+    vec3 color = tinted(
+        material, phong_terms(material, light, in_position, n, view_pos, kAmbient, kDiffuse, false),
+        in_specular);
 #else
     vec3 color = phong_reflection(material, light, in_position, n, view_pos);
 #endif

@@ -114,6 +114,7 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_input_refusals.cpp
     unit/test_sha256.cpp
     unit/test_view_framing.cpp
+    unit/test_reflection_models.cpp
     ${PROJECT_SOURCE_DIR}/app/viewer/view_framing.cpp
   LIBS vkshade_app stb_headers)
 
@@ -134,6 +135,7 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_two_sided_reference.cpp
     gpu/test_lighting_numbers.cpp
     gpu/test_mistakes.cpp
+    gpu/test_shading_axes.cpp
   LIBS vkshade_app stb_headers
   DEFINES VKSHADE_BEFORE_MISTAKES="${CMAKE_CURRENT_SOURCE_DIR}/gpu/before_mistakes")
 
@@ -221,6 +223,7 @@ vkshade_test_executable(vkshade_compare_tests BINARY FAULT_LAYER OUTPUT compare_
     compare/test_compare_input.cpp
     compare/test_compare_rule.cpp
     compare/test_compare_diagnose.cpp
+    compare/test_compare_axes.cpp
   LIBS vkshade_test_support vkshade_app ZLIB::ZLIB
   DEFINES VKSHADE_PEER_IMAGES="${CMAKE_CURRENT_SOURCE_DIR}/compare/peer")
 

@@ -73,9 +73,10 @@ ChoiceField choice(const char* noun) {
     return c;
 }
 
-/// The panel control of a parameter: a slider (numbers and integers) or a checkbox (switches).
+/// The panel control of a parameter: a slider (numbers and integers), a checkbox (switches) or a
+/// combo (a choice's names).
 struct PanelControl {
-    enum class Widget { kNone, kSlider, kLogSlider, kCheckbox };
+    enum class Widget { kNone, kSlider, kLogSlider, kCheckbox, kCombo };
     Widget widget = Widget::kNone;
     const char* label = "";  ///< the control's label ("##..." hides it)
     const char* id = "";     ///< the name the layout tests find it by (app/viewer/widget_rects.h)

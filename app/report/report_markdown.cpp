@@ -83,18 +83,38 @@ std::string answer_finding(const ReportData& data) {
            "can swap order under load; the triangle counts do not.\n";
 }
 
+// The extra series (flat shading, Blinn-Phong per fragment): how fast their error falls.
+std::string extra_finding(const ReportData& data) {
+    const double s = extra_series_shininess(data.sweep.config);
+    const int min_rings = asymptotic_min_rings(s);
+    const auto flat = loglog_slope(data.sweep, s, Shading::kFlat, min_rings);
+    const auto blinn =
+        loglog_slope(data.sweep, s, Shading::kPhong, min_rings, engine::LightingModel::kBlinnPhong);
+    if (!flat && !blinn) {
+        return {};
+    }
+    const auto text = [](const std::optional<double>& slope) {
+        return slope ? format("%.2f", *slope) : std::string("not measured");
+    };
+    return format(
+        "- **The extra series** at shininess %g (rings >= %d): flat shading's log-log slope is "
+        "%s (one normal per triangle: the error falls as h, theory says 1); Blinn-Phong per "
+        "fragment, against the exact sphere lit by Blinn-Phong, %s.\n",
+        s, min_rings, text(flat).c_str(), text(blinn).c_str());
+}
+
 std::string case_table(const ReportData& data, double shininess) {
     std::string out = format("\n### Shininess %g\n\n", shininess);
     out +=
         "| mode | rings | triangles | RMSE | max | p99.9 | PSNR dB | > 1/255 | GPU ms | CPU ms |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (Shading mode : {Shading::kGouraud, Shading::kPhong}) {
+    for (const char* series : {"gouraud", "phong", "flat", "phong, blinn-phong"}) {
         for (const CaseResult& c : data.sweep.cases) {
-            if (c.shininess != shininess || c.shading != mode) {
+            if (c.shininess != shininess || series_name(c) != series) {
                 continue;
             }
             out += format("| %s | %d | %llu | %.2e | %.2e | %.2e | %.1f | %.2f%% | %.2f | %.2f |\n",
-                          engine::to_string(c.shading), c.rings,
+                          series_name(c).c_str(), c.rings,
                           static_cast<unsigned long long>(c.triangles), c.error.rmse,
                           c.error.max_abs, c.error.p999, c.error.psnr_db,
                           100.0 * c.error.frac_over_1lsb, c.gpu_ms, c.cpu_ms);
@@ -159,7 +179,7 @@ std::string extreme_table(const ReportData& data) {
 }  // namespace
 
 std::string findings(const ReportData& data) {
-    return slope_finding(data) + gouraud_finding(data) + answer_finding(data);
+    return slope_finding(data) + gouraud_finding(data) + answer_finding(data) + extra_finding(data);
 }
 
 std::string report_markdown(const ReportData& data) {

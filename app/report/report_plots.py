@@ -20,10 +20,19 @@ from matplotlib.colors import LogNorm  # noqa: E402
 TARGET = 1.0 / 255.0
 STYLE = {"phong": "-", "gouraud": "--"}
 MARKER = {"phong": "o", "gouraud": "s"}
+# The extra series at one shininess: (mode, lighting model) -> label, line style, marker, colour.
+EXTRA = {("flat", "phong"): ("flat", "-.", "^", "C3"),
+         ("phong", "blinn-phong"): ("blinn-phong per fragment", ":", "D", "C1")}
 
 
-def series(cases, mode, shininess):
-    rows = [c for c in cases if c["mode"] == mode and c["shininess"] == shininess]
+def model(case):
+    """The case's reflection model (reports written before there was a choice: phong)."""
+    return case.get("lighting", "phong")
+
+
+def series(cases, mode, shininess, lighting="phong"):
+    rows = [c for c in cases if c["mode"] == mode and c["shininess"] == shininess
+            and model(c) == lighting]
     return sorted(rows, key=lambda c: c["rings"])
 
 
@@ -55,7 +64,7 @@ def median_gpu_ms(cases, mode):
     """
     by_rings = {}
     for c in cases:
-        if c["mode"] == mode:
+        if c["mode"] == mode and model(c) == "phong":
             by_rings.setdefault(c["rings"], []).append(c["gpu_ms"])
     return {r: float(np.median(t)) for r, t in by_rings.items()}
 
@@ -80,6 +89,13 @@ def error_vs_time_figure(doc):
             ax.annotate(f"{mode}: {top['rings']} rings", (gpu_ms[top["rings"]], top["rmse"]),
                         fontsize=7, textcoords="offset points", xytext=(-4, 6), ha="right",
                         color="0.2")
+    for (mode, lighting), (label, style, marker, colour) in EXTRA.items():
+        for s in shin:
+            rows = series(cases, mode, s, lighting)
+            if rows:
+                ax.plot([c["gpu_ms"] for c in rows], [c["rmse"] for c in rows], style,
+                        marker=marker, color=colour, markersize=4,
+                        label=f"{label}, shininess {s:g}")
     target_line(ax)
     ax.set_xscale("log")
     ax.set_yscale("log")

@@ -100,6 +100,7 @@ engine::Shading shading_named(const std::string& name, bool& ok) {
 json case_json(const CaseResult& c) {
     const engine::ImageErrorStats& e = c.error;
     return {{"mode", engine::to_string(c.shading)},
+            {"lighting", engine::to_string(c.lighting)},
             {"rings", c.rings},
             {"segments", c.segments},
             {"shininess", number(c.shininess)},
@@ -128,6 +129,9 @@ json case_json(const CaseResult& c) {
 CaseResult case_from(const Fields& f, bool& ok) {
     CaseResult c;
     c.shading = shading_named(f.text("mode"), ok);
+    const auto lighting = engine::value_named<engine::LightingModel>(f.text("lighting"));
+    ok = ok && lighting.has_value();
+    c.lighting = lighting.value_or(engine::LightingModel::kPhong);
     c.rings = f.small("rings");
     c.segments = f.small("segments");
     c.shininess = f.number("shininess");

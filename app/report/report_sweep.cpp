@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -17,6 +18,16 @@ namespace app {
 namespace {
 
 using engine::Shading;
+
+/// The extra series, at extra_series_shininess only: the third shading frequency and the second
+/// reflection model.
+struct ExtraSeries {
+    Shading shading;
+    engine::LightingModel lighting;
+};
+constexpr std::array<ExtraSeries, 2> kExtraSeries{
+    {{Shading::kFlat, engine::LightingModel::kPhong},
+     {Shading::kPhong, engine::LightingModel::kBlinnPhong}}};
 
 double now_s() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -103,6 +114,7 @@ engine::Result<CaseResult> run_case(engine::OffscreenRenderer& renderer, const S
     c.segments = params.mesh.sphere_segments;
     c.shininess = params.material.shininess;
     c.shading = params.shading;
+    c.lighting = params.lighting;
     c.triangles = renderer.scene().triangle_count();
     c.gpu_ms = timings->gpu_ms;
     c.cpu_ms = timings->cpu_ms;
@@ -119,7 +131,9 @@ engine::Result<CaseResult> run_case(engine::OffscreenRenderer& renderer, const S
         engine::both_covered_mask(covered, truth.covered, params.width, params.height);
     c.error = engine::compare_images(*gpu, truth.color, mask);
     c.band_fraction = either > 0 ? double(either - c.error.compared) / double(either) : 0.0;
-    if (wants_map(config, c.rings, c.shininess)) {
+    const bool base_series =
+        c.shading != Shading::kFlat && c.lighting == engine::LightingModel::kPhong;
+    if (base_series && wants_map(config, c.rings, c.shininess)) {
         out.maps.push_back(make_map(c, *gpu, truth.color, mask));
     }
     return c;
@@ -136,9 +150,10 @@ SweepConfig quick_sweep() {
 }
 
 engine::SceneParams sweep_scene(int rings, double shininess, Shading shading, uint32_t width,
-                                uint32_t height) {
+                                uint32_t height, engine::LightingModel lighting) {
     engine::SceneParams p;
     p.shading = shading;
+    p.lighting = lighting;
     // Built by load_sweep_mesh through the renderer's mesh-loader hook; the path only names it.
     p.mesh.kind = engine::MeshKind::kObj;
     p.mesh.obj_path = "vkshade-report:uv-sphere-radius-1";
@@ -152,8 +167,24 @@ engine::SceneParams sweep_scene(int rings, double shininess, Shading shading, ui
     return p;
 }
 
+double extra_series_shininess(const SweepConfig& config) {
+    double best = config.shininess.empty() ? 32.0 : config.shininess.front();
+    for (double s : config.shininess) {
+        best = std::abs(s - 32.0) < std::abs(best - 32.0) ? s : best;
+    }
+    return best;
+}
+
 size_t sweep_case_count(const SweepConfig& config) {
-    return config.rings.size() * config.shininess.size() * 2;
+    return config.rings.size() * (config.shininess.size() * 2 + kExtraSeries.size());
+}
+
+std::string series_name(const CaseResult& c) {
+    std::string name = engine::to_string(c.shading);
+    if (c.lighting != engine::LightingModel::kPhong) {
+        name += std::string(", ") + engine::to_string(c.lighting);
+    }
+    return name;
 }
 
 engine::Result<SweepResult> run_sweep(const engine::Context& context, const SweepConfig& config,
@@ -167,35 +198,60 @@ engine::Result<SweepResult> run_sweep(const engine::Context& context, const Swee
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
-    // The truth depends on the shininess only: one ray-cast per shininess serves every mesh; a
-    // shard casts only those its cases need.
+    // The truth depends on the shininess and the reflection model only: one ray-cast per
+    // shininess (and one for Blinn-Phong) serves every mesh; a shard casts only those its cases
+    // need.
     std::vector<std::optional<engine::SphereTruthImage>> truths(config.shininess.size());
+    std::optional<engine::SphereTruthImage> blinn_truth;
     const Block block = cases.value_or(Block{0, static_cast<int>(sweep_case_count(config))});
     const auto total = static_cast<size_t>(block.size());
     int index = -1;
+    const auto run = [&](const engine::SceneParams& params,
+                         std::optional<engine::SphereTruthImage>& truth) -> engine::Result<void> {
+        if (++index < block.begin || index >= block.end) {
+            return {};
+        }
+        if (!truth) {
+            engine::SceneParams truth_scene = params;
+            truth_scene.shading = Shading::kPhong;
+            truth = engine::render_sphere_truth(truth_scene, engine::Sphere{});
+        }
+        auto c = run_case(*renderer, config, params, *truth, out);
+        if (!c) {
+            return std::unexpected(c.error());
+        }
+        out.cases.push_back(*c);
+        if (progress) {
+            progress(out.cases.size(), total);
+        }
+        return {};
+    };
+    const double extra = extra_series_shininess(config);
+    const size_t extra_k =
+        static_cast<size_t>(std::find(config.shininess.begin(), config.shininess.end(), extra) -
+                            config.shininess.begin());
     // Rings outermost: the renderer uploads each mesh once and reuses it for the other cases.
     for (int rings : config.rings) {
         for (Shading shading : {Shading::kGouraud, Shading::kPhong}) {
             for (size_t k = 0; k < config.shininess.size(); ++k) {
-                if (++index < block.begin || index >= block.end) {
-                    continue;
+                if (auto done = run(sweep_scene(rings, config.shininess[k], shading, config.width,
+                                                config.height),
+                                    truths[k]);
+                    !done) {
+                    return std::unexpected(done.error());
                 }
-                const engine::SceneParams params =
-                    sweep_scene(rings, config.shininess[k], shading, config.width, config.height);
-                if (!truths[k]) {
-                    truths[k] = engine::render_sphere_truth(
-                        sweep_scene(8, config.shininess[k], Shading::kPhong, config.width,
-                                    config.height),
-                        engine::Sphere{});
-                }
-                auto c = run_case(*renderer, config, params, *truths[k], out);
-                if (!c) {
-                    return std::unexpected(c.error());
-                }
-                out.cases.push_back(*c);
-                if (progress) {
-                    progress(out.cases.size(), total);
-                }
+            }
+        }
+        for (const ExtraSeries& series : kExtraSeries) {
+            const bool blinn = series.lighting == engine::LightingModel::kBlinnPhong;
+            std::optional<engine::SphereTruthImage> none;
+            std::optional<engine::SphereTruthImage>& truth =
+                blinn ? blinn_truth : (extra_k < truths.size() ? truths[extra_k] : none);
+            if (auto done = run(sweep_scene(rings, extra, series.shading, config.width,
+                                            config.height, series.lighting),
+                                truth);
+                !done) {
+                return std::unexpected(done.error());
             }
         }
     }
@@ -229,11 +285,12 @@ std::vector<NormalErrorRow> normal_errors(const std::vector<int>& rings) {
 }
 
 std::optional<CaseResult> coarsest_reaching(const SweepResult& result, double shininess,
-                                            Shading shading, double threshold) {
+                                            Shading shading, double threshold,
+                                            engine::LightingModel lighting) {
     std::optional<CaseResult> best;
     for (const CaseResult& c : result.cases) {
-        if (c.shininess == shininess && c.shading == shading && c.error.rmse <= threshold &&
-            (!best || c.triangles < best->triangles)) {
+        if (c.shininess == shininess && c.shading == shading && c.lighting == lighting &&
+            c.error.rmse <= threshold && (!best || c.triangles < best->triangles)) {
             best = c;
         }
     }
@@ -241,11 +298,11 @@ std::optional<CaseResult> coarsest_reaching(const SweepResult& result, double sh
 }
 
 std::optional<double> loglog_slope(const SweepResult& result, double shininess, Shading shading,
-                                   int min_rings) {
+                                   int min_rings, engine::LightingModel lighting) {
     std::vector<double> xs, ys;
     for (const CaseResult& c : result.cases) {
-        if (c.shininess == shininess && c.shading == shading && c.rings >= min_rings &&
-            c.error.rmse > 0.0) {
+        if (c.shininess == shininess && c.shading == shading && c.lighting == lighting &&
+            c.rings >= min_rings && c.error.rmse > 0.0) {
             xs.push_back(std::log(double(c.rings)));
             ys.push_back(std::log(c.error.rmse));
         }

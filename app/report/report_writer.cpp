@@ -38,6 +38,7 @@ json number(double value) {
 
 json case_json(const CaseResult& c) {
     return {{"mode", engine::to_string(c.shading)},
+            {"lighting", engine::to_string(c.lighting)},
             {"rings", c.rings},
             {"segments", c.segments},
             {"shininess", c.shininess},
@@ -128,15 +129,15 @@ json report_json(const ReportData& data) {
 std::string report_csv(const ReportData& data) {
     std::string csv =
         "mode,rings,segments,shininess,triangles,rmse,max_abs,p999,psnr_db,frac_over_1lsb,"
-        "band_fraction,gpu_ms,cpu_ms,frames\n";
+        "band_fraction,gpu_ms,cpu_ms,frames,lighting\n";
     for (const CaseResult& c : data.sweep.cases) {
         char line[320];
         std::snprintf(line, sizeof line,
-                      "%s,%d,%d,%g,%llu,%.6e,%.6e,%.6e,%.3f,%.6f,%.5f,%.4f,%.4f,%d\n",
+                      "%s,%d,%d,%g,%llu,%.6e,%.6e,%.6e,%.3f,%.6f,%.5f,%.4f,%.4f,%d,%s\n",
                       engine::to_string(c.shading), c.rings, c.segments, c.shininess,
                       static_cast<unsigned long long>(c.triangles), c.error.rmse, c.error.max_abs,
                       c.error.p999, c.error.psnr_db, c.error.frac_over_1lsb, c.band_fraction,
-                      c.gpu_ms, c.cpu_ms, c.frames);
+                      c.gpu_ms, c.cpu_ms, c.frames, engine::to_string(c.lighting));
         csv += line;
     }
     return csv;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cassert>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <variant>
 
@@ -34,6 +35,22 @@ bool slider(const app::SceneParam& entry, engine::SceneParams& draft) {
     }
     return ImGui::SliderScalar(c.label, ImGuiDataType_Double, &app::field_in<double>(entry, draft),
                                &c.lo, &c.hi, c.format, flags);
+}
+
+/// A combo of a choice's names; its tooltip, where the table gives one, is the help text.
+bool combo(const app::SceneParam& entry, engine::SceneParams& draft) {
+    const app::ChoiceField& choice = std::get<app::ChoiceField>(entry.field);
+    const char* current = choice.get(draft);
+    bool edited = false;
+    if (ImGui::BeginCombo(entry.panel.label, current)) {
+        for (const char* name : choice.names) {
+            if (ImGui::Selectable(name, std::string_view(name) == current)) {
+                edited = choice.set(draft, name);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return edited;
 }
 
 }  // namespace
@@ -65,7 +82,8 @@ bool ParamControls::draw(engine::Param param) {
     drawn_.push_back(param);
     const bool edited = c.widget == Widget::kCheckbox
                             ? ImGui::Checkbox(c.label, &app::field_in<bool>(entry, s_.draft))
-                            : slider(entry, s_.draft);
+                        : c.widget == Widget::kCombo ? combo(entry, s_.draft)
+                                                     : slider(entry, s_.draft);
     if (*c.id != '\0') {
         rects_.note(c.id, *c.sample != '\0' ? c.sample : nullptr);
     }

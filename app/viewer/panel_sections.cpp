@@ -137,16 +137,16 @@ void view(PanelState& s, WidgetRects& rects) {
     s.view.mode = static_cast<ViewMode>(mode);
     // Split and difference show both modes: the choice of one means nothing there.
     const bool compare = s.view.mode != ViewMode::kSingle;
+    ParamControls controls(s, rects, "Output");
+    // The two axes (DESIGN.md): where the model is evaluated, and which model.
     ImGui::BeginDisabled(compare);
-    bool gouraud = s.draft.shading == engine::Shading::kGouraud;
-    if (ImGui::Checkbox("Gouraud (per vertex)", &gouraud)) {
-        s.draft.shading = gouraud ? engine::Shading::kGouraud : engine::Shading::kPhong;
-    }
+    controls.draw(engine::Param::kShading);
     ImGui::EndDisabled();
-    rects.note("gouraud");
     if (compare && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
         ImGui::SetTooltip("split, diff and pair show Phong and Gouraud together");
     }
+    controls.draw(engine::Param::kLighting);
+    controls.draw(engine::Param::kSpecularTint);
     if (s.view.mode == ViewMode::kSplit) {
         ImGui::SliderFloat("split at", &s.view.split, 0.0f, 1.0f, "%.2f");
         rects.note("split");
@@ -155,7 +155,6 @@ void view(PanelState& s, WidgetRects& rects) {
                            ImGuiSliderFlags_Logarithmic);
         rects.note("diff_scale");
     }
-    ParamControls controls(s, rects, "Output");
     controls.draw(engine::Param::kSrgb);
     ImGui::SameLine();  // one row for both, so the mistake combo below adds none to the panel
     controls.draw(engine::Param::kTwoSided);

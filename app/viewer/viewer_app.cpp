@@ -484,8 +484,10 @@ const char* Viewer::title() const {
         case ViewMode::kSingle:
             break;
     }
-    return scene_.applied().shading == engine::Shading::kPhong ? "vkshade - Phong"
-                                                               : "vkshade - Gouraud";
+    const engine::Shading shading = scene_.applied().shading;
+    return shading == engine::Shading::kPhong     ? "vkshade - Phong"
+           : shading == engine::Shading::kGouraud ? "vkshade - Gouraud"
+                                                  : "vkshade - Flat";
 }
 
 }  // namespace viewer

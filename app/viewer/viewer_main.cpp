@@ -27,8 +27,10 @@ int run(const app::Options& options) {
     if (!session) {
         return report(session.error());
     }
-    const char* title =
-        options.scene.shading == engine::Shading::kPhong ? "vkshade - Phong" : "vkshade - Gouraud";
+    const engine::Shading shading = options.scene.shading;
+    const char* title = shading == engine::Shading::kPhong     ? "vkshade - Phong"
+                        : shading == engine::Shading::kGouraud ? "vkshade - Gouraud"
+                                                               : "vkshade - Flat";
     // Wider than --size by the panel, so the 3D view beside it starts at the scene's size.
     const int panel = viewer::default_panel_width(viewer::GlfwSession::content_scale());
     auto window =

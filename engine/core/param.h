@@ -15,6 +15,8 @@ enum class Param {
     kNone,  ///< the error is not about one input
     // The scene (SceneParams), in its order.
     kShading,
+    kLighting,      ///< the reflection model (`--lighting`)
+    kSpecularTint,  ///< what colours the highlight (`--specular-tint`)
     kMeshKind,
     kObjPath,
     kSphereRings,
@@ -76,6 +78,8 @@ struct ParamName {
 inline constexpr ParamName kParamNames[] = {
     {Param::kNone, "input"},
     {Param::kShading, "shading"},
+    {Param::kLighting, "lighting model"},
+    {Param::kSpecularTint, "specular tint"},
     {Param::kMeshKind, "mesh"},
     {Param::kObjPath, "OBJ path"},
     {Param::kSphereRings, "sphere rings"},

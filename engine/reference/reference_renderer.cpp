@@ -216,8 +216,8 @@ struct ShadingContext {
     const FrameDesc& frame;
     const Mesh& mesh;
     glm::dvec3 light_pos;  ///< camera-relative (the view-space-mix mistake's light for that one)
-    /// Per draw (empty for the lamp's): Gouraud's lighting per mesh vertex, front and back (a
-    /// vertex two draws share is lit once in each, as each draw lights it); Phong with
+    /// Per draw (empty for the lamp's): Gouraud's and flat's lighting per mesh vertex, front and
+    /// back (a vertex two draws share is lit once in each, as each draw lights it); Phong with
     /// gouraud-specular-only-vertices: the specular term alone, before the object colour.
     std::vector<std::vector<glm::dvec3>> vertex_colors;
     std::vector<std::vector<glm::dvec3>> back_vertex_colors;  ///< Gouraud, two-sided only
@@ -231,7 +231,9 @@ struct ShadingContext {
                               frame.lights.front().color,
                               surface.color,
                               surface.material,
-                              frame.mistake};
+                              frame.mistake,
+                              frame.lighting,
+                              frame.specular_tint};
     }
     glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal,
                         const Surface& surface) const {
@@ -252,7 +254,8 @@ struct ShadingContext {
 };
 
 // The colour of a pixel that `hit` won: unlit light colour for the lamp; for the mesh, Phong
-// shades the interpolated normal at the interpolated point, Gouraud interpolates vertex colours.
+// shades the interpolated normal at the interpolated point, Gouraud interpolates vertex colours,
+// flat takes the triangle's first (provoking) vertex's colour.
 // A back face (two-sided) is lit with the flipped normal, as phong.frag and gouraud.vert do.
 glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
     if (hit.triangle->lamp) {
@@ -265,9 +268,12 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
     const double w0 = 1.0 - hit.u - hit.v;
     const uint32_t d = hit.triangle->draw;
     const FrameDraw& draw = ctx.frame.draws[d];
-    if (ctx.frame.shading == Shading::kGouraud) {
+    if (ctx.frame.shading != Shading::kPhong) {
         const std::vector<glm::dvec3>& colors =
             hit.triangle->back ? ctx.back_vertex_colors[d] : ctx.vertex_colors[d];
+        if (ctx.frame.shading == Shading::kFlat) {
+            return colors[i0];
+        }
         return w0 * colors[i0] + hit.u * colors[i1] + hit.v * colors[i2];
     }
     const glm::dvec3 interpolated = w0 * ctx.vertex_normal(draw, i0) +
@@ -279,11 +285,12 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
     if (ctx.frame.mistake == Mistake::kSpecularAtVertices) {
         // Ambient and diffuse here, the specular interpolated from the vertices (phong.frag).
         const std::vector<glm::dvec3>& specular = ctx.vertex_colors[d];
-        const glm::dvec3 lit =
-            phong_terms(ctx.inputs(p, n, surface),
-                        Terms{.ambient = true, .diffuse = true, .specular = false}) +
-            (w0 * specular[i0] + hit.u * specular[i1] + hit.v * specular[i2]);
-        return lit * surface.color;
+        const glm::dvec3 lit = phong_terms(
+            ctx.inputs(p, n, surface), Terms{.ambient = true, .diffuse = true, .specular = false});
+        const glm::dvec3 highlight =
+            w0 * specular[i0] + hit.u * specular[i1] + hit.v * specular[i2];
+        return ctx.frame.specular_tint == SpecularTint::kLight ? lit * surface.color + highlight
+                                                               : (lit + highlight) * surface.color;
     }
     return ctx.shade_at(p, n, surface);
 }
@@ -379,7 +386,7 @@ ShadingContext shading_context(const FrameDesc& frame, const Mesh& mesh) {
         if (draw.lamp) {
             continue;
         }
-        if (frame.shading == Shading::kGouraud) {
+        if (frame.shading != Shading::kPhong) {
             ctx.vertex_colors[d] = gouraud_vertex_colors(ctx, draw, 1.0);
             if (frame.two_sided) {
                 ctx.back_vertex_colors[d] = gouraud_vertex_colors(ctx, draw, -1.0);
@@ -397,6 +404,9 @@ ReferenceImage shade_pixels(const ShadingContext& ctx, const std::vector<PixelHi
     ReferenceImage image;
     image.color = ImageRgba32f{width, height, std::vector<glm::vec4>(hits.size())};
     image.patch.assign(hits.size(), kBackgroundPatch);
+    // Flat shading changes colour at every triangle's edge: the mask follows triangles then.
+    const bool flat = ctx.frame.shading == Shading::kFlat;
+    std::vector<int32_t> region(flat ? hits.size() : 0, kBackgroundPatch);
     for (size_t i = 0; i < hits.size(); ++i) {
         glm::dvec3 color = ctx.frame.clear_color;
         if (hits[i].triangle != nullptr) {
@@ -408,10 +418,15 @@ ReferenceImage shade_pixels(const ShadingContext& ctx, const std::vector<PixelHi
                 hits[i].triangle->lamp
                     ? kLampPatch
                     : static_cast<int32_t>(ctx.mesh.patch_ids[hits[i].triangle->mesh_triangle]);
+            if (flat) {
+                region[i] = hits[i].triangle->lamp
+                                ? kLampPatch
+                                : static_cast<int32_t>(hits[i].triangle->mesh_triangle);
+            }
         }
         image.color.pixels[i] = glm::vec4(glm::dvec4(color, 1.0));
     }
-    image.mask = patch_boundary_mask(image.patch, width, height);
+    image.mask = patch_boundary_mask(flat ? region : image.patch, width, height);
     return image;
 }
 

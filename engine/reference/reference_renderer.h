@@ -2,10 +2,10 @@
 //
 // Ray-casts every pixel centre against the mesh (and the lamp cube), so barycentrics are exactly
 // perspective-correct, and shades with engine::phong_reflection: per pixel with the interpolated
-// normal for Phong, per vertex with interpolated colours for Gouraud. It uses the same model,
-// normal and projection matrices as the GPU path (engine/scene/transform.h) and the same
-// pixel-centre convention (pixel (x, y) covers NDC ((x+0.5)/W·2−1, (y+0.5)/H·2−1), row 0 at the
-// top).
+// normal for Phong, per vertex with interpolated colours for Gouraud, the first vertex's colour
+// over each triangle for flat. It uses the same model, normal and projection matrices as the GPU
+// path (engine/scene/transform.h) and the same pixel-centre convention (pixel (x, y) covers NDC
+// ((x+0.5)/W·2−1, (y+0.5)/H·2−1), row 0 at the top).
 #pragma once
 
 #include <cstdint>
@@ -26,7 +26,8 @@ struct ReferenceImage {
     ImageRgba32f color;          ///< unclamped linear colour; background = clear colour, alpha 1
     std::vector<int32_t> patch;  ///< per pixel: mesh patch id, kLampPatch or kBackgroundPatch
     /// Per pixel 1 where the comparison must not look: within 1 pixel (8-neighbourhood) of a pixel
-    /// with a different patch id (silhouettes, the cube's edges, the lamp's outline).
+    /// with a different patch id (silhouettes, the cube's edges, the lamp's outline); with flat
+    /// shading, of a pixel of another triangle (each triangle has its own colour).
     std::vector<uint8_t> mask;
 
     double masked_fraction() const;

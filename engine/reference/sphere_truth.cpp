@@ -69,9 +69,10 @@ SphereTruthImage render_sphere_truth(const SceneParams& params, const Sphere& sp
             const double depth = s ? *s * glm::dot(dir, forward) : 0.0;
             if (s && depth >= params.camera.near_plane && depth <= params.camera.far_plane) {
                 const glm::dvec3 p = *s * dir;
-                color = phong_reflection(LightingInputs{p, (p - centre) / sphere.radius, light,
-                                                        glm::dvec3(0.0), params.light.color,
-                                                        params.object_color, params.material});
+                color = phong_reflection(
+                    LightingInputs{p, (p - centre) / sphere.radius, light, glm::dvec3(0.0),
+                                   params.light.color, params.object_color, params.material,
+                                   Mistake::kNone, params.lighting, params.specular_tint});
                 image.covered[i] = 1;
                 ++image.covered_count;
             }

@@ -18,6 +18,8 @@
 //   glslangValidator --target-env vulkan1.0 -Os --vn kPhongVert -o phong.vert.h shaders/phong.vert
 #include "shaders/gouraud.frag.h"
 #include "shaders/gouraud.vert.h"
+#include "shaders/gouraud_flat.frag.h"
+#include "shaders/gouraud_flat.vert.h"
 #include "shaders/lamp.frag.h"
 #include "shaders/lamp.vert.h"
 #include "shaders/phong.frag.h"
@@ -48,6 +50,8 @@ ProgramCode code_for(const PipelineKey& key) {
             return {kPhongVert, kPhongFrag};
         case Program::kGouraud:
             return {kGouraudVert, kGouraudFrag};
+        case Program::kFlat:
+            return {kGouraudFlatVert, kGouraudFlatFrag};
         case Program::kLamp:
             return {kLampVert, kLampFrag};
     }
@@ -64,13 +68,17 @@ const char* to_string(Program program) {
             return "gouraud";
         case Program::kLamp:
             return "lamp";
+        case Program::kFlat:
+            return "flat";
     }
     return "?";
 }
 
 PipelineKey key_for(const SceneParams& params) {
     PipelineKey key;
-    key.program = params.shading == Shading::kPhong ? Program::kPhong : Program::kGouraud;
+    key.program = params.shading == Shading::kPhong     ? Program::kPhong
+                  : params.shading == Shading::kGouraud ? Program::kGouraud
+                                                        : Program::kFlat;
     key.terms = 0;
     if (params.material.ambient != 0.0) {
         key.terms |= kTermAmbient;
@@ -84,6 +92,8 @@ PipelineKey key_for(const SceneParams& params) {
     key.front_ccw = glm::determinant(glm::dmat3(model_matrix(params.transform))) >= 0.0;
     key.two_sided = params.two_sided;
     key.mistake = params.mistake;
+    key.lighting = params.lighting;
+    key.specular_tint = params.specular_tint;
     return key;
 }
 
@@ -104,7 +114,9 @@ std::string describe(const PipelineKey& key) {
            (key.flat_lighting ? ", flat inputs" : "") + (key.depth_test ? "" : ", no depth") +
            (key.mistake == Mistake::kNone ? ""
                                           : std::string(", mistake ") + to_string(key.mistake)) +
-           "]";
+           (key.lighting == LightingModel::kPhong ? ""
+                                                  : std::string(", ") + to_string(key.lighting)) +
+           (key.specular_tint == SpecularTint::kObject ? "" : ", light tint") + "]";
 }
 
 Result<Pipelines> Pipelines::create(const Context& context, VkRenderPass render_pass,
@@ -141,14 +153,17 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
         key.two_sided = false;
         key.depth_test = true;
         key.mistake = Mistake::kNone;  // the lamp's shaders light nothing
+        key.lighting = LightingModel::kPhong;
+        key.specular_tint = SpecularTint::kObject;
     }
     if (key.program != Program::kPhong || key.mistake == Mistake::kSpecularAtVertices) {
         // Gouraud lights per vertex; the lamp is unlit; the vertex-specular variant has no flat
         // inputs.
         key.flat_lighting = false;
     }
-    if (key.program == Program::kGouraud && key.mistake == Mistake::kSpecularAtVertices) {
-        key.mistake = Mistake::kNone;  // Gouraud lights the specular per vertex anyway
+    if ((key.program == Program::kGouraud || key.program == Program::kFlat) &&
+        key.mistake == Mistake::kSpecularAtVertices) {
+        key.mistake = Mistake::kNone;  // Gouraud and flat light the specular per vertex anyway
     }
     for (size_t i = 0; i < keys_.size(); ++i) {
         if (keys_[i] == key) {
@@ -174,14 +189,18 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
 
     // Terms left out are compiled out through the specialization constants of lighting.glsl, and
     // so is the back-face branch of a one-sided pipeline.
-    // The mistake (an int constant) compiles away the same way.
+    // The mistake (an int constant) compiles away the same way, and so do the reflection model and
+    // the specular tint.
     static_assert(sizeof(VkBool32) == sizeof(int32_t));
-    const std::array<uint32_t, 5> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
-                                        (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
-                                        (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE,
-                                        key.two_sided ? VK_TRUE : VK_FALSE,
-                                        static_cast<uint32_t>(key.mistake)};
-    std::array<VkSpecializationMapEntry, 5> entries{};
+    const std::array<uint32_t, 7> terms{
+        (key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
+        (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
+        (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE,
+        key.two_sided ? VK_TRUE : VK_FALSE,
+        static_cast<uint32_t>(key.mistake),
+        key.lighting == LightingModel::kBlinnPhong ? VK_TRUE : VK_FALSE,
+        key.specular_tint == SpecularTint::kLight ? VK_TRUE : VK_FALSE};
+    std::array<VkSpecializationMapEntry, 7> entries{};
     for (uint32_t i = 0; i < entries.size(); ++i) {
         entries[i] = {kSpecAmbient + i, i * uint32_t{sizeof(uint32_t)}, sizeof(uint32_t)};
     }

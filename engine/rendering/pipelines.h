@@ -21,7 +21,9 @@
 
 namespace engine {
 
-enum class Program { kPhong, kGouraud, kLamp };
+/// The shaders of a pipeline: one per shading frequency (kFlat: Gouraud's with flat varyings),
+/// and the unlit lamp.
+enum class Program { kPhong, kGouraud, kLamp, kFlat };
 
 /// Which lighting terms a pipeline evaluates (bit set of kTermAmbient | kTermDiffuse | ...).
 enum Term : uint32_t { kTermAmbient = 1, kTermDiffuse = 2, kTermSpecular = 4, kAllTerms = 7 };
@@ -41,11 +43,16 @@ struct PipelineKey {
     /// The classic mistake the object's shaders make (kMistake, shaders/mistakes.glsl); kNone
     /// compiles every mistake branch away. Always kNone for the lamp.
     Mistake mistake = Mistake::kNone;
+    /// The reflection model (kBlinnPhong, lighting.glsl). Always kPhong for the lamp.
+    LightingModel lighting = LightingModel::kPhong;
+    /// The highlight's colour (kSpecularLightTint, lighting.glsl). Always kObject for the lamp.
+    SpecularTint specular_tint = SpecularTint::kObject;
     bool operator==(const PipelineKey&) const = default;
 };
 
-/// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, the
-/// winding of its transform, whether back faces are drawn and its mistake.
+/// The key a draw of `params` needs: its shading frequency, the terms with non-zero strength, the
+/// winding of its transform, whether back faces are drawn, its mistake, its reflection model and
+/// its specular tint.
 PipelineKey key_for(const SceneParams& params);
 /// Whether a Phong mesh of `triangles` triangles is drawn with flat lighting inputs (the
 /// phong_flat variant): they trade per-fragment loads for per-triangle setup, so they pay only
@@ -58,7 +65,8 @@ inline bool flat_lighting_pays(size_t triangles, size_t max_triangles = kFlatLig
 
 /// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces, ", flat
 /// inputs" with flat lighting inputs, ", no depth" without the depth test, ", mistake NAME" with a
-/// mistake), for --verbose and test messages.
+/// mistake, ", blinn-phong" for that model, ", light tint" for the light's highlight colour), for
+/// --verbose and test messages.
 std::string describe(const PipelineKey& key);
 const char* to_string(Program program);
 

@@ -79,13 +79,16 @@ static_assert(sizeof(FrameUniforms) == 96 + 32 * kMaxLights + 32 * kMaxMaterials
 
 /// Specialization constant ids of lighting.glsl: a term whose strength is 0 is compiled out.
 /// kSpecTwoSided: back faces are drawn and lit with the flipped normal. kSpecMistake (an int,
-/// shaders/mistakes.glsl): the classic mistake drawn, 0 for none.
+/// shaders/mistakes.glsl): the classic mistake drawn, 0 for none. kSpecBlinnPhong: the
+/// Blinn-Phong model; kSpecLightTint: the highlight in the light's colour.
 enum SpecConstant : uint32_t {
     kSpecAmbient = 0,
     kSpecDiffuse = 1,
     kSpecSpecular = 2,
     kSpecTwoSided = 3,
-    kSpecMistake = 4
+    kSpecMistake = 4,
+    kSpecBlinnPhong = 5,
+    kSpecLightTint = 6
 };
 
 }  // namespace engine

@@ -21,8 +21,12 @@ struct EnumName {
     const char* name;
 };
 
-inline constexpr EnumName<Shading> kShadingNames[] = {{Shading::kPhong, "phong"},
-                                                      {Shading::kGouraud, "gouraud"}};
+inline constexpr EnumName<Shading> kShadingNames[] = {
+    {Shading::kPhong, "phong"}, {Shading::kGouraud, "gouraud"}, {Shading::kFlat, "flat"}};
+inline constexpr EnumName<LightingModel> kLightingModelNames[] = {
+    {LightingModel::kPhong, "phong"}, {LightingModel::kBlinnPhong, "blinn-phong"}};
+inline constexpr EnumName<SpecularTint> kSpecularTintNames[] = {{SpecularTint::kObject, "object"},
+                                                                {SpecularTint::kLight, "light"}};
 /// In the order the scene file's "one of ..." lists them: the built-in meshes, then obj.
 inline constexpr EnumName<MeshKind> kMeshKindNames[] = {
     {MeshKind::kCube, "cube"},   {MeshKind::kSphere, "sphere"}, {MeshKind::kTorus, "torus"},
@@ -49,6 +53,14 @@ constexpr std::span<const EnumName<E>> enum_names();
 template <>
 constexpr std::span<const EnumName<Shading>> enum_names<Shading>() {
     return kShadingNames;
+}
+template <>
+constexpr std::span<const EnumName<LightingModel>> enum_names<LightingModel>() {
+    return kLightingModelNames;
+}
+template <>
+constexpr std::span<const EnumName<SpecularTint>> enum_names<SpecularTint>() {
+    return kSpecularTintNames;
 }
 template <>
 constexpr std::span<const EnumName<MeshKind>> enum_names<MeshKind>() {

@@ -30,6 +30,8 @@ void describe_frame(FrameDesc& desc, const SceneParams& params, std::span<const 
     desc.lights.push_back(FrameLight{light_position_at(params.light, t), params.light.color});
     desc.clear_color = params.clear_color;
     desc.shading = params.shading;
+    desc.lighting = params.lighting;
+    desc.specular_tint = params.specular_tint;
     desc.two_sided = params.two_sided;
     desc.mistake = params.mistake;
 

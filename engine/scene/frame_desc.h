@@ -55,6 +55,8 @@ struct FrameDesc {
     std::vector<FrameDraw> draws;
     glm::dvec3 clear_color{0.0};
     Shading shading = Shading::kPhong;
+    LightingModel lighting = LightingModel::kPhong;
+    SpecularTint specular_tint = SpecularTint::kObject;
     bool two_sided = false;  ///< back faces drawn and lit with the flipped normal
     Mistake mistake = Mistake::kNone;
 

@@ -49,6 +49,10 @@ double specular_power(double x, double shininess) {
     return std::exp2(shininess * std::log2(std::min(x, 1.0)));
 }
 
+glm::dvec3 halfway_vector(const glm::dvec3& l, const glm::dvec3& v) {
+    return safe_normalize(l + v, glm::dvec3(0.0));
+}
+
 glm::dvec3 phong_terms(const LightingInputs& in, Terms terms) {
     const glm::dvec3 to_eye = in.view_pos - in.position;
     // Fallback chain (DESIGN.md): a zero normal faces the eye; an eye or light on the surface looks
@@ -71,15 +75,24 @@ glm::dvec3 phong_terms(const LightingInputs& in, Terms terms) {
         result += in.material.diffuse * lit * in.light_color;
     }
     if (terms.specular && (n_dot_l > 0.0 || in.mistake == Mistake::kSpecularBehind)) {
+        // Blinn-Phong has no r: reflect-sign is a mistake of the Phong model only.
         const glm::dvec3 r =
             in.mistake == Mistake::kReflectSign ? glm::reflect(l, n) : glm::reflect(-l, n);
-        result += in.material.specular * specular_power(glm::dot(v, r), in.material.shininess) *
-                  in.light_color;
+        const double lobe = in.model == LightingModel::kBlinnPhong
+                                ? glm::dot(n, halfway_vector(l, v))
+                                : glm::dot(v, r);
+        result +=
+            in.material.specular * specular_power(lobe, in.material.shininess) * in.light_color;
     }
     return result;
 }
 
 glm::dvec3 phong_reflection(const LightingInputs& in) {
+    if (in.tint == SpecularTint::kLight) {
+        return phong_terms(in, Terms{.ambient = true, .diffuse = true, .specular = false}) *
+                   in.object_color +
+               phong_terms(in, Terms{.ambient = false, .diffuse = false, .specular = true});
+    }
     return phong_terms(in, Terms{}) * in.object_color;
 }
 

@@ -26,6 +26,10 @@ struct LightingInputs {
     /// unclamped-diffuse, specular-behind and reflect-sign change the model itself; the others
     /// change its inputs (engine/reference/reference_renderer.cpp).
     Mistake mistake = Mistake::kNone;
+    /// The reflection model: Phong's v·r or Blinn-Phong's n·h in the specular term.
+    LightingModel model = LightingModel::kPhong;
+    /// The highlight times the object colour (kObject, the seed's) or in the light's colour alone.
+    SpecularTint tint = SpecularTint::kObject;
 };
 
 /// Which terms phong_terms() adds up.
@@ -41,12 +45,18 @@ glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback);
 /// max(x, 0)^shininess with the conventions above: 0 for x <= 0, 1 for shininess 0 and x > 0.
 double specular_power(double x, double shininess);
 
+/// Blinn-Phong's half vector h = normalize(l + v) of the unit directions to the light and the
+/// eye; the zero vector where l = −v (h is undefined there, and n·h = 0 gives no highlight).
+glm::dvec3 halfway_vector(const glm::dvec3& l, const glm::dvec3& v);
+
 /// The terms asked for, ambient + diffuse + specular, before the object colour (the
 /// gouraud-specular-only-vertices mistake lights them at different places).
 glm::dvec3 phong_terms(const LightingInputs& in, Terms terms);
 
-/// The Phong reflection model: (ambient + diffuse + specular) · objectColor, unclamped (the
-/// shaders' phong_reflection; Gouraud shading evaluates it per vertex, Phong per pixel).
+/// The reflection model: (ambient + diffuse + specular) · objectColor, unclamped, or with
+/// SpecularTint::kLight (ambient + diffuse) · objectColor + specular (the shaders'
+/// phong_reflection; Gouraud shading evaluates it per vertex, flat once per triangle, Phong per
+/// pixel).
 glm::dvec3 phong_reflection(const LightingInputs& in);
 
 /// The lamp is not drawn where it would be taller than this fraction of the view's height (it is

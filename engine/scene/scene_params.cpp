@@ -246,6 +246,14 @@ const char* to_string(Shading shading) {
     return name_of(shading);
 }
 
+const char* to_string(LightingModel model) {
+    return name_of(model);
+}
+
+const char* to_string(SpecularTint tint) {
+    return name_of(tint);
+}
+
 const char* to_string(MeshKind kind) {
     return name_of(kind);
 }

@@ -14,7 +14,22 @@
 
 namespace engine {
 
-enum class Shading { kPhong, kGouraud };
+/// The shading frequency: where the reflection model is evaluated. kPhong: per fragment with the
+/// interpolated normal; kGouraud: per vertex, colours interpolated; kFlat: once per triangle, at
+/// its first (provoking) vertex with that vertex's normal, one colour over the whole triangle.
+enum class Shading { kPhong, kGouraud, kFlat };
+
+/// The reflection model (`--lighting`): how much light a point reflects toward the eye.
+enum class LightingModel {
+    kPhong,       ///< specular ks · max(v·r, 0)^n, r = reflect(−l, n)
+    kBlinnPhong,  ///< specular ks · max(n·h, 0)^n, h = normalize(l + v)
+};
+
+/// What colours the highlight (`--specular-tint`).
+enum class SpecularTint {
+    kObject,  ///< the seed's: the specular term times the object colour, as the others are
+    kLight,   ///< the specular term in the light's colour alone (a white light, a white highlight)
+};
 enum class MeshKind { kCube, kSphere, kTorus, kPlane, kObj, kTeapot };
 
 /// Where an OBJ model's vertex normals come from (`--normals`).
@@ -116,6 +131,8 @@ inline constexpr uint32_t kMaxImageSide = 16384;
 
 struct SceneParams {
     Shading shading = Shading::kPhong;
+    LightingModel lighting = LightingModel::kPhong;
+    SpecularTint specular_tint = SpecularTint::kObject;
     MeshParams mesh;
     Transform transform;
     Material material;
@@ -178,6 +195,8 @@ std::string format_number(double value);
 glm::dvec3 light_position_at(const Light& light, double t);
 
 const char* to_string(Shading shading);
+const char* to_string(LightingModel model);
+const char* to_string(SpecularTint tint);
 const char* to_string(MeshKind kind);
 const char* to_string(NormalsMode mode);
 const char* to_string(UpAxis up);

@@ -5,7 +5,9 @@
 // test process on the validating lavapipe context; it takes a few seconds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -123,7 +125,8 @@ TEST_F(ReportSweep, GouraudAtShininess512MissesTheHighlightUntilTheMeshIsFine) {
 
 TEST_F(ReportSweep, EveryCaseIsFiniteTimedAndCountsItsTriangles) {
     const app::SweepConfig cfg = app::quick_sweep();
-    ASSERT_EQ(quick().cases.size(), cfg.rings.size() * cfg.shininess.size() * 2);
+    // Both modes at every shininess, and flat and Blinn-Phong at one.
+    ASSERT_EQ(quick().cases.size(), cfg.rings.size() * (cfg.shininess.size() * 2 + 2));
     for (const app::CaseResult& c : quick().cases) {
         SCOPED_TRACE(std::string(engine::to_string(c.shading)) + " rings " +
                      std::to_string(c.rings) + " shininess " + std::to_string(c.shininess));
@@ -158,6 +161,37 @@ TEST_F(ReportSweep, PhongReachesOneLsbOnACoarserMeshThanGouraudAtHighShininess) 
     }
 }
 
+// The extra series: flat shading (one normal per triangle) converges as h, an order slower than
+// Phong shading; Blinn-Phong per fragment, measured against the exact sphere lit by Blinn-Phong,
+// converges as Phong's does (h²).
+TEST_F(ReportSweep, FlatConvergesAsHAndBlinnPhongAsHSquared) {
+    const double s = app::extra_series_shininess(app::quick_sweep());
+    ASSERT_EQ(s, 32.0);
+    const int min_rings = app::asymptotic_min_rings(s);
+    const auto flat = app::loglog_slope(quick(), s, Shading::kFlat, min_rings);
+    const auto blinn = app::loglog_slope(quick(), s, Shading::kPhong, min_rings,
+                                         engine::LightingModel::kBlinnPhong);
+    ASSERT_TRUE(flat.has_value());
+    ASSERT_TRUE(blinn.has_value());
+    std::printf("slopes at shininess %g, rings >= %d: flat %.2f, blinn-phong %.2f\n", s, min_rings,
+                *flat, *blinn);
+    EXPECT_GE(*flat, 0.6);
+    EXPECT_LE(*flat, 1.4);
+    EXPECT_GE(*blinn, 1.5);
+    EXPECT_LE(*blinn, 2.5);
+    for (const app::CaseResult& c : quick().cases) {
+        if (c.shading == Shading::kFlat) {
+            const auto phong =
+                std::find_if(quick().cases.begin(), quick().cases.end(), [&](auto& p) {
+                    return p.shading == Shading::kPhong && p.shininess == s && p.rings == c.rings &&
+                           p.lighting == engine::LightingModel::kPhong;
+                });
+            ASSERT_NE(phong, quick().cases.end());
+            EXPECT_GT(c.error.rmse, phong->error.rmse) << c.rings << " rings: flat is coarser";
+        }
+    }
+}
+
 TEST(NormalWeighting, EveryWeightingConvergesToTheAnalyticNormal) {
     const auto rows = app::normal_errors({8, 64});
     ASSERT_EQ(rows.size(), 6u);
@@ -183,9 +217,10 @@ TEST_F(ReportSweep, ReportWritesMarkdownCsvJsonAndReadablePlots) {
     ASSERT_TRUE(app::write_report(data, dir).has_value());
 
     const std::string csv = read_text(dir / "report.csv");
-    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4) << "header + 2 rings × 2 modes";
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 8)
+        << "header + 2 rings × (2 modes + flat + Blinn-Phong)";
     const auto doc = nlohmann::json::parse(read_text(dir / "report.json"));
-    EXPECT_EQ(doc["cases"].size(), 4u);
+    EXPECT_EQ(doc["cases"].size(), 8u);
     EXPECT_EQ(doc["extreme"][0]["name"], "image_1x1");
     EXPECT_EQ(doc["maps"].size(), 2u) << "rings 16 at the highest shininess, both modes";
     const std::string md = read_text(dir / "report.md");

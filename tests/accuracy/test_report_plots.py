@@ -83,6 +83,30 @@ class ErrorVsTime(unittest.TestCase):
             self.assertFalse(a.overlaps(b), f"'{ta.get_text()}' over '{tb.get_text()}'")
 
 
+class ExtraSeries(unittest.TestCase):
+    """Flat shading and Blinn-Phong per fragment are series of their own, at one shininess: they
+    neither join the Phong curves (Blinn-Phong's cases are per-fragment too) nor move their
+    times."""
+
+    def test_flat_and_blinn_phong_are_their_own_curves(self):
+        doc = made_up_doc()
+        for mode, lighting, rmse in (("flat", "phong", 0.5), ("phong", "blinn-phong", 0.01)):
+            for rings in RINGS:
+                doc["cases"].append({"mode": mode, "lighting": lighting, "rings": rings,
+                                     "shininess": 32.0, "gpu_ms": 100.0 + rings,
+                                     "rmse": rmse / rings, "triangles": 4 * rings * rings})
+        fig = PLOTS.error_vs_time_figure(doc)
+        lines = {line.get_label(): line for line in fig.axes[0].get_lines()}
+        self.assertIn("flat, shininess 32", lines)
+        self.assertIn("blinn-phong per fragment, shininess 32", lines)
+        self.assertEqual(list(lines["flat, shininess 32"].get_xdata()),
+                         [100.0 + r for r in RINGS])
+        phong = lines["phong, shininess 32"]
+        self.assertEqual(len(phong.get_xdata()), len(RINGS), "no Blinn-Phong case among Phong's")
+        self.assertTrue(all(x < 100.0 for x in phong.get_xdata()), "Phong's times are its own")
+        PLOTS.plt.close(fig)
+
+
 class HeatMaps(unittest.TestCase):
     def test_the_colour_bar_label_is_inside_the_figure(self):
         with tempfile.TemporaryDirectory() as out:

@@ -36,7 +36,7 @@ TEST(FlagDocs, ListEveryFlagOfHelpWithItsValueAndDefault) {
     }
     const FlagDoc* shading = find_doc(docs, "--shading");
     ASSERT_NE(shading, nullptr);
-    EXPECT_EQ(shading->value_name, "phong|gouraud");
+    EXPECT_EQ(shading->value_name, "phong|gouraud|flat");
     EXPECT_EQ(shading->default_text, "phong");
     EXPECT_EQ(shading->group, "Mesh");
     const FlagDoc* srgb = find_doc(docs, "--srgb");
@@ -103,8 +103,9 @@ TEST(ManPage, RoffEscapeKeepsTextFromBeingReadAsRequests) {
 TEST(Completion, OffersTheEnumeratedValuesFilesAndSubcommands) {
     const std::string script = app::bash_completion();
     EXPECT_TRUE(script.ends_with("complete -F _vkshade vkshade\n"));
-    EXPECT_NE(script.find("--shading) COMPREPLY+=($(compgen -W \"phong gouraud\" -- \"$cur\"))"),
-              std::string::npos);
+    EXPECT_NE(
+        script.find("--shading) COMPREPLY+=($(compgen -W \"phong gouraud flat\" -- \"$cur\"))"),
+        std::string::npos);
     EXPECT_NE(script.find("--mesh) COMPREPLY+=($(compgen -W \"cube sphere torus plane teapot\" "
                           "-- \"$cur\")); _vkshade_files \"obj\";"),
               std::string::npos);

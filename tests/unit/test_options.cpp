@@ -314,7 +314,7 @@ TEST(ParseOptions, RefusesUnknownMeshAndShading) {
                    "--mesh: unknown mesh 'bogus' (expected cube, sphere, torus, plane, teapot or "
                    "a .obj file)");
     expect_refused({"--mesh", ".obj"}, "--mesh");
-    expect_refused({"--shading", "flat"}, "--shading");
+    expect_refused({"--shading", "facet"}, "--shading");
     expect_refused({"--out", ""}, "--out");
 }
 

@@ -121,8 +121,8 @@ TEST(ParamTable, EachSwitchSetsItsFieldAndItsKeyReadsItBack) {
 TEST(ParamTable, ChoicesAreTheEnumTablesNames) {
     const auto& shading = std::get<app::ChoiceField>(app::scene_param(Param::kShading).field);
     ASSERT_EQ(shading.names.size(), std::size(engine::kShadingNames));
-    EXPECT_EQ(app::value_name(app::scene_param(Param::kShading)), "phong|gouraud");
-    EXPECT_EQ(app::expected_names(shading), "phong or gouraud");
+    EXPECT_EQ(app::value_name(app::scene_param(Param::kShading)), "phong|gouraud|flat");
+    EXPECT_EQ(app::expected_names(shading), "phong, gouraud or flat");
     const auto& normals = std::get<app::ChoiceField>(app::scene_param(Param::kNormals).field);
     EXPECT_EQ(app::expected_names(normals), "file, smooth or flat");
     for (const auto& [mistake, name] : engine::enum_names<engine::Mistake>()) {

@@ -26,6 +26,8 @@ using nlohmann::json;
 SceneParams every_field_changed() {
     SceneParams p;
     p.shading = engine::Shading::kGouraud;
+    p.lighting = engine::LightingModel::kBlinnPhong;
+    p.specular_tint = engine::SpecularTint::kLight;
     p.mesh.kind = engine::MeshKind::kTeapot;
     p.mesh.obj_path = "/models/bunny.obj";
     p.mesh.sphere_rings = 7;
@@ -154,7 +156,7 @@ INSTANTIATE_TEST_SUITE_P(
         WrongType{R"({"material": {"ambient": "0.1"}})", "material.ambient"},
         WrongType{R"({"light": {"position": [1, 2]}})", "light.position"},
         WrongType{R"({"object_color": [1, "a", 2]})", "object_color"},
-        WrongType{R"({"srgb": 1})", "srgb"}, WrongType{R"({"shading": "flat"})", "shading"},
+        WrongType{R"({"srgb": 1})", "srgb"}, WrongType{R"({"shading": "facet"})", "shading"},
         WrongType{R"({"mesh": {"kind": 3}})", "mesh.kind"},
         WrongType{R"({"mesh": {"sphere_rings": 2.5}})", "mesh.sphere_rings"},
         WrongType{R"({"mesh": {"normals": "wobbly"}})", "mesh.normals"},

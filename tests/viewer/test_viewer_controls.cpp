@@ -191,14 +191,14 @@ TEST_F(ViewerSession, StoppingTheMovingLightLeavesItWhereItIs) {
     expect_clean_exit("Escape");
 }
 
-TEST_F(ViewerSession, TheGouraudCheckboxDoesNothingInTheCompareViews) {
+TEST_F(ViewerSession, TheShadingComboDoesNothingInTheCompareViews) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     const int x0 = panel_right();
     key("c");
     ASSERT_TRUE(
         wait_until([&] { return title().find("Phong | Gouraud") != std::string::npos; }, 15000ms));
     wait_for_change(window_image(), x0);
-    click("gouraud");  // disabled: both modes are shown already
+    click("shading");  // disabled: both modes are shown already
     std::this_thread::sleep_for(500ms);
     key("c");
     key("c");
