@@ -20,6 +20,8 @@
 #include "shaders/gouraud.vert.h"
 #include "shaders/gouraud_probe.frag.h"
 #include "shaders/gouraud_probe.vert.h"
+#include "shaders/gouraud_flat.frag.h"
+#include "shaders/gouraud_flat.vert.h"
 #include "shaders/lamp.frag.h"
 #include "shaders/lamp.vert.h"
 #include "shaders/phong.frag.h"
@@ -57,6 +59,8 @@ ProgramCode code_for(const PipelineKey& key) {
                 return {kGouraudProbeVert, kGouraudProbeFrag};
             }
             return {kGouraudVert, kGouraudFrag};
+        case Program::kFlat:
+            return {kGouraudFlatVert, kGouraudFlatFrag};
         case Program::kLamp:
             return {kLampVert, kLampFrag};
     }
@@ -73,13 +77,17 @@ const char* to_string(Program program) {
             return "gouraud";
         case Program::kLamp:
             return "lamp";
+        case Program::kFlat:
+            return "flat";
     }
     return "?";
 }
 
 PipelineKey key_for(const SceneParams& params) {
     PipelineKey key;
-    key.program = params.shading == Shading::kPhong ? Program::kPhong : Program::kGouraud;
+    key.program = params.shading == Shading::kPhong     ? Program::kPhong
+                  : params.shading == Shading::kGouraud ? Program::kGouraud
+                                                        : Program::kFlat;
     key.terms = 0;
     if (params.material.ambient != 0.0) {
         key.terms |= kTermAmbient;
@@ -93,6 +101,8 @@ PipelineKey key_for(const SceneParams& params) {
     key.front_ccw = glm::determinant(glm::dmat3(model_matrix(params.transform))) >= 0.0;
     key.two_sided = params.two_sided;
     key.mistake = params.mistake;
+    key.lighting = params.lighting;
+    key.specular_tint = params.specular_tint;
     return key;
 }
 
@@ -113,6 +123,9 @@ std::string describe(const PipelineKey& key) {
            (key.flat_lighting ? ", flat inputs" : "") + (key.depth_test ? "" : ", no depth") +
            (key.mistake == Mistake::kNone ? ""
                                           : std::string(", mistake ") + to_string(key.mistake)) +
+           (key.lighting == LightingModel::kPhong ? ""
+                                                  : std::string(", ") + to_string(key.lighting)) +
+           (key.specular_tint == SpecularTint::kObject ? "" : ", light tint") +
            (key.probe == ProbeOutput::kNone
                 ? ""
                 : ", probe " + std::to_string(static_cast<uint32_t>(key.probe))) +
@@ -154,6 +167,8 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
         key.depth_test = true;
         key.mistake = Mistake::kNone;  // the lamp's shaders light nothing
         key.probe = ProbeOutput::kNone;
+        key.lighting = LightingModel::kPhong;
+        key.specular_tint = SpecularTint::kObject;
     }
     if (key.program != Program::kPhong || key.mistake == Mistake::kSpecularAtVertices ||
         key.probe != ProbeOutput::kNone) {
@@ -161,8 +176,9 @@ Result<VkPipeline> Pipelines::get(const PipelineKey& requested) {
         // inputs; the probe variants read the blocks as they are.
         key.flat_lighting = false;
     }
-    if (key.program == Program::kGouraud && key.mistake == Mistake::kSpecularAtVertices) {
-        key.mistake = Mistake::kNone;  // Gouraud lights the specular per vertex anyway
+    if ((key.program == Program::kGouraud || key.program == Program::kFlat) &&
+        key.mistake == Mistake::kSpecularAtVertices) {
+        key.mistake = Mistake::kNone;  // Gouraud and flat light the specular per vertex anyway
     }
     for (size_t i = 0; i < keys_.size(); ++i) {
         if (keys_[i] == key) {
@@ -188,16 +204,20 @@ Result<PipelineHandle> Pipelines::build(const PipelineKey& key) const {
 
     // Terms left out are compiled out through the specialization constants of lighting.glsl, and
     // so is the back-face branch of a one-sided pipeline.
-    // The mistake (an int constant) compiles away the same way; the probe's output (an int) is
-    // read only by the probe variants (a constant a module lacks is ignored).
+    // The mistake (an int constant) compiles away the same way, and so do the reflection model and
+    // the specular tint; the probe's output (an int) is read only by the probe variants (a
+    // constant a module lacks is ignored).
     static_assert(sizeof(VkBool32) == sizeof(int32_t));
-    const std::array<uint32_t, 6> terms{(key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
-                                        (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
-                                        (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE,
-                                        key.two_sided ? VK_TRUE : VK_FALSE,
-                                        static_cast<uint32_t>(key.mistake),
-                                        static_cast<uint32_t>(key.probe)};
-    std::array<VkSpecializationMapEntry, 6> entries{};
+    const std::array<uint32_t, 8> terms{
+        (key.terms & kTermAmbient) != 0 ? VK_TRUE : VK_FALSE,
+        (key.terms & kTermDiffuse) != 0 ? VK_TRUE : VK_FALSE,
+        (key.terms & kTermSpecular) != 0 ? VK_TRUE : VK_FALSE,
+        key.two_sided ? VK_TRUE : VK_FALSE,
+        static_cast<uint32_t>(key.mistake),
+        key.lighting == LightingModel::kBlinnPhong ? VK_TRUE : VK_FALSE,
+        key.specular_tint == SpecularTint::kLight ? VK_TRUE : VK_FALSE,
+        static_cast<uint32_t>(key.probe)};
+    std::array<VkSpecializationMapEntry, 8> entries{};
     for (uint32_t i = 0; i < entries.size(); ++i) {
         entries[i] = {kSpecAmbient + i, i * uint32_t{sizeof(uint32_t)}, sizeof(uint32_t)};
     }
