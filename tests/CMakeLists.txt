@@ -110,11 +110,13 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_stats.cpp
     unit/test_json_text.cpp
     unit/test_lighting_numbers.cpp
+    unit/test_terms.cpp
     unit/test_flag_docs.cpp
     unit/test_input_refusals.cpp
     unit/test_sha256.cpp
     unit/test_view_framing.cpp
     ${PROJECT_SOURCE_DIR}/app/viewer/view_framing.cpp
+    ${PROJECT_SOURCE_DIR}/app/viewer/term_formulas.cpp
   LIBS vkshade_app stb_headers)
 
 vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
@@ -134,6 +136,7 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_two_sided_reference.cpp
     gpu/test_lighting_numbers.cpp
     gpu/test_mistakes.cpp
+    gpu/test_terms_reference.cpp
   LIBS vkshade_app stb_headers
   DEFINES VKSHADE_BEFORE_MISTAKES="${CMAKE_CURRENT_SOURCE_DIR}/gpu/before_mistakes")
 
@@ -230,6 +233,7 @@ vkshade_test_executable(vkshade_viewer_tests BINARY FAULT_LAYER OUTPUT viewer_te
   LABEL viewer
   SOURCES viewer/test_viewer.cpp viewer/test_viewer_controls.cpp viewer/test_viewer_faults.cpp
           viewer/test_viewer_present.cpp viewer/test_viewer_edges.cpp viewer/test_viewer_help.cpp
+          viewer/test_viewer_terms.cpp
           ${PROJECT_SOURCE_DIR}/app/viewer/key_table.cpp
   LIBS nlohmann_json::nlohmann_json stb_headers
   DEFINES VKSHADE_JWMRC="${CMAKE_CURRENT_SOURCE_DIR}/viewer/jwmrc"

@@ -50,6 +50,13 @@ Setter field_setter(const SceneParam& entry) {
                 } else if constexpr (std::is_same_v<F, FieldOf<glm::dvec3>>) {
                     return store(parse_vec3(flag, text),
                                  [&](const glm::dvec3& value) { get(o.scene) = value; });
+                } else if constexpr (std::is_same_v<F, FieldOf<engine::Terms>>) {
+                    auto terms = engine::parse_terms(text);
+                    if (!terms) {
+                        return engine::invalid_input(flag + ": " + terms.error().message);
+                    }
+                    get(o.scene) = *terms;
+                    return {};
                 } else if constexpr (std::is_same_v<F, FieldOf<int>>) {
                     // Only the representable range here: the meaningful bounds live in
                     // engine::validate, which reports them for the scene file and the GUI too.

@@ -61,6 +61,15 @@ std::vector<SceneParam> material_params() {
          .flag = "--mistake",
          .help = "draw one classic student mistake on purpose (docs/compare.md shows each)",
          .key = "mistake"},
+        {.param = P::kTerms,
+         .field = field<&S::terms>(),
+         .group = "Material",
+         .flag = "--terms",
+         .value_name = "LIST",
+         .help = "the lighting terms drawn, a comma list of ambient, diffuse, specular (each "
+                 "still times the object colour)",
+         .key = "terms",
+         .panel = {W::kToggles, "Terms", "terms"}},
         // Whether the scene's value replaces every OBJ material's: set by that value's own flag
         // (app/cli/options.cpp), by the panel's control, or by these keys.
         {.param = P::kMtlSceneColor,

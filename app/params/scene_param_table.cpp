@@ -54,6 +54,8 @@ std::string default_text(const SceneParam& entry) {
             using F = std::remove_cvref_t<decltype(get)>;
             if constexpr (std::is_same_v<F, ChoiceField>) {
                 return get.get(defaults);
+            } else if constexpr (std::is_same_v<F, FieldOf<engine::Terms>>) {
+                return engine::to_string(get(const_cast<engine::SceneParams&>(defaults)));
             } else if constexpr (std::is_same_v<F, FieldOf<double>> ||
                                  std::is_same_v<F, FieldOf<int>> ||
                                  std::is_same_v<F, FieldOf<glm::dvec3>>) {

@@ -41,9 +41,11 @@ struct ChoiceField {
 };
 
 /// Where a parameter's value lives and what type it has; std::monostate for an input with no
-/// field of its own (the OBJ path is kept by the mesh flag and its own key).
+/// field of its own (the OBJ path is kept by the mesh flag and its own key). engine::Terms is a
+/// set of names (engine/scene/terms.h): a comma list on the command line, an array in a scene
+/// file.
 using Field = std::variant<std::monostate, FieldOf<double>, FieldOf<int>, FieldOf<uint32_t>,
-                           FieldOf<glm::dvec3>, FieldOf<bool>, ChoiceField>;
+                           FieldOf<glm::dvec3>, FieldOf<bool>, ChoiceField, FieldOf<engine::Terms>>;
 
 /// `params.a.b` for a member path &SceneParams::a, &A::b: field<&SceneParams::light,
 /// &engine::Light::speed>().
@@ -73,12 +75,14 @@ ChoiceField choice(const char* noun) {
     return c;
 }
 
-/// The panel control of a parameter: a slider (numbers and integers) or a checkbox (switches).
+/// The panel control of a parameter: a slider (numbers and integers), a checkbox (switches) or a
+/// row of toggles, one per name (a set of names: the terms).
 struct PanelControl {
-    enum class Widget { kNone, kSlider, kLogSlider, kCheckbox };
+    enum class Widget { kNone, kSlider, kLogSlider, kCheckbox, kToggles };
     Widget widget = Widget::kNone;
     const char* label = "";  ///< the control's label ("##..." hides it)
-    const char* id = "";     ///< the name the layout tests find it by (app/viewer/widget_rects.h)
+    const char* id = "";     ///< the name the layout tests find it by (app/viewer/widget_rects.h);
+                             ///< toggles add "_NAME" for each one
     double lo = 0.0;         ///< the slider's span; Ctrl+click types any value validate() takes
     double hi = 0.0;
     const char* format = "";  ///< printf format of the slider's value

@@ -8,9 +8,12 @@
 #include <algorithm>
 #include <cassert>
 #include <limits>
+#include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "app/params/scene_param_table.h"
 
@@ -101,6 +104,40 @@ SceneKey choice(const SceneParam& entry, const ChoiceField& c) {
             [c](const SceneParams& p) { return json(c.get(p)); }};
 }
 
+/// An array of term names (["ambient", "specular"]), each at most once, at least one.
+SceneKey terms(const SceneParam& entry, FieldOf<engine::Terms> get) {
+    return {entry.key, entry.param,
+            [=](const json& v, SceneParams& p, const fs::path&) -> Problem {
+                const Problem expected =
+                    "a non-empty array of distinct names of ambient, diffuse, specular";
+                if (!v.is_array() ||
+                    !std::ranges::all_of(v, [](const json& name) { return name.is_string(); })) {
+                    return expected;
+                }
+                std::vector<std::string> names;
+                for (const json& name : v) {
+                    names.push_back(name.get<std::string>());
+                }
+                const std::vector<std::string_view> views(names.begin(), names.end());
+                auto parsed = engine::terms_named(views);
+                if (!parsed) {
+                    return expected;
+                }
+                get(p) = *parsed;
+                return std::nullopt;
+            },
+            [=](const SceneParams& p) {
+                const engine::Terms& value = get(const_cast<SceneParams&>(p));
+                json names = json::array();
+                for (size_t i = 0; i < engine::kTermNames.size(); ++i) {
+                    if (engine::has_term(value, i)) {
+                        names.push_back(engine::kTermNames[i]);
+                    }
+                }
+                return names;
+            }};
+}
+
 /// Absolute when written, so the file can be read from any folder; a relative path read from a
 /// file is taken relative to that file's folder.
 SceneKey obj_path() {
@@ -152,6 +189,8 @@ SceneKey key_of(const SceneParam& entry) {
                 return vec3(entry, get);
             } else if constexpr (std::is_same_v<F, ChoiceField>) {
                 return choice(entry, get);
+            } else if constexpr (std::is_same_v<F, FieldOf<engine::Terms>>) {
+                return terms(entry, get);
             } else {
                 assert(entry.param == Param::kObjPath && "a key without a field");
                 return obj_path();

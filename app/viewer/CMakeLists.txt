@@ -19,6 +19,7 @@ add_library(vkshade_viewer MODULE
   panel_cache.cpp
   panel_sections.cpp
   panel_params.cpp
+  term_formulas.cpp
   widget_rects.cpp
   frame_stats.cpp
   file_actions.cpp

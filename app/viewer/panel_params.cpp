@@ -36,6 +36,42 @@ bool slider(const app::SceneParam& entry, engine::SceneParams& draft) {
                                &c.lo, &c.hi, c.format, flags);
 }
 
+/// A row of toggles, one per term, the control's label in their tooltip (the row has no room for
+/// it in a small window); the last one drawn cannot be turned off (a frame draws at least one
+/// term). Whether one was edited.
+bool toggles(const app::SceneParam& entry, engine::SceneParams& draft, WidgetRects& rects) {
+    engine::Terms& terms = app::field_in<engine::Terms>(entry, draft);
+    size_t drawn = 0;
+    for (size_t i = 0; i < engine::kTermNames.size(); ++i) {
+        drawn += engine::has_term(terms, i) ? size_t{1} : size_t{0};
+    }
+    bool edited = false;
+    for (size_t i = 0; i < engine::kTermNames.size(); ++i) {
+        bool on = engine::has_term(terms, i);
+        if (i > 0) {
+            ImGui::SameLine();
+        }
+        const bool last = on && drawn == 1;
+        ImGui::BeginDisabled(last);
+        // "##term": an ID of its own, apart from the strength slider of the same name.
+        const std::string label = std::string(engine::kTermNames[i]) + "##term";
+        if (ImGui::Checkbox(label.c_str(), &on)) {
+            engine::set_term(terms, i, on);
+            edited = true;
+        }
+        ImGui::EndDisabled();
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+            ImGui::SetTooltip(last ? "%s: the last term drawn (one is always drawn)"
+                                   : "%s: draw this term (--terms)",
+                              entry.panel.label);
+        }
+        if (*entry.panel.id != '\0') {
+            rects.note(std::string(entry.panel.id) + "_" + engine::kTermNames[i]);
+        }
+    }
+    return edited;
+}
+
 }  // namespace
 
 void refusal_at(PanelState& s, engine::Param param, WidgetRects& rects) {
@@ -63,6 +99,11 @@ bool ParamControls::draw(engine::Param param) {
     const app::PanelControl& c = entry.panel;
     assert(c.widget != Widget::kNone && "ParamControls::draw: the parameter has no control");
     drawn_.push_back(param);
+    if (c.widget == Widget::kToggles) {
+        const bool edited = toggles(entry, s_.draft, rects_);
+        refusal_at(s_, param, rects_);
+        return edited;
+    }
     const bool edited = c.widget == Widget::kCheckbox
                             ? ImGui::Checkbox(c.label, &app::field_in<bool>(entry, s_.draft))
                             : slider(entry, s_.draft);

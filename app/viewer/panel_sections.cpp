@@ -5,11 +5,13 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cstdio>
 #include <string>
 
 #include "app/viewer/panel_params.h"
+#include "app/viewer/term_formulas.h"
 #include "engine/scene/enum_names.h"
 
 namespace viewer::sections {
@@ -110,6 +112,27 @@ void obj_settings(engine::MeshParams& m, ParamControls& controls, WidgetRects& r
     ImGui::EndDisabled();
 }
 
+/// Each term's formula with its current values (app/viewer/term_formulas.h), a term left out
+/// greyed; wrapped to the panel's width. Under a node that starts closed, so the panel's other
+/// sections stay in view in a small window.
+void draw_term_formulas(const engine::SceneParams& draft, WidgetRects& rects) {
+    const bool open = ImGui::TreeNode("formulas of the terms");
+    rects.note("formulas");
+    if (!open) {
+        return;
+    }
+    const std::array<TermFormula, 4> lines = viewer::term_formulas(draft);
+    for (size_t i = 0; i < lines.size(); ++i) {
+        ImGui::BeginDisabled(!lines[i].drawn);
+        ImGui::TextWrapped("%s", lines[i].text.c_str());
+        ImGui::EndDisabled();
+        if (i < engine::kTermNames.size()) {
+            rects.note(std::string("formula_") + engine::kTermNames[i]);
+        }
+    }
+    ImGui::TreePop();
+}
+
 }  // namespace
 
 void error_text(const std::string& error) {
@@ -188,6 +211,8 @@ void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     controls.draw(engine::Param::kDiffuse);
     mtl.scene_specular = controls.draw(engine::Param::kSpecular) || mtl.scene_specular;
     mtl.scene_shininess = controls.draw(engine::Param::kShininess) || mtl.scene_shininess;
+    controls.draw(engine::Param::kTerms);
+    draw_term_formulas(s.draft, rects);
     mtl.scene_color =
         color_edit("object", "object_color", s.draft.object_color, rects) || mtl.scene_color;
     refusal_at(s, engine::Param::kObjectColor, rects);

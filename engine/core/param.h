@@ -61,6 +61,7 @@ enum class Param {
     kMtlSceneShininess,  ///< the shininess replaces every material's Ns
     kFps,
     kMistake,  ///< the classic mistake drawn on purpose (`--mistake`)
+    kTerms,    ///< the lighting terms drawn (`--terms`)
     // The device.
     kGpu,
     kValidation,
@@ -122,6 +123,7 @@ inline constexpr ParamName kParamNames[] = {
     {Param::kMtlSceneShininess, "shininess over the OBJ materials"},
     {Param::kFps, "fps"},
     {Param::kMistake, "mistake"},
+    {Param::kTerms, "terms"},
     {Param::kGpu, "GPU index"},
     {Param::kValidation, "validation"},
 };

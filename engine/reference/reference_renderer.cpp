@@ -235,7 +235,7 @@ struct ShadingContext {
     }
     glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal,
                         const Surface& surface) const {
-        return phong_reflection(inputs(position, normal, surface));
+        return phong_reflection(inputs(position, normal, surface), frame.terms);
     }
     glm::dvec3 vertex_position(const FrameDraw& draw, uint32_t index) const {
         return glm::dvec3(draw.model * glm::dvec4(glm::dvec3(mesh.vertices[index].position), 1.0)) -
@@ -280,8 +280,9 @@ glm::dvec3 shade_hit(const ShadingContext& ctx, const PixelHit& hit) {
         // Ambient and diffuse here, the specular interpolated from the vertices (phong.frag).
         const std::vector<glm::dvec3>& specular = ctx.vertex_colors[d];
         const glm::dvec3 lit =
-            phong_terms(ctx.inputs(p, n, surface),
-                        Terms{.ambient = true, .diffuse = true, .specular = false}) +
+            phong_terms(ctx.inputs(p, n, surface), Terms{.ambient = ctx.frame.terms.ambient,
+                                                         .diffuse = ctx.frame.terms.diffuse,
+                                                         .specular = false}) +
             (w0 * specular[i0] + hit.u * specular[i1] + hit.v * specular[i2]);
         return lit * surface.color;
     }
@@ -297,7 +298,7 @@ std::vector<glm::dvec3> vertex_specular(const ShadingContext& ctx, const FrameDr
     for (uint32_t i = 0; i < specular.size(); ++i) {
         specular[i] = phong_terms(
             ctx.inputs(ctx.vertex_position(draw, i), ctx.vertex_normal(draw, i), surface),
-            Terms{.ambient = false, .diffuse = false, .specular = true});
+            Terms{.ambient = false, .diffuse = false, .specular = ctx.frame.terms.specular});
     }
     return specular;
 }

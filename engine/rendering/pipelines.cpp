@@ -72,13 +72,14 @@ PipelineKey key_for(const SceneParams& params) {
     PipelineKey key;
     key.program = params.shading == Shading::kPhong ? Program::kPhong : Program::kGouraud;
     key.terms = 0;
-    if (params.material.ambient != 0.0) {
+    // A term is compiled in when it is asked for (--terms) and its strength is not 0.
+    if (params.terms.ambient && params.material.ambient != 0.0) {
         key.terms |= kTermAmbient;
     }
-    if (params.material.diffuse != 0.0) {
+    if (params.terms.diffuse && params.material.diffuse != 0.0) {
         key.terms |= kTermDiffuse;
     }
-    if (params.material.specular != 0.0) {
+    if (params.terms.specular && params.material.specular != 0.0) {
         key.terms |= kTermSpecular;
     }
     key.front_ccw = glm::determinant(glm::dmat3(model_matrix(params.transform))) >= 0.0;

@@ -44,8 +44,8 @@ struct PipelineKey {
     bool operator==(const PipelineKey&) const = default;
 };
 
-/// The key a draw of `params` needs: its shading mode, the terms with non-zero strength, the
-/// winding of its transform, whether back faces are drawn and its mistake.
+/// The key a draw of `params` needs: its shading mode, the terms asked for with non-zero strength,
+/// the winding of its transform, whether back faces are drawn and its mistake.
 PipelineKey key_for(const SceneParams& params);
 /// Whether a Phong mesh of `triangles` triangles is drawn with flat lighting inputs (the
 /// phong_flat variant): they trade per-fragment loads for per-triangle setup, so they pay only

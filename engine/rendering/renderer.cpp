@@ -235,7 +235,7 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
         update_object_draws();
     }
     PipelineKey object_key = key_for(params);
-    if (draws_specular_) {
+    if (draws_specular_ && params.terms.specular) {
         object_key.terms |= kTermSpecular;  // a material's Ks where the scene's specular is 0
     }
     object_key.flat_lighting = object_key.program == Program::kPhong &&

@@ -13,6 +13,7 @@ add_library(vkshade_scene STATIC
   teapot.cpp
   crease_normals.cpp
   lighting.cpp
+  terms.cpp
   mistake.cpp)
 target_link_libraries(vkshade_scene PUBLIC vkshade_core PRIVATE vkshade_warnings
                                            meshoptimizer::meshoptimizer)

@@ -32,6 +32,7 @@ void describe_frame(FrameDesc& desc, const SceneParams& params, std::span<const 
     desc.shading = params.shading;
     desc.two_sided = params.two_sided;
     desc.mistake = params.mistake;
+    desc.terms = params.terms;
 
     const glm::dmat4 model = model_matrix(params.transform);
     const glm::dmat3 normals = normal_matrix(model);

@@ -57,6 +57,7 @@ struct FrameDesc {
     Shading shading = Shading::kPhong;
     bool two_sided = false;  ///< back faces drawn and lit with the flipped normal
     Mistake mistake = Mistake::kNone;
+    Terms terms;  ///< the lighting terms drawn (`--terms`); the lamp is unlit either way
 
     glm::dmat4 view_proj() const { return proj * view; }
     /// The lamp's draw, or nullptr when the lamp is not drawn.

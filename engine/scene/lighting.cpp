@@ -79,8 +79,8 @@ glm::dvec3 phong_terms(const LightingInputs& in, Terms terms) {
     return result;
 }
 
-glm::dvec3 phong_reflection(const LightingInputs& in) {
-    return phong_terms(in, Terms{}) * in.object_color;
+glm::dvec3 phong_reflection(const LightingInputs& in, Terms terms) {
+    return phong_terms(in, terms) * in.object_color;
 }
 
 glm::dvec3 srgb_encode(const glm::dvec3& linear) {

@@ -28,13 +28,6 @@ struct LightingInputs {
     Mistake mistake = Mistake::kNone;
 };
 
-/// Which terms phong_terms() adds up.
-struct Terms {
-    bool ambient = true;
-    bool diffuse = true;
-    bool specular = true;
-};
-
 /// v / |v|, or `fallback` when |v| is too small to divide by (the same threshold as the GLSL).
 glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback);
 
@@ -46,8 +39,9 @@ double specular_power(double x, double shininess);
 glm::dvec3 phong_terms(const LightingInputs& in, Terms terms);
 
 /// The Phong reflection model: (ambient + diffuse + specular) · objectColor, unclamped (the
-/// shaders' phong_reflection; Gouraud shading evaluates it per vertex, Phong per pixel).
-glm::dvec3 phong_reflection(const LightingInputs& in);
+/// shaders' phong_reflection; Gouraud shading evaluates it per vertex, Phong per pixel), with
+/// only `terms` added up (`--terms`).
+glm::dvec3 phong_reflection(const LightingInputs& in, Terms terms = {});
 
 /// The lamp is not drawn where it would be taller than this fraction of the view's height (it is
 /// then close to the eye: at the default size and field of view, nearer than 1.2 units), so that

@@ -224,6 +224,8 @@ Result<void> validate(const SceneParams& params) {
     c.in_range(Param::kSpecular, params.material.specular, 0.0, limits::kMaxStrength);
     // No upper bound: the conversion to float carries any finite shininess (draw_constants.h).
     c.at_least(Param::kShininess, params.material.shininess, 0.0);
+    c.require(params.terms.any(), Param::kTerms,
+              "must name at least one of ambient, diffuse, specular", "none");
     c.in_range(Param::kObjectColor, params.object_color, 0.0, limits::kMaxColor);
     check_mesh(c, params.mesh);
     check_transform(c, params.transform);

@@ -11,6 +11,7 @@
 
 #include "engine/core/error.h"
 #include "engine/scene/mistake.h"
+#include "engine/scene/terms.h"
 
 namespace engine {
 
@@ -119,6 +120,8 @@ struct SceneParams {
     MeshParams mesh;
     Transform transform;
     Material material;
+    /// The lighting terms drawn (`--terms`); default all three.
+    Terms terms;
     glm::dvec3 object_color{1.0, 0.5, 0.31};
     Light light;
     Camera camera;

@@ -52,6 +52,7 @@ SceneParams every_field_changed() {
     p.mtl = {engine::MaterialsMode::kNone, true, true, true};
     p.fps = 24.0;
     p.mistake = engine::Mistake::kReflectSign;
+    p.terms = {.ambient = true, .diffuse = false, .specular = true};
     return p;
 }
 
