@@ -66,6 +66,7 @@ enum class Param {
     /// The overlays (`--wireframe`, `--show-normals`).
     kWireframe,
     kShowNormals,
+    kTerms,    ///< the lighting terms drawn (`--terms`)
     // The device.
     kGpu,
     kValidation,
@@ -131,6 +132,7 @@ inline constexpr ParamName kParamNames[] = {
     {Param::kMistake, "mistake"},
     {Param::kWireframe, "wireframe"},
     {Param::kShowNormals, "normals overlay"},
+    {Param::kTerms, "terms"},
     {Param::kGpu, "GPU index"},
     {Param::kValidation, "validation"},
 };

@@ -63,9 +63,9 @@ struct PipelineKey {
     bool operator==(const PipelineKey&) const = default;
 };
 
-/// The key a draw of `params` needs: its shading frequency, the terms with non-zero strength, the
-/// winding of its transform, whether back faces are drawn, its mistake, its reflection model and
-/// its specular tint.
+/// The key a draw of `params` needs: its shading frequency, the terms asked for with non-zero
+/// strength, the winding of its transform, whether back faces are drawn, its mistake, its
+/// reflection model and its specular tint.
 PipelineKey key_for(const SceneParams& params);
 /// Whether a Phong mesh of `triangles` triangles is drawn with flat lighting inputs (the
 /// phong_flat variant): they trade per-fragment loads for per-triangle setup, so they pay only

@@ -86,13 +86,14 @@ glm::dvec3 phong_terms(const LightingInputs& in, Terms terms) {
     return result;
 }
 
-glm::dvec3 phong_reflection(const LightingInputs& in) {
+glm::dvec3 phong_reflection(const LightingInputs& in, Terms terms) {
     if (in.tint == SpecularTint::kLight) {
-        return phong_terms(in, Terms{.ambient = true, .diffuse = true, .specular = false}) *
-                   in.object_color +
-               phong_terms(in, Terms{.ambient = false, .diffuse = false, .specular = true});
+        Terms lit = terms;
+        lit.specular = false;
+        const Terms highlight{.ambient = false, .diffuse = false, .specular = terms.specular};
+        return phong_terms(in, lit) * in.object_color + phong_terms(in, highlight);
     }
-    return phong_terms(in, Terms{}) * in.object_color;
+    return phong_terms(in, terms) * in.object_color;
 }
 
 glm::dvec3 srgb_encode(const glm::dvec3& linear) {

@@ -55,6 +55,7 @@ SceneParams every_field_changed() {
     p.fps = 24.0;
     p.mistake = engine::Mistake::kReflectSign;
     p.overlays = {true, engine::NormalsOverlay::kFace};
+    p.terms = {.ambient = true, .diffuse = false, .specular = true};
     return p;
 }
 
