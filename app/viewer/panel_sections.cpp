@@ -110,19 +110,18 @@ void obj_settings(engine::MeshParams& m, ParamControls& controls, WidgetRects& r
     ImGui::EndDisabled();
 }
 
-/// The overlays (docs/overlays.md): the wireframe's checkbox and a row of radio buttons for
-/// --show-normals, noted for the tests as normals_none, normals_vertex and normals_face.
+/// The overlays (docs/overlays.md), on one row of the camera section: the wireframe's checkbox and
+/// a combo for
+/// --show-normals, noted for the tests as normals and normals_0 (none), _1 (vertex), _2 (face).
 void overlays(PanelState& s, ParamControls& controls, WidgetRects& rects) {
     controls.draw(engine::Param::kWireframe);
-    ImGui::TextUnformatted("normals");
-    int normals = static_cast<int>(s.draft.overlays.normals);
-    for (const auto& [mode, name] : engine::enum_names<engine::NormalsOverlay>()) {
-        ImGui::SameLine();
-        ImGui::RadioButton(mode == engine::NormalsOverlay::kNone ? "off" : name, &normals,
-                           static_cast<int>(mode));
-        rects.note(std::string("normals_") + name);
-    }
-    s.draft.overlays.normals = static_cast<engine::NormalsOverlay>(normals);
+    ImGui::SameLine();
+    static constexpr engine::NormalsOverlay kModes[] = {engine::NormalsOverlay::kNone,
+                                                        engine::NormalsOverlay::kVertex,
+                                                        engine::NormalsOverlay::kFace};
+    static constexpr const char* kNames[] = {"none", "vertex", "face"};
+    ImGui::SetNextItemWidth(ImGui::CalcTextSize("vertex").x + ImGui::GetFrameHeight() * 1.5f);
+    enum_combo("normals", "normals", s.draft.overlays.normals, kModes, kNames, 3, rects);
 }
 
 }  // namespace
@@ -192,8 +191,9 @@ void view(PanelState& s, WidgetRects& rects) {
         ImGui::EndCombo();
     }
     rects.note("mistake");
-    overlays(s, controls, rects);
-    controls.draw_rest();
+    // The overlays are in the camera section, which starts closed: the default layout keeps its
+    // height.
+    controls.draw_rest({engine::Param::kWireframe});
 }
 
 void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
@@ -255,6 +255,7 @@ void camera(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
         s.reset_camera_requested = true;
     }
     rects.note("camera_reset");
+    overlays(s, controls, rects);
     // The object's rotation is an OBJ model's control (mesh section, object_transform()).
     controls.draw_rest({engine::Param::kRotateAngle});
 }

@@ -1,7 +1,9 @@
 // tests/viewer/test_viewer_overlays.cpp — the panel's overlay controls under Xvfb
-// (docs/overlays.md): the wireframe checkbox and the normals radio buttons draw their lines over
+// (docs/overlays.md): the wireframe checkbox and the normals combo draw their lines over
 // the view, in their colours, and take them away again. The harness is
 // tests/support/viewer_session.h.
+#include <string>
+
 #include "tests/support/viewer_session.h"
 
 namespace {
@@ -26,8 +28,22 @@ size_t magenta(const Image& img) {
     return pixels_near(img, 255, 0, 255);
 }
 
-TEST_F(ViewerSession, TheOverlayTogglesDrawTheirLinesOverTheViewAndTakeThemAway) {
+class OverlayControls : public ViewerSession {
+  protected:
+    /// Opens the normals combo and picks `item` (normals_0 none, _1 vertex, _2 face).
+    void choose_normals(const std::string& item) {
+        click("normals");
+        ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 15000ms))
+            << "the normals list does not open";
+        click(item);
+        ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 15000ms));
+    }
+};
+
+TEST_F(OverlayControls, TheOverlayTogglesDrawTheirLinesOverTheViewAndTakeThemAway) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
+    click("section_camera");  // the overlays' row is in the camera section, which starts closed
+    ASSERT_TRUE(wait_until([&] { return has_widget("wireframe"); }, 15000ms));
     const Image before = view_image();
     ASSERT_GT(before.width, 0);
     ASSERT_EQ(cyan(before), 0u);
@@ -36,15 +52,15 @@ TEST_F(ViewerSession, TheOverlayTogglesDrawTheirLinesOverTheViewAndTakeThemAway)
     click("wireframe");
     ASSERT_TRUE(wait_until([&] { return cyan(view_image()) > 400; }, 15000ms))
         << "the wireframe checkbox drew no wireframe";
-    click("normals_face");
+    choose_normals("normals_2");  // face
     ASSERT_TRUE(wait_until([&] { return magenta(view_image()) > 10; }, 15000ms))
         << "the face normals button drew no normals";
     const size_t face = magenta(view_image());
-    click("normals_vertex");
+    choose_normals("normals_1");  // vertex
     ASSERT_TRUE(wait_until([&] { return magenta(view_image()) != face; }, 15000ms))
         << "the vertex normals are the face normals";
 
-    click("normals_none");
+    choose_normals("normals_0");  // none
     click("wireframe");
     ASSERT_TRUE(wait_until(
         [&] {
