@@ -3,6 +3,7 @@
 // the view, in their colours, and take them away again. The harness is
 // tests/support/viewer_session.h.
 #include <string>
+#include <thread>
 
 #include "tests/support/viewer_session.h"
 
@@ -37,6 +38,7 @@ class OverlayControls : public ViewerSession {
             << "the normals list does not open";
         click(item);
         ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 15000ms));
+        std::this_thread::sleep_for(300ms);  // a click in the frame the list closes is lost
     }
 };
 
@@ -60,15 +62,12 @@ TEST_F(OverlayControls, TheOverlayTogglesDrawTheirLinesOverTheViewAndTakeThemAwa
     ASSERT_TRUE(wait_until([&] { return magenta(view_image()) != face; }, 15000ms))
         << "the vertex normals are the face normals";
 
-    choose_normals("normals_0");  // none
     click("wireframe");
-    ASSERT_TRUE(wait_until(
-        [&] {
-            const Image now = view_image();
-            return cyan(now) == 0 && magenta(now) == 0;
-        },
-        15000ms))
-        << "turned off, the overlays are still drawn";
+    ASSERT_TRUE(wait_until([&] { return cyan(view_image()) == 0; }, 15000ms))
+        << "turned off, the wireframe is still drawn";
+    choose_normals("normals_0");  // none
+    ASSERT_TRUE(wait_until([&] { return magenta(view_image()) == 0; }, 15000ms))
+        << "turned off, the normals are still drawn";
     expect_clean_exit("Escape");
 }
 
