@@ -145,7 +145,15 @@ void view(PanelState& s, WidgetRects& rects) {
     if (compare && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
         ImGui::SetTooltip("split, diff and pair show Phong and Gouraud together");
     }
+    // One row for both, so the two axes add one row to the panel, not two.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float labels = ImGui::CalcTextSize("lighting").x + ImGui::CalcTextSize("highlight").x +
+                         3.0f * style.ItemInnerSpacing.x + style.ItemSpacing.x;
+    const float combo = std::max(1.0f, (ImGui::GetContentRegionAvail().x - labels) / 2.0f);
+    ImGui::SetNextItemWidth(combo);
     controls.draw(engine::Param::kLighting);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(combo);
     controls.draw(engine::Param::kSpecularTint);
     if (s.view.mode == ViewMode::kSplit) {
         ImGui::SliderFloat("split at", &s.view.split, 0.0f, 1.0f, "%.2f");

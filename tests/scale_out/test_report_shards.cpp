@@ -56,7 +56,7 @@ json without_timings(json doc) {
     return doc;
 }
 
-/// report.csv without its gpu_ms and cpu_ms columns (the 12th and 13th of 14).
+/// report.csv without its gpu_ms and cpu_ms columns (the 12th and 13th of 15).
 std::string csv_without_timings(const std::string& csv) {
     std::istringstream in(csv);
     std::string line, out;
@@ -66,7 +66,7 @@ std::string csv_without_timings(const std::string& csv) {
         for (std::string cell; std::getline(row, cell, ',');) {
             cells.push_back(cell);
         }
-        if (cells.size() == 14) {
+        if (cells.size() == 15) {
             cells.erase(cells.begin() + 11, cells.begin() + 13);
         }
         for (const std::string& c : cells) {
@@ -151,7 +151,7 @@ TEST(ReportShards, MergeToTheSingleRunsReportAndRefuseBadShards) {
     ASSERT_EQ(first.wait(), 0) << first.err();
     ASSERT_EQ(second.wait(), 0) << second.err();
     ASSERT_EQ(whole.wait(), 0) << whole.err();
-    EXPECT_NE(first.out().find("shard 0/2: 12 of 24 cases"), std::string::npos) << first.out();
+    EXPECT_NE(first.out().find("shard 0/2: 18 of 36 cases"), std::string::npos) << first.out();
     EXPECT_FALSE(fs::exists(a / "report.md"));  // a shard writes its record, not a report
 
     const fs::path merged = fresh_dir("merged");
@@ -203,11 +203,11 @@ void expect_bad_shards_refused(const fs::path& a, const fs::path& b) {
     fs::remove(no_map / "maps" / "phong_r16_s512_error.npy");
     expect_refused(merge({no_map, b}), "phong_r16_s512_error.npy is missing", out);
     expect_refused(merge({a, test_dir() / "nowhere"}), "nowhere: no such folder", out);
-    // A shard of another count: the smallest shard of 24 (one case).
+    // A shard of another count: the smallest shard of 36 (one case).
     const fs::path foreign = fresh_dir("foreign");
-    ASSERT_EQ(vkshade(report_args(foreign, "0/24"), "foreign").exit_code, 0);
+    ASSERT_EQ(vkshade(report_args(foreign, "0/36"), "foreign").exit_code, 0);
     expect_refused(merge({a, b, foreign}), "not shards of one report", out);
-    expect_refused(report_args(out, "0/25"), "at most 24 shards", out);
+    expect_refused(report_args(out, "0/37"), "at most 36 shards", out);
     expect_refused({"report", "--merge", a.string(), "--quick", "--out", out.string()}, "--quick",
                    out);
 }
