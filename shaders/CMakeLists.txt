@@ -16,4 +16,7 @@ vkshade_add_shaders(TARGET vkshade_shaders SOURCES
            phong_vertex_specular.frag:phong.frag:VKSHADE_VERTEX_SPECULAR
   # Flat shading: Gouraud's vertex colours as flat varyings, the provoking vertex's per triangle
            gouraud_flat.vert:gouraud.vert:VKSHADE_FLAT_SHADING
-           gouraud_flat.frag:gouraud.frag:VKSHADE_FLAT_SHADING)
+           gouraud_flat.frag:gouraud.frag:VKSHADE_FLAT_SHADING
+  # Flat shading's probe variant (probe.glsl): the provoking vertex's terms
+           gouraud_flat_probe.vert:gouraud_probe.vert:VKSHADE_FLAT_SHADING
+           gouraud_flat_probe.frag:gouraud_probe.frag:VKSHADE_FLAT_SHADING)

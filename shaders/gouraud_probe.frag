@@ -6,10 +6,18 @@
 #include "lighting.glsl"
 #include "probe.glsl"
 
+// The flat variant (VKSHADE_FLAT_SHADING, gouraud_flat_probe): the terms as flat varyings, the
+// provoking vertex's per triangle, as gouraud_flat lights.
+#ifdef VKSHADE_FLAT_SHADING
+#define VKSHADE_TERMS_INTERPOLATION flat
+#else
+#define VKSHADE_TERMS_INTERPOLATION
+#endif
+
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
-layout(location = 2) in vec3 in_terms[3];
-layout(location = 5) in vec3 in_back_terms[3];
+layout(location = 2) VKSHADE_TERMS_INTERPOLATION in vec3 in_terms[3];
+layout(location = 5) VKSHADE_TERMS_INTERPOLATION in vec3 in_back_terms[3];
 
 layout(location = 0) out vec4 out_color;
 

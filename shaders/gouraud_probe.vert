@@ -5,13 +5,21 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lighting.glsl"
 
+// The flat variant (VKSHADE_FLAT_SHADING, gouraud_flat_probe): the terms as flat varyings, the
+// provoking vertex's per triangle, as gouraud_flat lights.
+#ifdef VKSHADE_FLAT_SHADING
+#define VKSHADE_TERMS_INTERPOLATION flat
+#else
+#define VKSHADE_TERMS_INTERPOLATION
+#endif
+
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 
 layout(location = 0) out vec3 out_position;
 layout(location = 1) out vec3 out_normal;
-layout(location = 2) out vec3 out_terms[3];       // ambient, diffuse, specular
-layout(location = 5) out vec3 out_back_terms[3];  // lit with the flipped normal (two-sided)
+layout(location = 2) VKSHADE_TERMS_INTERPOLATION out vec3 out_terms[3];       // ambient, diffuse, specular
+layout(location = 5) VKSHADE_TERMS_INTERPOLATION out vec3 out_back_terms[3];  // lit with the flipped normal (two-sided)
 
 void main() {
     vec4 p = draw.model * vec4(in_position, 1.0);

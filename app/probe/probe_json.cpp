@@ -48,32 +48,43 @@ engine::LightingInputs frame_inputs(const engine::FrameDesc& frame) {
     in.object_color = frame.materials[material].color;
     in.material = frame.materials[material].material;
     in.mistake = frame.mistake;
+    in.model = frame.lighting;
+    in.tint = frame.specular_tint;
     return in;
 }
 
-/// One side's values on the object: the model explained at `in` (engine/scene/lighting_probe.h),
-/// with the terms given (Gouraud's interpolated ones) or the model's at the pixel.
-json side_on_object(const engine::LightingInputs& in, const glm::dvec3& eye,
+/// One side's values on the object: the model explained at `in` (engine/scene/lighting_probe.h)
+/// with the frame's terms drawn, with the terms given (Gouraud's interpolated ones, flat's
+/// provoking vertex's) or the model's at the pixel. H and N·H only for Blinn-Phong.
+json side_on_object(const engine::LightingInputs& in, engine::Terms drawn, const glm::dvec3& eye,
                     const glm::dvec3* terms) {
-    const engine::LightingExplained e = engine::explain_lighting(in);
+    const engine::LightingExplained e = engine::explain_lighting(in, drawn);
     const glm::dvec3 ambient = terms != nullptr ? terms[0] : e.ambient;
     const glm::dvec3 diffuse = terms != nullptr ? terms[1] : e.diffuse;
     const glm::dvec3 specular = terms != nullptr ? terms[2] : e.specular;
-    return json{{"on_object", true},
-                {"position", vec(in.position)},
-                {"position_world", vec(in.position + eye)},
-                {"normal_interpolated", vec(e.normal_interpolated)},
-                {"normal", vec(e.normal)},
-                {"L", vec(e.to_light)},
-                {"V", vec(e.to_eye)},
-                {"R", vec(e.reflected)},
-                {"n_dot_l", e.n_dot_l},
-                {"r_dot_v", e.r_dot_v},
-                {"specular_factor", e.specular_factor},
-                {"ambient", vec(ambient)},
-                {"diffuse", vec(diffuse)},
-                {"specular", vec(specular)},
-                {"model_color_linear", vec((ambient + diffuse + specular) * in.object_color)}};
+    json side{{"on_object", true},
+              {"position", vec(in.position)},
+              {"position_world", vec(in.position + eye)},
+              {"normal_interpolated", vec(e.normal_interpolated)},
+              {"normal", vec(e.normal)},
+              {"L", vec(e.to_light)},
+              {"V", vec(e.to_eye)},
+              {"R", vec(e.reflected)}};
+    const bool blinn = in.model == engine::LightingModel::kBlinnPhong;
+    if (blinn) {
+        side["H"] = vec(e.halfway);
+    }
+    side["n_dot_l"] = e.n_dot_l;
+    side["r_dot_v"] = e.r_dot_v;
+    if (blinn) {
+        side["n_dot_h"] = e.n_dot_h;
+    }
+    side["specular_factor"] = e.specular_factor;
+    side["ambient"] = vec(ambient);
+    side["diffuse"] = vec(diffuse);
+    side["specular"] = vec(specular);
+    side["model_color_linear"] = vec(engine::combine_terms(in, ambient, diffuse, specular));
+    return side;
 }
 
 /// a − b: an integer for integers (8-bit levels), else a double.
@@ -131,7 +142,7 @@ nlohmann::ordered_json probe_json(const engine::SceneParams& params, const engin
         in.position = gpu.position;
         in.normal = gpu.normal;
         const glm::dvec3 terms[3] = {gpu.ambient, gpu.diffuse, gpu.specular};
-        gpu_side = side_on_object(in, frame.eye, gpu.has_terms ? terms : nullptr);
+        gpu_side = side_on_object(in, frame.terms, frame.eye, gpu.has_terms ? terms : nullptr);
     }
     gpu_side["color_linear"] = vec(gpu.color);
     gpu_side["color_8bit"] = rgb8(gpu.color_8bit);
@@ -139,35 +150,40 @@ nlohmann::ordered_json probe_json(const engine::SceneParams& params, const engin
     json ref_side = json{{"on_object", false}};
     if (ref_on) {
         const glm::dvec3 terms[3] = {reference.ambient, reference.diffuse, reference.specular};
-        ref_side = side_on_object(reference.inputs, frame.eye, terms);
+        ref_side = side_on_object(reference.inputs, frame.terms, frame.eye, terms);
     }
     ref_side["hit"] = hit_name(reference.hit);
     ref_side["color_linear"] = vec(reference.color);
     ref_side["color_8bit"] = rgb8(as_8bit(reference.color, srgb));
 
-    const bool gouraud = params.shading == engine::Shading::kGouraud;
-    return json{
-        {"pixel", json::array({where.x, where.y})},
-        {"size", json::array({params.width, params.height})},
-        {"frame", where.frame},
-        {"t", where.t},
-        {"shading", engine::to_string(params.shading)},
-        {"lighting", "phong"},
-        {"mistake", engine::to_string(frame.mistake)},
-        {"space", "camera-relative world space: world axes, the eye at the origin"},
-        {"terms_from", gouraud ? "the vertices' terms, interpolated (Gouraud)" : "this pixel"},
-        {"light_position", vec(in.light_pos)},
-        {"light_color", vec(in.light_color)},
-        {"object_color", vec(in.object_color)},
-        {"material",
-         {{"ambient", in.material.ambient},
-          {"diffuse", in.material.diffuse},
-          {"specular", in.material.specular},
-          {"shininess", in.material.shininess}}},
-        {"on_object", gpu.on_object},
-        {"gpu", gpu_side},
-        {"reference", ref_side},
-        {"difference", difference(gpu_side, ref_side)}};
+    const char* terms_from = params.shading == engine::Shading::kGouraud
+                                 ? "the vertices' terms, interpolated (Gouraud)"
+                             : params.shading == engine::Shading::kFlat
+                                 ? "the triangle's first (provoking) vertex's terms (flat)"
+                                 : "this pixel";
+    return json{{"pixel", json::array({where.x, where.y})},
+                {"size", json::array({params.width, params.height})},
+                {"frame", where.frame},
+                {"t", where.t},
+                {"shading", engine::to_string(params.shading)},
+                {"lighting", engine::to_string(frame.lighting)},
+                {"specular_tint", engine::to_string(frame.specular_tint)},
+                {"terms", engine::to_string(frame.terms)},
+                {"mistake", engine::to_string(frame.mistake)},
+                {"space", "camera-relative world space: world axes, the eye at the origin"},
+                {"terms_from", terms_from},
+                {"light_position", vec(in.light_pos)},
+                {"light_color", vec(in.light_color)},
+                {"object_color", vec(in.object_color)},
+                {"material",
+                 {{"ambient", in.material.ambient},
+                  {"diffuse", in.material.diffuse},
+                  {"specular", in.material.specular},
+                  {"shininess", in.material.shininess}}},
+                {"on_object", gpu.on_object},
+                {"gpu", gpu_side},
+                {"reference", ref_side},
+                {"difference", difference(gpu_side, ref_side)}};
 }
 
 engine::Result<nlohmann::ordered_json> probe_pixel(const engine::Context& context,

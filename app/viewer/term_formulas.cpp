@@ -37,15 +37,31 @@ std::array<TermFormula, 4> term_formulas(const engine::SceneParams& params) {
             sum += (sum.empty() ? "" : " + ") + std::string(engine::kTermNames[i]);
         }
     }
+    // Blinn-Phong's lobe is n.h (h = normalize(l + v)), Phong's r.v.
+    const std::string lobe = params.lighting == engine::LightingModel::kBlinnPhong ? "n.h" : "r.v";
+    const std::string object = " \xc3\x97 object colour " + colour(params.object_color);
+    std::string colour_line = "colour = (" + sum + ")" + object;
+    if (params.specular_tint == engine::SpecularTint::kLight && t.specular) {
+        // The light tint: the highlight in the light's colour, not times the object's.
+        std::string lit;
+        for (size_t i = 0; i < 2; ++i) {
+            if (engine::has_term(t, i)) {
+                lit += (lit.empty() ? "" : " + ") + std::string(engine::kTermNames[i]);
+            }
+        }
+        colour_line =
+            "colour = " + (lit.empty() ? std::string() : "(" + lit + ")" + object + " + ") +
+            "specular";
+    }
     return {{
         {"ambient = k_a * light = " + two_decimals(m.ambient) + " * " + light, t.ambient},
         {"diffuse = k_d * max(n.l,0) * light = " + two_decimals(m.diffuse) + " * max(n.l,0) * " +
              light,
          t.diffuse},
-        {"specular = k_s * max(r.v,0)^n * light = " + two_decimals(m.specular) + " * max(r.v,0)^" +
-             exponent(m.shininess) + " * " + light,
+        {"specular = k_s * max(" + lobe + ",0)^n * light = " + two_decimals(m.specular) +
+             " * max(" + lobe + ",0)^" + exponent(m.shininess) + " * " + light,
          t.specular},
-        {"colour = (" + sum + ") \xc3\x97 object colour " + colour(params.object_color), true},
+        {colour_line, true},
     }};
 }
 

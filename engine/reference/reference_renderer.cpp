@@ -494,12 +494,15 @@ std::vector<PixelHit> visible_hits(const FrameDesc& frame,
 }
 
 // The terms of a mesh hit before the object colour: Phong's at the pixel (`inputs`), Gouraud's
-// interpolated from the vertices' (each vertex lit as gouraud_vertex_colors lights it).
+// interpolated from the vertices' (each vertex lit as gouraud_vertex_colors lights it), flat's
+// the provoking vertex's.
 void hit_terms(const ShadingContext& ctx, const PixelHit& hit, const HitPoint& h,
                const LightingInputs& inputs, ReferencePixel& out) {
-    constexpr Terms kAlone[3] = {{.ambient = true, .diffuse = false, .specular = false},
-                                 {.ambient = false, .diffuse = true, .specular = false},
-                                 {.ambient = false, .diffuse = false, .specular = true}};
+    // Each term alone, and only where the frame draws it (--terms).
+    const Terms drawn = ctx.frame.terms;
+    const Terms kAlone[3] = {{.ambient = drawn.ambient, .diffuse = false, .specular = false},
+                             {.ambient = false, .diffuse = drawn.diffuse, .specular = false},
+                             {.ambient = false, .diffuse = false, .specular = drawn.specular}};
     glm::dvec3* terms[3] = {&out.ambient, &out.diffuse, &out.specular};
     const FrameDraw& draw = ctx.frame.draws[hit.triangle->draw];
     const Surface& surface = ctx.frame.materials[draw.material];
@@ -510,10 +513,18 @@ void hit_terms(const ShadingContext& ctx, const PixelHit& hit, const HitPoint& h
             alone);
     };
     for (int k = 0; k < 3; ++k) {
-        *terms[k] = ctx.frame.shading == Shading::kGouraud
-                        ? h.w0 * vertex_term(h.i0, kAlone[k]) + h.u * vertex_term(h.i1, kAlone[k]) +
-                              h.v * vertex_term(h.i2, kAlone[k])
-                        : phong_terms(inputs, kAlone[k]);
+        switch (ctx.frame.shading) {
+            case Shading::kGouraud:
+                *terms[k] = h.w0 * vertex_term(h.i0, kAlone[k]) +
+                            h.u * vertex_term(h.i1, kAlone[k]) + h.v * vertex_term(h.i2, kAlone[k]);
+                break;
+            case Shading::kFlat:  // the provoking (first) vertex's, as shade_hit takes
+                *terms[k] = vertex_term(h.i0, kAlone[k]);
+                break;
+            case Shading::kPhong:
+                *terms[k] = phong_terms(inputs, kAlone[k]);
+                break;
+        }
     }
     if (ctx.frame.shading == Shading::kPhong && ctx.frame.mistake == Mistake::kSpecularAtVertices) {
         const std::vector<glm::dvec3>& s = ctx.vertex_colors[hit.triangle->draw];

@@ -18,10 +18,12 @@
 //   glslangValidator --target-env vulkan1.0 -Os --vn kPhongVert -o phong.vert.h shaders/phong.vert
 #include "shaders/gouraud.frag.h"
 #include "shaders/gouraud.vert.h"
-#include "shaders/gouraud_probe.frag.h"
-#include "shaders/gouraud_probe.vert.h"
 #include "shaders/gouraud_flat.frag.h"
 #include "shaders/gouraud_flat.vert.h"
+#include "shaders/gouraud_flat_probe.frag.h"
+#include "shaders/gouraud_flat_probe.vert.h"
+#include "shaders/gouraud_probe.frag.h"
+#include "shaders/gouraud_probe.vert.h"
 #include "shaders/lamp.frag.h"
 #include "shaders/lamp.vert.h"
 #include "shaders/phong.frag.h"
@@ -60,6 +62,9 @@ ProgramCode code_for(const PipelineKey& key) {
             }
             return {kGouraudVert, kGouraudFrag};
         case Program::kFlat:
+            if (key.probe != ProbeOutput::kNone) {
+                return {kGouraudFlatProbeVert, kGouraudFlatProbeFrag};
+            }
             return {kGouraudFlatVert, kGouraudFlatFrag};
         case Program::kLamp:
             return {kLampVert, kLampFrag};

@@ -73,7 +73,9 @@ Result<GpuPixel> probe_gpu_pixel(const Context& context, const SceneParams& para
     }
     out.position = glm::dvec3(glm::vec3(*position));
     out.normal = glm::dvec3(glm::vec3(*normal));
-    if (params.shading == Shading::kGouraud) {
+    // Gouraud and flat light at the vertices: the pixel's terms are the vertices' interpolated
+    // (or the provoking vertex's), not the model at the pixel.
+    if (params.shading != Shading::kPhong) {
         out.has_terms = true;
         const std::array<std::pair<ProbeOutput, glm::dvec3*>, 3> terms{
             {{ProbeOutput::kAmbient, &out.ambient},

@@ -85,56 +85,83 @@ void expect_model_vectors(const json& side, const std::string& at) {
     EXPECT_NEAR(side["n_dot_l"].get<double>(), glm::dot(n, l), 1e-9) << at;
     EXPECT_NEAR(side["r_dot_v"].get<double>(), glm::dot(r, v), 1e-9) << at;
     EXPECT_LE(glm::length(glm::normalize(vec(side["normal_interpolated"])) - n), 1e-9) << at;
+    // Blinn-Phong's half vector: H = normalize(L + V).
+    if (side.contains("H")) {
+        const glm::dvec3 h = vec(side["H"]);
+        EXPECT_LE(glm::length(h - glm::normalize(l + v)), 1e-9) << at;
+        EXPECT_NEAR(side["n_dot_h"].get<double>(), glm::dot(n, h), 1e-9) << at;
+    }
+}
+
+/// `count` object pixels of the frame `flags` describe: the probe's GPU 8-bit colour is the
+/// captured frame's pixel, GPU and reference agree, the terms give the colour on each side and the
+/// vectors are the model's.
+void expect_probes_match_the_capture(const std::vector<std::string>& flags, const std::string& name,
+                                     size_t count) {
+    const engine::ImageRgba8 frame = capture(flags, name);
+    ASSERT_FALSE(frame.bytes.empty());
+    const engine::SceneParams params = scene_of(flags);
+    auto mesh = engine::make_mesh(params.mesh);
+    ASSERT_TRUE(mesh.has_value());
+    const auto pixels = object_pixels(engine::render_reference(params, *mesh), count);
+    ASSERT_EQ(pixels.size(), count) << name;
+    for (const auto& [x, y] : pixels) {
+        const std::string pixel = std::to_string(x) + "," + std::to_string(y);
+        const std::string at = name + " " + pixel;
+        const Probe p = probe(pixel, flags);
+        ASSERT_EQ(p.run.exit_code, 0) << at << ": " << p.run.err;
+        ASSERT_FALSE(p.out.is_discarded()) << at << ": " << p.run.out;
+        EXPECT_EQ(p.out["pixel"], json::array({x, y})) << at;
+        EXPECT_EQ(p.out["shading"], engine::to_string(params.shading)) << at;
+        EXPECT_EQ(p.out["lighting"], engine::to_string(params.lighting)) << at;
+        ASSERT_EQ(p.out["on_object"], true) << at;
+        const json& gpu = p.out["gpu"];
+        const json& ref = p.out["reference"];
+        // The 8-bit colour is the captured frame's pixel, exactly.
+        const size_t i = (size_t{y} * frame.width + x) * 4;
+        EXPECT_EQ(gpu["color_8bit"],
+                  json::array({frame.bytes[i], frame.bytes[i + 1], frame.bytes[i + 2]}))
+            << at;
+        // GPU against reference: today's tolerances (1e-4 linear, +-1 level in 8 bits).
+        const json& d = p.out["difference"];
+        EXPECT_LE(largest(d["color_linear"]), 1e-4) << at;
+        EXPECT_LE(largest(d["color_8bit"]), 1.0) << at;
+        for (const char* key : {"position", "normal", "L", "V", "R", "ambient", "diffuse",
+                                "specular", "model_color_linear"}) {
+            EXPECT_LE(largest(d[key]), 1e-4) << key << " " << at;
+        }
+        EXPECT_LE(std::abs(d["specular_factor"].get<double>()), 1e-4) << at;
+        // The terms give the colour on each side.
+        EXPECT_LE(glm::length(vec(gpu["model_color_linear"]) - vec(gpu["color_linear"])), 1e-4)
+            << at;
+        EXPECT_LE(glm::length(vec(ref["model_color_linear"]) - vec(ref["color_linear"])), 1e-12)
+            << at;
+        expect_model_vectors(gpu, "gpu " + at);
+        expect_model_vectors(ref, "reference " + at);
+    }
 }
 
 TEST(ProbeCli, GpuColourIsTheCapturedPixelAndAgreesWithTheReference) {
     for (const ProbeScene& scene : kProbeScenes) {
-        for (const std::string shading : {"phong", "gouraud"}) {
-            const std::vector<std::string> flags =
-                scene.flags + std::vector<std::string>{"--shading", shading};
-            const engine::ImageRgba8 frame = capture(flags, scene.name + "_" + shading);
-            ASSERT_FALSE(frame.bytes.empty());
-            const engine::SceneParams params = scene_of(flags);
-            auto mesh = engine::make_mesh(params.mesh);
-            ASSERT_TRUE(mesh.has_value());
-            const auto pixels = object_pixels(engine::render_reference(params, *mesh), 3);
-            ASSERT_EQ(pixels.size(), 3u) << scene.name;
-            for (const auto& [x, y] : pixels) {
-                const std::string pixel = std::to_string(x) + "," + std::to_string(y);
-                const std::string at = scene.name + " " + shading + " " + pixel;
-                const Probe p = probe(pixel, flags);
-                ASSERT_EQ(p.run.exit_code, 0) << at << ": " << p.run.err;
-                ASSERT_FALSE(p.out.is_discarded()) << at << ": " << p.run.out;
-                EXPECT_EQ(p.out["pixel"], json::array({x, y})) << at;
-                EXPECT_EQ(p.out["shading"], shading) << at;
-                ASSERT_EQ(p.out["on_object"], true) << at;
-                const json& gpu = p.out["gpu"];
-                const json& ref = p.out["reference"];
-                // The 8-bit colour is the captured frame's pixel, exactly.
-                const size_t i = (size_t{y} * frame.width + x) * 4;
-                EXPECT_EQ(gpu["color_8bit"],
-                          json::array({frame.bytes[i], frame.bytes[i + 1], frame.bytes[i + 2]}))
-                    << at;
-                // GPU against reference: today's tolerances (1e-4 linear, +-1 level in 8 bits).
-                const json& d = p.out["difference"];
-                EXPECT_LE(largest(d["color_linear"]), 1e-4) << at;
-                EXPECT_LE(largest(d["color_8bit"]), 1.0) << at;
-                for (const char* key : {"position", "normal", "L", "V", "R", "ambient", "diffuse",
-                                        "specular", "model_color_linear"}) {
-                    EXPECT_LE(largest(d[key]), 1e-4) << key << " " << at;
-                }
-                EXPECT_LE(std::abs(d["specular_factor"].get<double>()), 1e-4) << at;
-                // The terms give the colour on each side.
-                EXPECT_LE(glm::length(vec(gpu["model_color_linear"]) - vec(gpu["color_linear"])),
-                          1e-4)
-                    << at;
-                EXPECT_LE(glm::length(vec(ref["model_color_linear"]) - vec(ref["color_linear"])),
-                          1e-12)
-                    << at;
-                expect_model_vectors(gpu, "gpu " + at);
-                expect_model_vectors(ref, "reference " + at);
-            }
+        for (const std::string shading : {"phong", "gouraud", "flat"}) {
+            expect_probes_match_the_capture(
+                scene.flags + std::vector<std::string>{"--shading", shading},
+                scene.name + "_" + shading, 3);
         }
+    }
+}
+
+// The other axes: the reflection model, the highlight's tint and the terms drawn reach both
+// sides of the probe as they reach the capture.
+TEST(ProbeCli, BlinnPhongTheLightTintAndTermsProbeAsTheyRender) {
+    const ProbeScene& sphere = kProbeScenes[1];
+    const std::vector<std::vector<std::string>> variants{
+        {"--lighting", "blinn-phong", "--shininess", "64"},
+        {"--specular-tint", "light", "--shading", "gouraud"},
+        {"--terms", "diffuse,specular", "--lighting", "blinn-phong", "--shading", "flat"}};
+    for (size_t k = 0; k < variants.size(); ++k) {
+        expect_probes_match_the_capture(sphere.flags + variants[k],
+                                        "sphere_axes_" + std::to_string(k), 2);
     }
 }
 

@@ -153,6 +153,14 @@ TEST(TermFormulas, ShowEachTermWithItsCurrentValues) {
               "specular = k_s * max(r.v,0)^n * light = 1.00 * max(r.v,0)^7.5 * (0.00,1.00,0.50)");
     EXPECT_EQ(lines[3].text,
               "colour = (diffuse + specular) \xc3\x97 object colour (1.00,0.50,0.31)");
+    // Blinn-Phong's lobe is n.h; the light tint adds the highlight after the object colour.
+    p.lighting = engine::LightingModel::kBlinnPhong;
+    p.specular_tint = engine::SpecularTint::kLight;
+    lines = viewer::term_formulas(p);
+    EXPECT_EQ(lines[2].text,
+              "specular = k_s * max(n.h,0)^n * light = 1.00 * max(n.h,0)^7.5 * (0.00,1.00,0.50)");
+    EXPECT_EQ(lines[3].text,
+              "colour = (diffuse) \xc3\x97 object colour (1.00,0.50,0.31) + specular");
 }
 
 }  // namespace
