@@ -209,6 +209,7 @@ vkshade_test_executable(vkshade_view_tests OUTPUT view_test_output TIMEOUT 300
   LABEL gpu
   SOURCES support/gpu_fixture.cpp viewer/test_compare_view.cpp viewer/test_capture_views.cpp
           viewer/test_pair_view.cpp viewer/test_mistake_view.cpp
+          viewer/test_terms_view.cpp
   LIBS vkshade_app vkshade_view stb_headers)
 
 # `vkshade probe X,Y` (tests/probe/): the lighting model explained at a point and the reference

@@ -89,9 +89,11 @@ Result<void> set_view(const std::string& flag, const std::string& text, Options&
         o.view.mode = ViewMode::kDifference;
     } else if (name == "pair") {
         o.view.mode = ViewMode::kPair;
+    } else if (name == "terms") {
+        o.view.mode = ViewMode::kTerms;
     } else {
         return engine::invalid_input(flag + ": unknown view '" + text +
-                                     "' (expected single, split, diff or pair)");
+                                     "' (expected single, split, diff, pair or terms)");
     }
     return {};
 }

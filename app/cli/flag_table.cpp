@@ -151,7 +151,7 @@ FlagGroup output_flags() {
          "GPU ms (timestamps around the render pass) in the first N frames and frames 0, N, "
          "2N, ... only: timestamps cost lavapipe ~0.1 ms a frame; 1 times every frame",
          std::to_string(d.gpu_time_every), set_gpu_time_every},
-        {"--view", "single|split|diff|pair",
+        {"--view", "single|split|diff|pair|terms",
          "what each frame shows, as the viewer's views: one shading, Phong | Gouraud split at a "
          "line, |Phong - Gouraud| as a heat map with its scale, or whole Phong and Gouraud "
          "views side by side",

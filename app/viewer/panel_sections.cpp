@@ -171,11 +171,15 @@ void view(PanelState& s, WidgetRects& rects) {
     ImGui::SameLine();
     ImGui::RadioButton("pair", &mode, 3);
     rects.note("view_pair");
+    ImGui::SameLine();
+    ImGui::RadioButton("terms", &mode, 4);
+    rects.note("view_terms");
     s.view.mode = static_cast<ViewMode>(mode);
     // Split, difference and pair show both modes: the choice of one means nothing there, unless
-    // a mistake is drawn (then they show it against the correct image in the chosen mode).
-    const bool compare =
-        s.view.mode != ViewMode::kSingle && s.draft.mistake == engine::Mistake::kNone;
+    // a mistake is drawn (then they show it against the correct image in the chosen mode). The
+    // terms view shows each term in the mode chosen.
+    const bool compare = s.view.mode != ViewMode::kSingle && s.view.mode != ViewMode::kTerms &&
+                         s.draft.mistake == engine::Mistake::kNone;
     ParamControls controls(s, rects, "Output");
     // The two axes (DESIGN.md): where the model is evaluated, and which model.
     ImGui::BeginDisabled(compare);

@@ -123,6 +123,13 @@ void SceneView::update_description() {
     described_key_ = key;
     described_mode_ = view_.mode;
     described_compare_ = compare_.has_value();
+    if (view_.mode == engine::view::ViewMode::kTerms) {
+        description_ = std::string(engine::to_string(key.program == engine::Program::kGouraud
+                                                         ? engine::Shading::kGouraud
+                                                         : engine::Shading::kPhong)) +
+                       ": ambient | diffuse | specular | sum, through the composite";
+        return;
+    }
     if (view_.mode != engine::view::ViewMode::kSingle) {
         description_ = "phong | gouraud (both), through the composite";
         return;

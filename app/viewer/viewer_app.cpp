@@ -489,6 +489,8 @@ const char* Viewer::title() const {
         case ViewMode::kPair:
             return mistake ? "vkshade - mistake and correct side by side"
                            : "vkshade - Phong and Gouraud side by side";
+        case ViewMode::kTerms:
+            return "vkshade - ambient | diffuse | specular | sum";
         case ViewMode::kSingle:
             break;
     }

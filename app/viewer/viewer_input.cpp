@@ -58,7 +58,7 @@ void Viewer::handle_key(int key) {
             break;
         case KeyAction::kCycleView:
             // single, split, diff, pair, single again.
-            panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 4);
+            panel_.view.mode = static_cast<ViewMode>((static_cast<int>(panel_.view.mode) + 1) % 5);
             break;
         case KeyAction::kFrameModel:
             panel_.frame_model_requested = true;

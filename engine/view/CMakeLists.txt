@@ -7,6 +7,7 @@ vkshade_add_shaders(TARGET vkshade_view_shaders SOURCES
 add_library(vkshade_view STATIC
   annotations.cpp
   pair_layout.cpp
+  terms_layout.cpp
   scene_targets.cpp
   composite.cpp
   compare_view.cpp

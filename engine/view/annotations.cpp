@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/view/pair_layout.h"
+#include "engine/view/terms_layout.h"
 
 namespace engine::view {
 
@@ -176,12 +177,24 @@ void pair_annotations(const ViewSettings& s, uint32_t width, uint32_t height, in
     under(layout.right, right);
 }
 
+void terms_annotations(uint32_t width, uint32_t height, int scale, AnnotationBlock& block) {
+    Writer w(block, scale);
+    const TermsLayout layout = terms_layout(width, height);
+    // In each cell's top-left corner, over the scene's background.
+    const int margin = 4 * scale;
+    const std::array<std::string_view, 4> names{"ambient", "diffuse", "specular", "sum"};
+    for (size_t i = 0; i < names.size(); ++i) {
+        w.add(layout.cells[i].x0 + margin, layout.cells[i].y0 + margin, names[i]);
+    }
+}
+
 /// The region a view's annotations need, in font pixels (annotation_scale divides by these):
 /// split: "Gouraud" (the longest label, 7 letters like "mistake" and "correct"), the line and
 /// margins on each side of a middle line;
 /// difference: the scale's box (150 wide, 36 high) and its margins; pair: "Gouraud" and its
 /// margins in each half, and a bar below the images (a quarter of the height) that holds the
-/// label and its margin.
+/// label and its margin; terms: "specular" and its margins in half the width and the label and
+/// its margins in half the height.
 struct Footprint {
     int width = 1, height = 1;
 };
@@ -193,6 +206,8 @@ Footprint footprint(ViewMode mode) {
             return {174, 44};
         case ViewMode::kPair:
             return {100, 48};
+        case ViewMode::kTerms:
+            return {112, 32};
         case ViewMode::kSingle:
             break;
     }
@@ -220,6 +235,8 @@ const char* to_string(ViewMode mode) {
             return "difference";
         case ViewMode::kPair:
             return "pair";
+        case ViewMode::kTerms:
+            return "terms";
     }
     return "single";
 }
@@ -238,6 +255,8 @@ AnnotationBlock annotate(const ViewSettings& settings, uint32_t width, uint32_t 
         difference_annotations(settings, width, height, scale, block);
     } else if (settings.mode == ViewMode::kPair) {
         pair_annotations(settings, width, height, scale, block);
+    } else if (settings.mode == ViewMode::kTerms) {
+        terms_annotations(width, height, scale, block);
     }
     return block;
 }

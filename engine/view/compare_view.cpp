@@ -1,10 +1,12 @@
-// engine/view/compare_view.cpp — float targets per slot, both shading modes, the composite.
+// engine/view/compare_view.cpp — float targets per slot, both shading modes or each term, the
+// composite.
 #include "engine/view/compare_view.h"
 
 #include <array>
 #include <utility>
 
 #include "engine/view/pair_layout.h"
+#include "engine/view/terms_layout.h"
 
 namespace engine::view {
 
@@ -23,25 +25,51 @@ std::array<SceneParams, 2> sides(const SceneParams& drawn) {
     return both;
 }
 
-/// The scene as each image of `settings`' view draws it: the pair view's images are
-/// pair_layout's size (and so its aspect), the others the whole region.
+/// Image `index` of the view: Phong or Gouraud (or the mistake and the correct scene) in the
+/// two-image views; the terms view's ambient, diffuse and specular alone, then all three (its
+/// own shading mode).
+SceneParams image_params(SceneParams p, const ViewSettings& settings, size_t index) {
+    if (settings.mode != ViewMode::kTerms) {
+        return sides(p)[index == 0 ? 0 : 1];
+    }
+    p.terms = index < 3 ? Terms{index == 0, index == 1, index == 2} : Terms{};
+    return p;
+}
+
+/// The scene as each image of `settings`' view draws it: the pair and terms views' images are
+/// their layout's size (and so its aspect), the others the whole region.
 SceneParams as_drawn(SceneParams p, const ViewSettings& settings) {
     if (settings.mode == ViewMode::kPair) {
         const PairLayout pair = pair_layout(p.width, p.height);
         p.width = pair.image_width;
         p.height = pair.image_height;
+    } else if (settings.mode == ViewMode::kTerms) {
+        const TermsLayout terms = terms_layout(p.width, p.height);
+        p.width = terms.image_width;
+        p.height = terms.image_height;
     }
     return p;
 }
 
-bool compares(const ViewSettings& settings) {
-    return settings.mode != ViewMode::kSingle;
+/// How many scene images the view draws.
+size_t image_count(const ViewSettings& settings) {
+    switch (settings.mode) {
+        case ViewMode::kSingle:
+            return 1;
+        case ViewMode::kTerms:
+            return 4;
+        case ViewMode::kSplit:
+        case ViewMode::kDifference:
+        case ViewMode::kPair:
+            break;
+    }
+    return 2;
 }
 
 }  // namespace
 
 bool needs_float_targets(const ViewSettings& settings, bool srgb) {
-    return compares(settings) || srgb;
+    return image_count(settings) > 1 || srgb;
 }
 
 Result<CompareView> CompareView::create(const Context& context, VkRenderPass output_pass,
@@ -75,74 +103,80 @@ Result<CompareView> CompareView::create(const Context& context, VkRenderPass out
 
 Result<void> CompareView::prepare(const SceneParams& params, const ViewSettings& settings,
                                   double t) {
-    if (!compares(settings)) {
+    const size_t count = image_count(settings);
+    if (count == 1) {
         return renderer_.prepare(params, t);
     }
-    const std::array<SceneParams, 2> both = sides(as_drawn(params, settings));
-    if (auto first = renderer_.prepare(both[0], t); !first) {
-        return first;
+    const SceneParams drawn = as_drawn(params, settings);
+    for (size_t i = 0; i < count; ++i) {
+        if (auto ready = renderer_.prepare(image_params(drawn, settings, i), t); !ready) {
+            return ready;
+        }
     }
-    return renderer_.prepare(both[1], t);
+    return {};
 }
 
-Result<void> CompareView::ensure_targets(uint32_t slot, VkExtent2D extent, bool both) {
+Result<void> CompareView::ensure_targets(uint32_t slot, VkExtent2D extent, size_t count) {
     SlotTargets& t = slots_[slot];
-    const VkExtent2D have = t.a.extent();
+    const VkExtent2D have = t.images[0].extent();
     const bool resized =
-        !t.a.exists() || have.width != extent.width || have.height != extent.height;
-    if (!resized && t.b.exists() == both) {
-        return {};
-    }
+        !t.images[0].exists() || have.width != extent.width || have.height != extent.height;
+    bool changed = resized;
     // This slot's previous frame has finished: nothing in flight uses its images.
-    for (SceneTarget* target : {&t.a, &t.b}) {
-        if (target == &t.b && !both) {
-            t.b = SceneTarget{};
-            break;
+    for (size_t i = 0; i < t.images.size(); ++i) {
+        SceneTarget& target = t.images[i];
+        if (i >= count) {
+            changed = changed || target.exists();
+            target = SceneTarget{};
+            continue;
         }
-        if (!resized && target->exists()) {
+        if (!resized && target.exists()) {
             continue;
         }
         auto fresh = SceneTarget::create(*context_, scene_pass_.get(), depth_format_, extent);
         if (!fresh) {
             return std::unexpected(fresh.error());
         }
-        *target = std::move(*fresh);
+        target = std::move(*fresh);
         ++targets_created_;
+        changed = true;
     }
-    // The single view binds its one image twice: the shader reads only the first.
-    composite_.bind_images(slot, t.a.view(), both ? t.b.view() : t.a.view());
+    if (!changed) {
+        return {};
+    }
+    // The views of fewer images bind their first image in the unused bindings: the shader reads
+    // only those it draws.
+    const auto view = [&](size_t i) { return t.images[i < count ? i : 0].view(); };
+    composite_.bind_images(slot, view(0), view(1), view(2), view(3));
     return {};
 }
 
 Result<void> CompareView::record_scenes(VkCommandBuffer cmd, uint32_t slot,
                                         const SceneParams& params, const ViewSettings& settings,
                                         double t) {
-    const bool both = compares(settings);
+    const size_t count = image_count(settings);
     const SceneParams drawn = as_drawn(params, settings);
     const VkExtent2D extent{drawn.width, drawn.height};
-    if (auto ready = ensure_targets(slot, extent, both); !ready) {
+    if (auto ready = ensure_targets(slot, extent, count); !ready) {
         return ready;
     }
     SlotTargets& targets = slots_[slot];
-    if (!both) {
+    if (count == 1) {
         if (auto ready = renderer_.prepare(params, t); !ready) {
             return ready;
         }
-        renderer_.record(cmd, slot, targets.a.framebuffer(), extent);
+        renderer_.record(cmd, slot, targets.images[0].framebuffer(), extent);
         return {};
     }
-    // Both draws write the same uniforms into the slot's buffer (only the pipeline differs: the
-    // shading, or the mistake, is a pipeline choice).
-    const std::array<SceneParams, 2> both_sides = sides(drawn);
+    // Every draw writes the same uniforms into the slot's buffer (only the pipeline differs: the
+    // shading mode, the mistake, or the terms compiled in).
     targets.contrast = contrast_for(drawn.mistake != Mistake::kNone);
-    if (auto ready = renderer_.prepare(both_sides[0], t); !ready) {
-        return ready;
+    for (size_t i = 0; i < count; ++i) {
+        if (auto ready = renderer_.prepare(image_params(drawn, settings, i), t); !ready) {
+            return ready;
+        }
+        renderer_.record(cmd, slot, targets.images[i].framebuffer(), extent);
     }
-    renderer_.record(cmd, slot, targets.a.framebuffer(), extent);
-    if (auto ready = renderer_.prepare(both_sides[1], t); !ready) {
-        return ready;
-    }
-    renderer_.record(cmd, slot, targets.b.framebuffer(), extent);
     return {};
 }
 

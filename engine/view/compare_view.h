@@ -1,5 +1,5 @@
 // engine/view/compare_view.h — the views that need float scene images: split, difference, pair,
-// and the single view with sRGB encoding.
+// terms, and the single view with sRGB encoding.
 //
 // CompareView owns everything those views need and nothing the plain single view uses: a float
 // scene render pass with its own SceneRenderer, per-frame-slot RGBA32F targets (made on the first
@@ -13,6 +13,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -27,7 +29,8 @@
 
 namespace engine::view {
 
-/// Whether `settings` and `srgb` need float targets (split, difference, pair, or sRGB output).
+/// Whether `settings` and `srgb` need float targets (split, difference, pair, terms, or sRGB
+/// output).
 bool needs_float_targets(const ViewSettings& settings, bool srgb);
 
 class CompareView {
@@ -39,15 +42,16 @@ class CompareView {
     CompareView() = default;
 
     /// Checks `params` and builds what its view draws: both shading modes for split, difference
-    /// and pair (or, with a mistake, the mistake and the correct scene), the params' own
-    /// otherwise.
+    /// and pair (or, with a mistake, the mistake and the correct scene), each term alone and all
+    /// three for terms, the params' own otherwise.
     Result<void> prepare(const SceneParams& params, const ViewSettings& settings, double t);
 
     /// Records, outside any render pass, the scene passes of the view into slot `slot`'s targets
-    /// (params.width × params.height, or pair_layout's image size for pair; made or remade
-    /// first; the slot's previous frame must have finished): Phong into the first and Gouraud
-    /// into the second for split, difference and pair (the mistake and the correct scene when
-    /// `params` draws one), `params` alone into the first otherwise.
+    /// (params.width × params.height, or pair_layout's / terms_layout's image size for pair and
+    /// terms; made or remade first; the slot's previous frame must have finished): Phong into the
+    /// first and Gouraud into the second for split, difference and pair (the mistake and the
+    /// correct scene when `params` draws one); ambient, diffuse and specular alone and all three
+    /// into the four for terms; `params` alone into the first otherwise.
     Result<void> record_scenes(VkCommandBuffer cmd, uint32_t slot, const SceneParams& params,
                                const ViewSettings& settings, double t);
 
@@ -62,11 +66,12 @@ class CompareView {
 
   private:
     struct SlotTargets {
-        SceneTarget a;  // Phong (or the mistake) in the compare views, the params' mode otherwise
-        SceneTarget b;  // Gouraud (or the correct image); split, difference and pair only
-        Contrast contrast = Contrast::kShadings;  // what a and b were last drawn as
+        // Phong (or the mistake), Gouraud (or the correct image) in split, difference and pair;
+        // the terms view's four cells; the params' own image alone in the single view.
+        std::array<SceneTarget, 4> images;
+        Contrast contrast = Contrast::kShadings;  // what the two images were last drawn as
     };
-    Result<void> ensure_targets(uint32_t slot, VkExtent2D extent, bool both);
+    Result<void> ensure_targets(uint32_t slot, VkExtent2D extent, size_t count);
 
     const Context* context_ = nullptr;
     VkFormat depth_format_ = VK_FORMAT_UNDEFINED;

@@ -7,6 +7,7 @@
 #include "engine/core/graphics_pipeline.h"
 #include "engine/core/pipeline_layout.h"
 #include "engine/view/pair_layout.h"
+#include "engine/view/terms_layout.h"
 #include "shaders/composite.frag.h"
 #include "shaders/composite.vert.h"
 
@@ -46,10 +47,14 @@ Result<Handle<VkSampler, vkDestroySampler>> create_sampler(VkDevice device) {
     return Handle<VkSampler, vkDestroySampler>(device, sampler);
 }
 
-constexpr std::array<VkDescriptorSetLayoutBinding, 3> kBindings{{
+// The images a, b (binding 0, 1), the annotations (2), the terms view's c and d (3, 4).
+constexpr uint32_t kImages = 4;
+constexpr std::array<VkDescriptorSetLayoutBinding, 5> kBindings{{
     {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+    {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+    {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
 }};
 
 }  // namespace
@@ -83,7 +88,7 @@ Result<Composite> Composite::create(const Context& context, VkRenderPass render_
     }
     c.pipeline_ = std::move(*pipeline);
     const std::array<VkDescriptorPoolSize, 2> sizes{
-        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * slots},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kImages * slots},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots}};
     auto pool =
         create_descriptor_pool(device, sizes, slots, 0, "vkCreateDescriptorPool (composite)");
@@ -117,14 +122,20 @@ Result<void> Composite::create_annotation_buffers(const Context& context) {
 }
 
 void Composite::bind_images(uint32_t slot, VkImageView a, VkImageView b) {
-    const std::array<VkDescriptorImageInfo, 2> images{
-        VkDescriptorImageInfo{sampler_.get(), a, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-        VkDescriptorImageInfo{sampler_.get(), b, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
-    std::array<VkWriteDescriptorSet, 2> writes{};
-    for (uint32_t i = 0; i < 2; ++i) {
+    bind_images(slot, a, b, a, a);
+}
+
+void Composite::bind_images(uint32_t slot, VkImageView a, VkImageView b, VkImageView c,
+                            VkImageView d) {
+    const std::array<VkImageView, kImages> views{a, b, c, d};
+    const std::array<uint32_t, kImages> bindings{0, 1, 3, 4};
+    std::array<VkDescriptorImageInfo, kImages> images{};
+    std::array<VkWriteDescriptorSet, kImages> writes{};
+    for (uint32_t i = 0; i < kImages; ++i) {
+        images[i] = {sampler_.get(), views[i], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         writes[i].dstSet = sets_[slot];
-        writes[i].dstBinding = i;
+        writes[i].dstBinding = bindings[i];
         writes[i].descriptorCount = 1;
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         writes[i].pImageInfo = &images[i];
@@ -152,6 +163,12 @@ void Composite::record(VkCommandBuffer cmd, uint32_t slot, VkRect2D region,
         constants.pair_left_y = pair.left.y0;
         constants.pair_right_x = pair.right.x0;
         constants.pair_right_y = pair.right.y0;
+    } else if (settings.mode == ViewMode::kTerms) {
+        const TermsLayout terms = terms_layout(region.extent.width, region.extent.height);
+        constants.pair_width = static_cast<int32_t>(terms.image_width);
+        constants.pair_height = static_cast<int32_t>(terms.image_height);
+        constants.pair_right_x = terms.cells[3].x0;
+        constants.pair_right_y = terms.cells[3].y0;
     }
     const VkViewport viewport{float(region.offset.x),
                               float(region.offset.y),

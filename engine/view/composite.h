@@ -56,6 +56,9 @@ class Composite {
     /// may equal `a` for the single view. The pair view's images are pair_layout's size. The set
     /// must not be in use by a pending frame.
     void bind_images(uint32_t slot, VkImageView a, VkImageView b);
+    /// The same for the terms view's four images (ambient, diffuse, specular, sum;
+    /// terms_layout's size); the two-image views bind `a` as the last two.
+    void bind_images(uint32_t slot, VkImageView a, VkImageView b, VkImageView c, VkImageView d);
 
     /// Records the draw into `region` inside the render pass the caller began; writes the slot's
     /// annotations (the slot's previous frame must have finished). `srgb` encodes the output.

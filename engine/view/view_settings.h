@@ -7,11 +7,12 @@
 namespace engine::view {
 
 /// single: one shading; split: Phong | Gouraud at a line; difference: |Phong − Gouraud| as a
-/// heat map; pair: a whole Phong view beside a whole Gouraud view (engine/view/pair_layout.h).
+/// heat map; pair: a whole Phong view beside a whole Gouraud view (engine/view/pair_layout.h);
+/// terms: ambient | diffuse | specular | sum in a 2×2 grid (engine/view/terms_layout.h).
 /// With a mistake drawn, the mistake takes Phong's place and the correct image Gouraud's.
-enum class ViewMode { kSingle = 0, kSplit = 1, kDifference = 2, kPair = 3 };
+enum class ViewMode { kSingle = 0, kSplit = 1, kDifference = 2, kPair = 3, kTerms = 4 };
 
-/// "single", "split", "difference", "pair".
+/// "single", "split", "difference", "pair", "terms".
 const char* to_string(ViewMode mode);
 
 /// What the two images of split, difference and pair are: Phong | Gouraud, or, when the scene

@@ -117,7 +117,7 @@ TEST(ParseOptions, ViewFlagsLandInOptionsAndDefaultToTheViewersDefaults) {
 
 TEST(ParseOptions, RefusesBadViewsSplitsAndDiffScalesNamingTheFlag) {
     expect_refused({"--view", "both"},
-                   "--view: unknown view 'both' (expected single, split, diff or pair)");
+                   "--view: unknown view 'both' (expected single, split, diff, pair or terms)");
     expect_refused({"--split", "1.5"}, "--split: must be in [0, 1], got 1.5");
     expect_refused({"--split", "-0.1"}, "--split: must be in [0, 1]");
     expect_refused({"--split", "nan"}, "--split");

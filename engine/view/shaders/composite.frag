@@ -8,6 +8,10 @@
 // output is UNORM. The heat map is the GPU twin of engine::difference_heat_map.
 layout(set = 0, binding = 0) uniform sampler2D image_a;  // the shading mode drawn (Phong in compare)
 layout(set = 0, binding = 1) uniform sampler2D image_b;  // Gouraud (compare views only)
+// The terms view (engine/view/terms_layout.h): image_a ambient, image_b diffuse, these two the
+// specular term and the sum.
+layout(set = 0, binding = 3) uniform sampler2D image_c;
+layout(set = 0, binding = 4) uniform sampler2D image_d;
 
 layout(set = 0, binding = 2, std140) uniform Annotations {
     ivec4 labels[8];  // x, y, first byte of its text, byte count
@@ -23,14 +27,14 @@ layout(set = 0, binding = 2, std140) uniform Annotations {
 } ann;
 
 layout(push_constant) uniform Composite {
-    int mode;          // 0 one image, 1 split, 2 difference, 3 pair
+    int mode;          // 0 one image, 1 split, 2 difference, 3 pair, 4 terms
     int srgb;          // 1: sRGB-encode the shaded values
     float split_x;     // split: pixels left of this column (region pixels) come from image_a
     float full_scale;  // difference: |a − b| that maps to white
     ivec2 origin;      // the view region's corner in the framebuffer
-    ivec2 pair_size;   // pair: each image's size (both images are this size)
+    ivec2 pair_size;   // pair and terms: each image's size (all images are this size)
     ivec2 pair_left;   // pair: image_a's corner in the region
-    ivec2 pair_right;  // pair: image_b's corner in the region
+    ivec2 pair_right;  // pair: image_b's corner in the region; terms: the bottom-right cell's
 } pc;
 
 layout(location = 0) out vec4 out_color;
@@ -111,10 +115,29 @@ vec3 pair(ivec2 p) {
     return vec3(0.0);
 }
 
+// The terms view: image_a at (0, 0), image_b right of it, image_c below it, image_d in the
+// bottom-right cell at pair_right; black between cells of an odd-sized region.
+vec3 terms(ivec2 p) {
+    const ivec2 corner = pc.pair_right;
+    const bvec2 far = greaterThanEqual(p, corner);
+    const ivec2 q = p - ivec2(far.x ? corner.x : 0, far.y ? corner.y : 0);
+    if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, pc.pair_size))) {
+        return vec3(0.0);
+    }
+    if (far.y) {
+        return encode(far.x ? texelFetch(image_d, q, 0).rgb : texelFetch(image_c, q, 0).rgb);
+    }
+    return encode(far.x ? texelFetch(image_b, q, 0).rgb : texelFetch(image_a, q, 0).rgb);
+}
+
 void main() {
     const ivec2 p = ivec2(gl_FragCoord.xy) - pc.origin;
     if (pc.mode == 3) {
         out_color = vec4(annotate(p, pair(p)), 1.0);
+        return;
+    }
+    if (pc.mode == 4) {
+        out_color = vec4(annotate(p, terms(p)), 1.0);
         return;
     }
     const vec3 a = texelFetch(image_a, p, 0).rgb;
