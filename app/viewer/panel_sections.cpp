@@ -138,31 +138,26 @@ void view(PanelState& s, WidgetRects& rects) {
     // Split and difference show both modes: the choice of one means nothing there.
     const bool compare = s.view.mode != ViewMode::kSingle;
     ParamControls controls(s, rects, "Output");
-    // The two axes (DESIGN.md): where the model is evaluated, and which model.
+    // The two axes (DESIGN.md) and the highlight's colour on one row, as the Gouraud checkbox was
+    // before them, so the panel keeps its height; each combo's tooltip names its choice.
+    const float combo =
+        (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+    const auto axis = [&](engine::Param param, const char* what) {
+        ImGui::SetNextItemWidth(std::max(1.0f, combo));
+        controls.draw(param);
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+            ImGui::SetTooltip("%s", what);
+        }
+    };
     ImGui::BeginDisabled(compare);
-    controls.draw(engine::Param::kShading);
+    axis(engine::Param::kShading,
+         compare ? "shading: split, diff and pair show Phong and Gouraud together"
+                 : "shading frequency: flat, gouraud (per vertex), phong (per fragment)");
     ImGui::EndDisabled();
-    if (compare && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-        ImGui::SetTooltip("split, diff and pair show Phong and Gouraud together");
-    }
-    // One row for both, so the two axes add one row to the panel, not two.
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float labels = ImGui::CalcTextSize("lighting").x + ImGui::CalcTextSize("highlight").x +
-                         3.0f * style.ItemInnerSpacing.x + style.ItemSpacing.x;
-    const float combo = std::max(1.0f, (ImGui::GetContentRegionAvail().x - labels) / 2.0f);
-    ImGui::SetNextItemWidth(combo);
-    controls.draw(engine::Param::kLighting);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(combo);
-    controls.draw(engine::Param::kSpecularTint);
-    if (s.view.mode == ViewMode::kSplit) {
-        ImGui::SliderFloat("split at", &s.view.split, 0.0f, 1.0f, "%.2f");
-        rects.note("split");
-    } else if (s.view.mode == ViewMode::kDifference) {
-        ImGui::SliderFloat("white at", &s.view.diff_scale, 0.001f, 1.0f, "%.3f",
-                           ImGuiSliderFlags_Logarithmic);
-        rects.note("diff_scale");
-    }
+    axis(engine::Param::kLighting, "reflection model: phong or blinn-phong");
+    ImGui::SameLine();
+    axis(engine::Param::kSpecularTint, "highlight colour: the object's or the light's");
     controls.draw(engine::Param::kSrgb);
     ImGui::SameLine();  // one row for both, so the mistake combo below adds none to the panel
     controls.draw(engine::Param::kTwoSided);
