@@ -126,16 +126,22 @@ void overlays(PanelState& s, ParamControls& controls, WidgetRects& rects) {
     enum_combo("normals", "normals", s.draft.overlays.normals, kModes, kNames, 3, rects);
 }
 
-/// Each term's formula with its current values (app/viewer/term_formulas.h), a term left out
-/// greyed; wrapped to the panel's width. Under a node that starts closed, so the panel's other
-/// sections stay in view in a small window.
-void draw_term_formulas(const engine::SceneParams& draft, WidgetRects& rects) {
-    const bool open = ImGui::TreeNode("formulas of the terms");
+/// The terms' row: the arrow of a node that starts closed, then the term toggles on the same
+/// row, so the terms add one row to the panel (the panel's other sections stay in view in an
+/// 800x600 window). Opened, the node shows each term's formula with its current values
+/// (app/viewer/term_formulas.h), a term left out greyed, wrapped to the panel's width.
+void terms_row(PanelState& s, ParamControls& controls, WidgetRects& rects) {
+    const bool open = ImGui::TreeNode("##formulas");
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("the formulas of the terms, with their values");
+    }
     rects.note("formulas");
+    ImGui::SameLine();
+    controls.draw(engine::Param::kTerms);
     if (!open) {
         return;
     }
-    const std::array<TermFormula, 4> lines = viewer::term_formulas(draft);
+    const std::array<TermFormula, 4> lines = viewer::term_formulas(s.draft);
     for (size_t i = 0; i < lines.size(); ++i) {
         ImGui::BeginDisabled(!lines[i].drawn);
         ImGui::TextWrapped("%s", lines[i].text.c_str());
@@ -160,20 +166,46 @@ void error_text(const std::string& error) {
 
 void view(PanelState& s, WidgetRects& rects) {
     int mode = static_cast<int>(s.view.mode);
-    ImGui::RadioButton("single", &mode, 0);
-    rects.note("view_single");
+    // The five views in a combo (five radio buttons do not fit an 800x600 window's panel); each
+    // item is noted as view_item_NAME, the combo as view_mode, for the tests.
+    constexpr std::array<const char*, 5> kViewNames{"single", "split", "diff", "pair", "terms"};
+    constexpr std::array<const char*, 5> kViewIds{"single", "split", "difference", "pair", "terms"};
+    // The view and the mistake share a row, so the panel keeps its height.
+    const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
+    ImGui::SetNextItemWidth(std::max(
+        1.0f, half - ImGui::CalcTextSize("view").x - ImGui::GetStyle().ItemInnerSpacing.x));
+    if (ImGui::BeginCombo("view", kViewNames[static_cast<size_t>(mode)])) {
+        for (size_t i = 0; i < kViewNames.size(); ++i) {
+            if (ImGui::Selectable(kViewNames[i], mode == static_cast<int>(i))) {
+                mode = static_cast<int>(i);
+            }
+            rects.note(std::string("view_item_") + kViewIds[i]);
+        }
+        ImGui::EndCombo();
+    }
+    rects.note("view_mode");
     ImGui::SameLine();
-    ImGui::RadioButton("split", &mode, 1);
-    rects.note("view_split");
-    ImGui::SameLine();
-    ImGui::RadioButton("diff", &mode, 2);
-    rects.note("view_difference");
-    ImGui::SameLine();
-    ImGui::RadioButton("pair", &mode, 3);
-    rects.note("view_pair");
-    ImGui::SameLine();
-    ImGui::RadioButton("terms", &mode, 4);
-    rects.note("view_terms");
+    ImGui::SetNextItemWidth(std::max(1.0f, ImGui::GetContentRegionAvail().x -
+                                               ImGui::CalcTextSize("mistake").x -
+                                               ImGui::GetStyle().ItemInnerSpacing.x));
+    // A classic student mistake drawn on purpose (--mistake); its tooltip says what it does.
+    // HeightLarge: all nine names in view, none behind a scroll bar.
+    if (ImGui::BeginCombo("mistake", engine::to_string(s.draft.mistake),
+                          ImGuiComboFlags_HeightLarge)) {
+        for (const auto& [mistake, name] : engine::enum_names<engine::Mistake>()) {
+            if (ImGui::Selectable(name, mistake == s.draft.mistake)) {
+                s.draft.mistake = mistake;
+            }
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s", engine::describe(mistake));
+            }
+            if (rects.enabled()) {
+                rects.note(std::string("mistake_item_") + name);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    rects.note("mistake");
     s.view.mode = static_cast<ViewMode>(mode);
     // Split, difference and pair show both modes: the choice of one means nothing there, unless
     // a mistake is drawn (then they show it against the correct image in the chosen mode). The
@@ -202,26 +234,8 @@ void view(PanelState& s, WidgetRects& rects) {
     ImGui::SameLine();
     axis(engine::Param::kSpecularTint, "highlight colour: the object's or the light's");
     controls.draw(engine::Param::kSrgb);
-    ImGui::SameLine();  // one row for both, so the mistake combo below adds none to the panel
+    ImGui::SameLine();  // one row for both
     controls.draw(engine::Param::kTwoSided);
-    // A classic student mistake drawn on purpose (--mistake); its tooltip says what it does.
-    // HeightLarge: all nine names in view, none behind a scroll bar.
-    if (ImGui::BeginCombo("mistake", engine::to_string(s.draft.mistake),
-                          ImGuiComboFlags_HeightLarge)) {
-        for (const auto& [mistake, name] : engine::enum_names<engine::Mistake>()) {
-            if (ImGui::Selectable(name, mistake == s.draft.mistake)) {
-                s.draft.mistake = mistake;
-            }
-            if (ImGui::IsItemHovered()) {
-                ImGui::SetTooltip("%s", engine::describe(mistake));
-            }
-            if (rects.enabled()) {
-                rects.note(std::string("mistake_item_") + name);
-            }
-        }
-        ImGui::EndCombo();
-    }
-    rects.note("mistake");
     // The overlays are in the camera section, which starts closed: the default layout keeps its
     // height.
     controls.draw_rest({engine::Param::kWireframe});
@@ -235,8 +249,7 @@ void material(PanelState& s, const PanelInfo& info, WidgetRects& rects) {
     controls.draw(engine::Param::kDiffuse);
     mtl.scene_specular = controls.draw(engine::Param::kSpecular) || mtl.scene_specular;
     mtl.scene_shininess = controls.draw(engine::Param::kShininess) || mtl.scene_shininess;
-    controls.draw(engine::Param::kTerms);
-    draw_term_formulas(s.draft, rects);
+    terms_row(s, controls, rects);
     mtl.scene_color =
         color_edit("object", "object_color", s.draft.object_color, rects) || mtl.scene_color;
     refusal_at(s, engine::Param::kObjectColor, rects);

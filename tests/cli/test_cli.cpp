@@ -175,7 +175,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{{"--frames", "0"}, "--frames"}, BadInput{{"--frames", "-3"}, "--frames"},
         BadInput{{"--frames", "3", "--gpu-time-every", "0"}, "--gpu-time-every"},
         BadInput{{"--mesh", "dodecahedron"}, "--mesh"},
-        BadInput{{"--shading", "flat"}, "--shading"}, BadInput{{"--gpu", "7"}, "--gpu"},
+        BadInput{{"--shading", "facet"}, "--shading"}, BadInput{{"--gpu", "7"}, "--gpu"},
         BadInput{{"--out", "/proc/vkshade-cannot-write-here"}, "--out"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) {
         std::string name = std::to_string(param_info.index);

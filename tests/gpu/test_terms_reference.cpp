@@ -3,7 +3,8 @@
 // compiled out of the pipeline.
 //
 // Every non-empty subset of {ambient, diffuse, specular} (7) on the cube, the sphere and a
-// rotated, non-uniformly scaled, mirrored sphere, shaded Phong and Gouraud, in RGBA32F against
+// rotated, non-uniformly scaled, mirrored sphere, shaded flat, Gouraud and Phong with the Phong
+// and the Blinn-Phong model (lighting x shading x terms), in RGBA32F against
 // the reference with the tolerances of tests/gpu/test_reference_match.cpp and
 // test_transformed_reference.cpp: a term alone has at most the float error of the full model.
 #include <gtest/gtest.h>
@@ -32,6 +33,7 @@ enum class Shape { kCube, kSphere, kTransformedSphere };
 struct TermsCase {
     Shape shape;
     Shading shading;
+    engine::LightingModel lighting = engine::LightingModel::kPhong;
 };
 
 const char* shape_name(Shape shape) {
@@ -46,17 +48,23 @@ const char* shape_name(Shape shape) {
     return "?";
 }
 
-/// The tolerance of the full model for the shape (the measured float error is in the two files
+/// The tolerance of the full model for the case (the measured float error is in the two files
 /// the header names): the cube's flat faces 1e-5, the sphere's highlight 1e-4, the transformed
-/// sphere 2e-5.
-double tolerance(Shape shape) {
-    return shape == Shape::kCube ? 1e-5 : shape == Shape::kSphere ? 1e-4 : 2e-5;
+/// sphere 2e-5 (1e-4 with Blinn-Phong, whose Gouraud highlight differs by up to 3.6e-5,
+/// tests/gpu/test_shading_axes.cpp).
+double tolerance(const TermsCase& c) {
+    if (c.shape == Shape::kCube) {
+        return 1e-5;
+    }
+    return c.shape == Shape::kSphere || c.lighting == engine::LightingModel::kBlinnPhong ? 1e-4
+                                                                                         : 2e-5;
 }
 
 /// Three faces of the cube, the sphere's highlight; no lamp, so every lit pixel is the object's.
 engine::SceneParams scene(const TermsCase& c) {
     engine::SceneParams p;
     p.shading = c.shading;
+    p.lighting = c.lighting;
     p.mesh.kind = c.shape == Shape::kCube ? engine::MeshKind::kCube : engine::MeshKind::kSphere;
     p.mesh.sphere_rings = 16;
     p.mesh.sphere_segments = 32;
@@ -127,19 +135,33 @@ class TermsReference : public GpuTest, public ::testing::WithParamInterface<Term
 };
 
 TEST_P(TermsReference, EverySubsetOfTermsOnTheGpuEqualsTheReference) {
-    const double tol = tolerance(GetParam().shape);
+    const double tol = tolerance(GetParam());
+    // Flat shading masks a band along every triangle's edge, where its colour steps.
+    const double masked = GetParam().shading == Shading::kFlat ? 0.15 : 0.05;
     for (const Terms& terms : every_subset()) {
         const engine::SceneParams p = with(terms);
         const engine::ReferenceImage expected = engine::render_reference(p, mesh_);
         const engine::ImageRgba32f actual = render_float(p);
-        EXPECT_LT(expected.masked_fraction(), 0.05);
+        EXPECT_LT(expected.masked_fraction(), masked);
         expect_images_near(actual, expected.color, expected.mask, tol, engine::to_string(terms));
     }
 }
 
+/// The mask of the sums: the reference's. Flat shading's reference masks a band along every
+/// triangle edge, which leaves few pixels of a small sphere: its sums are masked like the same
+/// scene's Gouraud image (silhouettes), and the GPU's sum is compared with the GPU's own full
+/// image, whose triangles cover the same pixels.
+std::vector<uint8_t> sum_mask(engine::SceneParams p, const engine::Mesh& mesh) {
+    if (p.shading == Shading::kFlat) {
+        p.shading = Shading::kGouraud;
+    }
+    return object_mask(engine::render_reference(p, mesh));
+}
+
 TEST_P(TermsReference, TheTermsAloneAddUpToTheFullImage) {
     const engine::ReferenceImage full = engine::render_reference(params_, mesh_);
-    const std::vector<uint8_t> mask = object_mask(full);
+    const std::vector<uint8_t> mask = sum_mask(params_, mesh_);
+    const bool flat = params_.shading == Shading::kFlat;
     std::vector<engine::ImageRgba32f> reference_terms, gpu_terms;
     for (const Terms& alone :
          {Terms{true, false, false}, Terms{false, true, false}, Terms{false, false, true}}) {
@@ -149,8 +171,8 @@ TEST_P(TermsReference, TheTermsAloneAddUpToTheFullImage) {
     // In the reference the sum is exact up to the float storage of each image (~1e-7 of values
     // up to ~1.5); the GPU's three images carry the float error of three renders.
     expect_images_near(sum(reference_terms), full.color, mask, 1e-6, "reference sum");
-    expect_images_near(sum(gpu_terms), full.color, mask, 3 * tolerance(GetParam().shape),
-                       "gpu sum");
+    expect_images_near(sum(gpu_terms), flat ? render_float(params_) : full.color, mask,
+                       3 * tolerance(GetParam()), "gpu sum");
     const size_t lit = static_cast<size_t>(std::count(mask.begin(), mask.end(), uint8_t{0}));
     EXPECT_GT(lit, size_t{1000}) << "the object covers a good part of the view";
 }
@@ -164,8 +186,7 @@ TEST_P(TermsReference, InEightBitsTheTermsAddUpWhereNothingSaturates) {
          {Terms{true, false, false}, Terms{false, true, false}, Terms{false, false, true}}) {
         alone.push_back(render_8bit(with(t)));
     }
-    const engine::ReferenceImage ref = engine::render_reference(params_, mesh_);
-    const std::vector<uint8_t> mask = object_mask(ref);
+    const std::vector<uint8_t> mask = sum_mask(params_, mesh_);
     int worst = 0;
     size_t compared = 0;
     for (size_t i = 0; i < mask.size(); ++i) {
@@ -184,16 +205,27 @@ TEST_P(TermsReference, InEightBitsTheTermsAddUpWhereNothingSaturates) {
     EXPECT_LE(worst, 2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Meshes, TermsReference,
-                         ::testing::Values(TermsCase{Shape::kCube, Shading::kPhong},
-                                           TermsCase{Shape::kCube, Shading::kGouraud},
-                                           TermsCase{Shape::kSphere, Shading::kPhong},
-                                           TermsCase{Shape::kSphere, Shading::kGouraud},
-                                           TermsCase{Shape::kTransformedSphere, Shading::kPhong},
-                                           TermsCase{Shape::kTransformedSphere, Shading::kGouraud}),
+/// Every shape × shading frequency × reflection model.
+std::vector<TermsCase> every_case() {
+    std::vector<TermsCase> cases;
+    for (const Shape shape : {Shape::kCube, Shape::kSphere, Shape::kTransformedSphere}) {
+        for (const Shading shading : {Shading::kPhong, Shading::kGouraud, Shading::kFlat}) {
+            for (const engine::LightingModel lighting :
+                 {engine::LightingModel::kPhong, engine::LightingModel::kBlinnPhong}) {
+                cases.push_back({shape, shading, lighting});
+            }
+        }
+    }
+    return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, TermsReference, ::testing::ValuesIn(every_case()),
                          [](const ::testing::TestParamInfo<TermsCase>& param_info) {
-                             return std::string(shape_name(param_info.param.shape)) + "_" +
-                                    engine::to_string(param_info.param.shading);
+                             std::string name = std::string(shape_name(param_info.param.shape)) +
+                                                "_" + engine::to_string(param_info.param.shading) +
+                                                "_" + engine::to_string(param_info.param.lighting);
+                             std::ranges::replace(name, '-', '_');
+                             return name;
                          });
 
 class TermsAlone : public GpuTest {};

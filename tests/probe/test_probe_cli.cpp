@@ -144,9 +144,14 @@ void expect_probes_match_the_capture(const std::vector<std::string>& flags, cons
 TEST(ProbeCli, GpuColourIsTheCapturedPixelAndAgreesWithTheReference) {
     for (const ProbeScene& scene : kProbeScenes) {
         for (const std::string shading : {"phong", "gouraud", "flat"}) {
-            expect_probes_match_the_capture(
-                scene.flags + std::vector<std::string>{"--shading", shading},
-                scene.name + "_" + shading, 3);
+            // Flat shading's colour steps at every triangle edge, where the reference masks a
+            // band: a larger frame leaves pixels inside the sphere's small triangles.
+            std::vector<std::string> flags =
+                scene.flags + std::vector<std::string>{"--shading", shading};
+            if (shading == "flat") {
+                flags = flags + std::vector<std::string>{"--size", "480x360"};
+            }
+            expect_probes_match_the_capture(flags, scene.name + "_" + shading, 3);
         }
     }
 }
@@ -158,7 +163,8 @@ TEST(ProbeCli, BlinnPhongTheLightTintAndTermsProbeAsTheyRender) {
     const std::vector<std::vector<std::string>> variants{
         {"--lighting", "blinn-phong", "--shininess", "64"},
         {"--specular-tint", "light", "--shading", "gouraud"},
-        {"--terms", "diffuse,specular", "--lighting", "blinn-phong", "--shading", "flat"}};
+        {"--terms", "diffuse,specular", "--lighting", "blinn-phong", "--shading", "flat", "--size",
+         "480x360"}};
     for (size_t k = 0; k < variants.size(); ++k) {
         expect_probes_match_the_capture(sphere.flags + variants[k],
                                         "sphere_axes_" + std::to_string(k), 2);

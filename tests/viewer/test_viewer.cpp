@@ -392,7 +392,10 @@ TEST_F(ViewerSession, ThePairButtonShowsAWholePhongViewBesideAWholeGouraudView) 
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     const int x0 = panel_right();
     const Image single_window = window_image();
-    click("view_pair");
+    click("view_mode");
+    ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 15000ms))
+        << "the view list does not open";
+    click("view_item_pair");
     ASSERT_TRUE(
         wait_until([&] { return title().find("side by side") != std::string::npos; }, 5000ms))
         << title();

@@ -86,6 +86,8 @@ TEST_F(ViewerSession, FloatTargetsExistOnlyWhileSplitOrDifferenceIsShown) {
     before = wait_for_change(before, x0);
     key("c");  // pair: the same compare view, its images remade at half the width
     before = wait_for_change(before, x0);
+    key("c");  // terms: the same compare view, four images at half the width and height
+    before = wait_for_change(before, x0);
     key("c");  // single again: the compare view and its targets go
     wait_for_change(before, x0);
     expect_clean_exit("Escape");
@@ -202,7 +204,8 @@ TEST_F(ViewerSession, TheShadingComboDoesNothingInTheCompareViews) {
     std::this_thread::sleep_for(500ms);
     key("c");
     key("c");
-    key("c");  // difference, pair, single
+    key("c");
+    key("c");  // difference, pair, terms, single
     ASSERT_TRUE(wait_until([&] { return title() == "vkshade - Phong\n"; }, 15000ms)) << title();
     expect_clean_exit("Escape");
 }
