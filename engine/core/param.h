@@ -66,7 +66,7 @@ enum class Param {
     /// The overlays (`--wireframe`, `--show-normals`).
     kWireframe,
     kShowNormals,
-    kTerms,    ///< the lighting terms drawn (`--terms`)
+    kTerms,  ///< the lighting terms drawn (`--terms`)
     // The device.
     kGpu,
     kValidation,

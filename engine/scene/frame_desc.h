@@ -60,7 +60,7 @@ struct FrameDesc {
     bool two_sided = false;  ///< back faces drawn and lit with the flipped normal
     Mistake mistake = Mistake::kNone;
     Overlays overlays;  ///< lines over the object (engine/rendering/overlay_renderer.h)
-    Terms terms;  ///< the lighting terms drawn (`--terms`); the lamp is unlit either way
+    Terms terms;        ///< the lighting terms drawn (`--terms`); the lamp is unlit either way
 
     glm::dmat4 view_proj() const { return proj * view; }
     /// The lamp's draw, or nullptr when the lamp is not drawn.
