@@ -297,6 +297,28 @@ std::string describe_device(const json& device) {
            text("driver_version") + ")";
 }
 
+/// Every shard's pipelines, each once, in the order of the shards' frames: what a single run over
+/// all the frames creates (a pipeline is created at its first use), though a shard whose frames
+/// leave out the lamp or the depth test creates fewer.
+json pipelines_over(const std::vector<ShardRecord>& shards) {
+    std::vector<const ShardRecord*> by_frame;
+    for (const ShardRecord& s : shards) {
+        by_frame.push_back(&s);
+    }
+    std::stable_sort(
+        by_frame.begin(), by_frame.end(),
+        [](const ShardRecord* a, const ShardRecord* b) { return a->block.begin < b->block.begin; });
+    json pipelines = json::array();
+    for (const ShardRecord* s : by_frame) {
+        for (const json& p : s->doc.value("pipelines", json::array())) {
+            if (std::find(pipelines.begin(), pipelines.end(), p) == pipelines.end()) {
+                pipelines.push_back(p);
+            }
+        }
+    }
+    return pipelines;
+}
+
 json merged_capture_json(const std::vector<ShardRecord>& shards) {
     const ShardRecord& first = shards.front();
     json frames = json::array();
@@ -314,7 +336,7 @@ json merged_capture_json(const std::vector<ShardRecord>& shards) {
                 {"scene", record_scene(first)},
                 {"device", first.doc.value("device", json::object())},
                 {"frame_name_digits", first.digits},
-                {"pipelines", first.doc.value("pipelines", json::array())},
+                {"pipelines", pipelines_over(shards)},
                 {"engine", first.doc.value("engine", json::object())},
                 {"summary", summary_over(shards)},
                 {"frames", std::move(frames)},

@@ -17,7 +17,7 @@ fail() {
   exit 1
 }
 command -v parallel >/dev/null || fail "GNU parallel is not installed (cmake/install-deps.sh installs it)"
-scene=(--frames 12 --size 64x48 --move-light)
+scene=(--frames 40 --size 64x48 --move-light) # 10 frames a shard (killed_task.sh)
 rm -rf "$work"
 mkdir -p "$work"
 "$vkshade" "${scene[@]}" --quiet --out "$work/single" >/dev/null || fail "the single run failed"
@@ -30,7 +30,7 @@ run_parallel() {
 }
 run_parallel >"$work/parallel.log" 2>&1 &
 parallel_pid=$!
-kill_when_written "$work/shared/frame_0003.png" "$work/killed.pid" # shard 1's first frame
+kill_when_written "$work/shared/frame_0010.png" "$work/killed.pid" # shard 1's first frame
 if wait "$parallel_pid"; then
   fail "parallel exited 0 although the job of shard 1 was killed"
 fi

@@ -5,9 +5,14 @@
 #
 # slow_first_try WRAPPER VKSHADE FAULT_LAYER_HOME MARK VAR VALUE writes WRAPPER, a vkshade to
 # give the scheduler: the first task that runs with $VAR = VALUE writes its pid to MARK and
-# renders through the fault layer's slow device (a 150 ms sleep before each vkQueueSubmit); every
+# renders through the fault layer's slow device (a 300 ms sleep before each vkQueueSubmit); every
 # other task, and that one's rerun, is the plain VKSHADE. kill_when_written FILE MARK then waits
-# for FILE (one of that task's frames) and SIGKILLs the task.
+# for FILE (the task's first frame) and SIGKILLs the task.
+#
+# The margin: a frame's file appears once the next frame is submitted, so after a task's first
+# frame of FRAMES it still has FRAMES - 2 slow submits, each 300 ms, before it can end. The tests
+# give each task 10 frames: the kill has 2.4 s to land, and a loaded machine running a sanitizer
+# build does not starve the polling shell that long.
 
 slow_first_try() {
   local wrapper=$1 vkshade=$2 home=$3 mark=$4 var=$5 value=$6
@@ -15,7 +20,7 @@ slow_first_try() {
 #!/bin/bash
 if [ "\${$var:-}" = "$value" ] && [ ! -e "$mark" ]; then
   echo \$\$ >"$mark"
-  export VKSHADE_FAULT_LAYER=1 XDG_DATA_HOME="$home" VKSHADE_FAULT_SUBMIT_DELAY_MS=150
+  export VKSHADE_FAULT_LAYER=1 XDG_DATA_HOME="$home" VKSHADE_FAULT_SUBMIT_DELAY_MS=300
 fi
 exec "$vkshade" "\$@"
 WRAPPER

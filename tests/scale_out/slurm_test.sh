@@ -18,7 +18,7 @@ fault_home=$3
 here=$(cd "$(dirname "$0")" && pwd)
 # shellcheck source=tests/scale_out/killed_task.sh
 source "$here/killed_task.sh"
-scene=(--frames 12 --size 64x48 --move-light)
+scene=(--frames 40 --size 64x48 --move-light) # 10 frames a shard (killed_task.sh)
 daemons=()  # pids; each daemon leads its own process group (setsid)
 
 show_logs() {
@@ -152,7 +152,7 @@ start=$SECONDS
 VKSHADE=$work/vkshade timeout 120 sbatch --wait --array=0-3 --output="$work/log/task-%a.txt" \
   --chdir="$work" "$here/render_shards.sbatch" "$work/out" "${scene[@]}" >"$work/log/sbatch.txt" 2>&1 &
 sbatch_pid=$!
-kill_when_written "$work/out/shard-1/frame_0003.png" "$work/killed.pid" # task 1's first frame
+kill_when_written "$work/out/shard-1/frame_0010.png" "$work/killed.pid" # task 1's first frame
 if wait "$sbatch_pid"; then
   fail "sbatch --wait exited 0 although array task 1 was killed"
 fi

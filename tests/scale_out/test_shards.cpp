@@ -177,6 +177,28 @@ TEST(Merge, ShardsSharingOneFolderMergeInPlace) {
     expect_same_capture(single, shared, kFrames);
 }
 
+// Over 40 frames the moving light leaves the view: the last shards draw no lamp and so create
+// neither its pipeline nor the depth-tested object's, and the first shards never need the object
+// without the depth test. The merged record lists what the single run created, in its order.
+TEST(Merge, TheMergedRecordListsEveryShardsPipelinesAsTheSingleRunDoes) {
+    constexpr int kLong = 40;
+    const fs::path single = fresh_dir("single");
+    render(scene_args(kLong), single);
+    const fs::path shared = fresh_dir("shared");
+    for (int i = 0; i < 4; ++i) {
+        render(scene_args(kLong), shared, std::to_string(i) + "/4");
+    }
+    const json first = read_json(shared / "shard-0-of-4.json")["pipelines"];
+    const json last = read_json(shared / "shard-3-of-4.json")["pipelines"];
+    ASSERT_NE(first, last) << "the shards no longer differ in their pipelines: pick another scene";
+    const RunOutput r = vkshade({"merge", "--out", shared.string(), shared.string()}, "merge");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json want = read_json(single / "capture.json")["pipelines"];
+    EXPECT_EQ(read_json(shared / "capture.json")["pipelines"], want);
+    EXPECT_GT(want.size(), first.size());
+    expect_same_capture(single, shared, kLong);
+}
+
 TEST(Merge, MoveTakesTheFramesOutOfTheShardFolders) {
     const fs::path single = fresh_dir("single");
     render(scene_args(kFrames), single);
