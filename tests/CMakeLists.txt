@@ -130,6 +130,7 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_reference_match.cpp
     gpu/test_seed_observations.cpp
     gpu/test_leave_out.cpp
+    gpu/test_shortcuts.cpp
     gpu/test_pipeline_cache.cpp
     gpu/test_float_extremes.cpp
     gpu/test_validation_canaries.cpp

@@ -205,9 +205,13 @@ engine::Result<engine::OffscreenRenderer> render_only_renderer(const engine::Con
                                                                const Resolution& size,
                                                                MeshBank& bank,
                                                                VkPipelineCache cache) {
-    return engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm, size.width,
-                                             size.height, 2, bank.loader(), cache,
-                                             engine::ReadBack::kNone);
+    auto renderer = engine::OffscreenRenderer::create(context, engine::ColorFormat::kRgba8Unorm,
+                                                      size.width, size.height, 2, bank.loader(),
+                                                      cache, engine::ReadBack::kNone);
+    if (renderer) {
+        renderer->set_shortcuts(engine::Shortcuts::all());  // as the capture renders
+    }
+    return renderer;
 }
 
 engine::Result<void> run_grid(const engine::Context& context, const Plan& plan,

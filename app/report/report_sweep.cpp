@@ -198,6 +198,7 @@ engine::Result<SweepResult> run_sweep(const engine::Context& context, const Swee
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
+    renderer->set_shortcuts(engine::Shortcuts::all());  // its times are the capture's
     // The truth depends on the shininess and the reflection model only: one ray-cast per
     // shininess (and one for Blinn-Phong) serves every mesh; a shard casts only those its cases
     // need.

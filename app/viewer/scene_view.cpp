@@ -17,6 +17,8 @@ engine::Result<SceneView> SceneView::create(const engine::Context& context,
         return std::unexpected(single.error());
     }
     v.single_ = std::move(*single);
+    // The window's pass has no depth-free twin: of the shortcuts, the flat inputs apply.
+    v.single_.set_shortcuts(engine::Shortcuts::all());
     v.applied_ = first;
     return v;
 }
@@ -41,6 +43,7 @@ engine::Result<void> SceneView::sync_compare(bool needed, FrameLoop& loop) {
         return std::unexpected(made.error());
     }
     compare_.emplace(std::move(*made));
+    compare_->set_shortcuts(engine::Shortcuts::all());
     ++counters_.compare_views_created;
     return {};
 }

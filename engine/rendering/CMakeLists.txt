@@ -4,6 +4,7 @@ add_library(vkshade_rendering STATIC
   render_target.cpp
   pipelines.cpp
   renderer.cpp
+  shortcuts.cpp
   draw_constants.cpp
   overlay_renderer.cpp
   offscreen.cpp

@@ -72,7 +72,6 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
         return std::unexpected(scene.error());
     }
     r.scene_ = std::move(*scene);
-    r.scene_.set_depth_free_pass(r.target_.depth_free_pass(), r.target_.kept_colour_pass());
     for (uint32_t i = 0; i < frames_in_flight; ++i) {
         if (auto slot = r.create_slot(slot_bytes); !slot) {
             return with_size(slot.error());
@@ -141,7 +140,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     }
     const bool timed = gpu == GpuTime::kMeasure && static_cast<bool>(s.queries);
     Recording& rec = s.recordings[timed ? 1 : 0];
-    std::optional<std::pair<RecordedPass, uint64_t>> coverage;  // this frame's, when eligible
+    std::optional<CoveredFrame> covered;  // this frame, for the next one's kept colour
     if (frame_pass_ != nullptr) {
         // The pass writes this frame's uniforms and annotations while it records.
         auto recorded = record_slot(index, timed, [&](VkCommandBuffer cmd) {
@@ -159,16 +158,11 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
             pass.object_pipeline = VK_NULL_HANDLE;
             pass.lamp_pipeline = VK_NULL_HANDLE;
             pass.overlays = {};
-        } else if (!pass.depth && pass.lamp_pipeline == VK_NULL_HANDLE) {
-            // One object that covers each pixel once, alone: where the previous frame drew the
-            // same pixels, the colour image already holds this frame's background, and the
-            // object's draw writes every pixel it covered.
-            const uint64_t version = scene_.params_version();
-            pass.keep_colour =
-                coverage_ && coverage_->second == version && coverage_->first.same_coverage(pass);
-            coverage.emplace(pass, version);
         }
-        if (!rec.recorded || !(*rec.recorded == pass)) {
+        const uint64_t version = scene_.params_version();
+        pass.keep_colour = keeps_colour(shortcuts_, pass, version, covered_);
+        covered = covered_frame(pass, version);
+        if (!resubmits(shortcuts_, rec.recorded, pass)) {
             auto recorded = record_slot(index, timed, [&](VkCommandBuffer cmd) -> Result<void> {
                 scene_.record_pass(cmd, index, pass);
                 return {};
@@ -191,7 +185,7 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     submit.pCommandBuffers = &cmd;
     s.submitted_ms = now_ms();
     if (VkResult res = vkQueueSubmit(context_->queue(), 1, &submit, fence); res != VK_SUCCESS) {
-        coverage_.reset();  // what the colour image holds is unknown: the next frame clears
+        covered_.reset();  // what the colour image holds is unknown: the next frame clears
         return vk_fail("vkQueueSubmit (frame)", res);
     }
     s.pending = true;
@@ -199,10 +193,16 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
     if (rec.recorded && rec.recorded->keep_colour) {
         ++counters_.colour_kept_frames;
     }
-    coverage_ = coverage;
+    covered_ = covered;
     ++counters_.frames_submitted;
     next_slot_ = (next_slot_ + 1) % static_cast<uint32_t>(slots_.size());
     return index;
+}
+
+void OffscreenRenderer::set_shortcuts(const Shortcuts& shortcuts) {
+    shortcuts_ = shortcuts;
+    scene_.set_shortcuts(shortcuts, target_.depth_free_pass(), target_.kept_colour_pass());
+    covered_.reset();
 }
 
 template <typename Draw>
@@ -214,7 +214,8 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, bool timed, Draw&& d
     if (VkResult res = vkResetCommandBuffer(cmd, 0); res != VK_SUCCESS) {
         return vk_fail("vkResetCommandBuffer", res);
     }
-    // Not ONE_TIME_SUBMIT: the buffer is submitted again for every frame with the same pass.
+    // Not ONE_TIME_SUBMIT: with re-submission the buffer is submitted again for every frame with
+    // the same pass.
     VkCommandBufferBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     if (VkResult res = vkBeginCommandBuffer(cmd, &begin); res != VK_SUCCESS) {

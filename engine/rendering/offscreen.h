@@ -4,8 +4,10 @@
 // Each frame slot has its own command buffer, fence, read-back buffer and timestamp queries, so a
 // capture can record and submit frame k+1 while frame k is being read back and encoded. The colour
 // and depth attachments are shared; the render pass's external dependencies order the frames.
-// A slot keeps its recorded command buffer and submits it again while the frame's RecordedPass is
-// unchanged: a steady frame only rewrites its uniform buffer and creates no Vulkan object.
+// With the throughput shortcuts on (set_shortcuts, engine/rendering/shortcuts.h) a slot submits
+// its recorded command buffer again while the frame's RecordedPass is unchanged, and a depth-free
+// frame over the previous frame's pixels keeps the colour image; a steady frame then only
+// rewrites its uniform buffer. No frame creates a Vulkan object.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -122,16 +124,14 @@ class OffscreenRenderer {
     const SceneRenderer& scene() const {
         return frame_pass_ != nullptr ? frame_pass_->scene() : scene_;
     }
-    /// The scene renderer's flat-lighting limit (SceneRenderer::set_flat_lighting_max_triangles).
-    void set_flat_lighting_max_triangles(size_t triangles) {
-        scene_.set_flat_lighting_max_triangles(triangles);
-    }
+    /// The throughput shortcuts (engine/rendering/shortcuts.h) from the next submit on: the scene
+    /// renderer's (flat inputs, depth-free, with the target's depth-free passes) and this
+    /// renderer's own (kept colour, re-submission). None until set; the capture, the bench and the
+    /// report set Shortcuts::all().
+    void set_shortcuts(const Shortcuts& shortcuts);
+    const Shortcuts& shortcuts() const { return shortcuts_; }
     /// The scene renderer's probe output (SceneRenderer::set_probe_output).
     void set_probe_output(ProbeOutput output) { scene_.set_probe_output(output); }
-    /// true: every frame tests depth, also where the object alone needs none (tests compare both).
-    void set_always_depth(bool always) {
-        scene_.set_depth_free_pass(target_.depth_free_pass(), target_.kept_colour_pass(), always);
-    }
     const RenderTarget& target() const { return target_; }
     uint32_t frames_in_flight() const { return static_cast<uint32_t>(slots_.size()); }
     const OffscreenCounters& counters() const { return counters_; }
@@ -162,11 +162,9 @@ class OffscreenRenderer {
     RenderTarget target_;
     SceneRenderer scene_;
     FramePass* frame_pass_ = nullptr;
-    /// The last frame submitted, where it was a depth-free scene frame without the lamp: its pass
-    /// and the scene's params_version. A next frame with the same parameters (t may differ: it
-    /// moves the light only) and coverage keeps the colour image (no clear): the background
-    /// outside the object is already there, and the object covers the same pixels.
-    std::optional<std::pair<RecordedPass, uint64_t>> coverage_;
+    Shortcuts shortcuts_;
+    /// The last frame submitted, where a next one could keep its colour (covered_frame).
+    std::optional<CoveredFrame> covered_;
     std::vector<Slot> slots_;
     uint32_t next_slot_ = 0;
     ReadBack read_back_ = ReadBack::kCopy;

@@ -45,11 +45,12 @@ struct PipelineKey {
     bool front_ccw = true;       ///< false for mirrored transforms (det < 0 flips the winding)
     bool two_sided = false;      ///< back faces drawn, lit with the flipped normal (not the lamp)
     /// Phong only: the phong_flat shaders, whose fragment stage gets the lighting inputs as flat
-    /// varyings (lighting.glsl). The same image either way; SceneRenderer picks it by triangle
-    /// count (flat_lighting_pays).
+    /// varyings (lighting.glsl). The same image either way: the flat-inputs shortcut
+    /// (engine/rendering/shortcuts.h).
     bool flat_lighting = false;
     /// false: drawn without a depth test, for a frame whose object covers each pixel at most once
-    /// and has no lamp beside it (SceneRenderer, single_coverage). Always true for the lamp.
+    /// and has no lamp beside it (the depth-free shortcut, engine/rendering/shortcuts.h). Always
+    /// true for the lamp.
     bool depth_test = true;
     /// The classic mistake the object's shaders make (kMistake, shaders/mistakes.glsl); kNone
     /// compiles every mistake branch away. Always kNone for the lamp.
@@ -67,15 +68,6 @@ struct PipelineKey {
 /// strength, the winding of its transform, whether back faces are drawn, its mistake, its
 /// reflection model and its specular tint.
 PipelineKey key_for(const SceneParams& params);
-/// Whether a Phong mesh of `triangles` triangles is drawn with flat lighting inputs (the
-/// phong_flat variant): they trade per-fragment loads for per-triangle setup, so they pay only
-/// for light meshes. The limit's measurements are in docs/bench.md (the flat-lighting
-/// variant).
-inline constexpr size_t kFlatLightingMaxTriangles = 8192;
-inline bool flat_lighting_pays(size_t triangles, size_t max_triangles = kFlatLightingMaxTriangles) {
-    return triangles <= max_triangles;
-}
-
 /// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces, ", flat
 /// inputs" with flat lighting inputs, ", no depth" without the depth test, ", mistake NAME" with a
 /// mistake, ", blinn-phong" for that model, ", light tint" for the light's highlight colour), for

@@ -38,7 +38,7 @@ class RenderTarget {
 
     VkRenderPass render_pass() const { return render_pass_.get(); }
     /// The same pass with the depth attachment neither cleared nor stored, for frames drawn
-    /// without a depth test (SceneRenderer::set_depth_free_pass); compatible with render_pass().
+    /// without a depth test (SceneRenderer::set_shortcuts); compatible with render_pass().
     VkRenderPass depth_free_pass() const { return depth_free_pass_.get(); }
     /// depth_free_pass() that keeps the colour image as the previous frame left it (no clear), for
     /// a frame whose object covers exactly the pixels the previous frame's did.

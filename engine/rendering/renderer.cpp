@@ -59,24 +59,6 @@ MeshBounds mesh_bounds(const Mesh& mesh) {
     return {glm::dvec3(lo), glm::dvec3(hi)};
 }
 
-bool single_coverage(const SceneParams& params) {
-    // A convex polyhedron seen from outside shows each pixel one front face (the rasteriser's
-    // fill rule splits shared edges); from inside, none. Clipping keeps it convex. Affine maps
-    // keep it convex too, but float rounding of a badly scaled or distant one could dent it.
-    const MeshKind kind = params.mesh.kind;
-    if (params.two_sided ||
-        (kind != MeshKind::kCube && kind != MeshKind::kSphere && kind != MeshKind::kPlane)) {
-        return false;
-    }
-    const glm::dvec3 s = glm::abs(params.transform.scale);
-    const double smallest = std::min({s.x, s.y, s.z});
-    const double largest = std::max({s.x, s.y, s.z});
-    if (!(smallest > 0.0) || largest > 1e3 * smallest) {
-        return false;
-    }
-    return glm::length(params.camera.eye - params.transform.translate) <= 1e3 * largest;
-}
-
 Result<SceneRenderer> SceneRenderer::create(const Context& context, VkRenderPass render_pass,
                                             uint32_t frames_in_flight, MeshLoader loader,
                                             VkPipelineCache cache) {
@@ -276,14 +258,10 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     if (draws_specular_ && params.terms.specular) {
         object_key.terms |= kTermSpecular;  // a material's Ks where the scene's specular is 0
     }
-    object_key.flat_lighting = object_key.program == Program::kPhong &&
-                               flat_lighting_pays(object_triangles_, flat_lighting_max_);
+    object_key.flat_lighting = flat_inputs(shortcuts_, object_key.program, object_triangles_);
     object_key.probe = probe_output_;
-    // The lamp and the object can overlap: with the lamp drawn, depth is tested; the overlays are
-    // depth tested against the object.
     const bool lamp = lamp_in_view(frame_);
-    object_key.depth_test = depth_free_pass_ == VK_NULL_HANDLE || always_depth_ || lamp ||
-                            !single_coverage_ || params.overlays.any();
+    object_key.depth_test = !depth_free(shortcuts_, single_coverage_, lamp, params.overlays.any());
     auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());
@@ -319,26 +297,17 @@ void SceneRenderer::note_variant(const PipelineKey& key) {
     variants_used_.push_back(key);
 }
 
-bool RecordedPass::operator==(const RecordedPass& o) const {
-    // DrawConstants are plain values with zeroed padding: equal bytes are equal push constants.
-    return framebuffer == o.framebuffer && x == o.x && y == o.y && width == o.width &&
-           height == o.height && clear == o.clear && object_pipeline == o.object_pipeline &&
-           object_vertices == o.object_vertices && object_indices == o.object_indices &&
-           object_index_count == o.object_index_count && object_index_type == o.object_index_type &&
-           object_draws == o.object_draws && object_draw_count == o.object_draw_count &&
-           object_draws_version == o.object_draws_version && lamp_pipeline == o.lamp_pipeline &&
-           overlays == o.overlays && depth == o.depth && keep_colour == o.keep_colour &&
-           std::memcmp(&object, &o.object, sizeof(object)) == 0 &&
-           std::memcmp(&lamp, &o.lamp, sizeof(lamp)) == 0;
-}
-
-bool RecordedPass::same_coverage(const RecordedPass& o) const {
-    return framebuffer == o.framebuffer && x == o.x && y == o.y && width == o.width &&
-           height == o.height && clear == o.clear && object_vertices == o.object_vertices &&
-           object_indices == o.object_indices && object_index_count == o.object_index_count &&
-           object_index_type == o.object_index_type && object_draw_count == o.object_draw_count &&
-           object_draws_version == o.object_draws_version &&
-           std::memcmp(&object.model, &o.object.model, sizeof(object.model)) == 0;
+void SceneRenderer::set_shortcuts(const Shortcuts& shortcuts, VkRenderPass depth_free_pass,
+                                  VkRenderPass kept_colour_pass) {
+    shortcuts_ = shortcuts;
+    depth_free_pass_ = depth_free_pass;
+    kept_colour_pass_ = kept_colour_pass;
+    if (depth_free_pass == VK_NULL_HANDLE) {
+        shortcuts_.depth_free = false;  // no pass to draw a depth-free frame in
+    }
+    if (kept_colour_pass == VK_NULL_HANDLE) {
+        shortcuts_.keep_colour = false;
+    }
 }
 
 RecordedPass SceneRenderer::pass_for(VkFramebuffer framebuffer, VkExtent2D extent) const {

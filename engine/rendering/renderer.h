@@ -7,7 +7,8 @@
 // which is all that recording reads. It builds only what a scene uses — the pipeline of its shading
 // mode and terms, the lamp pipeline only once the lamp is in view — and counts what it built and
 // drew. Per-frame data that depends on t lives in the uniform buffer, so a caller can keep a
-// recorded command buffer and submit it again while only the uniforms change (see RecordedPass).
+// recorded command buffer and submit it again while only the uniforms change (RecordedPass).
+// Which throughput shortcuts it takes is set_shortcuts()' (engine/rendering/shortcuts.h).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -23,7 +24,9 @@
 #include "engine/rendering/draw_constants.h"
 #include "engine/rendering/overlay_renderer.h"
 #include "engine/rendering/pipelines.h"
+#include "engine/rendering/recorded_pass.h"
 #include "engine/rendering/shader_interface.h"
+#include "engine/rendering/shortcuts.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/scene_params.h"
 
@@ -42,51 +45,6 @@ struct RenderCounters {
     uint64_t uniform_updates = 0;  ///< per-frame uniform writes (one per frame rendered)
 };
 
-/// One draw of the object: an index range and its material's index in the frame uniforms.
-struct ObjectDraw {
-    uint32_t first_index = 0;
-    uint32_t index_count = 0;
-    uint32_t material = 0;
-};
-
-/// Everything a recorded render pass holds besides the per-frame uniforms. Two frames with equal
-/// RecordedPass values record the same commands, so a command buffer recorded for the first can be
-/// submitted again for the second: only the uniform buffer (camera, lights, materials) is
-/// rewritten.
-struct RecordedPass {
-    VkFramebuffer framebuffer = VK_NULL_HANDLE;
-    int32_t x = 0;  ///< the viewport's corner in the framebuffer (the viewer's view region)
-    int32_t y = 0;
-    uint32_t width = 0;
-    uint32_t height = 0;
-    glm::vec4 clear{0.0f};
-    VkPipeline object_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: only the clear
-    VkBuffer object_vertices = VK_NULL_HANDLE;
-    VkBuffer object_indices = VK_NULL_HANDLE;
-    uint32_t object_index_count = 0;
-    VkIndexType object_index_type = VK_INDEX_TYPE_UINT32;
-    DrawConstants object{};  ///< the object's transform; each draw sets its material index
-    /// The object's draws, one per material part: the renderer's array, valid until its next
-    /// prepare(); `object_draws_version` changes whenever their contents do.
-    const ObjectDraw* object_draws = nullptr;
-    uint32_t object_draw_count = 0;
-    uint64_t object_draws_version = 0;
-    VkPipeline lamp_pipeline = VK_NULL_HANDLE;  ///< VK_NULL_HANDLE: the lamp is not drawn
-    DrawConstants lamp{};
-    OverlayPass overlays{};  ///< the wireframe and normal lines (none: pipeline VK_NULL_HANDLE)
-    /// false: the object is drawn without a depth test, in the depth-free twin of the pass.
-    bool depth = true;
-    /// With depth false: the colour image is kept as the previous frame left it, not cleared (the
-    /// caller knows that frame covered the same pixels; OffscreenRenderer::submit).
-    bool keep_colour = false;
-
-    bool operator==(const RecordedPass& other) const;
-    /// Whether the two passes draw the object over exactly the same pixels on the same background,
-    /// given the same scene parameters (which the caller compares, by params_version): the same
-    /// target region, clear colour, mesh, draws and model matrix.
-    bool same_coverage(const RecordedPass& other) const;
-};
-
 /// Whether the frame draws the lamp (not too near the eye: lamp_too_near, lighting.h) and any part
 /// of its cube can be inside the view frustum (a conservative test).
 bool lamp_in_view(const FrameDesc& frame);
@@ -98,13 +56,6 @@ struct MeshBounds {
 };
 /// The box around `mesh`'s vertices (zero for a mesh without any).
 MeshBounds mesh_bounds(const Mesh& mesh);
-
-/// Whether the object of `params` covers every pixel at most once with front faces, so that it can
-/// be drawn without a depth test to the same image: a convex procedural mesh (cube, sphere, plane)
-/// drawn one-sided (back faces culled), under a transform that keeps it convex in float (each
-/// scale within 1e3 of the others and nonzero, the object within 1e3 of its size from the eye).
-/// Only for the object alone: a lamp in view needs the depth test.
-bool single_coverage(const SceneParams& params);
 
 /// A generated mesh (sphere, torus, teapot) whose vertices and indices exceed the device's
 /// largest heap, or whose making would need more host memory than is available, is bad input
@@ -157,21 +108,15 @@ class SceneRenderer {
     size_t triangle_count() const { return object_triangles_; }
     /// Changes whenever prepare() is given parameters unequal to the last ones (t aside).
     uint64_t params_version() const { return params_version_; }
-    /// Phong meshes of at most this many triangles get the flat-lighting pipeline
-    /// (flat_lighting_pays); tests set 0 or SIZE_MAX to render both ways. Takes effect at the next
-    /// prepare().
-    void set_flat_lighting_max_triangles(size_t triangles) { flat_lighting_max_ = triangles; }
-    /// A pass compatible with the one given to create() whose depth attachment is neither cleared
-    /// nor stored (RenderTarget::depth_free_pass). With it, record_pass() draws a frame whose
-    /// object is single_coverage() and has no lamp in view without a depth test, and saves the
-    /// depth clear; without it (the viewer, the compare views) every frame tests depth.
-    /// `always_depth`: tests render both ways. Takes effect at the next prepare().
-    /// `kept_pass`: the same with the colour loaded instead of cleared (RecordedPass::keep_colour).
-    void set_depth_free_pass(VkRenderPass pass, VkRenderPass kept_pass, bool always_depth = false) {
-        depth_free_pass_ = pass;
-        kept_colour_pass_ = kept_pass;
-        always_depth_ = always_depth;
-    }
+    /// The throughput shortcuts this renderer takes (engine/rendering/shortcuts.h: flat inputs and
+    /// depth-free; kept colour is the caller's, through record_pass). Depth-free frames need
+    /// `depth_free_pass`, a pass compatible with the one given to create() whose depth attachment
+    /// is neither cleared nor stored (RenderTarget::depth_free_pass), and kept-colour ones
+    /// `kept_colour_pass`, the same with the colour loaded; without them (the viewer, the compare
+    /// views) every frame tests depth. Takes effect at the next prepare().
+    void set_shortcuts(const Shortcuts& shortcuts, VkRenderPass depth_free_pass = VK_NULL_HANDLE,
+                       VkRenderPass kept_colour_pass = VK_NULL_HANDLE);
+    const Shortcuts& shortcuts() const { return shortcuts_; }
     /// The object is drawn with its probe variant writing `output` (kNone: its colour, as always);
     /// only into an RGBA32F target (engine/rendering/probe_readback.h). Takes effect at the next
     /// prepare().
@@ -224,10 +169,9 @@ class SceneRenderer {
     std::vector<ObjectDraw> object_draws_;
     uint64_t object_draws_version_ = 0;
     bool draws_specular_ = false;  // some draw has a specular strength above 0
-    size_t flat_lighting_max_ = kFlatLightingMaxTriangles;
+    Shortcuts shortcuts_;          // none until set_shortcuts()
     VkRenderPass depth_free_pass_ = VK_NULL_HANDLE;
     VkRenderPass kept_colour_pass_ = VK_NULL_HANDLE;
-    bool always_depth_ = false;
     ProbeOutput probe_output_ = ProbeOutput::kNone;
     bool single_coverage_ = false;  // single_coverage(*validated_)
     uint64_t params_version_ = 0;

@@ -61,6 +61,9 @@ class CompareView {
                           const ViewSettings& settings, bool srgb);
 
     const SceneRenderer& scene() const { return renderer_; }
+    /// The throughput shortcuts its scene renderer takes (SceneRenderer::set_shortcuts; its scene
+    /// pass has no depth-free twin, so of them only the flat inputs apply).
+    void set_shortcuts(const Shortcuts& shortcuts) { renderer_.set_shortcuts(shortcuts); }
     /// Float images made so far (each colour + depth pair counts once), for tests and --verbose.
     uint64_t targets_created() const { return targets_created_; }
 

@@ -16,6 +16,7 @@ Result<ViewPass> ViewPass::create(const Context& context, const OffscreenRendere
         return std::unexpected(view.error());
     }
     p.view_ = std::move(*view);
+    p.view_.set_shortcuts(renderer.shortcuts());  // the shortcuts the renderer's owner chose
     p.settings_ = settings;
     p.srgb_ = srgb;
     return p;

@@ -35,7 +35,22 @@ engine::OffscreenRenderer make_renderer(uint32_t frames_in_flight = 2) {
     auto r = engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba8Unorm,
                                                64, 48, frames_in_flight);
     EXPECT_TRUE(r.has_value()) << (r ? "" : r.error().message);
+    r->set_shortcuts(engine::Shortcuts::all());  // as the capture renders
     return std::move(*r);
+}
+
+/// Every shortcut on, but the flat inputs up to `max_triangles` only.
+engine::Shortcuts flat_inputs_up_to(size_t max_triangles) {
+    engine::Shortcuts s = engine::Shortcuts::all();
+    s.flat_inputs_max_triangles = max_triangles;
+    return s;
+}
+
+/// Every shortcut on but the depth-free pass (and so the kept colour).
+engine::Shortcuts with_depth() {
+    engine::Shortcuts s = engine::Shortcuts::all();
+    s.depth_free = false;
+    return s;
 }
 
 /// Renders `frames` frames at t = k / fps, two in flight, the way a capture does.
@@ -212,9 +227,9 @@ TEST_P(FlatLighting, DrawsTheSameImageAsTheBlocks) {
     engine::OffscreenRenderer flat;
     engine::OffscreenRenderer blocks;
     expect_same_bits(
-        params, [](engine::OffscreenRenderer& r) { r.set_flat_lighting_max_triangles(SIZE_MAX); },
-        [](engine::OffscreenRenderer& r) { r.set_flat_lighting_max_triangles(0); }, GetParam().name,
-        &flat, &blocks);
+        params, [](engine::OffscreenRenderer& r) { r.set_shortcuts(flat_inputs_up_to(SIZE_MAX)); },
+        [](engine::OffscreenRenderer& r) { r.set_shortcuts(flat_inputs_up_to(0)); },
+        GetParam().name, &flat, &blocks);
     EXPECT_TRUE(flat.scene().variants_used()[0].flat_lighting);
     EXPECT_FALSE(blocks.scene().variants_used()[0].flat_lighting);
 }
@@ -307,8 +322,8 @@ TEST_P(DepthFree, DrawsTheSameImageAsWithDepth) {
     engine::OffscreenRenderer free;
     engine::OffscreenRenderer tested;
     expect_same_bits(
-        params, [](engine::OffscreenRenderer& r) { r.set_always_depth(false); },
-        [](engine::OffscreenRenderer& r) { r.set_always_depth(true); }, GetParam().name, &free,
+        params, [](engine::OffscreenRenderer& r) { r.set_shortcuts(engine::Shortcuts::all()); },
+        [](engine::OffscreenRenderer& r) { r.set_shortcuts(with_depth()); }, GetParam().name, &free,
         &tested);
     EXPECT_FALSE(free.scene().variants_used()[0].depth_test) << GetParam().name;
     EXPECT_TRUE(tested.scene().variants_used()[0].depth_test);

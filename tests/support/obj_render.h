@@ -18,7 +18,8 @@
 namespace vkshade_test {
 
 /// Renders `params` to RGBA32F with the app's mesh loader; an empty image (and a test failure)
-/// when loading or rendering fails. `flat_max`: the scene renderer's flat-lighting limit.
+/// when loading or rendering fails. `flat_max`: the flat-inputs shortcut's limit
+/// (the other shortcuts on, as in a capture).
 inline engine::ImageRgba32f render_with_loader(
     const engine::SceneParams& params, size_t flat_max = engine::kFlatLightingMaxTriangles) {
     auto loader = app::make_mesh_loader(params.mesh);
@@ -33,7 +34,9 @@ inline engine::ImageRgba32f render_with_loader(
     if (!renderer) {
         return {};
     }
-    renderer->set_flat_lighting_max_triangles(flat_max);
+    engine::Shortcuts shortcuts = engine::Shortcuts::all();  // as the capture renders
+    shortcuts.flat_inputs_max_triangles = flat_max;
+    renderer->set_shortcuts(shortcuts);
     auto image = renderer->render_rgba32f(params);
     EXPECT_TRUE(image.has_value()) << image.error().message;
     return image ? std::move(*image) : engine::ImageRgba32f{};
