@@ -155,7 +155,7 @@ endif()
 vkshade_test_executable(vkshade_cli_tests BINARY OUTPUT cli_test_output TIMEOUT 300
   LABEL cli
   SOURCES cli/test_cli.cpp cli/test_headless_libraries.cpp cli/test_unix_conventions.cpp
-          cli/test_overlays_cli.cpp
+          cli/test_overlays_cli.cpp cli/test_shortcuts_cli.cpp
   LIBS vkshade_test_support vkshade_app stb_headers
   DEFINES VKSHADE_PROJECT_VERSION="${PROJECT_VERSION}" VKSHADE_SOURCE_IS_CHECKOUT=${VKSHADE_SOURCE_IS_CHECKOUT})
 

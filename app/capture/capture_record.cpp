@@ -264,6 +264,7 @@ engine::Result<void> write_capture_json(const Options& options, const engine::Co
                     {"frames_per_s", outcome.wall_s > 0.0 ? frames / outcome.wall_s : 0.0},
                     {"format", format_name(options.format)},
                     {"gpu_time_every", options.gpu_time_every},
+                    {"shortcuts", options.shortcuts},
                     {"encoder_threads", encode.threads},
                     {"encode_busy_s", encode.busy_s},
                     {"peak_rss_mib", peak_rss_mib()}});

@@ -146,6 +146,15 @@ Result<void> set_vsync(const std::string& flag, const std::string& text, Options
     return {};
 }
 
+Result<void> set_shortcuts(const std::string& flag, const std::string& text, Options& o) {
+    const std::string name = lower(text);
+    if (name != "on" && name != "off") {
+        return engine::invalid_input(flag + ": expected on or off, got '" + text + "'");
+    }
+    o.shortcuts = name == "on";
+    return {};
+}
+
 Result<void> set_present(const std::string& flag, const std::string& text, Options& o) {
     const std::string name = lower(text);
     if (name == "auto") {

@@ -50,6 +50,7 @@ engine::Result<void> set_video(const std::string& flag, const std::string& text,
 Setter fraction_in(float engine::view::ViewSettings::*field, double min, double max,
                    bool min_allowed);
 engine::Result<void> set_vsync(const std::string& flag, const std::string& text, Options& o);
+engine::Result<void> set_shortcuts(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_present(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_mesh(const std::string& flag, const std::string& text, Options& o);
 engine::Result<void> set_torus_radii(const std::string& flag, const std::string& text, Options& o);

@@ -151,6 +151,11 @@ FlagGroup output_flags() {
          "GPU ms (timestamps around the render pass) in the first N frames and frames 0, N, "
          "2N, ... only: timestamps cost lavapipe ~0.1 ms a frame; 1 times every frame",
          std::to_string(d.gpu_time_every), set_gpu_time_every},
+        {"--shortcuts", "on|off",
+         "capture: draw with the throughput shortcuts (flat inputs, depth-free and kept-colour "
+         "frames, re-submitted commands: the same bytes, less work) or every frame the plain "
+         "way, to measure them",
+         "on", set_shortcuts},
         {"--view", "single|split|diff|pair|terms",
          "what each frame shows, as the viewer's views: one shading, Phong | Gouraud split at a "
          "line, |Phong - Gouraud| as a heat map with its scale, or whole Phong and Gouraud "

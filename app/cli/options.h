@@ -74,6 +74,9 @@ struct Options {
     engine::view::ViewSettings view;
     /// --video FILE (.mp4, .webm or .gif): the capture's frames piped into ffmpeg as well
     std::filesystem::path video;
+    /// --shortcuts on|off: a capture draws with the throughput shortcuts (the same bytes, less
+    /// work; engine/rendering/shortcuts.h) or every frame the plain way
+    bool shortcuts = true;
 };
 
 /// Parses argv (argv[0] is the program name). Every numeric value is checked for syntax, finiteness
