@@ -141,6 +141,7 @@ vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
     gpu/test_overlays.cpp
     gpu/test_shading_axes.cpp
     gpu/test_terms_reference.cpp
+    gpu/test_frame_slot.cpp
   LIBS vkshade_app stb_headers
   DEFINES VKSHADE_BEFORE_MISTAKES="${CMAKE_CURRENT_SOURCE_DIR}/gpu/before_mistakes")
 

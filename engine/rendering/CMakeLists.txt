@@ -6,6 +6,7 @@ add_library(vkshade_rendering STATIC
   renderer.cpp
   draw_constants.cpp
   overlay_renderer.cpp
+  frame_slot.cpp
   offscreen.cpp
   probe_readback.cpp)
 target_link_libraries(vkshade_rendering

@@ -1,26 +1,15 @@
 // engine/rendering/offscreen.cpp — frame slots, submission, fences, timestamps and read-back.
 #include "engine/rendering/offscreen.h"
 
-#include <chrono>
 #include <cstdint>
 #include <cstring>
-
-#include "engine/core/commands.h"
 
 namespace engine {
 
 namespace {
 
-double now_ms() {
-    using Clock = std::chrono::steady_clock;
-    return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
-}
-
 // Before the render pass, after it, after the read-back copy.
 constexpr uint32_t kTimestamps = 3;
-
-// Bounded, so a lost device ends with an error instead of a hang.
-constexpr uint64_t kFenceTimeoutNs = 60ull * 1000 * 1000 * 1000;
 
 }  // namespace
 
@@ -82,25 +71,13 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const Context& context, Colo
 }
 
 Result<void> OffscreenRenderer::create_slot(VkDeviceSize readback_bytes) {
-    slots_.emplace_back();  // owned from here: its command buffers are freed by the destructor
+    auto frame = FrameSlot::create(*context_, 2, kTimestamps);
+    if (!frame) {
+        return std::unexpected(frame.error());
+    }
+    slots_.emplace_back();
     Slot& s = slots_.back();
-    for (Recording& r : s.recordings) {
-        auto cmd = allocate_command_buffer(*context_);
-        if (!cmd) {
-            return std::unexpected(cmd.error());
-        }
-        r.cmd = *cmd;
-    }
-    auto fence = create_fence(context_->device(), /*signaled=*/false);
-    if (!fence) {
-        return std::unexpected(fence.error());
-    }
-    s.fence = std::move(*fence);
-    auto queries = TimestampQueries::create(*context_, kTimestamps);
-    if (!queries) {
-        return std::unexpected(queries.error());
-    }
-    s.queries = std::move(*queries);
+    s.frame = std::move(*frame);
     if (readback_bytes > 0) {
         auto readback = Buffer::create(*context_, readback_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                        MemoryUse::kReadback);
@@ -117,29 +94,23 @@ OffscreenRenderer::~OffscreenRenderer() {
         return;  // moved from (the defaulted move leaves context_ set, but slots_ empty)
     }
     // Everything this renderer submitted must finish before its buffers, images and command
-    // buffers go: also work whose vkQueueSubmit reported an error (after VK_ERROR_DEVICE_LOST
-    // the submission may still run), which no slot's fence would cover. A lost device returns
-    // from the wait in finite time; its result changes nothing here, in teardown.
+    // buffers (the slots', freed with slots_ after this) go: also work whose vkQueueSubmit
+    // reported an error (after VK_ERROR_DEVICE_LOST the submission may still run), which no
+    // slot's fence would cover. A lost device returns from the wait in finite time; its result
+    // changes nothing here, in teardown.
     (void)vkQueueWaitIdle(context_->queue());
-    for (Slot& s : slots_) {
-        for (Recording& r : s.recordings) {
-            if (r.cmd != VK_NULL_HANDLE) {
-                vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &r.cmd);
-            }
-        }
-    }
 }
 
 Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
                                            FrameContent content, GpuTime gpu) {
     const uint32_t index = next_slot_;
     Slot& s = slots_[index];
-    if (s.pending) {
+    if (s.frame.pending()) {
         if (auto waited = wait(index); !waited) {
             return std::unexpected(waited.error());
         }
     }
-    const bool timed = gpu == GpuTime::kMeasure && static_cast<bool>(s.queries);
+    const bool timed = gpu == GpuTime::kMeasure && s.frame.can_time();
     Recording& rec = s.recordings[timed ? 1 : 0];
     std::optional<std::pair<RecordedPass, uint64_t>> coverage;  // this frame's, when eligible
     if (frame_pass_ != nullptr) {
@@ -180,22 +151,10 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
         }
         scene_.update_uniforms(index);
     }
-    VkCommandBuffer cmd = rec.cmd;
-    VkFence fence = s.fence.get();
-    if (VkResult res = vkResetFences(context_->device(), 1, &fence); res != VK_SUCCESS) {
-        return vk_fail("vkResetFences (frame)", res);
+    if (auto submitted = s.frame.submit(context_->queue(), timed ? 1 : 0); !submitted) {
+        coverage_.reset();  // what the colour image holds may be unknown: the next frame clears
+        return std::unexpected(submitted.error());
     }
-    VkSubmitInfo submit{};
-    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd;
-    s.submitted_ms = now_ms();
-    if (VkResult res = vkQueueSubmit(context_->queue(), 1, &submit, fence); res != VK_SUCCESS) {
-        coverage_.reset();  // what the colour image holds is unknown: the next frame clears
-        return vk_fail("vkQueueSubmit (frame)", res);
-    }
-    s.pending = true;
-    s.timed = timed;
     if (rec.recorded && rec.recorded->keep_colour) {
         ++counters_.colour_kept_frames;
     }
@@ -208,42 +167,25 @@ Result<uint32_t> OffscreenRenderer::submit(const SceneParams& params, double t,
 template <typename Draw>
 Result<void> OffscreenRenderer::record_slot(uint32_t index, bool timed, Draw&& draw) {
     Slot& s = slots_[index];
-    Recording& rec = s.recordings[timed ? 1 : 0];
-    rec.recorded.reset();
-    VkCommandBuffer cmd = rec.cmd;
-    if (VkResult res = vkResetCommandBuffer(cmd, 0); res != VK_SUCCESS) {
-        return vk_fail("vkResetCommandBuffer", res);
-    }
+    const uint32_t buffer = timed ? 1 : 0;
+    s.recordings[buffer].recorded.reset();
     // Not ONE_TIME_SUBMIT: the buffer is submitted again for every frame with the same pass.
-    VkCommandBufferBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-    if (VkResult res = vkBeginCommandBuffer(cmd, &begin); res != VK_SUCCESS) {
-        return vk_fail("vkBeginCommandBuffer", res);
-    }
     // GPU time brackets the render pass alone (clear, draws, store); the read-back copy has its
     // own pair, so a frame's "GPU ms" means the same with and without read-back.
-    const TimestampQueries* queries = timed ? &s.queries : nullptr;
-    if (queries != nullptr) {
-        queries->record_reset(cmd);
-        queries->record_write(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0);
+    auto cmd = s.frame.begin(buffer, 0, timed);
+    if (!cmd) {
+        return std::unexpected(cmd.error());
     }
-    if (auto drawn = draw(cmd); !drawn) {
-        return drawn;  // the slot holds no recording (rec.recorded was reset)
+    if (auto drawn = draw(*cmd); !drawn) {
+        return drawn;  // the slot holds no recording (its pass was reset)
     }
-    if (queries != nullptr) {
-        queries->record_write(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 1);
-    }
+    s.frame.record_time(buffer, 1);
     if (s.readback) {
-        target_.record_copy_to(cmd, s.readback);
-        if (queries != nullptr) {
-            queries->record_write(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 2);
-        }
+        target_.record_copy_to(*cmd, s.readback);
+        s.frame.record_time(buffer, 2);
     }
-    if (queries != nullptr) {
-        queries->record_copy(cmd, s.readback ? 3 : 2);
-    }
-    if (VkResult res = vkEndCommandBuffer(cmd); res != VK_SUCCESS) {
-        return vk_fail("vkEndCommandBuffer", res);
+    if (auto ended = s.frame.end(buffer, s.readback ? 3 : 2); !ended) {
+        return ended;
     }
     ++counters_.command_buffers_recorded;
     return {};
@@ -251,21 +193,12 @@ Result<void> OffscreenRenderer::record_slot(uint32_t index, bool timed, Draw&& d
 
 Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
     Slot& s = slots_[index];
-    if (!s.pending) {
-        return fail(Error::Kind::kVulkan, "wait() on a frame slot that was not submitted");
-    }
-    VkFence fence = s.fence.get();
-    const VkResult res = vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
-    s.pending = false;
-    if (res == VK_TIMEOUT) {
-        return fail(Error::Kind::kVulkan, "a frame did not finish within 60 s (vkWaitForFences)",
-                    res);
-    }
-    if (res != VK_SUCCESS) {
-        return vk_fail("vkWaitForFences (frame)", res);
+    auto latency = s.frame.wait();
+    if (!latency) {
+        return std::unexpected(latency.error());
     }
     FrameTiming timing;
-    timing.latency_ms = now_ms() - s.submitted_ms;
+    timing.latency_ms = *latency;
     if (auto stamps = read_timestamps(s, timing); !stamps) {
         return std::unexpected(stamps.error());
     }
@@ -273,10 +206,7 @@ Result<FrameTiming> OffscreenRenderer::wait(uint32_t index) {
 }
 
 Result<void> OffscreenRenderer::read_timestamps(const Slot& s, FrameTiming& timing) const {
-    if (!s.timed) {
-        return {};
-    }
-    auto gpu = s.queries.ms_between(0, 1);
+    auto gpu = s.frame.gpu_ms(0, 1);
     if (!gpu) {
         return std::unexpected(gpu.error());
     }
@@ -284,7 +214,7 @@ Result<void> OffscreenRenderer::read_timestamps(const Slot& s, FrameTiming& timi
         timing.gpu_ms = **gpu;
     }
     if (s.readback) {
-        auto copy = s.queries.ms_between(1, 2);
+        auto copy = s.frame.gpu_ms(1, 2);
         if (!copy) {
             return std::unexpected(copy.error());
         }

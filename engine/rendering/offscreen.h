@@ -1,9 +1,10 @@
 // engine/rendering/offscreen.h — headless rendering: frames in flight into one offscreen target,
 // read back.
 //
-// Each frame slot has its own command buffer, fence, read-back buffer and timestamp queries, so a
-// capture can record and submit frame k+1 while frame k is being read back and encoded. The colour
-// and depth attachments are shared; the render pass's external dependencies order the frames.
+// Each frame slot (a FrameSlot, frame_slot.h: command buffers, fence, timestamp queries) has its
+// own read-back buffer, so a capture can record and submit frame k+1 while frame k is being read
+// back and encoded. The colour and depth attachments are shared; the render pass's external
+// dependencies order the frames.
 // A slot keeps its recorded command buffer and submits it again while the frame's RecordedPass is
 // unchanged: a steady frame only rewrites its uniform buffer and creates no Vulkan object.
 #pragma once
@@ -19,9 +20,8 @@
 #include "engine/core/buffer.h"
 #include "engine/core/context.h"
 #include "engine/core/error.h"
-#include "engine/core/handle.h"
-#include "engine/core/timestamps.h"
 #include "engine/image/image.h"
+#include "engine/rendering/frame_slot.h"
 #include "engine/rendering/render_target.h"
 #include "engine/rendering/renderer.h"
 
@@ -137,21 +137,16 @@ class OffscreenRenderer {
     const OffscreenCounters& counters() const { return counters_; }
 
   private:
-    /// A command buffer and the pass it holds, once recorded.
+    /// The pass a slot's command buffer holds, once recorded.
     struct Recording {
-        VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool in the destructor
         std::optional<RecordedPass> recorded;
     };
     struct Slot {
-        /// [0] without timestamps, [1] with: a capture that times every Nth frame alternates
-        /// between two recordings instead of re-recording one.
+        /// Command buffer [0] records without timestamps, [1] with: a capture that times every
+        /// Nth frame alternates between two recordings instead of re-recording one.
+        FrameSlot frame;  // three timestamps: before, after the render pass, after the copy
         std::array<Recording, 2> recordings;
-        FenceHandle fence;
-        TimestampQueries queries;  // empty where the queue has no timestamps
-        Buffer readback;           // empty with ReadBack::kNone
-        bool pending = false;      // submitted, not yet waited for
-        bool timed = false;        // the pending frame writes timestamps
-        double submitted_ms = 0.0;
+        Buffer readback;  // empty with ReadBack::kNone
     };
     template <typename Draw>
     Result<void> record_slot(uint32_t index, bool timed, Draw&& draw);
