@@ -1,5 +1,5 @@
-// app/viewer/frame_data.h — what one frame in flight owns: its command buffer, the fence its
-// submission signals, the semaphore acquire signals and its timestamp queries.
+// app/viewer/frame_data.h — what one frame in flight owns: a FrameSlot (its command buffer, the
+// fence its submission signals, its start and end timestamps) and the semaphore acquire signals.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -7,19 +7,17 @@
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
+#include "engine/rendering/frame_slot.h"
 
 namespace viewer {
 
 struct FrameData {
-    VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed by ~FrameLoop
-    engine::FenceHandle fence;
+    engine::FrameSlot slot;  // one command buffer, recorded anew every frame; timestamps 0 and 1
     engine::SemaphoreHandle image_ready;
-    engine::QueryPoolHandle queries;  // start and end timestamps
-    bool in_flight = false;           // submitted, not yet waited for (its fence will signal)
-    bool timestamps_pending = false;  // written by a frame whose times were not read yet
+    bool gpu_time_unread = false;  // submitted; its GPU time not yet read (once a frame)
 };
 
-/// Allocates `f`'s command buffer and creates its fence (unsignalled), semaphore and queries.
+/// Creates `f`'s slot (command buffer, unsignalled fence, timestamps) and semaphore.
 engine::Result<void> create_frame_data(const engine::Context& context, FrameData& f);
 
 }  // namespace viewer

@@ -47,11 +47,6 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context,
         }
         (copy_after ? loop.copy_render_pass_ : loop.render_pass_) = std::move(*pass);
     }
-    for (FrameData& f : loop.frames_) {
-        if (auto r = create_frame_data(context, f); !r) {
-            return std::unexpected(r.error());
-        }
-    }
     auto idle_fence = engine::create_fence(context.device(), /*signaled=*/false);
     if (!idle_fence) {
         return std::unexpected(idle_fence.error());
@@ -59,6 +54,13 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context,
     loop.idle_fence_ = std::move(*idle_fence);
     if (auto made = loop.recreate(extent); !made) {
         return std::unexpected(made.error());
+    }
+    // After the window images: their memory is the first the viewer allocates (a failure to
+    // import MIT-SHM memory then names the images, tests/viewer/test_viewer_faults.cpp).
+    for (FrameData& f : loop.frames_) {
+        if (auto r = create_frame_data(context, f); !r) {
+            return std::unexpected(r.error());
+        }
     }
     return loop;
 }
@@ -83,12 +85,9 @@ FrameLoop::FrameLoop(FrameLoop&& other) noexcept
 
 FrameLoop::~FrameLoop() {
     if (context_ != nullptr) {
-        (void)wait_idle();  // teardown: a lost device has nothing left to wait for
-        for (FrameData& f : frames_) {
-            if (f.cmd != VK_NULL_HANDLE) {
-                vkFreeCommandBuffers(context_->device(), context_->command_pool(), 1, &f.cmd);
-            }
-        }
+        // Teardown: a lost device has nothing left to wait for. The frames' command buffers are
+        // freed after this, with frames_.
+        (void)wait_idle();
     }
 }
 
@@ -132,8 +131,8 @@ engine::Result<void> FrameLoop::wait_queue_idle() {
         }
         return {};
     }
-    const bool any_in_flight =
-        std::any_of(frames_.begin(), frames_.end(), [](const FrameData& f) { return f.in_flight; });
+    const bool any_in_flight = std::any_of(frames_.begin(), frames_.end(),
+                                           [](const FrameData& f) { return f.slot.pending(); });
     if (!any_in_flight && !idle_pending_) {
         return {};  // nothing submitted since the last wait (uploads wait for themselves)
     }
@@ -159,7 +158,7 @@ engine::Result<void> FrameLoop::wait_queue_idle() {
         return engine::vk_fail("vkResetFences", r);
     }
     for (FrameData& f : frames_) {
-        f.in_flight = false;
+        f.slot.note_finished();
         if (auto read = read_gpu_time(f); !read) {
             return read;
         }
@@ -168,15 +167,15 @@ engine::Result<void> FrameLoop::wait_queue_idle() {
 }
 
 engine::Result<void> FrameLoop::read_gpu_time(FrameData& f) {
-    if (!f.queries || !f.timestamps_pending) {
+    if (!f.gpu_time_unread) {
         return {};
     }
-    auto ms = engine::read_timestamps_ms(*context_, f.queries.get());
+    auto ms = f.slot.gpu_ms(0, 1);
     if (!ms) {
         note_error(ms.error());
         return std::unexpected(ms.error());
     }
-    f.timestamps_pending = false;
+    f.gpu_time_unread = false;
     if (*ms) {
         last_gpu_ms_ = *ms;
         gpu_times_.push_back(**ms);
@@ -252,12 +251,10 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     }
     const uint32_t slot = next_slot_;
     FrameData& f = frames_[slot];
-    if (f.in_flight) {
-        const VkFence fence = f.fence.get();
-        if (auto waited = engine::wait_for_fences(context_->device(), {&fence, 1}); !waited) {
+    if (f.slot.pending()) {
+        if (auto waited = f.slot.wait(); !waited) {
             return std::unexpected(waited.error());
         }
-        f.in_flight = false;
     }
     if (auto read = read_gpu_time(f); !read) {
         return std::unexpected(read.error());
@@ -276,21 +273,14 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
         recreate_pending_ = true;  // draw and present this one, then rebuild
     }
     next_slot_ = (next_slot_ + 1) % kFramesInFlight;
-    frame.cmd = f.cmd;
     frame.extent = extent();
     frame.framebuffer = framebuffers_[frame.image].get();
-    if (VkResult r = vkResetCommandBuffer(f.cmd, 0); r != VK_SUCCESS) {
-        return engine::vk_fail("vkResetCommandBuffer", r);
+    // Every frame writes its start and end timestamps (the viewer's frames do not overlap).
+    auto cmd = f.slot.begin(0, VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, /*timed=*/true);
+    if (!cmd) {
+        return std::unexpected(cmd.error());
     }
-    VkCommandBufferBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    if (VkResult r = vkBeginCommandBuffer(f.cmd, &begin); r != VK_SUCCESS) {
-        return engine::vk_fail("vkBeginCommandBuffer", r);
-    }
-    if (f.queries) {
-        engine::record_timestamp_start(f.cmd, f.queries.get());
-    }
+    frame.cmd = *cmd;
     return std::optional<Frame>(frame);
 }
 
@@ -326,37 +316,23 @@ void FrameLoop::to_present(const Frame& frame) const {
 
 engine::Result<void> FrameLoop::end(const Frame& frame) {
     FrameData& f = frames_[frame.slot];
-    if (f.queries) {
-        engine::record_timestamp_end(f.cmd, f.queries.get());
-    }
-    presenter_->record_end_of_frame(f.cmd);
-    if (VkResult r = vkEndCommandBuffer(f.cmd); r != VK_SUCCESS) {
-        return engine::vk_fail("vkEndCommandBuffer", r);
-    }
-    // Reset only now, right before the submit that signals it again: a frame abandoned after
-    // begin() leaves its fence as it was.
-    const VkFence fence = f.fence.get();
-    if (VkResult r = vkResetFences(context_->device(), 1, &fence); r != VK_SUCCESS) {
-        return engine::vk_fail("vkResetFences", r);
+    f.slot.record_time(0, 1);
+    presenter_->record_end_of_frame(frame.cmd);
+    if (auto ended = f.slot.end(0, 2); !ended) {
+        return ended;
     }
     // What the presenter orders the frame with (a swapchain: acquire's semaphore before, the
     // image's render-finished one after; MIT-SHM: only the fence).
     const SubmitSemaphores sync = presenter_->semaphores(frame.image, f.image_ready.get());
-    const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    VkSubmitInfo submit{};
-    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-    submit.waitSemaphoreCount = sync.wait != VK_NULL_HANDLE ? 1 : 0;
-    submit.pWaitSemaphores = &sync.wait;
-    submit.pWaitDstStageMask = &wait_stage;
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &f.cmd;
-    submit.signalSemaphoreCount = sync.signal != VK_NULL_HANDLE ? 1 : 0;
-    submit.pSignalSemaphores = &sync.signal;
-    if (VkResult r = vkQueueSubmit(context_->queue(), 1, &submit, fence); r != VK_SUCCESS) {
-        return engine::vk_fail("vkQueueSubmit", r);
+    engine::SubmitSync submit;
+    submit.wait = sync.wait;
+    submit.wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    submit.signal = sync.signal;
+    if (auto submitted = f.slot.submit(context_->queue(), 0, submit); !submitted) {
+        return submitted;
     }
-    f.in_flight = true;
-    f.timestamps_pending = static_cast<bool>(f.queries);
+    f.gpu_time_unread = true;
+    const VkFence fence = f.slot.fence();
     auto status = presenter_->present(frame.image, fence);
     if (!status) {
         note_error(status.error());

@@ -4,7 +4,8 @@
 // The window pass draws straight into the presenter's image: colour (cleared to the scene's clear
 // colour) and a depth image of the same size, so the single view's scene, a compare view's
 // composite and ImGui's panel all go into one pass. Each FrameData owns what one frame in flight
-// needs: a command buffer, a fence, the semaphore that acquire may signal and timestamp queries.
+// needs: a FrameSlot (engine/rendering/frame_slot.h: command buffer, fence, timestamp queries, as
+// the offscreen renderer's slots) and the semaphore that acquire may signal.
 // begin() waits for the slot's previous frame, acquires an image and hands back a recording
 // command buffer; end() submits and presents. Every wait is bounded (engine/core/commands.h).
 // Images that are OUT_OF_DATE or SUBOPTIMAL, or whose size no longer matches the window, are made

@@ -1,7 +1,5 @@
-// engine/core/commands.cpp — command buffers, fences, semaphores, timestamp queries, bounded waits.
+// engine/core/commands.cpp — command buffers, fences, semaphores, bounded waits.
 #include "engine/core/commands.h"
-
-#include <array>
 
 namespace engine {
 
@@ -39,21 +37,6 @@ Result<SemaphoreHandle> create_semaphore(VkDevice device) {
     return SemaphoreHandle(device, semaphore);
 }
 
-Result<QueryPoolHandle> create_timestamp_queries(const Context& context, uint32_t count) {
-    if (context.device_info().timestamp_period_ns <= 0.0f) {
-        return QueryPoolHandle{};
-    }
-    VkQueryPoolCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
-    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = count;
-    VkQueryPool pool = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateQueryPool(context.device(), &info, nullptr, &pool); r != VK_SUCCESS) {
-        return vk_fail("vkCreateQueryPool", r);
-    }
-    return QueryPoolHandle(context.device(), pool);
-}
-
 Result<void> wait_for_fences(VkDevice device, std::span<const VkFence> fences, const char* call) {
     if (fences.empty()) {
         return {};
@@ -68,35 +51,6 @@ Result<void> wait_for_fences(VkDevice device, std::span<const VkFence> fences, c
         return vk_fail(call, r);
     }
     return {};
-}
-
-Result<std::optional<double>> read_timestamps_ms(const Context& context, VkQueryPool queries) {
-    std::array<uint64_t, 2> stamps{};
-    const VkResult r =
-        vkGetQueryPoolResults(context.device(), queries, 0, 2, sizeof(stamps), stamps.data(),
-                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
-    // Timestamps are optional (a frame without them has no GPU time); a lost device or exhausted
-    // memory is not.
-    if (r == VK_NOT_READY) {
-        return std::optional<double>{};
-    }
-    if (r != VK_SUCCESS) {
-        return vk_fail("vkGetQueryPoolResults (frame timestamps)", r);
-    }
-    if (stamps[1] < stamps[0]) {
-        return std::optional<double>{};
-    }
-    return std::optional<double>(double(stamps[1] - stamps[0]) *
-                                 double(context.device_info().timestamp_period_ns) * 1e-6);
-}
-
-void record_timestamp_start(VkCommandBuffer cmd, VkQueryPool queries) {
-    vkCmdResetQueryPool(cmd, queries, 0, 2);
-    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
-}
-
-void record_timestamp_end(VkCommandBuffer cmd, VkQueryPool queries) {
-    vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
 }
 
 }  // namespace engine

@@ -4,16 +4,34 @@
 #include <cstring>
 #include <utility>
 
-#include "engine/core/commands.h"
-
 namespace engine {
+
+namespace {
+
+// `count` timestamp queries, or an empty handle where the queue has none.
+Result<QueryPoolHandle> create_pool(const Context& context, uint32_t count) {
+    if (context.device_info().timestamp_period_ns <= 0.0f) {
+        return QueryPoolHandle{};
+    }
+    VkQueryPoolCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = count;
+    VkQueryPool pool = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateQueryPool(context.device(), &info, nullptr, &pool); r != VK_SUCCESS) {
+        return vk_fail("vkCreateQueryPool", r);
+    }
+    return QueryPoolHandle(context.device(), pool);
+}
+
+}  // namespace
 
 Result<TimestampQueries> TimestampQueries::create(const Context& context, uint32_t count) {
     if (count == 0 || count > kMaxCount) {
         return fail(Error::Kind::kVulkan, "TimestampQueries::create: count must be 1 to 4");
     }
     TimestampQueries q;
-    auto pool = create_timestamp_queries(context, count);
+    auto pool = create_pool(context, count);
     if (!pool) {
         return std::unexpected(pool.error());
     }

@@ -4,9 +4,8 @@
 // (vkCmdCopyQueryPoolResults), which the host reads once the frame's fence has signalled, instead
 // of calling vkGetQueryPoolResults: lavapipe (Mesa 22.3, lvp_query.c) begins that with
 // vkDeviceWaitIdle, so reading one frame's times would wait for the next frame in flight as well.
-// Used by the offscreen renderer (engine/rendering/offscreen.cpp), one per frame slot. The
-// viewer's frame loop, whose frames do not overlap, keeps vkGetQueryPoolResults
-// (engine/core/commands.h); docs/bench.md has the measurements behind both choices.
+// One per frame slot (engine/rendering/frame_slot.h), so the offscreen renderer and the viewer's
+// frame loop time their frames the same way; docs/bench.md has the measurements behind it.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -74,7 +74,6 @@ const std::vector<ViewerCase> kViewerCalls = {
     {"vkWaitForFences", 1, kLost},
     {"vkResetFences"},
     {"vkResetCommandBuffer"},
-    {"vkGetQueryPoolResults", 1, kLost},
     {"vkAcquireNextImageKHR", 1, kLost},
     {"vkQueuePresentKHR", 1, kLost},
 };
