@@ -7,6 +7,7 @@ add_library(vkshade_rendering STATIC
   shortcuts.cpp
   draw_constants.cpp
   overlay_renderer.cpp
+  frame_slot.cpp
   offscreen.cpp
   probe_readback.cpp)
 target_link_libraries(vkshade_rendering
