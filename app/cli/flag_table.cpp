@@ -152,9 +152,9 @@ FlagGroup output_flags() {
          "2N, ... only: timestamps cost lavapipe ~0.1 ms a frame; 1 times every frame",
          std::to_string(d.gpu_time_every), set_gpu_time_every},
         {"--shortcuts", "on|off",
-         "capture: draw with the throughput shortcuts (flat inputs, depth-free and kept-colour "
-         "frames, re-submitted commands: the same bytes, less work) or every frame the plain "
-         "way, to measure them",
+         "draw with the throughput shortcuts (flat inputs, depth-free and kept-colour frames, "
+         "re-submitted commands: the same bytes, less work) or every frame the plain way, to "
+         "measure them (the viewer's window takes the flat inputs only)",
          "on", set_shortcuts},
         {"--view", "single|split|diff|pair|terms",
          "what each frame shows, as the viewer's views: one shading, Phong | Gouraud split at a "

@@ -74,8 +74,8 @@ struct Options {
     engine::view::ViewSettings view;
     /// --video FILE (.mp4, .webm or .gif): the capture's frames piped into ffmpeg as well
     std::filesystem::path video;
-    /// --shortcuts on|off: a capture draws with the throughput shortcuts (the same bytes, less
-    /// work; engine/rendering/shortcuts.h) or every frame the plain way
+    /// --shortcuts on|off: a capture and the viewer draw with the throughput shortcuts (the same
+    /// bytes, less work; engine/rendering/shortcuts.h) or every frame the plain way
     bool shortcuts = true;
 };
 

@@ -7,7 +7,8 @@ using engine::view::ViewSettings;
 
 engine::Result<SceneView> SceneView::create(const engine::Context& context,
                                             VkRenderPass window_pass, engine::MeshLoader loader,
-                                            const engine::SceneParams& first) {
+                                            const engine::SceneParams& first,
+                                            const engine::Shortcuts& shortcuts) {
     SceneView v;
     v.context_ = &context;
     v.window_pass_ = window_pass;
@@ -17,8 +18,8 @@ engine::Result<SceneView> SceneView::create(const engine::Context& context,
         return std::unexpected(single.error());
     }
     v.single_ = std::move(*single);
-    // The window's pass has no depth-free twin: of the shortcuts, the flat inputs apply.
-    v.single_.set_shortcuts(engine::Shortcuts::all());
+    v.shortcuts_ = shortcuts;
+    v.single_.set_shortcuts(shortcuts);
     v.applied_ = first;
     return v;
 }
@@ -43,7 +44,7 @@ engine::Result<void> SceneView::sync_compare(bool needed, FrameLoop& loop) {
         return std::unexpected(made.error());
     }
     compare_.emplace(std::move(*made));
-    compare_->set_shortcuts(engine::Shortcuts::all());
+    compare_->set_shortcuts(shortcuts_);
     ++counters_.compare_views_created;
     return {};
 }

@@ -35,9 +35,12 @@ struct SceneViewCounters {
 class SceneView {
   public:
     /// Draws into `window_pass`; `first` must already be valid (it is drawn from the first frame).
+    /// `shortcuts`: the throughput shortcuts its renderers take (--shortcuts; the window's pass
+    /// has no depth-free twin, so of them only the flat inputs apply).
     static engine::Result<SceneView> create(const engine::Context& context,
                                             VkRenderPass window_pass, engine::MeshLoader loader,
-                                            const engine::SceneParams& first);
+                                            const engine::SceneParams& first,
+                                            const engine::Shortcuts& shortcuts);
     SceneView() = default;
 
     /// Makes `candidate` (its width and height the view region's) the drawn scene, shown as
@@ -73,6 +76,7 @@ class SceneView {
     const engine::Context* context_ = nullptr;
     VkRenderPass window_pass_ = VK_NULL_HANDLE;
     engine::MeshLoader loader_;
+    engine::Shortcuts shortcuts_;
     engine::SceneRenderer single_;
     std::optional<engine::view::CompareView> compare_;
     engine::SceneParams applied_;

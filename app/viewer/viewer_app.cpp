@@ -78,8 +78,9 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
     const VkExtent2D extent = v->loop_->extent();
     first.width = extent.width;
     first.height = extent.height;
-    auto scene = SceneView::create(context, v->loop_->render_pass(),
-                                   loader_with_warnings(v->load_warnings_), first);
+    auto scene = SceneView::create(
+        context, v->loop_->render_pass(), loader_with_warnings(v->load_warnings_), first,
+        options.shortcuts ? engine::Shortcuts::all() : engine::Shortcuts::none());
     if (!scene) {
         return std::unexpected(scene.error());
     }
@@ -215,6 +216,7 @@ void Viewer::print_summary() {
             static_cast<unsigned long long>(c.compare_views_destroyed),
             static_cast<unsigned long long>(c.float_targets_created),
             static_cast<unsigned long long>(panel_cache_.refreshes()), log_.frames());
+        std::printf("vkshade: viewer drew with %s\n", scene_.describe().c_str());
     }
     std::fflush(stdout);
 }

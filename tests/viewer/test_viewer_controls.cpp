@@ -115,6 +115,26 @@ TEST_F(ViewerSession, TheSingleViewMakesNoFloatTarget) {
         << out;
 }
 
+// --shortcuts reaches the viewer: on (the default) its Phong cube takes the flat inputs, off it
+// draws the plain pipeline; --verbose names the pipeline drawn last.
+TEST_F(ViewerSession, ShortcutsOffDrawsThePlainPipeline) {
+    for (const char* shortcuts : {"on", "off"}) {
+        const fs::path out = dir_ / (std::string("shortcuts_") + shortcuts + ".out");
+        const fs::path err = dir_ / (std::string("shortcuts_") + shortcuts + ".err");
+        Child viewer({VKSHADE_BINARY, "--validation", "--quit-after", "20", "--vsync", "off",
+                      "--move-light", "--verbose", "--shortcuts", shortcuts},
+                     env(), out, err);
+        ASSERT_TRUE(wait_until([&] { return !viewer.running(); }, 60000ms));
+        EXPECT_EQ(viewer.exit_code(), 0) << read_file(err);
+        const std::string want =
+            std::string("vkshade: viewer drew with ") +
+            (shortcuts == std::string("on") ? "phong[ambient+diffuse+specular, ccw, flat inputs]\n"
+                                            : "phong[ambient+diffuse+specular, ccw]\n");
+        EXPECT_NE(read_file(out).find(want), std::string::npos) << read_file(out);
+        EXPECT_EQ(read_file(err), "");
+    }
+}
+
 TEST_F(ViewerSession, QuitAfterDrawsNFramesAndPrintsTheCaptureSummary) {
     const fs::path out = dir_ / "quit.out";
     Child viewer({VKSHADE_BINARY, "--validation", "--quit-after", "120", "--vsync", "off",
