@@ -13,6 +13,9 @@ endif()
 
 option(VKSHADE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VKSHADE_WERROR "Treat warnings as errors" OFF)
+# The tests' own code (tests/CMakeLists.txt) is compiled with these flags after the build type's;
+# the code under test (engine/, app/) keeps the build type's. The presets set them (CMakePresets.json).
+set(VKSHADE_TEST_CODE_FLAGS "" CACHE STRING "Compile flags for the tests' own code")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)

@@ -33,6 +33,13 @@ set(VKSHADE_FAULT_LAYER_LIBRARY "${VKSHADE_FAULT_LAYER_HOME}/libVkLayer_vkshade_
 configure_file(fault_layer/VkLayer_vkshade_fault.json.in
   "${VKSHADE_FAULT_LAYER_HOME}/vulkan/implicit_layer.d/VkLayer_vkshade_fault.json" @ONLY)
 
+# The tests' own code builds with VKSHADE_TEST_CODE_FLAGS (the presets: -O1 -g1, under the
+# sanitizers -O0 -g1): it is more than half of the build's compile time, most of it gtest's
+# assertion macros, which gain nothing from -O2 or full debug info; -g1 keeps the file and line of
+# each frame in a failure's or a sanitizer's stack trace. The code under test keeps the build
+# type's flags. docs/bench.md "Build time" has the numbers.
+separate_arguments(VKSHADE_TEST_CODE_OPTIONS UNIX_COMMAND "${VKSHADE_TEST_CODE_FLAGS}")
+
 # What the tests that run the binary share: starting it as a user's shell does
 # (tests/support/child_process.*, over app/common/child_process.*) and reading what it left in
 # --out (tests/support/capture_folder.*).
@@ -40,6 +47,7 @@ add_library(vkshade_test_support STATIC support/child_process.cpp support/captur
 target_include_directories(vkshade_test_support PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vkshade_test_support PUBLIC nlohmann_json::nlohmann_json vkshade_common
                                             PRIVATE vkshade_warnings)
+target_compile_options(vkshade_test_support PRIVATE ${VKSHADE_TEST_CODE_OPTIONS})
 
 # One test executable: its SOURCES, the LIBS it links besides GoogleTest's main, its ctest
 # TIMEOUT, and its compile definitions: with BINARY the vkshade executable's path (VKSHADE_BINARY;
@@ -62,6 +70,7 @@ function(vkshade_test_executable name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vkshade_warnings)
+  target_compile_options(${name} PRIVATE ${VKSHADE_TEST_CODE_OPTIONS})
   set(defines)
   if(T_BINARY)
     list(APPEND defines VKSHADE_BINARY="$<TARGET_FILE:vkshade>")
