@@ -7,12 +7,12 @@
 #include <span>
 
 #include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include "engine/core/graphics_pipeline.h"
 #include "engine/core/pipeline_layout.h"
 #include "engine/rendering/shader_interface.h"
 #include "engine/scene/mesh.h"
-#include "engine/scene/transform.h"
 
 // SPIR-V compiled at build time by glslangValidator (cmake/Shaders.cmake); regenerate with
 //   glslangValidator --target-env vulkan1.0 -Os --vn kPhongVert -o phong.vert.h shaders/phong.vert
@@ -88,27 +88,55 @@ const char* to_string(Program program) {
     return "?";
 }
 
-PipelineKey key_for(const SceneParams& params) {
+namespace {
+
+/// The terms (kTerm* bits) some object draw of `frame` lights with a non-zero strength.
+uint32_t object_strengths(const FrameDesc& frame) {
+    uint32_t terms = 0;
+    for (const FrameDraw& draw : frame.draws) {
+        if (draw.lamp) {
+            continue;
+        }
+        const Material& m = frame.materials[draw.material].material;
+        terms |= (m.ambient != 0.0 ? kTermAmbient : 0u) | (m.diffuse != 0.0 ? kTermDiffuse : 0u) |
+                 (m.specular != 0.0 ? kTermSpecular : 0u);
+    }
+    return terms;
+}
+
+/// Whether the object's transform keeps the meshes' counter-clockwise winding (det >= 0). Every
+/// object draw has the same model matrix (describe_frame); without one, true.
+bool object_front_ccw(const FrameDesc& frame) {
+    const FrameDraw* first = nullptr;
+    for (const FrameDraw& draw : frame.draws) {
+        if (draw.lamp) {
+            continue;
+        }
+        assert((first == nullptr || draw.model == first->model) &&
+               "the object's draws share one model matrix");
+        first = first == nullptr ? &draw : first;
+    }
+    return first == nullptr || glm::determinant(glm::dmat3(first->model)) >= 0.0;
+}
+
+}  // namespace
+
+PipelineKey key_for(const FrameDesc& frame) {
     PipelineKey key;
-    key.program = params.shading == Shading::kPhong     ? Program::kPhong
-                  : params.shading == Shading::kGouraud ? Program::kGouraud
-                                                        : Program::kFlat;
-    key.terms = 0;
-    // A term is compiled in when it is asked for (--terms) and its strength is not 0.
-    if (params.terms.ambient && params.material.ambient != 0.0) {
-        key.terms |= kTermAmbient;
-    }
-    if (params.terms.diffuse && params.material.diffuse != 0.0) {
-        key.terms |= kTermDiffuse;
-    }
-    if (params.terms.specular && params.material.specular != 0.0) {
-        key.terms |= kTermSpecular;
-    }
-    key.front_ccw = glm::determinant(glm::dmat3(model_matrix(params.transform))) >= 0.0;
-    key.two_sided = params.two_sided;
-    key.mistake = params.mistake;
-    key.lighting = params.lighting;
-    key.specular_tint = params.specular_tint;
+    key.program = frame.shading == Shading::kPhong     ? Program::kPhong
+                  : frame.shading == Shading::kGouraud ? Program::kGouraud
+                                                       : Program::kFlat;
+    // A term is compiled in when it is asked for (--terms) and some material of the object has a
+    // non-zero strength for it: a term that is 0 everywhere adds 0 to every pixel.
+    const uint32_t asked = (frame.terms.ambient ? kTermAmbient : 0u) |
+                           (frame.terms.diffuse ? kTermDiffuse : 0u) |
+                           (frame.terms.specular ? kTermSpecular : 0u);
+    key.terms = asked & object_strengths(frame);
+    key.front_ccw = object_front_ccw(frame);
+    key.two_sided = frame.two_sided;
+    key.mistake = frame.mistake;
+    key.lighting = frame.lighting;
+    key.specular_tint = frame.specular_tint;
     return key;
 }
 

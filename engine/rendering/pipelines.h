@@ -17,6 +17,7 @@
 #include "engine/core/context.h"
 #include "engine/core/error.h"
 #include "engine/core/handle.h"
+#include "engine/scene/frame_desc.h"
 #include "engine/scene/scene_params.h"
 
 namespace engine {
@@ -64,10 +65,12 @@ struct PipelineKey {
     bool operator==(const PipelineKey&) const = default;
 };
 
-/// The key a draw of `params` needs: its shading frequency, the terms asked for with non-zero
-/// strength, the winding of its transform, whether back faces are drawn, its mistake, its
-/// reflection model and its specular tint.
-PipelineKey key_for(const SceneParams& params);
+/// The key the object of `frame` is drawn with, read from the frame alone: its shading frequency,
+/// the terms asked for (FrameDesc::terms) that some object material has a non-zero strength for,
+/// the winding of its model matrix, whether back faces are drawn, its mistake, its reflection
+/// model and its specular tint. The fields left at their defaults (flat inputs, the depth test,
+/// the probe) are the shortcut layer's and the probe's (SceneRenderer::object_key()).
+PipelineKey key_for(const FrameDesc& frame);
 /// "phong[ambient+diffuse+specular, ccw]" ("..., ccw, two-sided]" with back faces, ", flat
 /// inputs" with flat lighting inputs, ", no depth" without the depth test, ", mistake NAME" with a
 /// mistake, ", blinn-phong" for that model, ", light tint" for the light's highlight colour), for

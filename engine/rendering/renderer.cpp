@@ -254,14 +254,8 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     if (draws_stale) {
         update_object_draws();
     }
-    PipelineKey object_key = key_for(params);
-    if (draws_specular_ && params.terms.specular) {
-        object_key.terms |= kTermSpecular;  // a material's Ks where the scene's specular is 0
-    }
-    object_key.flat_lighting = flat_inputs(shortcuts_, object_key.program, object_triangles_);
-    object_key.probe = probe_output_;
     const bool lamp = lamp_in_view(frame_);
-    object_key.depth_test = !depth_free(shortcuts_, single_coverage_, lamp, params.overlays.any());
+    const PipelineKey object_key = object_key_for(frame_, lamp);
     auto object_pipeline = pipelines_.get(object_key);
     if (!object_pipeline) {
         return std::unexpected(object_pipeline.error());
@@ -275,6 +269,15 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
     return prepare_overlays(params);
 }
 
+PipelineKey SceneRenderer::object_key_for(const FrameDesc& frame, bool lamp_in_view) const {
+    PipelineKey key = key_for(frame);
+    // What the frame does not decide: the shortcut layer's variants and the probe's output.
+    key.flat_lighting = flat_inputs(shortcuts_, key.program, object_triangles_);
+    key.depth_test = !depth_free(shortcuts_, single_coverage_, lamp_in_view, frame.overlays.any());
+    key.probe = probe_output_;
+    return key;
+}
+
 void SceneRenderer::update_object_draws() {
     object_draws_.clear();
     for (const FrameDraw& draw : frame_.draws) {
@@ -284,7 +287,6 @@ void SceneRenderer::update_object_draws() {
         object_draws_.push_back(
             ObjectDraw{3 * draw.first_triangle, 3 * draw.triangle_count, draw.material});
     }
-    draws_specular_ = any_specular(drawn_parts_);
     ++object_draws_version_;
 }
 

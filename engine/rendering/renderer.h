@@ -102,8 +102,8 @@ class SceneRenderer {
     const RenderCounters& counters() const { return counters_; }
     /// The distinct pipeline keys prepare() chose for a frame so far, in first-use order.
     const std::vector<PipelineKey>& variants_used() const { return variants_used_; }
-    /// The key of the object's pipeline that the last successful prepare() chose: key_for() plus
-    /// the choices only prepare() can make (a material's specular, flat inputs, the depth test).
+    /// The key of the object's pipeline that the last successful prepare() chose: key_for(frame())
+    /// plus the fields the frame does not decide (flat inputs, the depth test, the probe).
     const PipelineKey& object_key() const { return object_key_; }
     size_t triangle_count() const { return object_triangles_; }
     /// Changes whenever prepare() is given parameters unequal to the last ones (t aside).
@@ -139,6 +139,9 @@ class SceneRenderer {
     /// The object's mesh for `params.mesh`, made or loaded and checked (not uploaded).
     Result<Mesh> load_mesh(const SceneParams& params) const;
     void note_variant(const PipelineKey& key);
+    /// The object's pipeline for `frame`: key_for(frame) with the shortcut layer's fields (flat
+    /// inputs, the depth test) and the probe's output.
+    PipelineKey object_key_for(const FrameDesc& frame, bool lamp_in_view) const;
     /// prepare()'s mesh step: makes (or loads) the object's mesh for `params.mesh` and uploads it.
     Result<void> upload_object(const SceneParams& params);
     /// prepare()'s lamp step: the lamp's pipeline (and its cube, once) when the lamp is in view.
@@ -168,8 +171,7 @@ class SceneRenderer {
     FrameDesc frame_;                     // described by prepare(), read by recording
     std::vector<ObjectDraw> object_draws_;
     uint64_t object_draws_version_ = 0;
-    bool draws_specular_ = false;  // some draw has a specular strength above 0
-    Shortcuts shortcuts_;          // none until set_shortcuts()
+    Shortcuts shortcuts_;  // none until set_shortcuts()
     VkRenderPass depth_free_pass_ = VK_NULL_HANDLE;
     VkRenderPass kept_colour_pass_ = VK_NULL_HANDLE;
     ProbeOutput probe_output_ = ProbeOutput::kNone;

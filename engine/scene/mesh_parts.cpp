@@ -50,11 +50,6 @@ std::vector<DrawnPart> drawn_parts(const SceneParams& params, const std::vector<
     return drawn;
 }
 
-bool any_specular(const std::vector<DrawnPart>& parts) {
-    return std::ranges::any_of(
-        parts, [](const DrawnPart& p) { return p.surface.material.specular > 0.0; });
-}
-
 void group_triangles_by_material(Mesh& mesh, std::span<const int32_t> material_of,
                                  const std::vector<PartMaterial>& materials) {
     const size_t triangles = mesh.triangle_count();

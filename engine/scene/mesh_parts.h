@@ -46,9 +46,6 @@ std::vector<DrawnPart> drawn_parts(const SceneParams& params, const Mesh& mesh);
 std::vector<DrawnPart> drawn_parts(const SceneParams& params, const std::vector<MeshPart>& parts,
                                    size_t triangle_count);
 
-/// Whether any draw of `parts` has a specular strength above 0 (the specular term is compiled in).
-bool any_specular(const std::vector<DrawnPart>& parts);
-
 /// Reorders the triangles of `mesh` so that each material's are contiguous, in material order
 /// (stable: within a material the file's order stays), and sets mesh.parts. `material_of` gives
 /// each triangle's index into `materials`, or -1 (or an index out of range) for the faces without

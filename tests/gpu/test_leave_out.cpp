@@ -17,6 +17,7 @@
 #include "app/capture/capture.h"
 #include "engine/rendering/offscreen.h"
 #include "engine/rendering/pipelines.h"
+#include "engine/scene/mesh.h"
 #include "tests/support/gpu_fixture.h"
 
 namespace vkshade_test {
@@ -142,23 +143,99 @@ TEST_F(LeaveOut, APhongMeshOfFewTrianglesGetsTheFlatLightingVariant) {
               "phong[ambient+diffuse+specular, ccw, flat inputs, no depth]");
 }
 
-TEST_F(LeaveOut, TheObjectKeyNamesThePipelinePrepareChoseNotTheSceneAlone) {
-    // What the viewer's pipeline label and the bench's table show: key_for(params) knows only the
-    // scene's choices; the flat inputs and the depth-free pass are prepare()'s.
+// A cube of two material parts, the second with Ks 0.8 (for kObj meshes; no file is read).
+engine::Result<engine::Mesh> cube_with_a_shiny_part(const engine::MeshParams&) {
+    engine::Mesh mesh = engine::make_cube();
+    engine::PartMaterial shiny;
+    shiny.name = "shiny";
+    shiny.specular = 0.8;
+    mesh.parts = {engine::MeshPart{0, 6, false, {}}, engine::MeshPart{6, 6, true, shiny}};
+    return mesh;
+}
+
+/// `key` with the fields the frame does not decide (the shortcut layer's and the probe's) as
+/// key_for() leaves them.
+engine::PipelineKey frame_fields(engine::PipelineKey key) {
+    key.flat_lighting = false;
+    key.depth_test = true;
+    key.probe = engine::ProbeOutput::kNone;
+    return key;
+}
+
+struct KeyCase {
+    const char* name;
+    engine::SceneParams params;
+    const char* key;  ///< describe(key_for(frame)), the choices the frame makes
+};
+
+std::vector<KeyCase> key_cases() {
+    std::vector<KeyCase> cases;
+    const engine::SceneParams base = small_scene();
+    cases.push_back({"default cube", base, "phong[ambient+diffuse+specular, ccw]"});
+    engine::SceneParams p = base;
+    p.shading = engine::Shading::kGouraud;
+    cases.push_back({"gouraud", p, "gouraud[ambient+diffuse+specular, ccw]"});
+    p = base;
+    p.shading = engine::Shading::kFlat;
+    cases.push_back({"flat", p, "flat[ambient+diffuse+specular, ccw]"});
+    p = base;
+    p.mesh.kind = engine::MeshKind::kSphere;
+    p.two_sided = true;
+    cases.push_back({"two-sided sphere", p, "phong[ambient+diffuse+specular, ccw, two-sided]"});
+    p = base;
+    p.mesh.kind = engine::MeshKind::kObj;
+    p.mesh.obj_path = "cube_with_a_shiny_part.obj";
+    p.material.specular = 0.0;  // the shiny part's Ks still needs the term
+    cases.push_back({"a part's Ks, scene specular 0", p, "phong[ambient+diffuse+specular, ccw]"});
+    p = base;
+    p.transform.scale = {-1.0, 1.0, 1.0};
+    cases.push_back({"mirrored", p, "phong[ambient+diffuse+specular, cw]"});
+    p = base;
+    p.terms.diffuse = false;
+    p.material.ambient = 0.0;
+    cases.push_back({"terms left out", p, "phong[specular, ccw]"});
+    return cases;
+}
+
+TEST_F(LeaveOut, TheObjectKeyIsTheFramesKeyPlusOnlyTheShortcutAndProbeFields) {
+    // What the viewer's pipeline label and the bench's table show is the pipeline drawn: every
+    // choice but flat inputs, the depth test and the probe is key_for(frame()).
+    for (const engine::Shortcuts& shortcuts :
+         {engine::Shortcuts::all(), engine::Shortcuts::none()}) {
+        auto made =
+            engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba8Unorm,
+                                              64, 48, 2, cube_with_a_shiny_part);
+        ASSERT_TRUE(made.has_value()) << made.error().message;
+        engine::OffscreenRenderer& r = *made;
+        r.set_shortcuts(shortcuts);
+        for (const KeyCase& c : key_cases()) {
+            SCOPED_TRACE(c.name);
+            ASSERT_TRUE(r.prepare(c.params, 0.0).has_value());
+            const engine::PipelineKey key = engine::key_for(r.scene().frame());
+            EXPECT_EQ(engine::describe(key), c.key);
+            EXPECT_EQ(key, frame_fields(r.scene().object_key()))
+                << engine::describe(r.scene().object_key());
+            if (shortcuts == engine::Shortcuts::none()) {
+                EXPECT_EQ(key, r.scene().object_key()) << "no shortcut: the frame decides all";
+            }
+            render_frames(r, c.params, 1);
+            EXPECT_TRUE(std::ranges::find(r.scene().variants_used(), r.scene().object_key()) !=
+                        r.scene().variants_used().end())
+                << "the key is one the frames were drawn with";
+        }
+    }
+}
+
+TEST_F(LeaveOut, TheShortcutFieldsOfTheObjectKeyAreTheOnesPrepareChose) {
     engine::OffscreenRenderer r = make_renderer();
     engine::SceneParams params = small_scene();
     ASSERT_TRUE(r.prepare(params, 0.0).has_value());
     EXPECT_EQ(engine::describe(r.scene().object_key()),
               "phong[ambient+diffuse+specular, ccw, flat inputs, no depth]");
-    EXPECT_NE(engine::describe(engine::key_for(params)), engine::describe(r.scene().object_key()));
     params.shading = engine::Shading::kGouraud;
     params.material.specular = 0.0;
     ASSERT_TRUE(r.prepare(params, 0.0).has_value());
     EXPECT_EQ(engine::describe(r.scene().object_key()), "gouraud[ambient+diffuse, ccw, no depth]");
-    render_frames(r, params, 1);
-    EXPECT_TRUE(std::ranges::find(r.scene().variants_used(), r.scene().object_key()) !=
-                r.scene().variants_used().end())
-        << "the key is one the frames were drawn with";
 }
 
 TEST_F(LeaveOut, AHeavyPhongMeshAndGouraudReadTheBlocks) {
