@@ -183,8 +183,7 @@ engine::Result<Renderer> create_renderer(const Options& options, const engine::C
     if (!renderer) {
         return std::unexpected(renderer.error());
     }
-    renderer->set_shortcuts(options.shortcuts ? engine::Shortcuts::all()
-                                              : engine::Shortcuts::none());
+    renderer->set_shortcuts(engine::Shortcuts::from(options.shortcuts));
     std::unique_ptr<engine::view::ViewPass> pass;
     if (view) {
         auto created = engine::view::ViewPass::create(context, *renderer, options.view,

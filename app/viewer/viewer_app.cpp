@@ -78,9 +78,9 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
     const VkExtent2D extent = v->loop_->extent();
     first.width = extent.width;
     first.height = extent.height;
-    auto scene = SceneView::create(
-        context, v->loop_->render_pass(), loader_with_warnings(v->load_warnings_), first,
-        options.shortcuts ? engine::Shortcuts::all() : engine::Shortcuts::none());
+    auto scene =
+        SceneView::create(context, v->loop_->render_pass(), loader_with_warnings(v->load_warnings_),
+                          first, engine::Shortcuts::from(options.shortcuts));
     if (!scene) {
         return std::unexpected(scene.error());
     }

@@ -234,7 +234,6 @@ Result<void> SceneRenderer::prepare(const SceneParams& params, double t) {
             return valid;
         }
         validated_ = params;
-        single_coverage_ = single_coverage(params);
         ++params_version_;
         draws_stale = true;
     }
@@ -273,7 +272,7 @@ PipelineKey SceneRenderer::object_key_for(const FrameDesc& frame, bool lamp_in_v
     PipelineKey key = key_for(frame);
     // What the frame does not decide: the shortcut layer's variants and the probe's output.
     key.flat_lighting = flat_inputs(shortcuts_, key.program, object_triangles_);
-    key.depth_test = !depth_free(shortcuts_, single_coverage_, lamp_in_view, frame.overlays.any());
+    key.depth_test = !depth_free(shortcuts_, frame, lamp_in_view);
     key.probe = probe_output_;
     return key;
 }

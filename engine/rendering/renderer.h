@@ -175,7 +175,6 @@ class SceneRenderer {
     VkRenderPass depth_free_pass_ = VK_NULL_HANDLE;
     VkRenderPass kept_colour_pass_ = VK_NULL_HANDLE;
     ProbeOutput probe_output_ = ProbeOutput::kNone;
-    bool single_coverage_ = false;  // single_coverage(*validated_)
     uint64_t params_version_ = 0;
     PipelineKey object_key_;  // resolved by prepare(): the object's pipeline, depth test included
     // Resolved by prepare() for record().

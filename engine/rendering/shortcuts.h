@@ -15,11 +15,11 @@
 //   RecordedPass is unchanged, rewriting only the uniform buffer.
 //
 // Each decision is made by a function here and nowhere else: SceneRenderer asks flat_inputs() and
-// depth_free() when it prepares a frame, OffscreenRenderer keeps_colour() and resubmits() when it
-// submits one. Without the layer (Shortcuts::none(), every renderer's default) each frame is
-// recorded afresh and drawn with the depth test into a cleared image. The capture, the bench, the
-// report and the viewer turn it on; tests/gpu/test_shortcuts.cpp renders frame sequences both
-// ways and compares the bytes.
+// depth_free() (of the FrameDesc) when it prepares a frame, OffscreenRenderer keeps_colour() and
+// resubmits() when it submits one. Without the layer (Shortcuts::none(), every renderer's default)
+// each frame is recorded afresh and drawn with the depth test into a cleared image. The capture,
+// the bench, the report and the viewer turn it on; tests/gpu/test_shortcuts.cpp renders frame
+// sequences both ways and compares the bytes.
 #pragma once
 
 #include <cstddef>
@@ -28,7 +28,7 @@
 
 #include "engine/rendering/pipelines.h"
 #include "engine/rendering/recorded_pass.h"
-#include "engine/scene/scene_params.h"
+#include "engine/scene/frame_desc.h"
 
 namespace engine {
 
@@ -44,21 +44,25 @@ struct Shortcuts {
 
     static constexpr Shortcuts none() { return {}; }
     static constexpr Shortcuts all() { return {kFlatLightingMaxTriangles, true, true, true}; }
+    /// all() when `on` (`--shortcuts on`, the default), none() when not.
+    static constexpr Shortcuts from(bool on) { return on ? all() : none(); }
     bool operator==(const Shortcuts&) const = default;
 };
 
-/// Whether the object of `params` covers every pixel at most once with front faces, so that it can
-/// be drawn without a depth test to the same image: a convex procedural mesh (cube, sphere, plane)
-/// drawn one-sided (back faces culled), under a transform that keeps it convex in float (each
-/// scale within 1e3 of the others and nonzero, the object within 1e3 of its size from the eye).
-bool single_coverage(const SceneParams& params);
+/// Whether the object of `frame` covers every pixel at most once with front faces, so that it can
+/// be drawn without a depth test to the same image: a convex mesh (FrameDesc::convex) drawn
+/// one-sided (back faces culled), under a model matrix that keeps it convex in float (the lengths
+/// of its three axes, the scales of T·R·S, nonzero and within 1e3 of each other; the object's
+/// origin within 1e3 times its largest scale from the eye).
+bool single_coverage(const FrameDesc& frame);
 
 /// Whether the object, drawn by `program` with `triangles` triangles, gets the flat-inputs variant.
 bool flat_inputs(const Shortcuts& shortcuts, Program program, size_t triangles);
 
-/// Whether the object is drawn without the depth test: it covers each pixel once
-/// (`single_coverage`) and nothing else is drawn beside it (no lamp in view, no overlay).
-bool depth_free(const Shortcuts& shortcuts, bool single_coverage, bool lamp_in_view, bool overlays);
+/// Whether the object of `frame` is drawn without the depth test: the layer's depth_free is on,
+/// nothing else is drawn beside the object (no lamp in view, no overlay) and it covers each pixel
+/// once (single_coverage, evaluated only when the rest holds).
+bool depth_free(const Shortcuts& shortcuts, const FrameDesc& frame, bool lamp_in_view);
 
 /// A frame a next frame may keep the colour of: its pass and the scene's params_version.
 struct CoveredFrame {
@@ -66,8 +70,12 @@ struct CoveredFrame {
     uint64_t params_version = 0;
 };
 
-/// The frame `pass` as a CoveredFrame for the next frame on the same target, where it could be
-/// one: the object drawn depth-free and alone (no lamp); nullopt otherwise.
+/// Whether a next frame on the same target may keep the colour `pass` leaves: the object drawn
+/// depth-free and alone (no lamp).
+bool may_be_kept(const RecordedPass& pass);
+
+/// The frame `pass` as a CoveredFrame for the next frame on the same target, where it may be kept
+/// (may_be_kept); nullopt otherwise.
 std::optional<CoveredFrame> covered_frame(const RecordedPass& pass, uint64_t params_version);
 
 /// Whether the two passes draw the object over exactly the same pixels on the same background,

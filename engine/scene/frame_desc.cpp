@@ -36,6 +36,7 @@ void describe_frame(FrameDesc& desc, const SceneParams& params, std::span<const 
     desc.mistake = params.mistake;
     desc.overlays = params.overlays;
     desc.terms = params.terms;
+    desc.convex = is_convex(params.mesh.kind);
 
     const glm::dmat4 model = model_matrix(params.transform);
     const glm::dmat3 normals = normal_matrix(model);

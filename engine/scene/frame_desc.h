@@ -61,6 +61,9 @@ struct FrameDesc {
     Mistake mistake = Mistake::kNone;
     Overlays overlays;  ///< lines over the object (engine/rendering/overlay_renderer.h)
     Terms terms;        ///< the lighting terms drawn (`--terms`); the lamp is unlit either way
+    /// The object's mesh is convex (is_convex of its kind, engine/scene/mesh.h): what the
+    /// depth-free shortcut's single_coverage (engine/rendering/shortcuts.h) needs of the mesh.
+    bool convex = false;
 
     glm::dmat4 view_proj() const { return proj * view; }
     /// The lamp's draw, or nullptr when the lamp is not drawn.

@@ -367,6 +367,10 @@ Mesh make_plane(int subdivisions) {
     return mesh;
 }
 
+bool is_convex(MeshKind kind) {
+    return kind == MeshKind::kCube || kind == MeshKind::kSphere || kind == MeshKind::kPlane;
+}
+
 Result<Mesh> make_mesh(const MeshParams& params) {
     switch (params.kind) {
         case MeshKind::kCube:

@@ -86,6 +86,11 @@ Mesh make_plane(int subdivisions = 1);
 /// app's loader; asking for kObj here is an input error.
 Result<Mesh> make_mesh(const MeshParams& params);
 
+/// Whether every mesh of `kind` is convex: a convex polyhedron (the cube, the sphere) or one flat
+/// convex polygon (the plane), so that each pixel meets at most one of its front faces. False for
+/// the torus, the teapot and OBJ models.
+bool is_convex(MeshKind kind);
+
 /// Merges vertices whose positions are equal (exactly, or within `epsilon` per axis) and rewrites
 /// the indices; normals of merged vertices are dropped (call compute_smooth_normals after).
 void weld_vertices(Mesh& mesh, float epsilon = 0.0f);
