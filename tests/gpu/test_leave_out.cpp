@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/capture/capture.h"
+#include "engine/reference/reference_renderer.h"
 #include "engine/rendering/offscreen.h"
 #include "engine/rendering/pipelines.h"
 #include "engine/scene/mesh.h"
@@ -143,13 +144,15 @@ TEST_F(LeaveOut, APhongMeshOfFewTrianglesGetsTheFlatLightingVariant) {
               "phong[ambient+diffuse+specular, ccw, flat inputs, no depth]");
 }
 
-// A cube of two material parts, the second with Ks 0.8 (for kObj meshes; no file is read).
-engine::Result<engine::Mesh> cube_with_a_shiny_part(const engine::MeshParams&) {
+// A cube of two material parts (for kObj meshes; no file is read): for "dull.obj" both with Ks
+// 0, for any other path the first in the scene's material and the second with Ks 0.8.
+engine::Result<engine::Mesh> cube_of_two_parts(const engine::MeshParams& params) {
     engine::Mesh mesh = engine::make_cube();
-    engine::PartMaterial shiny;
-    shiny.name = "shiny";
-    shiny.specular = 0.8;
-    mesh.parts = {engine::MeshPart{0, 6, false, {}}, engine::MeshPart{6, 6, true, shiny}};
+    const bool dull = params.obj_path == "dull.obj";
+    engine::PartMaterial part;
+    part.name = dull ? "dull" : "shiny";
+    part.specular = dull ? 0.0 : 0.8;
+    mesh.parts = {engine::MeshPart{0, 6, dull, part}, engine::MeshPart{6, 6, true, part}};
     return mesh;
 }
 
@@ -184,9 +187,12 @@ std::vector<KeyCase> key_cases() {
     cases.push_back({"two-sided sphere", p, "phong[ambient+diffuse+specular, ccw, two-sided]"});
     p = base;
     p.mesh.kind = engine::MeshKind::kObj;
-    p.mesh.obj_path = "cube_with_a_shiny_part.obj";
+    p.mesh.obj_path = "shiny.obj";
     p.material.specular = 0.0;  // the shiny part's Ks still needs the term
     cases.push_back({"a part's Ks, scene specular 0", p, "phong[ambient+diffuse+specular, ccw]"});
+    p.mesh.obj_path = "dull.obj";
+    p.material.specular = 0.5;  // no part draws with it: every Ks is 0
+    cases.push_back({"every part Ks 0, scene specular 0.5", p, "phong[ambient+diffuse, ccw]"});
     p = base;
     p.transform.scale = {-1.0, 1.0, 1.0};
     cases.push_back({"mirrored", p, "phong[ambient+diffuse+specular, cw]"});
@@ -202,9 +208,8 @@ TEST_F(LeaveOut, TheObjectKeyIsTheFramesKeyPlusOnlyTheShortcutAndProbeFields) {
     // choice but flat inputs, the depth test and the probe is key_for(frame()).
     for (const engine::Shortcuts& shortcuts :
          {engine::Shortcuts::all(), engine::Shortcuts::none()}) {
-        auto made =
-            engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba8Unorm,
-                                              64, 48, 2, cube_with_a_shiny_part);
+        auto made = engine::OffscreenRenderer::create(
+            GpuTest::context(), engine::ColorFormat::kRgba8Unorm, 64, 48, 2, cube_of_two_parts);
         ASSERT_TRUE(made.has_value()) << made.error().message;
         engine::OffscreenRenderer& r = *made;
         r.set_shortcuts(shortcuts);
@@ -224,6 +229,28 @@ TEST_F(LeaveOut, TheObjectKeyIsTheFramesKeyPlusOnlyTheShortcutAndProbeFields) {
                 << "the key is one the frames were drawn with";
         }
     }
+}
+
+TEST_F(LeaveOut, ATermNoMaterialHasAStrengthForIsLeftOutAndTheImageIsTheReferences) {
+    // Every part's Ks is 0 while the scene's specular is 0.5: the specular term is compiled out,
+    // and the image is still the reference's, which evaluates every term asked for.
+    engine::SceneParams params = small_scene();
+    params.mesh.kind = engine::MeshKind::kObj;
+    params.mesh.obj_path = "dull.obj";
+    params.camera.eye = {1.5, 1.8, 2.6};  // faces of both parts
+    auto made =
+        engine::OffscreenRenderer::create(GpuTest::context(), engine::ColorFormat::kRgba32f,
+                                          params.width, params.height, 1, cube_of_two_parts);
+    ASSERT_TRUE(made.has_value()) << made.error().message;
+    made->set_shortcuts(engine::Shortcuts::all());
+    auto image = made->render_rgba32f(params);
+    ASSERT_TRUE(image.has_value()) << image.error().message;
+    EXPECT_EQ(made->scene().object_key().terms, engine::kTermAmbient | engine::kTermDiffuse);
+    auto mesh = cube_of_two_parts(params.mesh);
+    ASSERT_TRUE(mesh.has_value());
+    const engine::ReferenceImage expected = engine::render_reference(params, *mesh);
+    // Float against double without a highlight: 1e-5, as the two-sided reference tests.
+    expect_images_near(*image, expected.color, expected.mask, 1e-5, "specular left out");
 }
 
 TEST_F(LeaveOut, TheShortcutFieldsOfTheObjectKeyAreTheOnesPrepareChose) {
