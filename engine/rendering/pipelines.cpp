@@ -72,24 +72,6 @@ ProgramCode code_for(const PipelineKey& key) {
     return {};
 }
 
-}  // namespace
-
-const char* to_string(Program program) {
-    switch (program) {
-        case Program::kPhong:
-            return "phong";
-        case Program::kGouraud:
-            return "gouraud";
-        case Program::kLamp:
-            return "lamp";
-        case Program::kFlat:
-            return "flat";
-    }
-    return "?";
-}
-
-namespace {
-
 /// The terms (kTerm* bits) some object draw of `frame` lights with a non-zero strength.
 uint32_t object_strengths(const FrameDesc& frame) {
     uint32_t terms = 0;
@@ -120,6 +102,20 @@ bool object_front_ccw(const FrameDesc& frame) {
 }
 
 }  // namespace
+
+const char* to_string(Program program) {
+    switch (program) {
+        case Program::kPhong:
+            return "phong";
+        case Program::kGouraud:
+            return "gouraud";
+        case Program::kLamp:
+            return "lamp";
+        case Program::kFlat:
+            return "flat";
+    }
+    return "?";
+}
 
 PipelineKey key_for(const FrameDesc& frame) {
     PipelineKey key;
