@@ -42,14 +42,14 @@ median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a
 
 echo "# $(date -u +%FT%TZ), $(nproc) cores, load: $(cut -d' ' -f1-3 /proc/loadavg)"
 declare -A v_ms v_rss p_ms p_rss
-cases=("800x600" "1920x1080" "window800x600")
+cases=("800x600" "1920x1080" "window800x600" "window1920x1080")
 for r in $(seq "$rounds"); do
     for c in "${cases[@]}"; do
         size=$c
         peer_size=$c
-        if [ "$c" = window800x600 ]; then  # the whole window 800x600: the view is what is left
-            size="$((800 - panel))x600"
-            peer_size=800x600
+        if [[ $c == window* ]]; then  # the whole window as large as the peer's: the view is what is left
+            peer_size=${c#window}
+            size="$((${peer_size%x*} - panel))x${peer_size#*x}"
         fi
         read -r ms rss < <(run_viewer "$size")
         v_ms[$c]+="$ms "; v_rss[$c]+="$rss "
@@ -73,6 +73,7 @@ for c in "${cases[@]}"; do
         800x600) label="800x600 view (1099x600 window)";;
         1920x1080) label="1920x1080 view (2219x1080 window)";;
         window800x600) label="800x600 window (501x600 view)";;
+        window1920x1080) label="1920x1080 window (1621x1080 view)";;
     esac
     printf '| %s | %.2f | %.2f | %.2f | %.1f | %.1f |\n' "$label" "$vm" "$pm" \
         "$(awk -v a="$vm" -v b="$pm" 'BEGIN {print a / b}')" \
