@@ -2,6 +2,7 @@
 #include "app/viewer/frame_loop.h"
 
 #include <algorithm>
+#include <cassert>
 #include <utility>
 
 #include "engine/core/commands.h"
@@ -36,16 +37,28 @@ engine::Result<FrameLoop> FrameLoop::create(const engine::Context& context,
         return std::unexpected(depth.error());
     }
     loop.depth_format_ = *depth;
-    // Two variants: left for presentation, or for the panel's copy into the image first.
-    for (bool copy_after : {false, true}) {
-        auto pass = engine::create_render_pass(
-            context, window_pass_desc(loop.presenter_->format(), loop.depth_format_,
-                                      copy_after ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
-                                                 : loop.presenter_->present_layout()));
+    // Variants: left for presentation, or for the panel's copy into the image first; and where
+    // the images keep their pixels, one that starts from the layout the last frame left (a
+    // transition from UNDEFINED would discard what lies outside the render area).
+    const VkImageLayout present = loop.presenter_->present_layout();
+    for (WindowPass kind :
+         {WindowPass::kPresent, WindowPass::kBeforeCopy, WindowPass::kKeepOutside}) {
+        if (kind == WindowPass::kKeepOutside && !loop.presenter_->keeps_pixels()) {
+            continue;
+        }
+        engine::RenderPassDesc desc = window_pass_desc(
+            loop.presenter_->format(), loop.depth_format_,
+            kind == WindowPass::kBeforeCopy ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL : present);
+        if (kind == WindowPass::kKeepOutside) {
+            desc.color_initial_layout = present;
+        }
+        auto pass = engine::create_render_pass(context, desc);
         if (!pass) {
             return std::unexpected(pass.error());
         }
-        (copy_after ? loop.copy_render_pass_ : loop.render_pass_) = std::move(*pass);
+        (kind == WindowPass::kPresent      ? loop.render_pass_
+         : kind == WindowPass::kBeforeCopy ? loop.copy_render_pass_
+                                           : loop.keep_render_pass_) = std::move(*pass);
     }
     auto idle_fence = engine::create_fence(context.device(), /*signaled=*/false);
     if (!idle_fence) {
@@ -71,6 +84,7 @@ FrameLoop::FrameLoop(FrameLoop&& other) noexcept
       depth_format_(other.depth_format_),
       render_pass_(std::move(other.render_pass_)),
       copy_render_pass_(std::move(other.copy_render_pass_)),
+      keep_render_pass_(std::move(other.keep_render_pass_)),
       depth_(std::move(other.depth_)),
       framebuffers_(std::move(other.framebuffers_)),
       frames_(std::move(other.frames_)),
@@ -79,6 +93,7 @@ FrameLoop::FrameLoop(FrameLoop&& other) noexcept
       lost_(other.lost_),
       stuck_(other.stuck_),
       next_slot_(other.next_slot_),
+      last_drawn_(other.last_drawn_),
       last_gpu_ms_(other.last_gpu_ms_),
       gpu_times_(std::move(other.gpu_times_)),
       recreate_pending_(other.recreate_pending_) {}
@@ -214,6 +229,7 @@ engine::Result<bool> FrameLoop::recreate(VkExtent2D extent) {
         return std::unexpected(idle.error());
     }
     framebuffers_.clear();  // they name the old images
+    last_drawn_.reset();    // the new ones hold nothing yet
     auto made = presenter_->resize(extent);
     if (!made) {
         return std::unexpected(made.error());
@@ -275,6 +291,7 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
     next_slot_ = (next_slot_ + 1) % kFramesInFlight;
     frame.extent = extent();
     frame.framebuffer = framebuffers_[frame.image].get();
+    frame.holds_last_frame = presenter_->keeps_pixels() && last_drawn_ == frame.image;
     // Every frame writes its start and end timestamps (the viewer's frames do not overlap).
     auto cmd = f.slot.begin(0, VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, /*timed=*/true);
     if (!cmd) {
@@ -285,13 +302,17 @@ engine::Result<std::optional<Frame>> FrameLoop::begin(VkExtent2D window_extent) 
 }
 
 void FrameLoop::begin_pass(const Frame& frame, VkRect2D area, const float (&clear)[3],
-                           bool copy_after) const {
+                           WindowPass pass) const {
+    assert((pass != WindowPass::kKeepOutside || frame.holds_last_frame) &&
+           "a kKeepOutside pass needs an image that holds the last frame");
     std::array<VkClearValue, 2> clears{};
     clears[0].color = {{clear[0], clear[1], clear[2], 1.0f}};
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    begin.renderPass = copy_after ? copy_render_pass_.get() : render_pass_.get();
+    begin.renderPass = pass == WindowPass::kPresent      ? render_pass_.get()
+                       : pass == WindowPass::kBeforeCopy ? copy_render_pass_.get()
+                                                         : keep_render_pass_.get();
     begin.framebuffer = frame.framebuffer;
     begin.renderArea = area;
     begin.clearValueCount = static_cast<uint32_t>(clears.size());
@@ -332,6 +353,7 @@ engine::Result<void> FrameLoop::end(const Frame& frame) {
         return submitted;
     }
     f.gpu_time_unread = true;
+    last_drawn_ = frame.image;
     const VkFence fence = f.slot.fence();
     auto status = presenter_->present(frame.image, fence);
     if (!status) {

@@ -3,7 +3,9 @@
 //
 // The window pass draws straight into the presenter's image: colour (cleared to the scene's clear
 // colour) and a depth image of the same size, so the single view's scene, a compare view's
-// composite and ImGui's panel all go into one pass. Each FrameData owns what one frame in flight
+// composite and ImGui's panel all go into one pass. Where the presenter's images keep their
+// pixels (MIT-SHM), a pass may clear and draw only the view and leave the panel's column as the
+// frame before drew it. Each FrameData owns what one frame in flight
 // needs: a FrameSlot (engine/rendering/frame_slot.h: command buffer, fence, timestamp queries, as
 // the offscreen renderer's slots) and the semaphore that acquire may signal.
 // begin() waits for the slot's previous frame, acquires an image and hands back a recording
@@ -45,6 +47,16 @@ struct Frame {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkExtent2D extent{0, 0};
     VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    /// The image holds the frame before this one (Presenter::keeps_pixels, the same image, not
+    /// made anew since): a kKeepOutside pass may redraw only part of it.
+    bool holds_last_frame = false;
+};
+
+/// What a window pass leaves outside its area, and for whom.
+enum class WindowPass {
+    kPresent,      ///< nothing kept outside the area; ends ready for presentation
+    kKeepOutside,  ///< the pixels outside the area stay (only where Frame::holds_last_frame)
+    kBeforeCopy,   ///< nothing kept; ends in TRANSFER_DST_OPTIMAL for end_pass_and_copy
 };
 
 class FrameLoop {
@@ -62,11 +74,11 @@ class FrameLoop {
     /// Waits for the slot's previous frame, acquires an image and begins the command buffer.
     /// nullopt when there is nothing to draw into now (0×0 window, swapchain just recreated).
     engine::Result<std::optional<Frame>> begin(VkExtent2D window_extent);
-    /// Begins the window pass on `frame`, clearing `area` to `clear`. With `copy_after` the pass
-    /// leaves the image for end_pass_and_copy instead of presentation.
+    /// Begins the window pass on `frame`, clearing `area` to `clear`; `pass` says what it keeps
+    /// outside the area and whether a copy follows.
     void begin_pass(const Frame& frame, VkRect2D area, const float (&clear)[3],
-                    bool copy_after) const;
-    /// Ends a pass begun with copy_after, records `copy` (which writes the image in
+                    WindowPass pass) const;
+    /// Ends a pass begun as kBeforeCopy, records `copy` (which writes the image in
     /// TRANSFER_DST_OPTIMAL) and readies the image for presentation.
     template <typename Copy>
     void end_pass_and_copy(const Frame& frame, Copy&& copy) const {
@@ -80,10 +92,12 @@ class FrameLoop {
     /// Shows the frame end() presented last, waiting for it, e.g. before the viewer sleeps.
     [[nodiscard]] engine::Result<void> show_presented();
 
-    /// The window pass (any of its two variants: they are compatible).
+    /// The window pass (any of its variants: they are compatible).
     VkRenderPass render_pass() const { return render_pass_.get(); }
     /// Whether end_pass_and_copy can be used (the images may be a copy's target).
     bool can_copy_into_image() const { return presenter_->can_copy_into_image(); }
+    /// Whether the images keep their pixels between frames (Presenter::keeps_pixels).
+    bool keeps_pixels() const { return presenter_->keeps_pixels(); }
     VkFormat color_format() const { return presenter_->format(); }
     VkFormat depth_format() const { return depth_format_; }
     VkImageView depth_view() const { return depth_.view(); }
@@ -126,6 +140,7 @@ class FrameLoop {
     VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
     engine::RenderPassHandle render_pass_;       // ends in the presenter's present_layout()
     engine::RenderPassHandle copy_render_pass_;  // ends in TRANSFER_DST_OPTIMAL, for a copy
+    engine::RenderPassHandle keep_render_pass_;  // starts from present_layout(), keeps pixels
     engine::GpuImage depth_;  // one for all frames: the pass orders their depth writes
     std::vector<engine::FramebufferHandle> framebuffers_;  // one per presenter image
     std::array<FrameData, kFramesInFlight> frames_;
@@ -134,6 +149,7 @@ class FrameLoop {
     bool lost_ = false;               // a call reported VK_ERROR_DEVICE_LOST
     bool stuck_ = false;              // a wait ran out of time
     uint32_t next_slot_ = 0;
+    std::optional<uint32_t> last_drawn_;  // the image the last frame drew into, since made
     std::optional<double> last_gpu_ms_;
     std::vector<double> gpu_times_;
     bool recreate_pending_ = false;

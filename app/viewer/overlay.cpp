@@ -99,6 +99,8 @@ engine::Result<Overlay> Overlay::create(const engine::Context& context, GLFWwind
         return std::unexpected(fonts.error());
     }
     ImGui_ImplVulkan_DestroyFontUploadObjects();
+    // The atlas's pixels are in the font image now; ImGui keeps its glyph tables without them.
+    io.Fonts->ClearTexData();
     return o;
 }
 

@@ -2,6 +2,7 @@
 #include "app/viewer/panel_cache.h"
 
 #include <array>
+#include <cassert>
 #include <cstring>
 
 #include "app/viewer/frame_loop.h"
@@ -12,19 +13,37 @@ namespace viewer {
 
 namespace {
 
-template <typename T>
-void append(std::vector<char>& out, const T& value) {
-    const char* bytes = reinterpret_cast<const char*>(&value);
-    out.insert(out.end(), bytes, bytes + sizeof(T));
+// Feeds `sink(bytes, size)` what decides the draw data's pixels: the display size, every vertex
+// and index, and each command's fields (field by field: ImDrawCmd has padding, whose bytes mean
+// nothing).
+template <typename Sink>
+void walk(const ImDrawData& data, Sink&& sink) {
+    sink(&data.DisplaySize, sizeof(data.DisplaySize));
+    for (int n = 0; n < data.CmdListsCount; ++n) {
+        const ImDrawList& list = *data.CmdLists[n];
+        sink(list.VtxBuffer.Data, size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+        sink(list.IdxBuffer.Data, size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& cmd : list.CmdBuffer) {
+            sink(&cmd.ClipRect, sizeof(cmd.ClipRect));
+            sink(&cmd.TextureId, sizeof(cmd.TextureId));
+            sink(&cmd.VtxOffset, sizeof(cmd.VtxOffset));
+            sink(&cmd.IdxOffset, sizeof(cmd.IdxOffset));
+            sink(&cmd.ElemCount, sizeof(cmd.ElemCount));
+        }
+    }
 }
 
 }  // namespace
 
 engine::Result<PanelCache> PanelCache::create(const engine::Context& context, VkFormat color,
-                                              VkFormat depth) {
+                                              VkFormat depth, bool in_window) {
     PanelCache c;
     c.context_ = &context;
     c.color_format_ = color;
+    c.in_window_ = in_window;
+    if (in_window) {
+        return c;  // the window image keeps the pixels: nothing of its own to make
+    }
     // Compatible with the window pass (depth included, though ImGui uses none), so ImGui's
     // pipeline draws here too. Its dependencies order an earlier frame's copy (which read the
     // image) before this pass, and this pass before this frame's copy.
@@ -41,25 +60,48 @@ engine::Result<PanelCache> PanelCache::create(const engine::Context& context, Vk
 
 void PanelCache::serialise(const ImDrawData& data, std::vector<char>& out) {
     out.clear();
-    append(out, data.DisplaySize);
-    for (int n = 0; n < data.CmdListsCount; ++n) {
-        const ImDrawList& list = *data.CmdLists[n];
-        const char* v = reinterpret_cast<const char*>(list.VtxBuffer.Data);
-        out.insert(out.end(), v, v + size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
-        const char* i = reinterpret_cast<const char*>(list.IdxBuffer.Data);
-        out.insert(out.end(), i, i + size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
-        // Field by field: ImDrawCmd has padding, whose bytes mean nothing.
-        for (const ImDrawCmd& cmd : list.CmdBuffer) {
-            append(out, cmd.ClipRect);
-            append(out, cmd.TextureId);
-            append(out, cmd.VtxOffset);
-            append(out, cmd.IdxOffset);
-            append(out, cmd.ElemCount);
+    walk(data, [&](const void* bytes, size_t size) {
+        if (size > 0) {
+            const char* b = static_cast<const char*>(bytes);
+            out.insert(out.end(), b, b + size);
         }
-    }
+    });
 }
 
-PanelCache::Plan PanelCache::plan(const ImDrawData& data, VkExtent2D column) {
+bool PanelCache::matches(const ImDrawData& data, const std::vector<char>& kept) {
+    size_t at = 0;
+    bool same = true;
+    walk(data, [&](const void* bytes, size_t size) {
+        if (!same || size == 0) {
+            return;
+        }
+        same = at + size <= kept.size() && std::memcmp(kept.data() + at, bytes, size) == 0;
+        at += size;
+    });
+    return same && at == kept.size();
+}
+
+PanelCache::Plan PanelCache::plan(const ImDrawData& data, VkExtent2D column,
+                                  bool window_holds_last_frame) {
+    if (in_window_ && !window_holds_last_frame) {
+        valid_ = false;  // a new window image (a resize), or none kept
+    }
+    const Plan p = choose(data, column);
+    if (in_window_ && p == Plan::kDirect) {
+        valid_ = false;  // this frame draws the column with what lies outside it
+    }
+    return p;
+}
+
+void PanelCache::note_drawn_in_window(VkExtent2D column) {
+    assert(planned_ != nullptr && "note_drawn_in_window without plan()");
+    serialise(*planned_, cached_);
+    framebuffer_extent_ = column;
+    valid_ = true;
+    ++refreshes_;
+}
+
+PanelCache::Plan PanelCache::choose(const ImDrawData& data, VkExtent2D column) {
     if (context_ == nullptr || column.width == 0) {
         return Plan::kDirect;
     }
@@ -74,9 +116,9 @@ PanelCache::Plan PanelCache::plan(const ImDrawData& data, VkExtent2D column) {
             }
         }
     }
-    serialise(data, pending_);
+    planned_ = &data;
     if (valid_ && framebuffer_extent_.width == column.width &&
-        framebuffer_extent_.height == column.height && pending_ == cached_) {
+        framebuffer_extent_.height == column.height && matches(data, cached_)) {
         return Plan::kReuse;
     }
     return Plan::kRefresh;
@@ -129,7 +171,8 @@ void PanelCache::begin_refresh(VkCommandBuffer cmd, VkExtent2D column) {
     begin.clearValueCount = static_cast<uint32_t>(clears.size());
     begin.pClearValues = clears.data();
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    cached_.swap(pending_);
+    assert(planned_ != nullptr && "begin_refresh without plan()");
+    serialise(*planned_, cached_);
     valid_ = true;
     ++refreshes_;
 }

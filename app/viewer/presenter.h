@@ -39,6 +39,9 @@ class Presenter {
     virtual VkImageLayout present_layout() const = 0;
     /// Whether an image may be a copy's destination (the panel cache's copy).
     virtual bool can_copy_into_image() const = 0;
+    /// Whether an image, acquired again, still holds what the last frame drawn into it left
+    /// there (nothing else writes it), so a frame may redraw only part of it.
+    virtual bool keeps_pixels() const = 0;
 
     /// Whether resize() has made images (and none was lost since).
     virtual bool has_images() const = 0;

@@ -30,6 +30,8 @@ class SwapchainPresenter final : public Presenter {
     bool can_copy_into_image() const override {
         return (swapchain_.usage() & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
     }
+    /// No: the presentation engine decides which image comes back, and may change its pixels.
+    bool keeps_pixels() const override { return false; }
 
     bool has_images() const override { return swapchain_.get() != VK_NULL_HANDLE; }
     engine::Result<bool> resize(VkExtent2D extent) override;

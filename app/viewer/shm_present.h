@@ -65,6 +65,8 @@ class ShmPresenter final : public Presenter {
     /// The X server reads the image's memory once the frame's fence has signalled.
     VkImageLayout present_layout() const override { return VK_IMAGE_LAYOUT_GENERAL; }
     bool can_copy_into_image() const override { return true; }
+    /// Yes: only the viewer writes the image; the X server copies from it.
+    bool keeps_pixels() const override { return true; }
 
     bool has_images() const override { return images_[0].ximage != nullptr; }
     /// kImageCount images of `extent` (COLOR_ATTACHMENT and TRANSFER_DST, layout UNDEFINED), each

@@ -99,7 +99,8 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
         return std::unexpected(overlay.error());
     }
     v->overlay_.emplace(std::move(*overlay));
-    auto cache = PanelCache::create(context, v->loop_->color_format(), v->loop_->depth_format());
+    auto cache = PanelCache::create(context, v->loop_->color_format(), v->loop_->depth_format(),
+                                    v->loop_->keeps_pixels());
     if (!cache) {
         return std::unexpected(cache.error());
     }
@@ -368,9 +369,27 @@ engine::Result<void> Viewer::record(const Frame& f, double t) {
     }
     // The panel's column: left of the view region, the window's height.
     const VkExtent2D column{uint32_t(region_.offset.x), f.extent.height};
-    PanelCache::Plan plan = loop_->can_copy_into_image()
-                                ? panel_cache_.plan(*ImGui::GetDrawData(), column)
-                                : PanelCache::Plan::kDirect;
+    const bool in_window = panel_cache_.in_window();
+    PanelCache::Plan plan =
+        in_window || loop_->can_copy_into_image()
+            ? panel_cache_.plan(*ImGui::GetDrawData(), column, f.holds_last_frame)
+            : PanelCache::Plan::kDirect;
+    const glm::dvec3 c = scene_.applied().clear_color;
+    const float clear[3] = {float(c.r), float(c.g), float(c.b)};
+    if (plan == PanelCache::Plan::kDirect || (plan == PanelCache::Plan::kRefresh && in_window)) {
+        record_whole_window(f, column, clear, t);
+        if (plan == PanelCache::Plan::kRefresh) {
+            panel_cache_.note_drawn_in_window(column);
+        }
+        return {};
+    }
+    if (plan == PanelCache::Plan::kReuse && in_window) {
+        // The window image still shows this panel: only the view is cleared and drawn.
+        loop_->begin_pass(f, region_, clear, WindowPass::kKeepOutside);
+        scene_.record_in_pass(f, region_, t);
+        vkCmdEndRenderPass(f.cmd);
+        return {};
+    }
     if (plan == PanelCache::Plan::kRefresh) {
         if (auto sized = panel_cache_.ensure_size(column, loop_->depth_view(),
                                                   [&] { return loop_->wait_idle(); });
@@ -381,31 +400,30 @@ engine::Result<void> Viewer::record(const Frame& f, double t) {
         overlay_->record(f.cmd);
         vkCmdEndRenderPass(f.cmd);
     }
-    const glm::dvec3 c = scene_.applied().clear_color;
-    const float clear[3] = {float(c.r), float(c.g), float(c.b)};
-    if (plan == PanelCache::Plan::kDirect) {
-        loop_->begin_pass(f, {{0, 0}, f.extent}, clear, /*copy_after=*/false);
-        // The panel's background, where ImGui draws none (panel.cpp).
-        VkClearAttachment attachment{};
-        attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
-        attachment.clearValue.color = {
-            {kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f}};
-        const VkClearRect rect{{{0, 0}, column}, 0, 1};
-        if (column.width > 0) {
-            vkCmdClearAttachments(f.cmd, 1, &attachment, 1, &rect);
-        }
-        scene_.record_in_pass(f, region_, t);
-        overlay_->record(f.cmd);
-        vkCmdEndRenderPass(f.cmd);
-        return {};
-    }
-    // Only the view is drawn; the panel's pixels come from the cache.
-    loop_->begin_pass(f, region_, clear, /*copy_after=*/true);
+    // Only the view is drawn; the panel's pixels come from the cache's image.
+    loop_->begin_pass(f, region_, clear, WindowPass::kBeforeCopy);
     scene_.record_in_pass(f, region_, t);
     loop_->end_pass_and_copy(f, [&](VkCommandBuffer cmd, VkImage image) {
         panel_cache_.record_copy(cmd, image, column);
     });
     return {};
+}
+
+void Viewer::record_whole_window(const Frame& f, VkExtent2D column, const float (&clear)[3],
+                                 double t) {
+    loop_->begin_pass(f, {{0, 0}, f.extent}, clear, WindowPass::kPresent);
+    // The panel's background, where ImGui draws none (panel.cpp).
+    VkClearAttachment attachment{};
+    attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+    attachment.clearValue.color = {
+        {kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f}};
+    const VkClearRect rect{{{0, 0}, column}, 0, 1};
+    if (column.width > 0) {
+        vkCmdClearAttachments(f.cmd, 1, &attachment, 1, &rect);
+    }
+    scene_.record_in_pass(f, region_, t);
+    overlay_->record(f.cmd);
+    vkCmdEndRenderPass(f.cmd);
 }
 
 engine::Result<void> Viewer::frame(double t, bool last_before_sleep) {

@@ -57,6 +57,9 @@ class Viewer {
     void note_for_tests();
     /// Records the view and the panel into `frame`, through the panel cache where it can.
     engine::Result<void> record(const Frame& frame, double t);
+    /// The window pass over the whole image: the panel's background, the view, ImGui.
+    void record_whole_window(const Frame& frame, VkExtent2D column, const float (&clear)[3],
+                             double t);
     /// The 3D view: the window right of the panel, in framebuffer pixels.
     VkRect2D view_region(float panel_width) const;
     void handle_input(const InputEvents& events);

@@ -2,7 +2,8 @@
 // (`--present`, app/viewer/shm_present.h): a swapchain, and X11 MIT-SHM for a CPU device on a
 // server without DRI3. Xvfb is such a server and lavapipe such a device, so here `auto` with
 // --vsync off must choose MIT-SHM; both paths must show exactly the headless frame, survive a
-// resize and a window destroyed from outside, with validation on and no message.
+// resize and a window destroyed from outside, keep the panel's pixels right across a popup, with
+// validation on and no message.
 #include <cstdio>
 
 #include "tests/support/viewer_frames.h"
@@ -84,6 +85,45 @@ TEST_F(PresentPaths, BothPathsShowTheHeadlessFrameBeforeAndAfterAResize) {
             15000ms));
         std::this_thread::sleep_for(500ms);  // the last frame of the new size is on screen
         expect_view_is_the_headless_frame(path + "_resized");
+        expect_clean_exit("Escape");
+    }
+}
+
+// The colour picker reaches over the view, so ImGui draws straight into the window while it is
+// open; once it closes, the panel kept between frames (in the MIT-SHM image itself, or in the
+// swapchain path's own image) must be the panel as it was, with nothing of the picker left in it.
+TEST_F(PresentPaths, APopupOverThePanelAndTheViewLeavesNoTraceInThePanelOnEitherPath) {
+    for (const std::string path : {"shm", "swapchain"}) {
+        SCOPED_TRACE(path);
+        ASSERT_NO_FATAL_FAILURE(start_viewer({"--present", path, "--vsync", "off"}));
+        const auto panel = widget("panel");
+        const auto view = view_rect();
+        // From the panel's top to the camera header: the material and light sections, which
+        // show no live numbers while the light stands still.
+        const int rows = widget("section_camera")[1] - panel[1];
+        ASSERT_GT(rows, 100);
+        const auto panel_top = [&] {
+            move_to(view[2] - 4, view[3] - 4);  // the pointer over no control
+            std::this_thread::sleep_for(500ms);
+            return window_image().crop(panel[0], panel[1], panel[2] - panel[0], rows);
+        };
+        const Image before = panel_top();
+        const Image view_before = view_image();
+        click("object_color_swatch");
+        ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 15000ms))
+            << "the colour picker did not open";
+        std::this_thread::sleep_for(500ms);
+        const Image open_panel = window_image().crop(panel[0], panel[1], panel[2] - panel[0], rows);
+        EXPECT_GT(max_diff(open_panel, before, 0, before.width), 0)
+            << "the picker covers the panel";
+        EXPECT_GT(max_diff(view_image(), view_before, 0, view_before.width), 0)
+            << "the picker reaches over the view";
+        key("Escape");
+        ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 15000ms));
+        const Image after = panel_top();
+        ASSERT_EQ(after.width, before.width);
+        EXPECT_EQ(max_diff(after, before, 0, before.width), 0) << "the picker left pixels behind";
+        EXPECT_LE(max_diff(view_image(), view_before, 0, view_before.width), 0);
         expect_clean_exit("Escape");
     }
 }
