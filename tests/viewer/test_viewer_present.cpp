@@ -2,9 +2,11 @@
 // (`--present`, app/viewer/shm_present.h): a swapchain, and X11 MIT-SHM for a CPU device on a
 // server without DRI3. Xvfb is such a server and lavapipe such a device, so here `auto` with
 // --vsync off must choose MIT-SHM; both paths must show exactly the headless frame, survive a
-// resize and a window destroyed from outside, keep the panel's pixels right across a popup, with
-// validation on and no message.
+// resize and a window destroyed from outside, keep the panel's pixels right across a popup, show
+// the same window as the panel is resized and a popup spans panel and view, with validation on
+// and no message.
 #include <cstdio>
+#include <map>
 
 #include "tests/support/viewer_frames.h"
 #include "tests/support/viewer_session.h"
@@ -125,6 +127,55 @@ TEST_F(PresentPaths, APopupOverThePanelAndTheViewLeavesNoTraceInThePanelOnEither
         EXPECT_EQ(max_diff(after, before, 0, before.width), 0) << "the picker left pixels behind";
         EXPECT_LE(max_diff(view_image(), view_before, 0, view_before.width), 0);
         expect_clean_exit("Escape");
+    }
+}
+
+// MIT-SHM keeps the panel in the window's image and redraws only the view while the panel is
+// unchanged; the swapchain path copies the panel from an image of its own. What the window shows
+// must not tell the paths apart: the same pixels (within 1, the swapchain's conversion) at the
+// start, after the panel's edge is dragged (a narrower view), and with the colour picker open
+// across the panel's edge (ImGui drawing over panel and view at once).
+TEST_F(PresentPaths, BothPathsShowTheSameWindowAsThePanelWidensAndAPopupSpansPanelAndView) {
+    std::map<std::string, std::vector<Image>> shown;
+    for (const std::string path : {"shm", "swapchain"}) {
+        SCOPED_TRACE(path);
+        ASSERT_NO_FATAL_FAILURE(start_viewer({"--present", path, "--vsync", "off"}));
+        const auto settled = [&] {
+            std::this_thread::sleep_for(700ms);
+            return window_image();
+        };
+        const auto view = view_rect();
+        move_to(view[2] - 4, view[3] - 4);  // the pointer over no control
+        shown[path].push_back(settled());
+        const auto panel = widget("panel");
+        const int edge = panel[2] - 2, y = (panel[1] + panel[3]) / 2;
+        const Geometry g = geometry();
+        sh("xdotool mousemove " + std::to_string(g.x + edge) + " " + std::to_string(g.y + y) +
+           " sleep 0.3 mousedown 1 sleep 0.3 mousemove " + std::to_string(g.x + edge + 60) + " " +
+           std::to_string(g.y + y) + " sleep 0.3 mousemove " + std::to_string(g.x + edge + 120) +
+           " " + std::to_string(g.y + y) + " sleep 0.3 mouseup 1");
+        ASSERT_TRUE(wait_until([&] { return view_rect()[0] > panel[2] + 60; }, 15000ms))
+            << "dragging the panel's edge did not widen it";
+        move_to(view[2] - 4, view[3] - 4);
+        shown[path].push_back(settled());
+        click("object_color_swatch");
+        ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 1.0; }, 15000ms))
+            << "the colour picker did not open";
+        shown[path].push_back(settled());
+        const std::vector<Image>& steps = shown[path];
+        EXPECT_GT(max_diff(steps[2], steps[1], view_rect()[0], steps[1].width), 0)
+            << "the picker reaches over the view";
+        key("Escape");  // closes the picker; the next one quits
+        ASSERT_TRUE(wait_until([&] { return widget_value("popup_open") == 0.0; }, 15000ms));
+        expect_clean_exit("Escape");
+    }
+    const char* steps[] = {"at the start", "the panel widened", "the picker open"};
+    for (size_t i = 0; i < 3; ++i) {
+        const Image& shm = shown["shm"].at(i);
+        const Image& swapchain = shown["swapchain"].at(i);
+        ASSERT_EQ(shm.width, swapchain.width) << steps[i];
+        ASSERT_EQ(shm.height, swapchain.height) << steps[i];
+        EXPECT_LE(max_diff(shm, swapchain, 0, shm.width), 1) << steps[i];
     }
 }
 
