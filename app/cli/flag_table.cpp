@@ -154,7 +154,8 @@ FlagGroup output_flags() {
         {"--shortcuts", "on|off",
          "draw with the throughput shortcuts (flat inputs, depth-free and kept-colour frames, "
          "re-submitted commands: the same bytes, less work) or every frame the plain way, to "
-         "measure them (the viewer's window takes the flat inputs only)",
+         "measure them (the viewer's window takes the flat inputs and keeps its panel's pixels "
+         "while they do not change)",
          "on", set_shortcuts},
         {"--view", "single|split|diff|pair|terms",
          "what each frame shows, as the viewer's views: one shading, Phong | Gouraud split at a "

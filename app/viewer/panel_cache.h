@@ -8,7 +8,8 @@
 // only the view. Elsewhere (a swapchain) the panel is drawn into an image of its own and copied
 // into the window image next to the 3D view. Whenever ImGui draws outside the panel's column (a
 // popup, a tooltip, the mesh list), the cache steps aside and ImGui draws straight into the window
-// pass as usual.
+// pass as usual. It is one of the throughput shortcuts: with `--shortcuts off` the viewer draws
+// ImGui into every frame (Viewer::record).
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -370,8 +370,9 @@ engine::Result<void> Viewer::record(const Frame& f, double t) {
     // The panel's column: left of the view region, the window's height.
     const VkExtent2D column{uint32_t(region_.offset.x), f.extent.height};
     const bool in_window = panel_cache_.in_window();
+    // The kept panel is one of the throughput shortcuts: `--shortcuts off` draws it every frame.
     PanelCache::Plan plan =
-        in_window || loop_->can_copy_into_image()
+        options_.shortcuts && (in_window || loop_->can_copy_into_image())
             ? panel_cache_.plan(*ImGui::GetDrawData(), column, f.holds_last_frame)
             : PanelCache::Plan::kDirect;
     const glm::dvec3 c = scene_.applied().clear_color;

@@ -3,8 +3,8 @@
 // server without DRI3. Xvfb is such a server and lavapipe such a device, so here `auto` with
 // --vsync off must choose MIT-SHM; both paths must show exactly the headless frame, survive a
 // resize and a window destroyed from outside, keep the panel's pixels right across a popup, show
-// the same window as the panel is resized and a popup spans panel and view, with validation on
-// and no message.
+// the same window as the panel is resized and a popup spans panel and view, and the same window
+// with `--shortcuts off` (no panel kept between frames), with validation on and no message.
 #include <cstdio>
 #include <map>
 
@@ -176,6 +176,44 @@ TEST_F(PresentPaths, BothPathsShowTheSameWindowAsThePanelWidensAndAPopupSpansPan
         ASSERT_EQ(shm.width, swapchain.width) << steps[i];
         ASSERT_EQ(shm.height, swapchain.height) << steps[i];
         EXPECT_LE(max_diff(shm, swapchain, 0, shm.width), 1) << steps[i];
+    }
+}
+
+// Keeping the panel's pixels between frames is one of the throughput shortcuts: with
+// `--shortcuts off` ImGui draws the panel into every frame (the kept panel is never drawn, as
+// --verbose counts), and the window is the same, pixel for pixel, on both paths. (Gouraud: the
+// flat inputs, the other shortcut the window takes, are Phong's, and the panel names the
+// pipeline drawn, so a Phong window differs in that label.)
+TEST_F(PresentPaths, ShortcutsOffDrawsThePanelIntoEveryFrameToTheSameWindow) {
+    std::map<std::string, Image> shown;
+    for (const std::string path : {"shm", "swapchain"}) {
+        for (const std::string shortcuts : {"on", "off"}) {
+            SCOPED_TRACE(path + ", --shortcuts " + shortcuts);
+            ASSERT_NO_FATAL_FAILURE(
+                start_viewer({"--present", path, "--vsync", "off", "--shortcuts", shortcuts,
+                              "--verbose", "--shading", "gouraud"}));
+            const auto view = view_rect();
+            move_to(view[2] - 4, view[3] - 4);  // the pointer over no control
+            std::this_thread::sleep_for(700ms);
+            shown[path + shortcuts] = window_image();
+            expect_clean_exit("Escape");
+            // "vkshade: viewer made ...; panel drawn N times in M frames"
+            const std::string out = read_file(dir_ / "viewer.out");
+            const size_t at = out.find("panel drawn ");
+            ASSERT_NE(at, std::string::npos) << out;
+            unsigned long long kept = 0;
+            ASSERT_EQ(std::sscanf(out.c_str() + at, "panel drawn %llu times", &kept), 1) << out;
+            if (shortcuts == "on") {
+                EXPECT_GE(kept, 1u) << "the panel is kept between frames";
+            } else {
+                EXPECT_EQ(kept, 0u) << "no panel is kept with --shortcuts off";
+            }
+        }
+        const Image& on = shown[path + "on"];
+        const Image& off = shown[path + "off"];
+        ASSERT_EQ(on.width, off.width) << path;
+        ASSERT_EQ(on.height, off.height) << path;
+        EXPECT_EQ(max_diff(on, off, 0, on.width), 0) << path;
     }
 }
 
