@@ -99,12 +99,12 @@ engine::Result<std::unique_ptr<Viewer>> Viewer::create(const app::Options& optio
         return std::unexpected(overlay.error());
     }
     v->overlay_.emplace(std::move(*overlay));
-    auto cache = PanelCache::create(context, v->loop_->color_format(), v->loop_->depth_format(),
-                                    v->loop_->keeps_pixels());
-    if (!cache) {
-        return std::unexpected(cache.error());
+    // The kept panel is one of the throughput shortcuts: `--shortcuts off` draws it every frame.
+    auto keeper = make_panel_keeper(context, *v->loop_, options.shortcuts);
+    if (!keeper) {
+        return std::unexpected(keeper.error());
     }
-    v->panel_cache_ = std::move(*cache);
+    v->panel_keeper_ = std::move(*keeper);
     return v;
 }
 
@@ -216,7 +216,7 @@ void Viewer::print_summary() {
             static_cast<unsigned long long>(c.compare_views_created),
             static_cast<unsigned long long>(c.compare_views_destroyed),
             static_cast<unsigned long long>(c.float_targets_created),
-            static_cast<unsigned long long>(panel_cache_.refreshes()), log_.frames());
+            static_cast<unsigned long long>(panel_keeper_->refreshes()), log_.frames());
         std::printf("vkshade: viewer drew with %s\n", scene_.describe().c_str());
     }
     std::fflush(stdout);
@@ -369,62 +369,13 @@ engine::Result<void> Viewer::record(const Frame& f, double t) {
     }
     // The panel's column: left of the view region, the window's height.
     const VkExtent2D column{uint32_t(region_.offset.x), f.extent.height};
-    const bool in_window = panel_cache_.in_window();
-    // The kept panel is one of the throughput shortcuts: `--shortcuts off` draws it every frame.
-    PanelCache::Plan plan =
-        options_.shortcuts && (in_window || loop_->can_copy_into_image())
-            ? panel_cache_.plan(*ImGui::GetDrawData(), column, f.holds_last_frame)
-            : PanelCache::Plan::kDirect;
     const glm::dvec3 c = scene_.applied().clear_color;
     const float clear[3] = {float(c.r), float(c.g), float(c.b)};
-    if (plan == PanelCache::Plan::kDirect || (plan == PanelCache::Plan::kRefresh && in_window)) {
-        record_whole_window(f, column, clear, t);
-        if (plan == PanelCache::Plan::kRefresh) {
-            panel_cache_.note_drawn_in_window(column);
-        }
-        return {};
-    }
-    if (plan == PanelCache::Plan::kReuse && in_window) {
-        // The window image still shows this panel: only the view is cleared and drawn.
-        loop_->begin_pass(f, region_, clear, WindowPass::kKeepOutside);
-        scene_.record_in_pass(f, region_, t);
-        vkCmdEndRenderPass(f.cmd);
-        return {};
-    }
-    if (plan == PanelCache::Plan::kRefresh) {
-        if (auto sized = panel_cache_.ensure_size(column, loop_->depth_view(),
-                                                  [&] { return loop_->wait_idle(); });
-            !sized) {
-            return sized;
-        }
-        panel_cache_.begin_refresh(f.cmd, column);
-        overlay_->record(f.cmd);
-        vkCmdEndRenderPass(f.cmd);
-    }
-    // Only the view is drawn; the panel's pixels come from the cache's image.
-    loop_->begin_pass(f, region_, clear, WindowPass::kBeforeCopy);
-    scene_.record_in_pass(f, region_, t);
-    loop_->end_pass_and_copy(f, [&](VkCommandBuffer cmd, VkImage image) {
-        panel_cache_.record_copy(cmd, image, column);
-    });
-    return {};
-}
-
-void Viewer::record_whole_window(const Frame& f, VkExtent2D column, const float (&clear)[3],
-                                 double t) {
-    loop_->begin_pass(f, {{0, 0}, f.extent}, clear, WindowPass::kPresent);
-    // The panel's background, where ImGui draws none (panel.cpp).
-    VkClearAttachment attachment{};
-    attachment.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
-    attachment.clearValue.color = {
-        {kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], 1.0f}};
-    const VkClearRect rect{{{0, 0}, column}, 0, 1};
-    if (column.width > 0) {
-        vkCmdClearAttachments(f.cmd, 1, &attachment, 1, &rect);
-    }
-    scene_.record_in_pass(f, region_, t);
-    overlay_->record(f.cmd);
-    vkCmdEndRenderPass(f.cmd);
+    FrameDraws draws;
+    draws.view = region_;
+    draws.scene = [&] { scene_.record_in_pass(f, region_, t); };
+    draws.imgui = [&](VkCommandBuffer cmd) { overlay_->record(cmd); };
+    return panel_keeper_->record(*loop_, f, column, clear, draws);
 }
 
 engine::Result<void> Viewer::frame(double t, bool last_before_sleep) {
@@ -458,7 +409,7 @@ engine::Result<void> Viewer::frame(double t, bool last_before_sleep) {
         return std::unexpected(begun.error());
     }
     if (!*begun) {
-        panel_cache_.invalidate();  // minimised or swapchain rebuilt: the next iteration draws
+        panel_keeper_->invalidate();  // minimised or swapchain rebuilt: the next iteration draws
         return {};
     }
     if (auto recorded = record(**begun, t); !recorded) {

@@ -55,11 +55,8 @@ class Viewer {
     void build_ui(double t, bool live);
     /// Writes what the Xvfb tests read (widget_rects.h): the view region, the scale's bar, states.
     void note_for_tests();
-    /// Records the view and the panel into `frame`, through the panel cache where it can.
+    /// Records the view and the panel into `frame`, through the panel keeper.
     engine::Result<void> record(const Frame& frame, double t);
-    /// The window pass over the whole image: the panel's background, the view, ImGui.
-    void record_whole_window(const Frame& frame, VkExtent2D column, const float (&clear)[3],
-                             double t);
     /// The 3D view: the window right of the panel, in framebuffer pixels.
     VkRect2D view_region(float panel_width) const;
     void handle_input(const InputEvents& events);
@@ -98,8 +95,8 @@ class Viewer {
     Window& window_;
     std::optional<FrameLoop> loop_;
     SceneView scene_;
-    PanelCache panel_cache_;
-    std::optional<Overlay> overlay_;  // destroyed first: it draws into the window pass
+    std::unique_ptr<PanelKeeper> panel_keeper_;  // where the panel's pixels come from
+    std::optional<Overlay> overlay_;             // destroyed first: it draws into the window pass
     FileActions files_;
     ProbeTool probe_;  // probe mode (key I): the clicked pixel explained
 
