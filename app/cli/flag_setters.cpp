@@ -9,9 +9,11 @@
 #include <charconv>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "app/common/json_text.h"
 #include "app/common/text.h"
+#include "app/params/scene_param_table.h"
 #include "engine/scene/enum_names.h"
 
 namespace app {
@@ -79,23 +81,17 @@ Result<void> set_format(const std::string& flag, const std::string& text, Option
 }
 
 Result<void> set_view(const std::string& flag, const std::string& text, Options& o) {
-    using engine::view::ViewMode;
     const std::string name = lower(text);
-    if (name == "single") {
-        o.view.mode = ViewMode::kSingle;
-    } else if (name == "split") {
-        o.view.mode = ViewMode::kSplit;
-    } else if (name == "diff" || name == "difference") {
-        o.view.mode = ViewMode::kDifference;
-    } else if (name == "pair") {
-        o.view.mode = ViewMode::kPair;
-    } else if (name == "terms") {
-        o.view.mode = ViewMode::kTerms;
-    } else {
-        return engine::invalid_input(flag + ": unknown view '" + text +
-                                     "' (expected single, split, diff, pair or terms)");
+    std::vector<const char*> flags;
+    for (const engine::view::ViewModeName& v : engine::view::kViewModeNames) {
+        if (name == v.flag || name == v.name) {
+            o.view.mode = v.mode;
+            return {};
+        }
+        flags.push_back(v.flag);
     }
-    return {};
+    return engine::invalid_input(flag + ": unknown view '" + text + "' (expected " +
+                                 expected_names(flags) + ")");
 }
 
 Result<void> set_video(const std::string& flag, const std::string& text, Options& o) {

@@ -21,6 +21,15 @@
 namespace app {
 namespace {
 
+// --view's value name: the views' flag names joined by '|' ("single|split|diff|pair|terms").
+std::string view_flags() {
+    std::string names;
+    for (const engine::view::ViewModeName& v : engine::view::kViewModeNames) {
+        names += (names.empty() ? "" : "|") + std::string(v.flag);
+    }
+    return names;
+}
+
 using engine::Result;
 using P = engine::Param;
 
@@ -157,7 +166,7 @@ FlagGroup output_flags() {
          "measure them (the viewer's window takes the flat inputs and keeps its panel's pixels "
          "while they do not change)",
          "on", set_shortcuts},
-        {"--view", "single|split|diff|pair|terms",
+        {"--view", view_flags(),
          "what each frame shows, as the viewer's views: one shading, Phong | Gouraud split at a "
          "line, |Phong - Gouraud| as a heat map with its scale, or whole Phong and Gouraud "
          "views side by side",

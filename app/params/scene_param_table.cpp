@@ -80,7 +80,10 @@ std::string value_name(const SceneParam& entry) {
 }
 
 std::string expected_names(const ChoiceField& choice) {
-    const auto& names = choice.names;
+    return expected_names(std::span<const char* const>(choice.names));
+}
+
+std::string expected_names(std::span<const char* const> names) {
     // Up to five read as a sentence ("file, smooth or flat"); a longer list as a list.
     const bool long_list = names.size() > 5;
     std::string text = long_list ? "one of " : "";

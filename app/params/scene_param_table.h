@@ -127,6 +127,7 @@ std::string value_name(const SceneParam& entry);
 
 /// A choice's names for a message: "a or b", "a, b or c"; a long list as "one of a, b, c, ...".
 std::string expected_names(const ChoiceField& choice);
+std::string expected_names(std::span<const char* const> names);
 
 /// A reference to `entry`'s field of type T in `params`; `entry` must hold that type.
 template <typename T>

@@ -168,18 +168,18 @@ void view(PanelState& s, WidgetRects& rects) {
     int mode = static_cast<int>(s.view.mode);
     // The five views in a combo (five radio buttons do not fit an 800x600 window's panel); each
     // item is noted as view_item_NAME, the combo as view_mode, for the tests.
-    constexpr std::array<const char*, 5> kViewNames{"single", "split", "diff", "pair", "terms"};
-    constexpr std::array<const char*, 5> kViewIds{"single", "split", "difference", "pair", "terms"};
+    // Named as --view names them; each item's id is the view's name (engine/view/view_settings.h).
+    const auto& views = engine::view::kViewModeNames;
     // The view and the mistake share a row, so the panel keeps its height.
     const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
     ImGui::SetNextItemWidth(std::max(
         1.0f, half - ImGui::CalcTextSize("view").x - ImGui::GetStyle().ItemInnerSpacing.x));
-    if (ImGui::BeginCombo("view", kViewNames[static_cast<size_t>(mode)])) {
-        for (size_t i = 0; i < kViewNames.size(); ++i) {
-            if (ImGui::Selectable(kViewNames[i], mode == static_cast<int>(i))) {
-                mode = static_cast<int>(i);
+    if (ImGui::BeginCombo("view", views[static_cast<size_t>(mode)].flag)) {
+        for (const engine::view::ViewModeName& v : views) {
+            if (ImGui::Selectable(v.flag, mode == static_cast<int>(v.mode))) {
+                mode = static_cast<int>(v.mode);
             }
-            rects.note(std::string("view_item_") + kViewIds[i]);
+            rects.note(std::string("view_item_") + v.name);
         }
         ImGui::EndCombo();
     }

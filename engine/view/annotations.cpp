@@ -226,19 +226,12 @@ int annotation_scale(const ViewSettings& settings, uint32_t width, uint32_t heig
 }
 
 const char* to_string(ViewMode mode) {
-    switch (mode) {
-        case ViewMode::kSingle:
-            return "single";
-        case ViewMode::kSplit:
-            return "split";
-        case ViewMode::kDifference:
-            return "difference";
-        case ViewMode::kPair:
-            return "pair";
-        case ViewMode::kTerms:
-            return "terms";
+    for (const ViewModeName& v : kViewModeNames) {
+        if (v.mode == mode) {
+            return v.name;
+        }
     }
-    return "single";
+    return kViewModeNames[0].name;
 }
 
 AnnotationBlock annotate(const ViewSettings& settings, uint32_t width, uint32_t height) {

@@ -12,7 +12,32 @@ namespace engine::view {
 /// With a mistake drawn, the mistake takes Phong's place and the correct image Gouraud's.
 enum class ViewMode { kSingle = 0, kSplit = 1, kDifference = 2, kPair = 3, kTerms = 4 };
 
-/// "single", "split", "difference", "pair", "terms".
+/// Each view's two names, in the order they are offered: `name` as capture.json, the messages
+/// and to_string() spell it, `flag` as --view's list and the panel's combo show it (--view takes
+/// either). A new view is one line here.
+struct ViewModeName {
+    ViewMode mode;
+    const char* name;
+    const char* flag;
+};
+inline constexpr ViewModeName kViewModeNames[] = {{ViewMode::kSingle, "single", "single"},
+                                                  {ViewMode::kSplit, "split", "split"},
+                                                  {ViewMode::kDifference, "difference", "diff"},
+                                                  {ViewMode::kPair, "pair", "pair"},
+                                                  {ViewMode::kTerms, "terms", "terms"}};
+/// The table is indexed by the value (the panel's combo).
+constexpr bool view_names_in_order() {
+    int i = 0;
+    for (const ViewModeName& v : kViewModeNames) {
+        if (static_cast<int>(v.mode) != i++) {
+            return false;
+        }
+    }
+    return true;
+}
+static_assert(view_names_in_order());
+
+/// The view's name ("single", "split", "difference", "pair", "terms").
 const char* to_string(ViewMode mode);
 
 /// What the two images of split, difference and pair are: Phong | Gouraud, or, when the scene
