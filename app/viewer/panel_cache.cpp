@@ -35,7 +35,7 @@ void walk(const ImDrawData& data, Sink&& sink) {
 
 void record_view(FrameLoop& loop, const Frame& frame, const float (&clear)[3],
                  const FrameDraws& draws, WindowPass pass) {
-    loop.begin_pass(frame, draws.view, clear, pass);
+    loop.begin_pass(frame, draws.view(), clear, pass);
     draws.scene();
 }
 

@@ -18,7 +18,6 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -31,11 +30,19 @@
 namespace viewer {
 
 /// What a frame draws besides the panel's background: the 3D view (recorded inside the window
-/// pass, over `view`) and ImGui's finished frame (recorded inside a pass ImGui's pipeline fits).
-struct FrameDraws {
-    VkRect2D view{};
-    std::function<void()> scene;
-    std::function<void(VkCommandBuffer)> imgui;
+/// pass, over view()) and ImGui's finished frame (recorded inside a pass ImGui's pipeline fits).
+/// The viewer implements it for each frame on its stack: nothing is allocated per frame.
+class FrameDraws {
+  public:
+    virtual VkRect2D view() const = 0;
+    virtual void scene() const = 0;
+    virtual void imgui(VkCommandBuffer cmd) const = 0;
+
+  protected:
+    FrameDraws() = default;
+    FrameDraws(const FrameDraws&) = default;
+    FrameDraws& operator=(const FrameDraws&) = default;
+    ~FrameDraws() = default;
 };
 
 class PanelKeeper {

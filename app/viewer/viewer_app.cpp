@@ -371,11 +371,23 @@ engine::Result<void> Viewer::record(const Frame& f, double t) {
     const VkExtent2D column{uint32_t(region_.offset.x), f.extent.height};
     const glm::dvec3 c = scene_.applied().clear_color;
     const float clear[3] = {float(c.r), float(c.g), float(c.b)};
-    FrameDraws draws;
-    draws.view = region_;
-    draws.scene = [&] { scene_.record_in_pass(f, region_, t); };
-    draws.imgui = [&](VkCommandBuffer cmd) { overlay_->record(cmd); };
-    return panel_keeper_->record(*loop_, f, column, clear, draws);
+    // This frame's draws, on the stack: the scene over the view region, then ImGui's frame.
+    class Draws final : public FrameDraws {
+      public:
+        Draws(SceneView& scene, Overlay& overlay, const Frame& frame, VkRect2D region, double t)
+            : scene_(scene), overlay_(overlay), frame_(frame), region_(region), t_(t) {}
+        VkRect2D view() const override { return region_; }
+        void scene() const override { scene_.record_in_pass(frame_, region_, t_); }
+        void imgui(VkCommandBuffer cmd) const override { overlay_.record(cmd); }
+
+      private:
+        SceneView& scene_;
+        Overlay& overlay_;
+        const Frame& frame_;
+        VkRect2D region_;
+        double t_;
+    };
+    return panel_keeper_->record(*loop_, f, column, clear, Draws(scene_, *overlay_, f, region_, t));
 }
 
 engine::Result<void> Viewer::frame(double t, bool last_before_sleep) {
