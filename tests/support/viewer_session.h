@@ -352,6 +352,17 @@ class ViewerSession : public ::testing::Test {
         const Geometry g = geometry();
         sh("xdotool mousemove " + std::to_string(g.x + x) + " " + std::to_string(g.y + y));
     }
+    /// Drags the panel's right edge `dx` pixels to the right, in two steps as a hand does (ImGui
+    /// starts a resize only once the button is down over the edge and the pointer moves).
+    void drag_panel_edge(int dx) const {
+        const auto panel = widget("panel");
+        const Geometry g = geometry();
+        const int x = g.x + panel[2] - 2;
+        const std::string y = " " + std::to_string(g.y + (panel[1] + panel[3]) / 2);
+        sh("xdotool mousemove " + std::to_string(x) + y + " sleep 0.3 mousedown 1 sleep 0.3 " +
+           "mousemove " + std::to_string(x + dx / 2) + y + " sleep 0.3 mousemove " +
+           std::to_string(x + dx) + y + " sleep 0.3 mouseup 1");
+    }
     /// Clicks the middle of the panel control `name`.
     void click(const std::string& name) const {
         const Geometry g = geometry();

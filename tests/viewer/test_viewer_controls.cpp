@@ -344,12 +344,7 @@ TEST_F(ViewerSession, TheLampCheckboxHidesTheLampAndTheCameraFieldsMoveTheCamera
 TEST_F(ViewerSession, ThePanelResizesByItsEdgeAndTabCollapsesIt) {
     ASSERT_NO_FATAL_FAILURE(start_viewer());
     const auto panel = widget("panel");
-    const int edge = panel[2] - 2, y = (panel[1] + panel[3]) / 2;
-    const Geometry g = geometry();
-    sh("xdotool mousemove " + std::to_string(g.x + edge) + " " + std::to_string(g.y + y) +
-       " sleep 0.3 mousedown 1 sleep 0.3 mousemove " + std::to_string(g.x + edge + 50) + " " +
-       std::to_string(g.y + y) + " sleep 0.3 mousemove " + std::to_string(g.x + edge + 100) + " " +
-       std::to_string(g.y + y) + " sleep 0.3 mouseup 1");
+    drag_panel_edge(100);
     ASSERT_TRUE(wait_until([&] { return view_rect()[0] > panel[2] + 60; }, 15000ms))
         << "dragging the panel's edge did not widen it";
     EXPECT_TRUE(wait_until([&] { return coral(view_centre()); }, 15000ms))

@@ -148,12 +148,7 @@ TEST_F(PresentPaths, BothPathsShowTheSameWindowAsThePanelWidensAndAPopupSpansPan
         move_to(view[2] - 4, view[3] - 4);  // the pointer over no control
         shown[path].push_back(settled());
         const auto panel = widget("panel");
-        const int edge = panel[2] - 2, y = (panel[1] + panel[3]) / 2;
-        const Geometry g = geometry();
-        sh("xdotool mousemove " + std::to_string(g.x + edge) + " " + std::to_string(g.y + y) +
-           " sleep 0.3 mousedown 1 sleep 0.3 mousemove " + std::to_string(g.x + edge + 60) + " " +
-           std::to_string(g.y + y) + " sleep 0.3 mousemove " + std::to_string(g.x + edge + 120) +
-           " " + std::to_string(g.y + y) + " sleep 0.3 mouseup 1");
+        drag_panel_edge(120);
         ASSERT_TRUE(wait_until([&] { return view_rect()[0] > panel[2] + 60; }, 15000ms))
             << "dragging the panel's edge did not widen it";
         move_to(view[2] - 4, view[3] - 4);
