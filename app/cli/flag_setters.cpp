@@ -252,4 +252,14 @@ Result<void> set_size(const std::string& flag, const std::string& text, Options&
     return {};
 }
 
+ValueFlag frame_flag(int& frame, const std::string& what) {
+    Setter set = [&frame](const std::string& flag, const std::string& text,
+                          Options&) -> engine::Result<void> {
+        return store(parse_integer(flag, text, 0, kIntMax),
+                     [&](long long k) { frame = static_cast<int>(k); });
+    };
+    return {"--frame", "K", "with --move-light: " + what + " frame K (t = K / fps)", show(frame),
+            std::move(set)};
+}
+
 }  // namespace app

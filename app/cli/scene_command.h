@@ -30,6 +30,11 @@ struct SceneCommand {
     std::function<void(CLI::App&)> add_own;
 };
 
+/// --frame K, for a subcommand that looks at one frame: K an integer >= 0 (with --move-light,
+/// t = K / fps), written into `frame`, whose value is the default --help shows; `what` says what
+/// the subcommand does with it ("compare with" frame K).
+ValueFlag frame_flag(int& frame, const std::string& what);
+
 /// Whether the table's flag `name` (in --help group `group`) is a scene flag (above).
 bool is_scene_flag(const std::string& name, const std::string& group);
 

@@ -70,15 +70,6 @@ std::vector<FlagGroup> compare_flags(CompareOptions& o) {
         o.thresholds.rule = *rule;
         return {};
     };
-    Setter set_frame = [&o](const std::string& flag, const std::string& text,
-                            Options&) -> Result<void> {
-        auto k = parse_integer(flag, text, 0, std::numeric_limits<int>::max());
-        if (!k) {
-            return std::unexpected(k.error());
-        }
-        o.frame = static_cast<int>(*k);
-        return {};
-    };
     return {{"Compare (8-bit levels: 1 = 1/255)",
              {{"--rule", "RULE", "strict, raster or perceptual (README: what each accepts)",
                "raster", set_rule},
@@ -100,8 +91,7 @@ std::vector<FlagGroup> compare_flags(CompareOptions& o) {
                per_rule(&Thresholds::min_ssim), number_in(&g.min_ssim, -1.0, 1.0, true)},
               {"--diff-scale", "L", "difference.png: the |difference| drawn white",
                show(d.diff_scale), number_in(&o.diff_scale, 0.0, kInf, false)},
-              {"--frame", "K", "with --move-light: compare with frame K (t = K / fps)",
-               show(d.frame), set_frame},
+              frame_flag(o.frame, "compare with"),
               {"--out", "DIR",
                "write expected.png, difference.png and compare.json into DIR (default: none)", "",
                set_out}}}};

@@ -2,7 +2,6 @@
 // and --frame.
 #include "app/probe/probe_options.h"
 
-#include <limits>
 #include <memory>
 
 #include "app/cli/scene_command.h"
@@ -14,19 +13,7 @@ namespace {
 using engine::Result;
 
 std::vector<FlagGroup> probe_flags(ProbeOptions& o) {
-    const ProbeOptions d;
-    Setter set_frame = [&o](const std::string& flag, const std::string& text,
-                            Options&) -> Result<void> {
-        auto k = parse_integer(flag, text, 0, std::numeric_limits<int>::max());
-        if (!k) {
-            return std::unexpected(k.error());
-        }
-        o.frame = static_cast<int>(*k);
-        return {};
-    };
-    return {{"Probe",
-             {{"--frame", "K", "with --move-light: probe frame K (t = K / fps)", show(d.frame),
-               set_frame}}}};
+    return {{"Probe", {frame_flag(o.frame, "probe")}}};
 }
 
 /// X,Y: two integers, each inside the frame (0,0 is the top-left pixel).
