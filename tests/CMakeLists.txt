@@ -127,6 +127,7 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_overlay_lines.cpp
     unit/test_reflection_models.cpp
     unit/test_frame_key.cpp
+    unit/test_command_edge.cpp
     ${PROJECT_SOURCE_DIR}/app/viewer/view_framing.cpp
     ${PROJECT_SOURCE_DIR}/app/viewer/term_formulas.cpp
   LIBS vkshade_app stb_headers)

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <optional>
 #include <string>
 
@@ -32,6 +34,27 @@ std::optional<int> exit_before_running(const engine::Result<Options>& options, H
         return 0;
     }
     return std::nullopt;
+}
+
+/// A subcommand's edge: runs `body`, which returns the exit code or an error (reported as
+/// report_error does), and makes whatever escapes it (a failed allocation, a library's exception)
+/// one line "vkshade: error: NAME: out of memory[ (INPUT)]" or "NAME: WHAT" and exit code 1, never
+/// std::terminate. `input` names what the command was reading, for the out-of-memory line.
+template <typename Body>
+int run_at_edge(const std::string& name, const std::string& input, Body body) {
+    const auto internal = [&](const std::string& what) {
+        return report_error(engine::fail(engine::Error::Kind::kIo, name + ": " + what).error());
+    };
+    try {
+        const engine::Result<int> code = body();
+        return code ? *code : report_error(code.error());
+    } catch (const std::bad_alloc&) {
+        return internal("out of memory" + (input.empty() ? std::string() : " (" + input + ")"));
+    } catch (const std::exception& e) {
+        return internal(e.what());
+    } catch (...) {
+        return internal("an unknown internal error");
+    }
 }
 
 /// A command's last check under --validation: 1, with an error line, when the layer reported any

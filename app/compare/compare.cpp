@@ -203,25 +203,13 @@ int run_compare_command(int argc, const char* const* argv) {
         })) {
         return *done;
     }
-    // The command's edge: whatever escapes (a failed allocation, a library's exception) is one
-    // line and exit code 1, never std::terminate.
-    try {
+    return run_at_edge("compare", options->image.string(), [&]() -> engine::Result<int> {
         auto matched = compare(*options, command_line(argc, argv));
         if (!matched) {
-            return report_error(matched.error());
+            return std::unexpected(matched.error());
         }
         return *matched ? 0 : 3;
-    } catch (const std::bad_alloc&) {
-        return report_error(engine::fail(Error::Kind::kIo,
-                                         "compare: out of memory (" + options->image.string() + ")")
-                                .error());
-    } catch (const std::exception& e) {
-        return report_error(
-            engine::fail(Error::Kind::kIo, std::string("compare: ") + e.what()).error());
-    } catch (...) {
-        return report_error(
-            engine::fail(Error::Kind::kIo, "compare: an unknown internal error").error());
-    }
+    });
 }
 
 }  // namespace app

@@ -72,18 +72,12 @@ int run_probe_command(int argc, const char* const* argv) {
         })) {
         return *done;
     }
-    // The command's edge: whatever escapes is one line and exit code 1, never std::terminate.
-    try {
+    return run_at_edge("probe", "", [&]() -> engine::Result<int> {
         if (auto done = probe(*options); !done) {
-            return report_error(done.error());
+            return std::unexpected(done.error());
         }
         return 0;
-    } catch (const std::bad_alloc&) {
-        return report_error(engine::fail(Error::Kind::kIo, "probe: out of memory").error());
-    } catch (const std::exception& e) {
-        return report_error(
-            engine::fail(Error::Kind::kIo, std::string("probe: ") + e.what()).error());
-    }
+    });
 }
 
 }  // namespace app
