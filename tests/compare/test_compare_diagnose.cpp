@@ -46,22 +46,25 @@ struct Case {
 };
 
 TEST(CompareDiagnose, EachSlipIsNamedForTheImageItMakes) {
-    const auto lamp = kLampScene + kSize;
+    // A quarter of the other tests' pixels: each diagnosis renders all 22 slips on the CPU (the
+    // slowest test under the sanitizers), and at this size the slips are told apart as well.
+    const std::vector<std::string> small{"--size", "200x150"};
+    const auto lamp = kLampScene + small;
     const std::vector<std::string> sphere{"--mesh",    "sphere", "--shininess", "256",
-                                          "--no-lamp", "--size", "400x300"};
+                                          "--no-lamp", "--size", "200x150"};
     const Case cases[] = {
         {sphere, {"--specular", "0"}, "specular-missing", "specular term missing"},
         {sphere, {"--shininess", "128"}, "shininess-x0.5", "shininess x0.5"},
-        {kSize, {"--ambient", "0"}, "ambient-missing", "ambient term missing"},
-        {kSize, {"--diffuse", "0"}, "diffuse-missing", "diffuse term missing"},
-        {kSize, {"--specular", "0"}, "specular-missing", "specular term missing"},
-        {kSize, {"--ambient", "0.2"}, "ambient-x2", "ambient x2"},
-        {kSize, {"--ambient", "0.05"}, "ambient-x0.5", "ambient x0.5"},
-        {kSize, {"--diffuse", "0.5"}, "diffuse-x0.5", "diffuse x0.5"},
-        {kSize, {"--specular", "1"}, "specular-x2", "specular x2"},
-        {kSize, {"--specular", "0.25"}, "specular-x0.5", "specular x0.5"},
-        {kSize, {"--shininess", "64"}, "shininess-x2", "shininess x2"},
-        {kSize, {"--shininess", "16"}, "shininess-x0.5", "shininess x0.5"},
+        {small, {"--ambient", "0"}, "ambient-missing", "ambient term missing"},
+        {small, {"--diffuse", "0"}, "diffuse-missing", "diffuse term missing"},
+        {small, {"--specular", "0"}, "specular-missing", "specular term missing"},
+        {small, {"--ambient", "0.2"}, "ambient-x2", "ambient x2"},
+        {small, {"--ambient", "0.05"}, "ambient-x0.5", "ambient x0.5"},
+        {small, {"--diffuse", "0.5"}, "diffuse-x0.5", "diffuse x0.5"},
+        {small, {"--specular", "1"}, "specular-x2", "specular x2"},
+        {small, {"--specular", "0.25"}, "specular-x0.5", "specular x0.5"},
+        {small, {"--shininess", "64"}, "shininess-x2", "shininess x2"},
+        {small, {"--shininess", "16"}, "shininess-x0.5", "shininess x0.5"},
         {lamp, {"--shading", "gouraud"}, "gouraud-for-phong", "Gouraud for Phong"},
         {lamp + std::vector<std::string>{"--shading", "gouraud"},
          {"--shading", "phong"},
