@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -153,49 +154,84 @@ class ViewerSession : public ::testing::Test {
     /// Tests that never touch the window (the fault sweep) skip jwm: one process fewer to wait for.
     virtual bool wants_window_manager() const { return true; }
 
+    /// Starts the test's X session: Xvfb, and jwm unless the test does without. Now and then
+    /// (a few runs in ten under ctest -j2, beside the sync-validation entries) a session does not
+    /// come up: a jwm that never manages the screen and logs nothing, or one that cannot open a
+    /// display Xvfb has just announced. The whole session is then started again, up to 3 times,
+    /// and the test fails only if none comes up, with each attempt's state.
     void start_x() {
+        std::string tries;
+        for (int attempt = 1; attempt <= 3; ++attempt) {
+            const std::string failed = try_x_session(attempt);
+            if (failed.empty() || HasFatalFailure()) {
+                return;
+            }
+            tries += " [attempt " + std::to_string(attempt) + ": " + failed + "]";
+            wm_ = Child();    // stops it
+            xvfb_ = Child();  // and then its server
+        }
+        FAIL() << "no X session came up" << tries;
+    }
+
+    /// One try at the X session: "" when it is up, else what went wrong.
+    std::string try_x_session(int attempt) {
+        const std::string n = std::to_string(attempt);
         int fds[2];
-        ASSERT_EQ(pipe(fds), 0);
+        if (pipe(fds) != 0) {
+            [&] { FAIL() << "pipe: " << std::strerror(errno); }();
+            return "no pipe";
+        }
         // -displayfd: Xvfb picks a free display number and writes it to the pipe when ready.
+        const fs::path xvfb_err = dir_ / ("xvfb" + n + ".err");
         xvfb_ = Child({"Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x800x24",
                        "-nolisten", "tcp"},
-                      base_env(), dir_ / "xvfb.out", dir_ / "xvfb.err", fds[1]);
+                      base_env(), dir_ / ("xvfb" + n + ".out"), xvfb_err, fds[1]);
         close(fds[1]);
-        ASSERT_GT(xvfb_.pid(), 0) << "cannot start Xvfb (Debian package xvfb)";
+        if (xvfb_.pid() <= 0) {
+            close(fds[0]);
+            [] { FAIL() << "cannot start Xvfb (Debian package xvfb)"; }();
+            return "no Xvfb";
+        }
         std::string number;
         char c = 0;
         while (read(fds[0], &c, 1) == 1 && c != '\n') {
             number += c;
         }
         close(fds[0]);
-        ASSERT_FALSE(number.empty()) << "Xvfb did not start: " << read_file(dir_ / "xvfb.err");
+        if (number.empty()) {
+            return "Xvfb did not start: '" + read_file(xvfb_err) + "'";
+        }
         display_ = ":" + number;
+        const auto state = [&] {
+            return "display " + display_ + ", Xvfb " +
+                   (xvfb_.running() ? std::string("running")
+                                    : "exited " + std::to_string(xvfb_.exit_code()));
+        };
+        // A client's connection, before anything relies on one.
+        const auto wm_check = [&] { return sh("xprop -root _NET_SUPPORTING_WM_CHECK"); };
+        if (!wait_until([&] { return !wm_check().empty(); }, 10000ms)) {
+            return state() + ", no client could connect to it";
+        }
         if (!wants_window_manager()) {
-            return;
+            return "";
         }
         // jwm owns the WM_S0 selection and sets _NET_SUPPORTING_WM_CHECK once it manages the
-        // screen. Now and then (a few runs in ten under ctest -j2 beside the sync-validation
-        // entries) a jwm never gets there and logs nothing: a second jwm is started then, and the
-        // test fails only if that one does not come up either, with both jwms' states.
-        const auto wm_up = [&] {
-            return sh("xprop -root _NET_SUPPORTING_WM_CHECK").find("window id") !=
-                   std::string::npos;
-        };
-        std::string tries;
-        for (int attempt = 1; attempt <= 2; ++attempt) {
-            const fs::path err = dir_ / ("jwm" + std::to_string(attempt) + ".err");
-            wm_ = Child({"jwm", "-f", VKSHADE_JWMRC}, env(), dir_ / "jwm.out", err);
-            ASSERT_GT(wm_.pid(), 0) << "cannot start jwm (Debian package jwm)";
-            if (wait_until(wm_up, 20000ms)) {  // under ASan on 2 busy cores jwm has taken 10 s
-                return;
-            }
-            tries += " [jwm " + std::to_string(attempt) + ": " +
-                     (wm_.running() ? std::string("running")
-                                    : "exited " + std::to_string(wm_.exit_code())) +
-                     ", stderr '" + read_file(err) + "']";
-            wm_ = Child();  // stops it
+        // screen.
+        const fs::path out = dir_ / ("jwm" + n + ".out"), err = dir_ / ("jwm" + n + ".err");
+        wm_ = Child({"jwm", "-f", VKSHADE_JWMRC}, env(), out, err);
+        if (wm_.pid() <= 0) {
+            [] { FAIL() << "cannot start jwm (Debian package jwm)"; }();
+            return "no jwm";
         }
-        FAIL() << "jwm did not start on " << display_ << tries;
+        const auto wm_up = [&] { return wm_check().find("window id") != std::string::npos; };
+        // Under ASan on 2 busy cores jwm has taken 10 s.
+        if (wait_until([&] { return wm_up() || !wm_.running(); }, 20000ms) && wm_up()) {
+            return "";
+        }
+        return state() + ", jwm " +
+               (wm_.running() ? std::string("running")
+                              : "exited " + std::to_string(wm_.exit_code())) +
+               ", its stdout '" + read_file(out) + "', stderr '" + read_file(err) + "'";
     }
 
     static std::vector<std::string> base_env() { return environment_without_display(); }
