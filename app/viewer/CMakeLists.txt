@@ -18,6 +18,7 @@ add_library(vkshade_viewer MODULE
   overlay.cpp
   panel.cpp
   panel_cache.cpp
+  panel_changes.cpp
   panel_sections.cpp
   panel_params.cpp
   term_formulas.cpp
