@@ -128,9 +128,11 @@ vkshade_test_executable(vkshade_unit_tests NO_GPU TIMEOUT 120
     unit/test_reflection_models.cpp
     unit/test_frame_key.cpp
     unit/test_command_edge.cpp
+    unit/test_panel_changes.cpp
     ${PROJECT_SOURCE_DIR}/app/viewer/view_framing.cpp
     ${PROJECT_SOURCE_DIR}/app/viewer/term_formulas.cpp
-  LIBS vkshade_app stb_headers)
+    ${PROJECT_SOURCE_DIR}/app/viewer/panel_changes.cpp
+  LIBS vkshade_app stb_headers imgui_lib)
 
 vkshade_test_executable(vkshade_gpu_tests OUTPUT gpu_test_output TIMEOUT 300
   LABEL gpu

@@ -8,12 +8,15 @@ namespace viewer {
 
 namespace {
 
-// Feeds `sink(bytes, size)` what decides the draw data's pixels: the display size, every vertex
-// and index, and each command's fields (field by field: ImDrawCmd has padding, whose bytes mean
-// nothing).
+// Feeds `sink(bytes, size)` what decides the draw data's pixels: the display's position, size and
+// framebuffer scale (the backend maps vertices and clip rectangles to pixels with them), every
+// vertex and index, and each command's fields (field by field: ImDrawCmd has padding, whose bytes
+// mean nothing).
 template <typename Sink>
 void walk(const ImDrawData& data, Sink&& sink) {
+    sink(&data.DisplayPos, sizeof(data.DisplayPos));
     sink(&data.DisplaySize, sizeof(data.DisplaySize));
+    sink(&data.FramebufferScale, sizeof(data.FramebufferScale));
     for (int n = 0; n < data.CmdListsCount; ++n) {
         const ImDrawList& list = *data.CmdLists[n];
         sink(list.VtxBuffer.Data, size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
@@ -58,6 +61,14 @@ PanelChanges::Plan PanelChanges::plan(const ImDrawData& data, VkExtent2D column)
     if (column.width == 0) {
         return Plan::kDirect;
     }
+    planned_ = &data;
+    planned_column_ = column;
+    // The kept panel's draw data passed the test below when it was kept: the same bytes in the
+    // same column pass it again.
+    if (valid_ && column_.width == column.width && column_.height == column.height &&
+        matches(data, cached_)) {
+        return Plan::kReuse;
+    }
     // What ImGui draws, not its clip rectangles (a window's first command clips to the whole
     // display): a visible vertex right of the column means a popup or tooltip over the view.
     // (Anti-aliased edges end in a transparent fringe half a pixel out; it shows nothing.)
@@ -65,15 +76,10 @@ PanelChanges::Plan PanelChanges::plan(const ImDrawData& data, VkExtent2D column)
     for (int n = 0; n < data.CmdListsCount; ++n) {
         for (const ImDrawVert& v : data.CmdLists[n]->VtxBuffer) {
             if (v.pos.x > limit_x && (v.col & IM_COL32_A_MASK) != 0) {
+                planned_ = nullptr;
                 return Plan::kDirect;
             }
         }
-    }
-    planned_ = &data;
-    planned_column_ = column;
-    if (valid_ && column_.width == column.width && column_.height == column.height &&
-        matches(data, cached_)) {
-        return Plan::kReuse;
     }
     return Plan::kRefresh;
 }
