@@ -154,11 +154,10 @@ class ViewerSession : public ::testing::Test {
     /// Tests that never touch the window (the fault sweep) skip jwm: one process fewer to wait for.
     virtual bool wants_window_manager() const { return true; }
 
-    /// Starts the test's X session: Xvfb, and jwm unless the test does without. Now and then
-    /// (a few runs in ten under ctest -j2, beside the sync-validation entries) a session does not
-    /// come up: a jwm that never manages the screen and logs nothing, or one that cannot open a
-    /// display Xvfb has just announced. The whole session is then started again, up to 3 times,
-    /// and the test fails only if none comes up, with each attempt's state.
+    /// Starts the test's X session: Xvfb, and jwm unless the test does without. A session that
+    /// does not come up (a jwm that cannot open the display or never manages the screen) is
+    /// started again, Xvfb included, up to 3 times; the test fails only if none comes up, with
+    /// each attempt's state.
     void start_x() {
         std::string tries;
         for (int attempt = 1; attempt <= 3; ++attempt) {
@@ -182,9 +181,12 @@ class ViewerSession : public ::testing::Test {
             return "no pipe";
         }
         // -displayfd: Xvfb picks a free display number and writes it to the pipe when ready.
+        // -noreset: by default an X server resets when its last client leaves, and a client
+        // connecting meanwhile fails ("could not open display"): here, jwm right after the
+        // xprop below, or after the xprop polls of a session whose jwm is slow to start.
         const fs::path xvfb_err = dir_ / ("xvfb" + n + ".err");
         xvfb_ = Child({"Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x800x24",
-                       "-nolisten", "tcp"},
+                       "-nolisten", "tcp", "-noreset"},
                       base_env(), dir_ / ("xvfb" + n + ".out"), xvfb_err, fds[1]);
         close(fds[1]);
         if (xvfb_.pid() <= 0) {
